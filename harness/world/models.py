@@ -1,6 +1,9 @@
 """Finding aircraft models by name: the project's ``aircraft/`` folder, then JSBSim's own."""
 
+import contextlib
 import os
+import sys
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -94,7 +97,31 @@ def new_fdm(location: ModelLocation, dt_s: float) -> "jsbsim.FGFDMExec":
     fdm.set_debug_level(0)
     fdm.disable_output()
     fdm.set_aircraft_path(str(location.aircraft_dir))
-    if not fdm.load_model(location.name):
+    with quiet_native_output():
+        loaded = fdm.load_model(location.name)
+    if not loaded:
         raise ModelError(f"aircraft model {location.name!r} in {location.aircraft_dir} failed to load")
     fdm.set_dt(dt_s)
     return fdm
+
+
+@contextlib.contextmanager
+def quiet_native_output() -> Iterator[None]:
+    """Silence what JSBSim's C++ code prints to the process's stdout and stderr."""
+    streams = []
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+            streams.append(stream.fileno())
+        except (AttributeError, OSError, ValueError):
+            continue
+    saved = [os.dup(fd) for fd in streams]
+    try:
+        with open(os.devnull, "wb") as devnull:
+            for fd in streams:
+                os.dup2(devnull.fileno(), fd)
+        yield
+    finally:
+        for fd, copy in zip(streams, saved, strict=True):
+            os.dup2(copy, fd)
+            os.close(copy)

@@ -1,0 +1,1 @@
+"""Pilots: fly an aircraft along a prescribed trajectory, without avoidance."""

@@ -1,0 +1,211 @@
+"""A cascaded autopilot that holds heading, altitude and airspeed on any JSBSim aircraft.
+
+Lateral: heading reference → bank command (coordinated-turn feed-forward plus heading
+feedback) → aileron (bank and roll-rate feedback); rudder damps sideslip.
+Longitudinal: altitude reference → vertical-speed → flight-path angle → pitch command →
+elevator (pitch and pitch-rate feedback, gains scaled with dynamic pressure).
+Speed: airspeed reference → throttle (PI around the trimmed throttle).
+"""
+
+import math
+from dataclasses import dataclass, field
+
+from harness.pilots.reference import RampedReference
+from harness.world.aircraft import ControlCommand, TrimResult
+from harness.world.state import AircraftState
+
+G_MPS2 = 9.80665  # [m/s²]
+
+
+@dataclass(frozen=True)
+class AutopilotGains:
+    """Autopilot gains and limits; defaults fly JSBSim's airliners, business jets and light aircraft.
+
+    Attributes
+    ----------
+    heading_rate_gain_ps : float
+        Extra turn rate per heading error [1/s].
+    heading_integral_ps2 : float
+        Extra turn rate per integrated heading error [1/s²] (trims out asymmetric thrust).
+    bank_max_rad : float
+        Bank-angle limit [rad].
+    roll_rate_ref_radps : float
+        Roll rate used to shape the start and end of turns [rad/s].
+    bank_gain_per_rad, roll_rate_gain_per_radps : float
+        Aileron per bank error [1/rad] and per roll rate [1/(rad/s)].
+    bank_integral_per_rad_s : float
+        Aileron per integrated bank error [1/(rad·s)].
+    sideslip_gain_per_rad : float
+        Rudder per sideslip [1/rad].
+    yaw_rate_gain_per_radps : float
+        Rudder per yaw-rate error (washed out by the turn rate) [1/(rad/s)].
+    altitude_gain_ps : float
+        Vertical-speed command per altitude error [1/s].
+    altitude_integral_ps2 : float
+        Vertical-speed command per integrated altitude error [1/s²].
+    vertical_accel_mps2 : float
+        Bound on the altitude reference's acceleration [m/s²].
+    gamma_max_rad : float
+        Flight-path-angle command limit [rad].
+    pitch_gain_per_rad, pitch_rate_gain_per_radps, pitch_integral_per_rad_s : float
+        Elevator per pitch error, per pitch rate, per integrated pitch error, at the trim
+        dynamic pressure.
+    speed_gain_per_mps, speed_integral_per_m : float
+        Throttle per airspeed error [1/(m/s)] and per integrated error [1/m].
+    speed_accel_mps2 : float
+        Bound on the airspeed reference's acceleration rate [m/s²/s] (jerk).
+    """
+
+    heading_rate_gain_ps: float = 0.35
+    heading_integral_ps2: float = 0.03
+    bank_max_rad: float = math.radians(30.0)
+    roll_rate_ref_radps: float = math.radians(2.0)
+    bank_gain_per_rad: float = 2.0
+    roll_rate_gain_per_radps: float = 1.0
+    bank_integral_per_rad_s: float = 0.5
+    sideslip_gain_per_rad: float = 2.0
+    yaw_rate_gain_per_radps: float = 2.0
+    altitude_gain_ps: float = 0.3
+    altitude_integral_ps2: float = 0.003
+    vertical_accel_mps2: float = 0.5
+    gamma_max_rad: float = math.radians(8.0)
+    pitch_gain_per_rad: float = 8.0
+    pitch_rate_gain_per_radps: float = 2.0
+    pitch_integral_per_rad_s: float = 0.5
+    speed_gain_per_mps: float = 0.08
+    speed_integral_per_m: float = 0.01
+    speed_accel_mps2: float = 0.5
+
+
+@dataclass
+class _Integrator:
+    """A clamped integral term (anti-windup by clamping)."""
+
+    value: float = 0.0
+    limit: float = 1.0
+
+    def add(self, x: float) -> float:
+        self.value = max(-self.limit, min(self.limit, self.value + x))
+        return self.value
+
+
+@dataclass
+class Autopilot:
+    """Holds the references ``heading``, ``altitude`` and ``airspeed`` on one aircraft.
+
+    Parameters
+    ----------
+    trim : TrimResult
+        The aircraft's trim, the operating point of the loops.
+    initial : AircraftState
+        State at the start, which gives the first references.
+    gains : AutopilotGains
+        Gains and limits.
+    """
+
+    trim: TrimResult
+    initial: AircraftState
+    gains: AutopilotGains = field(default_factory=AutopilotGains)
+
+    def __post_init__(self) -> None:
+        s, g = self.initial, self.gains
+        self.heading = RampedReference(
+            s.heading_rad, s.heading_rad, math.radians(3.0), self._heading_accel(s), angular=True
+        )
+        self.altitude = RampedReference(s.alt_msl_m, s.alt_msl_m, 10.0, g.vertical_accel_mps2)
+        self.airspeed = RampedReference(s.airspeed_mps, s.airspeed_mps, 1.0, g.speed_accel_mps2)
+        self._qbar_trim = max(1.0, 0.5 * s.airspeed_mps**2)
+        self._i_heading = _Integrator(limit=math.radians(0.5))
+        self._i_bank = _Integrator(limit=0.3)
+        self._i_alt = _Integrator(limit=5.0)
+        self._i_pitch = _Integrator(limit=0.5)
+        self._i_speed = _Integrator(limit=0.6)
+        self._last_t: float | None = None
+
+    def _heading_accel(self, s: AircraftState) -> float:
+        """Heading acceleration available from the reference roll rate [rad/s²]."""
+        return G_MPS2 / max(s.airspeed_mps, 1.0) * self.gains.roll_rate_ref_radps
+
+    # -- targets ---------------------------------------------------------------------------
+    def set_heading(self, heading_rad: float, rate_radps: float, direction: int = 0) -> None:
+        """Turn to a heading [rad] at a rate [rad/s]; ``direction`` +1 right, −1 left, 0 shortest."""
+        self.heading.target = heading_rad % (2.0 * math.pi)
+        self.heading.rate_max = rate_radps
+        self.heading.direction = direction
+
+    def set_altitude(self, altitude_m: float, rate_mps: float) -> None:
+        """Climb or descend to an altitude MSL [m] at a vertical speed [m/s]."""
+        self.altitude.target = altitude_m
+        self.altitude.rate_max = rate_mps
+
+    def set_airspeed(self, airspeed_mps: float, accel_mps2: float) -> None:
+        """Change to a true airspeed [m/s] with an acceleration [m/s²]."""
+        self.airspeed.target = airspeed_mps
+        self.airspeed.rate_max = accel_mps2
+
+    # -- loop -------------------------------------------------------------------------------
+    def update(self, s: AircraftState) -> ControlCommand:
+        """Advance the references to the state's time and compute the controls."""
+        dt = 0.0 if self._last_t is None else s.t_s - self._last_t
+        self._last_t = s.t_s
+        g = self.gains
+        v = max(s.airspeed_mps, 1.0)
+        if dt > 0.0:
+            self.heading.accel_max = self._heading_accel(s)
+            self.heading.advance(dt)
+            self.altitude.advance(dt)
+            self.airspeed.advance(dt)
+        qbar_scale = self._qbar_trim / max(1.0, 0.5 * v * v)
+
+        # Lateral: coordinated-turn feed-forward on the reference turn rate.
+        heading_err = (self.heading.value - s.heading_rad + math.pi) % (2.0 * math.pi) - math.pi
+        i_heading = self._i_heading.add(g.heading_integral_ps2 * heading_err * dt)
+        turn_rate = self.heading.rate + g.heading_rate_gain_ps * heading_err + i_heading
+        bank_cmd = math.atan(v * turn_rate / G_MPS2)
+        bank_cmd = max(-g.bank_max_rad, min(g.bank_max_rad, bank_cmd))
+        p, q, r = (float(x) for x in s.rates_radps)
+        bank_err = bank_cmd - s.roll_rad
+        i_bank = self._i_bank.add(g.bank_integral_per_rad_s * bank_err * dt)
+        aileron = qbar_scale * (g.bank_gain_per_rad * bank_err - g.roll_rate_gain_per_radps * p)
+        aileron += i_bank
+        # Body yaw rate of a coordinated turn: r = ψ̇ cos θ cos φ.
+        r_turn = (G_MPS2 / v) * math.sin(s.roll_rad) * math.cos(s.pitch_rad)
+        # JSBSim: positive rudder command yaws the nose left.
+        rudder = qbar_scale * (
+            g.yaw_rate_gain_per_radps * (r - r_turn) - g.sideslip_gain_per_rad * s.beta_rad
+        )
+
+        # Longitudinal: altitude → vertical speed → flight-path angle → pitch → elevator.
+        alt_err = self.altitude.value - s.alt_msl_m
+        i_alt = self._i_alt.add(g.altitude_integral_ps2 * alt_err * dt)
+        vz_cmd = self.altitude.rate + g.altitude_gain_ps * alt_err + i_alt
+        gamma_cmd = math.asin(max(-1.0, min(1.0, vz_cmd / v)))
+        gamma_cmd = max(-g.gamma_max_rad, min(g.gamma_max_rad, gamma_cmd))
+        # Flight-path-angle hold: the pitch loop closes on γ, so a turn's extra lift
+        # demand (a falling γ) is met without a load-factor model of the aircraft.
+        gamma = math.asin(max(-1.0, min(1.0, float(s.vel_enu_mps[2]) / v)))
+        gamma_err = gamma_cmd - gamma
+        i_pitch = self._i_pitch.add(g.pitch_integral_per_rad_s * gamma_err * dt)
+        # JSBSim: positive elevator command is trailing edge down, i.e. nose down.
+        # Body pitch rate of a level turn, q = ψ̇ sin φ cos θ, is not damped.
+        q_turn = (G_MPS2 / v) * math.sin(s.roll_rad) * math.tan(s.roll_rad)
+        elevator = -qbar_scale * (
+            g.pitch_gain_per_rad * gamma_err - g.pitch_rate_gain_per_radps * (q - q_turn)
+        ) - i_pitch
+
+        # Speed: throttle PI around the trim setting, integrating only while unsaturated.
+        speed_err = self.airspeed.value - s.airspeed_mps
+        base = self.trim.throttle_norm + g.speed_gain_per_mps * speed_err
+        pushing_limit = (base + self._i_speed.value >= 1.0 and speed_err > 0.0) or (
+            base + self._i_speed.value <= 0.0 and speed_err < 0.0
+        )
+        if not pushing_limit:
+            self._i_speed.add(g.speed_integral_per_m * speed_err * dt)
+        throttle = base + self._i_speed.value
+
+        return ControlCommand(
+            aileron_norm=aileron,
+            elevator_norm=elevator,
+            rudder_norm=rudder,
+            throttle_norm=throttle,
+        )

@@ -1,0 +1,284 @@
+"""One JSBSim aircraft: load, trim at its initial condition, read state in SI/ENU, set controls.
+
+This module is the edge between JSBSim's units (feet, knots, slugs) and the harness's SI units:
+every property is read and converted here, once.
+"""
+
+import math
+from dataclasses import dataclass
+
+import jsbsim
+import numpy as np
+
+from harness.errors import TrimError
+from harness.units import DEG_TO_RAD, FT_TO_M, M_TO_FT, MPS_TO_KT
+from harness.world.frames import EnuFrame
+from harness.world.models import ModelLocation, new_fdm, quiet_native_output
+from harness.world.state import AircraftState, Controls
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    """Where and how an aircraft starts, straight and level.
+
+    Attributes
+    ----------
+    lat_deg, lon_deg : float
+        Geodetic position [deg].
+    alt_msl_m : float
+        Altitude above mean sea level [m].
+    heading_rad : float
+        True heading [rad].
+    airspeed_mps : float
+        True airspeed [m/s].
+    """
+
+    lat_deg: float
+    lon_deg: float
+    alt_msl_m: float
+    heading_rad: float
+    airspeed_mps: float
+
+
+@dataclass(frozen=True)
+class ControlCommand:
+    """Normalised control inputs, JSBSim conventions.
+
+    Attributes
+    ----------
+    aileron_norm : float
+        −1…1, positive rolls right.
+    elevator_norm : float
+        −1…1, positive trailing edge down (nose down); added to the trim.
+    rudder_norm : float
+        −1…1, positive yaws… as the model's ``fcs/rudder-cmd-norm``.
+    throttle_norm : float
+        0…1, all engines.
+    """
+
+    aileron_norm: float
+    elevator_norm: float
+    rudder_norm: float
+    throttle_norm: float
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    """The trimmed controls an aircraft started with.
+
+    Attributes
+    ----------
+    pitch_trim_norm : float
+        ``fcs/pitch-trim-cmd-norm`` after trim.
+    throttle_norm : float
+        Throttle command after trim, 0…1.
+    pitch_rad : float
+        Trimmed pitch angle [rad].
+    alpha_rad : float
+        Trimmed angle of attack [rad].
+    """
+
+    pitch_trim_norm: float
+    throttle_norm: float
+    pitch_rad: float
+    alpha_rad: float
+
+
+_STATE_PROPS = (
+    "simulation/sim-time-sec",
+    "position/lat-geod-deg",
+    "position/long-gc-deg",
+    "position/h-sl-ft",
+    "velocities/v-north-fps",
+    "velocities/v-east-fps",
+    "velocities/v-down-fps",
+    "attitude/phi-rad",
+    "attitude/theta-rad",
+    "attitude/psi-rad",
+    "velocities/p-rad_sec",
+    "velocities/q-rad_sec",
+    "velocities/r-rad_sec",
+    "velocities/vt-fps",
+    "aero/alpha-rad",
+    "aero/beta-rad",
+    "fcs/right-aileron-pos-rad",
+    "fcs/elevator-pos-rad",
+    "fcs/rudder-pos-rad",
+    "position/h-agl-ft",
+)
+
+
+class Aircraft:
+    """A JSBSim aircraft in the scenario's ENU frame.
+
+    Parameters
+    ----------
+    aircraft_id : str
+        The scenario's name for this aircraft.
+    location : ModelLocation
+        The JSBSim model.
+    dt_s : float
+        FDM time step [s].
+    frame : EnuFrame
+        The scenario's local frame.
+    initial : InitialCondition
+        Initial condition; the aircraft is trimmed straight and level there.
+
+    Raises
+    ------
+    TrimError
+        When JSBSim cannot trim the aircraft at its initial condition.
+    """
+
+    def __init__(
+        self,
+        aircraft_id: str,
+        location: ModelLocation,
+        dt_s: float,
+        frame: EnuFrame,
+        initial: InitialCondition,
+    ) -> None:
+        self.id = aircraft_id
+        self.model = location.name
+        self.frame = frame
+        self.fdm = new_fdm(location, dt_s)
+        self.n_engines = max(1, int(self.fdm.get_propulsion().get_num_engines()))
+        self.trim = self._trim(initial)
+        manager = self.fdm.get_property_manager()
+        self._nodes = [manager.get_node(p, False) for p in _STATE_PROPS]
+        self._throttle_nodes = [
+            manager.get_node(f"fcs/throttle-pos-norm[{i}]", False) for i in range(self.n_engines)
+        ]
+        self._cmd_nodes = [
+            manager.get_node(p, False)
+            for p in (
+                "fcs/aileron-cmd-norm",
+                "fcs/elevator-cmd-norm",
+                "fcs/rudder-cmd-norm",
+            )
+        ]
+        self._throttle_cmd_nodes = [
+            manager.get_node(f"fcs/throttle-cmd-norm[{i}]", False) for i in range(self.n_engines)
+        ]
+        lat0, lon0 = frame.lat0_deg, frame.lon0_deg
+        self._r_ecef_to_enu0 = _ecef_to_enu_matrix(lat0, lon0)
+
+    def _trim(self, ic: InitialCondition) -> TrimResult:
+        fdm = self.fdm
+        fdm["ic/lat-geod-deg"] = ic.lat_deg
+        fdm["ic/long-gc-deg"] = ic.lon_deg
+        fdm["ic/h-sl-ft"] = ic.alt_msl_m * M_TO_FT
+        fdm["ic/psi-true-deg"] = math.degrees(ic.heading_rad)
+        fdm["ic/vt-kts"] = ic.airspeed_mps * MPS_TO_KT
+        fdm["ic/gamma-deg"] = 0.0
+        fdm["ic/phi-deg"] = 0.0
+        what = (
+            f"aircraft {self.id!r} (model {self.model!r}) cannot be trimmed straight and level at "
+            f"{ic.alt_msl_m:.0f} m MSL and {ic.airspeed_mps:.1f} m/s true airspeed"
+        )
+        if not fdm.run_ic():
+            raise TrimError(f"{what}: JSBSim rejected the initial condition")
+        fdm["propulsion/set-running"] = -1
+        try:
+            with quiet_native_output():
+                fdm["simulation/do_simple_trim"] = 1
+        except jsbsim.TrimFailureError as exc:
+            raise TrimError(f"{what}: {str(exc).strip() or 'trim did not converge'}") from None
+        if fdm["position/h-agl-ft"] <= 0.0:
+            raise TrimError(f"{what}: the initial position is at or below the ground")
+        return TrimResult(
+            pitch_trim_norm=float(fdm["fcs/pitch-trim-cmd-norm"]),
+            throttle_norm=float(fdm["fcs/throttle-cmd-norm[0]"]),
+            pitch_rad=float(fdm["attitude/theta-rad"]),
+            alpha_rad=float(fdm["aero/alpha-rad"]),
+        )
+
+    def step(self) -> None:
+        """Advance the FDM by one time step."""
+        self.fdm.run()
+
+    def command(self, cmd: ControlCommand) -> None:
+        """Set the normalised control inputs (clipped to their ranges)."""
+        a, e, r = self._cmd_nodes
+        a.set_double_value(min(1.0, max(-1.0, cmd.aileron_norm)))
+        e.set_double_value(min(1.0, max(-1.0, cmd.elevator_norm)))
+        r.set_double_value(min(1.0, max(-1.0, cmd.rudder_norm)))
+        thr = min(1.0, max(0.0, cmd.throttle_norm))
+        for node in self._throttle_cmd_nodes:
+            node.set_double_value(thr)
+
+    def state(self) -> AircraftState:
+        """The aircraft's true state now, SI units, scenario ENU frame."""
+        (
+            t,
+            lat,
+            lon,
+            h_ft,
+            vn,
+            ve,
+            vd,
+            phi,
+            theta,
+            psi,
+            p,
+            q,
+            r,
+            vt,
+            alpha,
+            beta,
+            ail,
+            elev,
+            rud,
+            _agl,
+        ) = (n.get_double_value() for n in self._nodes)
+        alt = h_ft * FT_TO_M
+        pos = self.frame.to_enu(lat, lon, alt)
+        v_local_enu = np.array([ve, vn, -vd]) * FT_TO_M
+        vel = self._r_ecef_to_enu0 @ (_ecef_to_enu_matrix(lat, lon).T @ v_local_enu)
+        return AircraftState(
+            t_s=t,
+            pos_enu_m=pos,
+            vel_enu_mps=vel,
+            lat_deg=lat,
+            lon_deg=lon,
+            alt_msl_m=alt,
+            roll_rad=phi,
+            pitch_rad=theta,
+            heading_rad=psi % (2.0 * math.pi),
+            rates_radps=np.array([p, q, r]),
+            airspeed_mps=vt * FT_TO_M,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            controls=Controls(
+                aileron_rad=ail,
+                elevator_rad=elev,
+                rudder_rad=rud,
+                throttle_norm=tuple(n.get_double_value() for n in self._throttle_nodes),
+            ),
+        )
+
+    def height_agl_m(self) -> float:
+        """Height above the ground [m]."""
+        return float(self._nodes[-1].get_double_value()) * FT_TO_M
+
+    def sim_time_s(self) -> float:
+        """The FDM's simulation time [s]."""
+        return float(self._nodes[0].get_double_value())
+
+
+def _ecef_to_enu_matrix(lat_deg: float, lon_deg: float) -> np.ndarray:
+    """Rotation from ECEF to the ENU frame at (lat, lon), shape (3, 3)."""
+    lat = lat_deg * DEG_TO_RAD
+    lon = lon_deg * DEG_TO_RAD
+    sl, cl = math.sin(lat), math.cos(lat)
+    so, co = math.sin(lon), math.cos(lon)
+    return np.array(
+        [
+            [-so, co, 0.0],
+            [-sl * co, -sl * so, cl],
+            [cl * co, cl * so, sl],
+        ]
+    )
+
+
+
