@@ -211,9 +211,7 @@ class AdsbEncoder:
         MAVLink source system and component of the simulated ADS-B receiver.
     """
 
-    def __init__(
-        self, system_id: int = 1, component_id: int = mavlink.MAV_COMP_ID_ADSB
-    ) -> None:
+    def __init__(self, system_id: int = 1, component_id: int = mavlink.MAV_COMP_ID_ADSB) -> None:
         self._mav = mavlink.MAVLink(None, srcSystem=system_id, srcComponent=component_id)
 
     def message(
@@ -307,9 +305,7 @@ def decode_adsb(
 
     course = math.radians(msg.heading / CDEG_PER_DEG) if flags & AdsbFlags.VALID_HEADING else nan
     speed = msg.hor_velocity / CM_PER_M if flags & AdsbFlags.VALID_VELOCITY else nan
-    climb = (
-        msg.ver_velocity / CM_PER_M if flags & AdsbFlags.VERTICAL_VELOCITY_VALID else nan
-    )
+    climb = msg.ver_velocity / CM_PER_M if flags & AdsbFlags.VERTICAL_VELOCITY_VALID else nan
     vel = np.array([speed * math.sin(course), speed * math.cos(course), climb])
 
     raw_call = msg.callsign

@@ -1,0 +1,253 @@
+"""Conflicts and the conflict set Col: which tracked intruders threaten the ownship.
+
+A tracked intruder is in conflict when, with τ from eq. (16) and P from eq. (17),
+
+    0 < τ ≤ lookahead_s   and   P(conflict) > P_NA.
+
+The relative state is ownship state against the track (predicted to the ownship's time with
+the constant-velocity model if their times differ). σ_r comes from the track covariance
+(plus an optional ownship covariance), propagated to τ and projected on the miss direction
+(``harness.detect.probability.miss_sigma_m``).
+
+Threat level (values equal MAV_COLLISION_THREAT_LEVEL): a conflict is HIGH when its CPA is
+within ``high_threat_tau_s`` (default 35 s, DO-365's τ_mod*), otherwise LOW; intruders that
+are not in conflict are NONE and are not put in the set.
+
+Interface
+---------
+``Detector(DetectorConfig(d_safe_m, p_na, lookahead_s)).detect(own, tracks) -> ConflictSet``,
+with ``own`` the ownship's own navigation state and ``tracks`` the perceived intruders
+(e.g. ``Tracker.tracks_at(own.t_s)``). Never pass intruder truth here.
+"""
+
+import enum
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.detect.cpa import closest_approach
+from harness.detect.probability import conflict_probability, miss_sigma_m
+from harness.tracks.track import Track, frozen_array
+from harness.tracks.tracker import transition
+from harness.world.state import AircraftState
+
+
+class ThreatLevel(enum.IntEnum):
+    """How serious a conflict is; values equal ``MAV_COLLISION_THREAT_LEVEL``."""
+
+    NONE = 0
+    LOW = 1
+    HIGH = 2
+
+
+@dataclass(frozen=True, slots=True)
+class Conflict:
+    """One predicted conflict with one intruder.
+
+    Attributes
+    ----------
+    icao : int
+        The intruder's ICAO address.
+    callsign : str
+        The intruder's callsign ("" if unknown).
+    t_s : float
+        Time the prediction was made [s].
+    tau_s : float
+        Time to CPA, eq. (16) [s], > 0.
+    t_cpa_s : float
+        Time of the CPA, ``t_s + tau_s`` [s].
+    own_cpa_enu_m : numpy.ndarray
+        Predicted ownship position at the CPA [m], shape (3,).
+    intruder_cpa_enu_m : numpy.ndarray
+        Predicted intruder position at the CPA [m], shape (3,).
+    miss_vector_m : numpy.ndarray
+        D_m, intruder minus ownship at the CPA, eq. (14) [m], shape (3,).
+    miss_distance_m : float
+        |D_m| [m].
+    horizontal_miss_m : float
+        East–north norm of D_m [m].
+    vertical_miss_m : float
+        |up component of D_m| [m].
+    sigma_m : float
+        σ_r of the miss distance [m].
+    probability : float
+        P(conflict), eq. (17).
+    threat_level : ThreatLevel
+        LOW or HIGH.
+    """
+
+    icao: int
+    callsign: str
+    t_s: float
+    tau_s: float
+    t_cpa_s: float
+    own_cpa_enu_m: np.ndarray
+    intruder_cpa_enu_m: np.ndarray
+    miss_vector_m: np.ndarray
+    miss_distance_m: float
+    horizontal_miss_m: float
+    vertical_miss_m: float
+    sigma_m: float
+    probability: float
+    threat_level: ThreatLevel
+
+
+@dataclass(frozen=True, slots=True)
+class ConflictSet:
+    """The set Col of predicted conflicts at one instant, ordered by time to CPA.
+
+    Attributes
+    ----------
+    t_s : float
+        Time of the prediction [s].
+    conflicts : tuple[Conflict, ...]
+        The conflicts, soonest CPA first.
+    """
+
+    t_s: float
+    conflicts: tuple[Conflict, ...]
+
+    def __len__(self) -> int:
+        return len(self.conflicts)
+
+    def __iter__(self) -> Iterator[Conflict]:
+        return iter(self.conflicts)
+
+    def __bool__(self) -> bool:
+        return bool(self.conflicts)
+
+    @property
+    def icaos(self) -> tuple[int, ...]:
+        """ICAO addresses in conflict, in the set's order."""
+        return tuple(c.icao for c in self.conflicts)
+
+    def most_serious(self) -> Conflict | None:
+        """Highest threat level, then highest probability, then soonest CPA; None if empty."""
+        if not self.conflicts:
+            return None
+        return max(self.conflicts, key=lambda c: (c.threat_level, c.probability, -c.tau_s))
+
+
+@dataclass(frozen=True, slots=True)
+class DetectorConfig:
+    """Conflict-detection thresholds.
+
+    Attributes
+    ----------
+    d_safe_m : float
+        Minimum safe separation D_safe [m]; default 1852 m (1 NM, the thesis's scenarios).
+    p_na : float
+        Probability of no action P_NA: a conflict needs P > P_NA. The thesis gives no
+        number; default 0.1.
+    lookahead_s : float
+        Longest time to CPA considered [s]; default 120 s.
+    high_threat_tau_s : float
+        Conflicts with τ ≤ this are HIGH, others LOW [s]; default 35 s.
+    """
+
+    d_safe_m: float = 1852.0
+    p_na: float = 0.1
+    lookahead_s: float = 120.0
+    high_threat_tau_s: float = 35.0
+
+    def __post_init__(self) -> None:
+        if not self.d_safe_m > 0.0:
+            raise ValueError(f"d_safe_m must be > 0; got {self.d_safe_m!r}")
+        if not 0.0 <= self.p_na < 1.0:
+            raise ValueError(f"p_na must be in [0, 1); got {self.p_na!r}")
+        if not self.lookahead_s > 0.0 or not self.high_threat_tau_s >= 0.0:
+            raise ValueError(
+                f"need lookahead_s > 0 and high_threat_tau_s >= 0; got "
+                f"{self.lookahead_s!r}, {self.high_threat_tau_s!r}"
+            )
+
+
+class Detector:
+    """Builds the conflict set from the ownship state and the intruder tracks.
+
+    Parameters
+    ----------
+    config : DetectorConfig | None
+        Thresholds; defaults to ``DetectorConfig()``.
+    """
+
+    def __init__(self, config: DetectorConfig | None = None) -> None:
+        self.config = config if config is not None else DetectorConfig()
+
+    def detect(
+        self,
+        own: AircraftState,
+        tracks: Sequence[Track],
+        own_cov: np.ndarray | None = None,
+    ) -> ConflictSet:
+        """Evaluate every track against the ownship (vectorised) and keep the conflicts.
+
+        Parameters
+        ----------
+        own : AircraftState
+            The ownship's navigation state (its ``t_s``, ``pos_enu_m``, ``vel_enu_mps``).
+        tracks : Sequence[Track]
+            Perceived intruders. A track at another time is moved to ``own.t_s`` at
+            constant velocity (covariance by F only; predict with the tracker to add
+            process noise).
+        own_cov : numpy.ndarray | None
+            Covariance of the ownship's ``[pos, vel]``, shape (6, 6); None for exact.
+
+        Returns
+        -------
+        ConflictSet
+            Conflicts with 0 < τ ≤ lookahead and P > P_NA, soonest first.
+        """
+        t = float(own.t_s)
+        if not tracks:
+            return ConflictSet(t_s=t, conflicts=())
+        c = self.config
+        dt = np.array([t - tr.t_s for tr in tracks])
+        pos = np.stack([tr.pos_enu_m for tr in tracks]) + dt[:, None] * np.stack(
+            [tr.vel_enu_mps for tr in tracks]
+        )
+        vel = np.stack([tr.vel_enu_mps for tr in tracks])
+        cov = np.stack([_moved_cov(tr.cov, d) for tr, d in zip(tracks, dt, strict=True)])
+        if own_cov is not None:
+            cov = cov + np.asarray(own_cov, dtype=np.float64)
+
+        cpa = closest_approach(own.pos_enu_m, own.vel_enu_mps, pos, vel)
+        sigma = miss_sigma_m(cov, cpa.tau_s, cpa.miss_vector_m, cpa.rel_vel_mps)
+        prob = conflict_probability(cpa.miss_distance_m, sigma, c.d_safe_m)  # eq. (17)
+        hit = (cpa.tau_s > 0.0) & (cpa.tau_s <= c.lookahead_s) & (prob > c.p_na)
+
+        own_pos = np.asarray(own.pos_enu_m, dtype=np.float64)
+        own_vel = np.asarray(own.vel_enu_mps, dtype=np.float64)
+        conflicts = []
+        for i in (int(k) for k in np.flatnonzero(hit)):
+            tau = float(cpa.tau_s[i])
+            level = ThreatLevel.HIGH if tau <= c.high_threat_tau_s else ThreatLevel.LOW
+            conflicts.append(
+                Conflict(
+                    icao=tracks[i].icao,
+                    callsign=tracks[i].callsign,
+                    t_s=t,
+                    tau_s=tau,
+                    t_cpa_s=t + tau,
+                    own_cpa_enu_m=frozen_array(own_pos + own_vel * tau),
+                    intruder_cpa_enu_m=frozen_array(pos[i] + vel[i] * tau),
+                    miss_vector_m=frozen_array(cpa.miss_vector_m[i]),
+                    miss_distance_m=float(cpa.miss_distance_m[i]),
+                    horizontal_miss_m=float(cpa.horizontal_miss_m[i]),
+                    vertical_miss_m=float(cpa.vertical_miss_m[i]),
+                    sigma_m=float(sigma[i]),
+                    probability=float(prob[i]),
+                    threat_level=level,
+                )
+            )
+        conflicts.sort(key=lambda cf: (cf.tau_s, cf.icao))
+        return ConflictSet(t_s=t, conflicts=tuple(conflicts))
+
+
+def _moved_cov(cov: np.ndarray, dt_s: float) -> np.ndarray:
+    if dt_s == 0.0:
+        return np.asarray(cov, dtype=np.float64)
+    f = transition(float(dt_s))
+    out: np.ndarray = f @ cov @ f.T
+    return out

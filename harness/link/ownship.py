@@ -1,0 +1,124 @@
+"""Ownship telemetry over MAVLink 2: HEARTBEAT, GLOBAL_POSITION_INT, ATTITUDE and COLLISION.
+
+These let a ground station (QGroundControl, MAVProxy; UDP 14550 by default) show the
+ownship and its threats. Conversions, all rounded to the wire's step:
+
+* GLOBAL_POSITION_INT: ``lat``/``lon`` degE7; ``alt`` MSL [mm]; ``relative_alt`` above the
+  home altitude [mm]; ``vx, vy, vz`` NED [cm/s] (north, east, −up); ``hdg`` heading [cdeg]
+  in 0…35999; ``time_boot_ms`` simulation time [ms].
+* ATTITUDE: roll, pitch [rad]; yaw = heading wrapped to [−π, π) [rad]; body rates [rad/s].
+* COLLISION (one per ``Conflict``): ``src`` MAV_COLLISION_SRC_ADSB, ``id`` the ICAO address,
+  ``action`` a ``CollisionAction``, ``threat_level`` the conflict's ``ThreatLevel``,
+  ``time_to_minimum_delta`` τ [s], ``altitude_minimum_delta`` the vertical miss |D_m,up| [m]
+  and ``horizontal_minimum_delta`` the horizontal miss [m] (both ≥ 0, as at the CPA).
+
+Interface: ``OwnshipEncoder(system_id, component_id, home_alt_m)``; each method returns
+the packed datagram.
+"""
+
+import enum
+import math
+
+from pymavlink.dialects.v20 import common as mavlink
+
+from harness.detect.conflicts import Conflict
+from harness.link.adsb import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, pack
+from harness.units import wrap_pi
+from harness.world.state import AircraftState
+
+MS_PER_S = 1000.0  # [ms/s]
+_UINT32_MAX = 2**32 - 1
+
+
+class CollisionAction(enum.IntEnum):
+    """``MAV_COLLISION_ACTION``: what the aircraft is doing about a threat."""
+
+    NONE = mavlink.MAV_COLLISION_ACTION_NONE
+    REPORT = mavlink.MAV_COLLISION_ACTION_REPORT
+    ASCEND_OR_DESCEND = mavlink.MAV_COLLISION_ACTION_ASCEND_OR_DESCEND
+    MOVE_HORIZONTALLY = mavlink.MAV_COLLISION_ACTION_MOVE_HORIZONTALLY
+    MOVE_PERPENDICULAR = mavlink.MAV_COLLISION_ACTION_MOVE_PERPENDICULAR
+    RTL = mavlink.MAV_COLLISION_ACTION_RTL
+    HOVER = mavlink.MAV_COLLISION_ACTION_HOVER
+
+
+def _boot_ms(t_s: float) -> int:
+    return int(min(max(round(t_s * MS_PER_S), 0), _UINT32_MAX))
+
+
+class OwnshipEncoder:
+    """Packs the ownship's MAVLink telemetry as one sender.
+
+    Parameters
+    ----------
+    system_id, component_id : int
+        MAVLink source system and component.
+    home_alt_m : float
+        Altitude MSL of home [m], the datum of ``relative_alt``.
+    """
+
+    def __init__(
+        self,
+        system_id: int = 1,
+        component_id: int = mavlink.MAV_COMP_ID_AUTOPILOT1,
+        home_alt_m: float = 0.0,
+    ) -> None:
+        self._mav = mavlink.MAVLink(None, srcSystem=system_id, srcComponent=component_id)
+        self.home_alt_m = home_alt_m
+
+    def heartbeat(self) -> bytes:
+        """HEARTBEAT of an armed, active fixed-wing aircraft with a generic autopilot."""
+        msg = mavlink.MAVLink_heartbeat_message(
+            type=mavlink.MAV_TYPE_FIXED_WING,
+            autopilot=mavlink.MAV_AUTOPILOT_GENERIC,
+            base_mode=mavlink.MAV_MODE_FLAG_SAFETY_ARMED | mavlink.MAV_MODE_FLAG_AUTO_ENABLED,
+            custom_mode=0,
+            system_status=mavlink.MAV_STATE_ACTIVE,
+            mavlink_version=3,
+        )
+        return pack(self._mav, msg)
+
+    def global_position_int(self, state: AircraftState) -> bytes:
+        """GLOBAL_POSITION_INT of a state (degE7, mm, NED cm/s, cdeg)."""
+        v = state.vel_enu_mps
+        msg = mavlink.MAVLink_global_position_int_message(
+            time_boot_ms=_boot_ms(state.t_s),
+            lat=round(state.lat_deg * DEGE7_PER_DEG),
+            lon=round(state.lon_deg * DEGE7_PER_DEG),
+            alt=round(state.alt_msl_m * MM_PER_M),
+            relative_alt=round((state.alt_msl_m - self.home_alt_m) * MM_PER_M),
+            vx=round(float(v[1]) * CM_PER_M),
+            vy=round(float(v[0]) * CM_PER_M),
+            vz=round(-float(v[2]) * CM_PER_M),
+            hdg=round(math.degrees(state.heading_rad % (2.0 * math.pi)) * CDEG_PER_DEG) % 36000,
+        )
+        return pack(self._mav, msg)
+
+    def attitude(self, state: AircraftState) -> bytes:
+        """ATTITUDE of a state (rad, rad/s; yaw in [−π, π))."""
+        p, q, r = (float(x) for x in state.rates_radps)
+        msg = mavlink.MAVLink_attitude_message(
+            time_boot_ms=_boot_ms(state.t_s),
+            roll=state.roll_rad,
+            pitch=state.pitch_rad,
+            yaw=wrap_pi(state.heading_rad),
+            rollspeed=p,
+            pitchspeed=q,
+            yawspeed=r,
+        )
+        return pack(self._mav, msg)
+
+    def collision(
+        self, conflict: Conflict, action: CollisionAction = CollisionAction.REPORT
+    ) -> bytes:
+        """COLLISION for one conflict (src ADSB, id = ICAO)."""
+        msg = mavlink.MAVLink_collision_message(
+            src=mavlink.MAV_COLLISION_SRC_ADSB,
+            id=conflict.icao,
+            action=int(action),
+            threat_level=int(conflict.threat_level),
+            time_to_minimum_delta=conflict.tau_s,
+            altitude_minimum_delta=conflict.vertical_miss_m,
+            horizontal_minimum_delta=conflict.horizontal_miss_m,
+        )
+        return pack(self._mav, msg)

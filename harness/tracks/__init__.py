@@ -1,0 +1,1 @@
+"""Intruder tracks estimated from ADS-B reports: one constant-velocity Kalman filter per ICAO."""

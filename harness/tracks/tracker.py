@@ -1,0 +1,230 @@
+"""Constant-velocity Kalman tracker: one track per ICAO, fed by ``AdsbReport``s.
+
+Model (per ENU axis, state ``[p, v]``): white-noise acceleration of spectral density q
+[m²/s³], so over a step Δt::
+
+    F = [[1, Δt], [0, 1]],   Q = q [[Δt³/3, Δt²/2], [Δt²/2, Δt]]
+
+with ``q = accel_psd_h_m2ps3`` east and north and ``accel_psd_v_m2ps3`` up. The defaults
+(1.0 and 0.1 m²/s³) let a track follow a 3°/s turn at 60 m/s (≈ 3 m/s²) with a lag of a few
+metres while still averaging the position noise down.
+
+Measurement: the report's ENU position and velocity, ``z = [p, v]``, with diagonal noise
+``R = diag(σ_p², σ_p², σ_p², σ_v², σ_v², σ_v²)`` from the sensor config (or the defaults of
+``TrackerConfig``). Components the report flags as invalid (NaN in the report) are left
+out of ``H``. The update uses the Joseph form so the covariance stays symmetric positive.
+
+A new ICAO starts a track at its first report (unmeasured components get
+``init_pos_sigma_m`` / ``init_vel_sigma_mps``). Reports older than a track's last update
+are ignored. A track with no report for ``stale_after_s`` (default 5 s, as ArduPilot
+drops ADS-B vehicles) is dropped.
+
+Interface
+---------
+``Tracker(config).step(t_s, reports) -> list[Track]`` updates with this tick's reports,
+drops stale tracks and returns every track predicted to ``t_s`` (sorted by ICAO).
+``update``, ``prune`` and ``tracks_at`` are the three parts separately.
+"""
+
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from harness.link.adsb import AdsbReport
+from harness.link.sensor import SensorConfig
+from harness.tracks.track import Track, frozen_array
+
+
+@dataclass(frozen=True, slots=True)
+class TrackerConfig:
+    """Filter tuning and track lifetime.
+
+    Attributes
+    ----------
+    accel_psd_h_m2ps3 : float
+        Horizontal white-acceleration spectral density q [m²/s³].
+    accel_psd_v_m2ps3 : float
+        Vertical white-acceleration spectral density q [m²/s³].
+    pos_sigma_m : float
+        Measurement noise of each position component [m].
+    vel_sigma_mps : float
+        Measurement noise of each velocity component [m/s].
+    stale_after_s : float
+        A track with no report for longer than this is dropped [s].
+    init_pos_sigma_m : float
+        Initial σ of a position component the first report did not carry [m].
+    init_vel_sigma_mps : float
+        Initial σ of a velocity component the first report did not carry [m/s].
+    """
+
+    accel_psd_h_m2ps3: float = 1.0
+    accel_psd_v_m2ps3: float = 0.1
+    pos_sigma_m: float = 10.0
+    vel_sigma_mps: float = 1.5
+    stale_after_s: float = 5.0
+    init_pos_sigma_m: float = 1000.0
+    init_vel_sigma_mps: float = 100.0
+
+    def __post_init__(self) -> None:
+        for name in (
+            "accel_psd_h_m2ps3",
+            "accel_psd_v_m2ps3",
+            "pos_sigma_m",
+            "vel_sigma_mps",
+            "stale_after_s",
+            "init_pos_sigma_m",
+            "init_vel_sigma_mps",
+        ):
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"{name} must be > 0; got {getattr(self, name)!r}")
+
+    @classmethod
+    def from_sensor(cls, sensor: SensorConfig, **overrides: float) -> "TrackerConfig":
+        """Measurement noise taken from a sensor config (a tiny floor keeps R invertible)."""
+        base = cls(
+            pos_sigma_m=max(sensor.pos_sigma_m, 1e-3),
+            vel_sigma_mps=max(sensor.vel_sigma_mps, 1e-3),
+        )
+        return replace(base, **overrides)
+
+
+def transition(dt_s: float) -> np.ndarray:
+    """Constant-velocity transition matrix F over Δt [s], shape (6, 6)."""
+    f = np.eye(6)
+    f[:3, 3:] = dt_s * np.eye(3)
+    return f
+
+
+def process_noise(dt_s: float, psd_h: float, psd_v: float) -> np.ndarray:
+    """White-acceleration process noise Q over Δt [s], shape (6, 6)."""
+    q = np.zeros((6, 6))
+    for axis, psd in enumerate((psd_h, psd_h, psd_v)):
+        q[axis, axis] = psd * dt_s**3 / 3.0
+        q[axis, axis + 3] = q[axis + 3, axis] = psd * dt_s**2 / 2.0
+        q[axis + 3, axis + 3] = psd * dt_s
+    return q
+
+
+class _Filter:
+    """Mutable filter state of one track."""
+
+    __slots__ = ("callsign", "cov", "icao", "last_update_s", "n_updates", "t_s", "x")
+
+    def __init__(self, icao: int, callsign: str, t_s: float, x: np.ndarray, cov: np.ndarray):
+        self.icao = icao
+        self.callsign = callsign
+        self.t_s = t_s
+        self.x = x
+        self.cov = cov
+        self.last_update_s = t_s
+        self.n_updates = 1
+
+
+class Tracker:
+    """Keeps one constant-velocity Kalman track per ICAO address.
+
+    Parameters
+    ----------
+    config : TrackerConfig | None
+        Tuning; defaults to ``TrackerConfig()``.
+    """
+
+    def __init__(self, config: TrackerConfig | None = None) -> None:
+        self.config = config if config is not None else TrackerConfig()
+        c = self.config
+        self._r_diag = np.array([c.pos_sigma_m**2] * 3 + [c.vel_sigma_mps**2] * 3)
+        self._filters: dict[int, _Filter] = {}
+        self.n_ignored_old = 0  # reports older than their track, skipped
+
+    def __len__(self) -> int:
+        return len(self._filters)
+
+    @property
+    def icaos(self) -> list[int]:
+        """ICAO addresses with a live track, sorted."""
+        return sorted(self._filters)
+
+    def _predict(self, f: _Filter, t_s: float) -> tuple[np.ndarray, np.ndarray]:
+        dt = t_s - f.t_s
+        if dt == 0.0:
+            return f.x, f.cov
+        big_f = transition(dt)
+        q = process_noise(abs(dt), self.config.accel_psd_h_m2ps3, self.config.accel_psd_v_m2ps3)
+        return big_f @ f.x, big_f @ f.cov @ big_f.T + q
+
+    def update(self, reports: Iterable[AdsbReport]) -> None:
+        """Fold reports into their tracks in time order (new ICAOs start tracks)."""
+        for report in sorted(reports, key=lambda r: r.t_s):
+            z = np.concatenate([report.pos_enu_m, report.vel_enu_mps]).astype(np.float64)
+            rows = np.flatnonzero(np.isfinite(z))
+            if rows.size == 0:
+                continue
+            f = self._filters.get(report.icao)
+            if f is None:
+                self._start(report, z, rows)
+                continue
+            if report.t_s < f.t_s:
+                self.n_ignored_old += 1
+                continue
+            x, cov = self._predict(f, report.t_s)
+            h = np.eye(6)[rows]
+            r = np.diag(self._r_diag[rows])
+            innov = z[rows] - h @ x
+            s = h @ cov @ h.T + r
+            gain = np.linalg.solve(s, h @ cov).T  # K = P Hᵀ S⁻¹ (S symmetric)
+            i_kh = np.eye(6) - gain @ h
+            f.x = x + gain @ innov
+            f.cov = i_kh @ cov @ i_kh.T + gain @ r @ gain.T  # Joseph form
+            f.cov = 0.5 * (f.cov + f.cov.T)
+            f.t_s = report.t_s
+            f.last_update_s = report.t_s
+            f.n_updates += 1
+            if report.callsign:
+                f.callsign = report.callsign
+
+    def _start(self, report: AdsbReport, z: np.ndarray, rows: np.ndarray) -> None:
+        c = self.config
+        x = np.where(np.isfinite(z), z, 0.0)
+        var = np.array([c.init_pos_sigma_m**2] * 3 + [c.init_vel_sigma_mps**2] * 3)
+        var[rows] = self._r_diag[rows]
+        self._filters[report.icao] = _Filter(
+            report.icao, report.callsign, report.t_s, x, np.diag(var)
+        )
+
+    def prune(self, t_s: float) -> list[int]:
+        """Drop tracks with no report for more than ``stale_after_s``; return their ICAOs."""
+        stale = [
+            icao
+            for icao, f in self._filters.items()
+            if t_s - f.last_update_s > self.config.stale_after_s
+        ]
+        for icao in stale:
+            del self._filters[icao]
+        return sorted(stale)
+
+    def tracks_at(self, t_s: float) -> list[Track]:
+        """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
+        out = []
+        for icao in sorted(self._filters):
+            f = self._filters[icao]
+            x, cov = self._predict(f, t_s)
+            out.append(
+                Track(
+                    icao=icao,
+                    callsign=f.callsign,
+                    t_s=float(t_s),
+                    pos_enu_m=frozen_array(x[:3]),
+                    vel_enu_mps=frozen_array(x[3:]),
+                    cov=frozen_array(cov),
+                    last_update_s=f.last_update_s,
+                    n_updates=f.n_updates,
+                )
+            )
+        return out
+
+    def step(self, t_s: float, reports: Iterable[AdsbReport]) -> list[Track]:
+        """Update with this tick's reports, drop stale tracks, return tracks at ``t_s``."""
+        self.update(reports)
+        self.prune(t_s)
+        return self.tracks_at(t_s)
