@@ -1,0 +1,217 @@
+"""The ``harness`` command: run, validate, replay, regress, bench and schema.
+
+Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
+exit code 2; a failed ``--check`` or regression exits 1.
+"""
+
+import argparse
+import datetime as dt
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from rich.console import Console
+
+from harness.errors import HarnessError
+
+EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="harness", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="run a scenario headless and write its MCAP log")
+    run.add_argument("scenario", type=Path)
+    run.add_argument("--out", type=Path, default=None,
+                     help="folder (or .mcap file name) for the log; default logs/")
+    run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
+    run.add_argument("--check", action="store_true",
+                     help="apply the scenario's expect: block; exit 1 when it fails")
+    run.add_argument("--no-log", action="store_true", help="write no log")
+
+    val = sub.add_parser("validate", help="check scenario files; exit 2 on any error")
+    val.add_argument("files", type=Path, nargs="+")
+
+    rep = sub.add_parser("replay", help="summarise and plot a log without re-simulating")
+    rep.add_argument("log", type=Path)
+    rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
+    rep.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+    reg = sub.add_parser("regress", help="run every scenario with an expect: block, in parallel")
+    reg.add_argument("paths", type=Path, nargs="*", default=[Path("scenarios")])
+    reg.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
+    reg.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+    reg.add_argument("--out", type=Path, default=None, help="folder for the runs' logs")
+
+    bench = sub.add_parser("bench", help="time bare JSBSim stepping against the full harness")
+    bench.add_argument("scenario", type=Path)
+
+    sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
+    sch.add_argument("--out", type=Path, default=None)
+    return p
+
+
+def _log_path(out: Path | None, name: str) -> Path:
+    stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
+    if out is not None and out.suffix == ".mcap":
+        return out
+    folder = out if out is not None else Path("logs")
+    path = folder / f"{name}-{stamp}.mcap"
+    n = 1
+    while path.exists():
+        path = folder / f"{name}-{stamp}-{n}.mcap"
+        n += 1
+    return path
+
+
+def _check_writable(path: Path) -> None:
+    """Fail early, before simulating, when the log cannot be written."""
+    folder = path.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".{path.name}.probe"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        raise HarnessError(
+            f"cannot write the log into {folder}: {exc.strerror or exc}; expected a writable folder"
+        ) from None
+
+
+def cmd_run(args: argparse.Namespace, console: Console) -> int:
+    """``harness run``."""
+    from harness.metrics.expect import check_expectations
+    from harness.run.report import checks_table, print_summary
+    from harness.run.runner import run_scenario
+    from harness.run.summary import StopReason
+    from harness.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    if args.seed is not None:
+        if args.seed < 0:
+            raise HarnessError(f"--seed: got {args.seed}, expected a non-negative integer")
+        scenario = scenario.model_copy(update={"seed": args.seed})
+    text = args.scenario.read_text(encoding="utf-8")
+    log_path = None if args.no_log else _log_path(args.out, scenario.name)
+    if log_path is not None:
+        _check_writable(log_path)
+    result = _run_with_progress(scenario, text, log_path, console)
+    print_summary(console, result.summary)
+    if result.log_path is not None:
+        console.print(f"log: {result.log_path}")
+    status = EXIT_OK
+    if result.summary.stop_reason == StopReason.INTERRUPTED:
+        status = EXIT_INTERRUPTED
+    elif result.summary.stop_reason == StopReason.ERROR:
+        print(f"harness: the run stopped on an internal error: {result.summary.stop_detail}",
+              file=sys.stderr)
+        status = EXIT_FAIL
+    if args.check:
+        if scenario.expect is None:
+            raise HarnessError(f"{args.scenario}: --check given but the scenario has no expect: block")
+        checks = check_expectations(result.summary, scenario.expect)
+        console.print(checks_table(checks))
+        if not all(c.passed for c in checks) and status == EXIT_OK:
+            status = EXIT_FAIL
+    return status
+
+
+def _run_with_progress(scenario, text, log_path, console):  # type: ignore[no-untyped-def]
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from harness.run.runner import run_scenario
+
+    if not console.is_terminal:
+        return run_scenario(scenario, text, log_path)
+    with Progress(
+        TextColumn(f"[bold]{scenario.name}"),
+        BarColumn(),
+        TextColumn("{task.completed:.0f}/{task.total:.0f} s simulated"),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+    ) as bar:
+        task = bar.add_task("run", total=scenario.duration_s)
+        return run_scenario(scenario, text, log_path, lambda t: bar.update(task, completed=t))
+
+
+def cmd_validate(args: argparse.Namespace, console: Console) -> int:
+    """``harness validate``."""
+    from harness.scenario import load_scenario
+    from harness.world.models import resolve_model
+
+    failed = 0
+    for f in args.files:
+        try:
+            s = load_scenario(f)
+            for a in s.aircraft:
+                resolve_model(a.model)
+        except HarnessError as exc:
+            failed += 1
+            print(str(exc) if str(exc).startswith(str(f)) else f"{f}: {exc}", file=sys.stderr)
+        else:
+            console.print(f"{f}: ok")
+    return EXIT_USAGE if failed else EXIT_OK
+
+
+def cmd_schema(args: argparse.Namespace, console: Console) -> int:
+    """``harness schema``."""
+    from harness.scenario.model import Scenario
+
+    text = json.dumps(Scenario.model_json_schema(), indent=2) + "\n"
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        args.out.write_text(text, encoding="utf-8")
+    return EXIT_OK
+
+
+def cmd_replay(args: argparse.Namespace, console: Console) -> int:
+    """``harness replay``."""
+    from harness.replay.command import replay
+
+    return replay(args.log, args.plots, args.json, console)
+
+
+def cmd_regress(args: argparse.Namespace, console: Console) -> int:
+    """``harness regress``."""
+    from harness.run.regress import regress
+
+    return regress(args.paths, args.junit, args.jobs, args.out, console)
+
+
+def cmd_bench(args: argparse.Namespace, console: Console) -> int:
+    """``harness bench``."""
+    from harness.run.bench import bench
+
+    return bench(args.scenario, console)
+
+
+_COMMANDS = {
+    "run": cmd_run,
+    "validate": cmd_validate,
+    "schema": cmd_schema,
+    "replay": cmd_replay,
+    "regress": cmd_regress,
+    "bench": cmd_bench,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``harness`` console command."""
+    args = _parser().parse_args(argv)
+    console = Console()
+    try:
+        return _COMMANDS[args.command](args, console)
+    except HarnessError as exc:
+        print(f"harness: {exc}" if "\n" not in str(exc) else str(exc), file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("harness: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+
+
+if __name__ == "__main__":
+    sys.exit(main())

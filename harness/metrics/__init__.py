@@ -1,0 +1,1 @@
+"""Run metrics: separations, closest approaches, NMAC, pilot tracking errors, pass criteria."""

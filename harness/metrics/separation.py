@@ -1,0 +1,158 @@
+"""Separation between aircraft pairs: minima over a run, closest point of approach, NMAC.
+
+Horizontal separation is the east-north distance in the scenario's ENU frame, vertical
+separation the difference of altitudes above mean sea level, 3-D separation the ENU distance.
+Between two samples relative motion is taken as linear, so minima are found between samples
+too (exact for straight flight, and within centimetres for turns sampled at 30 Hz).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.world.state import AircraftState
+
+NMAC_HORIZONTAL_M = 152.4  # [m] 500 ft
+NMAC_VERTICAL_M = 30.48  # [m] 100 ft
+
+
+@dataclass(frozen=True)
+class PairSummary:
+    """Separation minima between two aircraft over a run.
+
+    Attributes
+    ----------
+    a, b : str
+        Aircraft ids (``a`` is the ownship when there is one).
+    min_horizontal_m, t_min_horizontal_s : float
+        Minimum horizontal separation [m] and when [s].
+    min_vertical_m, t_min_vertical_s : float
+        Minimum vertical separation [m] and when [s].
+    min_3d_m, t_min_3d_s : float
+        Minimum 3-D separation [m] and when [s] — the closest point of approach.
+    cpa_a_enu_m, cpa_b_enu_m : tuple[float, float, float]
+        Positions of ``a`` and ``b`` at the closest point of approach [m].
+    nmac : bool
+        True when horizontal < 500 ft and vertical < 100 ft held at the same time.
+    t_nmac_s : float | None
+        First time of NMAC [s].
+    """
+
+    a: str
+    b: str
+    min_horizontal_m: float
+    t_min_horizontal_s: float
+    min_vertical_m: float
+    t_min_vertical_s: float
+    min_3d_m: float
+    t_min_3d_s: float
+    cpa_a_enu_m: tuple[float, float, float]
+    cpa_b_enu_m: tuple[float, float, float]
+    nmac: bool
+    t_nmac_s: float | None
+
+
+@dataclass
+class _Sample:
+    t: float
+    pa: np.ndarray
+    pb: np.ndarray
+    dz: float
+
+
+class _PairTracker:
+    def __init__(self, a: str, b: str) -> None:
+        self.a, self.b = a, b
+        self.prev: _Sample | None = None
+        self.h = (np.inf, 0.0)
+        self.v = (np.inf, 0.0)
+        self.d3 = (np.inf, 0.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        self.t_nmac: float | None = None
+
+    def update(self, sa: AircraftState, sb: AircraftState) -> None:
+        cur = _Sample(sa.t_s, sa.pos_enu_m, sb.pos_enu_m, sb.alt_msl_m - sa.alt_msl_m)
+        prev = self.prev if self.prev is not None else cur
+        self.prev = cur
+        dt = cur.t - prev.t
+        r0 = prev.pb - prev.pa
+        r1 = cur.pb - cur.pa
+        dr = r1 - r0
+        # Fraction s in [0, 1] of the interval minimising |r0 + s·dr| (3-D and horizontal).
+        s3 = _argmin_fraction(r0, dr)
+        sh = _argmin_fraction(r0[:2], dr[:2])
+        d3 = float(np.linalg.norm(r0 + s3 * dr))
+        dh = float(np.linalg.norm(r0[:2] + sh * dr[:2]))
+        if d3 < self.d3[0]:
+            pa = prev.pa + s3 * (cur.pa - prev.pa)
+            pb = prev.pb + s3 * (cur.pb - prev.pb)
+            self.d3 = (d3, prev.t + s3 * dt, _tuple3(pa), _tuple3(pb))
+        if dh < self.h[0]:
+            self.h = (dh, prev.t + sh * dt)
+        # Vertical: minimum |dz| on the segment, zero if it changes sign.
+        z0, z1 = prev.dz, cur.dz
+        if z0 * z1 <= 0.0 and z0 != z1:
+            sv = z0 / (z0 - z1)
+            dv = 0.0
+        else:
+            sv, dv = (0.0, abs(z0)) if abs(z0) <= abs(z1) else (1.0, abs(z1))
+        if dv < self.v[0]:
+            self.v = (dv, prev.t + sv * dt)
+        if self.t_nmac is None and dh < NMAC_HORIZONTAL_M and min(abs(z0), abs(z1)) < NMAC_VERTICAL_M:
+            self.t_nmac = cur.t
+
+    def summary(self) -> PairSummary:
+        return PairSummary(
+            a=self.a,
+            b=self.b,
+            min_horizontal_m=float(self.h[0]),
+            t_min_horizontal_s=float(self.h[1]),
+            min_vertical_m=float(self.v[0]),
+            t_min_vertical_s=float(self.v[1]),
+            min_3d_m=float(self.d3[0]),
+            t_min_3d_s=float(self.d3[1]),
+            cpa_a_enu_m=self.d3[2],
+            cpa_b_enu_m=self.d3[3],
+            nmac=self.t_nmac is not None,
+            t_nmac_s=self.t_nmac,
+        )
+
+
+def _argmin_fraction(r0: np.ndarray, dr: np.ndarray) -> float:
+    den = float(dr @ dr)
+    if den <= 0.0:
+        return 0.0
+    return min(1.0, max(0.0, -float(r0 @ dr) / den))
+
+
+def _tuple3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+class SeparationMonitor:
+    """Tracks separation minima of the pairs that matter.
+
+    With an ownship: the ownship against each intruder. Without: every pair.
+
+    Parameters
+    ----------
+    ids : list[str]
+        Aircraft ids in scenario order.
+    ownship : str | None
+        The ownship's id, if any.
+    """
+
+    def __init__(self, ids: list[str], ownship: str | None) -> None:
+        if ownship is not None:
+            pairs = [(ownship, i) for i in ids if i != ownship]
+        else:
+            pairs = [(a, b) for k, a in enumerate(ids) for b in ids[k + 1 :]]
+        self._pairs = [_PairTracker(a, b) for a, b in pairs]
+
+    def update(self, states: dict[str, AircraftState]) -> None:
+        """Add one sample of every aircraft's state."""
+        for p in self._pairs:
+            p.update(states[p.a], states[p.b])
+
+    def summaries(self) -> list[PairSummary]:
+        """The minima so far, one per pair."""
+        return [p.summary() for p in self._pairs]

@@ -1,0 +1,199 @@
+"""A scripted pilot: holds its initial state, applies timed or triggered commands, flies waypoints.
+
+It flies without avoidance: intruders in the thesis "follow the prescribed trajectories
+without any avoidance maneuver" (chapter 3.2).
+"""
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from harness.pilots.autopilot import Autopilot, AutopilotGains
+from harness.scenario.model import Command, Gains, Pilot, TurnDirection, Waypoint
+from harness.world.aircraft import ControlCommand, TrimResult
+from harness.world.frames import EnuFrame
+from harness.world.state import AircraftState
+
+_DIRECTION = {TurnDirection.SHORTEST: 0, TurnDirection.LEFT: -1, TurnDirection.RIGHT: 1}
+_DEGREE_GAINS = {"bank_max_deg": "bank_max_rad", "roll_rate_ref_dps": "roll_rate_ref_radps",
+                 "gamma_max_deg": "gamma_max_rad"}
+
+
+@dataclass(frozen=True)
+class PilotEvent:
+    """Something the pilot did that a log reader wants to see.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time [s].
+    aircraft : str
+        Aircraft id.
+    kind : str
+        ``command`` (a scripted command fired) or ``waypoint`` (a waypoint was reached).
+    index : int
+        Index of the command or waypoint in the scenario.
+    detail : str
+        Human-readable description.
+    """
+
+    t_s: float
+    aircraft: str
+    kind: str
+    index: int
+    detail: str
+
+
+@dataclass(frozen=True)
+class PilotTargets:
+    """The pilot's targets and smoothed references now (SI).
+
+    Attributes
+    ----------
+    heading_target_rad, heading_ref_rad : float
+        Target heading and the reference the autopilot tracks [rad].
+    altitude_target_m, altitude_ref_m : float
+        Target and reference altitude MSL [m].
+    airspeed_target_mps, airspeed_ref_mps : float
+        Target and reference true airspeed [m/s].
+    heading_steady, altitude_steady, airspeed_steady : bool
+        True when the reference sits on its target.
+    """
+
+    heading_target_rad: float
+    heading_ref_rad: float
+    altitude_target_m: float
+    altitude_ref_m: float
+    airspeed_target_mps: float
+    airspeed_ref_mps: float
+    heading_steady: bool
+    altitude_steady: bool
+    airspeed_steady: bool
+
+
+def autopilot_gains(overrides: Gains) -> AutopilotGains:
+    """The default gains with a scenario's overrides applied (degrees converted to radians)."""
+    changes: dict[str, float] = {}
+    for name, value in overrides.model_dump(exclude_none=True).items():
+        if name in _DEGREE_GAINS:
+            changes[_DEGREE_GAINS[name]] = math.radians(value)
+        else:
+            changes[name] = value
+    return replace(AutopilotGains(), **changes)
+
+
+class ScriptedPilot:
+    """Flies one aircraft as its scenario's ``pilot:`` section says.
+
+    Parameters
+    ----------
+    aircraft_id : str
+        The aircraft flown.
+    spec : Pilot
+        The scenario's pilot section.
+    trim : TrimResult
+        The aircraft's trim.
+    initial : AircraftState
+        The aircraft's state at the start.
+    frame : EnuFrame
+        The scenario frame (for geodetic waypoints).
+    """
+
+    def __init__(
+        self,
+        aircraft_id: str,
+        spec: Pilot,
+        trim: TrimResult,
+        initial: AircraftState,
+        frame: EnuFrame,
+    ) -> None:
+        self.id = aircraft_id
+        self.autopilot = Autopilot(trim, initial, autopilot_gains(spec.gains))
+        self._pending = list(enumerate(spec.commands))
+        self._waypoints = [(i, self._waypoint_enu(w, frame), w) for i, w in enumerate(spec.waypoints)]
+        self._wp_radius_m = spec.waypoint_radius_m
+        self._wp_index = 0
+        self._wp_turn_rate = math.radians(2.0)
+        self.events: list[PilotEvent] = []
+
+    @staticmethod
+    def _waypoint_enu(w: Waypoint, frame: EnuFrame) -> np.ndarray:
+        if w.enu_m is not None:
+            return np.array(w.enu_m, dtype=float)
+        assert w.lat_deg is not None and w.lon_deg is not None
+        enu = frame.to_enu(w.lat_deg, w.lon_deg, frame.alt0_m)
+        return enu[:2]
+
+    def _fire(self, index: int, c: Command, t_s: float) -> None:
+        ap = self.autopilot
+        parts = []
+        if c.heading_deg is not None:
+            ap.set_heading(math.radians(c.heading_deg), math.radians(c.turn_rate_dps),
+                           _DIRECTION[c.turn_direction])
+            self._wp_turn_rate = math.radians(c.turn_rate_dps)
+            parts.append(f"heading {c.heading_deg:g}° at {c.turn_rate_dps:g}°/s")
+        if c.altitude_m is not None:
+            ap.set_altitude(c.altitude_m, c.climb_rate_mps)
+            parts.append(f"altitude {c.altitude_m:g} m at {c.climb_rate_mps:g} m/s")
+        if c.airspeed_mps is not None:
+            ap.set_airspeed(c.airspeed_mps, c.accel_mps2)
+            parts.append(f"airspeed {c.airspeed_mps:g} m/s at {c.accel_mps2:g} m/s²")
+        self.events.append(PilotEvent(t_s, self.id, "command", index, ", ".join(parts)))
+
+    def _triggered(self, c: Command, own: AircraftState, traffic: Mapping[str, AircraftState]) -> bool:
+        if c.at_s is not None:
+            return own.t_s >= c.at_s - 1e-9
+        assert c.when_range is not None
+        other = traffic[c.when_range.aircraft]
+        return float(np.linalg.norm(other.pos_enu_m - own.pos_enu_m)) < c.when_range.below_m
+
+    def _fly_waypoints(self, own: AircraftState) -> None:
+        ap = self.autopilot
+        while self._wp_index < len(self._waypoints):
+            index, enu, w = self._waypoints[self._wp_index]
+            delta = enu - own.pos_enu_m[:2]
+            if float(np.hypot(delta[0], delta[1])) > self._wp_radius_m:
+                break
+            self.events.append(PilotEvent(own.t_s, self.id, "waypoint", index, f"reached waypoint {index}"))
+            self._wp_index += 1
+        if self._wp_index >= len(self._waypoints):
+            return
+        index, enu, w = self._waypoints[self._wp_index]
+        delta = enu - own.pos_enu_m[:2]
+        bearing = math.atan2(delta[0], delta[1]) % (2.0 * math.pi)
+        if abs((bearing - ap.heading.target + math.pi) % (2 * math.pi) - math.pi) > 1e-4:
+            ap.set_heading(bearing, self._wp_turn_rate)
+        if w.altitude_m is not None and w.altitude_m != ap.altitude.target:
+            ap.set_altitude(w.altitude_m, ap.altitude.rate_max)
+        if w.airspeed_mps is not None and w.airspeed_mps != ap.airspeed.target:
+            ap.set_airspeed(w.airspeed_mps, ap.airspeed.rate_max)
+
+    def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
+        """Fire due commands, follow waypoints, and return the controls for this tick."""
+        still = []
+        for index, c in self._pending:
+            if self._triggered(c, own, traffic):
+                self._fire(index, c, own.t_s)
+            else:
+                still.append((index, c))
+        self._pending = still
+        if self._waypoints:
+            self._fly_waypoints(own)
+        return self.autopilot.update(own)
+
+    def targets(self) -> PilotTargets:
+        """The current targets and references."""
+        ap = self.autopilot
+        return PilotTargets(
+            heading_target_rad=ap.heading.target,
+            heading_ref_rad=ap.heading.value,
+            altitude_target_m=ap.altitude.target,
+            altitude_ref_m=ap.altitude.value,
+            airspeed_target_mps=ap.airspeed.target,
+            airspeed_ref_mps=ap.airspeed.value,
+            heading_steady=ap.heading.settled,
+            altitude_steady=ap.altitude.settled,
+            airspeed_steady=ap.airspeed.settled,
+        )

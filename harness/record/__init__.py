@@ -1,0 +1,1 @@
+"""Recording: the run's MCAP log, written beside the loop."""

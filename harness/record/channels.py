@@ -1,0 +1,118 @@
+"""The log's JSON channels: topic names and JSON Schemas (a public contract, docs/log-format.md)."""
+
+from typing import Any
+
+_NUM = {"type": "number"}
+_VEC3 = {"type": "array", "items": _NUM, "minItems": 3, "maxItems": 3}
+
+STATE_SCHEMA: dict[str, Any] = {
+    "title": "harness.AircraftState",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "pos_enu_m": _VEC3,
+        "vel_enu_mps": _VEC3,
+        "lat_deg": _NUM,
+        "lon_deg": _NUM,
+        "alt_msl_m": _NUM,
+        "roll_rad": _NUM,
+        "pitch_rad": _NUM,
+        "heading_rad": _NUM,
+        "rates_radps": _VEC3,
+        "airspeed_mps": _NUM,
+        "alpha_rad": _NUM,
+        "beta_rad": _NUM,
+    },
+    "required": [
+        "t_s", "pos_enu_m", "vel_enu_mps", "lat_deg", "lon_deg", "alt_msl_m", "roll_rad",
+        "pitch_rad", "heading_rad", "rates_radps", "airspeed_mps", "alpha_rad", "beta_rad",
+    ],
+}
+
+CONTROLS_SCHEMA: dict[str, Any] = {
+    "title": "harness.Controls",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "aileron_rad": _NUM,
+        "elevator_rad": _NUM,
+        "rudder_rad": _NUM,
+        "throttle_norm": {"type": "array", "items": _NUM},
+        "cmd_aileron_norm": _NUM,
+        "cmd_elevator_norm": _NUM,
+        "cmd_rudder_norm": _NUM,
+        "cmd_throttle_norm": _NUM,
+    },
+    "required": ["t_s", "aileron_rad", "elevator_rad", "rudder_rad", "throttle_norm"],
+}
+
+PILOT_SCHEMA: dict[str, Any] = {
+    "title": "harness.PilotTargets",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "heading_target_rad": _NUM,
+        "heading_ref_rad": _NUM,
+        "altitude_target_m": _NUM,
+        "altitude_ref_m": _NUM,
+        "airspeed_target_mps": _NUM,
+        "airspeed_ref_mps": _NUM,
+        "heading_steady": {"type": "boolean"},
+        "altitude_steady": {"type": "boolean"},
+        "airspeed_steady": {"type": "boolean"},
+    },
+}
+
+EVENT_SCHEMA: dict[str, Any] = {
+    "title": "harness.Event",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "aircraft": {"type": "string"},
+        "kind": {"type": "string"},
+        "index": {"type": "integer"},
+        "detail": {"type": "string"},
+    },
+}
+
+SUMMARY_SCHEMA: dict[str, Any] = {
+    "title": "harness.RunSummary",
+    "type": "object",
+    "properties": {
+        "scenario": {"type": "string"},
+        "seed": {"type": "integer"},
+        "duration_s": _NUM,
+        "t_end_s": _NUM,
+        "stop_reason": {"type": "string"},
+        "stop_detail": {"type": "string"},
+        "pairs": {"type": "array"},
+        "tracking": {"type": "array"},
+    },
+}
+
+
+def state_topic(aircraft_id: str) -> str:
+    """Topic of an aircraft's state."""
+    return f"/aircraft/{aircraft_id}/state"
+
+
+def controls_topic(aircraft_id: str) -> str:
+    """Topic of an aircraft's control positions and commands."""
+    return f"/aircraft/{aircraft_id}/controls"
+
+
+def pilot_topic(aircraft_id: str) -> str:
+    """Topic of an aircraft's pilot targets and references."""
+    return f"/aircraft/{aircraft_id}/pilot"
+
+
+def location_topic(aircraft_id: str) -> str:
+    """Topic of an aircraft's Foxglove LocationFix (map panel)."""
+    return f"/aircraft/{aircraft_id}/location"
+
+
+TF_TOPIC = "/tf"
+EVENTS_TOPIC = "/events"
+SUMMARY_TOPIC = "/summary"
+ENU_FRAME_ID = "enu"
+LOG_EPOCH_NS = 1_577_836_800 * 1_000_000_000  # 2020-01-01T00:00:00Z: log time = epoch + sim time

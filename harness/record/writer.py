@@ -1,0 +1,192 @@
+"""The run's MCAP log: JSON channels with JSON Schemas, Foxglove channels, metadata, summary.
+
+The file is written under a temporary name (``.part``) and renamed when finished, so a file
+with the final name is always a complete, readable MCAP.
+"""
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any, BinaryIO
+
+import foxglove.messages as fm
+from mcap.writer import CompressionType, Writer
+from scipy.spatial.transform import Rotation
+
+from harness.errors import LogError
+from harness.record import channels as ch
+from harness.world.aircraft import ControlCommand
+from harness.world.state import AircraftState
+
+
+def _json_bytes(obj: dict[str, Any]) -> bytes:
+    return json.dumps(obj, separators=(",", ":"), allow_nan=True).encode()
+
+
+def _r(x: float, nd: int = 9) -> float:
+    """Round for the log: stable text, and NaN/inf kept out of numbers JSON can't hold."""
+    if not math.isfinite(x):
+        return x
+    return round(float(x), nd)
+
+
+def state_message(s: AircraftState) -> dict[str, Any]:
+    """The JSON object logged on ``/aircraft/<id>/state``."""
+    return {
+        "t_s": _r(s.t_s),
+        "pos_enu_m": [_r(x, 4) for x in s.pos_enu_m],
+        "vel_enu_mps": [_r(x, 5) for x in s.vel_enu_mps],
+        "lat_deg": _r(s.lat_deg, 9),
+        "lon_deg": _r(s.lon_deg, 9),
+        "alt_msl_m": _r(s.alt_msl_m, 4),
+        "roll_rad": _r(s.roll_rad, 7),
+        "pitch_rad": _r(s.pitch_rad, 7),
+        "heading_rad": _r(s.heading_rad, 7),
+        "rates_radps": [_r(x, 7) for x in s.rates_radps],
+        "airspeed_mps": _r(s.airspeed_mps, 5),
+        "alpha_rad": _r(s.alpha_rad, 7),
+        "beta_rad": _r(s.beta_rad, 7),
+    }
+
+
+class LogWriter:
+    """Writes one run's MCAP log.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        Final file name; the file is written as ``<path>.part`` until :meth:`close`.
+    aircraft_ids : list[str]
+        Aircraft whose channels to register.
+    library : str
+        Written into the MCAP header.
+
+    Raises
+    ------
+    LogError
+        When the file cannot be created.
+    """
+
+    def __init__(self, path: Path, aircraft_ids: list[str], library: str) -> None:
+        self.path = path
+        self.part = path.with_name(path.name + ".part")
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            self._file: BinaryIO = open(self.part, "wb")  # noqa: SIM115 - closed in close()
+        except OSError as exc:
+            raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
+        self._w = Writer(self._file, compression=CompressionType.ZSTD)
+        self._w.start(profile="", library=library)
+        self._seq: dict[int, int] = {}
+        self._channels: dict[str, int] = {}
+        json_schemas = {
+            "state": self._schema("harness.AircraftState", ch.STATE_SCHEMA),
+            "controls": self._schema("harness.Controls", ch.CONTROLS_SCHEMA),
+            "pilot": self._schema("harness.PilotTargets", ch.PILOT_SCHEMA),
+        }
+        loc = fm.LocationFix.get_schema()
+        loc_id = self._w.register_schema(loc.name, loc.encoding, loc.data)
+        tf = fm.FrameTransforms.get_schema()
+        tf_id = self._w.register_schema(tf.name, tf.encoding, tf.data)
+        for a in aircraft_ids:
+            self._channel(ch.state_topic(a), json_schemas["state"])
+            self._channel(ch.controls_topic(a), json_schemas["controls"])
+            self._channel(ch.pilot_topic(a), json_schemas["pilot"])
+            self._channel(ch.location_topic(a), loc_id, "protobuf")
+        self._channel(ch.TF_TOPIC, tf_id, "protobuf")
+        self._channel(ch.EVENTS_TOPIC, self._schema("harness.Event", ch.EVENT_SCHEMA))
+        self._channel(ch.SUMMARY_TOPIC, self._schema("harness.RunSummary", ch.SUMMARY_SCHEMA))
+        self._closed = False
+
+    def _schema(self, name: str, schema: dict[str, Any]) -> int:
+        return self._w.register_schema(name, "jsonschema", json.dumps(schema).encode())
+
+    def _channel(self, topic: str, schema_id: int, encoding: str = "json") -> None:
+        self._channels[topic] = self._w.register_channel(topic, encoding, schema_id)
+
+    def _add(self, topic: str, t_s: float, data: bytes) -> None:
+        cid = self._channels[topic]
+        seq = self._seq.get(cid, 0)
+        self._seq[cid] = seq + 1
+        t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
+        self._w.add_message(cid, log_time=t_ns, data=data, publish_time=t_ns, sequence=seq)
+
+    def metadata(self, name: str, data: dict[str, str]) -> None:
+        """Add a metadata record."""
+        self._w.add_metadata(name, data)
+
+    def json(self, topic: str, t_s: float, obj: dict[str, Any]) -> None:
+        """Log a JSON message on a registered topic at simulation time ``t_s`` [s]."""
+        self._add(topic, t_s, _json_bytes(obj))
+
+    def aircraft(self, aircraft_id: str, s: AircraftState, cmd: ControlCommand | None) -> None:
+        """Log one aircraft's state, controls and location fix."""
+        self._add(ch.state_topic(aircraft_id), s.t_s, _json_bytes(state_message(s)))
+        c = s.controls
+        controls: dict[str, Any] = {
+            "t_s": _r(s.t_s),
+            "aileron_rad": _r(c.aileron_rad, 7),
+            "elevator_rad": _r(c.elevator_rad, 7),
+            "rudder_rad": _r(c.rudder_rad, 7),
+            "throttle_norm": [_r(x, 6) for x in c.throttle_norm],
+        }
+        if cmd is not None:
+            controls.update(
+                cmd_aileron_norm=_r(cmd.aileron_norm, 6),
+                cmd_elevator_norm=_r(cmd.elevator_norm, 6),
+                cmd_rudder_norm=_r(cmd.rudder_norm, 6),
+                cmd_throttle_norm=_r(cmd.throttle_norm, 6),
+            )
+        self._add(ch.controls_topic(aircraft_id), s.t_s, _json_bytes(controls))
+        stamp = _timestamp(s.t_s)
+        fix = fm.LocationFix(
+            timestamp=stamp,
+            frame_id=aircraft_id,
+            latitude=s.lat_deg,
+            longitude=s.lon_deg,
+            altitude=s.alt_msl_m,
+        )
+        self._add(ch.location_topic(aircraft_id), s.t_s, fix.encode())
+
+    def transforms(self, t_s: float, states: dict[str, AircraftState]) -> None:
+        """Log ENU → aircraft frame transforms (aircraft frames are x forward, y left, z up)."""
+        stamp = _timestamp(t_s)
+        tfs = []
+        for aid, s in states.items():
+            yaw_enu = math.pi / 2.0 - s.heading_rad
+            q = Rotation.from_euler("ZYX", [yaw_enu, -s.pitch_rad, s.roll_rad]).as_quat()
+            tfs.append(
+                fm.FrameTransform(
+                    timestamp=stamp,
+                    parent_frame_id=ch.ENU_FRAME_ID,
+                    child_frame_id=aid,
+                    translation=fm.Vector3(
+                        x=float(s.pos_enu_m[0]), y=float(s.pos_enu_m[1]), z=float(s.pos_enu_m[2])
+                    ),
+                    rotation=fm.Quaternion(x=q[0], y=q[1], z=q[2], w=q[3]),
+                )
+            )
+        self._add(ch.TF_TOPIC, t_s, fm.FrameTransforms(transforms=tfs).encode())
+
+    def close(self) -> Path:
+        """Finish the MCAP and move it to its final name; returns that name."""
+        if self._closed:
+            return self.path
+        self._closed = True
+        self._w.finish()
+        self._file.close()
+        os.replace(self.part, self.path)
+        return self.path
+
+    def discard(self) -> None:
+        """Abandon the file (used only when nothing was simulated)."""
+        if not self._closed:
+            self._closed = True
+            self._file.close()
+            self.part.unlink(missing_ok=True)
+
+
+def _timestamp(t_s: float) -> fm.Timestamp:
+    t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
+    return fm.Timestamp(sec=t_ns // 1_000_000_000, nsec=t_ns % 1_000_000_000)

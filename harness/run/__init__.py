@@ -1,0 +1,1 @@
+"""Running a scenario headless: the loop, its summary, and its pass criteria."""

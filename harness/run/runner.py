@@ -1,0 +1,206 @@
+"""The headless run: the one place where the loop's step order is written.
+
+Each FDM step, in this order:
+
+1. at the pilot rate: read every aircraft's true state; update the separation and tracking
+   monitors; check for ground contact and divergence; each pilot computes its controls;
+2. at the log rate: record states, controls, pilot targets, frame transforms;
+3. step every JSBSim FDM once (lock step).
+
+A run that is interrupted (Ctrl-C), crashes inside the loop, or whose aircraft hits the
+ground or diverges still finishes its log, with a summary saying why and when it stopped.
+"""
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import jsbsim
+
+import harness
+from harness.metrics.separation import SeparationMonitor
+from harness.metrics.tracking import TrackingMonitor
+from harness.pilots.scripted import ScriptedPilot
+from harness.record import channels as ch
+from harness.record.writer import LogWriter
+from harness.run.summary import RunSummary, StopReason
+from harness.scenario.model import Role, Scenario
+from harness.world.aircraft import ControlCommand
+from harness.world.state import AircraftState
+from harness.world.world import World
+
+ProgressFn = Callable[[float], None]
+_MAX_ATTITUDE_RAD = math.radians(120.0)  # |roll| or |pitch| past this: the aircraft departed
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """What :func:`run_scenario` returns.
+
+    Attributes
+    ----------
+    summary : RunSummary
+        The run's metrics and stop reason.
+    log_path : pathlib.Path | None
+        The finished MCAP log, if one was written.
+    error : BaseException | None
+        The exception that stopped the loop, for ``StopReason.ERROR`` and ``INTERRUPTED``.
+    """
+
+    summary: RunSummary
+    log_path: Path | None
+    error: BaseException | None = None
+
+
+def run_scenario(
+    scenario: Scenario,
+    scenario_text: str,
+    log_path: Path | None,
+    progress: ProgressFn | None = None,
+) -> RunResult:
+    """Fly a scenario to its end and write its log.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The validated scenario (with the run's seed already applied).
+    scenario_text : str
+        The scenario file's text, recorded in the log's metadata.
+    log_path : pathlib.Path | None
+        Where to write the MCAP log; None writes none.
+    progress : callable, optional
+        Called with the simulation time [s] about once per simulated second.
+
+    Raises
+    ------
+    ModelError, TrimError, LogError
+        Before the loop starts; nothing is left on disk then.
+    """
+    world = World(scenario)
+    ids = list(world.aircraft)
+    ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
+    start = world.states()
+    pilots = {
+        spec.id: ScriptedPilot(spec.id, spec.pilot, world.aircraft[spec.id].trim, start[spec.id], world.frame)
+        for spec in scenario.aircraft
+    }
+    separation = SeparationMonitor(ids, ownship)
+    tracking_spec = scenario.expect.tracking if scenario.expect else {}
+    tracking = {
+        i: TrackingMonitor(i, tracking_spec[i].settle_s if i in tracking_spec else 5.0) for i in ids
+    }
+    log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
+    if log is not None:
+        log.metadata(
+            "scenario",
+            {
+                "name": scenario.name,
+                "seed": str(scenario.seed),
+                "text": scenario_text,
+                "harness_version": harness.__version__,
+                "jsbsim_version": jsbsim.__version__,
+                "schema_version": str(scenario.schema_version),
+            },
+        )
+
+    clock = world.clock
+    n_steps = round(scenario.duration_s * clock.fdm_hz)
+    pilot_every = clock.every(scenario.rates.pilot_hz)
+    log_every = clock.every(scenario.rates.log_hz)
+    progress_every = max(1, round(clock.fdm_hz))
+    reason, detail, error = StopReason.COMPLETED, "reached the scenario duration", None
+    commands: dict[str, ControlCommand] = {}
+    states: dict[str, AircraftState] = start
+    n_events = 0
+    k = 0
+    try:
+        for k in range(n_steps + 1):
+            if k % pilot_every == 0 or k % log_every == 0 or k == n_steps:
+                states = world.states()
+            if k % pilot_every == 0 or k == n_steps:
+                separation.update(states)
+                stop = _check_flight(world, states)
+                if stop is not None:
+                    reason, detail = stop
+                    break
+                if k == n_steps:
+                    break
+                for aid, pilot in pilots.items():
+                    commands[aid] = cmd = pilot.update(states[aid], states)
+                    world.aircraft[aid].command(cmd)
+                    tracking[aid].update(states[aid], pilot.targets())
+            if log is not None and k % log_every == 0:
+                t = states[ids[0]].t_s
+                for aid in ids:
+                    log.aircraft(aid, states[aid], commands.get(aid))
+                    log.json(ch.pilot_topic(aid), t, {"t_s": round(t, 9), **_targets(pilots[aid])})
+                log.transforms(t, states)
+                n_events = _log_events(log, pilots, n_events)
+            if progress is not None and k % progress_every == 0:
+                progress(k * clock.dt_s)
+            world.step()
+    except KeyboardInterrupt as exc:
+        reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
+    except Exception as exc:  # the log must still be finished; the caller reports the error
+        reason, detail, error = StopReason.ERROR, f"{type(exc).__name__}: {exc}", exc
+    t_end = next(iter(world.aircraft.values())).sim_time_s()
+    if reason != StopReason.COMPLETED and reason != StopReason.ERROR:
+        detail = f"{detail} at t = {t_end:.2f} s"
+    elif reason == StopReason.ERROR:
+        detail = f"{detail} (at t = {t_end:.2f} s)"
+    summary = RunSummary(
+        scenario=scenario.name,
+        seed=scenario.seed,
+        duration_s=scenario.duration_s,
+        t_end_s=round(t_end, 6),
+        stop_reason=reason,
+        stop_detail=detail,
+        pairs=separation.summaries(),
+        tracking=[m.summary() for m in tracking.values()],
+    )
+    path = None
+    if log is not None:
+        _log_events(log, pilots, n_events)
+        log.json(ch.EVENTS_TOPIC, t_end, {"t_s": t_end, "aircraft": "", "kind": "stop",
+                                          "index": 0, "detail": f"{reason}: {detail}"})
+        log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
+        path = log.close()
+    return RunResult(summary, path, error)
+
+
+def _targets(pilot: ScriptedPilot) -> dict[str, float | bool]:
+    t = pilot.targets()
+    return {
+        "heading_target_rad": round(t.heading_target_rad, 7),
+        "heading_ref_rad": round(t.heading_ref_rad, 7),
+        "altitude_target_m": round(t.altitude_target_m, 4),
+        "altitude_ref_m": round(t.altitude_ref_m, 4),
+        "airspeed_target_mps": round(t.airspeed_target_mps, 5),
+        "airspeed_ref_mps": round(t.airspeed_ref_mps, 5),
+        "heading_steady": t.heading_steady,
+        "altitude_steady": t.altitude_steady,
+        "airspeed_steady": t.airspeed_steady,
+    }
+
+
+def _log_events(log: LogWriter, pilots: dict[str, ScriptedPilot], already: int) -> int:
+    """Log pilot events not yet logged; returns the new count."""
+    events = sorted((e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft))
+    for e in events[already:]:
+        log.json(ch.EVENTS_TOPIC, e.t_s, {"t_s": round(e.t_s, 9), "aircraft": e.aircraft,
+                                         "kind": e.kind, "index": e.index, "detail": e.detail})
+    return len(events)
+
+
+def _check_flight(world: World, states: dict[str, AircraftState]) -> tuple[StopReason, str] | None:
+    """Ground contact or divergence of any aircraft, else None."""
+    for aid, s in states.items():
+        values = (s.alt_msl_m, s.airspeed_mps, s.roll_rad, s.pitch_rad, *s.pos_enu_m)
+        if not all(math.isfinite(v) for v in values):
+            return StopReason.DIVERGED, f"aircraft {aid!r}: state is not finite"
+        if world.aircraft[aid].height_agl_m() <= 0.0:
+            return StopReason.GROUND_CONTACT, f"aircraft {aid!r} hit the ground"
+        if abs(s.roll_rad) > _MAX_ATTITUDE_RAD or abs(s.pitch_rad) > _MAX_ATTITUDE_RAD:
+            return StopReason.DIVERGED, f"aircraft {aid!r} departed controlled flight"
+    return None

@@ -1,0 +1,92 @@
+"""A run's summary: why and when it stopped, separation per pair, pilot tracking."""
+
+import math
+from dataclasses import asdict, dataclass
+from enum import StrEnum
+from typing import Any
+
+from harness.metrics.separation import PairSummary
+from harness.metrics.tracking import TrackingSummary
+
+
+class StopReason(StrEnum):
+    """Why a run ended."""
+
+    COMPLETED = "completed"
+    INTERRUPTED = "interrupted"
+    GROUND_CONTACT = "ground_contact"
+    DIVERGED = "diverged"
+    ERROR = "error"
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """Everything a run measured, as logged on ``/summary``.
+
+    Attributes
+    ----------
+    scenario : str
+        Scenario name.
+    seed : int
+        The run's seed.
+    duration_s : float
+        Scenario duration [s].
+    t_end_s : float
+        Simulation time at which the run ended [s].
+    stop_reason : StopReason
+        Why it ended.
+    stop_detail : str
+        Human-readable detail of the stop.
+    pairs : list[PairSummary]
+        Separation minima per pair.
+    tracking : list[TrackingSummary]
+        Pilot hold errors per aircraft.
+    """
+
+    scenario: str
+    seed: int
+    duration_s: float
+    t_end_s: float
+    stop_reason: StopReason
+    stop_detail: str
+    pairs: list[PairSummary]
+    tracking: list[TrackingSummary]
+
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-ready dict (NaN becomes null)."""
+        return _nan_to_none(asdict(self))
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "RunSummary":
+        """Rebuild from :meth:`to_json` output."""
+        pairs = [
+            PairSummary(**{**p, "cpa_a_enu_m": tuple(p["cpa_a_enu_m"]),
+                           "cpa_b_enu_m": tuple(p["cpa_b_enu_m"])})
+            for p in d["pairs"]
+        ]
+        tracking = [
+            TrackingSummary(**{k: (math.nan if v is None else v) for k, v in t.items()})
+            for t in d["tracking"]
+        ]
+        return cls(
+            scenario=d["scenario"],
+            seed=int(d["seed"]),
+            duration_s=float(d["duration_s"]),
+            t_end_s=float(d["t_end_s"]),
+            stop_reason=StopReason(d["stop_reason"]),
+            stop_detail=d["stop_detail"],
+            pairs=pairs,
+            tracking=tracking,
+        )
+
+
+def _nan_to_none(x: Any) -> Any:
+    if isinstance(x, float):
+        return None if math.isnan(x) else round(x, 6)
+    if isinstance(x, dict):
+        return {k: _nan_to_none(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_nan_to_none(v) for v in x]
+    if isinstance(x, StrEnum):
+        return str(x)
+    return x

@@ -1,0 +1,161 @@
+"""Load scenario YAML into a validated :class:`Scenario`, with ``FILE:LINE:COL`` errors."""
+
+import io
+from pathlib import Path
+from typing import Any, get_args, get_origin
+
+from pydantic import BaseModel, ValidationError
+from ruamel.yaml import YAML
+from ruamel.yaml.comments import CommentedMap, CommentedSeq
+from ruamel.yaml.error import MarkedYAMLError, YAMLError
+
+from harness.errors import ScenarioError
+from harness.scenario.model import Scenario
+
+_UNION_TAGS = {"enu", "geodetic"}
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file.
+
+    Raises
+    ------
+    ScenarioError
+        With one line per problem, each ``FILE:LINE:COL: field.path: message``.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError(f"{p}: no such scenario file") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{p}: is a folder, expected a scenario YAML file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{p}: cannot be read: {exc}") from None
+    return load_scenario_text(text, str(p))
+
+
+def load_scenario_text(text: str, filename: str = "<scenario>") -> Scenario:
+    """Validate scenario YAML given as text; ``filename`` names it in errors."""
+    data = _parse_yaml(text, filename)
+    if not isinstance(data, CommentedMap):
+        raise ScenarioError(f"{filename}:1:1: expected a mapping of scenario fields at the top")
+    try:
+        return Scenario.model_validate(_plain(data))
+    except ValidationError as exc:
+        raise ScenarioError("\n".join(_format_errors(exc, data, filename))) from None
+
+
+def _parse_yaml(text: str, filename: str) -> Any:
+    yaml = YAML(typ="rt")
+    yaml.allow_duplicate_keys = False
+    try:
+        return yaml.load(io.StringIO(text))
+    except MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{mark.line + 1}:{mark.column + 1}" if mark is not None else "1:1"
+        problem = exc.problem or exc.context or "malformed YAML"
+        raise ScenarioError(f"{filename}:{where}: invalid YAML: {problem}") from None
+    except YAMLError as exc:
+        raise ScenarioError(f"{filename}:1:1: invalid YAML: {exc}") from None
+
+
+def _plain(node: Any) -> Any:
+    """ruamel's round-trip containers to plain dicts, lists and scalars."""
+    if isinstance(node, dict):
+        return {str(k): _plain(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_plain(v) for v in node]
+    if hasattr(node, "__float__") and type(node).__name__ == "ScalarFloat":
+        return float(node)
+    if type(node).__name__ in ("ScalarBoolean",):
+        return bool(node)
+    if type(node).__name__ in ("ScalarInt", "HexInt", "OctalInt", "BinaryInt"):
+        return int(node)
+    if type(node).__name__ in ("DoubleQuotedScalarString", "SingleQuotedScalarString",
+                               "LiteralScalarString", "FoldedScalarString", "PlainScalarString"):
+        return str(node)
+    return node
+
+
+def _position(root: CommentedMap, loc: tuple[int | str, ...]) -> tuple[int, int]:
+    """Line and column (0-based) of the deepest node of ``loc`` present in the YAML."""
+    node: Any = root
+    line, col = 0, 0
+    for key in loc:
+        if isinstance(node, CommentedMap) and key in node:
+            line, col = node.lc.key(key)
+            node = node[key]
+        elif isinstance(node, CommentedSeq) and isinstance(key, int) and 0 <= key < len(node):
+            line, col = node.lc.item(key)
+            node = node[key]
+        elif isinstance(key, str) and key in _UNION_TAGS:
+            continue
+        else:
+            break
+    return line, col
+
+
+def _path(loc: tuple[int | str, ...]) -> str:
+    parts: list[str] = []
+    for key in loc:
+        if isinstance(key, int):
+            parts.append(f"[{key}]")
+        elif key in _UNION_TAGS:
+            continue
+        else:
+            parts.append(("." if parts else "") + key)
+    return "".join(parts) or "<top>"
+
+
+def _allowed_keys(loc: tuple[int | str, ...]) -> list[str]:
+    """Field names the model at ``loc`` accepts (for 'unknown key' messages)."""
+    model: Any = Scenario
+    for key in loc:
+        if isinstance(key, str) and key in _UNION_TAGS:
+            continue
+        if isinstance(key, int) or not (isinstance(model, type) and issubclass(model, BaseModel)):
+            continue
+        field = model.model_fields.get(key)
+        if field is None:
+            return []
+        model = _first_model(field.annotation)
+    if isinstance(model, type) and issubclass(model, BaseModel):
+        return list(model.model_fields)
+    return []
+
+
+def _first_model(annotation: Any) -> Any:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in get_args(annotation):
+        found = _first_model(arg)
+        if found is not None:
+            return found
+    return None if get_origin(annotation) is None else None
+
+
+def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> list[str]:
+    lines = []
+    for err in exc.errors(include_url=False):
+        loc = tuple(err["loc"])
+        line, col = _position(root, loc)
+        kind = err["type"]
+        if kind == "extra_forbidden":
+            allowed = _allowed_keys(loc[:-1])
+            msg = f"unknown key {loc[-1]!r}"
+            if allowed:
+                msg += f"; expected one of: {', '.join(allowed)}"
+            path = _path(loc)
+        elif kind == "missing":
+            msg = "required field is missing"
+            path = _path(loc)
+        else:
+            msg = err["msg"]
+            if msg.startswith("Value error, "):
+                msg = msg[len("Value error, ") :]
+            if not isinstance(err.get("input"), dict | list):
+                msg += f" (got {err.get('input')!r})"
+            path = _path(loc)
+        lines.append(f"{filename}:{line + 1}:{col + 1}: {path}: {msg}")
+    return lines

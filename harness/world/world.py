@@ -1,0 +1,81 @@
+"""The world: every aircraft of a scenario, one FDM each, stepped in lock step."""
+
+import math
+from dataclasses import dataclass
+
+from harness.scenario.model import EnuPosition, Scenario
+from harness.world.aircraft import Aircraft, InitialCondition
+from harness.world.frames import EnuFrame
+from harness.world.models import resolve_model
+from harness.world.state import AircraftState
+
+
+@dataclass(frozen=True)
+class WorldClock:
+    """The FDM time base.
+
+    Attributes
+    ----------
+    fdm_hz : float
+        FDM rate [Hz].
+    dt_s : float
+        FDM time step [s].
+    """
+
+    fdm_hz: float
+
+    @property
+    def dt_s(self) -> float:
+        """FDM time step [s]."""
+        return 1.0 / self.fdm_hz
+
+    def every(self, rate_hz: float) -> int:
+        """FDM steps between two ticks of a loop running at ``rate_hz`` (at least 1)."""
+        return max(1, round(self.fdm_hz / rate_hz))
+
+
+class World:
+    """All aircraft of a scenario in one ENU frame.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The validated scenario.
+
+    Raises
+    ------
+    ModelError
+        When an aircraft's model is unknown.
+    TrimError
+        When an aircraft cannot be trimmed at its initial condition.
+    """
+
+    def __init__(self, scenario: Scenario) -> None:
+        o = scenario.origin
+        self.frame = EnuFrame(o.lat_deg, o.lon_deg, o.alt_m)
+        self.clock = WorldClock(scenario.rates.fdm_hz)
+        self.aircraft: dict[str, Aircraft] = {}
+        for spec in scenario.aircraft:
+            pos = spec.initial.position
+            if isinstance(pos, EnuPosition):
+                lat, lon, alt = self.frame.to_geodetic(pos.enu_m)
+            else:
+                lat, lon, alt = pos.lat_deg, pos.lon_deg, pos.alt_msl_m
+            ic = InitialCondition(
+                lat_deg=lat,
+                lon_deg=lon,
+                alt_msl_m=alt,
+                heading_rad=math.radians(spec.initial.heading_deg),
+                airspeed_mps=spec.initial.airspeed_mps,
+            )
+            location = resolve_model(spec.model)
+            self.aircraft[spec.id] = Aircraft(spec.id, location, self.clock.dt_s, self.frame, ic)
+
+    def step(self) -> None:
+        """Advance every aircraft by one FDM step."""
+        for a in self.aircraft.values():
+            a.fdm.run()
+
+    def states(self) -> dict[str, AircraftState]:
+        """The true state of every aircraft now, by id."""
+        return {i: a.state() for i, a in self.aircraft.items()}
