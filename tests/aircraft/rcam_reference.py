@@ -127,9 +127,19 @@ def loads(velocity_mps: Vec, rates_rps: Vec, controls: Controls, rho: float) -> 
     f_aero = c_bs @ f_stab
 
     k_tail = ST_M2 * LT_M / (S_M2 * CBAR_M)
-    eta = np.array([-1.4 * beta, -0.59 - 3.1 * k_tail * (alpha - eps), (1.0 - alpha * 180.0 / (15.0 * np.pi)) * beta])
+    eta = np.array(
+        [
+            -1.4 * beta,
+            -0.59 - 3.1 * k_tail * (alpha - eps),
+            (1.0 - alpha * 180.0 / (15.0 * np.pi)) * beta,
+        ]
+    )
     dcm_dx = (CBAR_M / va) * np.array(
-        [[-11.0, 0.0, 5.0], [0.0, -4.03 * ST_M2 * LT_M**2 / (S_M2 * CBAR_M**2), 0.0], [1.7, 0.0, -11.5]]
+        [
+            [-11.0, 0.0, 5.0],
+            [0.0, -4.03 * ST_M2 * LT_M**2 / (S_M2 * CBAR_M**2), 0.0],
+            [1.7, 0.0, -11.5],
+        ]
     )
     dcm_du = np.array([[-0.6, 0.0, 0.22], [0.0, -3.1 * k_tail, 0.0], [0.0, 0.0, -0.63]])
     u_surf = np.array([controls.aileron_rad, controls.tail_rad, controls.rudder_rad])
@@ -139,16 +149,38 @@ def loads(velocity_mps: Vec, rates_rps: Vec, controls: Controls, rho: float) -> 
 
     f_prop = np.zeros(3)
     m_prop = np.zeros(3)
-    for r_eng, dth in zip(R_ENGINES_M, (controls.throttle1_rad, controls.throttle2_rad), strict=True):
+    for r_eng, dth in zip(
+        R_ENGINES_M, (controls.throttle1_rad, controls.throttle2_rad), strict=True
+    ):
         f_eng = np.array([dth * MASS_KG * G_THRUST, 0.0, 0.0])
         f_prop += f_eng
         m_prop += np.cross(r_eng - R_CG_M, f_eng)
     return Loads(f_aero, f_prop, m_aero, m_prop)
 
 
-def angular_acceleration(rates_rps: Vec, moment_nm: Vec) -> Vec:
-    """Body angular acceleration I^-1 (M - w x I w) [rad/s^2]."""
-    return np.linalg.solve(INERTIA_KGM2, moment_nm - np.cross(rates_rps, INERTIA_KGM2 @ rates_rps))
+def angular_acceleration(
+    rates_rps: Vec, moment_nm: Vec, earth_rate_body_rps: Vec | None = None
+) -> Vec:
+    """Body angular acceleration [rad/s^2], flat earth I^-1 (M - w x I w) by default.
+
+    Parameters
+    ----------
+    rates_rps : ndarray, shape (3,)
+        Body rates relative to the earth [rad/s].
+    moment_nm : ndarray, shape (3,)
+        Moment about the CG, body axes [N m].
+    earth_rate_body_rps : ndarray, shape (3,), optional
+        The earth's rotation in body axes [rad/s]. When given, Euler's equation is applied to
+        the inertial rates w_i = w + W and the result expressed relative to the rotating earth:
+        dw/dt = I^-1 (M - w_i x I w_i) + w x W.
+    """
+    if earth_rate_body_rps is None:
+        return np.linalg.solve(
+            INERTIA_KGM2, moment_nm - np.cross(rates_rps, INERTIA_KGM2 @ rates_rps)
+        )
+    w_i = rates_rps + earth_rate_body_rps
+    inertial = np.linalg.solve(INERTIA_KGM2, moment_nm - np.cross(w_i, INERTIA_KGM2 @ w_i))
+    return inertial + np.cross(rates_rps, earth_rate_body_rps)
 
 
 def derivatives(x: Vec, controls: Controls, rho: float, g_grav: float) -> Vec:
@@ -170,7 +202,9 @@ def derivatives(x: Vec, controls: Controls, rho: float, g_grav: float) -> Vec:
     ld = loads(vel, rates, controls, rho)
     force = ld.force_aero_n + ld.force_prop_n
     moment = ld.moment_aero_nm + ld.moment_prop_nm
-    grav = g_grav * np.array([-np.sin(theta), np.cos(theta) * np.sin(phi), np.cos(theta) * np.cos(phi)])
+    grav = g_grav * np.array(
+        [-np.sin(theta), np.cos(theta) * np.sin(phi), np.cos(theta) * np.cos(phi)]
+    )
     vel_dot = force / MASS_KG + grav - np.cross(rates, vel)
     rates_dot = angular_acceleration(rates, moment)
     p, q, r = rates
