@@ -69,8 +69,10 @@ def offset_geodetic(
 ) -> tuple[float, float, float]:
     """Move a geodetic point by a small local ENU offset.
 
-    Uses the WGS-84 meridional and prime-vertical radii of curvature at the point, exact to
-    first order; for offsets of a few hundred metres the error is below a millimetre.
+    The offset is taken in the point's own tangent frame, using the WGS-84 meridional and
+    prime-vertical radii of curvature there (exact to first order). A scenario frame whose
+    origin is a distance r away is tilted by about r / 6.4e6 rad against it, so an offset
+    |d| moves |d| r / 6.4e6 off in that frame: 8 mm for 50 m of noise 1 km from the origin.
 
     Parameters
     ----------

@@ -85,7 +85,9 @@ class SensedState:
     t_delivered_s : float
         Simulation time the sample is delivered [s] (sampled + latency).
     state : AircraftState
-        The noisy state; ``pos_enu_m`` and lat/lon/alt are moved by the same noise.
+        The noisy state; ``pos_enu_m`` and lat/lon/alt are moved by the same noise (the
+        geodetic offset is applied in the intruder's tangent frame; see
+        ``harness.link.frames.offset_geodetic`` for the sub-centimetre difference).
     """
 
     icao: int

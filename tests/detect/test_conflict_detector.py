@@ -10,18 +10,34 @@ from harness.world.state import AircraftState, Controls
 
 def own_state(t_s, pos, vel):
     return AircraftState(
-        t_s=t_s, pos_enu_m=np.asarray(pos, float), vel_enu_mps=np.asarray(vel, float),
-        lat_deg=45.0, lon_deg=-73.0, alt_msl_m=float(pos[2]), roll_rad=0.0, pitch_rad=0.0,
+        t_s=t_s,
+        pos_enu_m=np.asarray(pos, float),
+        vel_enu_mps=np.asarray(vel, float),
+        lat_deg=45.0,
+        lon_deg=-73.0,
+        alt_msl_m=float(pos[2]),
+        roll_rad=0.0,
+        pitch_rad=0.0,
         heading_rad=float(np.arctan2(vel[0], vel[1]) % (2 * np.pi)),
-        rates_radps=np.zeros(3), airspeed_mps=float(np.linalg.norm(vel)), alpha_rad=0.0,
-        beta_rad=0.0, controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+        rates_radps=np.zeros(3),
+        airspeed_mps=float(np.linalg.norm(vel)),
+        alpha_rad=0.0,
+        beta_rad=0.0,
+        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
     )
 
 
 def track(icao, t_s, pos, vel, sig_p=30.0, sig_v=1.0):
-    return Track(icao=icao, callsign=f"T{icao:X}", t_s=t_s, pos_enu_m=np.asarray(pos, float),
-                 vel_enu_mps=np.asarray(vel, float),
-                 cov=np.diag([sig_p**2] * 3 + [sig_v**2] * 3), last_update_s=t_s, n_updates=10)
+    return Track(
+        icao=icao,
+        callsign=f"T{icao:X}",
+        t_s=t_s,
+        pos_enu_m=np.asarray(pos, float),
+        vel_enu_mps=np.asarray(vel, float),
+        cov=np.diag([sig_p**2] * 3 + [sig_v**2] * 3),
+        last_update_s=t_s,
+        n_updates=10,
+    )
 
 
 OWN = own_state(10.0, [0, 0, 1000], [0, 50, 0])
@@ -45,8 +61,9 @@ def test_head_on_is_high_threat_and_fields_are_consistent():
 
 
 def test_window_probability_and_levels():
-    det = Detector(DetectorConfig(d_safe_m=1852.0, p_na=0.1, lookahead_s=120.0,
-                                  high_threat_tau_s=35.0))
+    det = Detector(
+        DetectorConfig(d_safe_m=1852.0, p_na=0.1, lookahead_s=120.0, high_threat_tau_s=35.0)
+    )
     tracks = [
         track(1, 10.0, [0, 6000, 1000], [0, -50, 0]),  # τ = 60 s, direct hit → LOW
         track(2, 10.0, [0, 2000, 1000], [0, -50, 0]),  # τ = 20 s → HIGH

@@ -82,8 +82,16 @@ def test_all_pairs_matches_one_vs_n():
     assert allp.tau_s.shape == (n, n) and allp.miss_vector_m.shape == (n, n, 3)
     for i in range(n):
         row = closest_approach(pos[i], vel[i], pos, vel)
-        for name in ("tau_s", "miss_vector_m", "miss_distance_m", "horizontal_miss_m",
-                     "vertical_miss_m", "range_m", "rel_pos_m", "rel_vel_mps"):
+        for name in (
+            "tau_s",
+            "miss_vector_m",
+            "miss_distance_m",
+            "horizontal_miss_m",
+            "vertical_miss_m",
+            "range_m",
+            "rel_pos_m",
+            "rel_vel_mps",
+        ):
             np.testing.assert_allclose(getattr(allp, name)[i], getattr(row, name))
     np.testing.assert_allclose(allp.tau_s, allp.tau_s.T)
     np.testing.assert_allclose(allp.miss_vector_m, -np.swapaxes(allp.miss_vector_m, 0, 1))

@@ -1,0 +1,122 @@
+"""The CV Kalman tracker follows noisy straight and turning intruders well inside the raw noise."""
+
+import math
+
+import numpy as np
+import pytest
+
+from harness.link.adsb import AdsbEncoder, AdsbIdentity
+from harness.link.frames import LocalEnuFrame
+from harness.link.receiver import LinkReceiver
+from harness.link.sensor import AdsbSensor, SensorConfig
+from harness.tracks.tracker import Tracker, TrackerConfig
+from harness.world.state import AircraftState, Controls
+
+FRAME = LocalEnuFrame(45.47, -73.74, 36.0)
+DT_S = 0.05  # [s] simulation step
+SENSOR = SensorConfig(pos_sigma_m=10.0, vel_sigma_mps=1.5)
+ICAO = 0x500001
+
+
+def state(t_s, pos, vel):
+    pos = np.asarray(pos, float)
+    lat, lon, alt = FRAME.enu_to_geodetic(pos)
+    return AircraftState(
+        t_s=t_s,
+        pos_enu_m=pos,
+        vel_enu_mps=np.asarray(vel, float),
+        lat_deg=lat,
+        lon_deg=lon,
+        alt_msl_m=alt,
+        roll_rad=0.0,
+        pitch_rad=0.0,
+        heading_rad=0.0,
+        rates_radps=np.zeros(3),
+        airspeed_mps=60.0,
+        alpha_rad=0.0,
+        beta_rad=0.0,
+        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+    )
+
+
+def straight(t):
+    return state(t, [-2000 + 50 * t, 1000 + 30 * t, 900 + 1.5 * t], [50, 30, 1.5])
+
+
+def turning(t):
+    # 60 m/s, 3°/s coordinated turn (centripetal ≈ 3.1 m/s²) after 20 s of straight flight.
+    v, omega = 60.0, math.radians(3.0)
+    if t < 20.0:
+        return state(t, [v * t, 0.0, 1000.0], [v, 0.0, 0.0])
+    r, a = v / omega, omega * (t - 20.0)
+    pos = [20.0 * v + r * math.sin(a), -r * (1.0 - math.cos(a)), 1000.0]
+    return state(t, pos, [v * math.cos(a), -v * math.sin(a), 0.0])
+
+
+def fly(truth_fn, duration_s, seed, settle_s=10.0):
+    sensor = AdsbSensor(SENSOR, np.random.default_rng(seed))
+    enc, rx = AdsbEncoder(), LinkReceiver(FRAME)
+    tracker = Tracker(TrackerConfig.from_sensor(SENSOR))
+    ident = AdsbIdentity(ICAO, "TRK")
+    track_err, raw_err, nees = [], [], []
+    for k in range(round(duration_s / DT_S) + 1):
+        t = k * DT_S
+        truth = truth_fn(t)
+        samples = sensor.step(t, {ICAO: truth})
+        reports = rx.receive([enc.encode(s.state, ident) for s in samples], t)
+        tracks = tracker.step(t, reports)
+        if t < settle_s:
+            continue
+        for r in reports:
+            raw_err.append(np.linalg.norm(r.pos_enu_m - truth.pos_enu_m))
+        (tr,) = tracks
+        e = tr.pos_enu_m - truth.pos_enu_m
+        track_err.append(np.linalg.norm(e))
+        nees.append(float(e @ np.linalg.solve(tr.cov[:3, :3], e)))
+    rms = lambda x: float(np.sqrt(np.mean(np.square(x))))  # noqa: E731
+    return rms(track_err), rms(raw_err), float(np.mean(nees)), tracker
+
+
+def test_straight_intruder():
+    track_rms, raw_rms, nees, _ = fly(straight, 120.0, seed=10)
+    assert raw_rms == pytest.approx(10.0 * math.sqrt(3), rel=0.1)
+    assert track_rms < 0.3 * raw_rms  # measured ≈ 0.16–0.17
+    assert 1.0 < nees < 6.0  # the covariance is consistent with the error (3 on average)
+
+
+def test_turning_intruder():
+    track_rms, raw_rms, _, _ = fly(turning, 120.0, seed=11, settle_s=25.0)
+    assert track_rms < 0.35 * raw_rms  # measured ≈ 0.17–0.20
+
+
+def test_prediction_between_reports_and_stale_drop():
+    tracker = Tracker(TrackerConfig(stale_after_s=5.0))
+    enc, rx = AdsbEncoder(), LinkReceiver(FRAME)
+    ident = AdsbIdentity(ICAO)
+    exact = SensorConfig(pos_sigma_m=0.0, vel_sigma_mps=0.0, att_sigma_rad=0.0)
+    sensor = AdsbSensor(exact, np.random.default_rng(0))
+    for k in range(41):  # 2 s of perfect reports
+        t = k * DT_S
+        rep = rx.receive(
+            [enc.encode(s.state, ident) for s in sensor.step(t, {ICAO: straight(t)})], t
+        )
+        tracker.update(rep)
+    (tr,) = tracker.tracks_at(3.3)  # 1.3 s after the last report
+    np.testing.assert_allclose(tr.pos_enu_m, straight(3.3).pos_enu_m, atol=0.5)
+    assert tr.t_s == 3.3 and tr.age_s == pytest.approx(1.3)
+    assert tr.pos_sigma_m[0] > tracker.tracks_at(2.0)[0].pos_sigma_m[0]  # uncertainty grows
+    assert tracker.step(6.9, []) != []  # 4.9 s of silence: kept
+    assert tracker.step(7.1, []) == [] and len(tracker) == 0  # 5.1 s: dropped
+
+
+def test_old_reports_ignored_and_same_seed_same_tracks():
+    a = fly(straight, 15.0, seed=3)[3].tracks_at(15.0)[0]
+    b = fly(straight, 15.0, seed=3)[3].tracks_at(15.0)[0]
+    np.testing.assert_array_equal(a.pos_enu_m, b.pos_enu_m)
+    np.testing.assert_array_equal(a.cov, b.cov)
+    tracker = fly(straight, 15.0, seed=3)[3]
+    enc, rx = AdsbEncoder(), LinkReceiver(FRAME)
+    old = rx.receive([enc.encode(straight(1.0), AdsbIdentity(ICAO))], 1.0)
+    tracker.update(old)
+    assert tracker.n_ignored_old == 1
+    np.testing.assert_array_equal(tracker.tracks_at(15.0)[0].pos_enu_m, a.pos_enu_m)
