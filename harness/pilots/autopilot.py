@@ -110,10 +110,10 @@ class Autopilot:
     def __post_init__(self) -> None:
         s, g = self.initial, self.gains
         self.heading = RampedReference(
-            s.heading_rad, s.heading_rad, math.radians(3.0), self._heading_accel(s), angular=True
+            s.heading_rad, s.heading_rad, math.radians(2.0), self._heading_accel(s), angular=True
         )
-        self.altitude = RampedReference(s.alt_msl_m, s.alt_msl_m, 10.0, g.vertical_accel_mps2)
-        self.airspeed = RampedReference(s.airspeed_mps, s.airspeed_mps, 1.0, g.speed_accel_mps2)
+        self.altitude = RampedReference(s.alt_msl_m, s.alt_msl_m, 3.0, g.vertical_accel_mps2)
+        self.airspeed = RampedReference(s.airspeed_mps, s.airspeed_mps, 0.5, g.speed_accel_mps2)
         self._qbar_trim = max(1.0, 0.5 * s.airspeed_mps**2)
         self._i_heading = _Integrator(limit=math.radians(0.5))
         self._i_bank = _Integrator(limit=0.3)

@@ -115,7 +115,6 @@ class ScriptedPilot:
         self._waypoints = [(i, self._waypoint_enu(w, frame), w) for i, w in enumerate(spec.waypoints)]
         self._wp_radius_m = spec.waypoint_radius_m
         self._wp_index = 0
-        self._wp_turn_rate = math.radians(2.0)
         self.events: list[PilotEvent] = []
 
     @staticmethod
@@ -132,7 +131,6 @@ class ScriptedPilot:
         if c.heading_deg is not None:
             ap.set_heading(math.radians(c.heading_deg), math.radians(c.turn_rate_dps),
                            _DIRECTION[c.turn_direction])
-            self._wp_turn_rate = math.radians(c.turn_rate_dps)
             parts.append(f"heading {c.heading_deg:g}° at {c.turn_rate_dps:g}°/s")
         if c.altitude_m is not None:
             ap.set_altitude(c.altitude_m, c.climb_rate_mps)
@@ -164,11 +162,11 @@ class ScriptedPilot:
         delta = enu - own.pos_enu_m[:2]
         bearing = math.atan2(delta[0], delta[1]) % (2.0 * math.pi)
         if abs((bearing - ap.heading.target + math.pi) % (2 * math.pi) - math.pi) > 1e-4:
-            ap.set_heading(bearing, self._wp_turn_rate)
+            ap.set_heading(bearing, math.radians(w.turn_rate_dps))
         if w.altitude_m is not None and w.altitude_m != ap.altitude.target:
-            ap.set_altitude(w.altitude_m, ap.altitude.rate_max)
+            ap.set_altitude(w.altitude_m, w.climb_rate_mps)
         if w.airspeed_mps is not None and w.airspeed_mps != ap.airspeed.target:
-            ap.set_airspeed(w.airspeed_mps, ap.airspeed.rate_max)
+            ap.set_airspeed(w.airspeed_mps, w.accel_mps2)
 
     def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
         """Fire due commands, follow waypoints, and return the controls for this tick."""

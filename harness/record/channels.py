@@ -29,23 +29,6 @@ STATE_SCHEMA: dict[str, Any] = {
     ],
 }
 
-CONTROLS_SCHEMA: dict[str, Any] = {
-    "title": "harness.Controls",
-    "type": "object",
-    "properties": {
-        "t_s": _NUM,
-        "aileron_rad": _NUM,
-        "elevator_rad": _NUM,
-        "rudder_rad": _NUM,
-        "throttle_norm": {"type": "array", "items": _NUM},
-        "cmd_aileron_norm": _NUM,
-        "cmd_elevator_norm": _NUM,
-        "cmd_rudder_norm": _NUM,
-        "cmd_throttle_norm": _NUM,
-    },
-    "required": ["t_s", "aileron_rad", "elevator_rad", "rudder_rad", "throttle_norm"],
-}
-
 PILOT_SCHEMA: dict[str, Any] = {
     "title": "harness.PilotTargets",
     "type": "object",
@@ -61,6 +44,25 @@ PILOT_SCHEMA: dict[str, Any] = {
         "altitude_steady": {"type": "boolean"},
         "airspeed_steady": {"type": "boolean"},
     },
+}
+
+CONTROLS_SCHEMA: dict[str, Any] = {
+    "title": "harness.Controls",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "aileron_rad": _NUM,
+        "elevator_rad": _NUM,
+        "rudder_rad": _NUM,
+        "throttle_norm": {"type": "array", "items": _NUM},
+        "cmd_aileron_norm": _NUM,
+        "cmd_elevator_norm": _NUM,
+        "cmd_rudder_norm": _NUM,
+        "cmd_throttle_norm": _NUM,
+        "pilot": {"$ref": "#/$defs/pilot"},
+    },
+    "$defs": {"pilot": PILOT_SCHEMA},
+    "required": ["t_s", "aileron_rad", "elevator_rad", "rudder_rad", "throttle_norm"],
 }
 
 EVENT_SCHEMA: dict[str, Any] = {
@@ -99,11 +101,6 @@ def state_topic(aircraft_id: str) -> str:
 def controls_topic(aircraft_id: str) -> str:
     """Topic of an aircraft's control positions and commands."""
     return f"/aircraft/{aircraft_id}/controls"
-
-
-def pilot_topic(aircraft_id: str) -> str:
-    """Topic of an aircraft's pilot targets and references."""
-    return f"/aircraft/{aircraft_id}/pilot"
 
 
 def location_topic(aircraft_id: str) -> str:

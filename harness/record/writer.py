@@ -12,7 +12,6 @@ from typing import Any, BinaryIO
 
 import foxglove.messages as fm
 from mcap.writer import CompressionType, Writer
-from scipy.spatial.transform import Rotation
 
 from harness.errors import LogError
 from harness.record import channels as ch
@@ -25,10 +24,8 @@ def _json_bytes(obj: dict[str, Any]) -> bytes:
 
 
 def _r(x: float, nd: int = 9) -> float:
-    """Round for the log: stable text, and NaN/inf kept out of numbers JSON can't hold."""
-    if not math.isfinite(x):
-        return x
-    return round(float(x), nd)
+    """A plain float for the log (full precision: the same run gives the same text)."""
+    return float(x)
 
 
 def state_message(s: AircraftState) -> dict[str, Any]:
@@ -83,7 +80,6 @@ class LogWriter:
         json_schemas = {
             "state": self._schema("harness.AircraftState", ch.STATE_SCHEMA),
             "controls": self._schema("harness.Controls", ch.CONTROLS_SCHEMA),
-            "pilot": self._schema("harness.PilotTargets", ch.PILOT_SCHEMA),
         }
         loc = fm.LocationFix.get_schema()
         loc_id = self._w.register_schema(loc.name, loc.encoding, loc.data)
@@ -92,7 +88,6 @@ class LogWriter:
         for a in aircraft_ids:
             self._channel(ch.state_topic(a), json_schemas["state"])
             self._channel(ch.controls_topic(a), json_schemas["controls"])
-            self._channel(ch.pilot_topic(a), json_schemas["pilot"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
         self._channel(ch.EVENTS_TOPIC, self._schema("harness.Event", ch.EVENT_SCHEMA))
@@ -120,8 +115,14 @@ class LogWriter:
         """Log a JSON message on a registered topic at simulation time ``t_s`` [s]."""
         self._add(topic, t_s, _json_bytes(obj))
 
-    def aircraft(self, aircraft_id: str, s: AircraftState, cmd: ControlCommand | None) -> None:
-        """Log one aircraft's state, controls and location fix."""
+    def aircraft(
+        self,
+        aircraft_id: str,
+        s: AircraftState,
+        cmd: ControlCommand | None,
+        pilot: dict[str, float | bool] | None = None,
+    ) -> None:
+        """Log one aircraft's state, controls (with its pilot's targets) and location fix."""
         self._add(ch.state_topic(aircraft_id), s.t_s, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
@@ -138,6 +139,8 @@ class LogWriter:
                 cmd_rudder_norm=_r(cmd.rudder_norm, 6),
                 cmd_throttle_norm=_r(cmd.throttle_norm, 6),
             )
+        if pilot is not None:
+            controls["pilot"] = pilot
         self._add(ch.controls_topic(aircraft_id), s.t_s, _json_bytes(controls))
         stamp = _timestamp(s.t_s)
         fix = fm.LocationFix(
@@ -154,8 +157,7 @@ class LogWriter:
         stamp = _timestamp(t_s)
         tfs = []
         for aid, s in states.items():
-            yaw_enu = math.pi / 2.0 - s.heading_rad
-            q = Rotation.from_euler("ZYX", [yaw_enu, -s.pitch_rad, s.roll_rad]).as_quat()
+            q = _enu_flu_quaternion(s.heading_rad, s.pitch_rad, s.roll_rad)
             tfs.append(
                 fm.FrameTransform(
                     timestamp=stamp,
@@ -190,3 +192,20 @@ class LogWriter:
 def _timestamp(t_s: float) -> fm.Timestamp:
     t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
     return fm.Timestamp(sec=t_ns // 1_000_000_000, nsec=t_ns % 1_000_000_000)
+
+
+def _enu_flu_quaternion(heading_rad: float, pitch_rad: float, roll_rad: float) -> tuple[float, ...]:
+    """Quaternion (x, y, z, w) rotating ENU into the body frame x forward, y left, z up.
+
+    Intrinsic z-y-x rotation by yaw = π/2 − ψ (counter-clockwise from east), −θ (about the
+    left axis, nose up is negative) and φ (about the forward axis).
+    """
+    cy, sy = math.cos(0.5 * (math.pi / 2.0 - heading_rad)), math.sin(0.5 * (math.pi / 2.0 - heading_rad))
+    cp, sp = math.cos(-0.5 * pitch_rad), math.sin(-0.5 * pitch_rad)
+    cr, sr = math.cos(0.5 * roll_rad), math.sin(0.5 * roll_rad)
+    return (
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    )

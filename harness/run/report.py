@@ -3,6 +3,7 @@
 import math
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from harness.metrics.expect import Check
@@ -15,17 +16,16 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         f"{summary.scenario} (seed {summary.seed}): {summary.stop_reason} — "
         f"{summary.stop_detail}; simulated {summary.t_end_s:.1f} of {summary.duration_s:g} s"
     )
-    sep = Table(title=title, title_justify="left")
+    sep = Table(title=escape(title), title_justify="left")
     for col in ("pair", "min horiz [m]", "at [s]", "min vert [m]", "at [s]", "min 3-D [m]",
-                "CPA at [s]", "CPA east, north, up of 2nd [m]", "NMAC"):
+                "CPA at [s]", "NMAC"):
         sep.add_column(col, justify="right" if "[" in col else "left")
     for p in summary.pairs:
         sep.add_row(
-            f"{p.a} – {p.b}",
+            escape(f"{p.a} – {p.b}"),
             f"{p.min_horizontal_m:.1f}", f"{p.t_min_horizontal_s:.1f}",
             f"{p.min_vertical_m:.1f}", f"{p.t_min_vertical_s:.1f}",
             f"{p.min_3d_m:.1f}", f"{p.t_min_3d_s:.1f}",
-            ", ".join(f"{x:.0f}" for x in p.cpa_b_enu_m),
             f"yes at {p.t_nmac_s:.1f} s" if p.nmac and p.t_nmac_s is not None else "no",
         )
     trk = Table(title="pilot hold errors (while a target is steady)", title_justify="left")
@@ -33,7 +33,7 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         trk.add_column(col, justify="right" if "[" in col else "left")
     for t in summary.tracking:
         trk.add_row(
-            t.aircraft,
+            escape(t.aircraft),
             _fmt(math.degrees(t.max_heading_error_rad)),
             _fmt(t.max_altitude_error_m),
             _fmt(t.max_airspeed_error_mps),
@@ -47,7 +47,7 @@ def checks_table(checks: list[Check], title: str = "expect") -> Table:
     for col in ("check", "measured", "bound", "result"):
         table.add_column(col)
     for c in checks:
-        table.add_row(c.name, c.measured, c.bound, "PASS" if c.passed else "[bold red]FAIL[/]")
+        table.add_row(escape(c.name), escape(c.measured), escape(c.bound), "PASS" if c.passed else "[bold red]FAIL[/]")
     return table
 
 

@@ -133,8 +133,7 @@ def run_scenario(
             if log is not None and k % log_every == 0:
                 t = states[ids[0]].t_s
                 for aid in ids:
-                    log.aircraft(aid, states[aid], commands.get(aid))
-                    log.json(ch.pilot_topic(aid), t, {"t_s": round(t, 9), **_targets(pilots[aid])})
+                    log.aircraft(aid, states[aid], commands.get(aid), _targets(pilots[aid]))
                 log.transforms(t, states)
                 n_events = _log_events(log, pilots, n_events)
             if progress is not None and k % progress_every == 0:
@@ -172,12 +171,12 @@ def run_scenario(
 def _targets(pilot: ScriptedPilot) -> dict[str, float | bool]:
     t = pilot.targets()
     return {
-        "heading_target_rad": round(t.heading_target_rad, 7),
-        "heading_ref_rad": round(t.heading_ref_rad, 7),
-        "altitude_target_m": round(t.altitude_target_m, 4),
-        "altitude_ref_m": round(t.altitude_ref_m, 4),
-        "airspeed_target_mps": round(t.airspeed_target_mps, 5),
-        "airspeed_ref_mps": round(t.airspeed_ref_mps, 5),
+        "heading_target_rad": t.heading_target_rad,
+        "heading_ref_rad": t.heading_ref_rad,
+        "altitude_target_m": t.altitude_target_m,
+        "altitude_ref_m": t.altitude_ref_m,
+        "airspeed_target_mps": t.airspeed_target_mps,
+        "airspeed_ref_mps": t.airspeed_ref_mps,
         "heading_steady": t.heading_steady,
         "altitude_steady": t.altitude_steady,
         "airspeed_steady": t.airspeed_steady,

@@ -49,7 +49,7 @@ class Rates(_Strict):
     """Loop rates [Hz]."""
 
     fdm_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 120.0
-    pilot_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 30.0
+    pilot_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 20.0
     log_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 20.0
 
     @model_validator(mode="after")
@@ -135,7 +135,10 @@ class Waypoint(_Strict):
     lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)] | None = None
     lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)] | None = None
     altitude_m: float | None = None
+    climb_rate_mps: Annotated[float, Field(gt=0.0, le=50.0)] = 3.0
     airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
+    accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 0.5
+    turn_rate_dps: Annotated[float, Field(gt=0.0, le=10.0)] = 2.0
 
     @model_validator(mode="after")
     def _one_position(self) -> "Waypoint":

@@ -96,6 +96,9 @@ def new_fdm(location: ModelLocation, dt_s: float) -> "jsbsim.FGFDMExec":
     fdm = jsbsim.FGFDMExec(str(location.root_dir))
     fdm.set_debug_level(0)
     fdm.disable_output()
+    # Stock models may declare <input> sockets (the 737 opens a telnet port on 0.0.0.0:5137
+    # in run_ic): a harness accepts no commands from outside its own loop.
+    fdm.disable_input()
     fdm.set_aircraft_path(str(location.aircraft_dir))
     with quiet_native_output():
         loaded = fdm.load_model(location.name)

@@ -1,0 +1,33 @@
+"""``harness replay``: the run's summary and plots from its log alone."""
+
+import json
+from pathlib import Path
+
+from rich.console import Console
+
+from harness.errors import LogError
+from harness.replay.plots import plot_run
+from harness.replay.reader import read_log
+from harness.run.report import print_summary
+
+D_SAFE_M = 1852.0  # [m] the thesis's avoidance separation (chapter 4), drawn on plots
+
+
+def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) -> int:
+    """Print the log's summary (and write plots); returns the exit code."""
+    log = read_log(log_path)
+    if log.summary is None:
+        raise LogError(f"{log_path}: the log has no /summary message")
+    if as_json:
+        print(json.dumps(log.summary.to_json(), indent=2))
+    else:
+        print_summary(console, log.summary)
+    if plots is not None:
+        try:
+            paths = plot_run(log, plots, D_SAFE_M)
+        except OSError as exc:
+            raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
+        if not as_json:
+            for p in paths:
+                console.print(f"plot: {p}")
+    return 0

@@ -1,0 +1,123 @@
+"""Read a harness MCAP log into typed arrays per aircraft."""
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from mcap.exceptions import McapError
+from mcap.reader import make_reader
+
+from harness.errors import LogError
+from harness.record import channels as ch
+from harness.run.summary import RunSummary
+
+
+@dataclass
+class AircraftTrack:
+    """One aircraft's logged states as arrays (SI, ENU).
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Times [s], shape (K,).
+    pos_enu_m, vel_enu_mps : numpy.ndarray
+        Positions [m] and velocities [m/s], shape (K, 3).
+    alt_msl_m, airspeed_mps, heading_rad, roll_rad, pitch_rad : numpy.ndarray
+        Shape (K,).
+    """
+
+    t_s: np.ndarray
+    pos_enu_m: np.ndarray
+    vel_enu_mps: np.ndarray
+    alt_msl_m: np.ndarray
+    airspeed_mps: np.ndarray
+    heading_rad: np.ndarray
+    roll_rad: np.ndarray
+    pitch_rad: np.ndarray
+
+
+@dataclass
+class RunLog:
+    """Everything replay needs from a log.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        The log file.
+    scenario : dict[str, str]
+        The ``scenario`` metadata record (name, seed, text, versions).
+    tracks : dict[str, AircraftTrack]
+        Per aircraft id.
+    summary : RunSummary | None
+        The ``/summary`` message, if present.
+    events : list[dict]
+        ``/events`` messages in order.
+    """
+
+    path: Path
+    scenario: dict[str, str]
+    tracks: dict[str, AircraftTrack]
+    summary: RunSummary | None
+    events: list[dict[str, Any]] = field(default_factory=list)
+
+
+def read_log(path: Path) -> RunLog:
+    """Read a harness log.
+
+    Raises
+    ------
+    LogError
+        When the file is missing, is not an MCAP, or is not a harness log.
+    """
+    try:
+        f = open(path, "rb")  # noqa: SIM115 - closed below
+    except FileNotFoundError:
+        raise LogError(f"{path}: no such log file") from None
+    except OSError as exc:
+        raise LogError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+    rows: dict[str, list[dict[str, Any]]] = {}
+    summary: RunSummary | None = None
+    events: list[dict[str, Any]] = []
+    scenario: dict[str, str] = {}
+    try:
+        with f:
+            reader = make_reader(f)
+            for meta in reader.iter_metadata():
+                if meta.name == "scenario":
+                    scenario = dict(meta.metadata)
+            for _schema, channel, message in reader.iter_messages(log_time_order=True):
+                topic = channel.topic
+                if channel.message_encoding != "json":
+                    continue
+                if topic.startswith("/aircraft/") and topic.endswith("/state"):
+                    aid = topic[len("/aircraft/") : -len("/state")]
+                    rows.setdefault(aid, []).append(json.loads(message.data))
+                elif topic == ch.SUMMARY_TOPIC:
+                    summary = RunSummary.from_json(json.loads(message.data))
+                elif topic == ch.EVENTS_TOPIC:
+                    events.append(json.loads(message.data))
+    except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
+        raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc}); "
+                       "expected a log written by 'harness run'") from None
+    if not scenario or not rows:
+        raise LogError(f"{path}: not a harness log (no scenario metadata or no aircraft states)")
+    tracks = {aid: _track(r) for aid, r in rows.items()}
+    return RunLog(path, scenario, tracks, summary, events)
+
+
+def _track(rows: list[dict[str, Any]]) -> AircraftTrack:
+    def col(key: str) -> np.ndarray:
+        return np.array([r[key] for r in rows], dtype=float)
+
+    return AircraftTrack(
+        t_s=col("t_s"),
+        pos_enu_m=col("pos_enu_m").reshape(-1, 3),
+        vel_enu_mps=col("vel_enu_mps").reshape(-1, 3),
+        alt_msl_m=col("alt_msl_m"),
+        airspeed_mps=col("airspeed_mps"),
+        heading_rad=col("heading_rad"),
+        roll_rad=col("roll_rad"),
+        pitch_rad=col("pitch_rad"),
+    )
