@@ -99,22 +99,35 @@ def cpa_from_relative(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> ClosestAp
             f"relative position and velocity must have equal shapes (..., 3); "
             f"got {d.shape} and {v.shape}"
         )
-    vv = np.einsum("...k,...k->...", v, v)
-    dv = np.einsum("...k,...k->...", d, v)
+    return _cpa_components(np.moveaxis(d, -1, 0), np.moveaxis(v, -1, 0))
+
+
+def _cpa_components(d: FloatArray, v: FloatArray) -> ClosestApproach:
+    """The CPA from component-first arrays D, V_r of shape (3,) + S.
+
+    Component-first layout keeps every elementwise operation on contiguous (N, N) planes in
+    the all-pairs case, about twice as fast as working across a length-3 last axis. The
+    vector fields of the result are ``moveaxis`` views of shape S + (3,).
+    """
+    vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    dv = d[0] * v[0] + d[1] * v[1] + d[2] * v[2]
     moving = vv >= REL_SPEED_EPS_M2PS2
     tau = np.zeros_like(vv)
     np.divide(-dv, vv, out=tau, where=moving)  # eq. (16)
-    miss = d + v * tau[..., None]  # eq. (14)
-    horizontal = np.hypot(miss[..., 0], miss[..., 1])
+    miss = np.multiply(v, tau)
+    miss += d  # eq. (14)
+    # Plain sqrt rather than hypot: aviation distances are far from overflow, and it is faster.
+    h2 = miss[0] * miss[0] + miss[1] * miss[1]
+    horizontal = np.sqrt(h2)
     return ClosestApproach(
-        rel_pos_m=d,
-        rel_vel_mps=v,
-        range_m=np.linalg.norm(d, axis=-1),
+        rel_pos_m=np.moveaxis(d, 0, -1),
+        rel_vel_mps=np.moveaxis(v, 0, -1),
+        range_m=np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]),
         tau_s=tau,
-        miss_vector_m=miss,
-        miss_distance_m=np.hypot(horizontal, miss[..., 2]),
+        miss_vector_m=np.moveaxis(miss, 0, -1),
+        miss_distance_m=np.sqrt(h2 + miss[2] * miss[2]),
         horizontal_miss_m=horizontal,
-        vertical_miss_m=np.abs(miss[..., 2]),
+        vertical_miss_m=np.abs(miss[2]),
     )
 
 
@@ -145,7 +158,12 @@ def closest_approach(
         raise ValueError(f"ownship position and velocity must have shape (3,); got {po.shape}")
     pi = np.atleast_2d(np.asarray(intr_pos, dtype=np.float64))
     vi = np.atleast_2d(np.asarray(intr_vel, dtype=np.float64))
-    return cpa_from_relative(pi - po, vi - vo)
+    if pi.ndim != 2 or pi.shape[1] != 3 or pi.shape != vi.shape:
+        raise ValueError(
+            f"intruder positions and velocities must both have shape (N, 3); "
+            f"got {pi.shape}, {vi.shape}"
+        )
+    return _cpa_components((pi - po).T, (vi - vo).T)
 
 
 def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> ClosestApproach:
@@ -172,4 +190,6 @@ def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> ClosestApproac
     v = np.asarray(vel, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3 or p.shape != v.shape:
         raise ValueError(f"pos and vel must both have shape (N, 3); got {p.shape}, {v.shape}")
-    return cpa_from_relative(p[None, :, :] - p[:, None, :], v[None, :, :] - v[:, None, :])
+    pt, vt = np.ascontiguousarray(p.T), np.ascontiguousarray(v.T)
+    # [k, i, j] = component k of aircraft j minus aircraft i.
+    return _cpa_components(pt[:, None, :] - pt[:, :, None], vt[:, None, :] - vt[:, :, None])
