@@ -116,26 +116,30 @@ def run_scenario(
     k = 0
     try:
         for k in range(n_steps + 1):
-            if k % pilot_every == 0 or k % log_every == 0 or k == n_steps:
+            pilot_tick = k % pilot_every == 0
+            log_tick = k % log_every == 0
+            last = k == n_steps
+            if pilot_tick or log_tick or last:
                 states = world.states()
-            if k % pilot_every == 0 or k == n_steps:
+            if pilot_tick or last:
                 separation.update(states)
                 stop = _check_flight(world, states)
                 if stop is not None:
                     reason, detail = stop
-                    break
-                if k == n_steps:
-                    break
-                for aid, pilot in pilots.items():
-                    commands[aid] = cmd = pilot.update(states[aid], states)
-                    world.aircraft[aid].command(cmd)
-                    tracking[aid].update(states[aid], pilot.targets())
-            if log is not None and k % log_every == 0:
+                    last = True
+                if not last:
+                    for aid, pilot in pilots.items():
+                        commands[aid] = cmd = pilot.update(states[aid], states)
+                        world.aircraft[aid].command(cmd)
+                        tracking[aid].update(states[aid], pilot.targets())
+            if log is not None and (log_tick or last):
                 t = states[ids[0]].t_s
                 for aid in ids:
                     log.aircraft(aid, states[aid], commands.get(aid), _targets(pilots[aid]))
                 log.transforms(t, states)
                 n_events = _log_events(log, pilots, n_events)
+            if last:
+                break
             if progress is not None and k % progress_every == 0:
                 progress(k * clock.dt_s)
             world.step()
@@ -198,7 +202,7 @@ def _check_flight(world: World, states: dict[str, AircraftState]) -> tuple[StopR
         values = (s.alt_msl_m, s.airspeed_mps, s.roll_rad, s.pitch_rad, *s.pos_enu_m)
         if not all(math.isfinite(v) for v in values):
             return StopReason.DIVERGED, f"aircraft {aid!r}: state is not finite"
-        if world.aircraft[aid].height_agl_m() <= 0.0:
+        if world.aircraft[aid].on_ground():
             return StopReason.GROUND_CONTACT, f"aircraft {aid!r} hit the ground"
         if abs(s.roll_rad) > _MAX_ATTITUDE_RAD or abs(s.pitch_rad) > _MAX_ATTITUDE_RAD:
             return StopReason.DIVERGED, f"aircraft {aid!r} departed controlled flight"

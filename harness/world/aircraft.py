@@ -160,6 +160,7 @@ class Aircraft:
         self._throttle_cmd_nodes = [
             manager.get_node(f"fcs/throttle-cmd-norm[{i}]", False) for i in range(self.n_engines)
         ]
+        self._wow = manager.get_node("gear/wow", False) if manager.hasNode("gear/wow") else None
         lat0, lon0 = frame.lat0_deg, frame.lon0_deg
         self._r_ecef_to_enu0 = _ecef_to_enu_matrix(lat0, lon0)
 
@@ -258,8 +259,14 @@ class Aircraft:
         )
 
     def height_agl_m(self) -> float:
-        """Height above the ground [m]."""
+        """Height of the centre of gravity above the ground [m]."""
         return float(self._nodes[-1].get_double_value()) * FT_TO_M
+
+    def on_ground(self) -> bool:
+        """True when any landing gear or contact point touches the ground, or the CG is below it."""
+        if self._wow is not None and self._wow.get_double_value() > 0.0:
+            return True
+        return self.height_agl_m() <= 0.0
 
     def sim_time_s(self) -> float:
         """The FDM's simulation time [s]."""

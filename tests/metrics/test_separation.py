@@ -1,0 +1,62 @@
+"""Separation minima and NMAC from sampled states, against closed-form encounters."""
+
+import math
+
+import numpy as np
+import pytest
+
+from harness.metrics.separation import SeparationMonitor
+from harness.world.state import AircraftState, Controls
+
+
+def state(t: float, pos, vel, alt: float | None = None) -> AircraftState:
+    pos = np.asarray(pos, dtype=float)
+    return AircraftState(
+        t_s=t, pos_enu_m=pos, vel_enu_mps=np.asarray(vel, dtype=float), lat_deg=0.0, lon_deg=0.0,
+        alt_msl_m=float(pos[2]) if alt is None else alt, roll_rad=0.0, pitch_rad=0.0,
+        heading_rad=0.0, rates_radps=np.zeros(3), airspeed_mps=100.0, alpha_rad=0.0,
+        beta_rad=0.0, controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+    )
+
+
+def fly(monitor: SeparationMonitor, p_a, v_a, p_b, v_b, t_end: float, dt: float) -> None:
+    p_a, v_a, p_b, v_b = (np.asarray(x, dtype=float) for x in (p_a, v_a, p_b, v_b))
+    for k in range(int(round(t_end / dt)) + 1):
+        t = k * dt
+        monitor.update({"a": state(t, p_a + v_a * t, v_a), "b": state(t, p_b + v_b * t, v_b)})
+
+
+def test_head_on_offset_minimum_found_between_samples() -> None:
+    m = SeparationMonitor(["a", "b"], "a")
+    # 300 m lateral offset, 3 km apart, closing at 300 m/s: CPA 300 m at t = 10 s.
+    # Sampled at 0.7 s, the minimum falls between two samples.
+    fly(m, [0, 0, 1000], [0, 150, 0], [300, 3000, 1000], [0, -150, 0], 20.0, 0.7)
+    (p,) = m.summaries()
+    assert p.min_3d_m == pytest.approx(300.0, abs=1e-6)
+    assert p.t_min_3d_s == pytest.approx(10.0, abs=1e-6)
+    assert p.min_horizontal_m == pytest.approx(300.0, abs=1e-6)
+    assert p.cpa_a_enu_m == pytest.approx((0.0, 1500.0, 1000.0), abs=1e-6)
+    assert not p.nmac
+
+
+def test_vertical_crossing_minimum_is_zero_and_nmac_detected() -> None:
+    m = SeparationMonitor(["a", "b"], None)
+    # b climbs through a's altitude right over it.
+    fly(m, [0, 0, 1000], [0, 100, 0], [0, 0, 900], [0, 100, 10], 20.0, 0.5)
+    (p,) = m.summaries()
+    assert p.min_vertical_m == pytest.approx(0.0, abs=1e-9)
+    assert p.t_min_vertical_s == pytest.approx(10.0, abs=1e-9)
+    assert p.nmac and p.t_nmac_s is not None and 6.0 < p.t_nmac_s < 8.0
+
+
+def test_ownship_pairs_only_when_there_is_an_ownship() -> None:
+    assert len(SeparationMonitor(["a", "b", "c", "d"], "a").summaries()) == 3
+    assert len(SeparationMonitor(["a", "b", "c", "d"], None).summaries()) == 6
+
+
+def test_diverging_aircraft_closest_at_the_start() -> None:
+    m = SeparationMonitor(["a", "b"], "a")
+    fly(m, [0, 0, 1000], [0, -100, 0], [0, 5000, 1000], [0, 100, 0], 10.0, 0.5)
+    (p,) = m.summaries()
+    assert p.t_min_3d_s == 0.0 and p.min_3d_m == pytest.approx(5000.0)
+    assert math.isfinite(p.min_vertical_m)
