@@ -15,6 +15,12 @@ SLUG_TO_KG = 14.59390293720636  # [kg/slug]
 NMI_TO_M = 1852.0  # [m/nmi]
 DEG_TO_RAD = math.pi / 180.0
 RAD_TO_DEG = 180.0 / math.pi
+# MAVLink's integer wire units.
+DEGE7_PER_DEG = 1e7  # [degE7/deg]
+CDEG_PER_DEG = 100.0  # [cdeg/deg]
+MM_PER_M = 1000.0  # [mm/m]
+CM_PER_M = 100.0  # [cm/m]
+MS_PER_S = 1000.0  # [ms/s]
 
 
 def ft_to_m(x_ft: float) -> float:

@@ -40,13 +40,10 @@ import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.link.frames import GeodeticToEnu
+from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M
 from harness.world.state import AircraftState
 
 ICAO_MAX = 0xFFFFFF  # largest 24-bit ICAO address
-DEGE7_PER_DEG = 1e7  # [degE7/deg]
-MM_PER_M = 1000.0  # [mm/m]
-CM_PER_M = 100.0  # [cm/m]
-CDEG_PER_DEG = 100.0  # [cdeg/deg]
 CALLSIGN_MAX_CHARS = 8  # char[9] including the terminating NUL
 
 _UINT8_MAX = 255

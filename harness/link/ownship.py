@@ -22,11 +22,10 @@ import math
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.detect.conflicts import Conflict
-from harness.link.adsb import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, pack
-from harness.units import wrap_pi
+from harness.link.adsb import pack
+from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, MS_PER_S, wrap_pi
 from harness.world.state import AircraftState
 
-MS_PER_S = 1000.0  # [ms/s]
 _UINT32_MAX = 2**32 - 1
 
 
