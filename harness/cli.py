@@ -24,11 +24,18 @@ def _parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run a scenario headless and write its MCAP log")
     run.add_argument("scenario", type=Path)
-    run.add_argument("--out", type=Path, default=None,
-                     help="folder (or .mcap file name) for the log; default logs/")
+    run.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="folder (or .mcap file name) for the log; default logs/",
+    )
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
-    run.add_argument("--check", action="store_true",
-                     help="apply the scenario's expect: block; exit 1 when it fails")
+    run.add_argument(
+        "--check",
+        action="store_true",
+        help="apply the scenario's expect: block; exit 1 when it fails",
+    )
     run.add_argument("--no-log", action="store_true", help="write no log")
 
     val = sub.add_parser("validate", help="check scenario files; exit 2 on any error")
@@ -84,7 +91,6 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
     from harness.metrics.expect import check_expectations
     from harness.run.report import checks_table, print_summary
-    from harness.run.runner import run_scenario
     from harness.run.summary import StopReason
     from harness.scenario import load_scenario
 
@@ -105,12 +111,16 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     if result.summary.stop_reason == StopReason.INTERRUPTED:
         status = EXIT_INTERRUPTED
     elif result.summary.stop_reason == StopReason.ERROR:
-        print(f"harness: the run stopped on an internal error: {result.summary.stop_detail}",
-              file=sys.stderr)
+        print(
+            f"harness: the run stopped on an internal error: {result.summary.stop_detail}",
+            file=sys.stderr,
+        )
         status = EXIT_FAIL
     if args.check:
         if scenario.expect is None:
-            raise HarnessError(f"{args.scenario}: --check given but the scenario has no expect: block")
+            raise HarnessError(
+                f"{args.scenario}: --check given but the scenario has no expect: block"
+            )
         checks = check_expectations(result.summary, scenario.expect)
         console.print(checks_table(checks))
         if not all(c.passed for c in checks) and status == EXIT_OK:

@@ -97,7 +97,11 @@ class _PairTracker:
             sv, dv = (0.0, abs(z0)) if abs(z0) <= abs(z1) else (1.0, abs(z1))
         if dv < self.v[0]:
             self.v = (dv, prev.t + sv * dt)
-        if self.t_nmac is None and dh < NMAC_HORIZONTAL_M and min(abs(z0), abs(z1)) < NMAC_VERTICAL_M:
+        if (
+            self.t_nmac is None
+            and dh < NMAC_HORIZONTAL_M
+            and min(abs(z0), abs(z1)) < NMAC_VERTICAL_M
+        ):
             self.t_nmac = cur.t
 
     def summary(self) -> PairSummary:

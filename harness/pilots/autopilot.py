@@ -19,7 +19,7 @@ G_MPS2 = 9.80665  # [m/s²]
 
 @dataclass(frozen=True)
 class AutopilotGains:
-    """Autopilot gains and limits; defaults fly JSBSim's airliners, business jets and light aircraft.
+    """Autopilot gains and limits; the defaults fly airliners, business jets and light aircraft.
 
     Attributes
     ----------
@@ -128,7 +128,7 @@ class Autopilot:
 
     # -- targets ---------------------------------------------------------------------------
     def set_heading(self, heading_rad: float, rate_radps: float, direction: int = 0) -> None:
-        """Turn to a heading [rad] at a rate [rad/s]; ``direction`` +1 right, −1 left, 0 shortest."""
+        """Turn to a heading [rad] at a rate [rad/s]; direction +1 right, −1 left, 0 nearest."""
         self.heading.target = heading_rad % (2.0 * math.pi)
         self.heading.rate_max = rate_radps
         self.heading.direction = direction
@@ -189,9 +189,11 @@ class Autopilot:
         # JSBSim: positive elevator command is trailing edge down, i.e. nose down.
         # Body pitch rate of a level turn, q = ψ̇ sin φ cos θ, is not damped.
         q_turn = (G_MPS2 / v) * math.sin(s.roll_rad) * math.tan(s.roll_rad)
-        elevator = -qbar_scale * (
-            g.pitch_gain_per_rad * gamma_err - g.pitch_rate_gain_per_radps * (q - q_turn)
-        ) - i_pitch
+        elevator = (
+            -qbar_scale
+            * (g.pitch_gain_per_rad * gamma_err - g.pitch_rate_gain_per_radps * (q - q_turn))
+            - i_pitch
+        )
 
         # Speed: throttle PI around the trim setting, integrating only while unsaturated.
         speed_err = self.airspeed.value - s.airspeed_mps

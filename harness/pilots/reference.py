@@ -68,7 +68,9 @@ class RampedReference:
         max_dv = self.accel_max * dt_s
         self.rate += max(-max_dv, min(max_dv, dv))
         step = self.rate * dt_s
-        if abs(step) >= abs(rem) and (step == 0.0 or math.copysign(1.0, step) == math.copysign(1.0, rem)):
+        if abs(step) >= abs(rem) and (
+            step == 0.0 or math.copysign(1.0, step) == math.copysign(1.0, rem)
+        ):
             self.value, self.rate = self.target, 0.0
             self.direction = 0
         else:

@@ -17,8 +17,11 @@ from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
 
 _DIRECTION = {TurnDirection.SHORTEST: 0, TurnDirection.LEFT: -1, TurnDirection.RIGHT: 1}
-_DEGREE_GAINS = {"bank_max_deg": "bank_max_rad", "roll_rate_ref_dps": "roll_rate_ref_radps",
-                 "gamma_max_deg": "gamma_max_rad"}
+_DEGREE_GAINS = {
+    "bank_max_deg": "bank_max_rad",
+    "roll_rate_ref_dps": "roll_rate_ref_radps",
+    "gamma_max_deg": "gamma_max_rad",
+}
 
 
 @dataclass(frozen=True)
@@ -112,7 +115,9 @@ class ScriptedPilot:
         self.id = aircraft_id
         self.autopilot = Autopilot(trim, initial, autopilot_gains(spec.gains))
         self._pending = list(enumerate(spec.commands))
-        self._waypoints = [(i, self._waypoint_enu(w, frame), w) for i, w in enumerate(spec.waypoints)]
+        self._waypoints = [
+            (i, self._waypoint_enu(w, frame), w) for i, w in enumerate(spec.waypoints)
+        ]
         self._wp_radius_m = spec.waypoint_radius_m
         self._wp_index = 0
         self.events: list[PilotEvent] = []
@@ -129,8 +134,11 @@ class ScriptedPilot:
         ap = self.autopilot
         parts = []
         if c.heading_deg is not None:
-            ap.set_heading(math.radians(c.heading_deg), math.radians(c.turn_rate_dps),
-                           _DIRECTION[c.turn_direction])
+            ap.set_heading(
+                math.radians(c.heading_deg),
+                math.radians(c.turn_rate_dps),
+                _DIRECTION[c.turn_direction],
+            )
             parts.append(f"heading {c.heading_deg:g}° at {c.turn_rate_dps:g}°/s")
         if c.altitude_m is not None:
             ap.set_altitude(c.altitude_m, c.climb_rate_mps)
@@ -140,7 +148,9 @@ class ScriptedPilot:
             parts.append(f"airspeed {c.airspeed_mps:g} m/s at {c.accel_mps2:g} m/s²")
         self.events.append(PilotEvent(t_s, self.id, "command", index, ", ".join(parts)))
 
-    def _triggered(self, c: Command, own: AircraftState, traffic: Mapping[str, AircraftState]) -> bool:
+    def _triggered(
+        self, c: Command, own: AircraftState, traffic: Mapping[str, AircraftState]
+    ) -> bool:
         if c.at_s is not None:
             return own.t_s >= c.at_s - 1e-9
         assert c.when_range is not None
@@ -154,7 +164,9 @@ class ScriptedPilot:
             delta = enu - own.pos_enu_m[:2]
             if float(np.hypot(delta[0], delta[1])) > self._wp_radius_m:
                 break
-            self.events.append(PilotEvent(own.t_s, self.id, "waypoint", index, f"reached waypoint {index}"))
+            self.events.append(
+                PilotEvent(own.t_s, self.id, "waypoint", index, f"reached waypoint {index}")
+            )
             self._wp_index += 1
         if self._wp_index >= len(self._waypoints):
             return

@@ -24,8 +24,19 @@ STATE_SCHEMA: dict[str, Any] = {
         "beta_rad": _NUM,
     },
     "required": [
-        "t_s", "pos_enu_m", "vel_enu_mps", "lat_deg", "lon_deg", "alt_msl_m", "roll_rad",
-        "pitch_rad", "heading_rad", "rates_radps", "airspeed_mps", "alpha_rad", "beta_rad",
+        "t_s",
+        "pos_enu_m",
+        "vel_enu_mps",
+        "lat_deg",
+        "lon_deg",
+        "alt_msl_m",
+        "roll_rad",
+        "pitch_rad",
+        "heading_rad",
+        "rates_radps",
+        "airspeed_mps",
+        "alpha_rad",
+        "beta_rad",
     ],
 }
 

@@ -200,7 +200,10 @@ def _enu_flu_quaternion(heading_rad: float, pitch_rad: float, roll_rad: float) -
     Intrinsic z-y-x rotation by yaw = π/2 − ψ (counter-clockwise from east), −θ (about the
     left axis, nose up is negative) and φ (about the forward axis).
     """
-    cy, sy = math.cos(0.5 * (math.pi / 2.0 - heading_rad)), math.sin(0.5 * (math.pi / 2.0 - heading_rad))
+    cy, sy = (
+        math.cos(0.5 * (math.pi / 2.0 - heading_rad)),
+        math.sin(0.5 * (math.pi / 2.0 - heading_rad)),
+    )
     cp, sp = math.cos(-0.5 * pitch_rad), math.sin(-0.5 * pitch_rad)
     cr, sr = math.cos(0.5 * roll_rad), math.sin(0.5 * roll_rad)
     return (

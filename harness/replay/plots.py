@@ -5,11 +5,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from harness.metrics.separation import NMAC_HORIZONTAL_M  # noqa: E402
-from harness.replay.reader import RunLog  # noqa: E402
+from harness.metrics.separation import NMAC_HORIZONTAL_M
+from harness.replay.reader import RunLog
 
 
 def plot_run(log: RunLog, folder: Path, safety_m: float) -> list[Path]:
@@ -48,13 +48,19 @@ def _tracks(log: RunLog, path: Path, safety_m: float) -> Path:
             ax.plot(*b[:2], "kx")
             circle = plt.Circle((a[0], a[1]), safety_m / 1000, fill=False, ls="--", color="red")
             ax.add_patch(circle)
-            ax.annotate(f"CPA {p.a}–{p.b}: {p.min_3d_m:.0f} m at {p.t_min_3d_s:.1f} s",
-                        (b[0], b[1]), textcoords="offset points", xytext=(6, 6), fontsize=8)
+            ax.annotate(
+                f"CPA {p.a}–{p.b}: {p.min_3d_m:.0f} m at {p.t_min_3d_s:.1f} s",
+                (b[0], b[1]),
+                textcoords="offset points",
+                xytext=(6, 6),
+                fontsize=8,
+            )
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east [km]")
     ax.set_ylabel("north [km]")
-    ax.set_title(f"{log.scenario.get('name', '')}: tracks (x: closest approach, dashed: "
-                 f"{safety_m:.0f} m)")
+    ax.set_title(
+        f"{log.scenario.get('name', '')}: tracks (x: closest approach, dashed: {safety_m:.0f} m)"
+    )
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()

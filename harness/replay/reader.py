@@ -99,8 +99,10 @@ def read_log(path: Path) -> RunLog:
                 elif topic == ch.EVENTS_TOPIC:
                     events.append(json.loads(message.data))
     except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
-        raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc}); "
-                       "expected a log written by 'harness run'") from None
+        raise LogError(
+            f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc}); "
+            "expected a log written by 'harness run'"
+        ) from None
     if not scenario or not rows:
         raise LogError(f"{path}: not a harness log (no scenario metadata or no aircraft states)")
     tracks = {aid: _track(r) for aid, r in rows.items()}

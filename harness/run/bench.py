@@ -41,10 +41,16 @@ def bench(path: Path, console: Console) -> int:
 
     sim = scenario.duration_s
     n = len(fdms)
-    console.print(f"scenario {scenario.name}: {n} aircraft, {sim:g} s simulated at "
-                  f"{scenario.rates.fdm_hz:g} Hz ({n_steps} steps)")
-    console.print(f"bare JSBSim stepping : {bare_s:8.3f} s wall  ({sim / bare_s:7.1f}× real time, "
-                  f"{bare_s / (n_steps * n) * 1e6:.2f} µs per aircraft-step)")
-    console.print(f"full harness + log   : {harness_s:8.3f} s wall  ({sim / harness_s:7.1f}× real time)")
+    console.print(
+        f"scenario {scenario.name}: {n} aircraft, {sim:g} s simulated at "
+        f"{scenario.rates.fdm_hz:g} Hz ({n_steps} steps)"
+    )
+    console.print(
+        f"bare JSBSim stepping : {bare_s:8.3f} s wall  ({sim / bare_s:7.1f}× real time, "
+        f"{bare_s / (n_steps * n) * 1e6:.2f} µs per aircraft-step)"
+    )
+    console.print(
+        f"full harness + log   : {harness_s:8.3f} s wall  ({sim / harness_s:7.1f}× real time)"
+    )
     console.print(f"ratio harness / bare : {harness_s / bare_s:8.2f}  (aim: ≤ 1.4)")
     return 0

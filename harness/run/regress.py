@@ -104,8 +104,10 @@ def regress(
     out_dir = out if out is not None else Path(tempfile.mkdtemp(prefix="harness-regress-"))
     out_dir.mkdir(parents=True, exist_ok=True)
     workers = max(1, jobs or os.cpu_count() or 1)
-    console.print(f"regress: {len(selected)} scenarios with expect: blocks, {workers} at a time; "
-                  f"logs in {out_dir}")
+    console.print(
+        f"regress: {len(selected)} scenarios with expect: blocks, {workers} at a time; "
+        f"logs in {out_dir}"
+    )
     with ProcessPoolExecutor(max_workers=workers) as pool:
         outcomes = list(pool.map(_run_one, selected, [str(out_dir)] * len(selected)))
     outcomes = invalid + outcomes
@@ -125,10 +127,17 @@ def _table(outcomes: list[ScenarioOutcome]) -> Table:
         table.add_column(col)
     for o in outcomes:
         if o.error is not None:
-            table.add_row(escape(o.name), "runs", escape(o.error.splitlines()[0]), "", "[bold red]ERROR[/]")
+            table.add_row(
+                escape(o.name), "runs", escape(o.error.splitlines()[0]), "", "[bold red]ERROR[/]"
+            )
         for c in o.checks:
-            table.add_row(escape(o.name), escape(c.name), escape(c.measured), escape(c.bound),
-                          "PASS" if c.passed else "[bold red]FAIL[/]")
+            table.add_row(
+                escape(o.name),
+                escape(c.name),
+                escape(c.measured),
+                escape(c.bound),
+                "PASS" if c.passed else "[bold red]FAIL[/]",
+            )
     return table
 
 
@@ -136,21 +145,36 @@ def write_junit(outcomes: list[ScenarioOutcome], path: Path) -> None:
     """Write JUnit XML: one test suite, one test case per scenario."""
     failures = sum(1 for o in outcomes if o.error is None and not o.passed)
     errors = sum(1 for o in outcomes if o.error is not None)
-    suite = ET.Element("testsuite", name="harness.regress", tests=str(len(outcomes)),
-                       failures=str(failures), errors=str(errors),
-                       time=f"{sum(o.wall_s for o in outcomes):.3f}")
+    suite = ET.Element(
+        "testsuite",
+        name="harness.regress",
+        tests=str(len(outcomes)),
+        failures=str(failures),
+        errors=str(errors),
+        time=f"{sum(o.wall_s for o in outcomes):.3f}",
+    )
     for o in outcomes:
-        case = ET.SubElement(suite, "testcase", classname="scenarios", name=o.name,
-                             file=o.path, time=f"{o.wall_s:.3f}")
+        case = ET.SubElement(
+            suite,
+            "testcase",
+            classname="scenarios",
+            name=o.name,
+            file=o.path,
+            time=f"{o.wall_s:.3f}",
+        )
         if o.error is not None:
             ET.SubElement(case, "error", message=o.error.splitlines()[0]).text = o.error
         for c in o.checks:
             if not c.passed:
-                ET.SubElement(case, "failure", message=f"{c.name}: {c.measured}, expected {c.bound}")
-        out = "\n".join(f"{c.name}: {c.measured} ({c.bound}) {'PASS' if c.passed else 'FAIL'}"
-                        for c in o.checks)
+                ET.SubElement(
+                    case, "failure", message=f"{c.name}: {c.measured}, expected {c.bound}"
+                )
+        out = "\n".join(
+            f"{c.name}: {c.measured} ({c.bound}) {'PASS' if c.passed else 'FAIL'}" for c in o.checks
+        )
         ET.SubElement(case, "system-out").text = out
-    tree = ET.ElementTree(ET.Element("testsuites"))
-    tree.getroot().append(suite)
+    root = ET.Element("testsuites")
+    root.append(suite)
+    tree = ET.ElementTree(root)
     path.parent.mkdir(parents=True, exist_ok=True)
     tree.write(path, encoding="utf-8", xml_declaration=True)

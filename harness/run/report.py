@@ -17,15 +17,26 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         f"{summary.stop_detail}; simulated {summary.t_end_s:.1f} of {summary.duration_s:g} s"
     )
     sep = Table(title=escape(title), title_justify="left")
-    for col in ("pair", "min horiz [m]", "at [s]", "min vert [m]", "at [s]", "min 3-D [m]",
-                "CPA at [s]", "NMAC"):
+    for col in (
+        "pair",
+        "min horiz [m]",
+        "at [s]",
+        "min vert [m]",
+        "at [s]",
+        "min 3-D [m]",
+        "CPA at [s]",
+        "NMAC",
+    ):
         sep.add_column(col, justify="right" if "[" in col else "left")
     for p in summary.pairs:
         sep.add_row(
             escape(f"{p.a} – {p.b}"),
-            f"{p.min_horizontal_m:.1f}", f"{p.t_min_horizontal_s:.1f}",
-            f"{p.min_vertical_m:.1f}", f"{p.t_min_vertical_s:.1f}",
-            f"{p.min_3d_m:.1f}", f"{p.t_min_3d_s:.1f}",
+            f"{p.min_horizontal_m:.1f}",
+            f"{p.t_min_horizontal_s:.1f}",
+            f"{p.min_vertical_m:.1f}",
+            f"{p.t_min_vertical_s:.1f}",
+            f"{p.min_3d_m:.1f}",
+            f"{p.t_min_3d_s:.1f}",
             f"yes at {p.t_nmac_s:.1f} s" if p.nmac and p.t_nmac_s is not None else "no",
         )
     trk = Table(title="pilot hold errors (while a target is steady)", title_justify="left")
@@ -47,7 +58,12 @@ def checks_table(checks: list[Check], title: str = "expect") -> Table:
     for col in ("check", "measured", "bound", "result"):
         table.add_column(col)
     for c in checks:
-        table.add_row(escape(c.name), escape(c.measured), escape(c.bound), "PASS" if c.passed else "[bold red]FAIL[/]")
+        table.add_row(
+            escape(c.name),
+            escape(c.measured),
+            escape(c.bound),
+            "PASS" if c.passed else "[bold red]FAIL[/]",
+        )
     return table
 
 

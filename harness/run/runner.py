@@ -82,7 +82,9 @@ def run_scenario(
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     start = world.states()
     pilots = {
-        spec.id: ScriptedPilot(spec.id, spec.pilot, world.aircraft[spec.id].trim, start[spec.id], world.frame)
+        spec.id: ScriptedPilot(
+            spec.id, spec.pilot, world.aircraft[spec.id].trim, start[spec.id], world.frame
+        )
         for spec in scenario.aircraft
     }
     separation = SeparationMonitor(ids, ownship)
@@ -109,7 +111,8 @@ def run_scenario(
     pilot_every = clock.every(scenario.rates.pilot_hz)
     log_every = clock.every(scenario.rates.log_hz)
     progress_every = max(1, round(clock.fdm_hz))
-    reason, detail, error = StopReason.COMPLETED, "reached the scenario duration", None
+    reason, detail = StopReason.COMPLETED, "reached the scenario duration"
+    error: BaseException | None = None
     commands: dict[str, ControlCommand] = {}
     states: dict[str, AircraftState] = start
     n_events = 0
@@ -165,8 +168,17 @@ def run_scenario(
     path = None
     if log is not None:
         _log_events(log, pilots, n_events)
-        log.json(ch.EVENTS_TOPIC, t_end, {"t_s": t_end, "aircraft": "", "kind": "stop",
-                                          "index": 0, "detail": f"{reason}: {detail}"})
+        log.json(
+            ch.EVENTS_TOPIC,
+            t_end,
+            {
+                "t_s": t_end,
+                "aircraft": "",
+                "kind": "stop",
+                "index": 0,
+                "detail": f"{reason}: {detail}",
+            },
+        )
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
     return RunResult(summary, path, error)
@@ -189,10 +201,21 @@ def _targets(pilot: ScriptedPilot) -> dict[str, float | bool]:
 
 def _log_events(log: LogWriter, pilots: dict[str, ScriptedPilot], already: int) -> int:
     """Log pilot events not yet logged; returns the new count."""
-    events = sorted((e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft))
+    events = sorted(
+        (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
+    )
     for e in events[already:]:
-        log.json(ch.EVENTS_TOPIC, e.t_s, {"t_s": round(e.t_s, 9), "aircraft": e.aircraft,
-                                         "kind": e.kind, "index": e.index, "detail": e.detail})
+        log.json(
+            ch.EVENTS_TOPIC,
+            e.t_s,
+            {
+                "t_s": round(e.t_s, 9),
+                "aircraft": e.aircraft,
+                "kind": e.kind,
+                "index": e.index,
+                "detail": e.detail,
+            },
+        )
     return len(events)
 
 

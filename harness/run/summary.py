@@ -60,12 +60,23 @@ class RunSummary:
     def from_json(cls, d: dict[str, Any]) -> "RunSummary":
         """Rebuild from :meth:`to_json` output."""
         pairs = [
-            PairSummary(**{**p, "cpa_a_enu_m": tuple(p["cpa_a_enu_m"]),
-                           "cpa_b_enu_m": tuple(p["cpa_b_enu_m"])})
+            PairSummary(
+                **{
+                    **p,
+                    "cpa_a_enu_m": tuple(p["cpa_a_enu_m"]),
+                    "cpa_b_enu_m": tuple(p["cpa_b_enu_m"]),
+                }
+            )
             for p in d["pairs"]
         ]
         tracking = [
-            TrackingSummary(**{k: (math.nan if v is None else v) for k, v in t.items()})
+            TrackingSummary(
+                aircraft=t["aircraft"],
+                max_heading_error_rad=_nan(t["max_heading_error_rad"]),
+                max_altitude_error_m=_nan(t["max_altitude_error_m"]),
+                max_airspeed_error_mps=_nan(t["max_airspeed_error_mps"]),
+                settle_s=float(t["settle_s"]),
+            )
             for t in d["tracking"]
         ]
         return cls(
@@ -78,6 +89,10 @@ class RunSummary:
             pairs=pairs,
             tracking=tracking,
         )
+
+
+def _nan(x: float | None) -> float:
+    return math.nan if x is None else float(x)
 
 
 def _nan_to_none(x: Any) -> Any:

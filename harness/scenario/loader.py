@@ -2,7 +2,7 @@
 
 import io
 from pathlib import Path
-from typing import Any, get_args, get_origin
+from typing import Any, get_args
 
 from pydantic import BaseModel, ValidationError
 from ruamel.yaml import YAML
@@ -72,8 +72,13 @@ def _plain(node: Any) -> Any:
         return bool(node)
     if type(node).__name__ in ("ScalarInt", "HexInt", "OctalInt", "BinaryInt"):
         return int(node)
-    if type(node).__name__ in ("DoubleQuotedScalarString", "SingleQuotedScalarString",
-                               "LiteralScalarString", "FoldedScalarString", "PlainScalarString"):
+    if type(node).__name__ in (
+        "DoubleQuotedScalarString",
+        "SingleQuotedScalarString",
+        "LiteralScalarString",
+        "FoldedScalarString",
+        "PlainScalarString",
+    ):
         return str(node)
     return node
 
@@ -132,7 +137,7 @@ def _first_model(annotation: Any) -> Any:
         found = _first_model(arg)
         if found is not None:
             return found
-    return None if get_origin(annotation) is None else None
+    return None
 
 
 def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> list[str]:

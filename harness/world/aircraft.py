@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import jsbsim
 import numpy as np
 
-from harness.errors import TrimError
+from harness.errors import ModelError, TrimError
 from harness.units import DEG_TO_RAD, FT_TO_M, M_TO_FT, MPS_TO_KT
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
@@ -145,12 +145,12 @@ class Aircraft:
         self.n_engines = max(1, int(self.fdm.get_propulsion().get_num_engines()))
         self.trim = self._trim(initial)
         manager = self.fdm.get_property_manager()
-        self._nodes = [manager.get_node(p, False) for p in _STATE_PROPS]
+        self._nodes = [_node(manager, p) for p in _STATE_PROPS]
         self._throttle_nodes = [
-            manager.get_node(f"fcs/throttle-pos-norm[{i}]", False) for i in range(self.n_engines)
+            _node(manager, f"fcs/throttle-pos-norm[{i}]") for i in range(self.n_engines)
         ]
         self._cmd_nodes = [
-            manager.get_node(p, False)
+            _node(manager, p)
             for p in (
                 "fcs/aileron-cmd-norm",
                 "fcs/elevator-cmd-norm",
@@ -158,9 +158,9 @@ class Aircraft:
             )
         ]
         self._throttle_cmd_nodes = [
-            manager.get_node(f"fcs/throttle-cmd-norm[{i}]", False) for i in range(self.n_engines)
+            _node(manager, f"fcs/throttle-cmd-norm[{i}]") for i in range(self.n_engines)
         ]
-        self._wow = manager.get_node("gear/wow", False) if manager.hasNode("gear/wow") else None
+        self._wow = _node(manager, "gear/wow") if manager.hasNode("gear/wow") else None
         lat0, lon0 = frame.lat0_deg, frame.lon0_deg
         self._r_ecef_to_enu0 = _ecef_to_enu_matrix(lat0, lon0)
 
@@ -273,6 +273,14 @@ class Aircraft:
         return float(self._nodes[0].get_double_value())
 
 
+def _node(manager: "jsbsim.FGPropertyManager", path: str) -> "jsbsim.FGPropertyNode":
+    """A property node the harness needs; a model without it is an error naming it."""
+    node = manager.get_node(path, False)
+    if node is None:
+        raise ModelError(f"the aircraft model has no property {path!r}, which the harness reads")
+    return node
+
+
 def _ecef_to_enu_matrix(lat_deg: float, lon_deg: float) -> np.ndarray:
     """Rotation from ECEF to the ENU frame at (lat, lon), shape (3, 3)."""
     lat = lat_deg * DEG_TO_RAD
@@ -286,6 +294,3 @@ def _ecef_to_enu_matrix(lat_deg: float, lon_deg: float) -> np.ndarray:
             [cl * co, cl * so, sl],
         ]
     )
-
-
-

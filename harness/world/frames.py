@@ -1,5 +1,6 @@
 """The scenario's local East-North-Up frame and its link to WGS-84 geodetic coordinates."""
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,14 +30,16 @@ class EnuFrame:
         )
         return np.array([e, n, u], dtype=float)
 
-    def to_enu_many(self, lat_deg: np.ndarray, lon_deg: np.ndarray, alt_m: np.ndarray) -> np.ndarray:
+    def to_enu_many(
+        self, lat_deg: np.ndarray, lon_deg: np.ndarray, alt_m: np.ndarray
+    ) -> np.ndarray:
         """Geodetic positions to ENU [m], vectorised: inputs shape (N,), output (N, 3)."""
         e, n, u = pymap3d.geodetic2enu(
             lat_deg, lon_deg, alt_m, self.lat0_deg, self.lon0_deg, self.alt0_m
         )
         return np.stack([np.asarray(e), np.asarray(n), np.asarray(u)], axis=-1)
 
-    def to_geodetic(self, enu_m: np.ndarray | list[float]) -> tuple[float, float, float]:
+    def to_geodetic(self, enu_m: "np.ndarray | Sequence[float]") -> tuple[float, float, float]:
         """ENU position [m] to (lat [deg], lon [deg], altitude [m])."""
         e, n, u = (float(x) for x in enu_m)
         lat, lon, alt = pymap3d.enu2geodetic(e, n, u, self.lat0_deg, self.lon0_deg, self.alt0_m)

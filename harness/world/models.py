@@ -37,7 +37,7 @@ class ModelLocation:
 
 
 def project_aircraft_dir() -> Path | None:
-    """The project's aircraft folder: ``$HARNESS_AIRCRAFT_DIR``, the checkout's, or the installed one."""
+    """The project's aircraft folder: $HARNESS_AIRCRAFT_DIR, the checkout's, or the installed."""
     env = os.environ.get(_ENV_VAR)
     if env:
         return Path(env)
@@ -103,7 +103,9 @@ def new_fdm(location: ModelLocation, dt_s: float) -> "jsbsim.FGFDMExec":
     with quiet_native_output():
         loaded = fdm.load_model(location.name)
     if not loaded:
-        raise ModelError(f"aircraft model {location.name!r} in {location.aircraft_dir} failed to load")
+        raise ModelError(
+            f"aircraft model {location.name!r} in {location.aircraft_dir} failed to load"
+        )
     fdm.set_dt(dt_s)
     return fdm
 

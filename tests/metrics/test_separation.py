@@ -12,16 +12,26 @@ from harness.world.state import AircraftState, Controls
 def state(t: float, pos, vel, alt: float | None = None) -> AircraftState:
     pos = np.asarray(pos, dtype=float)
     return AircraftState(
-        t_s=t, pos_enu_m=pos, vel_enu_mps=np.asarray(vel, dtype=float), lat_deg=0.0, lon_deg=0.0,
-        alt_msl_m=float(pos[2]) if alt is None else alt, roll_rad=0.0, pitch_rad=0.0,
-        heading_rad=0.0, rates_radps=np.zeros(3), airspeed_mps=100.0, alpha_rad=0.0,
-        beta_rad=0.0, controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+        t_s=t,
+        pos_enu_m=pos,
+        vel_enu_mps=np.asarray(vel, dtype=float),
+        lat_deg=0.0,
+        lon_deg=0.0,
+        alt_msl_m=float(pos[2]) if alt is None else alt,
+        roll_rad=0.0,
+        pitch_rad=0.0,
+        heading_rad=0.0,
+        rates_radps=np.zeros(3),
+        airspeed_mps=100.0,
+        alpha_rad=0.0,
+        beta_rad=0.0,
+        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
     )
 
 
 def fly(monitor: SeparationMonitor, p_a, v_a, p_b, v_b, t_end: float, dt: float) -> None:
     p_a, v_a, p_b, v_b = (np.asarray(x, dtype=float) for x in (p_a, v_a, p_b, v_b))
-    for k in range(int(round(t_end / dt)) + 1):
+    for k in range(round(t_end / dt) + 1):
         t = k * dt
         monitor.update({"a": state(t, p_a + v_a * t, v_a), "b": state(t, p_b + v_b * t, v_b)})
 

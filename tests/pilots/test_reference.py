@@ -33,11 +33,15 @@ def test_linear_reference_respects_bounds_and_never_overshoots(start, target, ra
 
 
 @settings(max_examples=100, deadline=None)
-@given(start=st.floats(0, 2 * math.pi - 1e-6), target=st.floats(0, 2 * math.pi - 1e-6),
-       direction=st.sampled_from([-1, 0, 1]))
+@given(
+    start=st.floats(0, 2 * math.pi - 1e-6),
+    target=st.floats(0, 2 * math.pi - 1e-6),
+    direction=st.sampled_from([-1, 0, 1]),
+)
 def test_angular_reference_turns_the_commanded_way(start, target, direction) -> None:
-    ref = RampedReference(start, target, math.radians(3), math.radians(1), angular=True,
-                          direction=direction)
+    ref = RampedReference(
+        start, target, math.radians(3), math.radians(1), angular=True, direction=direction
+    )
     first = ref.remaining()
     if direction and abs(first) > 1e-6:
         assert math.copysign(1.0, first) == direction

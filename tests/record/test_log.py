@@ -51,8 +51,21 @@ def test_log_has_the_documented_channels_and_metadata(short_head_on, tmp_path: P
     states = [m for m in messages(result.log_path, "/aircraft/own/state")]
     assert len(states) == 201
     first = json.loads(states[0][2])
-    for field in ("t_s", "pos_enu_m", "vel_enu_mps", "lat_deg", "lon_deg", "alt_msl_m", "roll_rad",
-                  "pitch_rad", "heading_rad", "rates_radps", "airspeed_mps", "alpha_rad", "beta_rad"):
+    for field in (
+        "t_s",
+        "pos_enu_m",
+        "vel_enu_mps",
+        "lat_deg",
+        "lon_deg",
+        "alt_msl_m",
+        "roll_rad",
+        "pitch_rad",
+        "heading_rad",
+        "rates_radps",
+        "airspeed_mps",
+        "alpha_rad",
+        "beta_rad",
+    ):
         assert field in first
     assert first["pos_enu_m"] == pytest.approx([0.0, -3000.0, 3000.0], abs=1.0)
     controls = json.loads(messages(result.log_path, "/aircraft/own/controls")[5][2])
@@ -60,11 +73,15 @@ def test_log_has_the_documented_channels_and_metadata(short_head_on, tmp_path: P
     assert len(controls["throttle_norm"]) == 2
 
 
-def test_foxglove_messages_decode_with_a_stock_protobuf_decoder(short_head_on, tmp_path: Path) -> None:
+def test_foxglove_messages_decode_with_a_stock_protobuf_decoder(
+    short_head_on, tmp_path: Path
+) -> None:
     result = run(short_head_on(duration=3), tmp_path / "run.mcap")
     with open(result.log_path, "rb") as f:
         reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
-        fixes = [m for _s, c, _m, m in reader.iter_decoded_messages(topics=["/aircraft/own/location"])]
+        fixes = [
+            m for _s, c, _m, m in reader.iter_decoded_messages(topics=["/aircraft/own/location"])
+        ]
     with open(result.log_path, "rb") as f:
         reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
         tfs = [m for _s, c, _m, m in reader.iter_decoded_messages(topics=["/tf"])]

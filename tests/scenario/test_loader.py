@@ -63,7 +63,9 @@ def _error(write_scenario, text: str) -> str:
 
 
 def test_unknown_key_names_file_line_column_and_valid_keys(write_scenario) -> None:
-    msg = _error(write_scenario, MINIMAL.replace("    model: c172p\n", "    model: c172p\n    colour: red\n"))
+    msg = _error(
+        write_scenario, MINIMAL.replace("    model: c172p\n", "    model: c172p\n    colour: red\n")
+    )
     assert msg.startswith("FILE:9:5: aircraft[0].colour: unknown key 'colour'")
     assert "expected one of: id, role, model" in msg
 
@@ -76,7 +78,9 @@ def test_wrong_type_shows_what_was_received(write_scenario) -> None:
 
 def test_out_of_range_value_is_reported(write_scenario) -> None:
     msg = _error(write_scenario, MINIMAL.replace("heading_deg: 0", "heading_deg: 400"))
-    assert "FILE:11:7: aircraft[0].initial.heading_deg: Input should be less than 360 (got 400)" in msg
+    assert (
+        "FILE:11:7: aircraft[0].initial.heading_deg: Input should be less than 360 (got 400)" in msg
+    )
 
 
 def test_missing_field_is_reported_at_its_parent(write_scenario) -> None:
@@ -85,7 +89,9 @@ def test_missing_field_is_reported_at_its_parent(write_scenario) -> None:
 
 
 def test_every_error_is_listed(write_scenario) -> None:
-    text = MINIMAL.replace("duration_s: 10", "duration_s: -1").replace("heading_deg: 0", "heading_deg: -5")
+    text = MINIMAL.replace("duration_s: 10", "duration_s: -1").replace(
+        "heading_deg: 0", "heading_deg: -5"
+    )
     lines = _error(write_scenario, text).splitlines()
     assert len(lines) == 2
     assert all(line.startswith("FILE:") for line in lines)

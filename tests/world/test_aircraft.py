@@ -14,7 +14,9 @@ from harness.world.models import available_models, resolve_model
 FRAME = EnuFrame(45.5, -73.6, 0.0)
 
 
-def make(model: str = "737", alt: float = 3000.0, v: float = 150.0, hdg_deg: float = 90.0) -> Aircraft:
+def make(
+    model: str = "737", alt: float = 3000.0, v: float = 150.0, hdg_deg: float = 90.0
+) -> Aircraft:
     # The ENU point's altitude differs from its "up" by the curvature of the Earth.
     lat, lon, alt_msl = FRAME.to_geodetic([1000.0, 2000.0, alt])
     ic = InitialCondition(lat, lon, alt_msl, math.radians(hdg_deg), v)
@@ -47,8 +49,11 @@ def test_trimmed_aircraft_stays_level_for_ten_seconds_open_loop() -> None:
 def test_controls_move_the_surfaces() -> None:
     a = make()
     trim = a.trim
-    a.command(ControlCommand(aileron_norm=1.0, elevator_norm=0.0, rudder_norm=0.0,
-                             throttle_norm=trim.throttle_norm))
+    a.command(
+        ControlCommand(
+            aileron_norm=1.0, elevator_norm=0.0, rudder_norm=0.0, throttle_norm=trim.throttle_norm
+        )
+    )
     for _ in range(240):
         a.step()
     s = a.state()

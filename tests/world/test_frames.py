@@ -6,7 +6,9 @@ import pytest
 from harness.world.frames import EnuFrame
 
 
-@pytest.mark.parametrize("enu", [(0.0, 0.0, 0.0), (15000.0, -20000.0, 3000.0), (-500.0, 40.0, 12.0)])
+@pytest.mark.parametrize(
+    "enu", [(0.0, 0.0, 0.0), (15000.0, -20000.0, 3000.0), (-500.0, 40.0, 12.0)]
+)
 def test_enu_geodetic_round_trip_is_millimetric(enu: tuple[float, float, float]) -> None:
     frame = EnuFrame(45.5, -73.6, 0.0)
     lat, lon, alt = frame.to_geodetic(np.array(enu))
