@@ -59,8 +59,8 @@ class AutopilotGains:
     heading_rate_gain_ps: float = 0.35
     heading_integral_ps2: float = 0.03
     bank_max_rad: float = math.radians(30.0)
-    roll_rate_ref_radps: float = math.radians(2.0)
-    bank_gain_per_rad: float = 2.0
+    roll_rate_ref_radps: float = math.radians(1.5)
+    bank_gain_per_rad: float = 3.0
     roll_rate_gain_per_radps: float = 1.0
     bank_integral_per_rad_s: float = 0.5
     sideslip_gain_per_rad: float = 2.0

@@ -21,7 +21,8 @@ import jsbsim
 import harness
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.tracking import TrackingMonitor
-from harness.pilots.scripted import ScriptedPilot
+from harness.pilots.base import Pilot
+from harness.pilots.registry import build_pilot
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
 from harness.run.summary import RunSummary, StopReason
@@ -82,9 +83,7 @@ def run_scenario(
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     start = world.states()
     pilots = {
-        spec.id: ScriptedPilot(
-            spec.id, spec.pilot, world.aircraft[spec.id].trim, start[spec.id], world.frame
-        )
+        spec.id: build_pilot(spec, world.aircraft[spec.id], start[spec.id], world.frame)
         for spec in scenario.aircraft
     }
     separation = SeparationMonitor(ids, ownship)
@@ -184,7 +183,7 @@ def run_scenario(
     return RunResult(summary, path, error)
 
 
-def _targets(pilot: ScriptedPilot) -> dict[str, float | bool]:
+def _targets(pilot: Pilot) -> dict[str, float | bool]:
     t = pilot.targets()
     return {
         "heading_target_rad": t.heading_target_rad,
@@ -199,7 +198,7 @@ def _targets(pilot: ScriptedPilot) -> dict[str, float | bool]:
     }
 
 
-def _log_events(log: LogWriter, pilots: dict[str, ScriptedPilot], already: int) -> int:
+def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
     """Log pilot events not yet logged; returns the new count."""
     events = sorted(
         (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
