@@ -30,3 +30,8 @@ class Pilot(Protocol):
     def targets(self) -> PilotTargets:
         """Current targets and references (logged with the controls)."""
         ...
+
+    def reference(self) -> dict[str, float] | None:
+        """A flight controller's full reference now (SI; e.g. ``pitch_rad``, ``altitude_m``),
+        logged on ``/aircraft/<id>/reference``; None for pilots without one."""
+        ...

@@ -12,7 +12,7 @@ import numpy as np
 
 from harness.pilots.autopilot import Autopilot, AutopilotGains
 from harness.pilots.events import PilotEvent, PilotTargets
-from harness.scenario.model import Command, Gains, Pilot, TurnDirection, Waypoint
+from harness.scenario.model import AutopilotSpec, Command, Gains, TurnDirection, Waypoint
 from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
@@ -56,7 +56,7 @@ class ScriptedPilot:
     def __init__(
         self,
         aircraft_id: str,
-        spec: Pilot,
+        spec: AutopilotSpec,
         trim: TrimResult,
         initial: AircraftState,
         frame: EnuFrame,
@@ -141,6 +141,10 @@ class ScriptedPilot:
         if self._waypoints:
             self._fly_waypoints(own)
         return self.autopilot.update(own)
+
+    def reference(self) -> dict[str, float] | None:
+        """The scripted pilot's references are in :meth:`targets`; no separate reference."""
+        return None
 
     def targets(self) -> PilotTargets:
         """The current targets and references."""

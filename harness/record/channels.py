@@ -88,6 +88,13 @@ EVENT_SCHEMA: dict[str, Any] = {
     },
 }
 
+REFERENCE_SCHEMA: dict[str, Any] = {
+    "title": "harness.Reference",
+    "type": "object",
+    "properties": {"t_s": _NUM},
+    "additionalProperties": _NUM,
+}
+
 SUMMARY_SCHEMA: dict[str, Any] = {
     "title": "harness.RunSummary",
     "type": "object",
@@ -112,6 +119,11 @@ def state_topic(aircraft_id: str) -> str:
 def controls_topic(aircraft_id: str) -> str:
     """Topic of an aircraft's control positions and commands."""
     return f"/aircraft/{aircraft_id}/controls"
+
+
+def reference_topic(aircraft_id: str) -> str:
+    """Topic of a flight controller's reference (only for pilots that have one)."""
+    return f"/aircraft/{aircraft_id}/reference"
 
 
 def location_topic(aircraft_id: str) -> str:

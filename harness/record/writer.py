@@ -80,6 +80,7 @@ class LogWriter:
         json_schemas = {
             "state": self._schema("harness.AircraftState", ch.STATE_SCHEMA),
             "controls": self._schema("harness.Controls", ch.CONTROLS_SCHEMA),
+            "reference": self._schema("harness.Reference", ch.REFERENCE_SCHEMA),
         }
         loc = fm.LocationFix.get_schema()
         loc_id = self._w.register_schema(loc.name, loc.encoding, loc.data)
@@ -88,6 +89,7 @@ class LogWriter:
         for a in aircraft_ids:
             self._channel(ch.state_topic(a), json_schemas["state"])
             self._channel(ch.controls_topic(a), json_schemas["controls"])
+            self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
         self._channel(ch.EVENTS_TOPIC, self._schema("harness.Event", ch.EVENT_SCHEMA))

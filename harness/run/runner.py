@@ -25,6 +25,7 @@ from harness.pilots.base import Pilot
 from harness.pilots.registry import build_pilot
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
+from harness.run.randomness import RandomStreams
 from harness.run.summary import RunSummary, StopReason
 from harness.scenario.model import Role, Scenario
 from harness.world.aircraft import ControlCommand
@@ -82,8 +83,11 @@ def run_scenario(
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     start = world.states()
+    streams = RandomStreams(scenario.seed)
     pilots = {
-        spec.id: build_pilot(spec, world.aircraft[spec.id], start[spec.id], world.frame)
+        spec.id: build_pilot(
+            spec, world.aircraft[spec.id], start[spec.id], world.frame, streams.pilot(spec.id)
+        )
         for spec in scenario.aircraft
     }
     separation = SeparationMonitor(ids, ownship)
@@ -138,6 +142,9 @@ def run_scenario(
                 t = states[ids[0]].t_s
                 for aid in ids:
                     log.aircraft(aid, states[aid], commands.get(aid), _targets(pilots[aid]))
+                    reference = pilots[aid].reference()
+                    if reference is not None:
+                        log.json(ch.reference_topic(aid), t, {"t_s": t, **reference})
                 log.transforms(t, states)
                 n_events = _log_events(log, pilots, n_events)
             if last:

@@ -174,14 +174,18 @@ class Gains(_Strict):
     speed_accel_mps2: float | None = None
 
 
-class Pilot(_Strict):
-    """How the aircraft is flown: hold the initial state, then commands, then waypoints."""
+class AutopilotSpec(_Strict):
+    """The scripted pilot: hold the initial state, then commands, then waypoints."""
 
     type: Literal["autopilot"] = "autopilot"
     commands: list[Command] = []
     waypoints: list[Waypoint] = []
     waypoint_radius_m: Annotated[float, Field(gt=0.0)] = 500.0
     gains: Gains = Gains()
+
+
+PilotSpec = AutopilotSpec
+"""Every pilot type's section; ``type`` picks one (see ``harness/pilots/registry.py``)."""
 
 
 class AircraftSpec(_Strict):
@@ -191,7 +195,7 @@ class AircraftSpec(_Strict):
     role: Role
     model: Annotated[str, Field(min_length=1)]
     initial: InitialState
-    pilot: Pilot = Pilot()
+    pilot: PilotSpec = AutopilotSpec()
     icao: Annotated[int, Field(ge=0, le=0xFFFFFF)] | None = None
 
     @field_validator("model", mode="before")
