@@ -121,7 +121,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
             raise HarnessError(
                 f"{args.scenario}: --check given but the scenario has no expect: block"
             )
-        checks = check_expectations(result.summary, scenario.expect)
+        checks = check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
         console.print(checks_table(checks))
         if not all(c.passed for c in checks) and status == EXIT_OK:
             status = EXIT_FAIL

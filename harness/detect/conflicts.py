@@ -20,6 +20,8 @@ with ``own`` the ownship's own navigation state and ``tracks`` the perceived int
 (e.g. ``Tracker.tracks_at(own.t_s)``). Never pass intruder truth here.
 """
 
+from __future__ import annotations
+
 import enum
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -199,10 +201,67 @@ class Detector:
         ConflictSet
             Conflicts with 0 < τ ≤ lookahead and P > P_NA, soonest first.
         """
-        t = float(own.t_s)
-        if not tracks:
-            return ConflictSet(t_s=t, conflicts=())
+        return self.conflict_set(self.assess(own, tracks, own_cov), tracks)
+
+    def conflict_set(self, a: Assessment, tracks: Sequence[Track]) -> ConflictSet:
+        """The conflicts of an :meth:`assess` result (``tracks`` in the same order)."""
         c = self.config
+        conflicts = []
+        for i in (int(k) for k in np.flatnonzero(a.in_conflict)):
+            tau = float(a.tau_s[i])
+            level = ThreatLevel.HIGH if tau <= c.high_threat_tau_s else ThreatLevel.LOW
+            conflicts.append(
+                Conflict(
+                    icao=tracks[i].icao,
+                    callsign=tracks[i].callsign,
+                    t_s=a.t_s,
+                    tau_s=tau,
+                    t_cpa_s=a.t_s + tau,
+                    own_cpa_enu_m=frozen_array(a.own_cpa_enu_m[i]),
+                    intruder_cpa_enu_m=frozen_array(a.intruder_cpa_enu_m[i]),
+                    miss_vector_m=frozen_array(a.miss_vector_m[i]),
+                    miss_distance_m=float(a.miss_distance_m[i]),
+                    horizontal_miss_m=float(a.horizontal_miss_m[i]),
+                    vertical_miss_m=float(a.vertical_miss_m[i]),
+                    sigma_m=float(a.sigma_m[i]),
+                    probability=float(a.probability[i]),
+                    threat_level=level,
+                )
+            )
+        conflicts.sort(key=lambda cf: (cf.tau_s, cf.icao))
+        return ConflictSet(t_s=a.t_s, conflicts=tuple(conflicts))
+
+    def assess(
+        self,
+        own: AircraftState,
+        tracks: Sequence[Track],
+        own_cov: np.ndarray | None = None,
+    ) -> Assessment:
+        """Closest approach and probability of conflict for every track (vectorised).
+
+        Same parameters as :meth:`detect`; returns the per-track arrays behind the decision.
+        """
+        t = float(own.t_s)
+        c = self.config
+        n = len(tracks)
+        if n == 0:
+            empty = np.zeros(0)
+            e3 = np.zeros((0, 3))
+            return Assessment(
+                t,
+                (),
+                empty,
+                e3,
+                empty,
+                empty,
+                empty,
+                empty,
+                empty,
+                empty,
+                np.zeros(0, dtype=bool),
+                e3,
+                e3,
+            )
         dt = np.array([t - tr.t_s for tr in tracks])
         pos = np.stack([tr.pos_enu_m for tr in tracks]) + dt[:, None] * np.stack(
             [tr.vel_enu_mps for tr in tracks]
@@ -216,33 +275,60 @@ class Detector:
         sigma = miss_sigma_m(cov, cpa.tau_s, cpa.miss_vector_m, cpa.rel_vel_mps)
         prob = conflict_probability(cpa.miss_distance_m, sigma, c.d_safe_m)  # eq. (17)
         hit = (cpa.tau_s > 0.0) & (cpa.tau_s <= c.lookahead_s) & (prob > c.p_na)
-
         own_pos = np.asarray(own.pos_enu_m, dtype=np.float64)
         own_vel = np.asarray(own.vel_enu_mps, dtype=np.float64)
-        conflicts = []
-        for i in (int(k) for k in np.flatnonzero(hit)):
-            tau = float(cpa.tau_s[i])
-            level = ThreatLevel.HIGH if tau <= c.high_threat_tau_s else ThreatLevel.LOW
-            conflicts.append(
-                Conflict(
-                    icao=tracks[i].icao,
-                    callsign=tracks[i].callsign,
-                    t_s=t,
-                    tau_s=tau,
-                    t_cpa_s=t + tau,
-                    own_cpa_enu_m=frozen_array(own_pos + own_vel * tau),
-                    intruder_cpa_enu_m=frozen_array(pos[i] + vel[i] * tau),
-                    miss_vector_m=frozen_array(cpa.miss_vector_m[i]),
-                    miss_distance_m=float(cpa.miss_distance_m[i]),
-                    horizontal_miss_m=float(cpa.horizontal_miss_m[i]),
-                    vertical_miss_m=float(cpa.vertical_miss_m[i]),
-                    sigma_m=float(sigma[i]),
-                    probability=float(prob[i]),
-                    threat_level=level,
-                )
-            )
-        conflicts.sort(key=lambda cf: (cf.tau_s, cf.icao))
-        return ConflictSet(t_s=t, conflicts=tuple(conflicts))
+        tau = cpa.tau_s[:, None]
+        return Assessment(
+            t_s=t,
+            icaos=tuple(tr.icao for tr in tracks),
+            tau_s=cpa.tau_s,
+            miss_vector_m=cpa.miss_vector_m,
+            miss_distance_m=cpa.miss_distance_m,
+            horizontal_miss_m=cpa.horizontal_miss_m,
+            vertical_miss_m=cpa.vertical_miss_m,
+            range_m=cpa.range_m,
+            sigma_m=sigma,
+            probability=prob,
+            in_conflict=hit,
+            own_cpa_enu_m=own_pos[None, :] + own_vel[None, :] * tau,
+            intruder_cpa_enu_m=pos + vel * tau,
+        )
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """Every track's closest approach and probability of conflict at one instant.
+
+    Attributes
+    ----------
+    t_s : float
+        Time of the assessment [s].
+    icaos : tuple[int, ...]
+        Track addresses, in the order of the arrays.
+    tau_s, miss_distance_m, horizontal_miss_m, vertical_miss_m, range_m, sigma_m, probability
+        Shape (N,): eq. (16) τ [s], |D_m| and its parts [m], present range [m], σ_r [m],
+        eq. (17) P.
+    miss_vector_m : numpy.ndarray
+        D_m, shape (N, 3) [m].
+    in_conflict : numpy.ndarray
+        Shape (N,), bool: 0 < τ ≤ lookahead and P > P_NA.
+    own_cpa_enu_m, intruder_cpa_enu_m : numpy.ndarray
+        Predicted positions at the CPA, shape (N, 3) [m].
+    """
+
+    t_s: float
+    icaos: tuple[int, ...]
+    tau_s: np.ndarray
+    miss_vector_m: np.ndarray
+    miss_distance_m: np.ndarray
+    horizontal_miss_m: np.ndarray
+    vertical_miss_m: np.ndarray
+    range_m: np.ndarray
+    sigma_m: np.ndarray
+    probability: np.ndarray
+    in_conflict: np.ndarray
+    own_cpa_enu_m: np.ndarray
+    intruder_cpa_enu_m: np.ndarray
 
 
 def _moved_cov(cov: np.ndarray, dt_s: float) -> np.ndarray:

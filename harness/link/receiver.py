@@ -225,12 +225,13 @@ class LinkReceiver:
             self._reject(RejectReason.NO_POSITION)
             return None
         icao = int(msg.ICAO_address)
+        # A report claiming the ownship's own address is a spoof, whatever the allow-list.
+        if self.config.own_icao is not None and icao == self.config.own_icao:
+            self._reject(RejectReason.SPOOFED)
+            return None
         allowed = self.config.allowed_icaos
         if allowed is not None and icao not in allowed:
             self._reject(RejectReason.UNKNOWN_ICAO)
-            return None
-        if self.config.own_icao is not None and icao == self.config.own_icao:
-            self._reject(RejectReason.SPOOFED)
             return None
         try:
             report = decode_adsb(msg, t_s, self._to_enu)

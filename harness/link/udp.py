@@ -81,6 +81,10 @@ class UdpEndpoint:
         """Every pending datagram's payload, oldest first, without blocking."""
         return [data for data, _ in self.drain_with_source(max_datagrams)]
 
+    def fileno(self) -> int:
+        """The socket's file descriptor (for ``select``)."""
+        return self._sock.fileno()
+
     def close(self) -> None:
         """Close the socket."""
         self._sock.close()

@@ -4,7 +4,7 @@ import math
 from dataclasses import dataclass
 
 from harness.run.summary import RunSummary, StopReason
-from harness.scenario.model import Expect
+from harness.scenario.model import DetectionExpect, Expect
 
 
 @dataclass(frozen=True)
@@ -29,8 +29,14 @@ class Check:
     passed: bool
 
 
-def check_expectations(summary: RunSummary, expect: Expect) -> list[Check]:
-    """Every check the ``expect:`` block asks for, in a stable order."""
+def check_expectations(
+    summary: RunSummary, expect: Expect, d_safe_m: float = 1852.0
+) -> list[Check]:
+    """Every check the ``expect:`` block asks for, in a stable order.
+
+    ``d_safe_m`` [m] is the scenario's detection separation (``detect.d_safe_m``): an intruder
+    whose true closest approach is inside it is a conflict that should have been alerted.
+    """
     checks: list[Check] = []
     if expect.completes:
         ok = summary.stop_reason == StopReason.COMPLETED
@@ -76,6 +82,8 @@ def check_expectations(summary: RunSummary, expect: Expect) -> list[Check]:
                     p.nmac != expect.no_nmac,
                 )
             )
+    if expect.detection is not None:
+        checks.extend(_detection_checks(summary, expect.detection, d_safe_m))
     by_id = {t.aircraft: t for t in summary.tracking}
     for aid, spec in expect.tracking.items():
         t = by_id[aid]
@@ -99,4 +107,49 @@ def check_expectations(summary: RunSummary, expect: Expect) -> list[Check]:
             ok = not math.isnan(measured) and measured <= bound
             shown = "never steady" if math.isnan(measured) else f"{measured:.2f}{unit}"
             checks.append(Check(f"{label}[{aid}]", shown, f"<= {bound:g}{unit}", ok))
+    return checks
+
+
+def _detection_checks(summary: RunSummary, spec: DetectionExpect, d_safe_m: float) -> list[Check]:
+    checks: list[Check] = []
+    for d in summary.detection:
+        conflict = d.actual_min_3d_m < d_safe_m
+        alerted = d.first_alert_s is not None
+        if spec.all_conflicts_alerted and conflict:
+            checks.append(
+                Check(
+                    f"alerted[{d.aircraft}]", "alerted" if alerted else "missed", "alerted", alerted
+                )
+            )
+        if spec.no_false_alerts and not conflict:
+            checks.append(
+                Check(
+                    f"no_false_alert[{d.aircraft}]",
+                    f"{d.alert_ticks} alert ticks",
+                    "0 alert ticks",
+                    d.alert_ticks == 0,
+                )
+            )
+        if spec.min_warning_time_s is not None and conflict:
+            w = d.warning_time_s
+            checks.append(
+                Check(
+                    f"min_warning_time_s[{d.aircraft}]",
+                    "no alert" if w is None else f"{w:.1f} s",
+                    f">= {spec.min_warning_time_s:g} s",
+                    w is not None and w >= spec.min_warning_time_s,
+                )
+            )
+    if spec.no_link_loss and summary.link is not None:
+        link = summary.link
+        ok = link.missing == 0 and link.counts.get("accepted", 0) >= link.feed_sent
+        checks.append(
+            Check(
+                "no_link_loss",
+                f"{link.counts.get('accepted', 0)}/{link.feed_sent} accepted, "
+                f"{link.missing} missing",
+                "all accepted",
+                ok,
+            )
+        )
     return checks

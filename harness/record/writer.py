@@ -96,6 +96,10 @@ class LogWriter:
         self._channel(ch.SUMMARY_TOPIC, self._schema("harness.RunSummary", ch.SUMMARY_SCHEMA))
         self._closed = False
 
+    def register_json(self, topic: str, schema: dict[str, Any]) -> None:
+        """Register a further JSON channel (its schema's ``title`` names it)."""
+        self._channel(topic, self._schema(str(schema.get("title", topic)), schema))
+
     def _schema(self, name: str, schema: dict[str, Any]) -> int:
         return self._w.register_schema(name, "jsonschema", json.dumps(schema).encode())
 

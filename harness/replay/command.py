@@ -5,10 +5,12 @@ from pathlib import Path
 
 from rich.console import Console
 
-from harness.errors import LogError
+from harness.errors import HarnessError, LogError
+from harness.replay.detection_plots import has_detections, plot_detection
 from harness.replay.plots import plot_run
-from harness.replay.reader import read_log
+from harness.replay.reader import RunLog, read_log
 from harness.run.report import print_summary
+from harness.scenario import load_scenario_text
 
 D_SAFE_M = 1852.0  # [m] the thesis's avoidance separation (chapter 4), drawn on plots
 
@@ -25,9 +27,22 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
     if plots is not None:
         try:
             paths = plot_run(log, plots, D_SAFE_M)
+            if has_detections(log):
+                name = log.scenario.get("name", log_path.stem)
+                d_safe, p_na = _detect_thresholds(log)
+                paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:
             for p in paths:
                 console.print(f"plot: {p}")
     return 0
+
+
+def _detect_thresholds(log: RunLog) -> tuple[float, float]:
+    """D_safe [m] and P_NA of the logged scenario (its text is in the log's metadata)."""
+    try:
+        scenario = load_scenario_text(log.scenario.get("text", ""), str(log.path))
+    except HarnessError:
+        return D_SAFE_M, 0.1
+    return scenario.detect.d_safe_m, scenario.detect.p_na

@@ -54,6 +54,9 @@ class RunLog:
         The ``/summary`` message, if present.
     events : list[dict]
         ``/events`` messages in order.
+    topics : dict[str, list[dict]]
+        Every other JSON channel's messages in log-time order, by topic (for example
+        ``/sa/detections``, ``/sa/tracks``, ``/aircraft/<id>/controls``).
     """
 
     path: Path
@@ -61,6 +64,7 @@ class RunLog:
     tracks: dict[str, AircraftTrack]
     summary: RunSummary | None
     events: list[dict[str, Any]] = field(default_factory=list)
+    topics: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
 
 
 def read_log(path: Path) -> RunLog:
@@ -80,6 +84,7 @@ def read_log(path: Path) -> RunLog:
     rows: dict[str, list[dict[str, Any]]] = {}
     summary: RunSummary | None = None
     events: list[dict[str, Any]] = []
+    topics: dict[str, list[dict[str, Any]]] = {}
     scenario: dict[str, str] = {}
     try:
         with f:
@@ -98,6 +103,8 @@ def read_log(path: Path) -> RunLog:
                     summary = RunSummary.from_json(json.loads(message.data))
                 elif topic == ch.EVENTS_TOPIC:
                     events.append(json.loads(message.data))
+                elif topic != "/link/datagrams":
+                    topics.setdefault(topic, []).append(json.loads(message.data))
     except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
         raise LogError(
             f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc}); "
@@ -106,7 +113,7 @@ def read_log(path: Path) -> RunLog:
     if not scenario or not rows:
         raise LogError(f"{path}: not a harness log (no scenario metadata or no aircraft states)")
     tracks = {aid: _track(r) for aid, r in rows.items()}
-    return RunLog(path, scenario, tracks, summary, events)
+    return RunLog(path, scenario, tracks, summary, events, topics)
 
 
 def _track(rows: list[dict[str, Any]]) -> AircraftTrack:

@@ -75,7 +75,7 @@ def _run_one(path: str, out_dir: str) -> ScenarioOutcome:
         text = Path(path).read_text(encoding="utf-8")
         log = Path(out_dir) / f"{scenario.name}.mcap"
         result = run_scenario(scenario, text, log)
-        checks = check_expectations(result.summary, scenario.expect)
+        checks = check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
         error = None
         if result.error is not None:
             error = result.summary.stop_detail

@@ -49,7 +49,70 @@ def summary_tables(summary: RunSummary) -> list[Table]:
             _fmt(t.max_altitude_error_m),
             _fmt(t.max_airspeed_error_mps),
         )
-    return [sep, trk]
+    tables = [sep, trk]
+    if summary.link is not None:
+        tables.append(_link_table(summary))
+    if summary.detection:
+        tables.append(_detection_table(summary))
+    return tables
+
+
+def _link_table(summary: RunSummary) -> Table:
+    link = summary.link
+    assert link is not None
+    table = Table(title="MAVLink traffic link", title_justify="left")
+    for col in (
+        "ADS-B sent",
+        "received",
+        "missing",
+        "accepted",
+        "rejected (by reason)",
+        "to ground station",
+    ):
+        table.add_column(col, justify="left" if col.startswith("rejected") else "right")
+    rejects = {k: v for k, v in link.counts.items() if k != "accepted" and v}
+    table.add_row(
+        str(link.feed_sent),
+        str(link.station_received),
+        str(link.missing),
+        str(link.counts.get("accepted", 0)),
+        ", ".join(f"{k} {v}" for k, v in rejects.items()) or "none",
+        str(link.ground_station_sent),
+    )
+    return table
+
+
+def _detection_table(summary: RunSummary) -> Table:
+    table = Table(title="conflict detection against truth", title_justify="left")
+    for col in (
+        "intruder",
+        "ICAO",
+        "first alert [s]",
+        "warning [s]",
+        "P at alert",
+        "predicted miss [m]",
+        "actual min 3-D [m]",
+        "actual CPA at [s]",
+        "alert ticks",
+    ):
+        table.add_column(col, justify="right" if "[" in col or col.startswith("P") else "left")
+    for d in summary.detection:
+        table.add_row(
+            escape(d.aircraft),
+            f"{d.icao:06X}",
+            _opt(d.first_alert_s, 1),
+            _opt(d.warning_time_s, 1),
+            _opt(d.probability_at_first_alert, 3),
+            _opt(d.predicted_miss_at_first_alert_m, 0),
+            f"{d.actual_min_3d_m:.0f}",
+            f"{d.actual_t_cpa_s:.1f}",
+            str(d.alert_ticks),
+        )
+    return table
+
+
+def _opt(x: float | None, nd: int) -> str:
+    return "—" if x is None else f"{x:.{nd}f}"
 
 
 def checks_table(checks: list[Check], title: str = "expect") -> Table:

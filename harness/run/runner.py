@@ -28,6 +28,7 @@ from harness.record.writer import LogWriter
 from harness.run.randomness import RandomStreams
 from harness.run.summary import RunSummary, StopReason
 from harness.scenario.model import Role, Scenario
+from harness.sense.loop import SensingLoop
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 from harness.world.world import World
@@ -80,8 +81,6 @@ def run_scenario(
         Before the loop starts; nothing is left on disk then.
     """
     world = World(scenario)
-    ids = list(world.aircraft)
-    ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     start = world.states()
     streams = RandomStreams(scenario.seed)
     pilots = {
@@ -90,12 +89,33 @@ def run_scenario(
         )
         for spec in scenario.aircraft
     }
+    sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
+    try:
+        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing)
+    finally:
+        if sensing is not None:
+            sensing.close()
+
+
+def _fly(
+    scenario: Scenario,
+    scenario_text: str,
+    log_path: Path | None,
+    progress: ProgressFn | None,
+    world: World,
+    pilots: dict[str, Pilot],
+    sensing: SensingLoop | None,
+) -> RunResult:
+    ids = list(world.aircraft)
+    ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     separation = SeparationMonitor(ids, ownship)
     tracking_spec = scenario.expect.tracking if scenario.expect else {}
     tracking = {
         i: TrackingMonitor(i, tracking_spec[i].settle_s if i in tracking_spec else 5.0) for i in ids
     }
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
+    if log is not None and sensing is not None:
+        sensing.register(log)
     if log is not None:
         log.metadata(
             "scenario",
@@ -113,20 +133,26 @@ def run_scenario(
     n_steps = round(scenario.duration_s * clock.fdm_hz)
     pilot_every = clock.every(scenario.rates.pilot_hz)
     log_every = clock.every(scenario.rates.log_hz)
+    sense_every = clock.every(scenario.detect.rate_hz)
     progress_every = max(1, round(clock.fdm_hz))
     reason, detail = StopReason.COMPLETED, "reached the scenario duration"
     error: BaseException | None = None
     commands: dict[str, ControlCommand] = {}
-    states: dict[str, AircraftState] = start
+    states: dict[str, AircraftState] = world.states()
     n_events = 0
     k = 0
     try:
         for k in range(n_steps + 1):
             pilot_tick = k % pilot_every == 0
             log_tick = k % log_every == 0
+            sense_tick = sensing is not None and k % sense_every == 0
             last = k == n_steps
-            if pilot_tick or log_tick or last:
+            if pilot_tick or log_tick or sense_tick or last:
                 states = world.states()
+            if sensing is not None and sense_tick and not last:
+                sent, station_tick = sensing.tick(states[ids[0]].t_s, states)
+                if log is not None:
+                    sensing.record(log, sent, station_tick)
             if pilot_tick or last:
                 separation.update(states)
                 stop = _check_flight(world, states)
@@ -170,6 +196,8 @@ def run_scenario(
         stop_detail=detail,
         pairs=separation.summaries(),
         tracking=[m.summary() for m in tracking.values()],
+        link=sensing.monitor.link_summary(sensing.station.counts) if sensing else None,
+        detection=sensing.monitor.summaries(separation.summaries()) if sensing else [],
     )
     path = None
     if log is not None:

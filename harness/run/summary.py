@@ -1,10 +1,11 @@
 """A run's summary: why and when it stopped, separation per pair, pilot tracking."""
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from enum import StrEnum
 from typing import Any
 
+from harness.metrics.detection import DetectionSummary, LinkSummary
 from harness.metrics.separation import PairSummary
 from harness.metrics.tracking import TrackingSummary
 
@@ -41,6 +42,10 @@ class RunSummary:
         Separation minima per pair.
     tracking : list[TrackingSummary]
         Pilot hold errors per aircraft.
+    link : LinkSummary | None
+        Link totals, when the scenario has a ``link:`` section.
+    detection : list[DetectionSummary]
+        Per intruder: alerts against the true closest approach (with a link).
     """
 
     scenario: str
@@ -51,6 +56,8 @@ class RunSummary:
     stop_detail: str
     pairs: list[PairSummary]
     tracking: list[TrackingSummary]
+    link: LinkSummary | None = None
+    detection: list[DetectionSummary] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict (NaN becomes null)."""
@@ -88,6 +95,8 @@ class RunSummary:
             stop_detail=d["stop_detail"],
             pairs=pairs,
             tracking=tracking,
+            link=LinkSummary(**d["link"]) if d.get("link") else None,
+            detection=[DetectionSummary(**x) for x in d.get("detection", [])],
         )
 
 

@@ -17,6 +17,8 @@ from pydantic import (
     model_validator,
 )
 
+from harness.scenario.sense import DetectSpec, LinkSpec
+
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
@@ -218,6 +220,15 @@ class Tracking(_Strict):
     settle_s: Annotated[float, Field(ge=0.0)] = 5.0
 
 
+class DetectionExpect(_Strict):
+    """Pass criteria on the sensing side (scenarios with a ``link:`` section)."""
+
+    all_conflicts_alerted: bool | None = None
+    min_warning_time_s: Annotated[float, Field(ge=0.0)] | None = None
+    no_false_alerts: bool | None = None
+    no_link_loss: bool | None = None
+
+
 class Expect(_Strict):
     """Pass criteria checked by ``harness run --check`` and ``harness regress``."""
 
@@ -227,6 +238,7 @@ class Expect(_Strict):
     no_nmac: bool | None = None
     completes: bool = True
     tracking: dict[str, Tracking] = {}
+    detection: DetectionExpect | None = None
 
 
 class Scenario(_Strict):
@@ -240,6 +252,8 @@ class Scenario(_Strict):
     rates: Rates = Rates()
     origin: Origin
     aircraft: Annotated[list[AircraftSpec], Field(min_length=1)]
+    link: LinkSpec | None = None
+    detect: DetectSpec = DetectSpec()
     expect: Expect | None = None
 
     @model_validator(mode="after")
@@ -250,6 +264,11 @@ class Scenario(_Strict):
             raise ValueError(f"aircraft ids must be unique, repeated: {', '.join(dupes)}")
         if sum(a.role == Role.OWNSHIP for a in self.aircraft) > 1:
             raise ValueError("at most one aircraft may have role ownship")
+        icaos = [a.icao for a in self.aircraft if a.icao is not None]
+        if len(icaos) != len(set(icaos)):
+            raise ValueError("icao addresses must be unique")
+        if self.link is not None and not any(a.role == Role.OWNSHIP for a in self.aircraft):
+            raise ValueError("a link: section needs an aircraft with role ownship")
         for a in self.aircraft:
             for c in a.pilot.commands:
                 if c.when_range is not None and c.when_range.aircraft not in ids:
@@ -257,6 +276,8 @@ class Scenario(_Strict):
                         f"aircraft {a.id!r}: when_range names unknown aircraft "
                         f"{c.when_range.aircraft!r}, expected one of {', '.join(ids)}"
                     )
+        if self.expect is not None and self.expect.detection is not None and self.link is None:
+            raise ValueError("expect.detection needs a link: section")
         if self.expect is not None:
             for key in self.expect.tracking:
                 if key not in ids:

@@ -1,0 +1,67 @@
+"""Scenario sections of the sensing side: the MAVLink traffic link and conflict detection."""
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Endpoint(_Strict):
+    """A UDP address. Port 0 lets the kernel pick a free port, so parallel runs never collide."""
+
+    host: str = "127.0.0.1"
+    port: Annotated[int, Field(ge=0, le=65535)] = 0
+
+
+class SensorSpec(_Strict):
+    """The ADS-B sensor model applied to each intruder's truth before it is sent.
+
+    Defaults: noise-free reports at 5 Hz with no latency and no loss. Chapter 5 of the thesis
+    uses 1.5 m/s on velocity and 0.01 rad on angles.
+    """
+
+    rate_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
+    pos_sigma_m: Annotated[float, Field(ge=0.0)] = 0.0
+    vel_sigma_mps: Annotated[float, Field(ge=0.0)] = 0.0
+    att_sigma_rad: Annotated[float, Field(ge=0.0)] = 0.0
+    latency_s: Annotated[float, Field(ge=0.0, le=10.0)] = 0.0
+    drop_prob: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.0
+
+
+class LinkSpec(_Strict):
+    """The MAVLink-over-UDP link standing in for the thesis's LAN.
+
+    ``traffic`` is the socket the intruders' ADS-B reports leave from (the flight simulator's
+    side); ``receiver`` is the sense-and-avoid side's socket; ``ground_station`` receives the
+    ownship's HEARTBEAT, GLOBAL_POSITION_INT, ATTITUDE and a COLLISION per threat (null: none).
+    """
+
+    transport: Literal["udp"] = "udp"
+    traffic: Endpoint = Endpoint()
+    receiver: Endpoint = Endpoint()
+    ground_station: Endpoint | None = Endpoint(port=14550)
+    telemetry_hz: Annotated[float, Field(gt=0.0, le=50.0)] = 5.0
+    sensor: SensorSpec = SensorSpec()
+    stale_after_s: Annotated[float, Field(gt=0.0)] = 5.0
+    receive_timeout_s: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
+
+    @field_validator("ground_station", mode="before")
+    @classmethod
+    def _null_ground_station(cls, value: object) -> object:
+        return None if value in ("none", "off", False) else value
+
+
+class DetectSpec(_Strict):
+    """Conflict detection (thesis chapter 3): CPA and the probability of conflict, eqs. 11–17.
+
+    A tracked intruder is in conflict when 0 < τ ≤ ``lookahead_s`` and P > ``p_na``.
+    """
+
+    rate_hz: Annotated[float, Field(gt=0.0, le=120.0)] = 10.0
+    d_safe_m: Annotated[float, Field(gt=0.0)] = 1852.0
+    p_na: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1
+    lookahead_s: Annotated[float, Field(gt=0.0)] = 120.0
+    high_threat_tau_s: Annotated[float, Field(gt=0.0)] = 35.0

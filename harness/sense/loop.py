@@ -1,0 +1,150 @@
+"""The sensing stage of the run loop: traffic feed → UDP → station, with its records.
+
+Built from the scenario's ``link:`` and ``detect:`` sections; the runner calls :meth:`tick`
+at the detection rate, before the pilots, and hands the result to :meth:`record`.
+"""
+
+from dataclasses import dataclass
+from typing import Any
+
+from harness.errors import HarnessError
+from harness.metrics.detection import DetectionMonitor, tick_messages
+from harness.record.writer import LogWriter
+from harness.run.randomness import RandomStreams
+from harness.scenario.model import Role, Scenario
+from harness.sense.station import SenseStation, StationTick
+from harness.sense.traffic import SentDatagram, TrafficFeed, intruder_icaos, sensor_config
+from harness.world.frames import EnuFrame
+from harness.world.state import AircraftState
+
+DATAGRAMS_TOPIC = "/link/datagrams"
+TRACKS_TOPIC = "/sa/tracks"
+DETECTIONS_TOPIC = "/sa/detections"
+
+_DATAGRAM_SCHEMA: dict[str, Any] = {
+    "title": "harness.Datagram",
+    "type": "object",
+    "properties": {
+        "t_s": {"type": "number"},
+        "direction": {"enum": ["feed_to_station", "station_received", "station_to_gcs"]},
+        "peer": {"type": "string"},
+        "length": {"type": "integer"},
+        "hex": {"type": "string"},
+    },
+}
+_TRACKS_SCHEMA: dict[str, Any] = {"title": "harness.Tracks", "type": "object"}
+_DETECTIONS_SCHEMA: dict[str, Any] = {"title": "harness.Detections", "type": "object"}
+
+
+def _addr(a: tuple[str, int] | None) -> str:
+    return "" if a is None else f"{a[0]}:{a[1]}"
+
+
+def _datagram(t_s: float, direction: str, peer: str, data: bytes) -> dict[str, Any]:
+    return {
+        "t_s": t_s,
+        "direction": direction,
+        "peer": peer,
+        "length": len(data),
+        "hex": data.hex(),
+    }
+
+
+@dataclass
+class SensingLoop:
+    """The link and the station of one run.
+
+    Attributes
+    ----------
+    feed : TrafficFeed
+        The flight-simulator side (reads intruder truth).
+    station : SenseStation
+        The sense-and-avoid side (sees datagrams only).
+    monitor : DetectionMonitor
+        Detection and link metrics.
+    ownship : str
+        The ownship's id.
+    gcs : tuple[str, int] | None
+        Ground-station address.
+    """
+
+    feed: TrafficFeed
+    station: SenseStation
+    monitor: DetectionMonitor
+    ownship: str
+    gcs: tuple[str, int] | None
+
+    @classmethod
+    def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
+        """Open the sockets of a scenario that has a ``link:`` section."""
+        link = scenario.link
+        assert link is not None
+        own = next(a for a in scenario.aircraft if a.role == Role.OWNSHIP)
+        icaos = intruder_icaos(scenario.aircraft)
+        station: SenseStation | None = None
+        try:
+            # The station binds first so the feed can be pointed at it.
+            station = SenseStation(
+                link,
+                scenario.detect,
+                frame,
+                sensor_config(link.sensor),
+                allowed_icaos=frozenset(icaos.values()),
+                own_icao=own.icao,
+                home_alt_m=frame.alt0_m,
+            )
+            feed = TrafficFeed(link, scenario.aircraft, station.address, streams.stream("sensor"))
+        except OSError as exc:
+            if station is not None:
+                station.close()
+            raise HarnessError(
+                f"link: cannot open the UDP sockets ({exc.strerror or exc}); expected free "
+                f"ports on {link.receiver.host} and {link.traffic.host} (port 0 picks one)"
+            ) from None
+        gcs = (link.ground_station.host, link.ground_station.port) if link.ground_station else None
+        return cls(feed, station, DetectionMonitor(icaos), own.id, gcs)
+
+    def tick(
+        self, t_s: float, states: dict[str, AircraftState]
+    ) -> tuple[list[SentDatagram], StationTick]:
+        """Publish what is due and run one station tick at ``t_s`` [s]."""
+        backlog = self.station.collect(t_s)
+        sent = self.feed.publish(t_s, states)
+        feed = self.feed.endpoint.address
+        tick = self.station.tick(t_s, states[self.ownship], feed, len(sent), backlog)
+        self.monitor.update(tick, len(sent))
+        return sent, tick
+
+    def register(self, log: LogWriter) -> None:
+        """Register the sensing channels in a log."""
+        log.register_json(DATAGRAMS_TOPIC, _DATAGRAM_SCHEMA)
+        log.register_json(TRACKS_TOPIC, _TRACKS_SCHEMA)
+        log.register_json(DETECTIONS_TOPIC, _DETECTIONS_SCHEMA)
+
+    def record(self, log: LogWriter, sent: list[SentDatagram], tick: StationTick) -> None:
+        """Log every datagram of the tick (raw bytes as hex), the tracks and the detection.
+
+        Peers are named ``feed``, ``station`` and ``gcs`` (the kernel picks the sockets'
+        ports, so naming them keeps logs of one seed identical); any other sender is logged
+        with its address.
+        """
+        feed = self.feed.endpoint.address
+        for d in sent:
+            log.json(DATAGRAMS_TOPIC, d.t_s, _datagram(d.t_s, "feed_to_station", "feed", d.data))
+        for r in tick.received:
+            peer = "feed" if r.source == feed else _addr(r.source)
+            log.json(DATAGRAMS_TOPIC, r.t_s, _datagram(r.t_s, "station_received", peer, r.data))
+        for data in tick.sent:
+            log.json(
+                DATAGRAMS_TOPIC,
+                tick.t_s,
+                _datagram(tick.t_s, "station_to_gcs", f"gcs {_addr(self.gcs)}", data),
+            )
+        tracks, detections = tick_messages(tick)
+        log.json(TRACKS_TOPIC, tick.t_s, tracks)
+        log.json(DETECTIONS_TOPIC, tick.t_s, detections)
+
+    def close(self) -> None:
+        """Close both sockets."""
+        self.feed.close()
+        self.station.close()

@@ -1,0 +1,243 @@
+"""The sense-and-avoid side: receive ADS-B over UDP, track, detect conflicts, report out.
+
+It sees intruders only through the datagrams on its socket. Each tick, in this order:
+receive (waiting, in wall time, for the datagrams the feed announced so runs are
+deterministic) → validate and count rejects → update tracks → detect conflicts (eqs. 11–17)
+→ send the ownship's telemetry and a COLLISION per threat to the ground station.
+
+Only datagrams from the configured traffic source feed the tracker; anything else on the
+socket is parsed, counted by reject reason and dropped.
+"""
+
+import select
+import time
+from dataclasses import asdict, dataclass
+
+from harness.detect.conflicts import Assessment, ConflictSet, Detector, DetectorConfig
+from harness.link.adsb import AdsbReport
+from harness.link.ownship import CollisionAction, OwnshipEncoder
+from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectCounts
+from harness.link.sensor import SensorConfig
+from harness.link.udp import UdpEndpoint
+from harness.scenario.sense import DetectSpec, LinkSpec
+from harness.tracks.track import Track
+from harness.tracks.tracker import Tracker, TrackerConfig
+from harness.world.frames import EnuFrame
+from harness.world.state import AircraftState
+
+
+@dataclass(frozen=True)
+class Received:
+    """One datagram the station received.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time of the tick that read it [s].
+    source : tuple[str, int]
+        Sender's address.
+    data : bytes
+        Raw payload.
+    """
+
+    t_s: float
+    source: tuple[str, int]
+    data: bytes
+
+
+@dataclass(frozen=True)
+class StationTick:
+    """What one sense-and-avoid tick saw and decided.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time [s].
+    received : list[Received]
+        Every datagram read this tick, hostile ones included.
+    reports : list[AdsbReport]
+        The valid ADS-B reports among them.
+    tracks : list[Track]
+        Tracks at ``t_s``.
+    assessment : Assessment
+        Every track's closest approach and probability of conflict.
+    conflicts : ConflictSet
+        The predicted conflicts (the thesis's Col set).
+    sent : list[bytes]
+        Datagrams sent to the ground station this tick.
+    missing : int
+        Datagrams announced by the feed that did not arrive within the timeout.
+    """
+
+    t_s: float
+    received: list[Received]
+    reports: list[AdsbReport]
+    tracks: list[Track]
+    assessment: Assessment
+    conflicts: ConflictSet
+    sent: list[bytes]
+    missing: int
+
+
+class SenseStation:
+    """The sense-and-avoid side of the link.
+
+    Parameters
+    ----------
+    link : LinkSpec
+        Sockets, rates, staleness.
+    detect : DetectSpec
+        Detection thresholds.
+    frame : EnuFrame
+        Scenario frame (geodetic → ENU for received reports).
+    sensor : SensorConfig
+        The sensor model's noise, used as the tracker's measurement noise (a receiver's
+        documented accuracy); zero noise is floored to the wire quantisation.
+    allowed_icaos : frozenset[int]
+        Addresses the station expects; others are counted as unknown.
+    own_icao : int | None
+        The ownship's own address (a report claiming it is spoofed).
+    home_alt_m : float
+        Altitude of the scenario origin [m], datum of GLOBAL_POSITION_INT's relative_alt.
+    """
+
+    def __init__(
+        self,
+        link: LinkSpec,
+        detect: DetectSpec,
+        frame: EnuFrame,
+        sensor: SensorConfig,
+        allowed_icaos: frozenset[int],
+        own_icao: int | None,
+        home_alt_m: float,
+    ) -> None:
+        self.endpoint = UdpEndpoint(link.receiver.host, link.receiver.port)
+        self._gcs = (
+            (link.ground_station.host, link.ground_station.port) if link.ground_station else None
+        )
+        config = ReceiverConfig(allowed_icaos=allowed_icaos, own_icao=own_icao)
+        self._receiver = LinkReceiver(frame.to_enu, config)
+        # Datagrams from any sender but the configured traffic source are parsed by a
+        # receiver of their own, only to count them: they never reach the tracker, and a
+        # well-formed report among them counts as spoofed.
+        self._foreign = LinkReceiver(frame.to_enu, config)
+        self._latency_s = link.sensor.latency_s
+        self._tracker = Tracker(
+            TrackerConfig.from_sensor(
+                sensor,
+                pos_sigma_m=max(sensor.pos_sigma_m, 0.5),
+                vel_sigma_mps=max(sensor.vel_sigma_mps, 0.1),
+                stale_after_s=link.stale_after_s,
+            )
+        )
+        self._detector = Detector(
+            DetectorConfig(
+                d_safe_m=detect.d_safe_m,
+                p_na=detect.p_na,
+                lookahead_s=detect.lookahead_s,
+                high_threat_tau_s=detect.high_threat_tau_s,
+            )
+        )
+        self._encoder = OwnshipEncoder(home_alt_m=home_alt_m)
+        self._timeout_s = link.receive_timeout_s
+        self._telemetry_period_s = 1.0 / link.telemetry_hz
+        self._next_telemetry_s = 0.0
+        self._next_heartbeat_s = 0.0
+
+    @property
+    def address(self) -> tuple[str, int]:
+        """The station's bound address (where the feed sends)."""
+        return self.endpoint.address
+
+    @property
+    def counts(self) -> RejectCounts:
+        """Datagram and report counts by outcome, since the start (foreign senders included)."""
+        own = asdict(self._receiver.counts)
+        foreign = asdict(self._foreign.counts)
+        merged = {k: own[k] + foreign[k] for k in own}
+        merged["accepted"] = own["accepted"]
+        merged["spoofed"] += foreign["accepted"]
+        return RejectCounts(**merged)
+
+    def collect(self, t_s: float) -> list[Received]:
+        """Read what is waiting now (before the feed sends, so a flood that filled the
+        socket's buffer cannot make the kernel drop the feed's datagrams)."""
+        return [
+            Received(t_s, (str(src[0]), int(src[1])), data)
+            for data, src in self.endpoint.drain_with_source()
+        ]
+
+    def _receive(
+        self, t_s: float, feed: tuple[str, int], expected: int, backlog: list[Received]
+    ) -> tuple[list[Received], int]:
+        """Everything on the socket, waiting until the feed's ``expected`` datagrams are in."""
+        got: list[Received] = list(backlog)
+        from_feed = sum(1 for r in backlog if r.source == feed)
+        deadline = time.monotonic() + self._timeout_s
+        while True:
+            for data, src in self.endpoint.drain_with_source():
+                source = (str(src[0]), int(src[1]))
+                got.append(Received(t_s, source, data))
+                if source == feed:
+                    from_feed += 1
+            remaining = deadline - time.monotonic()
+            if from_feed >= expected or remaining <= 0.0:
+                break
+            select.select([self.endpoint.fileno()], [], [], remaining)
+        return got, max(0, expected - from_feed)
+
+    def tick(
+        self,
+        t_s: float,
+        own: AircraftState,
+        feed: tuple[str, int],
+        expected: int,
+        backlog: list[Received] | None = None,
+    ) -> StationTick:
+        """One sense-and-avoid step at simulation time ``t_s`` [s].
+
+        Parameters
+        ----------
+        t_s : float
+            Simulation time [s].
+        own : AircraftState
+            The ownship's own navigation state.
+        feed : tuple[str, int]
+            The traffic feed's address.
+        expected : int
+            Datagrams the feed sent since the last tick.
+        backlog : list[Received] | None
+            What :meth:`collect` read earlier in this tick.
+        """
+        received, missing = self._receive(t_s, feed, expected, backlog or [])
+        # Reports are stamped with their sampling time: the link's nominal latency is a known
+        # property of the installation (the thesis's LAN), and ADS-B's own time since last
+        # contact has only whole seconds.
+        t_report = t_s - self._latency_s
+        reports = self._receiver.receive([r.data for r in received if r.source == feed], t_report)
+        self._foreign.receive([r.data for r in received if r.source != feed], t_report)
+        tracks = self._tracker.step(t_s, reports)
+        assessment = self._detector.assess(own, tracks)
+        conflicts = self._detector.conflict_set(assessment, tracks)
+        sent = self._report(t_s, own, conflicts)
+        return StationTick(t_s, received, reports, tracks, assessment, conflicts, sent, missing)
+
+    def _report(self, t_s: float, own: AircraftState, conflicts: ConflictSet) -> list[bytes]:
+        if self._gcs is None:
+            return []
+        out: list[bytes] = []
+        if t_s + 1e-9 >= self._next_heartbeat_s:
+            out.append(self._encoder.heartbeat())
+            self._next_heartbeat_s += 1.0
+        if t_s + 1e-9 >= self._next_telemetry_s:
+            out.append(self._encoder.global_position_int(own))
+            out.append(self._encoder.attitude(own))
+            out.extend(self._encoder.collision(c, CollisionAction.REPORT) for c in conflicts)
+            self._next_telemetry_s += self._telemetry_period_s
+        for data in out:
+            self.endpoint.send(data, self._gcs)
+        return out
+
+    def close(self) -> None:
+        """Close the socket."""
+        self.endpoint.close()

@@ -1,0 +1,124 @@
+"""The traffic feed: each intruder's state, through the sensor model, as ADS-B over UDP.
+
+This stands in for the flight simulator's LAN output of the thesis (chapter 4.3.1). It is the
+only part of the sensing path that reads intruder truth.
+"""
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.link.adsb import AdsbEncoder, AdsbIdentity, EmitterType
+from harness.link.sensor import AdsbSensor, SensorConfig
+from harness.link.udp import UdpEndpoint
+from harness.scenario.model import AircraftSpec, Role
+from harness.scenario.sense import LinkSpec, SensorSpec
+from harness.world.state import AircraftState
+
+DEFAULT_ICAO_BASE = 0xC00000  # intruder k without an ``icao`` gets 0xC00000 + k (k from 1)
+
+
+def intruder_icaos(aircraft: list[AircraftSpec]) -> dict[str, int]:
+    """ICAO address of every intruder by aircraft id: the scenario's, or a default."""
+    out: dict[str, int] = {}
+    k = 0
+    for a in aircraft:
+        if a.role != Role.INTRUDER:
+            continue
+        k += 1
+        out[a.id] = a.icao if a.icao is not None else DEFAULT_ICAO_BASE + k
+    return out
+
+
+def sensor_config(spec: SensorSpec) -> SensorConfig:
+    """The sensor model's configuration from the scenario's ``link.sensor`` section."""
+    return SensorConfig(
+        pos_sigma_m=spec.pos_sigma_m,
+        vel_sigma_mps=spec.vel_sigma_mps,
+        att_sigma_rad=spec.att_sigma_rad,
+        latency_s=spec.latency_s,
+        drop_prob=spec.drop_prob,
+        rate_hz=spec.rate_hz,
+    )
+
+
+def _emitter(speed_mps: float) -> EmitterType:
+    """A plausible ADS-B emitter category from the cruise speed."""
+    if speed_mps > 120.0:
+        return EmitterType.LARGE
+    if speed_mps > 40.0:
+        return EmitterType.LIGHT
+    return EmitterType.UAV
+
+
+@dataclass(frozen=True)
+class SentDatagram:
+    """One datagram the feed sent.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time of sending [s].
+    icao : int
+        The intruder it reports.
+    t_sampled_s : float
+        When the reported state was sampled [s] (earlier than ``t_s`` by the latency).
+    data : bytes
+        The MAVLink 2 bytes.
+    """
+
+    t_s: float
+    icao: int
+    t_sampled_s: float
+    data: bytes
+
+
+class TrafficFeed:
+    """Publishes ADS-B_VEHICLE datagrams for every intruder.
+
+    Parameters
+    ----------
+    spec : LinkSpec
+        The scenario's link section.
+    aircraft : list[AircraftSpec]
+        The scenario's aircraft (intruders are fed).
+    destination : tuple[str, int]
+        The receiving socket's address.
+    rng : numpy.random.Generator
+        The sensor model's random stream.
+    """
+
+    def __init__(
+        self,
+        spec: LinkSpec,
+        aircraft: list[AircraftSpec],
+        destination: tuple[str, int],
+        rng: np.random.Generator,
+    ) -> None:
+        self.config = sensor_config(spec.sensor)
+        self._sensor = AdsbSensor(self.config, rng)
+        self._encoder = AdsbEncoder()
+        self.icaos = intruder_icaos(aircraft)
+        speeds = {a.id: a.initial.airspeed_mps for a in aircraft}
+        self._identities = {
+            icao: AdsbIdentity(
+                icao=icao, callsign=aid.upper()[:8], emitter_type=_emitter(speeds[aid])
+            )
+            for aid, icao in self.icaos.items()
+        }
+        self.endpoint = UdpEndpoint(spec.traffic.host, spec.traffic.port, peer=destination)
+
+    def publish(self, t_s: float, truths: Mapping[str, AircraftState]) -> list[SentDatagram]:
+        """Sample, corrupt and send what is due at ``t_s``; returns what was sent."""
+        by_icao = {icao: truths[aid] for aid, icao in self.icaos.items()}
+        sent = []
+        for sample in self._sensor.step(t_s, by_icao):
+            data = self._encoder.encode(sample.state, self._identities[sample.icao])
+            self.endpoint.send(data)
+            sent.append(SentDatagram(t_s, sample.icao, sample.t_sampled_s, data))
+        return sent
+
+    def close(self) -> None:
+        """Close the socket."""
+        self.endpoint.close()

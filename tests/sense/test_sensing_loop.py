@@ -1,0 +1,210 @@
+"""The sensing stage in real runs: ADS-B over real UDP, tracks, detection, ground station,
+hostile input — with real JSBSim aircraft and real sockets on 127.0.0.1."""
+
+import json
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+from pymavlink.dialects.v20 import common as mavlink
+
+from harness.run.runner import run_scenario
+from harness.scenario import load_scenario_text
+
+SCENARIO = """\
+schema_version: 1
+name: sense_test
+seed: 5
+duration_s: {duration}
+origin: {{lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}}
+aircraft:
+  - id: own
+    role: ownship
+    model: "737"
+    icao: 0xC0FFEE
+    initial: {{position: {{enu_m: [0, -4500, 3000]}}, heading_deg: 0, airspeed_mps: 150}}
+  - id: intr
+    role: intruder
+    model: "737"
+    icao: 0xABC123
+    initial: {{position: {{enu_m: [300, 4500, 3000]}}, heading_deg: 180, airspeed_mps: 150}}
+link:
+  receiver: {{port: {station_port}}}
+  ground_station: {gcs}
+  sensor: {{pos_sigma_m: 10, vel_sigma_mps: 1.5, att_sigma_rad: 0.01, latency_s: 0.2}}
+expect:
+  detection: {{all_conflicts_alerted: true, no_link_loss: true}}
+"""
+
+
+# Sends the length-prefixed datagrams read from stdin at the port, round and round, about
+# 20 000 a second, until killed; prints how many it sent when its stdout is read.
+ATTACKER = """
+import signal, socket, sys, time
+port = int(sys.argv[1]); blob = sys.stdin.buffer.read(); items = []; i = 0
+while i < len(blob):
+    n = int.from_bytes(blob[i:i + 2], "big"); items.append(blob[i + 2:i + 2 + n]); i += 2 + n
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); sent = 0
+def done(*_):
+    print(sent, flush=True); sys.exit(0)
+signal.signal(signal.SIGTERM, done)
+while True:
+    for d in items:
+        s.sendto(d, ("127.0.0.1", port)); sent += 1
+        if sent % 20 == 0:
+            time.sleep(0.001)
+"""
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def text(duration: float = 20.0, station_port: int = 0, gcs: str = "null") -> str:
+    return SCENARIO.format(duration=duration, station_port=station_port, gcs=gcs)
+
+
+def topic_data(path: Path, topic: str) -> list[bytes]:
+    with open(path, "rb") as f:
+        return [m.data for _s, _c, m in make_reader(f).iter_messages(topics=[topic])]
+
+
+def test_intruder_is_tracked_and_alerted_through_the_link(tmp_path: Path) -> None:
+    t = text(duration=40)
+    result = run_scenario(load_scenario_text(t), t, tmp_path / "run.mcap")
+    s = result.summary
+    assert s.link is not None
+    # 5 Hz for 40 s, minus the reports still in the 0.2 s latency queue at the end.
+    assert 198 <= s.link.feed_sent <= 200
+    assert s.link.counts["accepted"] == s.link.feed_sent and s.link.missing == 0
+    (det,) = s.detection
+    assert det.tracked and det.first_alert_s is not None and det.first_alert_s < 1.0
+    # From a fresh track the prediction is rough; once the track has settled (after 10 s) the
+    # predicted miss distance stays within 50 m of the true closest approach (about 300 m).
+    late = [
+        a["miss_distance_m"]
+        for m in map(json.loads, topic_data(result.log_path, "/sa/detections"))
+        if 10.0 <= m["t_s"] <= 28.0
+        for a in m["assessments"]
+    ]
+    assert late and max(abs(x - det.actual_min_3d_m) for x in late) < 50.0
+    assert det.warning_time_s == pytest.approx(30.0, abs=1.0)
+    # Tracks follow the truth, latency compensated, to well below the 10 m report noise.
+    truth = {
+        round(m["t_s"], 3): m["pos_enu_m"]
+        for m in map(json.loads, topic_data(result.log_path, "/aircraft/intr/state"))
+    }
+    errors = [
+        float(np.linalg.norm(np.array(m["tracks"][0]["pos_enu_m"]) - truth[round(m["t_s"], 3)]))
+        for m in map(json.loads, topic_data(result.log_path, "/sa/tracks"))
+        if m["t_s"] >= 10.0 and round(m["t_s"], 3) in truth
+    ]
+    assert len(errors) > 100 and float(np.sqrt(np.mean(np.square(errors)))) < 5.0
+
+
+def test_same_seed_gives_the_same_link_tracks_and_detections(tmp_path: Path) -> None:
+    t = text(duration=10)
+    a = run_scenario(load_scenario_text(t), t, tmp_path / "a.mcap")
+    b = run_scenario(load_scenario_text(t), t, tmp_path / "b.mcap")
+    for topic in ("/link/datagrams", "/sa/tracks", "/sa/detections"):
+        da, db = topic_data(a.log_path, topic), topic_data(b.log_path, topic)
+        assert da and da == db, topic
+
+
+def test_ground_station_sees_ownship_and_collision(tmp_path: Path) -> None:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as gcs:
+        gcs.bind(("127.0.0.1", 0))
+        gcs.settimeout(0.0)
+        port = gcs.getsockname()[1]
+        t = text(duration=5, gcs=f"{{port: {port}}}")
+        run_scenario(load_scenario_text(t), t, None)
+        parser = mavlink.MAVLink(None)
+        parser.robust_parsing = True
+        seen: dict[str, list] = {}
+        while True:
+            try:
+                data = gcs.recv(65535)
+            except BlockingIOError:
+                break
+            for msg in parser.parse_buffer(data) or []:
+                seen.setdefault(msg.get_type(), []).append(msg)
+    assert len(seen["HEARTBEAT"]) == 5
+    assert seen["HEARTBEAT"][0].type == mavlink.MAV_TYPE_FIXED_WING
+    assert len(seen["GLOBAL_POSITION_INT"]) == len(seen["ATTITUDE"]) == 25
+    gpi = seen["GLOBAL_POSITION_INT"][0]
+    assert gpi.alt == pytest.approx(3_000_000, abs=5000)  # mm
+    assert gpi.vx == pytest.approx(15000, abs=50)  # north, cm/s
+    collision = seen["COLLISION"][-1]
+    assert collision.id == 0xABC123 and collision.src == mavlink.MAV_COLLISION_SRC_ADSB
+    assert collision.threat_level == mavlink.MAV_COLLISION_THREAT_LEVEL_HIGH
+    assert 0 < collision.time_to_minimum_delta < 30
+    assert collision.horizontal_minimum_delta == pytest.approx(300, abs=100)
+
+
+def _hostile_batch(rng: np.random.Generator) -> list[bytes]:
+    """Random bytes, a valid ADS-B for an unknown ICAO, one claiming the ownship's, a bad CRC."""
+    mav = mavlink.MAVLink(None, srcSystem=9, srcComponent=mavlink.MAV_COMP_ID_ADSB)
+
+    def adsb(icao: int, lat_deg: float = 45.5) -> bytes:
+        msg = mavlink.MAVLink_adsb_vehicle_message(
+            icao,
+            round(lat_deg * 1e7),
+            -736000000,
+            1,
+            3_000_000,
+            0,
+            15000,
+            0,
+            b"EVIL",
+            2,
+            1,
+            0x1FF,
+            0,
+        )
+        return bytes(msg.pack(mav))
+
+    bad_crc = bytearray(adsb(0xABC123))
+    bad_crc[-1] ^= 0xFF
+    return [
+        bytes(rng.integers(0, 256, int(rng.integers(1, 300)), dtype=np.uint8)),
+        adsb(0x123456),  # unknown address
+        adsb(0xC0FFEE),  # claims to be the ownship
+        adsb(0xABC123, lat_deg=46.0),  # the real intruder's address, 55 km from its track
+        bytes(bad_crc),
+    ]
+
+
+def test_hostile_datagrams_are_counted_and_valid_reports_all_arrive(tmp_path: Path) -> None:
+    port = free_port()
+    t = text(duration=10, station_port=port)
+    clean = run_scenario(load_scenario_text(t), t, tmp_path / "clean.mcap")
+    rng = np.random.default_rng(1)
+    batches = [d for _ in range(500) for d in _hostile_batch(rng)]
+    attacker = subprocess.Popen(
+        [sys.executable, "-c", ATTACKER, str(port)], stdin=subprocess.PIPE, stdout=subprocess.PIPE
+    )
+    assert attacker.stdin is not None and attacker.stdout is not None
+    attacker.stdin.write(b"".join(len(d).to_bytes(2, "big") + d for d in batches))
+    attacker.stdin.close()
+    try:
+        fuzzed = run_scenario(load_scenario_text(t), t, tmp_path / "fuzzed.mcap")
+    finally:
+        attacker.kill()
+        sent = int(attacker.stdout.read() or b"0")
+        attacker.wait()
+    link = fuzzed.summary.link
+    assert link is not None and link.station_received > link.feed_sent + 100, sent
+    assert link.counts["accepted"] == link.feed_sent == clean.summary.link.feed_sent
+    assert link.missing == 0
+    assert link.counts["unknown_icao"] > 0 and link.counts["spoofed"] > 0
+    assert link.counts["bad_crc"] > 0 and link.counts["garbage"] + link.counts["truncated"] > 0
+    assert fuzzed.summary.stop_reason == "completed"
+    # The valid reports, and so the tracks and detections, are exactly those of the clean run.
+    for topic in ("/sa/tracks", "/sa/detections"):
+        assert topic_data(fuzzed.log_path, topic) == topic_data(clean.log_path, topic)
