@@ -30,6 +30,10 @@ class EnuFrame:
         )
         return np.array([e, n, u], dtype=float)
 
+    def __call__(self, lat_deg: float, lon_deg: float, alt_m: float) -> np.ndarray:
+        """Geodetic position to ENU [m] (the link's ``GeodeticToEnu`` protocol)."""
+        return self.to_enu(lat_deg, lon_deg, alt_m)
+
     def to_enu_many(
         self, lat_deg: np.ndarray, lon_deg: np.ndarray, alt_m: np.ndarray
     ) -> np.ndarray:

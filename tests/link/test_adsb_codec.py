@@ -13,14 +13,14 @@ from harness.link.adsb import (
     EmitterType,
     decode_adsb,
 )
-from harness.link.frames import LocalEnuFrame
+from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState, Controls
 
-FRAME = LocalEnuFrame(45.47, -73.74, 36.0)
+FRAME = EnuFrame(45.47, -73.74, 36.0)
 
 
 def state_at(pos_enu, vel_enu, t_s=0.0):
-    lat, lon, alt = FRAME.enu_to_geodetic(np.asarray(pos_enu, float))
+    lat, lon, alt = FRAME.to_geodetic(np.asarray(pos_enu, float))
     return AircraftState(
         t_s=t_s,
         pos_enu_m=np.asarray(pos_enu, float),

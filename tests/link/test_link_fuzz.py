@@ -5,15 +5,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from harness.link.adsb import AdsbEncoder, AdsbIdentity
-from harness.link.frames import LocalEnuFrame
+from harness.world.frames import EnuFrame
 from harness.link.receiver import LinkReceiver, ReceiverConfig
 from harness.world.state import AircraftState, Controls
 
-FRAME = LocalEnuFrame(45.47, -73.74, 36.0)
+FRAME = EnuFrame(45.47, -73.74, 36.0)
 
 
 def _state(north_m):
-    lat, lon, alt = FRAME.enu_to_geodetic(np.array([0.0, north_m, 900.0]))
+    lat, lon, alt = FRAME.to_geodetic(np.array([0.0, north_m, 900.0]))
     return AircraftState(
         t_s=0.0,
         pos_enu_m=np.array([0.0, north_m, 900.0]),

@@ -7,18 +7,18 @@ import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.link.adsb import AdsbEncoder, AdsbFlags, AdsbIdentity, pack
-from harness.link.frames import LocalEnuFrame
+from harness.world.frames import EnuFrame
 from harness.link.ownship import OwnshipEncoder
 from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectReason
 from harness.world.state import AircraftState, Controls
 
-FRAME = LocalEnuFrame(45.47, -73.74, 36.0)
+FRAME = EnuFrame(45.47, -73.74, 36.0)
 KNOWN = frozenset({0x100001, 0x100002, 0x100003})
 OWN_ICAO = 0x0A0A0A
 
 
 def state_at(pos_enu, vel_enu, t_s=0.0):
-    lat, lon, alt = FRAME.enu_to_geodetic(np.asarray(pos_enu, float))
+    lat, lon, alt = FRAME.to_geodetic(np.asarray(pos_enu, float))
     return AircraftState(
         t_s=t_s,
         pos_enu_m=np.asarray(pos_enu, float),

@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 from harness.link.adsb import AdsbEncoder, AdsbIdentity
-from harness.link.frames import LocalEnuFrame
+from harness.world.frames import EnuFrame
 from harness.link.receiver import LinkReceiver
 from harness.link.sensor import AdsbSensor, SensorConfig
 from harness.tracks.tracker import Tracker, TrackerConfig
 from harness.world.state import AircraftState, Controls
 
-FRAME = LocalEnuFrame(45.47, -73.74, 36.0)
+FRAME = EnuFrame(45.47, -73.74, 36.0)
 DT_S = 0.05  # [s] simulation step
 SENSOR = SensorConfig(pos_sigma_m=10.0, vel_sigma_mps=1.5)
 ICAO = 0x500001
@@ -20,7 +20,7 @@ ICAO = 0x500001
 
 def state(t_s, pos, vel):
     pos = np.asarray(pos, float)
-    lat, lon, alt = FRAME.enu_to_geodetic(pos)
+    lat, lon, alt = FRAME.to_geodetic(pos)
     return AircraftState(
         t_s=t_s,
         pos_enu_m=pos,
