@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any, BinaryIO
 
 import foxglove.messages as fm
+import orjson
 from mcap.writer import CompressionType, Writer
 
 from harness.errors import LogError
@@ -20,7 +21,9 @@ from harness.world.state import AircraftState
 
 
 def _json_bytes(obj: dict[str, Any]) -> bytes:
-    return json.dumps(obj, separators=(",", ":"), allow_nan=True).encode()
+    # orjson writes the shortest round-trip repr of each float (so the same run gives the
+    # same bytes) and writes NaN as null.
+    return orjson.dumps(obj)
 
 
 def _r(x: float, nd: int = 9) -> float:

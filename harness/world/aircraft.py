@@ -11,7 +11,7 @@ import jsbsim
 import numpy as np
 
 from harness.errors import ModelError, TrimError
-from harness.units import DEG_TO_RAD, FT_TO_M, M_TO_FT, MPS_TO_KT
+from harness.units import FT_TO_M, M_TO_FT, MPS_TO_KT
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
@@ -161,8 +161,6 @@ class Aircraft:
             _node(manager, f"fcs/throttle-cmd-norm[{i}]") for i in range(self.n_engines)
         ]
         self._wow = _node(manager, "gear/wow") if manager.hasNode("gear/wow") else None
-        lat0, lon0 = frame.lat0_deg, frame.lon0_deg
-        self._r_ecef_to_enu0 = _ecef_to_enu_matrix(lat0, lon0)
 
     def _trim(self, ic: InitialCondition) -> TrimResult:
         fdm = self.fdm
@@ -235,7 +233,7 @@ class Aircraft:
         alt = h_ft * FT_TO_M
         pos = self.frame.to_enu(lat, lon, alt)
         v_local_enu = np.array([ve, vn, -vd]) * FT_TO_M
-        vel = self._r_ecef_to_enu0 @ (_ecef_to_enu_matrix(lat, lon).T @ v_local_enu)
+        vel = self.frame.local_to_enu(v_local_enu, lat, lon)
         return AircraftState(
             t_s=t,
             pos_enu_m=pos,
@@ -279,18 +277,3 @@ def _node(manager: "jsbsim.FGPropertyManager", path: str) -> "jsbsim.FGPropertyN
     if node is None:
         raise ModelError(f"the aircraft model has no property {path!r}, which the harness reads")
     return node
-
-
-def _ecef_to_enu_matrix(lat_deg: float, lon_deg: float) -> np.ndarray:
-    """Rotation from ECEF to the ENU frame at (lat, lon), shape (3, 3)."""
-    lat = lat_deg * DEG_TO_RAD
-    lon = lon_deg * DEG_TO_RAD
-    sl, cl = math.sin(lat), math.cos(lat)
-    so, co = math.sin(lon), math.cos(lon)
-    return np.array(
-        [
-            [-so, co, 0.0],
-            [-sl * co, -sl * so, cl],
-            [cl * co, cl * so, sl],
-        ]
-    )

@@ -1,7 +1,7 @@
 """The scenario's local East-North-Up frame and its link to WGS-84 geodetic coordinates."""
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pymap3d
@@ -22,13 +22,27 @@ class EnuFrame:
     lat0_deg: float
     lon0_deg: float
     alt0_m: float
+    _origin_ecef_m: np.ndarray = field(init=False, repr=False, compare=False)
+    _ecef_to_enu: np.ndarray = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # The origin's ECEF position and the ECEF → ENU rotation, computed once.
+        origin = np.array(pymap3d.geodetic2ecef(self.lat0_deg, self.lon0_deg, self.alt0_m))
+        columns = [pymap3d.uvw2enu(*axis, self.lat0_deg, self.lon0_deg) for axis in np.eye(3)]
+        object.__setattr__(self, "_origin_ecef_m", origin)
+        object.__setattr__(self, "_ecef_to_enu", np.array(columns, dtype=float).T)
 
     def to_enu(self, lat_deg: float, lon_deg: float, alt_m: float) -> np.ndarray:
         """Geodetic position to ENU [m], shape (3,)."""
-        e, n, u = pymap3d.geodetic2enu(
-            lat_deg, lon_deg, alt_m, self.lat0_deg, self.lon0_deg, self.alt0_m
-        )
-        return np.array([e, n, u], dtype=float)
+        ecef = np.array(pymap3d.geodetic2ecef(lat_deg, lon_deg, alt_m), dtype=float)
+        enu: np.ndarray = self._ecef_to_enu @ (ecef - self._origin_ecef_m)
+        return enu
+
+    def local_to_enu(self, v_local_enu: np.ndarray, lat_deg: float, lon_deg: float) -> np.ndarray:
+        """Rotate a vector given in the local ENU frame at (lat, lon) into this frame."""
+        uvw = np.array(pymap3d.enu2uvw(*v_local_enu, lat_deg, lon_deg), dtype=float)
+        out: np.ndarray = self._ecef_to_enu @ uvw
+        return out
 
     def __call__(self, lat_deg: float, lon_deg: float, alt_m: float) -> np.ndarray:
         """Geodetic position to ENU [m] (the link's ``GeodeticToEnu`` protocol)."""
@@ -49,6 +63,3 @@ class EnuFrame:
         lat, lon, alt = pymap3d.enu2geodetic(e, n, u, self.lat0_deg, self.lon0_deg, self.alt0_m)
         return float(lat), float(lon), float(alt)
 
-    def ned_to_enu(self, v_ned: np.ndarray) -> np.ndarray:
-        """Rotate a local NED vector to ENU (valid near the origin: frames share the vertical)."""
-        return np.array([v_ned[1], v_ned[0], -v_ned[2]], dtype=float)
