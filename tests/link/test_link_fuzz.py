@@ -5,8 +5,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from harness.link.adsb import AdsbEncoder, AdsbIdentity
-from harness.world.frames import EnuFrame
 from harness.link.receiver import LinkReceiver, ReceiverConfig
+from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState, Controls
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)

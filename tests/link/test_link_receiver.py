@@ -7,9 +7,9 @@ import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.link.adsb import AdsbEncoder, AdsbFlags, AdsbIdentity, pack
-from harness.world.frames import EnuFrame
 from harness.link.ownship import OwnshipEncoder
 from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectReason
+from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState, Controls
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)

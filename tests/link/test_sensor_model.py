@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from harness.world.frames import EnuFrame
 from harness.link.sensor import AdsbSensor, SensorConfig
+from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState, Controls
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)

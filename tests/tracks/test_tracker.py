@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from harness.link.adsb import AdsbEncoder, AdsbIdentity
-from harness.world.frames import EnuFrame
 from harness.link.receiver import LinkReceiver
 from harness.link.sensor import AdsbSensor, SensorConfig
 from harness.tracks.tracker import Tracker, TrackerConfig
+from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState, Controls
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
