@@ -1,0 +1,1 @@
+"""Planning: from the perceived conflicts to a new reference (heading, altitude, path)."""
