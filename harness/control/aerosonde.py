@@ -14,7 +14,7 @@ from harness.control.model import (
     AircraftModel,
     FlightCondition,
     Surfaces,
-    Vec,
+    Vec3,
     stability_to_body,
 )
 from harness.world.limits import AircraftLimits
@@ -74,8 +74,8 @@ class AerosondeModel(AircraftModel):
     wing_area_m2 = S_M2
     aileron_sign = 1.0
 
-    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec, Vec]:
-        """Force [N] and moment about the CG [N·m], body axes, shape (3,) each."""
+    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec3, Vec3]:
+        """Force [N] and moment about the CG [N·m], body axes."""
         a, b, v = c.alpha_rad, c.beta_rad, c.airspeed_mps
         p, q, r = c.rates_radps
         sig = _sigma(a)
@@ -98,10 +98,9 @@ class AerosondeModel(AircraftModel):
             CN_BETA * b + k * (CN_P * p + CN_R * r) + CN_DA * u.aileron_rad + CN_DR * u.rudder_rad
         )
         qs = c.qbar_pa * S_M2
-        force = stability_to_body(a, cd * qs, cy * qs, cl * qs)
-        force[0] += self.thrust_n(u.throttle, c)
-        moment = qs * np.array([B_M * c_roll, C_M * c_pitch, B_M * c_yaw])
-        return force, moment
+        f = stability_to_body(a, cd * qs, cy * qs, cl * qs)
+        force = (f[0] + self.thrust_n(u.throttle, c), f[1], f[2])
+        return force, (qs * B_M * c_roll, qs * C_M * c_pitch, qs * B_M * c_yaw)
 
     @staticmethod
     def _cd(c: FlightCondition, elevator_rad: float) -> float:

@@ -19,6 +19,7 @@ from harness.smooth.limits import PitchAuthority
 from harness.world.limits import AircraftLimits
 
 Vec = NDArray[np.float64]
+Vec3 = tuple[float, float, float]
 
 ISA_RHO0_KGM3 = 1.225  # [kg/m³] sea-level density of the standard atmosphere
 ISA_T0_K = 288.15  # [K]
@@ -48,8 +49,8 @@ class FlightCondition:
         True airspeed V [m/s].
     alpha_rad, beta_rad : float
         Angle of attack and sideslip [rad].
-    rates_radps : numpy.ndarray
-        Body rates [p, q, r] [rad/s], shape (3,).
+    rates_radps : tuple[float, float, float]
+        Body rates [p, q, r] [rad/s].
     density_kgm3 : float
         Air density ρ [kg/m³].
     """
@@ -57,7 +58,7 @@ class FlightCondition:
     airspeed_mps: float
     alpha_rad: float
     beta_rad: float
-    rates_radps: Vec
+    rates_radps: Vec3
     density_kgm3: float
 
     @property
@@ -151,7 +152,7 @@ class AircraftModel(ABC):
     aileron_sign: float
 
     @abstractmethod
-    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec, Vec]:
+    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec3, Vec3]:
         """Aerodynamic and propulsive force [N] and moment about the CG [N·m], body axes."""
 
     @abstractmethod
@@ -182,32 +183,46 @@ class AircraftModel(ABC):
     def throttle_range(self, limits: AircraftLimits) -> tuple[float, float]:
         """The throttle range in the model's unit, from the aircraft's limits."""
 
-    def _moment(self, c: FlightCondition, u: Surfaces) -> Vec:
-        return self.forces_moments(c, u)[1]
+    def moment_terms(self, c: FlightCondition) -> tuple[PitchTerms, LateralTerms]:
+        """The pitch, roll and yaw axes' affine terms at a condition.
+
+        Exact differences of :meth:`forces_moments`: the moments are affine in each surface
+        and in the thrust. The lateral terms are taken at zero elevator (neither model's
+        rolling or yawing moment depends on it).
+        """
+        t0 = self.throttle_for_thrust(0.0, c)
+        m0 = self.forces_moments(c, Surfaces(0.0, 0.0, 0.0, t0))[1]
+        me = self.forces_moments(c, Surfaces(1.0, 0.0, 0.0, t0))[1]
+        ma = self.forces_moments(c, Surfaces(0.0, 1.0, 0.0, t0))[1]
+        mr = self.forces_moments(c, Surfaces(0.0, 0.0, 1.0, t0))[1]
+        thrust_ref = 1000.0  # [N]
+        t1 = self.throttle_for_thrust(thrust_ref, c)
+        mt = self.forces_moments(c, Surfaces(0.0, 0.0, 0.0, t1))[1]
+        dq = 1e-3  # [rad/s]; the moment is affine in q as well
+        p, q, r = c.rates_radps
+        c_dq = FlightCondition(
+            c.airspeed_mps, c.alpha_rad, c.beta_rad, (p, q + dq, r), c.density_kgm3
+        )
+        mq = self.forces_moments(c_dq, Surfaces(0.0, 0.0, 0.0, t0))[1]
+        pitch = PitchTerms(
+            moment0_nm=m0[1],
+            elevator_nm_per_rad=me[1] - m0[1],
+            thrust_arm_m=(mt[1] - m0[1]) / thrust_ref,
+            damping_nms_per_rad=-(mq[1] - m0[1]) / dq,
+        )
+        lateral = LateralTerms(
+            np.array([m0[0], m0[2]]),
+            np.array([[ma[0] - m0[0], mr[0] - m0[0]], [ma[2] - m0[2], mr[2] - m0[2]]]),
+        )
+        return pitch, lateral
 
     def pitch_terms(self, c: FlightCondition) -> PitchTerms:
-        """The pitch axis's affine terms (exact: the moment is affine in δe and in thrust)."""
-        zero = Surfaces(0.0, 0.0, 0.0, self.throttle_for_thrust(0.0, c))
-        m0 = self._moment(c, zero)[1]
-        m_de = self._moment(c, Surfaces(1.0, 0.0, 0.0, zero.throttle))[1] - m0
-        t1 = self.throttle_for_thrust(1000.0, c)
-        arm = (self._moment(c, Surfaces(0.0, 0.0, 0.0, t1))[1] - m0) / 1000.0
-        dq = 1e-3
-        rates = c.rates_radps + np.array([0.0, dq, 0.0])
-        c_dq = FlightCondition(c.airspeed_mps, c.alpha_rad, c.beta_rad, rates, c.density_kgm3)
-        damping = -(self._moment(c_dq, zero)[1] - m0) / dq
-        return PitchTerms(float(m0), float(m_de), float(arm), float(damping))
+        """The pitch axis's affine terms (see :meth:`moment_terms`)."""
+        return self.moment_terms(c)[0]
 
-    def lateral_terms(
-        self, c: FlightCondition, elevator_rad: float, throttle: float
-    ) -> LateralTerms:
-        """The roll and yaw axes' affine terms at the current elevator and throttle."""
-        base = Surfaces(elevator_rad, 0.0, 0.0, throttle)
-        m0 = self._moment(c, base)
-        ma = self._moment(c, Surfaces(elevator_rad, 1.0, 0.0, throttle)) - m0
-        mr = self._moment(c, Surfaces(elevator_rad, 0.0, 1.0, throttle)) - m0
-        b = np.array([[ma[0], mr[0]], [ma[2], mr[2]]])
-        return LateralTerms(np.array([m0[0], m0[2]]), b)
+    def lateral_terms(self, c: FlightCondition) -> LateralTerms:
+        """The roll and yaw axes' affine terms (see :meth:`moment_terms`)."""
+        return self.moment_terms(c)[1]
 
     def pitch_authority(
         self, c: FlightCondition, elevator_trim_rad: float, limits: AircraftLimits
@@ -224,10 +239,15 @@ class AircraftModel(ABC):
         )
 
 
-def stability_to_body(alpha_rad: float, drag_n: float, side_n: float, lift_n: float) -> Vec:
-    """Drag, side force and lift (stability axes) as a body-axis force [N], shape (3,).
+def stability_to_body(alpha_rad: float, drag_n: float, side_n: float, lift_n: float) -> Vec3:
+    """Drag, side force and lift (stability axes) as a body-axis force [N].
 
     F_s = [−D, Y, −L] rotated by α about y (the RCAM report's C_bs).
     """
     ca, sa = math.cos(alpha_rad), math.sin(alpha_rad)
-    return np.array([-drag_n * ca + lift_n * sa, side_n, -drag_n * sa - lift_n * ca])
+    return (-drag_n * ca + lift_n * sa, side_n, -drag_n * sa - lift_n * ca)
+
+
+def cross(a: Vec3, b: Vec3) -> Vec3:
+    """a × b of two 3-vectors (plain floats: the controller's fast path)."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])

@@ -26,6 +26,8 @@ from harness.control.model import (
     FlightCondition,
     Surfaces,
     Vec,
+    Vec3,
+    cross,
     stability_to_body,
 )
 from harness.world.limits import AircraftLimits
@@ -58,7 +60,8 @@ R_ENGINES_M = (_fm_to_body(0.0, -7.94, -1.9), _fm_to_body(0.0, 7.94, -1.9))
 
 _TAIL_VOLUME = ST_M2 * LT_M / (S_M2 * CBAR_M)  # S_t l_t / (S c̄) [-]
 _CMQ = -4.03 * ST_M2 * LT_M**2 / (S_M2 * CBAR_M**2)  # ∂C_m/∂(q c̄/V) [-]
-_CM_DU = np.array([[-0.6, 0.0, 0.22], [0.0, -3.1 * _TAIL_VOLUME, 0.0], [0.0, 0.0, -0.63]])
+_CG_FROM_AC: Vec3 = tuple(float(x) for x in R_CG_M - R_AC_M)  # type: ignore[assignment]
+_ENGINES_FROM_CG = tuple(tuple(float(x) for x in r - R_CG_M) for r in R_ENGINES_M)
 
 
 def wing_body_lift(alpha_rad: float) -> float:
@@ -78,7 +81,7 @@ class RcamModel(AircraftModel):
     wing_area_m2 = S_M2
     aileron_sign = -1.0  # aileron-cmd-norm +1 gives δ_A = −25° (aircraft/rcam/README.md)
 
-    def coefficients(self, c: FlightCondition, u: Surfaces) -> tuple[float, float, float, Vec]:
+    def coefficients(self, c: FlightCondition, u: Surfaces) -> tuple[float, float, float, Vec3]:
         """C_L, C_D, C_Y and the moment coefficients about the aerodynamic centre [-]."""
         a, b, v = c.alpha_rad, c.beta_rad, c.airspeed_mps
         p, q, r = c.rates_radps
@@ -87,32 +90,42 @@ class RcamModel(AircraftModel):
         cl = wing_body_lift(a) + 3.1 * (ST_M2 / S_M2) * alpha_t
         cd = 0.13 + 0.07 * (5.5 * a + 0.654) ** 2
         cy = -1.6 * b + 0.24 * u.rudder_rad
-        eta = np.array(
-            [
-                -1.4 * b,
-                -0.59 - 3.1 * _TAIL_VOLUME * (a - eps),
-                (1.0 - a * 180.0 / (15.0 * math.pi)) * b,
-            ]
+        k = CBAR_M / v
+        # η + ∂C_M/∂x·[p, q, r] + ∂C_M/∂u·[δA, δT, δR] (rcam.md)
+        c_roll = -1.4 * b + k * (-11.0 * p + 5.0 * r) - 0.6 * u.aileron_rad + 0.22 * u.rudder_rad
+        c_pitch = (
+            -0.59
+            - 3.1 * _TAIL_VOLUME * (a - eps)
+            + k * _CMQ * q
+            - 3.1 * _TAIL_VOLUME * u.elevator_rad
         )
-        dcm_dx = (CBAR_M / v) * np.array([[-11.0, 0.0, 5.0], [0.0, _CMQ, 0.0], [1.7, 0.0, -11.5]])
-        cm = (
-            eta
-            + dcm_dx @ np.array([p, q, r])
-            + _CM_DU @ np.array([u.aileron_rad, u.elevator_rad, u.rudder_rad])
+        c_yaw = (
+            (1.0 - a * 180.0 / (15.0 * math.pi)) * b
+            + k * (1.7 * p - 11.5 * r)
+            - 0.63 * u.rudder_rad
         )
-        return cl, cd, cy, cm
+        return cl, cd, cy, (c_roll, c_pitch, c_yaw)
 
-    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec, Vec]:
-        """Force [N] and moment about the CG [N·m], body axes, shape (3,) each."""
+    def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec3, Vec3]:
+        """Force [N] and moment about the CG [N·m], body axes."""
         cl, cd, cy, cm = self.coefficients(c, u)
         qs = c.qbar_pa * S_M2
-        f_aero = stability_to_body(c.alpha_rad, cd * qs, cy * qs, cl * qs)
-        m = cm * qs * CBAR_M + np.cross(f_aero, R_CG_M - R_AC_M)
-        thrust = u.throttle * MASS_KG * G_THRUST  # per engine
-        f_eng = np.array([thrust, 0.0, 0.0])
-        for r_e in R_ENGINES_M:
-            m = m + np.cross(r_e - R_CG_M, f_eng)
-        return f_aero + N_ENGINES * f_eng, m
+        f = stability_to_body(c.alpha_rad, cd * qs, cy * qs, cl * qs)
+        transfer = cross(f, _CG_FROM_AC)  # M_cg = M_ac + F_b × (r_cg − r_ac)
+        thrust = u.throttle * MASS_KG * G_THRUST  # per engine, along body x
+        # Σ (r_e − r_cg) × [T, 0, 0] = [0, z T, −y T] summed over the engines
+        m_eng = (
+            0.0,
+            sum(d[2] for d in _ENGINES_FROM_CG) * thrust,
+            -sum(d[1] for d in _ENGINES_FROM_CG) * thrust,
+        )
+        qsc = qs * CBAR_M
+        moment = (
+            cm[0] * qsc + transfer[0] + m_eng[0],
+            cm[1] * qsc + transfer[1] + m_eng[1],
+            cm[2] * qsc + transfer[2] + m_eng[2],
+        )
+        return (f[0] + N_ENGINES * thrust, f[1], f[2]), moment
 
     def thrust_n(self, throttle: float, c: FlightCondition) -> float:
         """Two engines at δ_th each: 2 δ_th m g [N]."""

@@ -3,6 +3,7 @@
 import math
 from dataclasses import dataclass
 
+from harness.metrics.control import check_control
 from harness.run.summary import RunSummary, StopReason
 from harness.scenario.model import DetectionExpect, Expect
 
@@ -107,6 +108,7 @@ def check_expectations(
             ok = not math.isnan(measured) and measured <= bound
             shown = "never steady" if math.isnan(measured) else f"{measured:.2f}{unit}"
             checks.append(Check(f"{label}[{aid}]", shown, f"<= {bound:g}{unit}", ok))
+    checks.extend(check_control(summary.control, expect.control))
     return checks
 
 

@@ -6,7 +6,9 @@ import numpy as np
 
 from harness.errors import ScenarioError
 from harness.pilots.base import Pilot
+from harness.pilots.energy import EnergyPilot
 from harness.pilots.scripted import ScriptedPilot
+from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.model import AircraftSpec, AutopilotSpec
 from harness.world.aircraft import Aircraft
 from harness.world.frames import EnuFrame
@@ -30,7 +32,18 @@ def _autopilot(
     return ScriptedPilot(spec.id, spec.pilot, aircraft.trim, start, frame)
 
 
-PILOTS: dict[str, PilotBuilder] = {"autopilot": _autopilot}
+def _energy(
+    spec: AircraftSpec,
+    aircraft: Aircraft,
+    start: AircraftState,
+    frame: EnuFrame,
+    rng: np.random.Generator,
+) -> Pilot:
+    assert isinstance(spec.pilot, EnergyPilotSpec)
+    return EnergyPilot(spec.id, spec.pilot, aircraft, start, rng)
+
+
+PILOTS: dict[str, PilotBuilder] = {"autopilot": _autopilot, "energy": _energy}
 
 
 def build_pilot(

@@ -19,6 +19,7 @@ from pathlib import Path
 import jsbsim
 
 import harness
+from harness.metrics.control import control_summaries
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot
@@ -198,6 +199,7 @@ def _fly(
         tracking=[m.summary() for m in tracking.values()],
         link=sensing.monitor.link_summary(sensing.station.counts) if sensing else None,
         detection=sensing.monitor.summaries(separation.summaries()) if sensing else [],
+        control=control_summaries(pilots.values()),
     )
     path = None
     if log is not None:

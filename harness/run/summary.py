@@ -5,6 +5,7 @@ from dataclasses import asdict, dataclass, field
 from enum import StrEnum
 from typing import Any
 
+from harness.metrics.control import ControlSummary
 from harness.metrics.detection import DetectionSummary, LinkSummary
 from harness.metrics.separation import PairSummary
 from harness.metrics.tracking import TrackingSummary
@@ -46,6 +47,8 @@ class RunSummary:
         Link totals, when the scenario has a ``link:`` section.
     detection : list[DetectionSummary]
         Per intruder: alerts against the true closest approach (with a link).
+    control : list[ControlSummary]
+        Flight-control statistics of the pilots that have a flight controller.
     """
 
     scenario: str
@@ -58,6 +61,7 @@ class RunSummary:
     tracking: list[TrackingSummary]
     link: LinkSummary | None = None
     detection: list[DetectionSummary] = field(default_factory=list)
+    control: list[ControlSummary] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict (NaN becomes null)."""
@@ -97,6 +101,7 @@ class RunSummary:
             tracking=tracking,
             link=LinkSummary(**d["link"]) if d.get("link") else None,
             detection=[DetectionSummary(**x) for x in d.get("detection", [])],
+            control=[ControlSummary.from_json(c) for c in d.get("control", [])],
         )
 
 

@@ -12,7 +12,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from harness.errors import ScenarioError
 from harness.scenario.model import Scenario
 
-_UNION_TAGS = {"enu", "geodetic"}
+_UNION_TAGS = {"enu", "geodetic", "autopilot", "energy"}
 
 
 def load_scenario(path: str | Path) -> Scenario:

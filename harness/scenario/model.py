@@ -186,7 +186,23 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
-PilotSpec = AutopilotSpec
+# The energy pilot's section and the control criteria live in their own modules, which
+# build on _Strict above.
+from harness.scenario.control_expect import ControlExpect  # noqa: E402
+from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
+
+
+def _pilot_kind(value: object) -> str:
+    """The pilot section's ``type`` (``autopilot`` when absent)."""
+    if isinstance(value, dict):
+        return str(value.get("type", "autopilot"))
+    return str(getattr(value, "type", "autopilot"))
+
+
+PilotSpec = Annotated[
+    Annotated[AutopilotSpec, Tag("autopilot")] | Annotated[EnergyPilotSpec, Tag("energy")],
+    Discriminator(_pilot_kind),
+]
 """Every pilot type's section; ``type`` picks one (see ``harness/pilots/registry.py``)."""
 
 
@@ -238,6 +254,7 @@ class Expect(_Strict):
     no_nmac: bool | None = None
     completes: bool = True
     tracking: dict[str, Tracking] = {}
+    control: dict[str, ControlExpect] = {}
     detection: DetectionExpect | None = None
 
 
@@ -270,7 +287,8 @@ class Scenario(_Strict):
         if self.link is not None and not any(a.role == Role.OWNSHIP for a in self.aircraft):
             raise ValueError("a link: section needs an aircraft with role ownship")
         for a in self.aircraft:
-            for c in a.pilot.commands:
+            commands = a.pilot.commands if isinstance(a.pilot, AutopilotSpec) else []
+            for c in commands:
                 if c.when_range is not None and c.when_range.aircraft not in ids:
                     raise ValueError(
                         f"aircraft {a.id!r}: when_range names unknown aircraft "

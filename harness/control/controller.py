@@ -1,0 +1,184 @@
+"""The energy-based controller (Figs. 5.5 and 6.10): lateral, inner, energy and outer loops.
+
+One :meth:`EnergyController.update` per control tick, in this order: the pitch reference
+(from a pitch schedule, or from the altitude's flight path), the lateral law (eq. 80), the
+throttle (eqs. 54, 57, 62), the elevator (eqs. 53, 61, with the chosen throttle's moment),
+then every command clipped to the aircraft's limits.
+"""
+
+import math
+from dataclasses import dataclass
+
+from harness.control.gains import EnergyGains
+from harness.control.lateral import lateral_law
+from harness.control.longitudinal import (
+    G_MPS2,
+    AltitudeReference,
+    LongitudinalLoops,
+    PitchReference,
+)
+from harness.control.measure import Measurement
+from harness.control.model import AircraftModel, Surfaces
+from harness.smooth.flight import FlightSample
+from harness.world.aircraft import ControlCommand
+from harness.world.limits import AircraftLimits
+
+
+@dataclass(frozen=True)
+class TrimPoint:
+    """The straight-and-level trim the aircraft started from.
+
+    Attributes
+    ----------
+    airspeed_mps : float
+        Trim airspeed [m/s].
+    density_kgm3 : float
+        Air density at the trim [kg/m³].
+    alpha_rad, pitch_rad : float
+        Trim angle of attack and pitch [rad].
+    surfaces : Surfaces
+        Trim surfaces and throttle (model conventions).
+    command_trim_norm : tuple[float, float, float]
+        JSBSim's pitch, roll and yaw trim commands (``fcs/*-trim-cmd-norm``), which the
+        normalised commands are added to.
+    """
+
+    airspeed_mps: float
+    density_kgm3: float
+    alpha_rad: float
+    pitch_rad: float
+    surfaces: Surfaces
+    command_trim_norm: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class ControlOutput:
+    """One tick's result.
+
+    Attributes
+    ----------
+    surfaces : Surfaces
+        Commands clipped to the limits.
+    demand : Surfaces
+        Commands before clipping (saturation shows as a difference).
+    pitch : PitchReference
+        The pitch reference the inner loop tracked.
+    """
+
+    surfaces: Surfaces
+    demand: Surfaces
+    pitch: PitchReference
+
+
+class EnergyController:
+    """Tracks a :class:`~harness.smooth.flight.FlightReference` sample by sample.
+
+    Parameters
+    ----------
+    model : AircraftModel
+        The aircraft's model description.
+    limits : AircraftLimits
+        Surface and throttle limits (``load_limits``).
+    gains : EnergyGains
+        Gains.
+    trim : TrimPoint
+        The initial trim.
+    """
+
+    def __init__(
+        self, model: AircraftModel, limits: AircraftLimits, gains: EnergyGains, trim: TrimPoint
+    ) -> None:
+        self.model = model
+        self.limits = limits
+        self.gains = gains
+        self.trim = trim
+        self.throttle_range = model.throttle_range(limits)
+        self.loops = LongitudinalLoops(
+            model, gains, (limits.elevator_min_rad, limits.elevator_max_rad), self.throttle_range
+        )
+        self.last = trim.surfaces
+        qs = 0.5 * trim.density_kgm3 * trim.airspeed_mps**2 * model.wing_area_m2
+        self._cl_trim = model.mass_kg * G_MPS2 / qs
+
+    def pitch_reference(self, m: Measurement, ref: FlightSample) -> PitchReference:
+        """θ_d from the pitch schedule, or γ_d + α_req cos φ_d from the altitude's flight path.
+
+        α_req is the angle of attack for the lift of the reference's load factor,
+        C_L = m g cos γ_d / (cos φ_d · ½ρV_d²S), linearised about the trim; in a bank
+        γ ≈ θ − α cos φ (the small-angle form of sin γ = sin θ cos α − cos φ sin α cos θ).
+        """
+        if not math.isnan(ref.pitch_rad):
+            return PitchReference(ref.pitch_rad, ref.pitch_rate_radps, ref.pitch_accel_radps2)
+        gamma = 0.0 if math.isnan(ref.gamma_rad) else ref.gamma_rad
+        gamma_rate = 0.0 if math.isnan(ref.gamma_rate_radps) else ref.gamma_rate_radps
+        gamma_accel = 0.0 if math.isnan(ref.gamma_accel_radps2) else ref.gamma_accel_radps2
+        cos_roll = max(math.cos(ref.roll_rad), 0.3)
+        qs = 0.5 * m.density_kgm3 * ref.airspeed_mps**2 * self.model.wing_area_m2
+        cl = self.model.mass_kg * G_MPS2 * math.cos(gamma) / (cos_roll * qs)
+        slope = self.model.lift_slope_per_rad(m.condition())
+        alpha = self.trim.alpha_rad + (cl - self._cl_trim) / slope
+        return PitchReference(gamma + alpha * math.cos(ref.roll_rad), gamma_rate, gamma_accel)
+
+    def update(self, m: Measurement, ref: FlightSample, dt_s: float) -> ControlOutput:
+        """The commands for one control tick.
+
+        Parameters
+        ----------
+        m : Measurement
+            What the controller sees.
+        ref : FlightSample
+            The reference now.
+        dt_s : float
+            Time since the previous tick [s] (for the integrals).
+        """
+        lim = self.limits
+        pitch = self.pitch_reference(m, ref)
+        altitude = None
+        if not math.isnan(ref.altitude_m):
+            altitude = AltitudeReference(ref.altitude_m, ref.altitude_rate_mps)
+        pitch_terms, lateral_terms = self.model.moment_terms(m.condition())
+        lat = lateral_law(self.model, m, ref, pitch.pitch_accel_radps2, self.gains, lateral_terms)
+        lon = self.loops.throttle(
+            m,
+            pitch,
+            altitude,
+            ref.airspeed_mps,
+            ref.airspeed_rate_mps2,
+            self.last.elevator_rad,
+            dt_s,
+        )
+        lo, hi = self.throttle_range
+        throttle = min(hi, max(lo, lon.throttle))
+        elevator = self.loops.elevator(
+            m, pitch, altitude, throttle, lat.yaw_accel_radps2, pitch_terms, dt_s
+        )
+        demand = Surfaces(elevator, lat.aileron_rad, lat.rudder_rad, lon.throttle)
+        surfaces = Surfaces(
+            min(lim.elevator_max_rad, max(lim.elevator_min_rad, elevator)),
+            min(lim.aileron_max_rad, max(-lim.aileron_max_rad, lat.aileron_rad)),
+            min(lim.rudder_max_rad, max(-lim.rudder_max_rad, lat.rudder_rad)),
+            throttle,
+        )
+        self.last = surfaces
+        return ControlOutput(surfaces, demand, pitch)
+
+    def command(self, s: Surfaces) -> ControlCommand:
+        """Surfaces as JSBSim's normalised commands, net of the trim commands.
+
+        The elevator map has two slopes (RCAM: −1 → −25°, +1 → +10°): a deflection is divided
+        by the limit on its side; aileron and rudder are symmetric; the throttle goes through
+        the model's map (RCAM: 0 → 0.5°, 1 → 10°).
+        """
+        lim = self.limits
+        pitch_trim, roll_trim, yaw_trim = self.trim.command_trim_norm
+        if s.elevator_rad >= 0.0:
+            elevator = s.elevator_rad / lim.elevator_max_rad
+        else:
+            elevator = -s.elevator_rad / lim.elevator_min_rad
+        aileron = self.model.aileron_sign * s.aileron_rad / lim.aileron_max_rad
+        return ControlCommand(
+            aileron_norm=aileron - roll_trim,
+            elevator_norm=elevator - pitch_trim,
+            rudder_norm=s.rudder_rad / lim.rudder_max_rad - yaw_trim,
+            throttle_norm=self.model.throttle_to_norm(s.throttle),
+        )

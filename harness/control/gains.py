@@ -1,0 +1,62 @@
+"""Gains of the energy-based controller, with their defaults (scenario parameters).
+
+The thesis gives no values. The defaults were chosen on the JSBSim RCAM at 80 m/s and 1000 m
+(docs/flight-control.md) and are written so that they mean the same on any aircraft: the
+inner loop's K_d and the lateral C_p, C_d are scaled by the aircraft's inertia, the outer
+loop's elevator gains by K_d ζ / M_θ,δe (pitch per metre), and the throttle gains are
+specific forces converted by the aircraft's thrust model.
+"""
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class EnergyGains:
+    """Gains of eqs. (52)–(62) and (79)–(80).
+
+    Attributes
+    ----------
+    pitch_zeta_ps : float
+        ζ of e_i = θ̇ − θ̇_d + ζ(θ − θ_d), eq. (52) [1/s].
+    pitch_kd_ps : float
+        K_d / I_y of eq. (52): e_i decays as e^{−(K_d/I_y) t} [1/s].
+    throttle_pitch_mps2_per_rad : float
+        K5 of eq. (54), as a specific force per radian of pitch error [m/s²/rad].
+    throttle_pitch_rate_mps2_per_radps : float
+        K6 of eq. (54), per rad/s of pitch-rate error [m/s²/(rad/s)].
+    speed_kds_ps : float
+        K_ds of eqs. (57)–(58): the speed error decays as e^{−K_ds t} [1/s].
+    speed_ki_ps2 : float
+        Integral of the speed error added to eq. (57) (with anti-windup) [1/s²].
+    altitude_k1_rad_per_m : float
+        K1 of eq. (61) as pitch per metre of altitude error [rad/m].
+    altitude_k2_rad : float
+        K2 of eq. (61): the bound of the tanh integral term, as pitch [rad].
+    altitude_integral_scale_per_m_s : float
+        The 0.1 inside eq. (61)'s tanh [1/(m·s)].
+    altitude_k3_rad_per_mps : float
+        K3 of eq. (61) as pitch per m/s of climb-rate error [rad/(m/s)].
+    altitude_k4_mps2_per_m : float
+        K4 of eq. (62), as a specific force per metre of altitude error [m/s²/m] (negative:
+        more thrust when low).
+    roll_kp_ps2, roll_kd_ps : float
+        C_p and C_d of eqs. (79)–(80) for φ, divided by the roll inertia [1/s², 1/s].
+    heading_kp_ps2, heading_kd_ps : float
+        The same for ψ [1/s², 1/s].
+    """
+
+    pitch_zeta_ps: float = 1.0
+    pitch_kd_ps: float = 3.0
+    throttle_pitch_mps2_per_rad: float = 0.0
+    throttle_pitch_rate_mps2_per_radps: float = 0.0
+    speed_kds_ps: float = 0.3
+    speed_ki_ps2: float = 0.01
+    altitude_k1_rad_per_m: float = 0.004
+    altitude_k2_rad: float = 0.01
+    altitude_integral_scale_per_m_s: float = 0.1
+    altitude_k3_rad_per_mps: float = 0.02
+    altitude_k4_mps2_per_m: float = -0.01
+    roll_kp_ps2: float = 1.0
+    roll_kd_ps: float = 2.0
+    heading_kp_ps2: float = 0.5
+    heading_kd_ps: float = 1.5

@@ -1,0 +1,109 @@
+"""Lateral loop: roll and heading by aileron and rudder, eqs. (79)–(80).
+
+Eqs. (1)–(4) write the lateral dynamics as R_l q̈_l + ∂F/∂q̇_l = M_L,u u_l with q_l = [φ, ψ]
+and u_l = [δa, δr]. The thesis multiplies its terms out by projecting the body moments on
+inertial axes (its M_φ,δa = −630.63 V² cos θ cos ψ vanishes at ψ = 90°: the form is only
+right near ψ = 0). Derived here from the rigid body instead:
+
+- Euler kinematics: p = φ̇ − ψ̇ sin θ, r = −θ̇ sin φ + ψ̇ cos φ cos θ (the rate combinations
+  inside eqs. 3–4), so [ṗ, ṙ] = J q̈_l + b with J = [[1, −sin θ], [0, cos φ cos θ]] and
+  b = [−ψ̇θ̇ cos θ, −θ̈ sin φ − θ̇φ̇ cos φ − ψ̇φ̇ sin φ cos θ − ψ̇θ̇ cos φ sin θ];
+- Euler's equations, roll and yaw rows with the product of inertia I_xz:
+  I₂[ṗ, ṙ] + g(ω) = [L₀, N₀] + B u_l, I₂ = [[I_x, −I_xz], [−I_xz, I_z]],
+  g = [(I_z − I_y)qr − I_xz pq, (I_y − I_x)pq + I_xz qr];
+- multiplied by Jᵀ this is eq. (1)–(2)'s form with R_l = JᵀI₂J (the thesis's diag(I_x, I_z)
+  at φ = θ = 0 without I_xz), ∂F/∂q̇_l = Jᵀ(I₂b + g − [L₀, N₀]) and M_L,u = JᵀB, B the
+  model's control powers (:meth:`AircraftModel.moment_terms`).
+
+Eq. (80) then reads u_l = M_L,u⁻¹[R_l q̈_ld + ∂F/∂q̇_l − C_p e − C_d ė] — the thesis prints
+R_l q̈_l, the measured acceleration, where the reference's q̈_ld belongs. With C_p = R_l K_p and
+C_d = R_l K_d it gives λ_l = 0 of eq. (79) as ë + K_d ė + K_p e = 0 on each axis; Jᵀ cancels.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.control.gains import EnergyGains
+from harness.control.measure import Measurement
+from harness.control.model import AircraftModel, LateralTerms
+from harness.smooth.flight import FlightSample
+from harness.smooth.reference import wrap_pi
+
+
+@dataclass(frozen=True)
+class LateralOutput:
+    """What the lateral law asks for.
+
+    Attributes
+    ----------
+    aileron_rad, rudder_rad : float
+        Unclipped δa, δr in the model's signs [rad].
+    roll_accel_radps2, yaw_accel_radps2 : float
+        The body ṗ and ṙ the law demands [rad/s²] (the pitch loop uses ṙ).
+    """
+
+    aileron_rad: float
+    rudder_rad: float
+    roll_accel_radps2: float
+    yaw_accel_radps2: float
+
+
+def lateral_law(
+    model: AircraftModel,
+    m: Measurement,
+    ref: FlightSample,
+    pitch_accel_ref_radps2: float,
+    gains: EnergyGains,
+    terms: LateralTerms,
+) -> LateralOutput:
+    """Eq. (80): aileron and rudder for the roll and heading references.
+
+    Parameters
+    ----------
+    model : AircraftModel
+        The aircraft's model description.
+    m : Measurement
+        What the controller sees.
+    ref : FlightSample
+        The reference now (roll and heading with their first two derivatives).
+    pitch_accel_ref_radps2 : float
+        θ̈ of the pitch reference (in b) [rad/s²].
+    gains : EnergyGains
+        K_p, K_d per axis.
+    terms : LateralTerms
+        The model's roll and yaw terms at the measured condition.
+    """
+    phi, theta = m.roll_rad, m.pitch_rad
+    phi_d, theta_d, psi_d = m.euler_rates()
+    p, q, r = (float(x) for x in m.rates_radps)
+    e = np.array([phi - ref.roll_rad, wrap_pi(m.heading_rad - ref.heading_rad)])
+    e_rate = np.array([phi_d - ref.roll_rate_radps, psi_d - ref.heading_rate_radps])
+    accel = np.array(
+        [
+            ref.roll_accel_radps2 - gains.roll_kp_ps2 * e[0] - gains.roll_kd_ps * e_rate[0],
+            ref.heading_accel_radps2
+            - gains.heading_kp_ps2 * e[1]
+            - gains.heading_kd_ps * e_rate[1],
+        ]
+    )
+    sp, cp = math.sin(phi), math.cos(phi)
+    st, ct = math.sin(theta), math.cos(theta)
+    jac = np.array([[1.0, -st], [0.0, cp * ct]])
+    b = np.array(
+        [
+            -psi_d * theta_d * ct,
+            -pitch_accel_ref_radps2 * sp
+            - theta_d * phi_d * cp
+            - psi_d * phi_d * sp * ct
+            - psi_d * theta_d * cp * st,
+        ]
+    )
+    body_accel = jac @ accel + b
+    inertia = model.inertia_kgm2
+    ix, iy, iz, ixz = inertia[0, 0], inertia[1, 1], inertia[2, 2], -inertia[0, 2]
+    i2 = np.array([[ix, -ixz], [-ixz, iz]])
+    gyro = np.array([(iz - iy) * q * r - ixz * p * q, (iy - ix) * p * q + ixz * q * r])
+    u = np.linalg.solve(terms.control_nm_per_rad, i2 @ body_accel + gyro - terms.moment0_nm)
+    return LateralOutput(float(u[0]), float(u[1]), float(body_accel[0]), float(body_accel[1]))

@@ -1,0 +1,199 @@
+"""Longitudinal loops: pitch inner loop (52)–(54), energy loop (57), altitude outer loop (61)–(62).
+
+Eq. (5) is I_y θ̈ + ∂F/∂θ̇ = M_θ,δe δe + M_θ,δth δth. Written from the rigid body: with
+θ̇ = q cos φ − r sin φ, θ̈ = q̇ cos φ − ṙ sin φ − (q sin φ + r cos φ) φ̇, and Euler's pitch row
+I_y q̇ + (I_x − I_z) p r + I_xz (p² − r²) = M₀ + M_θ,δe δe + M_θ,δth δth, where M₀ is the
+model's aerodynamic moment about the CG at δe = 0 (−∂F/∂θ̇ of eq. 9, evaluated at the
+measured α, q, V and density rather than multiplied out at ρ = 1.225 kg/m³).
+
+Eq. (53) asks for θ̈ = θ̈_d − (ζ + K_d/I_y)(θ̇ − θ̇_d) − (K_d/I_y) ζ (θ − θ_d), which makes
+Υ_i = I_y ė_i + K_d e_i = 0 (eq. 52): e_i decays at K_d/I_y and θ − θ_d at ζ. The thesis's
+"− M_θ,δth_i" inside eq. (53)'s bracket is a moment where M_θ,δth·δth belongs; it is the
+moment of the whole throttle here (inner, energy and outer parts), not of δth_i alone.
+
+The energy loop, eq. (57), is the thrust that makes V̇ = V̇_d − K_ds(V − V_d) along the flight
+path: T cos α = D_r + m g sin γ + m(V̇_d − K_ds (V − V_d)); the thesis's 1/(19.62 cos α)
+is the RCAM's 1/(2g cos α) with δth per engine, here the aircraft's own thrust model.
+
+The outer loop, eq. (61), adds to the elevator K1(z − z_d) + K2 tanh(0.1∫(z − z_d)) +
+K3(ż − ż_d) with K_j = −(K_d ζ / M_θ,δe)·k_j: the steady pitch change it makes is then
+−k_j × (error) whatever the aircraft, so k_j are pitch per metre. Eq. (62)'s K4(z − z_d) is a
+specific force k4(z − z_d) added to the energy loop's.
+"""
+
+import math
+from dataclasses import dataclass
+
+from harness.control.gains import EnergyGains
+from harness.control.measure import Measurement
+from harness.control.model import AircraftModel, PitchTerms
+
+G_MPS2 = 9.81  # [m/s²]
+_TANH_ARG_MAX = 3.0  # |0.1∫e| is held below this (tanh(3) = 0.995): anti-windup
+
+
+@dataclass(frozen=True)
+class PitchReference:
+    """The pitch the inner loop tracks.
+
+    Attributes
+    ----------
+    pitch_rad, pitch_rate_radps, pitch_accel_radps2 : float
+        θ_d, θ̇_d, θ̈_d.
+    """
+
+    pitch_rad: float
+    pitch_rate_radps: float
+    pitch_accel_radps2: float
+
+
+@dataclass(frozen=True)
+class AltitudeReference:
+    """The outer loop's reference (eq. 61).
+
+    Attributes
+    ----------
+    altitude_m : float
+        z_d [m].
+    climb_rate_mps : float
+        ż_d [m/s].
+    """
+
+    altitude_m: float
+    climb_rate_mps: float
+
+
+@dataclass(frozen=True)
+class LongitudinalOutput:
+    """What the longitudinal loops ask for (unclipped) and why.
+
+    Attributes
+    ----------
+    elevator_rad : float
+        δe_i + δe_out [rad].
+    throttle : float
+        δth_i + δth_s + δth_out, model unit.
+    thrust_n : float
+        The thrust asked for [N].
+    """
+
+    elevator_rad: float
+    throttle: float
+    thrust_n: float
+
+
+class LongitudinalLoops:
+    """The inner, energy and outer loops with their integral states.
+
+    Parameters
+    ----------
+    model : AircraftModel
+        The aircraft's model description.
+    gains : EnergyGains
+        Gains.
+    elevator_range_rad : tuple[float, float]
+        Elevator limits [rad].
+    throttle_range : tuple[float, float]
+        Throttle limits, model unit.
+    """
+
+    def __init__(
+        self,
+        model: AircraftModel,
+        gains: EnergyGains,
+        elevator_range_rad: tuple[float, float],
+        throttle_range: tuple[float, float],
+    ) -> None:
+        self.model = model
+        self.gains = gains
+        self.elevator_range = elevator_range_rad
+        self.throttle_range = throttle_range
+        self.speed_integral_m = 0.0
+        self.altitude_integral_m_s = 0.0
+
+    def throttle(
+        self,
+        m: Measurement,
+        pitch: PitchReference,
+        altitude: AltitudeReference | None,
+        airspeed_mps: float,
+        airspeed_rate_mps2: float,
+        elevator_rad: float,
+        dt_s: float,
+    ) -> LongitudinalOutput:
+        """Eqs. (54), (57), (62): the thrust and throttle (elevator filled in later)."""
+        g, model = self.gains, self.model
+        cond = m.condition()
+        e_v = m.airspeed_mps - airspeed_mps
+        _, pitch_rate, _ = m.euler_rates()
+        accel = (
+            model.drag_n(cond, elevator_rad) / model.mass_kg
+            + G_MPS2 * math.sin(m.gamma_rad)
+            + airspeed_rate_mps2
+            - g.speed_kds_ps * e_v
+            - g.speed_ki_ps2 * self.speed_integral_m
+        )  # eq. (57)
+        accel += -g.throttle_pitch_mps2_per_rad * (m.pitch_rad - pitch.pitch_rad) - (
+            g.throttle_pitch_rate_mps2_per_radps * (pitch_rate - pitch.pitch_rate_radps)
+        )  # eq. (54)
+        if altitude is not None:
+            accel += g.altitude_k4_mps2_per_m * (m.altitude_m - altitude.altitude_m)  # eq. (62)
+        thrust = model.mass_kg * accel / max(math.cos(m.alpha_rad), 0.2)
+        throttle = model.throttle_for_thrust(thrust, cond)
+        lo, hi = self.throttle_range
+        # Anti-windup: the speed integral only moves when the throttle can follow it.
+        if (lo < throttle < hi) or (throttle >= hi and e_v > 0) or (throttle <= lo and e_v < 0):
+            self.speed_integral_m += e_v * dt_s
+        return LongitudinalOutput(math.nan, throttle, thrust)
+
+    def elevator(
+        self,
+        m: Measurement,
+        pitch: PitchReference,
+        altitude: AltitudeReference | None,
+        throttle: float,
+        yaw_accel_radps2: float,
+        terms: PitchTerms,
+        dt_s: float,
+    ) -> float:
+        """Eqs. (53) and (61): the elevator for the pitch reference and the altitude error [rad]."""
+        g, model = self.gains, self.model
+        cond = m.condition()
+        roll_rate, pitch_rate, _ = m.euler_rates()
+        p, q, r = (float(x) for x in m.rates_radps)
+        kd, zeta = g.pitch_kd_ps, g.pitch_zeta_ps
+        e, e_rate = m.pitch_rad - pitch.pitch_rad, pitch_rate - pitch.pitch_rate_radps
+        theta_acc = pitch.pitch_accel_radps2 - (zeta + kd) * e_rate - kd * zeta * e  # eq. (53)
+        sp, cp = math.sin(m.roll_rad), max(math.cos(m.roll_rad), 0.2)
+        q_dot = (
+            theta_acc + yaw_accel_radps2 * sp + (q * sp + r * math.cos(m.roll_rad)) * roll_rate
+        ) / cp
+        inertia = model.inertia_kgm2
+        ix, iy, iz, ixz = inertia[0, 0], inertia[1, 1], inertia[2, 2], -inertia[0, 2]
+        moment = iy * q_dot + (ix - iz) * p * r + ixz * (p * p - r * r)
+        thrust_moment = terms.thrust_arm_m * model.thrust_n(throttle, cond)
+        elevator = (moment - terms.moment0_nm - thrust_moment) / terms.elevator_nm_per_rad
+        if altitude is None:
+            return elevator
+        e_z = m.altitude_m - altitude.altitude_m
+        e_zdot = m.climb_rate_mps - altitude.climb_rate_mps
+        s = g.altitude_integral_scale_per_m_s
+        pitch_cmd = (
+            g.altitude_k1_rad_per_m * e_z
+            + g.altitude_k2_rad * math.tanh(s * self.altitude_integral_m_s)
+            + g.altitude_k3_rad_per_mps * e_zdot
+        )
+        scale = -iy * kd * zeta / terms.elevator_nm_per_rad  # K_j = scale · k_j, eq. (61)
+        elevator += scale * pitch_cmd
+        lo, hi = self.elevator_range
+        # Anti-windup: integrate only while the elevator can act on it, and keep tanh unsaturated.
+        pushes_up = scale * e_z > 0.0
+        if (
+            (lo < elevator < hi)
+            or (elevator >= hi and not pushes_up)
+            or (elevator <= lo and pushes_up)
+        ):
+            self.altitude_integral_m_s += e_z * dt_s
+        limit = _TANH_ARG_MAX / s if s > 0 else math.inf
+        self.altitude_integral_m_s = max(-limit, min(limit, self.altitude_integral_m_s))
+        return elevator

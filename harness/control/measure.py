@@ -1,0 +1,66 @@
+"""What the controller sees of its aircraft: a measurement, and the Euler rates it implies."""
+
+import math
+from dataclasses import dataclass
+
+from harness.control.model import FlightCondition, Vec
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """The controller's (possibly noisy) view of the aircraft (SI, body rates).
+
+    Attributes
+    ----------
+    t_s : float
+        Time [s].
+    airspeed_mps : float
+        True airspeed V [m/s].
+    alpha_rad, beta_rad : float
+        Angle of attack and sideslip [rad].
+    roll_rad, pitch_rad, heading_rad : float
+        Euler angles φ, θ, ψ [rad].
+    rates_radps : numpy.ndarray
+        Body rates [p, q, r] [rad/s], shape (3,).
+    altitude_m : float
+        Altitude above mean sea level [m].
+    climb_rate_mps : float
+        Vertical speed, up positive (ż of eqs. 61–62) [m/s].
+    density_kgm3 : float
+        Air density [kg/m³].
+    """
+
+    t_s: float
+    airspeed_mps: float
+    alpha_rad: float
+    beta_rad: float
+    roll_rad: float
+    pitch_rad: float
+    heading_rad: float
+    rates_radps: Vec
+    altitude_m: float
+    climb_rate_mps: float
+    density_kgm3: float
+
+    def euler_rates(self) -> tuple[float, float, float]:
+        """φ̇, θ̇, ψ̇ from the body rates [rad/s] (the kinematics behind eqs. 3–4)."""
+        p, q, r = (float(x) for x in self.rates_radps)
+        sp, cp = math.sin(self.roll_rad), math.cos(self.roll_rad)
+        ct = max(math.cos(self.pitch_rad), 1e-3)
+        tt = math.tan(self.pitch_rad)
+        roll_rate = p + (q * sp + r * cp) * tt
+        pitch_rate = q * cp - r * sp
+        heading_rate = (q * sp + r * cp) / ct
+        return roll_rate, pitch_rate, heading_rate
+
+    @property
+    def gamma_rad(self) -> float:
+        """Flight-path angle γ = asin(ż/V) [rad]."""
+        return math.asin(max(-1.0, min(1.0, self.climb_rate_mps / self.airspeed_mps)))
+
+    def condition(self) -> FlightCondition:
+        """The aerodynamic state for the model terms."""
+        p, q, r = (float(x) for x in self.rates_radps)
+        return FlightCondition(
+            self.airspeed_mps, self.alpha_rad, self.beta_rad, (p, q, r), self.density_kgm3
+        )

@@ -1,0 +1,349 @@
+"""Flight-control statistics of a run: actuator use, envelope, tracking errors; their checks.
+
+A pilot with a flight controller (the energy pilot) feeds a :class:`ControlMonitor` every
+control tick with the *true* state, its reference and its commands; the run's summary
+collects the result (:func:`control_summaries`) and ``expect.control`` bounds it
+(:func:`check_control`).
+"""
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
+
+if TYPE_CHECKING:
+    from harness.metrics.expect import Check
+    from harness.scenario.control_expect import ControlExpect
+
+_DEG = 180.0 / math.pi
+
+
+@dataclass(frozen=True)
+class ControlSummary:
+    """One controlled aircraft's statistics over a run (NaN: not measured).
+
+    Actuator figures are the controller's demands before clipping, so a demand outside the
+    limits shows as saturation. Errors are true state minus reference.
+
+    Attributes
+    ----------
+    aircraft, model : str
+        Aircraft id and JSBSim model.
+    control_hz : float
+        Control rate [Hz].
+    samples : int
+        Control ticks counted.
+    elevator_min_deg, elevator_max_deg : float
+        Elevator demand range [deg].
+    throttle_min_deg, throttle_max_deg : float
+        Throttle demand range for throttles that are angles (RCAM δ_th) [deg]; NaN otherwise.
+    throttle_min_norm, throttle_max_norm : float
+        Throttle demand range as JSBSim's normalised command [-].
+    aileron_max_deg, rudder_max_deg : float
+        Largest |aileron| and |rudder| demand [deg].
+    saturated_fraction : float
+        Fraction of ticks with any demand clipped [-].
+    pitch_min_deg, pitch_max_deg : float
+        Pitch range [deg].
+    pitch_rate_max_dps : float
+        Largest |θ̇| [deg/s].
+    airspeed_min_mps, airspeed_max_mps : float
+        Airspeed range [m/s].
+    roll_max_deg, roll_rate_max_dps : float
+        Largest |φ| [deg] and |φ̇| [deg/s].
+    pitch_error_rms_deg, pitch_error_max_deg : float
+        θ − θ_d [deg].
+    altitude_error_rms_m, altitude_error_max_m : float
+        h − h_d [m] (NaN without an altitude reference).
+    heading_error_rms_deg, heading_error_max_deg : float
+        ψ − ψ_d, wrapped [deg].
+    roll_error_rms_deg, roll_error_max_deg : float
+        φ − φ_d [deg].
+    settled_heading_error_deg : float
+        Largest |ψ − ψ_target| once the heading reference is within 0.1° of its last target
+        [deg]; NaN if it never was.
+    """
+
+    aircraft: str
+    model: str
+    control_hz: float
+    samples: int
+    elevator_min_deg: float
+    elevator_max_deg: float
+    throttle_min_deg: float
+    throttle_max_deg: float
+    throttle_min_norm: float
+    throttle_max_norm: float
+    aileron_max_deg: float
+    rudder_max_deg: float
+    saturated_fraction: float
+    pitch_min_deg: float
+    pitch_max_deg: float
+    pitch_rate_max_dps: float
+    airspeed_min_mps: float
+    airspeed_max_mps: float
+    roll_max_deg: float
+    roll_rate_max_dps: float
+    pitch_error_rms_deg: float
+    pitch_error_max_deg: float
+    altitude_error_rms_m: float
+    altitude_error_max_m: float
+    heading_error_rms_deg: float
+    heading_error_max_deg: float
+    roll_error_rms_deg: float
+    roll_error_max_deg: float
+    settled_heading_error_deg: float
+
+    @classmethod
+    def from_json(cls, d: Mapping[str, Any]) -> "ControlSummary":
+        """Rebuild from ``RunSummary.to_json`` output (null becomes NaN)."""
+        values: dict[str, Any] = {}
+        for f in fields(cls):
+            v = d[f.name]
+            if f.name in ("aircraft", "model"):
+                values[f.name] = str(v)
+            elif f.name == "samples":
+                values[f.name] = int(v)
+            else:
+                values[f.name] = math.nan if v is None else float(v)
+        return cls(**values)
+
+
+class _Stat:
+    """Running min, max, max |x| and mean square of one quantity."""
+
+    def __init__(self) -> None:
+        self.n = 0
+        self.lo = math.inf
+        self.hi = -math.inf
+        self.abs_max = math.nan
+        self.sq = 0.0
+
+    def add(self, x: float) -> None:
+        x = float(x)  # numpy scalars from the state would not serialise
+        if math.isnan(x):
+            return
+        self.n += 1
+        self.lo = min(self.lo, x)
+        self.hi = max(self.hi, x)
+        self.abs_max = abs(x) if math.isnan(self.abs_max) else max(self.abs_max, abs(x))
+        self.sq += x * x
+
+    @property
+    def rms(self) -> float:
+        return math.sqrt(self.sq / self.n) if self.n else math.nan
+
+    def low(self) -> float:
+        return self.lo if self.n else math.nan
+
+    def high(self) -> float:
+        return self.hi if self.n else math.nan
+
+
+@dataclass(frozen=True)
+class ControlSample:
+    """One control tick as the monitor needs it (SI; true state, not the measurement).
+
+    Attributes
+    ----------
+    pitch_rad, pitch_rate_radps, roll_rad, roll_rate_radps, heading_rad : float
+        True attitude and Euler rates.
+    airspeed_mps, altitude_m : float
+        True airspeed and altitude.
+    pitch_ref_rad, roll_ref_rad, heading_ref_rad, altitude_ref_m : float
+        The reference (altitude NaN without one).
+    heading_target_rad : float
+        The heading schedule's current target [rad].
+    heading_settled : bool
+        True once the heading reference is within 0.1° of its last target.
+    elevator_rad, aileron_rad, rudder_rad : float
+        Demands before clipping [rad].
+    throttle_rad : float
+        Throttle demand as an angle [rad], NaN for throttles that are not angles.
+    throttle_norm : float
+        Throttle demand as JSBSim's normalised command.
+    saturated : bool
+        Whether any demand was clipped.
+    """
+
+    pitch_rad: float
+    pitch_rate_radps: float
+    roll_rad: float
+    roll_rate_radps: float
+    heading_rad: float
+    airspeed_mps: float
+    altitude_m: float
+    pitch_ref_rad: float
+    roll_ref_rad: float
+    heading_ref_rad: float
+    altitude_ref_m: float
+    heading_target_rad: float
+    heading_settled: bool
+    elevator_rad: float
+    aileron_rad: float
+    rudder_rad: float
+    throttle_rad: float
+    throttle_norm: float
+    saturated: bool
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class ControlMonitor:
+    """Accumulates one aircraft's :class:`ControlSummary`.
+
+    Parameters
+    ----------
+    aircraft, model : str
+        Aircraft id and model name.
+    control_hz : float
+        Control rate [Hz].
+    """
+
+    _NAMES = (
+        "elevator", "throttle", "throttle_norm", "aileron", "rudder", "pitch", "pitch_rate",
+        "airspeed", "roll", "roll_rate", "e_pitch", "e_alt", "e_heading", "e_roll", "settled",
+    )  # fmt: skip
+
+    def __init__(self, aircraft: str, model: str, control_hz: float) -> None:
+        self.aircraft, self.model, self.control_hz = aircraft, model, control_hz
+        self._s = {k: _Stat() for k in self._NAMES}
+        self._n = 0
+        self._saturated = 0
+
+    def update(self, x: ControlSample) -> None:
+        """Add one control tick."""
+        s = self._s
+        self._n += 1
+        self._saturated += int(x.saturated)
+        for key, value in (
+            ("elevator", x.elevator_rad * _DEG),
+            ("throttle", x.throttle_rad * _DEG),
+            ("throttle_norm", x.throttle_norm),
+            ("aileron", x.aileron_rad * _DEG),
+            ("rudder", x.rudder_rad * _DEG),
+            ("pitch", x.pitch_rad * _DEG),
+            ("pitch_rate", x.pitch_rate_radps * _DEG),
+            ("airspeed", x.airspeed_mps),
+            ("roll", x.roll_rad * _DEG),
+            ("roll_rate", x.roll_rate_radps * _DEG),
+            ("e_pitch", (x.pitch_rad - x.pitch_ref_rad) * _DEG),
+            ("e_alt", x.altitude_m - x.altitude_ref_m),
+            ("e_heading", _wrap(x.heading_rad - x.heading_ref_rad) * _DEG),
+            ("e_roll", (x.roll_rad - x.roll_ref_rad) * _DEG),
+        ):
+            s[key].add(value)
+        if x.heading_settled:
+            s["settled"].add(_wrap(x.heading_rad - x.heading_target_rad) * _DEG)
+
+    def summary(self) -> ControlSummary:
+        """The statistics so far."""
+        s = self._s
+        return ControlSummary(
+            aircraft=self.aircraft,
+            model=self.model,
+            control_hz=float(self.control_hz),
+            samples=self._n,
+            elevator_min_deg=s["elevator"].low(),
+            elevator_max_deg=s["elevator"].high(),
+            throttle_min_deg=s["throttle"].low(),
+            throttle_max_deg=s["throttle"].high(),
+            throttle_min_norm=s["throttle_norm"].low(),
+            throttle_max_norm=s["throttle_norm"].high(),
+            aileron_max_deg=s["aileron"].abs_max,
+            rudder_max_deg=s["rudder"].abs_max,
+            saturated_fraction=float(self._saturated / self._n) if self._n else math.nan,
+            pitch_min_deg=s["pitch"].low(),
+            pitch_max_deg=s["pitch"].high(),
+            pitch_rate_max_dps=s["pitch_rate"].abs_max,
+            airspeed_min_mps=s["airspeed"].low(),
+            airspeed_max_mps=s["airspeed"].high(),
+            roll_max_deg=s["roll"].abs_max,
+            roll_rate_max_dps=s["roll_rate"].abs_max,
+            pitch_error_rms_deg=s["e_pitch"].rms,
+            pitch_error_max_deg=s["e_pitch"].abs_max,
+            altitude_error_rms_m=s["e_alt"].rms,
+            altitude_error_max_m=s["e_alt"].abs_max,
+            heading_error_rms_deg=s["e_heading"].rms,
+            heading_error_max_deg=s["e_heading"].abs_max,
+            roll_error_rms_deg=s["e_roll"].rms,
+            roll_error_max_deg=s["e_roll"].abs_max,
+            settled_heading_error_deg=s["settled"].abs_max,
+        )
+
+
+@runtime_checkable
+class ControlledPilot(Protocol):
+    """A pilot with a flight controller that reports its statistics."""
+
+    def control_summary(self) -> ControlSummary:
+        """The controller's statistics so far."""
+        ...
+
+
+def control_summaries(pilots: Iterable[object]) -> list[ControlSummary]:
+    """The statistics of every pilot that has a flight controller, in the given order."""
+    return [p.control_summary() for p in pilots if isinstance(p, ControlledPilot)]
+
+
+# (expect field, summary field, "min" or "max", unit shown)
+_CRITERIA: tuple[tuple[str, str, str, str], ...] = (
+    ("min_elevator_deg", "elevator_min_deg", "min", "°"),
+    ("max_elevator_deg", "elevator_max_deg", "max", "°"),
+    ("min_throttle_deg", "throttle_min_deg", "min", "°"),
+    ("max_throttle_deg", "throttle_max_deg", "max", "°"),
+    ("min_throttle_norm", "throttle_min_norm", "min", ""),
+    ("max_throttle_norm", "throttle_max_norm", "max", ""),
+    ("max_aileron_deg", "aileron_max_deg", "max", "°"),
+    ("max_rudder_deg", "rudder_max_deg", "max", "°"),
+    ("max_saturated_fraction", "saturated_fraction", "max", ""),
+    ("min_pitch_deg", "pitch_min_deg", "min", "°"),
+    ("max_pitch_deg", "pitch_max_deg", "max", "°"),
+    ("max_pitch_rate_dps", "pitch_rate_max_dps", "max", "°/s"),
+    ("min_airspeed_mps", "airspeed_min_mps", "min", " m/s"),
+    ("max_airspeed_mps", "airspeed_max_mps", "max", " m/s"),
+    ("max_roll_deg", "roll_max_deg", "max", "°"),
+    ("max_roll_rate_dps", "roll_rate_max_dps", "max", "°/s"),
+    ("max_pitch_error_rms_deg", "pitch_error_rms_deg", "max", "°"),
+    ("max_pitch_error_deg", "pitch_error_max_deg", "max", "°"),
+    ("max_altitude_error_rms_m", "altitude_error_rms_m", "max", " m"),
+    ("max_altitude_error_m", "altitude_error_max_m", "max", " m"),
+    ("max_heading_error_rms_deg", "heading_error_rms_deg", "max", "°"),
+    ("max_heading_error_deg", "heading_error_max_deg", "max", "°"),
+    ("max_roll_error_rms_deg", "roll_error_rms_deg", "max", "°"),
+    ("max_roll_error_deg", "roll_error_max_deg", "max", "°"),
+    ("max_settled_heading_error_deg", "settled_heading_error_deg", "max", "°"),
+)
+
+
+def check_control(
+    summaries: Iterable[ControlSummary], expect: Mapping[str, "ControlExpect"]
+) -> list["Check"]:
+    """The ``expect.control`` checks, per aircraft in the block's order, per criterion.
+
+    A bound on a quantity that was not measured (NaN), or on an aircraft without a flight
+    controller, fails and says so.
+    """
+    from harness.metrics.expect import Check  # expect.py imports this module
+
+    by_id = {s.aircraft: s for s in summaries}
+    checks: list[Check] = []
+    for aid, spec in expect.items():
+        summary = by_id.get(aid)
+        for name, field, kind, unit in _CRITERIA:
+            bound = getattr(spec, name)
+            if bound is None:
+                continue
+            shown_bound = f"{'>=' if kind == 'min' else '<='} {bound:g}{unit}"
+            if summary is None:
+                checks.append(Check(f"{name}[{aid}]", "no flight controller", shown_bound, False))
+                continue
+            value = float(getattr(summary, field))
+            if math.isnan(value):
+                checks.append(Check(f"{name}[{aid}]", "not measured", shown_bound, False))
+                continue
+            ok = value >= bound if kind == "min" else value <= bound
+            checks.append(Check(f"{name}[{aid}]", f"{value:.3f}{unit}", shown_bound, ok))
+    return checks

@@ -1,0 +1,341 @@
+"""The energy pilot: flatness-smoothed references flown by the energy-based controller.
+
+The pipeline's smoothing and flight-control stages for one aircraft: the scenario's
+schedules become a :class:`~harness.smooth.flight.FlightReference` (built once, within the
+aircraft's limits scaled by ``limit_fraction``), which the
+:class:`~harness.control.controller.EnergyController` tracks at ``control_hz`` from a
+measurement of the true state with optional white noise (chapter 5: 0.01 rad on angles,
+1.5 m/s on velocities), drawn from the pilot's own random stream.
+"""
+
+import math
+from collections.abc import Mapping
+from dataclasses import replace
+
+import numpy as np
+
+from harness.control.controller import ControlOutput, EnergyController, TrimPoint
+from harness.control.gains import EnergyGains
+from harness.control.measure import Measurement
+from harness.control.model import AircraftModel, FlightCondition, Surfaces, isa_density
+from harness.control.models import model_for
+from harness.errors import ScenarioError
+from harness.metrics.control import ControlMonitor, ControlSample, ControlSummary
+from harness.pilots.events import PilotEvent, PilotTargets
+from harness.scenario.energy import EnergyPilotSpec
+from harness.scenario.model import TurnDirection
+from harness.smooth import (
+    AltitudeLimits,
+    FlightReference,
+    FlightSample,
+    HeadingLimits,
+    PitchAuthority,
+    PitchLimits,
+    ScalarReference,
+    altitude_reference,
+    heading_reference,
+    pitch_reference,
+    waypoint_heading,
+    wrap_pi,
+)
+from harness.world.aircraft import Aircraft, ControlCommand
+from harness.world.limits import AircraftLimits, load_limits
+from harness.world.state import AircraftState
+
+_STEADY_RATE = 1e-5  # [unit/s] a reference slower than this sits on its target
+_SETTLED_RAD = math.radians(0.1)  # heading reference this close to its last target: settled
+
+
+def energy_gains(spec: EnergyPilotSpec) -> EnergyGains:
+    """The default gains with the scenario's overrides."""
+    return replace(EnergyGains(), **spec.gains.model_dump(exclude_none=True))
+
+
+def trim_point(aircraft: Aircraft, model: AircraftModel, start: AircraftState) -> TrimPoint:
+    """The aircraft's initial trim in the model's conventions."""
+    fdm = aircraft.fdm
+    c = start.controls
+    # Controls report the right aileron: the RCAM's δ_A, minus the Aerosonde's δa.
+    aileron = -model.aileron_sign * c.aileron_rad
+    return TrimPoint(
+        airspeed_mps=start.airspeed_mps,
+        density_kgm3=isa_density(start.alt_msl_m),
+        alpha_rad=start.alpha_rad,
+        pitch_rad=start.pitch_rad,
+        surfaces=Surfaces(
+            c.elevator_rad,
+            aileron,
+            c.rudder_rad,
+            model.throttle_from_norm(aircraft.trim.throttle_norm),
+        ),
+        command_trim_norm=(
+            aircraft.trim.pitch_trim_norm,
+            float(fdm["fcs/roll-trim-cmd-norm"]),
+            float(fdm["fcs/yaw-trim-cmd-norm"]),
+        ),
+    )
+
+
+def build_reference(
+    spec: EnergyPilotSpec,
+    start: AircraftState,
+    trim: TrimPoint,
+    authority: PitchAuthority,
+    limits: AircraftLimits,
+) -> FlightReference:
+    """The scenario's schedules as one reference, within ``limit_fraction`` of the limits."""
+    k = spec.limit_fraction
+    v = spec.airspeed_mps or start.airspeed_mps
+    room = replace(
+        authority,
+        elevator_min_rad=trim.surfaces.elevator_rad
+        + k * (limits.elevator_min_rad - trim.surfaces.elevator_rad),
+        elevator_max_rad=trim.surfaces.elevator_rad
+        + k * (limits.elevator_max_rad - trim.surfaces.elevator_rad),
+    )
+    pitch_limits = PitchLimits(
+        k * limits.pitch_rate_max_rps, limits.pitch_min_rad, limits.pitch_max_rad, room
+    )
+    heading_limits = HeadingLimits(v, None, k * limits.roll_max_rad, k * limits.roll_rate_max_rps)
+    psi0 = start.heading_rad
+    if spec.waypoints:
+        heading = waypoint_heading(
+            (float(start.pos_enu_m[0]), float(start.pos_enu_m[1])),
+            psi0,
+            spec.waypoints,
+            heading_limits,
+        )
+    else:
+        changes, psi = [], psi0
+        for c in spec.heading_changes:
+            if c.change_deg is not None:
+                delta = math.radians(c.change_deg)
+            else:
+                assert c.heading_deg is not None
+                delta = wrap_pi(math.radians(c.heading_deg) - psi)
+                if c.turn_direction == TurnDirection.LEFT and delta > 0.0:
+                    delta -= 2.0 * math.pi
+                elif c.turn_direction == TurnDirection.RIGHT and delta < 0.0:
+                    delta += 2.0 * math.pi
+            changes.append((c.at_s, delta))
+            psi += delta
+        heading = heading_reference(psi0, changes, heading_limits, spec.min_settling_s)
+    airspeed = ScalarReference(v, (), "airspeed_mps")
+    if spec.pitch_schedule is not None:
+        offset = trim.pitch_rad if spec.pitch_relative_to_trim else 0.0
+        knots = [(p.t_s, offset + math.radians(p.pitch_deg)) for p in spec.pitch_schedule]
+        pitch = pitch_reference(start.pitch_rad, knots, pitch_limits, spec.min_settling_s)
+        return FlightReference(airspeed, heading, pitch=pitch)
+    if spec.altitude_schedule is not None:
+        knots = [(a.t_s, a.altitude_m) for a in spec.altitude_schedule]
+        if knots[0][1] != start.alt_msl_m:
+            knots.insert(0, (knots[0][0], start.alt_msl_m))
+    else:
+        knots = [(0.0, start.alt_msl_m)]
+    alt_limits = AltitudeLimits(
+        v, k * (limits.pitch_min_rad - trim.alpha_rad), k * (limits.pitch_max_rad - trim.alpha_rad),
+        pitch_limits,
+    )  # fmt: skip
+    altitude = altitude_reference(knots, alt_limits, spec.min_settling_s)
+    return FlightReference(airspeed, heading, altitude=altitude)
+
+
+class EnergyPilot:
+    """Flies one aircraft with the energy-based controller (implements ``Pilot``).
+
+    Parameters
+    ----------
+    aircraft_id : str
+        The aircraft flown.
+    spec : EnergyPilotSpec
+        Its scenario section.
+    aircraft : Aircraft
+        The trimmed aircraft (its model and trim).
+    start : AircraftState
+        The state at the start.
+    rng : numpy.random.Generator
+        The pilot's random stream (measurement noise).
+    """
+
+    def __init__(
+        self,
+        aircraft_id: str,
+        spec: EnergyPilotSpec,
+        aircraft: Aircraft,
+        start: AircraftState,
+        rng: np.random.Generator,
+    ) -> None:
+        self.id = aircraft_id
+        self.events: list[PilotEvent] = []
+        self.spec = spec
+        self.model = model_for(aircraft.model)
+        self.limits = load_limits(aircraft.model)
+        self.trim = trim_point(aircraft, self.model, start)
+        cond = FlightCondition(
+            start.airspeed_mps, start.alpha_rad, 0.0, (0.0, 0.0, 0.0), self.trim.density_kgm3
+        )
+        authority = self.model.pitch_authority(cond, self.trim.surfaces.elevator_rad, self.limits)
+        try:
+            self.flight = build_reference(spec, start, self.trim, authority, self.limits)
+        except ValueError as exc:
+            raise ScenarioError(f"aircraft {aircraft_id!r}: energy pilot: {exc}") from None
+        self.controller = EnergyController(self.model, self.limits, energy_gains(spec), self.trim)
+        self.monitor = ControlMonitor(aircraft_id, aircraft.model, spec.control_hz)
+        self._rng = rng
+        self._period_s = 1.0 / spec.control_hz
+        self._next_s = start.t_s
+        self._last_tick_s: float | None = None
+        self._filtered: tuple[float, float, float, float] | None = None
+        self._command = self.controller.command(self.trim.surfaces)
+        self._sample: FlightSample = self.flight.at(start.t_s)
+        self._output: ControlOutput | None = None
+        self._own = start
+        comps = self.flight.heading.components
+        self._heading_last_start_s = comps[-1].t0_s if comps else start.t_s
+
+    def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
+        n = self.spec.noise
+        ang = n.angle_sigma_rad if n.enabled else 0.0
+        vel = n.velocity_sigma_mps if n.enabled else 0.0
+        draw = self._rng.normal(0.0, 1.0, 7) if n.enabled else np.zeros(7)
+        air = (
+            s.airspeed_mps + vel * draw[5],
+            float(s.vel_enu_mps[2]) + vel * draw[6],
+            s.alpha_rad + ang * draw[0],
+            s.beta_rad + ang * draw[1],
+        )
+        if n.enabled and n.filter_tau_s > 0.0:
+            # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
+            # attitude the inner loops feed back stays unfiltered.
+            prev = self._filtered or air
+            a = dt_s / (n.filter_tau_s + dt_s)
+            air = tuple(f + a * (x - f) for f, x in zip(prev, air, strict=True))
+            self._filtered = air
+        airspeed, climb, alpha, beta = air
+        return Measurement(
+            t_s=s.t_s,
+            airspeed_mps=airspeed,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            roll_rad=s.roll_rad + ang * draw[2],
+            pitch_rad=s.pitch_rad + ang * draw[3],
+            heading_rad=s.heading_rad + ang * draw[4],
+            rates_radps=s.rates_radps,
+            altitude_m=s.alt_msl_m,
+            climb_rate_mps=climb,
+            density_kgm3=isa_density(s.alt_msl_m),
+        )
+
+    def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
+        """A new command at each control tick; the held one in between."""
+        self._own = own
+        if self._last_tick_s is not None:
+            gap = own.t_s - self._last_tick_s
+            if gap > 1.5 * self._period_s:
+                raise ScenarioError(
+                    f"aircraft {self.id!r}: the energy pilot's control_hz = "
+                    f"{self.spec.control_hz:g} needs rates.pilot_hz >= {self.spec.control_hz:g} "
+                    f"(the pilot ticks every {gap:.4f} s)"
+                )
+        self._last_tick_s = own.t_s
+        if own.t_s + 1e-9 < self._next_s:
+            return self._command
+        self._next_s += self._period_s
+        self._sample = ref = self.flight.at(own.t_s)
+        out = self.controller.update(self._measure(own, self._period_s), ref, self._period_s)
+        self._output = out
+        self._command = self.controller.command(out.surfaces)
+        self._record(own, ref, out)
+        return self._command
+
+    def _record(self, s: AircraftState, ref: FlightSample, out: ControlOutput) -> None:
+        p, q, r = (float(x) for x in s.rates_radps)
+        sp, cp = math.sin(s.roll_rad), math.cos(s.roll_rad)
+        roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
+        d, u = out.demand, out.surfaces
+        thr_rad = d.throttle if self.limits.throttle_min_rad is not None else math.nan
+        self.monitor.update(
+            ControlSample(
+                pitch_rad=s.pitch_rad,
+                pitch_rate_radps=q * cp - r * sp,
+                roll_rad=s.roll_rad,
+                roll_rate_radps=roll_rate,
+                heading_rad=s.heading_rad,
+                airspeed_mps=s.airspeed_mps,
+                altitude_m=s.alt_msl_m,
+                pitch_ref_rad=out.pitch.pitch_rad,
+                roll_ref_rad=ref.roll_rad,
+                heading_ref_rad=ref.heading_rad,
+                altitude_ref_m=ref.altitude_m,
+                heading_target_rad=self.flight.heading.target,
+                heading_settled=s.t_s >= self._heading_last_start_s
+                and abs(ref.heading_rad - self.flight.heading.target) < _SETTLED_RAD,
+                elevator_rad=d.elevator_rad,
+                aileron_rad=d.aileron_rad,
+                rudder_rad=d.rudder_rad,
+                throttle_rad=thr_rad,
+                throttle_norm=self.model.throttle_to_norm(d.throttle),
+                saturated=d != u,
+            )
+        )
+
+    def perceive(self, own: AircraftState, perception: object) -> None:
+        """The energy pilot flies its schedules; it does not use the sensing station's view."""
+
+    def observe(self, events: list[PilotEvent]) -> None:
+        """The energy pilot does not react to other pilots' events."""
+
+    def targets(self) -> PilotTargets:
+        """Heading, altitude and airspeed: the schedule's target and the smoothed reference."""
+        ref, t = self._sample, self._own.t_s
+        heading_target = self.flight.heading.schedule(t)
+        heading_steady = abs(ref.heading_rate_radps) < _STEADY_RATE and (
+            abs(wrap_pi(ref.heading_rad - heading_target)) < 1e-3
+        )
+        if self.flight.altitude is not None:
+            alt_target = self.flight.altitude.schedule(t)
+            alt_ref = ref.altitude_m
+            alt_steady = (
+                abs(ref.altitude_rate_mps) < _STEADY_RATE and abs(alt_ref - alt_target) < 0.01
+            )
+        else:  # a pitch schedule: no altitude target
+            alt_target = alt_ref = self._own.alt_msl_m
+            alt_steady = False
+        return PilotTargets(
+            heading_target_rad=heading_target % (2.0 * math.pi),
+            heading_ref_rad=ref.heading_rad % (2.0 * math.pi),
+            altitude_target_m=alt_target,
+            altitude_ref_m=alt_ref,
+            airspeed_target_mps=ref.airspeed_mps,
+            airspeed_ref_mps=ref.airspeed_mps,
+            heading_steady=heading_steady,
+            altitude_steady=alt_steady,
+            airspeed_steady=True,
+        )
+
+    def reference(self) -> dict[str, float] | None:
+        """The controller's reference at the last control tick (SI keys)."""
+        ref = self._sample
+        pitch = self._output.pitch if self._output is not None else None
+        out = {
+            "pitch_rad": pitch.pitch_rad if pitch else self.trim.pitch_rad,
+            "pitch_rate_radps": pitch.pitch_rate_radps if pitch else 0.0,
+            "roll_rad": ref.roll_rad,
+            "roll_rate_radps": ref.roll_rate_radps,
+            "heading_rad": ref.heading_rad % (2.0 * math.pi),
+            "heading_rate_radps": ref.heading_rate_radps,
+            "airspeed_mps": ref.airspeed_mps,
+            "airspeed_rate_mps2": ref.airspeed_rate_mps2,
+        }
+        if not math.isnan(ref.altitude_m):
+            out["altitude_m"] = ref.altitude_m
+            out["altitude_rate_mps"] = ref.altitude_rate_mps
+            out["gamma_rad"] = ref.gamma_rad
+        return out
+
+    def control_summary(self) -> ControlSummary:
+        """The controller's statistics so far (true state against the reference)."""
+        return self.monitor.summary()
+
+
+__all__ = ["EnergyPilot", "build_reference", "energy_gains", "trim_point"]

@@ -1,0 +1,120 @@
+"""The energy pilot's scenario section: reference schedules, noise, gains, control rate.
+
+Selected by ``pilot.type: energy``. Schedules follow the thesis's tables: Table 5.1's pitch
+levels and Table 5.2's altitude levels as (time, value) knots joined by straight lines, and
+chapter 6.2's heading changes; the flatness smoother (``harness/smooth``) turns them into
+references that respect the aircraft's limits.
+"""
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from harness.scenario.model import TurnDirection, _Strict
+
+_Time = Annotated[float, Field(ge=0.0)]
+
+
+class PitchKnot(_Strict):
+    """One knot of a piecewise-linear pitch schedule (a corner of Table 5.1)."""
+
+    t_s: _Time
+    pitch_deg: Annotated[float, Field(ge=-90.0, le=90.0)]
+
+
+class AltitudeKnot(_Strict):
+    """One knot of a piecewise-linear altitude schedule (a corner of Table 5.2), MSL."""
+
+    t_s: _Time
+    altitude_m: float
+
+
+class HeadingChange(_Strict):
+    """A heading step: a signed change, or a new heading flown the given way round."""
+
+    at_s: _Time
+    change_deg: Annotated[float, Field(ge=-360.0, le=360.0)] | None = None
+    heading_deg: Annotated[float, Field(ge=0.0, lt=360.0)] | None = None
+    turn_direction: TurnDirection = TurnDirection.SHORTEST
+
+    @model_validator(mode="after")
+    def _one_target(self) -> "HeadingChange":
+        if (self.change_deg is None) == (self.heading_deg is None):
+            raise ValueError("give exactly one of change_deg and heading_deg")
+        if self.change_deg is not None and self.turn_direction != TurnDirection.SHORTEST:
+            raise ValueError("turn_direction goes with heading_deg; change_deg carries its sign")
+        return self
+
+
+class NoiseSpec(_Strict):
+    """White measurement noise on what the controller sees (chapter 5: 0.01 rad, 1.5 m/s).
+
+    Angles (roll, pitch, heading, angle of attack, sideslip) get ``angle_sigma_rad``;
+    velocities (airspeed, climb rate) get ``velocity_sigma_mps``. With ``filter_tau_s`` > 0 the
+    controller low-passes the noisy air data (airspeed, climb rate, α, β) with that time
+    constant; the attitude it feeds back is not filtered.
+    """
+
+    enabled: bool = False
+    angle_sigma_rad: Annotated[float, Field(ge=0.0, le=0.5)] = 0.01
+    velocity_sigma_mps: Annotated[float, Field(ge=0.0, le=50.0)] = 1.5
+    filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] = 0.0
+
+
+class EnergyGainsSpec(_Strict):
+    """Optional overrides of the controller's gains (``harness.control.gains.EnergyGains``)."""
+
+    pitch_zeta_ps: Annotated[float, Field(gt=0.0)] | None = None
+    pitch_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
+    throttle_pitch_mps2_per_rad: float | None = None
+    throttle_pitch_rate_mps2_per_radps: float | None = None
+    speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
+    speed_ki_ps2: Annotated[float, Field(ge=0.0)] | None = None
+    altitude_k1_rad_per_m: float | None = None
+    altitude_k2_rad: float | None = None
+    altitude_integral_scale_per_m_s: Annotated[float, Field(ge=0.0)] | None = None
+    altitude_k3_rad_per_mps: float | None = None
+    altitude_k4_mps2_per_m: float | None = None
+    roll_kp_ps2: Annotated[float, Field(gt=0.0)] | None = None
+    roll_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
+    heading_kp_ps2: Annotated[float, Field(gt=0.0)] | None = None
+    heading_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
+
+
+class EnergyPilotSpec(_Strict):
+    """The energy-based controller flying flatness-smoothed references (chapters 5.2, 6.2).
+
+    Longitudinally it tracks either ``pitch_schedule`` (Table 5.1) or ``altitude_schedule``
+    (Table 5.2), or holds its initial altitude without either; laterally it flies
+    ``heading_changes`` or ``waypoints`` (ENU east/north [m]) or holds its heading.
+    """
+
+    type: Literal["energy"]
+    airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
+    pitch_schedule: Annotated[list[PitchKnot], Field(min_length=1)] | None = None
+    pitch_relative_to_trim: bool = True
+    altitude_schedule: Annotated[list[AltitudeKnot], Field(min_length=1)] | None = None
+    heading_changes: list[HeadingChange] = Field(default_factory=list)
+    waypoints: list[tuple[float, float]] = Field(default_factory=list)
+    limit_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 0.9
+    min_settling_s: Annotated[float, Field(ge=0.0, le=600.0)] = 5.0
+    control_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 60.0
+    noise: NoiseSpec = NoiseSpec()
+    gains: EnergyGainsSpec = EnergyGainsSpec()
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "EnergyPilotSpec":
+        if self.pitch_schedule is not None and self.altitude_schedule is not None:
+            raise ValueError("give pitch_schedule or altitude_schedule, not both")
+        if self.heading_changes and self.waypoints:
+            raise ValueError("give heading_changes or waypoints, not both")
+        for name in ("pitch_schedule", "altitude_schedule"):
+            knots = getattr(self, name)
+            if knots is not None:
+                times = [k.t_s for k in knots]
+                if times != sorted(times):
+                    raise ValueError(f"{name} times must not decrease, got {times}")
+        times = [c.at_s for c in self.heading_changes]
+        if times != sorted(times):
+            raise ValueError(f"heading_changes must be in time order, got {times}")
+        return self
