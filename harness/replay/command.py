@@ -6,6 +6,12 @@ from pathlib import Path
 from rich.console import Console
 
 from harness.errors import HarnessError, LogError
+from harness.replay.control_metrics import (
+    control_metrics,
+    print_control_metrics,
+    read_control_channels,
+)
+from harness.replay.control_plots import plot_control
 from harness.replay.detection_plots import has_detections, plot_detection
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
@@ -24,9 +30,13 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         print(json.dumps(log.summary.to_json(), indent=2))
     else:
         print_summary(console, log.summary)
+    channels = read_control_channels(log_path)  # flight controllers' reference channels
+    if channels and not as_json:
+        print_control_metrics(console, [control_metrics(c) for c in channels.values()])
     if plots is not None:
         try:
             paths = plot_run(log, plots, D_SAFE_M)
+            paths += plot_control(channels, plots, log.scenario.get("name", log_path.stem))
             if has_detections(log):
                 name = log.scenario.get("name", log_path.stem)
                 d_safe, p_na = _detect_thresholds(log)

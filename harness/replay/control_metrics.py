@@ -1,0 +1,236 @@
+"""Tracking metrics of a flight controller from the log: e_tra (eq. 84) and time in error bands.
+
+Reads ``/aircraft/<id>/reference`` (what the controller tracked), ``/state`` and ``/controls``
+straight from the MCAP file. Eq. (84) prints e_tra = √(Σ[(θ−θ_d)² + (φ−φ_d)² + (ψ−ψ_d)²]/(t₂−t₁)):
+a sum over samples divided by a duration depends on the sampling rate (it is √f × the RMS at
+f samples per second), so the sum is taken as the time integral here,
+e_tra = √(∫[…]dt/(t₂−t₁)) — the RMS error over the run, per axis and combined. The band
+fractions are chapter 6.1's "within ±0.35 m for 89 % of the flight time".
+"""
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from mcap.exceptions import McapError
+from mcap.reader import make_reader
+from rich.console import Console
+from rich.table import Table
+
+from harness.errors import HarnessError, LogError
+from harness.smooth.basis import Array
+
+BANDS: dict[str, tuple[float, ...]] = {
+    "pitch": (0.1, 0.5, 1.0),  # [deg]
+    "roll": (0.5, 1.0, 2.0),  # [deg]
+    "heading": (0.5, 1.0, 2.0),  # [deg]
+    "altitude": (1.0, 5.0, 10.0),  # [m]
+}
+"""Half-widths of the error bands reported per axis (degrees, or metres for altitude)."""
+
+
+@dataclass(frozen=True)
+class ControlChannels:
+    """One controlled aircraft's logged reference, state and controls on common times.
+
+    Attributes
+    ----------
+    aircraft : str
+        Aircraft id.
+    model : str
+        JSBSim model name (from the scenario in the log's metadata; "" if unknown).
+    t_s : numpy.ndarray
+        Times [s], shape (K,).
+    reference : dict[str, numpy.ndarray]
+        Reference channels by key (``pitch_rad``, ``altitude_m``, …), shape (K,) each.
+    state : dict[str, numpy.ndarray]
+        ``pitch_rad``, ``roll_rad``, ``heading_rad``, ``alt_msl_m``, ``airspeed_mps``, shape (K,).
+    controls : dict[str, numpy.ndarray]
+        ``elevator_rad``, ``aileron_rad``, ``rudder_rad`` and ``throttle_norm`` (first
+        engine), shape (K,).
+    """
+
+    aircraft: str
+    model: str
+    t_s: Array
+    reference: dict[str, Array]
+    state: dict[str, Array]
+    controls: dict[str, Array]
+
+
+@dataclass(frozen=True)
+class AxisMetrics:
+    """One axis's tracking figures.
+
+    Attributes
+    ----------
+    axis : str
+        ``pitch``, ``roll``, ``heading`` or ``altitude``.
+    unit : str
+        ``deg`` or ``m``.
+    e_tra : float
+        √(∫e²dt / T), eq. (84) for one axis [unit].
+    max_abs : float
+        Largest |e| [unit].
+    bands : tuple[tuple[float, float], ...]
+        (half-width [unit], fraction of the time with |e| inside [-]).
+    """
+
+    axis: str
+    unit: str
+    e_tra: float
+    max_abs: float
+    bands: tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True)
+class ControlMetrics:
+    """Tracking figures of one aircraft over its log.
+
+    Attributes
+    ----------
+    aircraft : str
+        Aircraft id.
+    duration_s : float
+        t₂ − t₁ [s].
+    axes : tuple[AxisMetrics, ...]
+        Per axis with a reference.
+    e_tra_deg : float
+        Eq. (84) over pitch, roll and heading together [deg].
+    """
+
+    aircraft: str
+    duration_s: float
+    axes: tuple[AxisMetrics, ...]
+    e_tra_deg: float
+
+
+def read_control_channels(path: Path) -> dict[str, ControlChannels]:
+    """The reference, state and controls of every aircraft that logged a reference.
+
+    Raises
+    ------
+    LogError
+        When the file cannot be read as an MCAP log.
+    """
+    refs: dict[str, dict[float, dict[str, Any]]] = {}
+    states: dict[str, dict[float, dict[str, Any]]] = {}
+    ctrls: dict[str, dict[float, dict[str, Any]]] = {}
+    scenario_text = ""
+    try:
+        with open(path, "rb") as f:
+            reader = make_reader(f)
+            for meta in reader.iter_metadata():
+                if meta.name == "scenario":
+                    scenario_text = meta.metadata.get("text", "")
+            for _schema, channel, message in reader.iter_messages(log_time_order=True):
+                topic = channel.topic
+                if channel.message_encoding != "json" or not topic.startswith("/aircraft/"):
+                    continue
+                aid, _, kind = topic[len("/aircraft/") :].rpartition("/")
+                target = {"reference": refs, "state": states, "controls": ctrls}.get(kind)
+                if target is not None:
+                    row = json.loads(message.data)
+                    target.setdefault(aid, {})[round(float(row["t_s"]), 6)] = row
+    except FileNotFoundError:
+        raise LogError(f"{path}: no such log file") from None
+    except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
+        raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc})") from None
+    models = _models(scenario_text)
+    out = {}
+    for aid, rows in refs.items():
+        times = sorted(t for t in rows if t in states.get(aid, {}) and t in ctrls.get(aid, {}))
+        if len(times) < 2:
+            continue
+        ref_keys = sorted({k for t in times for k in rows[t]} - {"t_s"})
+        reference = {
+            k: np.array([rows[t].get(k, math.nan) for t in times], dtype=float) for k in ref_keys
+        }
+        st = states[aid]
+        state = {
+            k: np.array([st[t][k] for t in times], dtype=float)
+            for k in ("pitch_rad", "roll_rad", "heading_rad", "alt_msl_m", "airspeed_mps")
+        }
+        ct = ctrls[aid]
+        controls = {
+            k: np.array([ct[t][k] for t in times], dtype=float)
+            for k in ("elevator_rad", "aileron_rad", "rudder_rad")
+        }
+        controls["throttle_norm"] = np.array([ct[t]["throttle_norm"][0] for t in times])
+        out[aid] = ControlChannels(
+            aid, models.get(aid, ""), np.array(times), reference, state, controls
+        )
+    return out
+
+
+def _models(scenario_text: str) -> dict[str, str]:
+    """Aircraft id → model name from the scenario text in the log (empty if unreadable)."""
+    if not scenario_text:
+        return {}
+    from harness.scenario.loader import load_scenario_text
+
+    try:
+        scenario = load_scenario_text(scenario_text, "<log metadata>")
+    except HarnessError:
+        return {}
+    return {a.id: a.model for a in scenario.aircraft}
+
+
+def errors(ch: ControlChannels) -> dict[str, Array]:
+    """Tracking errors per axis with a reference: degrees for angles, metres for altitude."""
+    ref, st = ch.reference, ch.state
+    out: dict[str, Array] = {}
+    if "pitch_rad" in ref:
+        out["pitch"] = np.degrees(st["pitch_rad"] - ref["pitch_rad"])
+    if "roll_rad" in ref:
+        out["roll"] = np.degrees(st["roll_rad"] - ref["roll_rad"])
+    if "heading_rad" in ref:
+        e = (st["heading_rad"] - ref["heading_rad"] + math.pi) % (2.0 * math.pi) - math.pi
+        out["heading"] = np.degrees(e)
+    if "altitude_m" in ref and not np.all(np.isnan(ref["altitude_m"])):
+        out["altitude"] = st["alt_msl_m"] - ref["altitude_m"]
+    return out
+
+
+def _mean_over_time(t: Array, y: Array) -> float:
+    """∫y dt / (t₂ − t₁) by the trapezoid rule."""
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)) / (t[-1] - t[0]))
+
+
+def control_metrics(ch: ControlChannels) -> ControlMetrics:
+    """e_tra (eq. 84, as a time integral) and band fractions of one aircraft."""
+    t = ch.t_s
+    axes = []
+    errs = errors(ch)
+    for axis, e in errs.items():
+        bands = tuple((w, _mean_over_time(t, (np.abs(e) <= w).astype(float))) for w in BANDS[axis])
+        axes.append(
+            AxisMetrics(
+                axis=axis,
+                unit="m" if axis == "altitude" else "deg",
+                e_tra=math.sqrt(_mean_over_time(t, e * e)),
+                max_abs=float(np.max(np.abs(e))),
+                bands=bands,
+            )
+        )
+    total = sum((errs[a] ** 2 for a in ("pitch", "roll", "heading") if a in errs), np.zeros_like(t))
+    return ControlMetrics(
+        ch.aircraft, float(t[-1] - t[0]), tuple(axes), math.sqrt(_mean_over_time(t, total))
+    )
+
+
+def print_control_metrics(console: Console, metrics: list[ControlMetrics]) -> None:
+    """The e_tra and band table of every controlled aircraft."""
+    table = Table(title="flight control tracking (eq. 84 e_tra = time-RMS error; time in bands)")
+    for col in ("aircraft", "axis", "e_tra", "max |e|", "time within bands"):
+        table.add_column(col)
+    for m in metrics:
+        for a in m.axes:
+            u = "°" if a.unit == "deg" else " m"
+            bands = ", ".join(f"±{w:g}{u}: {100 * f:.1f} %" for w, f in a.bands)
+            table.add_row(m.aircraft, a.axis, f"{a.e_tra:.3f}{u}", f"{a.max_abs:.3f}{u}", bands)
+        table.add_row(m.aircraft, "θ+φ+ψ", f"{m.e_tra_deg:.3f}°", "", f"over {m.duration_s:.1f} s")
+    console.print(table)
