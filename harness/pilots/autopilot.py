@@ -121,6 +121,7 @@ class Autopilot:
         self._i_pitch = _Integrator(limit=0.5)
         self._i_speed = _Integrator(limit=0.6)
         self._last_t: float | None = None
+        self._external_heading = False
 
     def _heading_accel(self, s: AircraftState) -> float:
         """Heading acceleration available from the reference roll rate [rad/s²]."""
@@ -132,6 +133,21 @@ class Autopilot:
         self.heading.target = heading_rad % (2.0 * math.pi)
         self.heading.rate_max = rate_radps
         self.heading.direction = direction
+
+    def follow_heading(self, heading_rad: float, rate_radps: float, target_rad: float) -> None:
+        """Track an outside heading reference (e.g. a flatness reference) from now on.
+
+        Parameters
+        ----------
+        heading_rad, rate_radps : float
+            The reference ψ* [rad] and ψ̇* [rad/s] at the state's time of the next update.
+        target_rad : float
+            Where the reference ends [rad] (reported as the target).
+        """
+        self._external_heading = True
+        self.heading.value = heading_rad % (2.0 * math.pi)
+        self.heading.rate = rate_radps
+        self.heading.target = target_rad % (2.0 * math.pi)
 
     def set_altitude(self, altitude_m: float, rate_mps: float) -> None:
         """Climb or descend to an altitude MSL [m] at a vertical speed [m/s]."""
@@ -151,8 +167,9 @@ class Autopilot:
         g = self.gains
         v = max(s.airspeed_mps, 1.0)
         if dt > 0.0:
-            self.heading.accel_max = self._heading_accel(s)
-            self.heading.advance(dt)
+            if not self._external_heading:
+                self.heading.accel_max = self._heading_accel(s)
+                self.heading.advance(dt)
             self.altitude.advance(dt)
             self.airspeed.advance(dt)
         qbar_scale = self._qbar_trim / max(1.0, 0.5 * v * v)

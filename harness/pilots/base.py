@@ -4,6 +4,7 @@ from collections.abc import Mapping
 from typing import Protocol
 
 from harness.pilots.events import PilotEvent, PilotTargets
+from harness.plan.base import Perception
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
@@ -29,6 +30,14 @@ class Pilot(Protocol):
 
     def targets(self) -> PilotTargets:
         """Current targets and references (logged with the controls)."""
+        ...
+
+    def perceive(self, own: AircraftState, perception: Perception) -> None:
+        """The sense-and-avoid station's view after one of its ticks (ownship pilots)."""
+        ...
+
+    def observe(self, events: list[PilotEvent]) -> None:
+        """Other pilots' new events (a scripted intruder may react to an avoidance)."""
         ...
 
     def reference(self) -> dict[str, float] | None:

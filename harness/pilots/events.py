@@ -1,6 +1,17 @@
 """Typed records a pilot reports: its events and its current targets."""
 
 from dataclasses import dataclass
+from enum import StrEnum
+
+
+class EventKind(StrEnum):
+    """What happened."""
+
+    COMMAND = "command"  # a scripted command fired
+    WAYPOINT = "waypoint"  # a waypoint was reached
+    AVOID = "avoid"  # a sense-and-avoid manoeuvre started (first turn)
+    RETURN = "return"  # it turned back towards the original track
+    RESUME = "resume"  # it is back on the original track and heading
 
 
 @dataclass(frozen=True)
@@ -13,8 +24,8 @@ class PilotEvent:
         Simulation time [s].
     aircraft : str
         Aircraft id.
-    kind : str
-        ``command`` (a scripted command fired) or ``waypoint`` (a waypoint was reached).
+    kind : EventKind
+        What happened.
     index : int
         Index of the command or waypoint in the scenario.
     detail : str
@@ -23,7 +34,7 @@ class PilotEvent:
 
     t_s: float
     aircraft: str
-    kind: str
+    kind: EventKind
     index: int
     detail: str
 

@@ -1,17 +1,22 @@
 """Pilot types by name: the scenario's ``pilot.type`` picks the builder."""
 
+import math
 from collections.abc import Callable
 
 import numpy as np
 
 from harness.errors import ScenarioError
+from harness.pilots.autopilot import Autopilot
 from harness.pilots.base import Pilot
 from harness.pilots.energy import EnergyPilot
-from harness.pilots.scripted import ScriptedPilot
+from harness.pilots.scripted import ScriptedPilot, autopilot_gains
+from harness.pilots.sense_avoid import SenseAvoidPilot
+from harness.plan.dgg import DggConfig, DggPlanner
 from harness.scenario.energy import EnergyPilotSpec
-from harness.scenario.model import AircraftSpec, AutopilotSpec
+from harness.scenario.model import AircraftSpec, AutopilotSpec, SenseAvoidSpec
 from harness.world.aircraft import Aircraft
 from harness.world.frames import EnuFrame
+from harness.world.limits import load_limits
 from harness.world.state import AircraftState
 
 PilotBuilder = Callable[
@@ -32,6 +37,32 @@ def _autopilot(
     return ScriptedPilot(spec.id, spec.pilot, aircraft.trim, start, frame)
 
 
+def _sense_and_avoid(
+    spec: AircraftSpec,
+    aircraft: Aircraft,
+    start: AircraftState,
+    frame: EnuFrame,
+    rng: np.random.Generator,
+) -> Pilot:
+    pilot = spec.pilot
+    assert isinstance(pilot, SenseAvoidSpec)
+    limits = load_limits(aircraft.model)
+    rate = math.radians(pilot.max_heading_rate_dps)
+
+    autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
+    sa_pilot = SenseAvoidPilot(spec.id, None, autopilot, limits, pilot.avoid)
+    sa_pilot.planner = DggPlanner(
+        DggConfig(
+            detection_range_m=pilot.dgg.detection_range_m,
+            max_heading_rate_radps=rate,
+            rejoin_tolerance_m=pilot.dgg.rejoin_tolerance_m,
+            margin=pilot.dgg.margin,
+        ),
+        sa_pilot.predict_course if pilot.dgg.lag_correction else None,
+    )
+    return sa_pilot
+
+
 def _energy(
     spec: AircraftSpec,
     aircraft: Aircraft,
@@ -43,7 +74,11 @@ def _energy(
     return EnergyPilot(spec.id, spec.pilot, aircraft, start, rng)
 
 
-PILOTS: dict[str, PilotBuilder] = {"autopilot": _autopilot, "energy": _energy}
+PILOTS: dict[str, PilotBuilder] = {
+    "autopilot": _autopilot,
+    "sense_and_avoid": _sense_and_avoid,
+    "energy": _energy,
+}
 
 
 def build_pilot(

@@ -11,7 +11,8 @@ from dataclasses import replace
 import numpy as np
 
 from harness.pilots.autopilot import Autopilot, AutopilotGains
-from harness.pilots.events import PilotEvent, PilotTargets
+from harness.pilots.events import EventKind, PilotEvent, PilotTargets
+from harness.plan.base import Perception
 from harness.scenario.model import AutopilotSpec, Command, Gains, TurnDirection, Waypoint
 from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.frames import EnuFrame
@@ -70,6 +71,7 @@ class ScriptedPilot:
         self._wp_radius_m = spec.waypoint_radius_m
         self._wp_index = 0
         self.events: list[PilotEvent] = []
+        self._seen: set[tuple[str, EventKind]] = set()
 
     @staticmethod
     def _waypoint_enu(w: Waypoint, frame: EnuFrame) -> np.ndarray:
@@ -95,13 +97,15 @@ class ScriptedPilot:
         if c.airspeed_mps is not None:
             ap.set_airspeed(c.airspeed_mps, c.accel_mps2)
             parts.append(f"airspeed {c.airspeed_mps:g} m/s at {c.accel_mps2:g} m/s²")
-        self.events.append(PilotEvent(t_s, self.id, "command", index, ", ".join(parts)))
+        self.events.append(PilotEvent(t_s, self.id, EventKind.COMMAND, index, ", ".join(parts)))
 
     def _triggered(
         self, c: Command, own: AircraftState, traffic: Mapping[str, AircraftState]
     ) -> bool:
         if c.at_s is not None:
             return own.t_s >= c.at_s - 1e-9
+        if c.when_event is not None:
+            return (c.when_event.aircraft, EventKind(c.when_event.kind)) in self._seen
         assert c.when_range is not None
         other = traffic[c.when_range.aircraft]
         return float(np.linalg.norm(other.pos_enu_m - own.pos_enu_m)) < c.when_range.below_m
@@ -114,7 +118,7 @@ class ScriptedPilot:
             if float(np.hypot(delta[0], delta[1])) > self._wp_radius_m:
                 break
             self.events.append(
-                PilotEvent(own.t_s, self.id, "waypoint", index, f"reached waypoint {index}")
+                PilotEvent(own.t_s, self.id, EventKind.WAYPOINT, index, f"reached waypoint {index}")
             )
             self._wp_index += 1
         if self._wp_index >= len(self._waypoints):
@@ -141,6 +145,13 @@ class ScriptedPilot:
         if self._waypoints:
             self._fly_waypoints(own)
         return self.autopilot.update(own)
+
+    def perceive(self, own: AircraftState, perception: Perception) -> None:
+        """A scripted pilot does not avoid: it ignores the perception."""
+
+    def observe(self, events: list[PilotEvent]) -> None:
+        """Take note of other pilots' events (for ``when_event`` triggers)."""
+        self._seen.update((e.aircraft, e.kind) for e in events)
 
     def reference(self) -> dict[str, float] | None:
         """The scripted pilot's references are in :meth:`targets`; no separate reference."""

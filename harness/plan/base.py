@@ -32,11 +32,14 @@ class Perception:
         Perceived intruders.
     conflicts : ConflictSet
         Predicted conflicts among them (the thesis's Col set).
+    d_safe_m : float
+        The separation the conflicts are judged against [m].
     """
 
     t_s: float
     tracks: tuple[Track, ...]
     conflicts: ConflictSet
+    d_safe_m: float
 
 
 @dataclass(frozen=True)

@@ -141,6 +141,7 @@ def _fly(
     commands: dict[str, ControlCommand] = {}
     states: dict[str, AircraftState] = world.states()
     n_events = 0
+    events = _EventBus(pilots)
     k = 0
     try:
         for k in range(n_steps + 1):
@@ -154,6 +155,8 @@ def _fly(
                 sent, station_tick = sensing.tick(states[ids[0]].t_s, states)
                 if log is not None:
                     sensing.record(log, sent, station_tick)
+                own = sensing.ownship
+                pilots[own].perceive(states[own], sensing.perception(station_tick))
             if pilot_tick or last:
                 separation.update(states)
                 stop = _check_flight(world, states)
@@ -165,6 +168,7 @@ def _fly(
                         commands[aid] = cmd = pilot.update(states[aid], states)
                         world.aircraft[aid].command(cmd)
                         tracking[aid].update(states[aid], pilot.targets())
+                    events.broadcast()
             if log is not None and (log_tick or last):
                 t = states[ids[0]].t_s
                 for aid in ids:
@@ -233,6 +237,23 @@ def _targets(pilot: Pilot) -> dict[str, float | bool]:
         "altitude_steady": t.altitude_steady,
         "airspeed_steady": t.airspeed_steady,
     }
+
+
+class _EventBus:
+    """Hands every pilot the events the others reported since the last tick."""
+
+    def __init__(self, pilots: dict[str, Pilot]) -> None:
+        self._pilots = pilots
+        self._seen = {aid: 0 for aid in pilots}
+
+    def broadcast(self) -> None:
+        fresh = []
+        for aid, pilot in self._pilots.items():
+            fresh.extend(pilot.events[self._seen[aid] :])
+            self._seen[aid] = len(pilot.events)
+        if fresh:
+            for pilot in self._pilots.values():
+                pilot.observe(fresh)
 
 
 def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:

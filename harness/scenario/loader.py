@@ -12,7 +12,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from harness.errors import ScenarioError
 from harness.scenario.model import Scenario
 
-_UNION_TAGS = {"enu", "geodetic", "autopilot", "energy"}
+_UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
 
 
 def load_scenario(path: str | Path) -> Scenario:

@@ -105,14 +105,24 @@ class RangeTrigger(_Strict):
     below_m: Annotated[float, Field(gt=0.0)]
 
 
+class EventTrigger(_Strict):
+    """Fires when another aircraft's pilot reports an event, e.g. the start of an avoidance
+    (the thesis's chapter 4 intruder "speeds up when UAV-B starts to avoid")."""
+
+    aircraft: str
+    kind: Literal["avoid", "return", "resume", "command", "waypoint"]
+
+
 class Command(_Strict):
     """A change of the pilot's targets, at a time or on an event.
 
-    Exactly one of ``at_s`` and ``when_range`` is given; any of the targets may be.
+    Exactly one of ``at_s``, ``when_range`` and ``when_event`` is given; any of the targets
+    may be.
     """
 
     at_s: Annotated[float, Field(ge=0.0)] | None = None
     when_range: RangeTrigger | None = None
+    when_event: EventTrigger | None = None
     heading_deg: Annotated[float, Field(ge=0.0, lt=360.0)] | None = None
     turn_rate_dps: Annotated[float, Field(gt=0.0, le=10.0)] = 2.0
     turn_direction: TurnDirection = TurnDirection.SHORTEST
@@ -123,8 +133,9 @@ class Command(_Strict):
 
     @model_validator(mode="after")
     def _one_trigger(self) -> "Command":
-        if (self.at_s is None) == (self.when_range is None):
-            raise ValueError("give exactly one trigger: at_s or when_range")
+        triggers = [self.at_s, self.when_range, self.when_event]
+        if sum(t is not None for t in triggers) != 1:
+            raise ValueError("give exactly one trigger: at_s, when_range or when_event")
         if self.heading_deg is None and self.altitude_m is None and self.airspeed_mps is None:
             raise ValueError("give at least one target: heading_deg, altitude_m or airspeed_mps")
         return self
@@ -186,6 +197,26 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
+class DggSpec(_Strict):
+    """Differential geometric guidance (thesis chapter 4.1)."""
+
+    detection_range_m: Annotated[float, Field(gt=0.0)] = 10000.0
+    rejoin_tolerance_m: Annotated[float, Field(gt=0.0)] = 50.0
+    margin: Annotated[float, Field(gt=0.0, le=5.0)] = 1.0
+    lag_correction: bool = True
+
+
+class SenseAvoidSpec(_Strict):
+    """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
+
+    type: Literal["sense_and_avoid"]
+    planner: Literal["dgg"] = "dgg"
+    dgg: DggSpec = DggSpec()
+    max_heading_rate_dps: Annotated[float, Field(gt=0.0, le=20.0)] = 2.0
+    avoid: bool = True
+    gains: Gains = Gains()
+
+
 # The energy pilot's section and the control criteria live in their own modules, which
 # build on _Strict above.
 from harness.scenario.control_expect import ControlExpect  # noqa: E402
@@ -200,7 +231,9 @@ def _pilot_kind(value: object) -> str:
 
 
 PilotSpec = Annotated[
-    Annotated[AutopilotSpec, Tag("autopilot")] | Annotated[EnergyPilotSpec, Tag("energy")],
+    Annotated[AutopilotSpec, Tag("autopilot")]
+    | Annotated[SenseAvoidSpec, Tag("sense_and_avoid")]
+    | Annotated[EnergyPilotSpec, Tag("energy")],
     Discriminator(_pilot_kind),
 ]
 """Every pilot type's section; ``type`` picks one (see ``harness/pilots/registry.py``)."""
@@ -287,13 +320,23 @@ class Scenario(_Strict):
         if self.link is not None and not any(a.role == Role.OWNSHIP for a in self.aircraft):
             raise ValueError("a link: section needs an aircraft with role ownship")
         for a in self.aircraft:
+            if isinstance(a.pilot, SenseAvoidSpec):
+                if a.role != Role.OWNSHIP:
+                    raise ValueError(f"aircraft {a.id!r}: only the ownship flies sense_and_avoid")
+                if self.link is None:
+                    raise ValueError(
+                        f"aircraft {a.id!r}: a sense_and_avoid pilot needs a link: section "
+                        "(it sees the traffic only through it)"
+                    )
+        for a in self.aircraft:
             commands = a.pilot.commands if isinstance(a.pilot, AutopilotSpec) else []
             for c in commands:
-                if c.when_range is not None and c.when_range.aircraft not in ids:
-                    raise ValueError(
-                        f"aircraft {a.id!r}: when_range names unknown aircraft "
-                        f"{c.when_range.aircraft!r}, expected one of {', '.join(ids)}"
-                    )
+                for trig, name in ((c.when_range, "when_range"), (c.when_event, "when_event")):
+                    if trig is not None and trig.aircraft not in ids:
+                        raise ValueError(
+                            f"aircraft {a.id!r}: {name} names unknown aircraft "
+                            f"{trig.aircraft!r}, expected one of {', '.join(ids)}"
+                        )
         if self.expect is not None and self.expect.detection is not None and self.link is None:
             raise ValueError("expect.detection needs a link: section")
         if self.expect is not None:

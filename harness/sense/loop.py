@@ -9,6 +9,7 @@ from typing import Any
 
 from harness.errors import HarnessError
 from harness.metrics.detection import DetectionMonitor, tick_messages
+from harness.plan.base import Perception
 from harness.record.writer import LogWriter
 from harness.run.randomness import RandomStreams
 from harness.scenario.model import Role, Scenario
@@ -73,6 +74,7 @@ class SensingLoop:
     monitor: DetectionMonitor
     ownship: str
     gcs: tuple[str, int] | None
+    d_safe_m: float
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
@@ -102,7 +104,7 @@ class SensingLoop:
                 f"ports on {link.receiver.host} and {link.traffic.host} (port 0 picks one)"
             ) from None
         gcs = (link.ground_station.host, link.ground_station.port) if link.ground_station else None
-        return cls(feed, station, DetectionMonitor(icaos), own.id, gcs)
+        return cls(feed, station, DetectionMonitor(icaos), own.id, gcs, scenario.detect.d_safe_m)
 
     def tick(
         self, t_s: float, states: dict[str, AircraftState]
@@ -114,6 +116,10 @@ class SensingLoop:
         tick = self.station.tick(t_s, states[self.ownship], feed, len(sent), backlog)
         self.monitor.update(tick, len(sent))
         return sent, tick
+
+    def perception(self, tick: StationTick) -> Perception:
+        """What the sense-and-avoid side knows after a tick, for the ownship's planner."""
+        return Perception(tick.t_s, tuple(tick.tracks), tick.conflicts, self.d_safe_m)
 
     def register(self, log: LogWriter) -> None:
         """Register the sensing channels in a log."""

@@ -31,7 +31,7 @@ def track(t: float, pos, vel, icao: int = 0xABC123) -> Track:
 
 def perceive(own: AircraftState, tr: Track) -> Perception:
     detector = Detector(DetectorConfig(d_safe_m=1852.0, p_na=0.1, lookahead_s=200.0))
-    return Perception(own.t_s, (tr,), detector.detect(own, [tr]))
+    return Perception(own.t_s, (tr,), detector.detect(own, [tr]), 1852.0)
 
 
 def test_eq25_tangent_to_the_safety_circle() -> None:

@@ -1,0 +1,34 @@
+schema_version: 1
+name: ch4_s1
+description: >
+  Thesis chapter 4.3.2, Scenario 1: both at 150 m/s. UAV-B (the RCAM, heading 161°) and Aircraft-A (a Boeing 737
+  flown by the scripted pilot, no avoidance, heading 352°) are on a collision course at
+  3000 m, the altitude where the RCAM trims at 150 m/s with throttle to spare for a 2°/s turn
+  (docs/rcam-envelope.md); without avoidance they would meet 117 s in. UAV-B sees
+  Aircraft-A only through ADS-B over the UDP link; its differential geometric guidance starts
+  when Aircraft-A, in conflict (D_safe 1852 m), is within R = 14 km — about 70 s in, as in
+  the thesis — and every heading change is smoothed for 2°/s (eq. 37).
+seed: 1
+duration_s: 260
+origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
+aircraft:
+  - id: uav_b
+    role: ownship
+    model: rcam
+    icao: 0xC0FFEE
+    initial: {position: {enu_m: [-5713.7, 16593.9, 3000]}, heading_deg: 161, airspeed_mps: 150}
+    pilot:
+      type: sense_and_avoid
+      planner: dgg
+      dgg: {detection_range_m: 14000, margin: 1.05}
+      max_heading_rate_dps: 2
+  - id: aircraft_a
+    role: intruder
+    model: "737"
+    icao: 0xA0000A
+    initial: {position: {enu_m: [2442.5, -17379.2, 3000]}, heading_deg: 352, airspeed_mps: 150}
+link:
+  sensor: {rate_hz: 5}
+detect: {rate_hz: 10, d_safe_m: 1852, p_na: 0.1, lookahead_s: 120}
+expect:
+  min_separation_3d_m: 1852
