@@ -101,11 +101,13 @@ class EnergyController:
         self._cl_trim = model.mass_kg * G_MPS2 / qs
 
     def pitch_reference(self, m: Measurement, ref: FlightSample) -> PitchReference:
-        """θ_d from the pitch schedule, or γ_d + α_req cos φ_d from the altitude's flight path.
+        """θ_d from the pitch schedule, or from the altitude's flight path (flatness).
 
-        α_req is the angle of attack for the lift of the reference's load factor,
-        C_L = m g cos γ_d / (cos φ_d · ½ρV_d²S), linearised about the trim; in a bank
-        γ ≈ θ − α cos φ (the small-angle form of sin γ = sin θ cos α − cos φ sin α cos θ).
+        With the altitude h* as flat output, γ* = asin(ḣ*/V) and the lift must bend the path:
+        L cos φ = m(g cos γ* + V γ̇*), so C_L* = m(g cos γ* + V γ̇*)/(cos φ*·½ρV*²S) and,
+        linearised about the trim, α* = α_trim + (C_L* − C_L,trim)/C_Lα, α̇* ≈
+        m V γ̈*/(cos φ*·½ρV*²S·C_Lα). In a bank γ ≈ θ − α cos φ (the small-angle form of
+        sin γ = sin θ cos α − cos φ sin α cos θ), so θ* = γ* + α* cos φ*.
         """
         if not math.isnan(ref.pitch_rad):
             return PitchReference(ref.pitch_rad, ref.pitch_rate_radps, ref.pitch_accel_radps2)
@@ -113,11 +115,16 @@ class EnergyController:
         gamma_rate = 0.0 if math.isnan(ref.gamma_rate_radps) else ref.gamma_rate_radps
         gamma_accel = 0.0 if math.isnan(ref.gamma_accel_radps2) else ref.gamma_accel_radps2
         cos_roll = max(math.cos(ref.roll_rad), 0.3)
-        qs = 0.5 * m.density_kgm3 * ref.airspeed_mps**2 * self.model.wing_area_m2
-        cl = self.model.mass_kg * G_MPS2 * math.cos(gamma) / (cos_roll * qs)
+        v = ref.airspeed_mps
+        qs = 0.5 * m.density_kgm3 * v**2 * self.model.wing_area_m2 * cos_roll
+        mass = self.model.mass_kg
         slope = self.model.lift_slope_per_rad(m.condition())
+        cl = mass * (G_MPS2 * math.cos(gamma) + v * gamma_rate) / qs
         alpha = self.trim.alpha_rad + (cl - self._cl_trim) / slope
-        return PitchReference(gamma + alpha * math.cos(ref.roll_rad), gamma_rate, gamma_accel)
+        alpha_rate = mass * v * gamma_accel / (qs * slope)
+        return PitchReference(
+            gamma + alpha * cos_roll, gamma_rate + alpha_rate * cos_roll, gamma_accel
+        )
 
     def update(self, m: Measurement, ref: FlightSample, dt_s: float) -> ControlOutput:
         """The commands for one control tick.

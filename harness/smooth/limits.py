@@ -241,6 +241,7 @@ def fit_settling(
     ref: ScalarReference,
     ratios: Callable[[ReferenceSample], Array],
     what: str,
+    uniform: bool = False,
 ) -> ScalarReference:
     """Slow the reference's components down until no sample uses more than 1 − 10⁻³ of a limit.
 
@@ -252,6 +253,10 @@ def fit_settling(
         Limit use per sample (≤ 1 inside), from a :class:`ReferenceSample`.
     what : str
         Name used in the error.
+    uniform : bool
+        Keep one settling time for all components (a piecewise-linear schedule through the one
+        filter of eq. 29: slope changes with different ω would leave the response off its
+        schedule by 2Σ s_k/ω_k and could overshoot it).
 
     Raises
     ------
@@ -261,6 +266,8 @@ def fit_settling(
     if not ref.components:
         return ref
     settling = np.array([max(c.settling_s, 1e-3) for c in ref.components])
+    if uniform:
+        settling[:] = settling.max()
     for _ in range(_MAX_STRETCHES):
         ref = ref.with_settling([float(x) for x in settling])
         t = _grid(ref)
@@ -271,7 +278,7 @@ def fit_settling(
         t_bad = t[worst]
         starts = np.array([c.t0_s for c in ref.components])
         active = (starts <= t_bad) & (t_bad <= starts + 3.0 * settling)
-        if not active.any():
+        if uniform or not active.any():
             active[:] = True
         settling = np.where(active, settling * 1.01, settling)
     raise InfeasibleReferenceError(

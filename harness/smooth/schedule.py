@@ -58,6 +58,9 @@ def piecewise_linear(
 ) -> ScalarReference:
     """The critically damped response to a piecewise-linear schedule (a table of levels).
 
+    Every corner shares one settling time: the schedule goes through the one filter of
+    eq. (29), so the response stays within the schedule's range and ends on its last value.
+
     Parameters
     ----------
     knots : sequence of (float, float)
@@ -168,7 +171,9 @@ def pitch_reference(
         for c in ref.components
     ]
     ref = ref.with_settling(ts)
-    return fit_settling(ref, lambda s: limits.ratios(s, s.rate, s.accel), "pitch reference")
+    return fit_settling(
+        ref, lambda s: limits.ratios(s, s.rate, s.accel), "pitch reference", uniform=True
+    )
 
 
 @dataclass(frozen=True)
@@ -229,7 +234,7 @@ def altitude_reference(
     """
     ref = piecewise_linear(knots, 1.0, "altitude_m")
     ts = [max(min_settling_s, 1.0) for _ in ref.components]
-    return fit_settling(ref.with_settling(ts), limits.ratios, "altitude reference")
+    return fit_settling(ref.with_settling(ts), limits.ratios, "altitude reference", uniform=True)
 
 
 def waypoint_heading(

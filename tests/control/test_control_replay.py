@@ -1,0 +1,59 @@
+"""Replay of a flight-controller log: e_tra (eq. 84), band fractions and plots."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rich.console import Console
+
+from harness.replay.command import replay
+from harness.replay.control_metrics import control_metrics, read_control_channels
+from harness.run.runner import run_scenario
+from harness.scenario import load_scenario
+
+
+@pytest.fixture(scope="module")
+def turn_log(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, object]:
+    repo = Path(__file__).resolve().parents[2]
+    path = repo / "scenarios/thesis/ch6_turn.yaml"
+    out = tmp_path_factory.mktemp("logs") / "turn.mcap"
+    result = run_scenario(load_scenario(path), path.read_text(encoding="utf-8"), out)
+    assert result.log_path is not None
+    return result.log_path, result.summary
+
+
+def test_replay_metrics_agree_with_the_runs_own_statistics(turn_log: tuple[Path, object]) -> None:
+    log_path, summary = turn_log
+    channels = read_control_channels(log_path)
+    assert set(channels) == {"uav"}
+    ch = channels["uav"]
+    assert ch.model == "rcam"
+    for key in ("pitch_rad", "roll_rad", "heading_rad", "altitude_m", "airspeed_mps"):
+        assert key in ch.reference
+    m = control_metrics(ch)
+    axes = {a.axis: a for a in m.axes}
+    (control,) = summary.control  # type: ignore[attr-defined]
+    # the log samples at 20 Hz what the monitor saw at 60 Hz: same errors, coarser
+    assert axes["roll"].max_abs <= control.roll_error_max_deg + 1e-6
+    assert axes["roll"].e_tra == pytest.approx(control.roll_error_rms_deg, rel=0.2)
+    assert axes["altitude"].max_abs <= control.altitude_error_max_m + 1e-6
+    assert axes["altitude"].bands[-1] == (10.0, 1.0)  # within ±10 m all the time
+    combined = math.sqrt(sum(axes[a].e_tra ** 2 for a in ("pitch", "roll", "heading")))
+    assert m.e_tra_deg == pytest.approx(combined, rel=1e-6)
+    assert m.duration_s == pytest.approx(200.0)
+    assert all(0.0 <= f <= 1.0 for a in m.axes for _, f in a.bands)
+    assert np.all(np.diff(ch.t_s) > 0)
+
+
+def test_harness_replay_prints_the_table_and_writes_the_control_plots(
+    turn_log: tuple[Path, object], tmp_path: Path
+) -> None:
+    log_path, _ = turn_log
+    console = Console(record=True, width=160)
+    assert replay(log_path, tmp_path / "plots", False, console) == 0
+    text = console.export_text()
+    assert "e_tra" in text and "θ+φ+ψ" in text
+    for suffix in ("outputs", "actuators", "errors"):
+        png = tmp_path / "plots" / f"ch6_turn-uav-{suffix}.png"
+        assert png.is_file() and png.stat().st_size > 10_000
