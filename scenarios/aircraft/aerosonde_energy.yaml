@@ -3,8 +3,10 @@ name: aerosonde_energy
 description: >
   The same smoother and energy-based controller on the small UAV: the Aerosonde (Beard &
   McLain) at 20 m/s, the thesis's chapter-6.1 cruise speed, climbs 50 m at 2 m/s and then
-  turns 90° right, with its own model description (harness/control/aerosonde.py) and the
-  default gains.
+  turns 90° right, with its own model description (harness/control/aerosonde.py). The
+  default gains were chosen on the RCAM; the 11 kg aircraft rolls far faster, so its lateral
+  loop gets four to eight times the RCAM's frequencies, and the corners of its references at
+  least 15 s.
 seed: 3
 duration_s: 120
 rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 20}
@@ -17,6 +19,8 @@ aircraft:
     pilot:
       type: energy
       control_hz: 60
+      min_settling_s: 15
+      gains: {roll_kp_ps2: 16, roll_kd_ps: 8, heading_kp_ps2: 4, heading_kd_ps: 4}
       altitude_schedule:
         - {t_s: 10, altitude_m: 500}
         - {t_s: 35, altitude_m: 550}
@@ -41,4 +45,5 @@ expect:
       max_altitude_error_rms_m: 1
       max_altitude_error_m: 3
       max_heading_error_deg: 2
+      max_roll_error_deg: 5
       max_settled_heading_error_deg: 1
