@@ -37,6 +37,8 @@ def _parser() -> argparse.ArgumentParser:
         help="apply the scenario's expect: block; exit 1 when it fails",
     )
     run.add_argument("--no-log", action="store_true", help="write no log")
+    run.add_argument("--no-avoid", action="store_true",
+                     help="baseline: sense and detect, but fly the original plan")
 
     val = sub.add_parser("validate", help="check scenario files; exit 2 on any error")
     val.add_argument("files", type=Path, nargs="+")
@@ -51,6 +53,21 @@ def _parser() -> argparse.ArgumentParser:
     reg.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
     reg.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
     reg.add_argument("--out", type=Path, default=None, help="folder for the runs' logs")
+
+    swp = sub.add_parser("sweep", help="run scenarios over many seeds; distribution of results")
+    swp.add_argument("paths", type=Path, nargs="+")
+    swp.add_argument("--seeds", type=int, default=20, help="runs per scenario (default 20)")
+    swp.add_argument("--first-seed", type=int, default=1)
+    swp.add_argument("--set", dest="overrides", action="append", default=[],
+                     metavar="PATH=VALUE", help="override a scenario field, e.g. "
+                     "link.sensor.pos_sigma_m=10 (repeatable)")
+    swp.add_argument("--no-avoid", action="store_true", help="baseline without avoidance")
+    swp.add_argument("--plot", type=Path, default=None, help="PNG of the distributions")
+    swp.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+
+    t41 = sub.add_parser("table41", help="the thesis's Table 4.1 beside the measured values")
+    t41.add_argument("--folder", type=Path, default=Path("scenarios/thesis"))
+    t41.add_argument("--jobs", type=int, default=None)
 
     bench = sub.add_parser("bench", help="time bare JSBSim stepping against the full harness")
     bench.add_argument("scenario", type=Path)
@@ -93,12 +110,15 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.run.report import checks_table, print_summary
     from harness.run.summary import StopReason
     from harness.scenario import load_scenario
+    from harness.scenario.model import without_avoidance
 
     scenario = load_scenario(args.scenario)
     if args.seed is not None:
         if args.seed < 0:
             raise HarnessError(f"--seed: got {args.seed}, expected a non-negative integer")
         scenario = scenario.model_copy(update={"seed": args.seed})
+    if args.no_avoid:
+        scenario = without_avoidance(scenario)
     text = args.scenario.read_text(encoding="utf-8")
     log_path = None if args.no_log else _log_path(args.out, scenario.name)
     if log_path is not None:
@@ -192,6 +212,26 @@ def cmd_regress(args: argparse.Namespace, console: Console) -> int:
     return regress(args.paths, args.junit, args.jobs, args.out, console)
 
 
+def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
+    """``harness sweep``."""
+    from harness.run.sweep import sweep
+
+    if args.seeds < 1:
+        raise HarnessError(f"--seeds: got {args.seeds}, expected at least 1")
+    for p in args.paths:
+        if not p.is_file():
+            raise HarnessError(f"{p}: no such scenario file")
+    return sweep(args.paths, args.seeds, args.first_seed, args.overrides, not args.no_avoid,
+                 args.plot, args.jobs, console)
+
+
+def cmd_table41(args: argparse.Namespace, console: Console) -> int:
+    """``harness table41``."""
+    from harness.run.table41 import table41
+
+    return table41(args.folder, args.jobs, console)
+
+
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     """``harness bench``."""
     from harness.run.bench import bench
@@ -206,6 +246,8 @@ _COMMANDS = {
     "replay": cmd_replay,
     "regress": cmd_regress,
     "bench": cmd_bench,
+    "sweep": cmd_sweep,
+    "table41": cmd_table41,
 }
 
 

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 from harness.metrics.control import check_control
 from harness.run.summary import RunSummary, StopReason
-from harness.scenario.model import DetectionExpect, Expect
+from harness.scenario.model import DetectionExpect, Expect, RouteExpect
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,8 @@ def check_expectations(
             )
     if expect.detection is not None:
         checks.extend(_detection_checks(summary, expect.detection, d_safe_m))
+    if expect.route is not None:
+        checks.extend(_route_checks(summary, expect.route))
     by_id = {t.aircraft: t for t in summary.tracking}
     for aid, spec in expect.tracking.items():
         t = by_id[aid]
@@ -154,4 +156,31 @@ def _detection_checks(summary: RunSummary, spec: DetectionExpect, d_safe_m: floa
                 ok,
             )
         )
+    return checks
+
+
+def _route_checks(summary: RunSummary, spec: RouteExpect) -> list[Check]:
+    checks: list[Check] = []
+    for r in summary.route:
+        if spec.max_final_cross_track_m is not None:
+            b = spec.max_final_cross_track_m
+            checks.append(
+                Check(
+                    f"final_cross_track_m[{r.aircraft}]",
+                    f"{r.final_cross_track_m:.1f} m",
+                    f"|x| <= {b:g} m",
+                    abs(r.final_cross_track_m) <= b,
+                )
+            )
+        if spec.max_final_heading_error_deg is not None:
+            b = spec.max_final_heading_error_deg
+            e = math.degrees(r.final_heading_error_rad)
+            checks.append(
+                Check(
+                    f"final_heading_error_deg[{r.aircraft}]",
+                    f"{e:.2f}°",
+                    f"|x| <= {b:g}°",
+                    abs(e) <= b,
+                )
+            )
     return checks

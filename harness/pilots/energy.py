@@ -193,6 +193,14 @@ class EnergyPilot:
         comps = self.flight.heading.components
         self._heading_last_start_s = comps[-1].t0_s if comps else start.t_s
 
+    def replace_heading(self, heading: ScalarReference) -> None:
+        """Fly a new heading reference from now on (a planner's smoothed plan); it must agree
+        with the present one up to now, as a reference with steps added at the present
+        time does."""
+        self.flight = replace(self.flight, heading=heading)
+        comps = heading.components
+        self._heading_last_start_s = comps[-1].t0_s if comps else self._heading_last_start_s
+
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
         ang = n.angle_sigma_rad if n.enabled else 0.0

@@ -9,6 +9,7 @@ from harness.errors import ScenarioError
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.base import Pilot
 from harness.pilots.energy import EnergyPilot
+from harness.pilots.inner import AutopilotLoop, EnergyLoop, InnerLoop
 from harness.pilots.scripted import ScriptedPilot, autopilot_gains
 from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.plan.dgg import DggConfig, DggPlanner
@@ -49,8 +50,13 @@ def _sense_and_avoid(
     limits = load_limits(aircraft.model)
     rate = math.radians(pilot.max_heading_rate_dps)
 
-    autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
-    sa_pilot = SenseAvoidPilot(spec.id, None, autopilot, limits, pilot.avoid)
+    inner: InnerLoop
+    if pilot.controller == "energy":
+        energy = pilot.energy or EnergyPilotSpec(type="energy")
+        inner = EnergyLoop(EnergyPilot(spec.id, energy, aircraft, start, rng))
+    else:
+        inner = AutopilotLoop(Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains)))
+    sa_pilot = SenseAvoidPilot(spec.id, None, inner, start, limits, pilot.avoid)
     sa_pilot.planner = DggPlanner(
         DggConfig(
             detection_range_m=pilot.dgg.detection_range_m,

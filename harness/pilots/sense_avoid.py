@@ -12,8 +12,10 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from harness.pilots.autopilot import G_MPS2, Autopilot
+from harness.metrics.avoidance import AvoidanceSummary, degrees_or_none
+from harness.pilots.autopilot import G_MPS2
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
+from harness.pilots.inner import InnerLoop
 from harness.plan.base import Perception, Phase, Plan, Planner
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
@@ -52,8 +54,10 @@ class SenseAvoidPilot:
     planner : Planner | None
         The planner (e.g. ``DggPlanner``); may be set after construction, when the planner
         needs the pilot's :meth:`predict_heading`.
-    autopilot : Autopilot
-        Inner loops: hold altitude and airspeed, track the smoothed heading.
+    inner : InnerLoop
+        Inner loops: hold altitude and airspeed, fly the smoothed heading.
+    initial : AircraftState
+        The ownship's state at the start.
     limits : AircraftLimits
         The aircraft's roll and roll-rate limits, used by the smoother.
     avoid : bool
@@ -64,20 +68,21 @@ class SenseAvoidPilot:
         self,
         aircraft_id: str,
         planner: Planner | None,
-        autopilot: Autopilot,
+        inner: InnerLoop,
+        initial: AircraftState,
         limits: AircraftLimits,
         avoid: bool = True,
     ) -> None:
         self.id = aircraft_id
         self.planner = planner
-        self.autopilot = autopilot
+        self.inner = inner
+        self.initial = initial
         self.limits = limits
         self.avoid = avoid
         self.events: list[PilotEvent] = []
         self.plans: list[Plan] = []
         self._heading: ScalarReference | None = None
-        self._airspeed_mps = autopilot.initial.airspeed_mps
-        self._last_heading_rad = autopilot.initial.heading_rad
+        self._last_heading_rad = initial.heading_rad
 
     def perceive(self, own: AircraftState, perception: Perception) -> None:
         """One sense-and-avoid tick: let the planner act on what the station perceived."""
@@ -88,6 +93,7 @@ class SenseAvoidPilot:
             return
         self.plans.append(plan)
         self._heading = self._smooth(plan, own)
+        self.inner.set_heading(self._heading)
         if plan.phase in _PHASE_EVENT:
             self.events.append(
                 PilotEvent(
@@ -147,39 +153,43 @@ class SenseAvoidPilot:
 
         return course
 
+    def avoidance_summary(self) -> AvoidanceSummary:
+        """When each phase began, the first turn and the largest ψ* (from the plans)."""
+        start = {p.phase: p.t_s for p in reversed(self.plans)}
+        first = None
+        if self.plans:
+            h0 = self.initial.heading_rad
+            first = math.degrees(
+                (self.plans[0].heading_rad - h0 + math.pi) % (2 * math.pi) - math.pi
+            )
+        planner = self.planner
+        psi_star = getattr(planner, "psi_star_rad", None) if self.plans else None
+        rho = getattr(planner, "rho", None) if self.plans else None
+        return AvoidanceSummary(
+            aircraft=self.id,
+            planner=type(planner).__name__ if planner is not None else "none",
+            plans=len(self.plans),
+            t_avoid_s=start.get(Phase.AVOID),
+            t_return_s=start.get(Phase.RETURN),
+            t_resume_s=start.get(Phase.RESUME),
+            first_turn_deg=first,
+            psi_star_deg=degrees_or_none(psi_star),
+            rho=rho,
+        )
+
     def observe(self, events: list[PilotEvent]) -> None:
         """Other pilots' events do not change this pilot."""
 
     def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
         """The controls for this tick (``traffic``, the truth, is not read)."""
         del traffic
-        if self._heading is not None:
-            value, rate, _accel, _jerk = self._heading.at(own.t_s)
-            self.autopilot.follow_heading(value, rate, self._heading.target)
-        return self.autopilot.update(own)
+        return self.inner.fly(own)
 
     def targets(self) -> PilotTargets:
         """Targets and references of the inner loops."""
-        ap = self.autopilot
-        return PilotTargets(
-            heading_target_rad=ap.heading.target,
-            heading_ref_rad=ap.heading.value,
-            altitude_target_m=ap.altitude.target,
-            altitude_ref_m=ap.altitude.value,
-            airspeed_target_mps=ap.airspeed.target,
-            airspeed_ref_mps=ap.airspeed.value,
-            heading_steady=self._heading is None or abs(ap.heading.rate) < 1e-6,
-            altitude_steady=ap.altitude.settled,
-            airspeed_steady=ap.airspeed.settled,
-        )
+        return self.inner.targets()
 
     def reference(self) -> dict[str, float] | None:
-        """The smoothed heading reference and the planner's phase."""
-        ap = self.autopilot
-        return {
-            "heading_rad": ap.heading.value,
-            "heading_rate_radps": ap.heading.rate,
-            "phase_index": float(
-                list(Phase).index(self.planner.phase if self.planner else Phase.CRUISE)
-            ),
-        }
+        """The inner loop's reference and the planner's phase."""
+        phase = self.planner.phase if self.planner is not None else Phase.CRUISE
+        return {**self.inner.reference(), "phase_index": float(list(Phase).index(phase))}

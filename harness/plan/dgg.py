@@ -25,8 +25,8 @@ limits (±25°, ±3°/s) hold it below about 1.7°/s — and the lateral offset 
 on is not built in time: flown as printed, the chapter 4 turn misses the 1852 m circle by
 several hundred metres. With ``heading_profile`` given (the smoother the pilot will fly), the
 planner predicts the closest approach of the smoothed turn against the intruder's track and
-takes the smallest ψ' ≥ ρψ whose predicted miss distance reaches D_safe (bisection, at most
-80°).
+takes the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted miss distance
+reaches D_safe·margin, or the best one when none does.
 """
 
 import math
@@ -188,15 +188,20 @@ class DggPlanner:
                 own, track, profile(own, change, self.config.max_heading_rate_radps), horizon
             )
 
-        lo, hi = psi_star, math.radians(80.0)
+        # The predicted miss is not monotonic in ψ': a larger step gets a longer settling
+        # time (eq. 37, roll limits) and so a slower start. Scan upwards in 1° steps and take
+        # the first that suffices, or the best when none does.
+        lo = psi_star
         if miss(lo) >= need:
             return lo
-        if miss(hi) < need:
-            return hi
-        for _ in range(30):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (lo, mid) if miss(mid) >= need else (mid, hi)
-        return hi
+        best, best_miss = lo, miss(lo)
+        for psi in np.arange(math.ceil(math.degrees(lo)) + 1.0, 81.0, 1.0):
+            m = miss(math.radians(float(psi)))
+            if m >= need:
+                return math.radians(float(psi))
+            if m > best_miss:
+                best, best_miss = math.radians(float(psi)), m
+        return best
 
     def _maybe_turn_back(self, own: AircraftState, perception: Perception) -> Plan | None:
         track = next((t for t in perception.tracks if t.icao == self.intruder_icao), None)

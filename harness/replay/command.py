@@ -6,6 +6,7 @@ from pathlib import Path
 from rich.console import Console
 
 from harness.errors import HarnessError, LogError
+from harness.replay.avoidance_plots import has_avoidance, plot_avoidance
 from harness.replay.control_metrics import (
     control_metrics,
     print_control_metrics,
@@ -41,6 +42,8 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
                 name = log.scenario.get("name", log_path.stem)
                 d_safe, p_na = _detect_thresholds(log)
                 paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))
+                if has_avoidance(log):
+                    paths.append(plot_avoidance(log, plots / f"{name}-avoidance.png", d_safe))
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:

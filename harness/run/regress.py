@@ -7,8 +7,6 @@ XML, and exits 1 when any check fails (2 when a scenario file is invalid).
 import os
 import tempfile
 import xml.etree.ElementTree as ET
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
 from pathlib import Path
 
 from rich.console import Console
@@ -16,37 +14,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from harness.errors import HarnessError
-from harness.metrics.expect import Check, check_expectations
-
-
-@dataclass(frozen=True)
-class ScenarioOutcome:
-    """The result of one scenario in a regression.
-
-    Attributes
-    ----------
-    path : str
-        Scenario file.
-    name : str
-        Scenario name.
-    checks : list[Check]
-        Its checks (empty when it could not run).
-    error : str | None
-        Why it could not run, if it could not.
-    wall_s : float
-        Wall-clock time of the run [s].
-    """
-
-    path: str
-    name: str
-    checks: list[Check]
-    error: str | None
-    wall_s: float
-
-    @property
-    def passed(self) -> bool:
-        """True when it ran and every check passed."""
-        return self.error is None and all(c.passed for c in self.checks)
+from harness.run.batch import Job, JobResult, progress_runner, run_jobs
 
 
 def discover(paths: list[Path]) -> list[Path]:
@@ -62,28 +30,6 @@ def discover(paths: list[Path]) -> list[Path]:
     return found
 
 
-def _run_one(path: str, out_dir: str) -> ScenarioOutcome:
-    import time
-
-    from harness.run.runner import run_scenario
-    from harness.scenario import load_scenario
-
-    start = time.perf_counter()
-    try:
-        scenario = load_scenario(path)
-        assert scenario.expect is not None
-        text = Path(path).read_text(encoding="utf-8")
-        log = Path(out_dir) / f"{scenario.name}.mcap"
-        result = run_scenario(scenario, text, log)
-        checks = check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
-        error = None
-        if result.error is not None:
-            error = result.summary.stop_detail
-        return ScenarioOutcome(path, scenario.name, checks, error, time.perf_counter() - start)
-    except HarnessError as exc:
-        return ScenarioOutcome(path, Path(path).stem, [], str(exc), time.perf_counter() - start)
-
-
 def regress(
     paths: list[Path], junit: Path | None, jobs: int | None, out: Path | None, console: Console
 ) -> int:
@@ -92,12 +38,12 @@ def regress(
 
     files = discover(paths)
     selected: list[str] = []
-    invalid: list[ScenarioOutcome] = []
+    invalid: list[JobResult] = []
     for f in files:
         try:
             s = load_scenario(f)
         except HarnessError as exc:
-            invalid.append(ScenarioOutcome(str(f), f.stem, [], str(exc), 0.0))
+            invalid.append(JobResult(Job(str(f)), f.stem, None, [], str(exc), 0.0))
             continue
         if s.expect is not None:
             selected.append(str(f))
@@ -108,9 +54,10 @@ def regress(
         f"regress: {len(selected)} scenarios with expect: blocks, {workers} at a time; "
         f"logs in {out_dir}"
     )
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        outcomes = list(pool.map(_run_one, selected, [str(out_dir)] * len(selected)))
-    outcomes = invalid + outcomes
+    todo = [Job(path, log_dir=str(out_dir)) for path in selected]
+    bar, done = progress_runner(console, len(todo), "regress")
+    with bar:
+        outcomes = invalid + run_jobs(todo, workers, done)
     console.print(_table(outcomes))
     n_pass = sum(o.passed for o in outcomes)
     console.print(f"{n_pass} passed, {len(outcomes) - n_pass} failed")
@@ -121,7 +68,7 @@ def regress(
     return 0 if n_pass == len(outcomes) else 1
 
 
-def _table(outcomes: list[ScenarioOutcome]) -> Table:
+def _table(outcomes: list[JobResult]) -> Table:
     table = Table(title="regression", title_justify="left")
     for col in ("scenario", "check", "measured", "bound", "result"):
         table.add_column(col)
@@ -141,7 +88,7 @@ def _table(outcomes: list[ScenarioOutcome]) -> Table:
     return table
 
 
-def write_junit(outcomes: list[ScenarioOutcome], path: Path) -> None:
+def write_junit(outcomes: list[JobResult], path: Path) -> None:
     """Write JUnit XML: one test suite, one test case per scenario."""
     failures = sum(1 for o in outcomes if o.error is None and not o.passed)
     errors = sum(1 for o in outcomes if o.error is not None)
@@ -159,7 +106,7 @@ def write_junit(outcomes: list[ScenarioOutcome], path: Path) -> None:
             "testcase",
             classname="scenarios",
             name=o.name,
-            file=o.path,
+            file=o.job.path,
             time=f"{o.wall_s:.3f}",
         )
         if o.error is not None:

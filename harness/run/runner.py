@@ -19,7 +19,9 @@ from pathlib import Path
 import jsbsim
 
 import harness
+from harness.metrics.avoidance import avoidance_summaries
 from harness.metrics.control import control_summaries
+from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot
@@ -114,6 +116,8 @@ def _fly(
     tracking = {
         i: TrackingMonitor(i, tracking_spec[i].settle_s if i in tracking_spec else 5.0) for i in ids
     }
+    first = world.states()
+    routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
     if log is not None and sensing is not None:
         sensing.register(log)
@@ -159,6 +163,8 @@ def _fly(
                 pilots[own].perceive(states[own], sensing.perception(station_tick))
             if pilot_tick or last:
                 separation.update(states)
+                for route in routes:
+                    route.update(states[route.aircraft])
                 stop = _check_flight(world, states)
                 if stop is not None:
                     reason, detail = stop
@@ -201,9 +207,11 @@ def _fly(
         stop_detail=detail,
         pairs=separation.summaries(),
         tracking=[m.summary() for m in tracking.values()],
+        route=[r.summary() for r in routes],
         link=sensing.monitor.link_summary(sensing.station.counts) if sensing else None,
         detection=sensing.monitor.summaries(separation.summaries()) if sensing else [],
         control=control_summaries(pilots.values()),
+        avoidance=avoidance_summaries(pilots.values()),
     )
     path = None
     if log is not None:

@@ -5,8 +5,10 @@ from dataclasses import asdict, dataclass, field
 from enum import StrEnum
 from typing import Any
 
+from harness.metrics.avoidance import AvoidanceSummary
 from harness.metrics.control import ControlSummary
 from harness.metrics.detection import DetectionSummary, LinkSummary
+from harness.metrics.route import RouteSummary
 from harness.metrics.separation import PairSummary
 from harness.metrics.tracking import TrackingSummary
 
@@ -43,6 +45,8 @@ class RunSummary:
         Separation minima per pair.
     tracking : list[TrackingSummary]
         Pilot hold errors per aircraft.
+    route : list[RouteSummary]
+        Ownship distance from its initial track.
     link : LinkSummary | None
         Link totals, when the scenario has a ``link:`` section.
     detection : list[DetectionSummary]
@@ -59,9 +63,11 @@ class RunSummary:
     stop_detail: str
     pairs: list[PairSummary]
     tracking: list[TrackingSummary]
+    route: list[RouteSummary] = field(default_factory=list)
     link: LinkSummary | None = None
     detection: list[DetectionSummary] = field(default_factory=list)
     control: list[ControlSummary] = field(default_factory=list)
+    avoidance: list[AvoidanceSummary] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict (NaN becomes null)."""
@@ -99,9 +105,11 @@ class RunSummary:
             stop_detail=d["stop_detail"],
             pairs=pairs,
             tracking=tracking,
+            route=[RouteSummary(**r) for r in d.get("route", [])],
             link=LinkSummary(**d["link"]) if d.get("link") else None,
             detection=[DetectionSummary(**x) for x in d.get("detection", [])],
             control=[ControlSummary.from_json(c) for c in d.get("control", [])],
+            avoidance=[AvoidanceSummary(**a) for a in d.get("avoidance", [])],
         )
 
 

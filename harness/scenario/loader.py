@@ -1,6 +1,8 @@
 """Load scenario YAML into a validated :class:`Scenario`, with ``FILE:LINE:COL`` errors."""
 
+import contextlib
 import io
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, get_args
 
@@ -15,7 +17,7 @@ from harness.scenario.model import Scenario
 _UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
 
 
-def load_scenario(path: str | Path) -> Scenario:
+def load_scenario(path: str | Path, overrides: Sequence[str] = ()) -> Scenario:
     """Read and validate a scenario file.
 
     Raises
@@ -32,18 +34,57 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{p}: is a folder, expected a scenario YAML file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError(f"{p}: cannot be read: {exc}") from None
-    return load_scenario_text(text, str(p))
+    return load_scenario_text(text, str(p), overrides)
 
 
-def load_scenario_text(text: str, filename: str = "<scenario>") -> Scenario:
-    """Validate scenario YAML given as text; ``filename`` names it in errors."""
+def load_scenario_text(
+    text: str, filename: str = "<scenario>", overrides: Sequence[str] = ()
+) -> Scenario:
+    """Validate scenario YAML given as text; ``filename`` names it in errors.
+
+    ``overrides`` are ``dotted.path=value`` settings applied before validation, the value
+    read as YAML (``link.sensor.pos_sigma_m=10``, ``aircraft.1.initial.airspeed_mps=180``).
+    """
     data = _parse_yaml(text, filename)
     if not isinstance(data, CommentedMap):
         raise ScenarioError(f"{filename}:1:1: expected a mapping of scenario fields at the top")
+    for item in overrides:
+        _override(data, item, filename)
     try:
         return Scenario.model_validate(_plain(data))
     except ValidationError as exc:
         raise ScenarioError("\n".join(_format_errors(exc, data, filename))) from None
+
+
+def _override(data: CommentedMap, item: str, filename: str) -> None:
+    """Apply one ``path=value`` override in place."""
+    path, sep, raw = item.partition("=")
+    if not sep or not path:
+        raise ScenarioError(f"--set {item!r}: expected dotted.path=value")
+    value = _parse_yaml(raw, f"--set {path}") if raw.strip() else None
+    keys = path.split(".")
+    node: Any = data
+    for depth, key in enumerate(keys):
+        last = depth == len(keys) - 1
+        where = ".".join(keys[: depth + 1])
+        if isinstance(node, list):
+            if not key.isdigit() or int(key) >= len(node):
+                raise ScenarioError(
+                    f"{filename}: --set {path}: {where} is not an index of a list of {len(node)}"
+                )
+            if last:
+                node[int(key)] = value
+            else:
+                node = node[int(key)]
+        elif isinstance(node, dict):
+            if last:
+                node[key] = value
+            else:
+                if key not in node or node[key] is None:
+                    node[key] = CommentedMap()
+                node = node[key]
+        else:
+            raise ScenarioError(f"{filename}: --set {path}: {where} is not a mapping or list")
 
 
 def _parse_yaml(text: str, filename: str) -> Any:
@@ -89,10 +130,13 @@ def _position(root: CommentedMap, loc: tuple[int | str, ...]) -> tuple[int, int]
     line, col = 0, 0
     for key in loc:
         if isinstance(node, CommentedMap) and key in node:
-            line, col = node.lc.key(key)
+            # A key set by an override has no position in the file: keep the parent's.
+            with contextlib.suppress(KeyError, TypeError):
+                line, col = node.lc.key(key)
             node = node[key]
         elif isinstance(node, CommentedSeq) and isinstance(key, int) and 0 <= key < len(node):
-            line, col = node.lc.item(key)
+            with contextlib.suppress(KeyError, TypeError):
+                line, col = node.lc.item(key)
             node = node[key]
         elif isinstance(key, str) and key in _UNION_TAGS:
             continue

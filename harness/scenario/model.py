@@ -197,6 +197,12 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
+# The energy pilot's section and the control criteria live in their own modules, which
+# build on _Strict above.
+from harness.scenario.control_expect import ControlExpect  # noqa: E402
+from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
+
+
 class DggSpec(_Strict):
     """Differential geometric guidance (thesis chapter 4.1)."""
 
@@ -214,13 +220,22 @@ class SenseAvoidSpec(_Strict):
     dgg: DggSpec = DggSpec()
     max_heading_rate_dps: Annotated[float, Field(gt=0.0, le=20.0)] = 2.0
     avoid: bool = True
+    controller: Literal["autopilot", "energy"] = "autopilot"
     gains: Gains = Gains()
+    energy: EnergyPilotSpec | None = None
 
-
-# The energy pilot's section and the control criteria live in their own modules, which
-# build on _Strict above.
-from harness.scenario.control_expect import ControlExpect  # noqa: E402
-from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
+    @model_validator(mode="after")
+    def _inner(self) -> "SenseAvoidSpec":
+        e = self.energy
+        if e is not None:
+            if self.controller != "energy":
+                raise ValueError("energy: settings need controller: energy")
+            if e.pitch_schedule or e.altitude_schedule or e.heading_changes or e.waypoints:
+                raise ValueError(
+                    "energy: the planner makes the heading reference; give gains, noise and "
+                    "control_hz only, no schedules"
+                )
+        return self
 
 
 def _pilot_kind(value: object) -> str:
@@ -278,6 +293,13 @@ class DetectionExpect(_Strict):
     no_link_loss: bool | None = None
 
 
+class RouteExpect(_Strict):
+    """Pass criteria on the ownship's return to the line it started on (chapter 4)."""
+
+    max_final_cross_track_m: Annotated[float, Field(gt=0.0)] | None = None
+    max_final_heading_error_deg: Annotated[float, Field(gt=0.0)] | None = None
+
+
 class Expect(_Strict):
     """Pass criteria checked by ``harness run --check`` and ``harness regress``."""
 
@@ -289,6 +311,7 @@ class Expect(_Strict):
     tracking: dict[str, Tracking] = {}
     control: dict[str, ControlExpect] = {}
     detection: DetectionExpect | None = None
+    route: RouteExpect | None = None
 
 
 class Scenario(_Strict):
@@ -347,3 +370,15 @@ class Scenario(_Strict):
                         f"expected one of {', '.join(ids)}"
                     )
         return self
+
+
+def without_avoidance(scenario: Scenario) -> Scenario:
+    """The same scenario with every sense-and-avoid pilot flying its original plan (the
+    baseline of ``harness run --no-avoid``); it still senses, tracks and detects."""
+    aircraft = [
+        a.model_copy(update={"pilot": a.pilot.model_copy(update={"avoid": False})})
+        if isinstance(a.pilot, SenseAvoidSpec)
+        else a
+        for a in scenario.aircraft
+    ]
+    return scenario.model_copy(update={"aircraft": aircraft})

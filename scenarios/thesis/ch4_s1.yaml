@@ -7,9 +7,11 @@ description: >
   (docs/rcam-envelope.md); without avoidance they would meet 117 s in. UAV-B sees
   Aircraft-A only through ADS-B over the UDP link; its differential geometric guidance starts
   when Aircraft-A, in conflict (D_safe 1852 m), is within R = 14 km — about 70 s in, as in
-  the thesis — and every heading change is smoothed for 2°/s (eq. 37).
+  the thesis — and every heading change is smoothed for 2°/s (eq. 37) and flown by the
+  energy-based controller (lateral loop, eqs. 79–80), which runs at 60 Hz.
 seed: 1
 duration_s: 260
+rates: {pilot_hz: 60}
 origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
 aircraft:
   - id: uav_b
@@ -22,6 +24,7 @@ aircraft:
       planner: dgg
       dgg: {detection_range_m: 14000, margin: 1.05}
       max_heading_rate_dps: 2
+      controller: energy
   - id: aircraft_a
     role: intruder
     model: "737"
@@ -32,3 +35,4 @@ link:
 detect: {rate_hz: 10, d_safe_m: 1852, p_na: 0.1, lookahead_s: 120}
 expect:
   min_separation_3d_m: 1852
+  route: {max_final_cross_track_m: 200, max_final_heading_error_deg: 2}

@@ -1,0 +1,95 @@
+"""Replay figure of a sense-and-avoid run in the style of the thesis's Figs. 4.4–4.7:
+(a) speeds, (b) the ownship's heading with the planner's phases, (c) the tracks top-down
+with the safety circle at the closest approach."""
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from harness.replay.reader import RunLog
+
+_PHASE_COLOURS = {"avoid": "tab:orange", "return": "tab:purple", "resume": "tab:green"}
+
+
+def has_avoidance(log: RunLog) -> bool:
+    """True when the log's summary records a sense-and-avoid pilot."""
+    return bool(log.summary and log.summary.avoidance)
+
+
+def plot_avoidance(log: RunLog, path: Path, d_safe_m: float) -> Path:
+    """Write the three-panel figure; returns its path."""
+    assert log.summary is not None
+    avoid = log.summary.avoidance[0]
+    own = avoid.aircraft
+    pair = next((p for p in log.summary.pairs if p.a == own), None)
+    fig = plt.figure(figsize=(13, 8))
+    ax_v = fig.add_subplot(2, 2, 1)
+    ax_h = fig.add_subplot(2, 2, 3, sharex=ax_v)
+    ax_xy = fig.add_subplot(1, 2, 2)
+    for aid, tr in log.tracks.items():
+        speed = np.hypot(tr.vel_enu_mps[:, 0], tr.vel_enu_mps[:, 1])
+        ax_v.plot(tr.t_s, speed, label=aid)
+    ax_v.set_ylabel("ground speed [m/s]")
+    ax_v.set_title("(a) speeds")
+    ax_v.legend(fontsize=8)
+    tr = log.tracks[own]
+    ax_h.plot(tr.t_s, np.degrees(np.unwrap(tr.heading_rad)), label=f"{own} heading")
+    reference = log.topics.get(f"/aircraft/{own}/reference")
+    if reference:
+        t_ref = np.array([r["t_s"] for r in reference])
+        h_ref = np.unwrap(np.array([r["heading_rad"] for r in reference]))
+        ax_h.plot(t_ref, np.degrees(h_ref), "--", lw=1, label="smoothed reference ψ*")
+    for e in log.events:
+        if e.get("aircraft") == own and e["kind"] in _PHASE_COLOURS:
+            ax_h.axvline(e["t_s"], color=_PHASE_COLOURS[e["kind"]], lw=1)
+            ax_h.annotate(
+                e["kind"],
+                (e["t_s"], 0.02),
+                xycoords=("data", "axes fraction"),
+                rotation=90,
+                fontsize=8,
+                color=_PHASE_COLOURS[e["kind"]],
+            )
+    ax_h.set_xlabel("time [s]")
+    ax_h.set_ylabel("heading [deg]")
+    ax_h.set_title(f"(b) {own} heading, ψ* = {avoid.psi_star_deg or 0:.1f}°")
+    ax_h.legend(fontsize=8)
+    for aid, t in log.tracks.items():
+        ax_xy.plot(t.pos_enu_m[:, 0] / 1000, t.pos_enu_m[:, 1] / 1000, label=aid)
+        k = len(t.t_s) // 2
+        d = t.pos_enu_m[min(k + 5, len(t.t_s) - 1), :2] - t.pos_enu_m[k, :2]
+        ax_xy.annotate(
+            "",
+            xy=(t.pos_enu_m[k, 0] / 1000 + d[0] / 1000, t.pos_enu_m[k, 1] / 1000 + d[1] / 1000),
+            xytext=(t.pos_enu_m[k, 0] / 1000, t.pos_enu_m[k, 1] / 1000),
+            arrowprops={"arrowstyle": "->"},
+        )
+    if pair is not None:
+        a, b = np.array(pair.cpa_a_enu_m) / 1000, np.array(pair.cpa_b_enu_m) / 1000
+        for centre, style in ((a, "-"), (b, "--")):
+            ax_xy.add_patch(
+                plt.Circle(
+                    (centre[0], centre[1]), d_safe_m / 2000, fill=False, ls=style, color="red"
+                )
+            )
+        ax_xy.plot([a[0], b[0]], [a[1], b[1]], "k:", lw=1)
+        ax_xy.set_title(
+            f"(c) tracks; safety bounds (D_safe/2 each) at the closest approach, "
+            f"{pair.min_3d_m:.0f} m at {pair.t_min_3d_s:.1f} s",
+            fontsize=9,
+        )
+    ax_xy.set_aspect("equal", adjustable="datalim")
+    ax_xy.set_xlabel("east [km]")
+    ax_xy.set_ylabel("north [km]")
+    ax_xy.legend(fontsize=8)
+    for ax in (ax_v, ax_h, ax_xy):
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(f"{log.scenario.get('name', '')}: sense and avoid")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,55 @@
+"""The whole loop on the thesis's chapter 4 encounter: sensed over UDP, detected, planned by
+differential geometric guidance, smoothed, flown by JSBSim — and the baseline without it."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from harness.metrics.expect import check_expectations
+from harness.run.runner import run_scenario
+from harness.scenario import load_scenario
+from harness.scenario.model import without_avoidance
+
+THESIS = Path(__file__).resolve().parents[2] / "scenarios" / "thesis"
+
+
+@pytest.mark.parametrize("name", ["ch4_s1", "ch4_s2"])
+def test_avoidance_keeps_dsafe_and_returns_to_the_track(name: str) -> None:
+    scenario = load_scenario(THESIS / f"{name}.yaml")
+    result = run_scenario(scenario, "", None)
+    s = result.summary
+    (pair,) = s.pairs
+    assert pair.min_3d_m >= 1852.0
+    (avoid,) = s.avoidance
+    # The manoeuvre of chapter 4: a right turn about 70 s in, the turn back after 100 s, and
+    # the rejoin of the original track.
+    assert avoid.t_avoid_s == pytest.approx(70.0, abs=3.0)
+    assert avoid.t_return_s is not None and avoid.t_return_s > 100.0
+    assert avoid.t_resume_s is not None and avoid.t_resume_s > avoid.t_return_s
+    assert avoid.first_turn_deg is not None and avoid.first_turn_deg > 0.0  # to the right
+    (route,) = s.route
+    assert abs(route.final_cross_track_m) < 200.0
+    assert abs(math.degrees(route.final_heading_error_rad)) < 2.0
+    assert scenario.expect is not None
+    assert all(c.passed for c in check_expectations(s, scenario.expect))
+
+
+def test_a_faster_intruder_widens_the_turn() -> None:
+    (s1,) = run_scenario(load_scenario(THESIS / "ch4_s1.yaml"), "", None).summary.avoidance
+    (s2,) = run_scenario(load_scenario(THESIS / "ch4_s2.yaml"), "", None).summary.avoidance
+    assert s1.psi_star_deg is not None and s2.psi_star_deg is not None
+    assert s2.psi_star_deg > s1.psi_star_deg + 0.5
+
+
+def test_without_avoidance_the_aircraft_come_closer_than_dsafe() -> None:
+    scenario = without_avoidance(load_scenario(THESIS / "ch4_s1.yaml"))
+    s = run_scenario(scenario, "", None).summary
+    (pair,) = s.pairs
+    assert pair.min_3d_m < 1852.0
+    (avoid,) = s.avoidance
+    assert avoid.plans == 0
+    # It still saw the threat coming.
+    (det,) = s.detection
+    assert det.first_alert_s is not None and det.warning_time_s is not None
+    assert det.warning_time_s > 60.0
