@@ -61,6 +61,8 @@ def _parser() -> argparse.ArgumentParser:
     swp.add_argument("--set", dest="overrides", action="append", default=[],
                      metavar="PATH=VALUE", help="override a scenario field, e.g. "
                      "link.sensor.pos_sigma_m=10 (repeatable)")
+    swp.add_argument("--set-file", type=Path, default=None, metavar="FILE",
+                     help="a file of PATH=VALUE overrides, one a line (# starts a comment)")
     swp.add_argument("--no-avoid", action="store_true", help="baseline without avoidance")
     swp.add_argument("--plot", type=Path, default=None, help="PNG of the distributions")
     swp.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
@@ -221,7 +223,15 @@ def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
     for p in args.paths:
         if not p.is_file():
             raise HarnessError(f"{p}: no such scenario file")
-    return sweep(args.paths, args.seeds, args.first_seed, args.overrides, not args.no_avoid,
+    overrides = list(args.overrides)
+    if args.set_file is not None:
+        try:
+            lines = args.set_file.read_text(encoding="utf-8").splitlines()
+        except OSError as exc:
+            raise HarnessError(f"{args.set_file}: cannot be read: {exc.strerror or exc}") from None
+        overrides = [ln.split("#", 1)[0].strip() for ln in lines if ln.split("#", 1)[0].strip()]
+        overrides += list(args.overrides)
+    return sweep(args.paths, args.seeds, args.first_seed, overrides, not args.no_avoid,
                  args.plot, args.jobs, console)
 
 

@@ -125,3 +125,20 @@ def test_json_schema_describes_the_format() -> None:
     for key in ("schema_version", "duration_s", "origin", "aircraft", "expect"):
         assert key in schema["properties"]
     assert "AircraftSpec" in text and "Command" in text
+
+
+def test_the_shipped_json_schema_is_current() -> None:
+    shipped = Path(__file__).resolve().parents[2] / "docs" / "scenario.schema.json"
+    assert json.loads(shipped.read_text()) == Scenario.model_json_schema(), (
+        "docs/scenario.schema.json is stale: run `harness schema --out docs/scenario.schema.json`"
+    )
+
+
+def test_overrides_change_fields_and_report_bad_values(write_scenario) -> None:
+    path = write_scenario(MINIMAL)
+    s = load_scenario(path, ["seed=9", "aircraft.0.initial.airspeed_mps=60"])
+    assert s.seed == 9 and s.aircraft[0].initial.airspeed_mps == 60
+    with pytest.raises(ScenarioError, match=r"aircraft\[0\].initial.airspeed_mps"):
+        load_scenario(path, ["aircraft.0.initial.airspeed_mps=fast"])
+    with pytest.raises(ScenarioError, match="not an index"):
+        load_scenario(path, ["aircraft.3.model=c172p"])
