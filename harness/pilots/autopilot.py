@@ -10,6 +10,7 @@ Speed: airspeed reference → throttle (PI around the trimmed throttle).
 import math
 from dataclasses import dataclass, field
 
+from harness.pilots.events import PilotTargets
 from harness.pilots.reference import RampedReference
 from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.state import AircraftState
@@ -158,6 +159,21 @@ class Autopilot:
         """Change to a true airspeed [m/s] with an acceleration [m/s²]."""
         self.airspeed.target = airspeed_mps
         self.airspeed.rate_max = accel_mps2
+
+    def targets(self, heading_steady: bool | None = None) -> PilotTargets:
+        """Targets and references now; ``heading_steady`` overrides the heading reference's
+        own notion of being settled (for an outside reference)."""
+        return PilotTargets(
+            heading_target_rad=self.heading.target,
+            heading_ref_rad=self.heading.value,
+            altitude_target_m=self.altitude.target,
+            altitude_ref_m=self.altitude.value,
+            airspeed_target_mps=self.airspeed.target,
+            airspeed_ref_mps=self.airspeed.value,
+            heading_steady=self.heading.settled if heading_steady is None else heading_steady,
+            altitude_steady=self.altitude.settled,
+            airspeed_steady=self.airspeed.settled,
+        )
 
     # -- loop -------------------------------------------------------------------------------
     def update(self, s: AircraftState) -> ControlCommand:

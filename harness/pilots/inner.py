@@ -63,17 +63,7 @@ class AutopilotLoop:
     def targets(self) -> PilotTargets:
         """The autopilot's targets and references."""
         ap = self.autopilot
-        return PilotTargets(
-            heading_target_rad=ap.heading.target,
-            heading_ref_rad=ap.heading.value,
-            altitude_target_m=ap.altitude.target,
-            altitude_ref_m=ap.altitude.value,
-            airspeed_target_mps=ap.airspeed.target,
-            airspeed_ref_mps=ap.airspeed.value,
-            heading_steady=self._heading is None or abs(ap.heading.rate) < 1e-6,
-            altitude_steady=ap.altitude.settled,
-            airspeed_steady=ap.airspeed.settled,
-        )
+        return ap.targets(heading_steady=self._heading is None or abs(ap.heading.rate) < 1e-6)
 
     def reference(self) -> dict[str, float]:
         """ψ* and ψ̇*."""

@@ -159,15 +159,4 @@ class ScriptedPilot:
 
     def targets(self) -> PilotTargets:
         """The current targets and references."""
-        ap = self.autopilot
-        return PilotTargets(
-            heading_target_rad=ap.heading.target,
-            heading_ref_rad=ap.heading.value,
-            altitude_target_m=ap.altitude.target,
-            altitude_ref_m=ap.altitude.value,
-            airspeed_target_mps=ap.airspeed.target,
-            airspeed_ref_mps=ap.airspeed.value,
-            heading_steady=ap.heading.settled,
-            altitude_steady=ap.altitude.settled,
-            airspeed_steady=ap.airspeed.settled,
-        )
+        return self.autopilot.targets()

@@ -1,6 +1,7 @@
 """Typed snapshots of an aircraft's state and control positions, SI units, ENU frame."""
 
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -81,3 +82,60 @@ class AircraftState:
     def course_rad(self) -> float:
         """Course over ground, clockwise from north, in [0, 2π) [rad]."""
         return float(np.arctan2(self.vel_enu_mps[0], self.vel_enu_mps[1]) % (2.0 * np.pi))
+
+
+def kinematic_state(
+    t_s: float,
+    pos_enu_m: "np.ndarray | list[float] | tuple[float, ...]",
+    vel_enu_mps: "np.ndarray | list[float] | tuple[float, ...]",
+    frame: "GeodeticFrame | None" = None,
+    **fields: Any,
+) -> AircraftState:
+    """A state from position and velocity alone: wings level, heading along the velocity,
+    true airspeed |v| (no wind), controls neutral — for feeding the sensing and detection
+    code with hand-made traffic.
+
+    Parameters
+    ----------
+    t_s : float
+        Time [s].
+    pos_enu_m, vel_enu_mps : array_like
+        ENU position [m] and velocity [m/s], shape (3,).
+    frame : GeodeticFrame | None
+        The scenario frame, for the geodetic position (NaN latitude and longitude and the
+        ENU up as altitude without one).
+    **fields
+        Any other ``AircraftState`` field to set.
+    """
+    pos = np.asarray(pos_enu_m, dtype=float)
+    vel = np.asarray(vel_enu_mps, dtype=float)
+    if frame is not None:
+        lat, lon, alt = frame.to_geodetic(pos)
+    else:
+        lat, lon, alt = float("nan"), float("nan"), float(pos[2])
+    values: dict[str, Any] = {
+        "t_s": t_s,
+        "pos_enu_m": pos,
+        "vel_enu_mps": vel,
+        "lat_deg": lat,
+        "lon_deg": lon,
+        "alt_msl_m": alt,
+        "roll_rad": 0.0,
+        "pitch_rad": 0.0,
+        "heading_rad": float(np.arctan2(vel[0], vel[1]) % (2.0 * np.pi)),
+        "rates_radps": np.zeros(3),
+        "airspeed_mps": float(np.linalg.norm(vel)),
+        "alpha_rad": 0.0,
+        "beta_rad": 0.0,
+        "controls": Controls(0.0, 0.0, 0.0, (0.0,)),
+    }
+    values.update(fields)
+    return AircraftState(**values)
+
+
+class GeodeticFrame(Protocol):
+    """What :func:`kinematic_state` needs of a frame (``harness.world.frames.EnuFrame``)."""
+
+    def to_geodetic(self, enu_m: np.ndarray) -> tuple[float, float, float]:
+        """ENU [m] to (lat [deg], lon [deg], altitude [m])."""
+        ...

@@ -14,29 +14,13 @@ from harness.link.adsb import (
     decode_adsb,
 )
 from harness.world.frames import EnuFrame
-from harness.world.state import AircraftState, Controls
+from harness.world.state import kinematic_state
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
 
 
 def state_at(pos_enu, vel_enu, t_s=0.0):
-    lat, lon, alt = FRAME.to_geodetic(np.asarray(pos_enu, float))
-    return AircraftState(
-        t_s=t_s,
-        pos_enu_m=np.asarray(pos_enu, float),
-        vel_enu_mps=np.asarray(vel_enu, float),
-        lat_deg=lat,
-        lon_deg=lon,
-        alt_msl_m=alt,
-        roll_rad=0.0,
-        pitch_rad=0.0,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=0.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    return kinematic_state(t_s, pos_enu, vel_enu, FRAME, heading_rad=0.0, airspeed_mps=0.0)
 
 
 def parse_one(data: bytes):

@@ -7,29 +7,13 @@ from hypothesis import strategies as st
 from harness.link.adsb import AdsbEncoder, AdsbIdentity
 from harness.link.receiver import LinkReceiver, ReceiverConfig
 from harness.world.frames import EnuFrame
-from harness.world.state import AircraftState, Controls
+from harness.world.state import kinematic_state
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
 
 
 def _state(north_m):
-    lat, lon, alt = FRAME.to_geodetic(np.array([0.0, north_m, 900.0]))
-    return AircraftState(
-        t_s=0.0,
-        pos_enu_m=np.array([0.0, north_m, 900.0]),
-        vel_enu_mps=np.array([0, 50.0, 0]),
-        lat_deg=lat,
-        lon_deg=lon,
-        alt_msl_m=alt,
-        roll_rad=0.0,
-        pitch_rad=0.0,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=50.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    return kinematic_state(0.0, [0.0, north_m, 900.0], [0, 50.0, 0], FRAME, heading_rad=0.0)
 
 
 ENC = AdsbEncoder()

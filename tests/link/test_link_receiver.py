@@ -10,7 +10,7 @@ from harness.link.adsb import AdsbEncoder, AdsbFlags, AdsbIdentity, pack
 from harness.link.ownship import OwnshipEncoder
 from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectReason
 from harness.world.frames import EnuFrame
-from harness.world.state import AircraftState, Controls
+from harness.world.state import kinematic_state
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
 KNOWN = frozenset({0x100001, 0x100002, 0x100003})
@@ -18,23 +18,7 @@ OWN_ICAO = 0x0A0A0A
 
 
 def state_at(pos_enu, vel_enu, t_s=0.0):
-    lat, lon, alt = FRAME.to_geodetic(np.asarray(pos_enu, float))
-    return AircraftState(
-        t_s=t_s,
-        pos_enu_m=np.asarray(pos_enu, float),
-        vel_enu_mps=np.asarray(vel_enu, float),
-        lat_deg=lat,
-        lon_deg=lon,
-        alt_msl_m=alt,
-        roll_rad=0.0,
-        pitch_rad=0.0,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=50.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    return kinematic_state(t_s, pos_enu, vel_enu, FRAME, heading_rad=0.0, airspeed_mps=50.0)
 
 
 def raw_adsb(icao=0x100001, lat=455000000, lon=-737000000, flags=None, heading=0):

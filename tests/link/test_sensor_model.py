@@ -5,30 +5,16 @@ import pytest
 
 from harness.link.sensor import AdsbSensor, SensorConfig
 from harness.world.frames import EnuFrame
-from harness.world.state import AircraftState, Controls
+from harness.world.state import kinematic_state
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
 DT_S = 0.02  # [s] simulation step
 
 
 def truth(t_s, icao_offset_m=0.0):
-    pos = np.array([icao_offset_m, 60.0 * t_s, 1000.0])
-    lat, lon, alt = FRAME.to_geodetic(pos)
-    return AircraftState(
-        t_s=t_s,
-        pos_enu_m=pos,
-        vel_enu_mps=np.array([0.0, 60.0, 0.0]),
-        lat_deg=lat,
-        lon_deg=lon,
-        alt_msl_m=alt,
-        roll_rad=0.1,
-        pitch_rad=0.05,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=60.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+    pos = [icao_offset_m, 60.0 * t_s, 1000.0]
+    return kinematic_state(
+        t_s, pos, [0.0, 60.0, 0.0], FRAME, roll_rad=0.1, pitch_rad=0.05, heading_rad=0.0
     )
 
 

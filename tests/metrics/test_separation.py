@@ -6,27 +6,12 @@ import numpy as np
 import pytest
 
 from harness.metrics.separation import SeparationMonitor
-from harness.world.state import AircraftState, Controls
+from harness.world.state import AircraftState, kinematic_state
 
 
 def state(t: float, pos, vel, alt: float | None = None) -> AircraftState:
-    pos = np.asarray(pos, dtype=float)
-    return AircraftState(
-        t_s=t,
-        pos_enu_m=pos,
-        vel_enu_mps=np.asarray(vel, dtype=float),
-        lat_deg=0.0,
-        lon_deg=0.0,
-        alt_msl_m=float(pos[2]) if alt is None else alt,
-        roll_rad=0.0,
-        pitch_rad=0.0,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=100.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    s = kinematic_state(t, pos, vel, heading_rad=0.0, airspeed_mps=100.0)
+    return s if alt is None else kinematic_state(t, pos, vel, alt_msl_m=alt)
 
 
 def fly(monitor: SeparationMonitor, p_a, v_a, p_b, v_b, t_end: float, dt: float) -> None:

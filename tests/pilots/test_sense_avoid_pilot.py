@@ -16,8 +16,13 @@ from harness.world.models import resolve_model
 
 def test_commands_do_not_depend_on_the_truth_of_the_traffic() -> None:
     frame = EnuFrame(45.5, -73.6, 0.0)
-    aircraft = Aircraft("own", resolve_model("rcam"), 1 / 120, frame,
-                        InitialCondition(45.5, -73.6, 3000.0, math.radians(161), 150.0))
+    aircraft = Aircraft(
+        "own",
+        resolve_model("rcam"),
+        1 / 120,
+        frame,
+        InitialCondition(45.5, -73.6, 3000.0, math.radians(161), 150.0),
+    )
     start = aircraft.state()
 
     def pilot() -> SenseAvoidPilot:
@@ -27,8 +32,12 @@ def test_commands_do_not_depend_on_the_truth_of_the_traffic() -> None:
         return p
 
     a, b = pilot(), pilot()
-    intruder = start.__class__(**{**{f: getattr(start, f) for f in start.__slots__},
-                                  "pos_enu_m": np.array([0.0, 1000.0, 3000.0])})
+    intruder = start.__class__(
+        **{
+            **{f: getattr(start, f) for f in start.__slots__},
+            "pos_enu_m": np.array([0.0, 1000.0, 3000.0]),
+        }
+    )
     for _ in range(50):
         s = aircraft.state()
         ca = a.update(s, {})

@@ -9,24 +9,24 @@ from harness.detect.conflicts import Detector, DetectorConfig
 from harness.plan.base import Perception, Phase
 from harness.plan.dgg import DggConfig, DggPlanner, dgg_heading_change, influence_factor
 from harness.tracks.track import Track
-from harness.world.state import AircraftState, Controls
+from harness.world.state import AircraftState, kinematic_state
 
 
 def own_state(t: float, pos, vel) -> AircraftState:
-    vel = np.asarray(vel, dtype=float)
-    return AircraftState(
-        t_s=t, pos_enu_m=np.asarray(pos, dtype=float), vel_enu_mps=vel, lat_deg=0.0,
-        lon_deg=0.0, alt_msl_m=float(pos[2]), roll_rad=0.0, pitch_rad=0.0,
-        heading_rad=math.atan2(vel[0], vel[1]) % (2 * math.pi), rates_radps=np.zeros(3),
-        airspeed_mps=float(np.linalg.norm(vel)), alpha_rad=0.0, beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    return kinematic_state(t, pos, vel)
 
 
 def track(t: float, pos, vel, icao: int = 0xABC123) -> Track:
-    return Track(icao=icao, callsign="A", t_s=t, pos_enu_m=np.asarray(pos, dtype=float),
-                 vel_enu_mps=np.asarray(vel, dtype=float), cov=np.eye(6) * 1.0,
-                 last_update_s=t, n_updates=50)
+    return Track(
+        icao=icao,
+        callsign="A",
+        t_s=t,
+        pos_enu_m=np.asarray(pos, dtype=float),
+        vel_enu_mps=np.asarray(vel, dtype=float),
+        cov=np.eye(6) * 1.0,
+        last_update_s=t,
+        n_updates=50,
+    )
 
 
 def perceive(own: AircraftState, tr: Track) -> Perception:

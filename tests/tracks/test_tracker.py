@@ -10,7 +10,7 @@ from harness.link.receiver import LinkReceiver
 from harness.link.sensor import AdsbSensor, SensorConfig
 from harness.tracks.tracker import Tracker, TrackerConfig
 from harness.world.frames import EnuFrame
-from harness.world.state import AircraftState, Controls
+from harness.world.state import kinematic_state
 
 FRAME = EnuFrame(45.47, -73.74, 36.0)
 DT_S = 0.05  # [s] simulation step
@@ -19,24 +19,7 @@ ICAO = 0x500001
 
 
 def state(t_s, pos, vel):
-    pos = np.asarray(pos, float)
-    lat, lon, alt = FRAME.to_geodetic(pos)
-    return AircraftState(
-        t_s=t_s,
-        pos_enu_m=pos,
-        vel_enu_mps=np.asarray(vel, float),
-        lat_deg=lat,
-        lon_deg=lon,
-        alt_msl_m=alt,
-        roll_rad=0.0,
-        pitch_rad=0.0,
-        heading_rad=0.0,
-        rates_radps=np.zeros(3),
-        airspeed_mps=60.0,
-        alpha_rad=0.0,
-        beta_rad=0.0,
-        controls=Controls(0.0, 0.0, 0.0, (0.5,)),
-    )
+    return kinematic_state(t_s, pos, vel, FRAME, heading_rad=0.0, airspeed_mps=60.0)
 
 
 def straight(t):
