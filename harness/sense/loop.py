@@ -4,7 +4,7 @@ Built from the scenario's ``link:`` and ``detect:`` sections; the runner calls :
 at the detection rate, before the pilots, and hands the result to :meth:`record`.
 """
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from harness.errors import HarnessError
@@ -21,6 +21,7 @@ from harness.world.state import AircraftState
 DATAGRAMS_TOPIC = "/link/datagrams"
 TRACKS_TOPIC = "/sa/tracks"
 DETECTIONS_TOPIC = "/sa/detections"
+STATS_TOPIC = "/link/stats"
 
 _DATAGRAM_SCHEMA: dict[str, Any] = {
     "title": "harness.Datagram",
@@ -34,6 +35,11 @@ _DATAGRAM_SCHEMA: dict[str, Any] = {
     },
 }
 _TRACKS_SCHEMA: dict[str, Any] = {"title": "harness.Tracks", "type": "object"}
+_STATS_SCHEMA: dict[str, Any] = {
+    "title": "harness.LinkStats",
+    "type": "object",
+    "properties": {"t_s": {"type": "number"}, "counts": {"type": "object"}},
+}
 _DETECTIONS_SCHEMA: dict[str, Any] = {"title": "harness.Detections", "type": "object"}
 
 
@@ -75,6 +81,7 @@ class SensingLoop:
     ownship: str
     gcs: tuple[str, int] | None
     d_safe_m: float
+    _last_counts: dict[str, int] = field(default_factory=dict)
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
@@ -126,6 +133,7 @@ class SensingLoop:
         log.register_json(DATAGRAMS_TOPIC, _DATAGRAM_SCHEMA)
         log.register_json(TRACKS_TOPIC, _TRACKS_SCHEMA)
         log.register_json(DETECTIONS_TOPIC, _DETECTIONS_SCHEMA)
+        log.register_json(STATS_TOPIC, _STATS_SCHEMA)
 
     def record(self, log: LogWriter, sent: list[SentDatagram], tick: StationTick) -> None:
         """Log every datagram of the tick (raw bytes as hex), the tracks and the detection.
@@ -149,6 +157,11 @@ class SensingLoop:
         tracks, detections = tick_messages(tick)
         log.json(TRACKS_TOPIC, tick.t_s, tracks)
         log.json(DETECTIONS_TOPIC, tick.t_s, detections)
+        counts = asdict(self.station.counts)
+        if counts != self._last_counts:
+            # Cumulative receiver outcomes, whenever they change (a reject shows at once).
+            log.json(STATS_TOPIC, tick.t_s, {"t_s": tick.t_s, "counts": counts})
+            self._last_counts = counts
 
     def close(self) -> None:
         """Close both sockets."""

@@ -42,8 +42,9 @@ def test_a_faster_intruder_widens_the_turn() -> None:
     assert s2.psi_star_deg > s1.psi_star_deg + 0.5
 
 
-def test_without_avoidance_the_aircraft_come_closer_than_dsafe() -> None:
-    scenario = without_avoidance(load_scenario(THESIS / "ch4_s1.yaml"))
+@pytest.mark.parametrize("name", ["ch4_s1", "ch4_s2", "ch4_s3", "ch4_s4"])
+def test_without_avoidance_the_aircraft_come_closer_than_dsafe(name: str) -> None:
+    scenario = without_avoidance(load_scenario(THESIS / f"{name}.yaml"))
     s = run_scenario(scenario, "", None).summary
     (pair,) = s.pairs
     assert pair.min_3d_m < 1852.0

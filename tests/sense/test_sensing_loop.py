@@ -205,6 +205,9 @@ def test_hostile_datagrams_are_counted_and_valid_reports_all_arrive(tmp_path: Pa
     assert link.counts["unknown_icao"] > 0 and link.counts["spoofed"] > 0
     assert link.counts["bad_crc"] > 0 and link.counts["garbage"] + link.counts["truncated"] > 0
     assert fuzzed.summary.stop_reason == "completed"
+    # The rejects were logged as they happened.
+    stats = [json.loads(d) for d in topic_data(fuzzed.log_path, "/link/stats")]
+    assert len(stats) > 5 and stats[-1]["counts"]["bad_crc"] == link.counts["bad_crc"]
     # The valid reports, and so the tracks and detections, are exactly those of the clean run.
     for topic in ("/sa/tracks", "/sa/detections"):
         assert topic_data(fuzzed.log_path, topic) == topic_data(clean.log_path, topic)
