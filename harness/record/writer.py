@@ -26,27 +26,22 @@ def _json_bytes(obj: dict[str, Any]) -> bytes:
     return orjson.dumps(obj)
 
 
-def _r(x: float, nd: int = 9) -> float:
-    """A plain float for the log (full precision: the same run gives the same text)."""
-    return float(x)
-
-
 def state_message(s: AircraftState) -> dict[str, Any]:
     """The JSON object logged on ``/aircraft/<id>/state``."""
     return {
-        "t_s": _r(s.t_s),
-        "pos_enu_m": [_r(x, 4) for x in s.pos_enu_m],
-        "vel_enu_mps": [_r(x, 5) for x in s.vel_enu_mps],
-        "lat_deg": _r(s.lat_deg, 9),
-        "lon_deg": _r(s.lon_deg, 9),
-        "alt_msl_m": _r(s.alt_msl_m, 4),
-        "roll_rad": _r(s.roll_rad, 7),
-        "pitch_rad": _r(s.pitch_rad, 7),
-        "heading_rad": _r(s.heading_rad, 7),
-        "rates_radps": [_r(x, 7) for x in s.rates_radps],
-        "airspeed_mps": _r(s.airspeed_mps, 5),
-        "alpha_rad": _r(s.alpha_rad, 7),
-        "beta_rad": _r(s.beta_rad, 7),
+        "t_s": float(s.t_s),
+        "pos_enu_m": [float(x) for x in s.pos_enu_m],
+        "vel_enu_mps": [float(x) for x in s.vel_enu_mps],
+        "lat_deg": float(s.lat_deg),
+        "lon_deg": float(s.lon_deg),
+        "alt_msl_m": float(s.alt_msl_m),
+        "roll_rad": float(s.roll_rad),
+        "pitch_rad": float(s.pitch_rad),
+        "heading_rad": float(s.heading_rad),
+        "rates_radps": [float(x) for x in s.rates_radps],
+        "airspeed_mps": float(s.airspeed_mps),
+        "alpha_rad": float(s.alpha_rad),
+        "beta_rad": float(s.beta_rad),
     }
 
 
@@ -135,18 +130,18 @@ class LogWriter:
         self._add(ch.state_topic(aircraft_id), s.t_s, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
-            "t_s": _r(s.t_s),
-            "aileron_rad": _r(c.aileron_rad, 7),
-            "elevator_rad": _r(c.elevator_rad, 7),
-            "rudder_rad": _r(c.rudder_rad, 7),
-            "throttle_norm": [_r(x, 6) for x in c.throttle_norm],
+            "t_s": float(s.t_s),
+            "aileron_rad": float(c.aileron_rad),
+            "elevator_rad": float(c.elevator_rad),
+            "rudder_rad": float(c.rudder_rad),
+            "throttle_norm": [float(x) for x in c.throttle_norm],
         }
         if cmd is not None:
             controls.update(
-                cmd_aileron_norm=_r(cmd.aileron_norm, 6),
-                cmd_elevator_norm=_r(cmd.elevator_norm, 6),
-                cmd_rudder_norm=_r(cmd.rudder_norm, 6),
-                cmd_throttle_norm=_r(cmd.throttle_norm, 6),
+                cmd_aileron_norm=float(cmd.aileron_norm),
+                cmd_elevator_norm=float(cmd.elevator_norm),
+                cmd_rudder_norm=float(cmd.rudder_norm),
+                cmd_throttle_norm=float(cmd.throttle_norm),
             )
         if pilot is not None:
             controls["pilot"] = pilot
