@@ -74,6 +74,16 @@ def check_expectations(
                     p.min_horizontal_m >= b,
                 )
             )
+        if expect.max_loss_of_separation_s is not None:
+            b = expect.max_loss_of_separation_s
+            checks.append(
+                Check(
+                    f"max_loss_of_separation_s[{pair}]",
+                    f"{p.time_lost_s:.1f} s within {p.loss_threshold_m:g} m",
+                    f"<= {b:g} s",
+                    p.time_lost_s <= b,
+                )
+            )
         if expect.no_nmac is not None:
             checks.append(
                 Check(

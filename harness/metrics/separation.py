@@ -6,6 +6,7 @@ Between two samples relative motion is taken as linear, so minima are found betw
 too (exact for straight flight, and within centimetres for turns sampled at 30 Hz).
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,6 +37,10 @@ class PairSummary:
         True when horizontal < 500 ft and vertical < 100 ft held at the same time.
     t_nmac_s : float | None
         First time of NMAC [s].
+    loss_threshold_m : float
+        The separation the pair counts as lost below (3-D) [m].
+    time_lost_s : float
+        Total time closer than ``loss_threshold_m`` [s].
     """
 
     a: str
@@ -50,6 +55,8 @@ class PairSummary:
     cpa_b_enu_m: tuple[float, float, float]
     nmac: bool
     t_nmac_s: float | None
+    loss_threshold_m: float = 0.0
+    time_lost_s: float = 0.0
 
 
 @dataclass
@@ -61,8 +68,10 @@ class _Sample:
 
 
 class _PairTracker:
-    def __init__(self, a: str, b: str) -> None:
+    def __init__(self, a: str, b: str, loss_threshold_m: float) -> None:
         self.a, self.b = a, b
+        self.loss_threshold_m = loss_threshold_m
+        self.time_lost_s = 0.0
         self.prev: _Sample | None = None
         self.h = (np.inf, 0.0)
         self.v = (np.inf, 0.0)
@@ -82,6 +91,7 @@ class _PairTracker:
         sh = _argmin_fraction(r0[:2], dr[:2])
         d3 = float(np.linalg.norm(r0 + s3 * dr))
         dh = float(np.linalg.norm(r0[:2] + sh * dr[:2]))
+        self.time_lost_s += dt * _fraction_within(r0, dr, self.loss_threshold_m)
         if d3 < self.d3[0]:
             pa = prev.pa + s3 * (cur.pa - prev.pa)
             pb = prev.pb + s3 * (cur.pb - prev.pb)
@@ -118,7 +128,24 @@ class _PairTracker:
             cpa_b_enu_m=self.d3[3],
             nmac=self.t_nmac is not None,
             t_nmac_s=self.t_nmac,
+            loss_threshold_m=self.loss_threshold_m,
+            time_lost_s=self.time_lost_s,
         )
+
+
+def _fraction_within(r0: np.ndarray, dr: np.ndarray, radius_m: float) -> float:
+    """Fraction of s in [0, 1] with |r0 + s·dr| < radius (roots of a quadratic in s)."""
+    a = float(dr @ dr)
+    b = 2.0 * float(r0 @ dr)
+    c = float(r0 @ r0) - radius_m * radius_m
+    if a <= 0.0:
+        return 1.0 if c < 0.0 else 0.0
+    disc = b * b - 4.0 * a * c
+    if disc <= 0.0:
+        return 0.0
+    root = math.sqrt(disc)
+    lo, hi = (-b - root) / (2.0 * a), (-b + root) / (2.0 * a)
+    return max(0.0, min(1.0, hi) - max(0.0, lo))
 
 
 def _argmin_fraction(r0: np.ndarray, dr: np.ndarray) -> float:
@@ -143,14 +170,18 @@ class SeparationMonitor:
         Aircraft ids in scenario order.
     ownship : str | None
         The ownship's id, if any.
+    loss_threshold_m : float
+        3-D separation below which a pair counts as having lost separation [m].
     """
 
-    def __init__(self, ids: list[str], ownship: str | None) -> None:
+    def __init__(
+        self, ids: list[str], ownship: str | None, loss_threshold_m: float = 1852.0
+    ) -> None:
         if ownship is not None:
             pairs = [(ownship, i) for i in ids if i != ownship]
         else:
             pairs = [(a, b) for k, a in enumerate(ids) for b in ids[k + 1 :]]
-        self._pairs = [_PairTracker(a, b) for a, b in pairs]
+        self._pairs = [_PairTracker(a, b, loss_threshold_m) for a, b in pairs]
 
     def update(self, states: dict[str, AircraftState]) -> None:
         """Add one sample of every aircraft's state."""

@@ -111,7 +111,7 @@ def _fly(
 ) -> RunResult:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
-    separation = SeparationMonitor(ids, ownship)
+    separation = SeparationMonitor(ids, ownship, scenario.detect.d_safe_m)
     tracking_spec = scenario.expect.tracking if scenario.expect else {}
     tracking = {
         i: TrackingMonitor(i, tracking_spec[i].settle_s if i in tracking_spec else 5.0) for i in ids

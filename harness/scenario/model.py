@@ -307,6 +307,7 @@ class Expect(_Strict):
     min_horizontal_separation_m: Annotated[float, Field(ge=0.0)] | None = None
     max_min_separation_3d_m: Annotated[float, Field(ge=0.0)] | None = None
     no_nmac: bool | None = None
+    max_loss_of_separation_s: Annotated[float, Field(ge=0.0)] | None = None
     completes: bool = True
     tracking: dict[str, Tracking] = {}
     control: dict[str, ControlExpect] = {}

@@ -40,4 +40,5 @@ link:
 detect: {rate_hz: 10, d_safe_m: 1852, p_na: 0.1, lookahead_s: 120}
 expect:
   min_separation_3d_m: 1852
+  max_loss_of_separation_s: 0
   route: {max_final_cross_track_m: 200, max_final_heading_error_deg: 2}

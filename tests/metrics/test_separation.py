@@ -55,3 +55,13 @@ def test_diverging_aircraft_closest_at_the_start() -> None:
     (p,) = m.summaries()
     assert p.t_min_3d_s == 0.0 and p.min_3d_m == pytest.approx(5000.0)
     assert math.isfinite(p.min_vertical_m)
+
+
+def test_time_inside_the_threshold_is_measured_between_samples() -> None:
+    m = SeparationMonitor(["a", "b"], "a", loss_threshold_m=500.0)
+    # Head-on, 300 m lateral offset, closing at 300 m/s: inside 500 m while the along-track
+    # distance is below 400 m, i.e. for 800 m / 300 m/s = 2.667 s.
+    fly(m, [0, 0, 1000], [0, 150, 0], [300, 3000, 1000], [0, -150, 0], 20.0, 0.7)
+    (p,) = m.summaries()
+    assert p.time_lost_s == pytest.approx(800.0 / 300.0, rel=1e-6)
+    assert p.loss_threshold_m == 500.0
