@@ -39,6 +39,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--no-log", action="store_true", help="write no log")
     run.add_argument("--no-avoid", action="store_true",
                      help="baseline: sense and detect, but fly the original plan")
+    run.add_argument("--set", dest="overrides", action="append", default=[],
+                     metavar="PATH=VALUE", help="override a scenario field (repeatable)")
 
     val = sub.add_parser("validate", help="check scenario files; exit 2 on any error")
     val.add_argument("files", type=Path, nargs="+")
@@ -114,7 +116,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.scenario import load_scenario
     from harness.scenario.model import without_avoidance
 
-    scenario = load_scenario(args.scenario)
+    scenario = load_scenario(args.scenario, args.overrides)
     if args.seed is not None:
         if args.seed < 0:
             raise HarnessError(f"--seed: got {args.seed}, expected a non-negative integer")

@@ -147,3 +147,43 @@ def test_bench_prints_the_ratio(write_scenario, short_head_on) -> None:
     proc = harness("bench", str(write_scenario(short_head_on(duration=5))))
     assert proc.returncode == 0, proc.stderr
     assert "bare JSBSim stepping" in proc.stdout and "ratio harness / bare" in proc.stdout
+
+
+def test_set_overrides_a_field_and_sweep_reports_the_distribution(
+    write_scenario, short_head_on, tmp_path: Path
+) -> None:
+    path = write_scenario(short_head_on(duration=25, min_sep=100))
+    log = tmp_path / "x.mcap"
+    run = harness(
+        "run",
+        str(path),
+        "--out",
+        str(log),
+        "--set",
+        "aircraft.1.initial.enu_m=[0,0,0]",
+        "--set",
+        "seed=4",
+    )
+    assert_clean_error(run, "aircraft[1].initial.enu_m: unknown key 'enu_m'")
+    run = harness("run", str(path), "--out", str(log), "--set", "seed=4")
+    assert run.returncode == 0, run.stderr
+    assert json.loads(harness("replay", str(log), "--json").stdout)["seed"] == 4
+    plot = tmp_path / "sweep.png"
+    sweep = harness(
+        "sweep",
+        str(path),
+        "--seeds",
+        "3",
+        "--set",
+        "aircraft.1.initial.position.enu_m=[400,3000,3000]",
+        "--plot",
+        str(plot),
+    )
+    assert sweep.returncode == 0, sweep.stderr
+    row = next(line for line in sweep.stdout.splitlines() if "own – intr" in line)
+    cells = [c.strip() for c in row.split("│") if c.strip()]
+    # scenario, pair, runs, min, median, max, expect met, errors
+    assert cells[2] == "3" and cells[6] == "3/3" and cells[7] == "0"
+    # The override moved the intruder 400 m east: the closest approach is about 400 m.
+    assert 350 < float(cells[3]) <= float(cells[5]) < 450
+    assert plot.read_bytes()[:4] == b"\x89PNG"
