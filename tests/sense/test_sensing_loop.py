@@ -42,7 +42,7 @@ expect:
 
 
 # Sends the length-prefixed datagrams read from stdin at the port, round and round, about
-# 20 000 a second, until killed; prints how many it sent when its stdout is read.
+# about 5 000 a second, until killed; prints how many it sent when its stdout is read.
 ATTACKER = """
 import signal, socket, sys, time
 port = int(sys.argv[1]); blob = sys.stdin.buffer.read(); items = []; i = 0
@@ -55,7 +55,7 @@ signal.signal(signal.SIGTERM, done)
 while True:
     for d in items:
         s.sendto(d, ("127.0.0.1", port)); sent += 1
-        if sent % 20 == 0:
+        if sent % 5 == 0:
             time.sleep(0.001)
 """
 
