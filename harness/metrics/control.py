@@ -278,14 +278,20 @@ class ControlMonitor:
 class ControlledPilot(Protocol):
     """A pilot with a flight controller that reports its statistics."""
 
-    def control_summary(self) -> ControlSummary:
-        """The controller's statistics so far."""
+    def control_summary(self) -> ControlSummary | None:
+        """The controller's statistics so far (None when it has no flight controller)."""
         ...
 
 
 def control_summaries(pilots: Iterable[object]) -> list[ControlSummary]:
     """The statistics of every pilot that has a flight controller, in the given order."""
-    return [p.control_summary() for p in pilots if isinstance(p, ControlledPilot)]
+    out = []
+    for p in pilots:
+        if isinstance(p, ControlledPilot):
+            summary = p.control_summary()
+            if summary is not None:
+                out.append(summary)
+    return out
 
 
 # (expect field, summary field, "min" or "max", unit shown)

@@ -7,6 +7,7 @@ RCAM, the Aerosonde). Both hold the initial altitude and airspeed.
 
 from typing import Protocol
 
+from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.energy import EnergyPilot
 from harness.pilots.events import PilotTargets
@@ -32,6 +33,10 @@ class InnerLoop(Protocol):
 
     def reference(self) -> dict[str, float]:
         """The full reference now (SI keys), for the log."""
+        ...
+
+    def control_summary(self) -> ControlSummary | None:
+        """Flight-control statistics, if the loop keeps them."""
         ...
 
 
@@ -65,6 +70,10 @@ class AutopilotLoop:
         ap = self.autopilot
         return ap.targets(heading_steady=self._heading is None or abs(ap.heading.rate) < 1e-6)
 
+    def control_summary(self) -> None:
+        """The autopilot keeps no flight-control statistics."""
+        return None
+
     def reference(self) -> dict[str, float]:
         """ψ* and ψ̇*."""
         ap = self.autopilot
@@ -95,6 +104,10 @@ class EnergyLoop:
     def targets(self) -> PilotTargets:
         """The controller's targets and references."""
         return self.pilot.targets()
+
+    def control_summary(self) -> ControlSummary:
+        """The energy controller's statistics (actuators, envelope, tracking)."""
+        return self.pilot.control_summary()
 
     def reference(self) -> dict[str, float]:
         """The controller's full reference."""

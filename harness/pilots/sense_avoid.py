@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from harness.metrics.avoidance import AvoidanceSummary, degrees_or_none
+from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import G_MPS2
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
 from harness.pilots.inner import InnerLoop
@@ -176,6 +177,10 @@ class SenseAvoidPilot:
             psi_star_deg=degrees_or_none(psi_star),
             rho=rho,
         )
+
+    def control_summary(self) -> ControlSummary | None:
+        """The inner loop's flight-control statistics (the energy controller keeps them)."""
+        return self.inner.control_summary()
 
     def observe(self, events: list[PilotEvent]) -> None:
         """Other pilots' events do not change this pilot."""

@@ -42,3 +42,10 @@ expect:
   min_separation_3d_m: 1852
   max_loss_of_separation_s: 0
   route: {max_final_cross_track_m: 200, max_final_heading_error_deg: 2}
+  control:
+    uav_b:   # the RCAM's limits (aircraft/rcam/limits.yaml): no saturation, roll ±25°, ±3°/s
+      max_saturated_fraction: 0
+      max_roll_deg: 25
+      max_roll_rate_dps: 3
+      min_airspeed_mps: 145
+      max_airspeed_mps: 155
