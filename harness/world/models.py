@@ -41,11 +41,12 @@ def project_aircraft_dir() -> Path | None:
     env = os.environ.get(_ENV_VAR)
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parent.parent
-    for candidate in (here.parent / "aircraft", here / "_aircraft"):
-        if candidate.is_dir():
-            return candidate
-    return None
+    package = Path(__file__).resolve().parent.parent
+    checkout = package.parent
+    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft").is_dir():
+        return checkout / "aircraft"
+    installed = package / "_aircraft"
+    return installed if installed.is_dir() else None
 
 
 def stock_root_dir() -> Path:
