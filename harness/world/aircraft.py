@@ -146,6 +146,7 @@ class Aircraft:
         self.trim = self._trim(initial)
         manager = self.fdm.get_property_manager()
         self._nodes = [_node(manager, p) for p in _STATE_PROPS]
+        self._getters = [n.get_double_value for n in self._nodes]
         self._throttle_nodes = [
             _node(manager, f"fcs/throttle-pos-norm[{i}]") for i in range(self.n_engines)
         ]
@@ -229,7 +230,7 @@ class Aircraft:
             elev,
             rud,
             _agl,
-        ) = (n.get_double_value() for n in self._nodes)
+        ) = [get() for get in self._getters]
         alt = h_ft * FT_TO_M
         pos = self.frame.to_enu(lat, lon, alt)
         v_local_enu = np.array([ve, vn, -vd]) * FT_TO_M
