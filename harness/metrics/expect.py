@@ -44,36 +44,18 @@ def check_expectations(
         checks.append(Check("completes", f"{summary.stop_reason}", "completed", ok))
     for p in summary.pairs:
         pair = f"{p.a}-{p.b}"
-        if expect.min_separation_3d_m is not None:
-            b = expect.min_separation_3d_m
-            checks.append(
-                Check(
-                    f"min_separation_3d_m[{pair}]",
-                    f"{p.min_3d_m:.1f} m",
-                    f">= {b:g} m",
-                    p.min_3d_m >= b,
-                )
-            )
-        if expect.max_min_separation_3d_m is not None:
-            b = expect.max_min_separation_3d_m
-            checks.append(
-                Check(
-                    f"max_min_separation_3d_m[{pair}]",
-                    f"{p.min_3d_m:.1f} m",
-                    f"<= {b:g} m",
-                    p.min_3d_m <= b,
-                )
-            )
-        if expect.min_horizontal_separation_m is not None:
-            b = expect.min_horizontal_separation_m
-            checks.append(
-                Check(
-                    f"min_horizontal_separation_m[{pair}]",
-                    f"{p.min_horizontal_m:.1f} m",
-                    f">= {b:g} m",
-                    p.min_horizontal_m >= b,
-                )
-            )
+        for name, value, bound, at_least in (
+            ("min_separation_3d_m", p.min_3d_m, expect.min_separation_3d_m, True),
+            ("max_min_separation_3d_m", p.min_3d_m, expect.max_min_separation_3d_m, False),
+            (
+                "min_horizontal_separation_m",
+                p.min_horizontal_m,
+                expect.min_horizontal_separation_m,
+                True,
+            ),
+        ):
+            if bound is not None:
+                checks.append(_bounded(f"{name}[{pair}]", value, bound, at_least, " m", ".1f"))
         if expect.max_loss_of_separation_s is not None:
             b = expect.max_loss_of_separation_s
             checks.append(
@@ -122,6 +104,12 @@ def check_expectations(
             checks.append(Check(f"{label}[{aid}]", shown, f"<= {bound:g}{unit}", ok))
     checks.extend(check_control(summary.control, expect.control))
     return checks
+
+
+def _bounded(name: str, value: float, bound: float, at_least: bool, unit: str, fmt: str) -> Check:
+    """A check that ``value`` is at least (or at most) ``bound``, both in ``unit``."""
+    ok = value >= bound if at_least else value <= bound
+    return Check(name, f"{value:{fmt}}{unit}", f"{'>=' if at_least else '<='} {bound:g}{unit}", ok)
 
 
 def _detection_checks(summary: RunSummary, spec: DetectionExpect, d_safe_m: float) -> list[Check]:
