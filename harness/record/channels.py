@@ -132,6 +132,7 @@ def location_topic(aircraft_id: str) -> str:
 
 
 TF_TOPIC = "/tf"
+SCENE_TOPIC = "/scene"
 EVENTS_TOPIC = "/events"
 SUMMARY_TOPIC = "/summary"
 ENU_FRAME_ID = "enu"

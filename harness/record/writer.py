@@ -90,6 +90,12 @@ class LogWriter:
             self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
+        scene = fm.SceneUpdate.get_schema()
+        self._channel(
+            ch.SCENE_TOPIC,
+            self._w.register_schema(scene.name, scene.encoding, scene.data),
+            "protobuf",
+        )
         self._channel(ch.EVENTS_TOPIC, self._schema("harness.Event", ch.EVENT_SCHEMA))
         self._channel(ch.SUMMARY_TOPIC, self._schema("harness.RunSummary", ch.SUMMARY_SCHEMA))
         self._closed = False
@@ -175,6 +181,48 @@ class LogWriter:
             )
         self._add(ch.TF_TOPIC, t_s, fm.FrameTransforms(transforms=tfs).encode())
 
+    def scene(self, t_s: float, aircraft_ids: list[str], safety_radius_m: float) -> None:
+        """Log, once, a Foxglove scene that follows the aircraft frames: an arrow along each
+        aircraft's nose and a translucent sphere of ``safety_radius_m`` [m] around it, so
+        the 3D panel shows the encounter and when two safety bounds touch."""
+        stamp = _timestamp(t_s)
+        identity = fm.Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)
+        entities = []
+        for k, aid in enumerate(aircraft_ids):
+            r, g, b = _PALETTE[k % len(_PALETTE)]
+            entities.append(
+                fm.SceneEntity(
+                    timestamp=stamp,
+                    frame_id=aid,
+                    id=aid,
+                    frame_locked=True,
+                    arrows=[
+                        fm.ArrowPrimitive(
+                            pose=fm.Pose(
+                                position=fm.Vector3(x=-300.0, y=0.0, z=0.0), orientation=identity
+                            ),
+                            shaft_length=450.0,
+                            shaft_diameter=60.0,
+                            head_length=150.0,
+                            head_diameter=150.0,
+                            color=fm.Color(r=r, g=g, b=b, a=1.0),
+                        )
+                    ],
+                    spheres=[
+                        fm.SpherePrimitive(
+                            pose=fm.Pose(
+                                position=fm.Vector3(x=0.0, y=0.0, z=0.0), orientation=identity
+                            ),
+                            size=fm.Vector3(
+                                x=2 * safety_radius_m, y=2 * safety_radius_m, z=2 * safety_radius_m
+                            ),
+                            color=fm.Color(r=r, g=g, b=b, a=0.15),
+                        )
+                    ],
+                )
+            )
+        self._add(ch.SCENE_TOPIC, t_s, fm.SceneUpdate(entities=entities).encode())
+
     def close(self) -> Path:
         """Finish the MCAP and move it to its final name; returns that name."""
         if self._closed:
@@ -191,6 +239,16 @@ class LogWriter:
             self._closed = True
             self._file.close()
             self.part.unlink(missing_ok=True)
+
+
+_PALETTE = (
+    (0.12, 0.47, 0.71),
+    (1.0, 0.5, 0.05),
+    (0.17, 0.63, 0.17),
+    (0.84, 0.15, 0.16),
+    (0.58, 0.4, 0.74),
+    (0.55, 0.34, 0.29),
+)
 
 
 def _timestamp(t_s: float) -> fm.Timestamp:

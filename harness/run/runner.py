@@ -122,6 +122,9 @@ def _fly(
     if log is not None and sensing is not None:
         sensing.register(log)
     if log is not None:
+        # Safety bounds of D_safe/2 each touch when the pair is D_safe apart.
+        log.scene(0.0, ids, 0.5 * scenario.detect.d_safe_m)
+    if log is not None:
         log.metadata(
             "scenario",
             {

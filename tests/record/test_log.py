@@ -43,6 +43,7 @@ def test_log_has_the_documented_channels_and_metadata(short_head_on, tmp_path: P
         assert schemas[topics[f"/aircraft/{aid}/state"].schema_id].encoding == "jsonschema"
         assert schemas[topics[f"/aircraft/{aid}/location"].schema_id].name == "foxglove.LocationFix"
     assert schemas[topics["/tf"].schema_id].name == "foxglove.FrameTransforms"
+    assert schemas[topics["/scene"].schema_id].name == "foxglove.SceneUpdate"
     assert {"/summary", "/events"} <= set(topics)
     assert meta["scenario"]["text"] == text
     assert meta["scenario"]["seed"] == "7"
@@ -93,6 +94,12 @@ def test_foxglove_messages_decode_with_a_stock_protobuf_decoder(
     assert own.translation.y == pytest.approx(-3000.0, abs=1.0)
     # Flying north: the body x axis (forward) is ENU north, so yaw is +90° about up.
     assert own.rotation.z == pytest.approx(2**-0.5, abs=0.02)
+    with open(result.log_path, "rb") as f:
+        reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
+        (scene,) = [m for _s, _c, _m, m in reader.iter_decoded_messages(topics=["/scene"])]
+    entity = {e.id: e for e in scene.entities}["intr"]
+    assert entity.frame_id == "intr" and entity.frame_locked
+    assert entity.spheres[0].size.x == pytest.approx(1852.0)  # D_safe/2 radius
 
 
 def test_same_seed_gives_identical_message_data(short_head_on, tmp_path: Path) -> None:
