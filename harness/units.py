@@ -21,6 +21,7 @@ CDEG_PER_DEG = 100.0  # [cdeg/deg]
 MM_PER_M = 1000.0  # [mm/m]
 CM_PER_M = 100.0  # [cm/m]
 MS_PER_S = 1000.0  # [ms/s]
+G_MPS2 = 9.80665  # [m/s²] standard gravity
 
 
 def ft_to_m(x_ft: float) -> float:

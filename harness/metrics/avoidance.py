@@ -1,9 +1,8 @@
 """What the ownship's avoidance did: when each phase started and how far it turned."""
 
-import math
 from collections.abc import Iterable
-from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
 
 
 @dataclass(frozen=True)
@@ -15,28 +14,41 @@ class AvoidanceSummary:
     aircraft : str
         The ownship.
     planner : str
-        Planner name.
+        Planner name (its registry type, ``none`` without one).
     plans : int
         Plans issued.
-    t_avoid_s, t_return_s, t_resume_s : float | None
-        When the first turn, the turn back and the rejoin began [s].
+    phases : list[tuple[str, float]]
+        Each plan's phase and when it was made [s], in order (DGG: ``avoid``, ``return``,
+        ``resume``, possibly repeated).
     first_turn_deg : float | None
-        The first plan's heading change, positive right [deg].
-    psi_star_deg : float | None
-        The largest turn ψ* commanded [deg].
-    rho : float | None
-        The influence factor ρ of the relative velocity (eq. 26).
+        The first heading plan's change from the initial heading, positive right [deg].
+    details : dict[str, float | None]
+        The planner's own figures (DGG: ``psi_star_deg``, the largest turn; ``rho``, the
+        influence factor of eq. 26; ``avoidances``).
     """
 
     aircraft: str
     planner: str
     plans: int
-    t_avoid_s: float | None
-    t_return_s: float | None
-    t_resume_s: float | None
-    first_turn_deg: float | None
-    psi_star_deg: float | None
-    rho: float | None
+    phases: list[tuple[str, float]] = field(default_factory=list)
+    first_turn_deg: float | None = None
+    details: dict[str, float | None] = field(default_factory=dict)
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "AvoidanceSummary":
+        """The summary from its JSON form (``/summary``'s ``avoidance[]``)."""
+        return cls(
+            aircraft=d["aircraft"],
+            planner=d["planner"],
+            plans=int(d["plans"]),
+            phases=[(str(p), float(t)) for p, t in d.get("phases", [])],
+            first_turn_deg=d.get("first_turn_deg"),
+            details=dict(d.get("details", {})),
+        )
+
+    def phase_start_s(self, phase: str) -> float | None:
+        """When the first plan of a phase was made [s], None if none was."""
+        return next((t for p, t in self.phases if p == phase), None)
 
 
 @runtime_checkable
@@ -51,8 +63,3 @@ class AvoidingPilot(Protocol):
 def avoidance_summaries(pilots: Iterable[object]) -> list[AvoidanceSummary]:
     """The avoidance record of every pilot that has one."""
     return [p.avoidance_summary() for p in pilots if isinstance(p, AvoidingPilot)]
-
-
-def degrees_or_none(x: float | None) -> float | None:
-    """Radians to degrees, keeping None."""
-    return None if x is None else math.degrees(x)

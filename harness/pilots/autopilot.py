@@ -123,6 +123,7 @@ class Autopilot:
         self._i_speed = _Integrator(limit=0.6)
         self._last_t: float | None = None
         self._external_heading = False
+        self._external_altitude = False
 
     def _heading_accel(self, s: AircraftState) -> float:
         """Heading acceleration available from the reference roll rate [rad/s²]."""
@@ -149,6 +150,14 @@ class Autopilot:
         self.heading.value = heading_rad % (2.0 * math.pi)
         self.heading.rate = rate_radps
         self.heading.target = target_rad % (2.0 * math.pi)
+
+    def follow_altitude(self, altitude_m: float, rate_mps: float, target_m: float) -> None:
+        """Track an outside altitude reference h* [m] with its rate ḣ* [m/s] from now on;
+        ``target_m`` is where it ends [m]."""
+        self._external_altitude = True
+        self.altitude.value = altitude_m
+        self.altitude.rate = rate_mps
+        self.altitude.target = target_m
 
     def set_altitude(self, altitude_m: float, rate_mps: float) -> None:
         """Climb or descend to an altitude MSL [m] at a vertical speed [m/s]."""
@@ -186,7 +195,8 @@ class Autopilot:
             if not self._external_heading:
                 self.heading.accel_max = self._heading_accel(s)
                 self.heading.advance(dt)
-            self.altitude.advance(dt)
+            if not self._external_altitude:
+                self.altitude.advance(dt)
             self.airspeed.advance(dt)
         qbar_scale = self._qbar_trim / max(1.0, 0.5 * v * v)
 

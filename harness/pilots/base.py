@@ -1,7 +1,7 @@
 """What every pilot offers the loop: controls for this tick, its targets, its events."""
 
 from collections.abc import Mapping
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.plan.base import Perception
@@ -10,7 +10,11 @@ from harness.world.state import AircraftState
 
 
 class Pilot(Protocol):
-    """A pilot flies one aircraft.
+    """A pilot flies one aircraft from its own state.
+
+    No pilot is handed the other aircraft's true states through this interface: a scripted
+    pilot that needs them for its triggers has :class:`TruthFedPilot`'s own method; the
+    sense-and-avoid pilot sees the traffic only as the station's :class:`Perception`.
 
     Attributes
     ----------
@@ -23,9 +27,8 @@ class Pilot(Protocol):
     id: str
     events: list[PilotEvent]
 
-    def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
-        """The controls for this tick, from the aircraft's state (and, for scripted triggers,
-        the traffic's true states; a sense-and-avoid pilot must not read them)."""
+    def update(self, own: AircraftState) -> ControlCommand:
+        """The controls for this tick, from the aircraft's own state."""
         ...
 
     def targets(self) -> PilotTargets:
@@ -43,4 +46,13 @@ class Pilot(Protocol):
     def reference(self) -> dict[str, float] | None:
         """A flight controller's full reference now (SI; e.g. ``pitch_rad``, ``altitude_m``),
         logged on ``/aircraft/<id>/reference``; None for pilots without one."""
+        ...
+
+
+@runtime_checkable
+class TruthFedPilot(Protocol):
+    """A scripted pilot whose triggers read the true states of the other aircraft."""
+
+    def see_truth(self, traffic: Mapping[str, AircraftState]) -> None:
+        """Every aircraft's true state now, before this tick's :meth:`Pilot.update`."""
         ...

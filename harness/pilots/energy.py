@@ -9,7 +9,6 @@ measurement of the true state with optional white noise (chapter 5: 0.01 rad on 
 """
 
 import math
-from collections.abc import Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -76,6 +75,39 @@ def trim_point(aircraft: Aircraft, model: AircraftModel, start: AircraftState) -
     )
 
 
+def pitch_room(
+    fraction: float, trim: TrimPoint, authority: PitchAuthority, limits: AircraftLimits
+) -> PitchLimits:
+    """Pitch-rate and elevator limits scaled by ``fraction`` about the trim."""
+    room = replace(
+        authority,
+        elevator_min_rad=trim.surfaces.elevator_rad
+        + fraction * (limits.elevator_min_rad - trim.surfaces.elevator_rad),
+        elevator_max_rad=trim.surfaces.elevator_rad
+        + fraction * (limits.elevator_max_rad - trim.surfaces.elevator_rad),
+    )
+    return PitchLimits(
+        fraction * limits.pitch_rate_max_rps, limits.pitch_min_rad, limits.pitch_max_rad, room
+    )
+
+
+def altitude_limits(
+    fraction: float,
+    airspeed_mps: float,
+    trim: TrimPoint,
+    pitch: PitchLimits,
+    limits: AircraftLimits,
+) -> AltitudeLimits:
+    """Flight-path limits of an altitude reference: the pitch range less the trim α, scaled
+    by ``fraction``, with the pitch-rate and elevator limits ``pitch`` (eqs. 44–51)."""
+    return AltitudeLimits(
+        airspeed_mps,
+        fraction * (limits.pitch_min_rad - trim.alpha_rad),
+        fraction * (limits.pitch_max_rad - trim.alpha_rad),
+        pitch,
+    )
+
+
 def build_reference(
     spec: EnergyPilotSpec,
     start: AircraftState,
@@ -86,16 +118,7 @@ def build_reference(
     """The scenario's schedules as one reference, within ``limit_fraction`` of the limits."""
     k = spec.limit_fraction
     v = spec.airspeed_mps or start.airspeed_mps
-    room = replace(
-        authority,
-        elevator_min_rad=trim.surfaces.elevator_rad
-        + k * (limits.elevator_min_rad - trim.surfaces.elevator_rad),
-        elevator_max_rad=trim.surfaces.elevator_rad
-        + k * (limits.elevator_max_rad - trim.surfaces.elevator_rad),
-    )
-    pitch_limits = PitchLimits(
-        k * limits.pitch_rate_max_rps, limits.pitch_min_rad, limits.pitch_max_rad, room
-    )
+    pitch_limits = pitch_room(k, trim, authority, limits)
     heading_limits = HeadingLimits(v, None, k * limits.roll_max_rad, k * limits.roll_rate_max_rps)
     psi0 = start.heading_rad
     if spec.waypoints:
@@ -132,10 +155,7 @@ def build_reference(
             knots.insert(0, (knots[0][0], start.alt_msl_m))
     else:
         knots = [(0.0, start.alt_msl_m)]
-    alt_limits = AltitudeLimits(
-        v, k * (limits.pitch_min_rad - trim.alpha_rad), k * (limits.pitch_max_rad - trim.alpha_rad),
-        pitch_limits,
-    )  # fmt: skip
+    alt_limits = altitude_limits(k, v, trim, pitch_limits, limits)
     altitude = altitude_reference(knots, alt_limits, spec.min_settling_s)
     return FlightReference(airspeed, heading, altitude=altitude)
 
@@ -175,6 +195,7 @@ class EnergyPilot:
             start.airspeed_mps, start.alpha_rad, 0.0, (0.0, 0.0, 0.0), self.trim.density_kgm3
         )
         authority = self.model.pitch_authority(cond, self.trim.surfaces.elevator_rad, self.limits)
+        self._authority = authority
         try:
             self.flight = build_reference(spec, start, self.trim, authority, self.limits)
         except ValueError as exc:
@@ -200,6 +221,23 @@ class EnergyPilot:
         self.flight = replace(self.flight, heading=heading)
         comps = heading.components
         self._heading_last_start_s = comps[-1].t0_s if comps else self._heading_last_start_s
+
+    def replace_altitude(self, altitude: ScalarReference) -> None:
+        """Fly a new altitude reference MSL [m] from now on (agreeing with the present one up
+        to now, as a reference with components added at the present time does)."""
+        if self.flight.altitude is None:
+            raise ScenarioError(f"aircraft {self.id!r}: a pitch schedule has no altitude reference")
+        self.flight = replace(self.flight, altitude=altitude)
+
+    def replace_airspeed(self, airspeed: ScalarReference) -> None:
+        """Fly a new airspeed reference [m/s] from now on."""
+        self.flight = replace(self.flight, airspeed=airspeed)
+
+    def altitude_limits(self, own: AircraftState) -> AltitudeLimits:
+        """The limits a new altitude reference must keep at the present airspeed."""
+        k = self.spec.limit_fraction
+        pitch = pitch_room(k, self.trim, self._authority, self.limits)
+        return altitude_limits(k, max(own.airspeed_mps, 1.0), self.trim, pitch, self.limits)
 
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
@@ -234,7 +272,7 @@ class EnergyPilot:
             density_kgm3=isa_density(s.alt_msl_m),
         )
 
-    def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
+    def update(self, own: AircraftState) -> ControlCommand:
         """A new command at each control tick; the held one in between."""
         self._own = own
         if self._last_tick_s is not None:
@@ -346,4 +384,11 @@ class EnergyPilot:
         return self.monitor.summary()
 
 
-__all__ = ["EnergyPilot", "build_reference", "energy_gains", "trim_point"]
+__all__ = [
+    "EnergyPilot",
+    "altitude_limits",
+    "build_reference",
+    "energy_gains",
+    "pitch_room",
+    "trim_point",
+]

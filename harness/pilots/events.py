@@ -9,9 +9,6 @@ class EventKind(StrEnum):
 
     COMMAND = "command"  # a scripted command fired
     WAYPOINT = "waypoint"  # a waypoint was reached
-    AVOID = "avoid"  # a sense-and-avoid manoeuvre started (first turn)
-    RETURN = "return"  # it turned back towards the original track
-    RESUME = "resume"  # it is back on the original track and heading
 
 
 @dataclass(frozen=True)
@@ -24,8 +21,10 @@ class PilotEvent:
         Simulation time [s].
     aircraft : str
         Aircraft id.
-    kind : EventKind
-        What happened.
+    kind : str
+        What happened: an :class:`EventKind` of a scripted pilot, or the name of the
+        planner phase a sense-and-avoid pilot's plan begins (e.g. DGG's ``avoid``,
+        ``return``, ``resume``).
     index : int
         Index of the command or waypoint in the scenario.
     detail : str
@@ -34,7 +33,7 @@ class PilotEvent:
 
     t_s: float
     aircraft: str
-    kind: EventKind
+    kind: str
     index: int
     detail: str
 

@@ -1,8 +1,9 @@
-"""Inner loops a sense-and-avoid pilot can fly its smoothed heading reference with.
+"""Inner loops a sense-and-avoid pilot flies its smoothed references with.
 
 ``AutopilotLoop`` uses the cascaded autopilot (any JSBSim aircraft); ``EnergyLoop`` the
 energy-based controller of chapters 5.2 and 6.2 (aircraft with a model description: the
-RCAM, the Aerosonde). Both hold the initial altitude and airspeed.
+RCAM, the Aerosonde). Both hold the initial heading, altitude and airspeed until the plan
+follower hands them a new heading or altitude reference or a new airspeed.
 """
 
 from typing import Protocol
@@ -11,16 +12,38 @@ from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.energy import EnergyPilot
 from harness.pilots.events import PilotTargets
+from harness.smooth.basis import Component, Shape
+from harness.smooth.limits import PitchLimits
 from harness.smooth.reference import ScalarReference
+from harness.smooth.schedule import AltitudeLimits
 from harness.world.aircraft import ControlCommand
+from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
+
+_AIRSPEED_ACCEL_MPS2 = 0.5  # [m/s²] how fast a planned airspeed change is flown
 
 
 class InnerLoop(Protocol):
-    """Flies a heading reference and holds altitude and airspeed."""
+    """Flies heading and altitude references and an airspeed."""
 
     def set_heading(self, heading: ScalarReference) -> None:
         """Fly this heading reference ψ*(t) [rad] from now on."""
+        ...
+
+    def set_altitude(self, altitude: ScalarReference) -> None:
+        """Fly this altitude reference h*(t) MSL [m] from now on."""
+        ...
+
+    def altitude_reference(self) -> ScalarReference:
+        """The altitude reference flown now [m]."""
+        ...
+
+    def altitude_limits(self, own: AircraftState) -> AltitudeLimits:
+        """What a new altitude reference must keep (flight path, pitch rate, elevator)."""
+        ...
+
+    def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
+        """Change to this airspeed [m/s] from ``t_s`` [s] on."""
         ...
 
     def fly(self, own: AircraftState) -> ControlCommand:
@@ -50,19 +73,44 @@ class AutopilotLoop:
         The autopilot, built at the aircraft's trim.
     """
 
-    def __init__(self, autopilot: Autopilot) -> None:
+    def __init__(self, autopilot: Autopilot, limits: AircraftLimits) -> None:
         self.autopilot = autopilot
+        self.limits = limits
         self._heading: ScalarReference | None = None
+        self._altitude: ScalarReference | None = None
 
     def set_heading(self, heading: ScalarReference) -> None:
         """Fly this heading reference from now on."""
         self._heading = heading
 
+    def set_altitude(self, altitude: ScalarReference) -> None:
+        """Fly this altitude reference from now on."""
+        self._altitude = altitude
+
+    def altitude_reference(self) -> ScalarReference:
+        """The altitude reference flown now (the initial altitude until one is set)."""
+        if self._altitude is None:
+            return ScalarReference(self.autopilot.initial.alt_msl_m, (), "altitude_m")
+        return self._altitude
+
+    def altitude_limits(self, own: AircraftState) -> AltitudeLimits:
+        """The autopilot's flight-path limit and the aircraft's pitch-rate limit."""
+        gamma = self.autopilot.gains.gamma_max_rad
+        pitch = PitchLimits(self.limits.pitch_rate_max_rps)
+        return AltitudeLimits(max(own.airspeed_mps, 1.0), -gamma, gamma, pitch)
+
+    def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
+        """Change airspeed at the planned acceleration."""
+        self.autopilot.set_airspeed(airspeed_mps, _AIRSPEED_ACCEL_MPS2)
+
     def fly(self, own: AircraftState) -> ControlCommand:
-        """Advance the reference and the autopilot."""
+        """Advance the references and the autopilot."""
         if self._heading is not None:
             value, rate, _accel, _jerk = self._heading.at(own.t_s)
             self.autopilot.follow_heading(value, rate, self._heading.target)
+        if self._altitude is not None:
+            value, rate, _accel, _jerk = self._altitude.at(own.t_s)
+            self.autopilot.follow_altitude(value, rate, self._altitude.target)
         return self.autopilot.update(own)
 
     def targets(self) -> PilotTargets:
@@ -97,9 +145,37 @@ class EnergyLoop:
         """Fly this heading reference from now on."""
         self.pilot.replace_heading(heading)
 
+    def set_altitude(self, altitude: ScalarReference) -> None:
+        """Fly this altitude reference from now on."""
+        self.pilot.replace_altitude(altitude)
+
+    def altitude_reference(self) -> ScalarReference:
+        """The controller's altitude reference."""
+        altitude = self.pilot.flight.altitude
+        assert altitude is not None  # a sense-and-avoid energy pilot has no pitch schedule
+        return altitude
+
+    def altitude_limits(self, own: AircraftState) -> AltitudeLimits:
+        """The controller's flight-path, pitch-rate and elevator limits."""
+        return self.pilot.altitude_limits(own)
+
+    def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
+        """A ramp to the new airspeed at the planned acceleration, smoothed (eq. 29)."""
+        v0 = self.pilot.flight.airspeed.schedule(t_s)
+        dt = max(abs(airspeed_mps - v0) / _AIRSPEED_ACCEL_MPS2, 1e-3)
+        slope = (airspeed_mps - v0) / dt
+        base = self.pilot.flight.airspeed
+        kept = tuple(c for c in base.components if c.t0_s <= t_s)
+        residual = sum(c.size for c in kept if c.shape is Shape.SLOPE)
+        ramp = (
+            Component(Shape.SLOPE, t_s, slope - residual, 2.0),
+            Component(Shape.SLOPE, t_s + dt, -slope, 2.0),
+        )
+        self.pilot.replace_airspeed(ScalarReference(base.initial, kept + ramp, base.name))
+
     def fly(self, own: AircraftState) -> ControlCommand:
         """The controller's command for this tick."""
-        return self.pilot.update(own, {})
+        return self.pilot.update(own)
 
     def targets(self) -> PilotTargets:
         """The controller's targets and references."""

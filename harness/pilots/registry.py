@@ -9,10 +9,11 @@ from harness.errors import ScenarioError
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.base import Pilot
 from harness.pilots.energy import EnergyPilot
+from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import AutopilotLoop, EnergyLoop, InnerLoop
 from harness.pilots.scripted import ScriptedPilot, autopilot_gains
 from harness.pilots.sense_avoid import SenseAvoidPilot
-from harness.plan.dgg import DggConfig, DggPlanner
+from harness.plan.registry import PlannerContext, build_planner
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.model import AircraftSpec, AutopilotSpec, SenseAvoidSpec
 from harness.world.aircraft import Aircraft
@@ -48,25 +49,22 @@ def _sense_and_avoid(
     pilot = spec.pilot
     assert isinstance(pilot, SenseAvoidSpec)
     limits = load_limits(aircraft.model)
-    rate = math.radians(pilot.max_heading_rate_dps)
-
     inner: InnerLoop
     if pilot.controller == "energy":
         energy = pilot.energy or EnergyPilotSpec(type="energy")
         inner = EnergyLoop(EnergyPilot(spec.id, energy, aircraft, start, rng))
     else:
-        inner = AutopilotLoop(Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains)))
-    sa_pilot = SenseAvoidPilot(spec.id, None, inner, start, limits, pilot.avoid)
-    sa_pilot.planner = DggPlanner(
-        DggConfig(
-            detection_range_m=pilot.dgg.detection_range_m,
-            max_heading_rate_radps=rate,
-            rejoin_tolerance_m=pilot.dgg.rejoin_tolerance_m,
-            margin=pilot.dgg.margin,
-        ),
-        sa_pilot.predict_course if pilot.dgg.lag_correction else None,
+        autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
+        inner = AutopilotLoop(autopilot, limits)
+    follower = PlanFollower(inner, limits, start)
+    context = PlannerContext(
+        aircraft_id=spec.id,
+        start=start,
+        max_heading_rate_radps=math.radians(pilot.max_heading_rate_dps),
+        predictor=follower,
     )
-    return sa_pilot
+    planner = build_planner(pilot.planner, context)
+    return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)
 
 
 def _energy(

@@ -71,7 +71,8 @@ class ScriptedPilot:
         self._wp_radius_m = spec.waypoint_radius_m
         self._wp_index = 0
         self.events: list[PilotEvent] = []
-        self._seen: set[tuple[str, EventKind]] = set()
+        self._seen: set[tuple[str, str]] = set()
+        self._truth: Mapping[str, AircraftState] = {}
 
     @staticmethod
     def _waypoint_enu(w: Waypoint, frame: EnuFrame) -> np.ndarray:
@@ -99,15 +100,13 @@ class ScriptedPilot:
             parts.append(f"airspeed {c.airspeed_mps:g} m/s at {c.accel_mps2:g} m/s²")
         self.events.append(PilotEvent(t_s, self.id, EventKind.COMMAND, index, ", ".join(parts)))
 
-    def _triggered(
-        self, c: Command, own: AircraftState, traffic: Mapping[str, AircraftState]
-    ) -> bool:
+    def _triggered(self, c: Command, own: AircraftState) -> bool:
         if c.at_s is not None:
             return own.t_s >= c.at_s - 1e-9
         if c.when_event is not None:
-            return (c.when_event.aircraft, EventKind(c.when_event.kind)) in self._seen
+            return (c.when_event.aircraft, c.when_event.kind) in self._seen
         assert c.when_range is not None
-        other = traffic[c.when_range.aircraft]
+        other = self._truth[c.when_range.aircraft]
         return float(np.linalg.norm(other.pos_enu_m - own.pos_enu_m)) < c.when_range.below_m
 
     def _fly_waypoints(self, own: AircraftState) -> None:
@@ -133,11 +132,16 @@ class ScriptedPilot:
         if w.airspeed_mps is not None and w.airspeed_mps != ap.airspeed.target:
             ap.set_airspeed(w.airspeed_mps, w.accel_mps2)
 
-    def update(self, own: AircraftState, traffic: Mapping[str, AircraftState]) -> ControlCommand:
+    def see_truth(self, traffic: Mapping[str, AircraftState]) -> None:
+        """The true states of every aircraft now, for range triggers (a scripted pilot's own
+        interface: the loop hands truth only to pilots that have it)."""
+        self._truth = traffic
+
+    def update(self, own: AircraftState) -> ControlCommand:
         """Fire due commands, follow waypoints, and return the controls for this tick."""
         still = []
         for index, c in self._pending:
-            if self._triggered(c, own, traffic):
+            if self._triggered(c, own):
                 self._fire(index, c, own.t_s)
             else:
                 still.append((index, c))

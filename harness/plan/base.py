@@ -1,7 +1,15 @@
-"""What a planner is given and what it returns; planners plug in by name."""
+"""What a planner is given, what it returns, and what it may ask of the pilot that flies it.
 
+A planner sees the ownship's own navigation state and the :class:`Perception` (tracks and
+predicted conflicts, never intruder truth) and answers with a :class:`Plan` whose target is
+one of three kinds — a :class:`HeadingTarget`, an :class:`AltitudeProfile` or a
+:class:`PathTarget` — which the pilot's plan follower (``harness.pilots.follower``) smooths
+with the flatness formulas and flies. Planners are built by name
+(``harness.plan.registry``).
+"""
+
+from collections.abc import Callable
 from dataclasses import dataclass
-from enum import StrEnum
 from typing import Protocol
 
 import numpy as np
@@ -9,15 +17,6 @@ import numpy as np
 from harness.detect.conflicts import ConflictSet
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
-
-
-class Phase(StrEnum):
-    """Where an avoidance manoeuvre stands."""
-
-    CRUISE = "cruise"  # on the original plan, no conflict acted on
-    AVOID = "avoid"  # first turn away from the intruder
-    RETURN = "return"  # heading back towards the original track
-    RESUME = "resume"  # back on the original track and heading
 
 
 @dataclass(frozen=True)
@@ -43,37 +42,128 @@ class Perception:
 
 
 @dataclass(frozen=True)
+class HeadingTarget:
+    """Fly a heading (plan kind a).
+
+    Attributes
+    ----------
+    heading_rad : float
+        Commanded heading, clockwise from north [rad].
+    heading_rate_radps : float
+        Largest heading rate to reach it with [rad/s] (the smoother's bound, eq. 37).
+    """
+
+    heading_rad: float
+    heading_rate_radps: float
+
+
+@dataclass(frozen=True)
+class AltitudeProfile:
+    """Fly an altitude profile (plan kind b): piecewise linear between knots, MSL.
+
+    Attributes
+    ----------
+    knots : tuple[tuple[float, float], ...]
+        (time [s], altitude MSL [m]) in time order; the altitude is held after the last.
+        The follower starts the profile from the present reference, so the first knot's
+        time should not lie in the past.
+    """
+
+    knots: tuple[tuple[float, float], ...]
+
+    def __post_init__(self) -> None:
+        if not self.knots:
+            raise ValueError("an altitude profile needs at least one knot")
+        times = [t for t, _ in self.knots]
+        if times != sorted(times):
+            raise ValueError(f"altitude profile times must not decrease, got {times}")
+
+    @classmethod
+    def flight_path(
+        cls, t_s: float, altitude_m: float, gamma_rad: float, speed_mps: float, to_m: float
+    ) -> "AltitudeProfile":
+        """A constant flight-path angle γ [rad] at a speed [m/s] from ``altitude_m`` at
+        ``t_s`` until the altitude ``to_m`` [m] (a climb or a descent)."""
+        rate = speed_mps * float(np.sin(gamma_rad))
+        if (to_m - altitude_m) * rate <= 0.0:
+            raise ValueError(
+                f"a flight-path angle of {np.degrees(gamma_rad):.2f}° never reaches "
+                f"{to_m:.1f} m from {altitude_m:.1f} m"
+            )
+        return cls(((t_s, altitude_m), (t_s + (to_m - altitude_m) / rate, to_m)))
+
+
+@dataclass(frozen=True)
+class PathTarget:
+    """Fly a path of waypoints (plan kind c), 2-D or 3-D, optionally timed.
+
+    Attributes
+    ----------
+    waypoints_enu_m : numpy.ndarray
+        Waypoints in the scenario's ENU frame, shape (K, 2) (east, north; the altitude is
+        kept) or (K, 3) (with the height above the origin) [m].
+    times_s : numpy.ndarray | None
+        When each waypoint should be reached, shape (K,) [s]; None flies the path at the
+        present ground speed. Times pace the altitude profile of a 3-D path.
+    """
+
+    waypoints_enu_m: np.ndarray
+    times_s: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        wp = np.asarray(self.waypoints_enu_m, dtype=float)
+        if wp.ndim != 2 or wp.shape[1] not in (2, 3) or wp.shape[0] < 1:
+            raise ValueError(f"waypoints must have shape (K, 2) or (K, 3), got {wp.shape}")
+        if self.times_s is not None and np.shape(self.times_s) != (wp.shape[0],):
+            raise ValueError(
+                f"times_s must have shape ({wp.shape[0]},), got {np.shape(self.times_s)}"
+            )
+
+
+PlanTarget = HeadingTarget | AltitudeProfile | PathTarget
+"""The three kinds of plan a follower flies."""
+
+
+@dataclass(frozen=True)
 class Plan:
-    """A planner's output: the reference the ownship should now fly.
+    """A planner's output: what the ownship should now fly.
 
     Attributes
     ----------
     t_s : float
         When it was made [s].
-    phase : Phase
-        The manoeuvre's phase.
-    heading_rad : float
-        Commanded heading [rad].
-    heading_rate_radps : float
-        Largest heading rate to reach it with [rad/s] (the smoother's bound, eq. 37).
-    altitude_m : float | None
-        Commanded altitude MSL [m], None to keep the present one.
+    phase : str
+        The planner's phase this plan begins (one of the planner's ``phases``); logged as
+        the ``/events`` kind.
+    target : PlanTarget
+        What to fly; the axes a target does not name keep their present reference.
     airspeed_mps : float | None
         Commanded airspeed [m/s], None to keep the present one.
-    waypoints_enu_m : numpy.ndarray | None
-        A path to follow instead of a heading, shape (K, 3) [m] (for path planners).
     note : str
         Why, for the log.
     """
 
     t_s: float
-    phase: Phase
-    heading_rad: float
-    heading_rate_radps: float
-    altitude_m: float | None = None
+    phase: str
+    target: PlanTarget
     airspeed_mps: float | None = None
-    waypoints_enu_m: np.ndarray | None = None
     note: str = ""
+
+
+CourseProfile = Callable[[np.ndarray], np.ndarray]
+"""Course over ground [rad] at times [s] (vectorised)."""
+
+
+class ManoeuvrePredictor(Protocol):
+    """What a planner may ask of the pilot that will fly its plans: the course it would fly
+    after a further heading change (handed to the planner when it is built)."""
+
+    def predict_course(
+        self, own: AircraftState, change_rad: float, rate_radps: float
+    ) -> CourseProfile:
+        """The course [rad] after a further heading change of ``change_rad`` [rad] from the
+        present heading target, at most ``rate_radps`` [rad/s]."""
+        ...
 
 
 class Planner(Protocol):
@@ -82,10 +172,25 @@ class Planner(Protocol):
     ``update`` is called at every sense-and-avoid tick with the ownship's own navigation
     state and the perception (never intruder truth); it returns a new plan when the plan
     changes and None otherwise.
+
+    Attributes
+    ----------
+    name : str
+        Its registry name (e.g. ``dgg``).
+    phases : tuple[str, ...]
+        Its phase names, the idle one first; logged on ``/events`` and shown by the replay.
+    phase : str
+        The present phase.
     """
 
-    phase: Phase
+    name: str
+    phases: tuple[str, ...]
+    phase: str
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A new plan, or None to keep the current one."""
+        ...
+
+    def summary(self) -> dict[str, float | None]:
+        """Its own figures for the run summary (SI or named with their unit)."""
         ...

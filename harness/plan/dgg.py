@@ -27,6 +27,16 @@ several hundred metres. With ``heading_profile`` given (the smoother the pilot w
 planner predicts the closest approach of the smoothed turn against the intruder's track and
 takes the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted miss distance
 reaches D_safe·margin, or the best one when none does.
+
+**More than one conflict, more than once.** Every intruder in conflict within R becomes a
+threat of the manoeuvre. The turn ψ' is the smallest whose predicted miss reaches
+D_safe·margin against every threat at once (the minimum over their tracks); a conflict that
+appears during the manoeuvre joins the threats and widens the turn, and one that appears
+while returning or after the rejoin starts a new avoidance from the heading flown then,
+always relative to the original track ψ_i. The turn back waits until every threat is clear;
+a threat whose track has dropped out counts as clear only once its last predicted closest
+approach is ``lost_track_margin_s`` behind and its track, extrapolated, is beyond D_safe and
+opening — losing a track never ends an avoidance by itself.
 """
 
 import math
@@ -35,10 +45,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from harness.plan.base import Perception, Phase, Plan
+from harness.plan.base import HeadingTarget, Perception, Plan
+from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
-from harness.units import wrap_2pi
+from harness.units import wrap_2pi, wrap_pi
 from harness.world.state import AircraftState
+
+CRUISE = "cruise"  # on the original plan, no conflict acted on
+AVOID = "avoid"  # turned away from the threats
+RETURN = "return"  # heading back towards the original track
+RESUME = "resume"  # back on the original track and heading
+PHASES = (CRUISE, AVOID, RETURN, RESUME)
+_MAX_TURN_DEG = 80.0  # the largest lag-corrected turn tried [deg]
 
 
 @dataclass(frozen=True)
@@ -56,12 +74,27 @@ class DggConfig:
         Cross-track distance at which the ownship counts as back on its track [m].
     margin : float
         Multiplier on ψ* (1 = the thesis's geometry).
+    lost_track_margin_s : float
+        How long past its last predicted closest approach a threat whose track was lost
+        is still avoided [s].
     """
 
     detection_range_m: float = 10000.0
     max_heading_rate_radps: float = math.radians(2.0)
     rejoin_tolerance_m: float = 50.0
     margin: float = 1.0
+    lost_track_margin_s: float = 10.0
+
+    @classmethod
+    def from_spec(cls, spec: DggSpec, max_heading_rate_radps: float) -> "DggConfig":
+        """The configuration of a scenario's ``planner: {type: dgg}`` section."""
+        return cls(
+            detection_range_m=spec.detection_range_m,
+            max_heading_rate_radps=max_heading_rate_radps,
+            rejoin_tolerance_m=spec.rejoin_tolerance_m,
+            margin=spec.margin,
+            lost_track_margin_s=spec.lost_track_margin_s,
+        )
 
 
 def dgg_heading_change(d_safe_m: float, range_m: float) -> float:
@@ -103,9 +136,24 @@ def predicted_miss_m(
     return float(np.min(np.linalg.norm(intr_xy - own_xy, axis=1)))
 
 
+def _tau_s(own: AircraftState, track: Track) -> float:
+    """Time to the closest approach from now, eq. (16) [s] (negative: behind)."""
+    rel_p = track.pos_enu_m - own.pos_enu_m - track.vel_enu_mps * (track.t_s - own.t_s)
+    rel_v = track.vel_enu_mps - own.vel_enu_mps
+    return float(-(rel_p @ rel_v) / max(float(rel_v @ rel_v), 1e-9))
+
+
+@dataclass
+class _Threat:
+    """An intruder the manoeuvre avoids: its last track and predicted closest approach."""
+
+    track: Track
+    t_cpa_s: float
+
+
 @dataclass
 class DggPlanner:
-    """The chapter 4 planner: one face-to-face intruder, right turn, return to track.
+    """The chapter 4 planner: right turn around every threat, then back to the track.
 
     Parameters
     ----------
@@ -118,84 +166,151 @@ class DggPlanner:
 
     config: DggConfig = field(default_factory=DggConfig)
     heading_profile: HeadingProfileFn | None = None
-    phase: Phase = Phase.CRUISE
+    name: str = "dgg"
+    phases: tuple[str, ...] = PHASES
+    phase: str = CRUISE
     psi_star_rad: float = 0.0
     rho: float = 1.0
-    intruder_icao: int | None = None
-    _psi_i: float = 0.0
+    avoidances: int = 0
+    _offset_rad: float = 0.0
+    _largest_rad: float = 0.0
+    _psi_i: float | None = None
     _track_origin: np.ndarray | None = None
+    _threats: dict[int, _Threat] = field(default_factory=dict)
     _next_check_s: float = 0.0
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
-        """Advance the manoeuvre's state machine; a new plan when the phase changes."""
-        if self.phase == Phase.CRUISE:
-            return self._maybe_start(own, perception)
-        if self.phase == Phase.AVOID:
-            return self._maybe_turn_back(own, perception)
-        if self.phase == Phase.RETURN:
-            return self._maybe_rejoin(own)
-        return None
-
-    def _maybe_start(self, own: AircraftState, perception: Perception) -> Plan | None:
+        """Advance the manoeuvre's state machine; a new plan when the phase or turn changes."""
         tracks = {t.icao: t for t in perception.tracks}
+        for icao, threat in self._threats.items():
+            if icao in tracks:
+                threat.track = tracks[icao]
+                tau = _tau_s(own, tracks[icao])
+                if tau > 0.0:
+                    threat.t_cpa_s = own.t_s + tau
+        new = self._new_threats(own, perception, tracks)
+        if self.phase in (CRUISE, RETURN, RESUME):
+            return self._start(own, perception, new) if new else self._maybe_rejoin(own)
+        if new:
+            return self._widen(own, perception, new)
+        d_safe = perception.d_safe_m
+        if all(self._threat_clear(own, icao, tracks, d_safe) for icao in self._threats):
+            return self._turn_back(own)
+        return self._maybe_widen(own, perception)
+
+    def summary(self) -> dict[str, float | None]:
+        """The largest turn ψ* [deg], the influence factor ρ of the first avoidance and the
+        number of avoidances started."""
+        if not self.avoidances:
+            return {"psi_star_deg": None, "rho": None, "avoidances": 0.0}
+        return {
+            "psi_star_deg": math.degrees(self._largest_rad),
+            "rho": self.rho,
+            "avoidances": float(self.avoidances),
+        }
+
+    def _new_threats(
+        self, own: AircraftState, perception: Perception, tracks: dict[int, Track]
+    ) -> list[tuple[Track, float]]:
+        """Intruders newly in conflict within R, with their time to the CPA [s]."""
+        out = []
         for c in perception.conflicts:
             track = tracks.get(c.icao)
-            if track is None:
+            if track is None or c.icao in self._threats:
                 continue
             rng = float(np.linalg.norm(track.pos_enu_m[:2] - own.pos_enu_m[:2]))
-            if rng > self.config.detection_range_m:
-                continue
-            psi = dgg_heading_change(perception.d_safe_m, rng)  # eq. (25)
-            self.rho = influence_factor(own.vel_enu_mps, track.vel_enu_mps)
-            psi_star = self.config.margin * self.rho * psi  # eq. (26)
-            if self.heading_profile is not None:
-                psi_star = self._lag_corrected(own, track, psi_star, perception.d_safe_m, c.tau_s)
-            self.psi_star_rad = psi_star
+            if rng <= self.config.detection_range_m:
+                out.append((track, c.tau_s))
+        return out
+
+    def _threat_clear(
+        self, own: AircraftState, icao: int, tracks: dict[int, Track], d_safe_m: float
+    ) -> bool:
+        threat = self._threats[icao]
+        if icao in tracks:
+            return _clear(own, tracks[icao], d_safe_m)
+        # A lost track: keep avoiding until its predicted CPA is well behind.
+        if own.t_s < threat.t_cpa_s + self.config.lost_track_margin_s:
+            return False
+        t = threat.track
+        extrapolated = t.pos_enu_m + t.vel_enu_mps * (own.t_s - t.t_s)
+        ghost = Track(t.icao, t.callsign, own.t_s, extrapolated, t.vel_enu_mps, t.cov,
+                      t.last_update_s, t.n_updates)  # fmt: skip
+        return _clear(own, ghost, d_safe_m)
+
+    def _geometric_turn(
+        self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
+    ) -> tuple[float, str]:
+        """ψ* = margin·ρ·ψ (eqs. 25–26) of the closest new threat, and its note."""
+        track, tau = min(new, key=lambda n: n[1])
+        rng = float(np.linalg.norm(track.pos_enu_m[:2] - own.pos_enu_m[:2]))
+        psi = dgg_heading_change(perception.d_safe_m, rng)  # eq. (25)
+        rho = influence_factor(own.vel_enu_mps, track.vel_enu_mps)
+        if not self.avoidances:
+            self.rho = rho
+        psi_star = self.config.margin * rho * psi  # eq. (26)
+        note = (
+            f"intruder {track.icao:06X} at {rng:.0f} m: ψ = {math.degrees(psi):.2f}°, "
+            f"ρ = {rho:.3f}, ρψ = {math.degrees(rho * psi):.2f}° (τ = {tau:.1f} s)"
+        )
+        return psi_star, note
+
+    def _start(
+        self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
+    ) -> Plan:
+        if self._psi_i is None:
             self._psi_i = own.course_rad
             self._track_origin = np.array(own.pos_enu_m[:2], dtype=float)
-            self.intruder_icao = c.icao
-            self.phase = Phase.AVOID
-            return self._plan(
-                own.t_s,
-                wrap_2pi(self._psi_i + self.psi_star_rad),  # eq. (24), to the right
-                f"intruder {c.icao:06X} at {rng:.0f} m: ψ = {math.degrees(psi):.2f}°, "
-                f"ρ = {self.rho:.3f}, ρψ = {math.degrees(self.rho * psi):.2f}°, turn right by "
-                f"ψ* = {math.degrees(self.psi_star_rad):.2f}° (τ = {c.tau_s:.1f} s)",
-            )
-        return None
+        for track, tau in new:
+            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        psi_star, note = self._geometric_turn(own, perception, new)
+        if self.heading_profile is not None:
+            horizon = max(tau for _, tau in new)
+            psi_star = self._lag_corrected(own, psi_star, perception.d_safe_m, horizon)
+        self.avoidances += 1
+        self.phase = AVOID
+        self._next_check_s = own.t_s + 1.0
+        return self._turn_to(own.t_s, max(psi_star, 0.0), f"{note}: turn right to ψ_i + ψ*")
+
+    def _widen(
+        self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
+    ) -> Plan | None:
+        """A further intruder came into conflict mid-manoeuvre: turn wider if it needs it."""
+        for track, tau in new:
+            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        psi_star, note = self._geometric_turn(own, perception, new)
+        wanted = max(psi_star, self._offset_rad)
+        if self.heading_profile is not None:
+            horizon = max(tau for _, tau in new)
+            wanted = self._lag_corrected(own, wanted, perception.d_safe_m, horizon)
+        if wanted - self._offset_rad < math.radians(0.5):
+            return None
+        return self._turn_to(own.t_s, wanted, f"{note}: widen the turn")
 
     def _lag_corrected(
-        self,
-        own: AircraftState,
-        track: Track,
-        psi_star: float,
-        d_safe_m: float,
-        tau_s: float,
-        current_rad: float = 0.0,
+        self, own: AircraftState, psi_star: float, d_safe_m: float, tau_s: float
     ) -> float:
-        """The smallest ψ' ≥ ψ* whose smoothed turn is predicted to miss by D_safe·margin.
-
-        ``current_rad`` is the turn already commanded (the present target is ψ_i + it).
-        """
+        """The smallest ψ' ≥ ψ* whose smoothed turn is predicted to miss every threat by
+        D_safe·margin (relative to ψ_i; the present target is ψ_i + the present offset)."""
         profile = self.heading_profile
         assert profile is not None
         horizon = 1.5 * max(tau_s, 1.0)
         need = d_safe_m * self.config.margin
+        tracks = [t.track for t in self._threats.values()]
+        rate = self.config.max_heading_rate_radps
 
         def miss(psi: float) -> float:
-            change = psi - current_rad
-            return predicted_miss_m(
-                own, track, profile(own, change, self.config.max_heading_rate_radps), horizon
-            )
+            course = profile(own, psi - self._offset_rad, rate)
+            return min(predicted_miss_m(own, tr, course, horizon) for tr in tracks)
 
         # The predicted miss is not monotonic in ψ': a larger step gets a longer settling
         # time (eq. 37, roll limits) and so a slower start. Scan upwards in 1° steps and take
         # the first that suffices, or the best when none does.
         lo = psi_star
-        if miss(lo) >= need:
-            return lo
         best, best_miss = lo, miss(lo)
-        for psi in np.arange(math.ceil(math.degrees(lo)) + 1.0, 81.0, 1.0):
+        if best_miss >= need:
+            return lo
+        for psi in np.arange(math.ceil(math.degrees(lo)) + 1.0, _MAX_TURN_DEG + 1.0, 1.0):
             m = miss(math.radians(float(psi)))
             if m >= need:
                 return math.radians(float(psi))
@@ -203,88 +318,90 @@ class DggPlanner:
                 best, best_miss = math.radians(float(psi)), m
         return best
 
-    def _maybe_turn_back(self, own: AircraftState, perception: Perception) -> Plan | None:
-        track = next((t for t in perception.tracks if t.icao == self.intruder_icao), None)
-        if track is not None and not _clear(own, track, perception.d_safe_m):
-            return self._maybe_widen(own, track, perception)
-        self.phase = Phase.RETURN
-        return self._plan(
-            own.t_s,
-            wrap_2pi(self._psi_i - self.psi_star_rad),
-            f"out of the intruder's safety bound: turn by −2ψ* = "
-            f"{-2 * math.degrees(self.psi_star_rad):.2f}°",
-        )
-
-    def _maybe_widen(self, own: AircraftState, track: Track, perception: Perception) -> Plan | None:
-        """Re-check the turn once a second while closing: when the intruder's track has
+    def _maybe_widen(self, own: AircraftState, perception: Perception) -> Plan | None:
+        """Re-check the turn once a second while closing: when a threat's track has
         changed (it sped up, say), the turn widens to keep the predicted miss at D_safe."""
         if self.heading_profile is None or own.t_s + 1e-9 < self._next_check_s:
             return None
         self._next_check_s = own.t_s + 1.0
-        cpa = self._tau(own, track)
-        if cpa <= 0.0:
+        visible = {t.icao for t in perception.tracks}
+        taus = [_tau_s(own, th.track) for i, th in self._threats.items() if i in visible]
+        taus = [t for t in taus if t > 0.0]
+        if not taus:
             return None
-        wider = self._lag_corrected(
-            own, track, self.psi_star_rad, perception.d_safe_m, cpa, self.psi_star_rad
-        )
-        if wider - self.psi_star_rad < math.radians(0.5):
+        wider = self._lag_corrected(own, self._offset_rad, perception.d_safe_m, max(taus))
+        if wider - self._offset_rad < math.radians(0.5):
             return None
-        self.psi_star_rad = wider
-        return self._plan(
+        return self._turn_to(
             own.t_s,
-            wrap_2pi(self._psi_i + wider),
-            f"the intruder's track changed: widen the turn to ψ* = {math.degrees(wider):.2f}°",
+            wider,
+            f"a threat's track changed: widen the turn to ψ* = {math.degrees(wider):.2f}°",
         )
 
-    @staticmethod
-    def _tau(own: AircraftState, track: Track) -> float:
-        rel_p = track.pos_enu_m - own.pos_enu_m
-        rel_v = track.vel_enu_mps - own.vel_enu_mps
-        return float(-(rel_p @ rel_v) / max(float(rel_v @ rel_v), 1e-9))  # eq. (16)
+    def _turn_back(self, own: AircraftState) -> Plan:
+        self.phase = RETURN
+        self._threats.clear()
+        self.psi_star_rad = psi_star = self._offset_rad
+        return self._turn_to(
+            own.t_s,
+            -psi_star,
+            f"out of every threat's safety bound: turn by −2ψ* = "
+            f"{-2 * math.degrees(psi_star):.2f}°",
+        )
 
     def _maybe_rejoin(self, own: AircraftState) -> Plan | None:
-        assert self._track_origin is not None
+        if self.phase != RETURN:
+            return None
         # Lead the last turn by the cross-track distance the turn itself covers, so that it
         # ends on the track rather than beyond it.
         if self.cross_track_m(own) > self._rejoin_lead_m(own) + self.config.rejoin_tolerance_m:
             return None
-        self.phase = Phase.RESUME
-        return self._plan(own.t_s, self._psi_i, "back on the original track: turn by +ψ*")
+        self.phase = RESUME
+        return self._turn_to(own.t_s, 0.0, "back on the original track: turn by +ψ*")
 
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
-        change = (self._psi_i - own.course_rad + math.pi) % (2.0 * math.pi) - math.pi
+        psi_i = self.original_heading_rad
+        change = wrap_pi(psi_i - own.course_rad)
         v = own.ground_speed_mps
         if self.heading_profile is None:
             # A turn at the maximum heading rate: (V/ω)(1 − cos Δψ).
             return (v / self.config.max_heading_rate_radps) * (1.0 - math.cos(change))
         step = 0.25
         t = own.t_s + np.arange(0.0, 600.0, step)
-        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i: +ψ*.
-        psi = self.heading_profile(own, self.psi_star_rad, self.config.max_heading_rate_radps)(t)
-        across = v * np.sin(self._psi_i - psi) * step  # towards the track, positive
+        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i.
+        course = self.heading_profile(own, -self._offset_rad, self.config.max_heading_rate_radps)
+        across = v * np.sin(psi_i - course(t)) * step  # towards the track, positive
         return float(np.sum(across))
 
     def cross_track_m(self, own: AircraftState) -> float:
         """Signed distance right of the original track [m] (0 before any avoidance)."""
         if self._track_origin is None:
             return 0.0
+        psi_i = self.original_heading_rad
         d = np.asarray(own.pos_enu_m[:2]) - self._track_origin
-        along = np.array([math.sin(self._psi_i), math.cos(self._psi_i)])
+        along = np.array([math.sin(psi_i), math.cos(psi_i)])
         right = np.array([along[1], -along[0]])
         return float(d @ right)
 
     @property
     def original_heading_rad(self) -> float:
-        """ψ_i, the heading before the avoidance [rad]."""
-        return self._psi_i
+        """ψ_i, the heading before the first avoidance [rad] (0 before it)."""
+        return self._psi_i if self._psi_i is not None else 0.0
 
-    def _plan(self, t_s: float, heading_rad: float, note: str) -> Plan:
+    def _turn_to(self, t_s: float, offset_rad: float, note: str) -> Plan:
+        """A plan to the heading ψ_i + ``offset_rad`` (positive right)."""
+        self._offset_rad = offset_rad
+        if self.phase == AVOID:
+            self.psi_star_rad = offset_rad
+            self._largest_rad = max(self._largest_rad, offset_rad)
         return Plan(
             t_s=t_s,
             phase=self.phase,
-            heading_rad=heading_rad,
-            heading_rate_radps=self.config.max_heading_rate_radps,
+            target=HeadingTarget(
+                wrap_2pi(self.original_heading_rad + offset_rad),
+                self.config.max_heading_rate_radps,
+            ),
             note=note,
         )
 

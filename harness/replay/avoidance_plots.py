@@ -12,7 +12,7 @@ import numpy as np
 
 from harness.replay.reader import RunLog
 
-_PHASE_COLOURS = {"avoid": "tab:orange", "return": "tab:purple", "resume": "tab:green"}
+_PHASE_COLOURS = ("tab:orange", "tab:purple", "tab:green", "tab:red", "tab:brown", "tab:cyan")
 
 
 def has_avoidance(log: RunLog) -> bool:
@@ -25,6 +25,7 @@ def plot_avoidance(log: RunLog, path: Path, d_safe_m: float) -> Path:
     assert log.summary is not None
     avoid = log.summary.avoidance[0]
     own = avoid.aircraft
+    phase_names = list(dict.fromkeys(p for p, _ in avoid.phases))  # the planner's, in order
     pair = next((p for p in log.summary.pairs if p.a == own), None)
     fig = plt.figure(figsize=(13, 8))
     ax_v = fig.add_subplot(2, 2, 1)
@@ -44,19 +45,22 @@ def plot_avoidance(log: RunLog, path: Path, d_safe_m: float) -> Path:
         h_ref = np.unwrap(np.array([r["heading_rad"] for r in reference]))
         ax_h.plot(t_ref, np.degrees(h_ref), "--", lw=1, label="smoothed reference ψ*")
     for e in log.events:
-        if e.get("aircraft") == own and e["kind"] in _PHASE_COLOURS:
-            ax_h.axvline(e["t_s"], color=_PHASE_COLOURS[e["kind"]], lw=1)
+        if e.get("aircraft") == own and e["kind"] in phase_names:
+            colour = _PHASE_COLOURS[phase_names.index(e["kind"]) % len(_PHASE_COLOURS)]
+            ax_h.axvline(e["t_s"], color=colour, lw=1)
             ax_h.annotate(
                 e["kind"],
                 (e["t_s"], 0.02),
                 xycoords=("data", "axes fraction"),
                 rotation=90,
                 fontsize=8,
-                color=_PHASE_COLOURS[e["kind"]],
+                color=colour,
             )
     ax_h.set_xlabel("time [s]")
     ax_h.set_ylabel("heading [deg]")
-    ax_h.set_title(f"(b) {own} heading, ψ* = {avoid.psi_star_deg or 0:.1f}°")
+    psi_star = avoid.details.get("psi_star_deg")
+    title = f"(b) {own} heading, {avoid.planner} phases"
+    ax_h.set_title(title + (f", ψ* = {psi_star:.1f}°" if psi_star is not None else ""))
     ax_h.legend(fontsize=8)
     for aid, t in log.tracks.items():
         ax_xy.plot(t.pos_enu_m[:, 0] / 1000, t.pos_enu_m[:, 1] / 1000, label=aid)

@@ -2,17 +2,20 @@
 
 Each FDM step, in this order:
 
-1. at the pilot rate: read every aircraft's true state; update the separation and tracking
-   monitors; check for ground contact and divergence; each pilot computes its controls;
-2. at the log rate: record states, controls, pilot targets, frame transforms;
-3. step every JSBSim FDM once (lock step).
+1. at the sense-and-avoid rate: the traffic feed sends the intruders' ADS-B reports, the
+   station tracks them and predicts conflicts, and the ownship's pilot perceives the result;
+2. at the pilot rate: read every aircraft's true state; update the separation and tracking
+   monitors; check for ground contact and divergence; scripted pilots get the true states
+   for their triggers; each pilot computes its controls from its own state;
+3. at the log rate: record states, controls, pilot targets, frame transforms;
+4. step every JSBSim FDM once (lock step).
 
 A run that is interrupted (Ctrl-C), crashes inside the loop, or whose aircraft hits the
 ground or diverges still finishes its log, with a summary saying why and when it stopped.
 """
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,7 +27,7 @@ from harness.metrics.control import control_summaries
 from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.tracking import TrackingMonitor
-from harness.pilots.base import Pilot
+from harness.pilots.base import Pilot, TruthFedPilot
 from harness.pilots.registry import build_pilot
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
@@ -173,8 +176,11 @@ def _fly(
                     reason, detail = stop
                     last = True
                 if not last:
+                    truth = pilot_truth(states)
                     for aid, pilot in pilots.items():
-                        commands[aid] = cmd = pilot.update(states[aid], states)
+                        if isinstance(pilot, TruthFedPilot):
+                            pilot.see_truth(truth)
+                        commands[aid] = cmd = pilot.update(states[aid])
                         world.aircraft[aid].command(cmd)
                         tracking[aid].update(states[aid], pilot.targets())
                     events.broadcast()
@@ -233,6 +239,12 @@ def _fly(
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
     return RunResult(summary, path, error)
+
+
+def pilot_truth(states: dict[str, AircraftState]) -> Mapping[str, AircraftState]:
+    """The true states handed to scripted pilots (:class:`TruthFedPilot`) for their
+    triggers; no other pilot receives them."""
+    return states
 
 
 def _targets(pilot: Pilot) -> dict[str, float | bool]:

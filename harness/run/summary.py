@@ -109,7 +109,7 @@ class RunSummary:
             link=LinkSummary(**d["link"]) if d.get("link") else None,
             detection=[DetectionSummary(**x) for x in d.get("detection", [])],
             control=[ControlSummary.from_json(c) for c in d.get("control", [])],
-            avoidance=[AvoidanceSummary(**a) for a in d.get("avoidance", [])],
+            avoidance=[AvoidanceSummary.from_json(a) for a in d.get("avoidance", [])],
         )
 
 

@@ -65,6 +65,9 @@ def _turn(summary: dict[str, Any]) -> tuple[str, str]:
     if not avoid or avoid[0]["first_turn_deg"] is None:
         return "—", "—"
     a = avoid[0]
-    first, largest = a["first_turn_deg"], a["psi_star_deg"]
+    details = a.get("details") or {}
+    first, largest = a["first_turn_deg"], details.get("psi_star_deg")
+    if largest is None or details.get("rho") is None:
+        return "—", f"{first:.1f}"
     psi = f"{first:.1f}" if largest - first < 0.1 else f"{first:.1f} → {largest:.1f}"
-    return f"{a['rho']:.3f}", psi
+    return f"{details['rho']:.3f}", psi

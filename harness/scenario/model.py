@@ -8,8 +8,6 @@ from enum import StrEnum
 from typing import Annotated, Literal
 
 from pydantic import (
-    BaseModel,
-    ConfigDict,
     Discriminator,
     Field,
     Tag,
@@ -17,11 +15,9 @@ from pydantic import (
     model_validator,
 )
 
+from harness.scenario.base import _Strict
+from harness.scenario.planners import DggSpec, PlannerSpec
 from harness.scenario.sense import DetectSpec, LinkSpec
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
 
 
 class Role(StrEnum):
@@ -110,7 +106,7 @@ class EventTrigger(_Strict):
     (the thesis's chapter 4 intruder "speeds up when UAV-B starts to avoid")."""
 
     aircraft: str
-    kind: Literal["avoid", "return", "resume", "command", "waypoint"]
+    kind: Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,31}$")]
 
 
 class Command(_Strict):
@@ -191,8 +187,8 @@ class AutopilotSpec(_Strict):
     """The scripted pilot: hold the initial state, then commands, then waypoints."""
 
     type: Literal["autopilot"] = "autopilot"
-    commands: list[Command] = []
-    waypoints: list[Waypoint] = []
+    commands: list[Command] = Field(default_factory=list)
+    waypoints: list[Waypoint] = Field(default_factory=list)
     waypoint_radius_m: Annotated[float, Field(gt=0.0)] = 500.0
     gains: Gains = Gains()
 
@@ -203,21 +199,11 @@ from harness.scenario.control_expect import ControlExpect  # noqa: E402
 from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
 
 
-class DggSpec(_Strict):
-    """Differential geometric guidance (thesis chapter 4.1)."""
-
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 10000.0
-    rejoin_tolerance_m: Annotated[float, Field(gt=0.0)] = 50.0
-    margin: Annotated[float, Field(gt=0.0, le=5.0)] = 1.0
-    lag_correction: bool = True
-
-
 class SenseAvoidSpec(_Strict):
     """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
 
     type: Literal["sense_and_avoid"]
-    planner: Literal["dgg"] = "dgg"
-    dgg: DggSpec = DggSpec()
+    planner: PlannerSpec = DggSpec(type="dgg")
     max_heading_rate_dps: Annotated[float, Field(gt=0.0, le=20.0)] = 2.0
     avoid: bool = True
     controller: Literal["autopilot", "energy"] = "autopilot"
@@ -309,8 +295,8 @@ class Expect(_Strict):
     no_nmac: bool | None = None
     max_loss_of_separation_s: Annotated[float, Field(ge=0.0)] | None = None
     completes: bool = True
-    tracking: dict[str, Tracking] = {}
-    control: dict[str, ControlExpect] = {}
+    tracking: dict[str, Tracking] = Field(default_factory=dict)
+    control: dict[str, ControlExpect] = Field(default_factory=dict)
     detection: DetectionExpect | None = None
     route: RouteExpect | None = None
 

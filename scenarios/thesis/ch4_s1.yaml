@@ -21,8 +21,7 @@ aircraft:
     initial: {position: {enu_m: [-5713.7, 16593.9, 3000]}, heading_deg: 161, airspeed_mps: 150}
     pilot:
       type: sense_and_avoid
-      planner: dgg
-      dgg: {detection_range_m: 14000, margin: 1.05}
+      planner: {type: dgg, detection_range_m: 14000, margin: 1.05}
       max_heading_rate_dps: 2
       controller: energy
   - id: aircraft_a

@@ -1,0 +1,74 @@
+"""Planners by name: a scenario's ``planner: {type: NAME}`` picks the builder.
+
+A builder gets the planner's scenario section and a :class:`PlannerContext` — the ownship's
+id, its start state, the heading-rate bound of its manoeuvres and the pilot's
+:class:`~harness.plan.base.ManoeuvrePredictor` — and returns the planner, or None for
+``type: none``. A new planner adds its section to ``harness/scenario/planners.py`` and its
+builder to :data:`PLANNERS`.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from harness.errors import ScenarioError
+from harness.plan.base import ManoeuvrePredictor, Planner
+from harness.plan.dgg import DggConfig, DggPlanner
+from harness.scenario.planners import DggSpec, PlannerSpec
+from harness.world.state import AircraftState
+
+
+@dataclass(frozen=True)
+class PlannerContext:
+    """What a planner is built with, besides its own section.
+
+    Attributes
+    ----------
+    aircraft_id : str
+        The ownship.
+    start : AircraftState
+        The ownship's state at the start.
+    max_heading_rate_radps : float
+        Largest heading rate of its manoeuvres [rad/s].
+    predictor : ManoeuvrePredictor
+        The pilot's prediction of the course it would fly.
+    """
+
+    aircraft_id: str
+    start: AircraftState
+    max_heading_rate_radps: float
+    predictor: ManoeuvrePredictor
+
+
+PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
+
+
+def _none(spec: Any, context: PlannerContext) -> None:
+    return None
+
+
+def _dgg(spec: Any, context: PlannerContext) -> Planner:
+    assert isinstance(spec, DggSpec)
+    config = DggConfig.from_spec(spec, context.max_heading_rate_radps)
+    return DggPlanner(config, context.predictor.predict_course if spec.lag_correction else None)
+
+
+PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg}
+
+
+def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:
+    """The planner a scenario section asks for.
+
+    Raises
+    ------
+    ScenarioError
+        For a planner type with no builder; the message lists the known ones.
+    """
+    try:
+        builder = PLANNERS[spec.type]
+    except KeyError:
+        raise ScenarioError(
+            f"aircraft {context.aircraft_id!r}: unknown planner type {spec.type!r}, expected "
+            f"one of {', '.join(sorted(PLANNERS))}"
+        ) from None
+    return builder(spec, context)
