@@ -9,17 +9,18 @@ components added, from now on, to the references the inner loop already flies:
 - an altitude profile (:class:`AltitudeProfile`): slope changes at its knots, one settling
   time for all (eq. 29's filter of a piecewise-linear schedule), the smallest that keeps the
   flight-path, pitch-rate and elevator limits (eqs. 44–51 through γ = asin(ḣ/V));
-- a path (:class:`PathTarget`): heading steps that fly its waypoints (each turn solved so the
-  line after it passes through the next waypoint), and for a 3-D path the altitude profile
-  through the waypoints' heights, paced by their times or by the ground speed. The follower
-  checks the path at every sense-and-avoid tick and flies the rest of it again from where the
-  aircraft is when it has drifted more than ``path_tolerance_m`` off its leg.
+- a path (:class:`PathTarget`): heading steps onto the bearing of each waypoint in turn,
+  flown by (the smoothed turn onto the next leg starts where it ends on that leg), and for
+  a 3-D path the altitude profile through the waypoints' heights, paced by their times or by
+  the ground speed. The follower checks the path at every sense-and-avoid tick and steers
+  towards a point ahead on the leg (carrot chasing) when it has drifted off it.
 
 Components superpose (eq. 29 is linear): a new plan leaves the reference continuous in value
 and rate however far the previous one had got.
 """
 
 import itertools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -36,8 +37,8 @@ from harness.plan.base import (
 from harness.smooth.basis import Array, Component, Shape
 from harness.smooth.limits import HeadingLimits
 from harness.smooth.reference import ReferenceSample, ScalarReference
-from harness.smooth.schedule import waypoint_heading
 from harness.units import G_MPS2, wrap_pi
+from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
 
@@ -56,6 +57,11 @@ def heading_limits(
         roll_max_rad=limits.roll_max_rad,
         roll_rate_max_rps=limits.roll_rate_max_rps,
     )
+
+
+def _bearing(a_en_m: np.ndarray, b_en_m: np.ndarray) -> float:
+    """Bearing from a to b, clockwise from north [rad]."""
+    return math.atan2(float(b_en_m[0] - a_en_m[0]), float(b_en_m[1] - a_en_m[1]))
 
 
 def truncated(ref: ScalarReference, t_s: float) -> ScalarReference:
@@ -122,6 +128,7 @@ class _ActivePath:
     rate_radps: float | None  # heading-rate bound; None: the roll limits alone
     leg: int = 0
     prev_en_m: np.ndarray | None = None
+    lead_m: float | None = None  # where the turn onto the next leg starts, before the waypoint
 
 
 class PlanFollower:
@@ -135,9 +142,21 @@ class PlanFollower:
         The aircraft's roll, roll-rate, pitch and elevator limits.
     initial : AircraftState
         The state at the start (the first references hold it).
-    path_tolerance_m : float
-        Cross-track distance off a path's leg that makes the follower fly the rest of the
-        path again from where the aircraft is [m].
+    frame : EnuFrame
+        The scenario's ENU frame (a 3-D path's heights are ENU "up": the follower flies the
+        altitude of each waypoint, which falls below "up" with the distance from the origin
+        as the Earth curves away from the tangent plane, about 18 m at 15 km).
+    reach_m : float
+        Distance at which the last waypoint counts as reached [m].
+    aim_tolerance_rad : float
+        Bearing error to the carrot that, once the heading reference is this close to its
+        target, makes the follower steer again [rad].
+    lookahead_s : float
+        How far ahead on the leg the carrot is, in time of flight [s].
+    min_settling_s : float
+        Floor on the settling time of an altitude profile's corners [s] (the energy pilot's
+        ``min_settling_s``: its pitch loop is not fast enough for the sharpest reference the
+        limits allow).
     """
 
     def __init__(
@@ -145,14 +164,21 @@ class PlanFollower:
         inner: InnerLoop,
         limits: AircraftLimits,
         initial: AircraftState,
-        path_tolerance_m: float = 30.0,
+        frame: EnuFrame,
+        reach_m: float = 50.0,
+        aim_tolerance_rad: float = math.radians(1.0),
+        lookahead_s: float = 20.0,
+        min_settling_s: float = 5.0,
     ) -> None:
+        self.lookahead_s = lookahead_s
         self.inner = inner
+        self.frame = frame
+        self.reach_m = reach_m
+        self.aim_tolerance_rad = aim_tolerance_rad
+        self.min_settling_s = min_settling_s
         self.limits = limits
-        self.path_tolerance_m = path_tolerance_m
         self.heading = ScalarReference(initial.heading_rad, (), "heading_rad")
         self.altitude = inner.altitude_reference()
-        self._msl_minus_up_m = initial.alt_msl_m - float(initial.pos_enu_m[2])
         self._path: _ActivePath | None = None
 
     # -- plans ----------------------------------------------------------------------------
@@ -174,32 +200,100 @@ class PlanFollower:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
 
     def check(self, own: AircraftState) -> None:
-        """Keep a path on track: advance its leg, and fly the rest again when the aircraft is
-        more than ``path_tolerance_m`` off the leg once the last turn has settled."""
+        """Keep a path on track (every sense-and-avoid tick): fly by a waypoint when the turn
+        onto the next leg should start, and steer towards a carrot ``lookahead_s`` ahead on
+        the leg when, the last turn nearly done, the heading target is more than
+        ``aim_tolerance_rad`` off its bearing."""
         path = self._path
         if path is None:
             return
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
-        wp = path.waypoints_enu_m
-        while path.leg < len(wp):
-            a = path.prev_en_m if path.prev_en_m is not None else pos
-            b = wp[path.leg, :2]
-            leg = b - a
-            length = float(np.hypot(*leg))
-            if length < 1e-6 or float((pos - a) @ leg) / length >= length:
-                path.prev_en_m = b
-                path.leg += 1
-                continue
-            break
+        wp = path.waypoints_enu_m[:, :2]
+        advanced = False
+        while path.leg < len(wp) and self._reached(own, pos, path):
+            path.prev_en_m = wp[path.leg]
+            path.leg += 1
+            path.lead_m = None
+            advanced = True
         if path.leg >= len(wp):
             self._path = None
             return
+        if advanced and path.prev_en_m is not None:
+            # The fly-by turn: onto the new leg's course, which it ends on.
+            self._steer(own, _bearing(path.prev_en_m, wp[path.leg]))
+            return
+        carrot = self._carrot(own, pos, path)
+        target = self._heading_target(own.t_s)
+        off = wrap_pi(_bearing(pos, carrot) - target)
+        settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.aim_tolerance_rad
+        if settled and abs(off) > self.aim_tolerance_rad:
+            self._steer(own, _bearing(pos, carrot))
+
+    def _carrot(self, own: AircraftState, pos: np.ndarray, path: "_ActivePath") -> np.ndarray:
+        """The point on the leg ``lookahead_s`` of flight ahead of the aircraft's foot on it,
+        or the waypoint when that is closer (carrot chasing) [m]."""
+        target = path.waypoints_enu_m[path.leg, :2]
         a = path.prev_en_m if path.prev_en_m is not None else pos
-        leg = wp[path.leg, :2] - a
-        length = max(float(np.hypot(*leg)), 1e-6)
-        cross = float(np.cross(leg / length, pos - a))
-        if abs(cross) > self.path_tolerance_m and own.t_s >= self.heading.end_s:
-            self._fly_path(own)
+        leg = target - a
+        length = float(np.hypot(*leg))
+        if length < 1e-6:
+            return target
+        u = leg / length
+        ahead = float((pos - a) @ u) + self.lookahead_s * max(own.ground_speed_mps, 1.0)
+        return target if ahead >= length else a + ahead * u
+
+    def _reached(self, own: AircraftState, pos: np.ndarray, path: "_ActivePath") -> bool:
+        """The aircraft is past the current waypoint, or close enough to it that the turn
+        onto the next leg should start (a fly-by, :meth:`_corner_lead_m`)."""
+        wp = path.waypoints_enu_m[:, :2]
+        target = wp[path.leg]
+        a = path.prev_en_m if path.prev_en_m is not None else pos
+        leg = target - a
+        length = float(np.hypot(*leg))
+        if length < 1e-6 or float((pos - a) @ leg) >= length * length:
+            return True
+        distance = float(np.hypot(*(target - pos)))
+        if path.leg + 1 >= len(wp):
+            return distance < self.reach_m
+        if path.lead_m is None:
+            path.lead_m = self._corner_lead_m(
+                own, _bearing(a, target), _bearing(target, wp[path.leg + 1]), path.rate_radps
+            )
+        return distance < max(self.reach_m, path.lead_m)
+
+    def _corner_lead_m(
+        self, own: AircraftState, from_rad: float, to_rad: float, rate_radps: float | None
+    ) -> float:
+        """How far before a waypoint the turn from one leg's course onto the next must start
+        for the smoothed turn to end on the next leg [m].
+
+        The turn, flown as the follower will fly it (one step, eqs. 29–37 and 75–78), moves
+        the aircraft by D; started L before the waypoint W on the old leg (unit vector u₁),
+        it ends on the new leg (u₂) through W when u₂ × (D − L u₁) = 0, so
+        L = (u₂ × D)/(u₂ × u₁).
+        """
+        change = wrap_pi(to_rad - from_rad)
+        if abs(change) < math.radians(0.5) or abs(change) > math.radians(175.0):
+            return self.reach_m
+        v = max(own.ground_speed_mps, 1.0)
+        limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
+        ts = max(limits.step_settling(change), 1e-3)
+        ref = superpose(
+            ScalarReference(from_rad, (), "heading_rad"),
+            [Component(Shape.STEP, 0.0, change, ts)],
+            limits.ratios,
+            0.0,
+        )
+        dt = 0.05
+        psi = ref.eval(np.arange(0.0, ref.end_s + 1.0, dt)).value
+        d = v * dt * np.array([np.sum(np.sin(psi)), np.sum(np.cos(psi))])
+        u1 = np.array([math.sin(from_rad), math.cos(from_rad)])
+        u2 = np.array([math.sin(to_rad), math.cos(to_rad)])
+
+        def cross(x: np.ndarray, y: np.ndarray) -> float:
+            return float(x[0] * y[1] - x[1] * y[0])
+
+        return max(self.reach_m, cross(u2, d) / cross(u2, u1))
 
     def predict_course(
         self, own: AircraftState, change_rad: float, rate_radps: float
@@ -237,7 +331,7 @@ class PlanFollower:
         self.inner.set_altitude(ref)
 
     def _with_step(
-        self, own: AircraftState, change_rad: float, rate_radps: float
+        self, own: AircraftState, change_rad: float, rate_radps: float | None
     ) -> ScalarReference:
         """The heading reference under way plus a step of ``change_rad`` starting now."""
         limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
@@ -252,24 +346,31 @@ class PlanFollower:
         """The altitude reference under way, turned onto the profile's knots from now."""
         limits = self.inner.altitude_limits(own)
         base = truncated(self.altitude, own.t_s)
-        comps = profile_components(base, knots, own.t_s, 1.0)
+        comps = profile_components(base, knots, own.t_s, max(self.min_settling_s, 1.0))
         return superpose(base, comps, limits.ratios, own.t_s)
 
     def _fly_path(self, own: AircraftState) -> None:
-        """Heading steps (and for a 3-D path the altitude profile) for the rest of the path."""
+        """Aim at the path's first waypoint; for a 3-D path, the altitude profile through
+        the waypoints' heights."""
         path = self._path
         assert path is not None
+        self._steer(own)
         rest = path.waypoints_enu_m[path.leg :]
-        base = truncated(self.heading, own.t_s)
-        limits = heading_limits(self.limits, own.airspeed_mps, path.rate_radps)
-        pos = (float(own.pos_enu_m[0]), float(own.pos_enu_m[1]))
-        steps = waypoint_heading(
-            pos, base.target, [(float(p[0]), float(p[1])) for p in rest], limits, own.t_s
-        )
-        self._set_heading(superpose(base, list(steps.components), limits.ratios, own.t_s))
-        path.prev_en_m = np.array(pos)
         if rest.shape[1] == 3:
             self._set_altitude(self._with_profile(own, self._path_knots(own, path, rest)))
+
+    def _steer(self, own: AircraftState, course_rad: float | None = None) -> None:
+        """A heading step onto ``course_rad``, by default the bearing of the current
+        waypoint [rad]."""
+        path = self._path
+        assert path is not None
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        bearing = _bearing(pos, path.waypoints_enu_m[path.leg, :2])
+        if course_rad is not None:
+            bearing = course_rad
+        change = wrap_pi(bearing - self._heading_target(own.t_s))
+        if abs(change) > 1e-6:
+            self._set_heading(self._with_step(own, change, path.rate_radps))
 
     def _path_knots(
         self, own: AircraftState, path: _ActivePath, rest: np.ndarray
@@ -281,5 +382,5 @@ class PlanFollower:
             pts = np.vstack([np.asarray(own.pos_enu_m[:2]), rest[:, :2]])
             dist = np.cumsum(np.hypot(*np.diff(pts, axis=0).T))
             times = own.t_s + dist / max(own.ground_speed_mps, 1.0)
-        alts = rest[:, 2] + self._msl_minus_up_m
+        alts = [self.frame.to_geodetic(p)[2] for p in rest]
         return tuple((float(t), float(h)) for t, h in zip(times, alts, strict=True))

@@ -50,13 +50,13 @@ def _sense_and_avoid(
     assert isinstance(pilot, SenseAvoidSpec)
     limits = load_limits(aircraft.model)
     inner: InnerLoop
+    energy = pilot.energy or EnergyPilotSpec(type="energy")
     if pilot.controller == "energy":
-        energy = pilot.energy or EnergyPilotSpec(type="energy")
         inner = EnergyLoop(EnergyPilot(spec.id, energy, aircraft, start, rng))
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
-    follower = PlanFollower(inner, limits, start)
+    follower = PlanFollower(inner, limits, start, frame, min_settling_s=energy.min_settling_s)
     context = PlannerContext(
         aircraft_id=spec.id,
         start=start,
