@@ -8,25 +8,40 @@ import pytest
 
 from harness.metrics.expect import check_expectations
 from harness.run.runner import run_scenario
+from harness.run.summary import RunSummary
 from harness.scenario import load_scenario
 from harness.scenario.model import without_avoidance
 
 THESIS = Path(__file__).resolve().parents[2] / "scenarios" / "thesis"
 
 
+@pytest.fixture(scope="module")
+def with_avoidance() -> dict[str, RunSummary]:
+    """Chapter 4's scenarios 1 and 2 with sense and avoid, flown once for this module."""
+    return {
+        name: run_scenario(load_scenario(THESIS / f"{name}.yaml"), "", None).summary
+        for name in ("ch4_s1", "ch4_s2")
+    }
+
+
 @pytest.mark.parametrize("name", ["ch4_s1", "ch4_s2"])
-def test_avoidance_keeps_dsafe_and_returns_to_the_track(name: str) -> None:
+def test_avoidance_keeps_dsafe_and_returns_to_the_track(
+    name: str, with_avoidance: dict[str, RunSummary]
+) -> None:
     scenario = load_scenario(THESIS / f"{name}.yaml")
-    result = run_scenario(scenario, "", None)
-    s = result.summary
+    s = with_avoidance[name]
     (pair,) = s.pairs
     assert pair.min_3d_m >= 1852.0
     (avoid,) = s.avoidance
+    assert avoid.planner == "dgg"
     # The manoeuvre of chapter 4: a right turn about 70 s in, the turn back after 100 s, and
     # the rejoin of the original track.
-    assert avoid.t_avoid_s == pytest.approx(70.0, abs=3.0)
-    assert avoid.t_return_s is not None and avoid.t_return_s > 100.0
-    assert avoid.t_resume_s is not None and avoid.t_resume_s > avoid.t_return_s
+    t_avoid = avoid.phase_start_s("avoid")
+    t_return = avoid.phase_start_s("return")
+    t_resume = avoid.phase_start_s("resume")
+    assert t_avoid == pytest.approx(70.0, abs=3.0)
+    assert t_return is not None and t_return > 100.0
+    assert t_resume is not None and t_resume > t_return
     assert avoid.first_turn_deg is not None and avoid.first_turn_deg > 0.0  # to the right
     (route,) = s.route
     assert abs(route.final_cross_track_m) < 200.0
@@ -35,11 +50,12 @@ def test_avoidance_keeps_dsafe_and_returns_to_the_track(name: str) -> None:
     assert all(c.passed for c in check_expectations(s, scenario.expect))
 
 
-def test_a_faster_intruder_widens_the_turn() -> None:
-    (s1,) = run_scenario(load_scenario(THESIS / "ch4_s1.yaml"), "", None).summary.avoidance
-    (s2,) = run_scenario(load_scenario(THESIS / "ch4_s2.yaml"), "", None).summary.avoidance
-    assert s1.psi_star_deg is not None and s2.psi_star_deg is not None
-    assert s2.psi_star_deg > s1.psi_star_deg + 0.5
+def test_a_faster_intruder_widens_the_turn(with_avoidance: dict[str, RunSummary]) -> None:
+    (s1,) = with_avoidance["ch4_s1"].avoidance
+    (s2,) = with_avoidance["ch4_s2"].avoidance
+    psi1, psi2 = s1.details["psi_star_deg"], s2.details["psi_star_deg"]
+    assert psi1 is not None and psi2 is not None
+    assert psi2 > psi1 + 0.5
 
 
 @pytest.mark.parametrize("name", ["ch4_s1", "ch4_s2", "ch4_s3", "ch4_s4"])
