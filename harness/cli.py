@@ -37,10 +37,19 @@ def _parser() -> argparse.ArgumentParser:
         help="apply the scenario's expect: block; exit 1 when it fails",
     )
     run.add_argument("--no-log", action="store_true", help="write no log")
-    run.add_argument("--no-avoid", action="store_true",
-                     help="baseline: sense and detect, but fly the original plan")
-    run.add_argument("--set", dest="overrides", action="append", default=[],
-                     metavar="PATH=VALUE", help="override a scenario field (repeatable)")
+    run.add_argument(
+        "--no-avoid",
+        action="store_true",
+        help="baseline: sense and detect, but fly the original plan",
+    )
+    run.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="override a scenario field (repeatable)",
+    )
 
     val = sub.add_parser("validate", help="check scenario files; exit 2 on any error")
     val.add_argument("files", type=Path, nargs="+")
@@ -60,11 +69,21 @@ def _parser() -> argparse.ArgumentParser:
     swp.add_argument("paths", type=Path, nargs="+")
     swp.add_argument("--seeds", type=int, default=20, help="runs per scenario (default 20)")
     swp.add_argument("--first-seed", type=int, default=1)
-    swp.add_argument("--set", dest="overrides", action="append", default=[],
-                     metavar="PATH=VALUE", help="override a scenario field, e.g. "
-                     "link.sensor.pos_sigma_m=10 (repeatable)")
-    swp.add_argument("--set-file", type=Path, default=None, metavar="FILE",
-                     help="a file of PATH=VALUE overrides, one a line (# starts a comment)")
+    swp.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="override a scenario field, e.g. link.sensor.pos_sigma_m=10 (repeatable)",
+    )
+    swp.add_argument(
+        "--set-file",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="a file of PATH=VALUE overrides, one a line (# starts a comment)",
+    )
     swp.add_argument("--no-avoid", action="store_true", help="baseline without avoidance")
     swp.add_argument("--plot", type=Path, default=None, help="PNG of the distributions")
     swp.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
@@ -111,8 +130,8 @@ def _check_writable(path: Path) -> None:
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
     from harness.metrics.expect import check_expectations
+    from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
-    from harness.run.summary import StopReason
     from harness.scenario import load_scenario
     from harness.scenario.model import without_avoidance
 
@@ -233,8 +252,16 @@ def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
             raise HarnessError(f"{args.set_file}: cannot be read: {exc.strerror or exc}") from None
         overrides = [ln.split("#", 1)[0].strip() for ln in lines if ln.split("#", 1)[0].strip()]
         overrides += list(args.overrides)
-    return sweep(args.paths, args.seeds, args.first_seed, overrides, not args.no_avoid,
-                 args.plot, args.jobs, console)
+    return sweep(
+        args.paths,
+        args.seeds,
+        args.first_seed,
+        overrides,
+        not args.no_avoid,
+        args.plot,
+        args.jobs,
+        console,
+    )
 
 
 def cmd_table41(args: argparse.Namespace, console: Console) -> int:

@@ -6,6 +6,10 @@ Conversions happen here and nowhere else.
 
 import math
 
+# Angle wrapping lives in harness.geometry; these names stay importable from here.
+from harness.geometry import wrap_2pi as wrap_2pi
+from harness.geometry import wrap_pi as wrap_pi
+
 FT_TO_M = 0.3048  # [m/ft], exact by definition
 M_TO_FT = 1.0 / FT_TO_M
 KT_TO_MPS = 1852.0 / 3600.0  # [m/s per knot], exact by definition
@@ -21,6 +25,7 @@ CDEG_PER_DEG = 100.0  # [cdeg/deg]
 MM_PER_M = 1000.0  # [mm/m]
 CM_PER_M = 100.0  # [cm/m]
 MS_PER_S = 1000.0  # [ms/s]
+G_MPS2 = 9.80665  # [m/s²] standard gravity (ISO 80000-3), the one g of the harness
 
 
 def ft_to_m(x_ft: float) -> float:
@@ -41,13 +46,3 @@ def kt_to_mps(x_kt: float) -> float:
 def mps_to_kt(x_mps: float) -> float:
     """Metres per second to knots."""
     return x_mps * MPS_TO_KT
-
-
-def wrap_pi(angle_rad: float) -> float:
-    """Wrap an angle to [-π, π) [rad]."""
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def wrap_2pi(angle_rad: float) -> float:
-    """Wrap an angle to [0, 2π) [rad]."""
-    return angle_rad % (2.0 * math.pi)

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 from harness.control.gains import EnergyGains
 from harness.control.lateral import lateral_law
 from harness.control.longitudinal import (
-    G_MPS2,
     AltitudeReference,
     LongitudinalLoops,
     PitchReference,
@@ -20,6 +19,7 @@ from harness.control.longitudinal import (
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, Surfaces
 from harness.smooth.flight import FlightSample
+from harness.units import G_MPS2
 from harness.world.aircraft import ControlCommand
 from harness.world.limits import AircraftLimits
 

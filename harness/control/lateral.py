@@ -28,8 +28,8 @@ import numpy as np
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, LateralTerms
+from harness.geometry import wrap_pi
 from harness.smooth.flight import FlightSample
-from harness.smooth.reference import wrap_pi
 
 
 @dataclass(frozen=True)

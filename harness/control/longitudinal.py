@@ -27,8 +27,8 @@ from dataclasses import dataclass
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
+from harness.units import G_MPS2
 
-G_MPS2 = 9.81  # [m/s²]
 _TANH_ARG_MAX = 3.0  # |0.1∫e| is held below this (tanh(3) = 0.995): anti-windup
 
 

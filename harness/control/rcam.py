@@ -8,8 +8,8 @@ printed constants where it has them right (M_θ,δe = −2925.47 V², the dampin
 D_r = 25.47V² + 80.20V²α + 337.21V²α², M_ψ,δr's 634.41 V²; tests/control/test_models.py checks) —
 and differ where the thesis drops a term (see docs/flight-control.md):
 
-- eq. (5)'s thrust moment M_θ,δth = 37.278 m is 2·g·1.9 m·m, the engines' 1.9 m below the
-  F_M origin; about the CG, which is 0.66 m higher, the arm is 2.56 m: 2·g·2.56·m = 50.23 m;
+- eq. (5)'s thrust moment M_θ,δth = 37.278 m is 2·k_T·1.9 m·m, the engines' 1.9 m below the
+  F_M origin; about the CG, which is 0.66 m higher, the arm is 2.56 m: 2·k_T·2.56·m = 50.23 m;
 - the thesis drops the CG's height above the aerodynamic centre (Z_cg = 0.1 c̄) in every
   transfer term: here it adds 0.1 c̄ (L sin α − D cos α) to the pitching moment and −0.1 c̄ Y
   to the rolling moment;
@@ -37,7 +37,9 @@ CBAR_M = 6.6  # [m] mean aerodynamic chord
 LT_M = 24.8  # [m] tail arm
 S_M2 = 260.0  # [m²] wing area
 ST_M2 = 64.0  # [m²] tail area
-G_THRUST = 9.81  # [m/s²] the g of F_i = δ_th,i m g
+# Model parameter, not gravity: the report's engine law F_i = δ_th,i · m · k_T with its
+# k_T = 9.81 N/(kg·rad) (its g), also the size of aircraft/rcam's engine table.
+THRUST_N_PER_KG_RAD = 9.81  # [N/(kg·rad)]
 N_ENGINES = 2
 ALPHA_L0_RAD = math.radians(-11.5)  # [rad] zero-lift angle of the wing-body
 ALPHA_SWITCH_RAD = math.radians(14.5)  # [rad] start of the stall polynomial
@@ -112,7 +114,7 @@ class RcamModel(AircraftModel):
         qs = c.qbar_pa * S_M2
         f = stability_to_body(c.alpha_rad, cd * qs, cy * qs, cl * qs)
         transfer = cross(f, _CG_FROM_AC)  # M_cg = M_ac + F_b × (r_cg − r_ac)
-        thrust = u.throttle * MASS_KG * G_THRUST  # per engine, along body x
+        thrust = u.throttle * MASS_KG * THRUST_N_PER_KG_RAD  # per engine, along body x
         # Σ (r_e − r_cg) × [T, 0, 0] = [0, z T, −y T] summed over the engines
         m_eng = (
             0.0,
@@ -128,12 +130,12 @@ class RcamModel(AircraftModel):
         return (f[0] + N_ENGINES * thrust, f[1], f[2]), moment
 
     def thrust_n(self, throttle: float, c: FlightCondition) -> float:
-        """Two engines at δ_th each: 2 δ_th m g [N]."""
-        return N_ENGINES * throttle * MASS_KG * G_THRUST
+        """Two engines at δ_th each: 2 δ_th m k_T [N]."""
+        return N_ENGINES * throttle * MASS_KG * THRUST_N_PER_KG_RAD
 
     def throttle_for_thrust(self, thrust_n: float, c: FlightCondition) -> float:
-        """δ_th = T / (2 m g) [rad] (eq. 57's 19.62 = 2g)."""
-        return thrust_n / (N_ENGINES * MASS_KG * G_THRUST)
+        """δ_th = T / (2 m k_T) [rad] (eq. 57's 19.62 = 2 k_T)."""
+        return thrust_n / (N_ENGINES * MASS_KG * THRUST_N_PER_KG_RAD)
 
     def drag_n(self, c: FlightCondition, elevator_rad: float) -> float:
         """D_r = ½ρV²S (0.13 + 0.07 (5.5α + 0.654)²) [N]."""

@@ -34,7 +34,15 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-REL_SPEED_EPS_M2PS2 = 1e-12  # [m²/s²] below this |V_r|² the aircraft are treated as co-moving
+from harness.geometry import REL_SPEED_EPS_M2PS2, tau_from_products_s
+
+__all__ = [
+    "REL_SPEED_EPS_M2PS2",
+    "ClosestApproach",
+    "closest_approach",
+    "closest_approach_all_pairs",
+    "cpa_from_relative",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -111,9 +119,7 @@ def _cpa_components(d: FloatArray, v: FloatArray) -> ClosestApproach:
     """
     vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
     dv = d[0] * v[0] + d[1] * v[1] + d[2] * v[2]
-    moving = vv >= REL_SPEED_EPS_M2PS2
-    tau = np.zeros_like(vv)
-    np.divide(-dv, vv, out=tau, where=moving)  # eq. (16)
+    tau = tau_from_products_s(dv, vv)  # eq. (16)
     miss = np.multiply(v, tau)
     miss += d  # eq. (14)
     # Plain sqrt rather than hypot: aviation distances are far from overflow, and it is faster.

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
+from harness.geometry import wrap_2pi
 from harness.link.frames import GeodeticToEnu
 from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M
 from harness.world.state import AircraftState
@@ -193,7 +194,7 @@ def _round_clip(x: float, lo: int, hi: int) -> int:
 
 
 def _course_rad(vel_enu_mps: np.ndarray) -> float:
-    return math.atan2(float(vel_enu_mps[0]), float(vel_enu_mps[1])) % (2.0 * math.pi)
+    return wrap_2pi(math.atan2(float(vel_enu_mps[0]), float(vel_enu_mps[1])))
 
 
 class AdsbEncoder:

@@ -18,15 +18,43 @@ the packed datagram.
 
 import enum
 import math
+from typing import Protocol
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from harness.detect.conflicts import Conflict
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.link.adsb import pack
-from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, MS_PER_S, wrap_pi
+from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, MS_PER_S
 from harness.world.state import AircraftState
 
 _UINT32_MAX = 2**32 - 1
+
+
+class CollisionReport(Protocol):
+    """What COLLISION carries of a predicted conflict (``harness.detect.Conflict`` is one).
+
+    The link sits below detection, so it names the fields it encodes rather than the type.
+    """
+
+    @property
+    def icao(self) -> int:
+        """The intruder's ICAO address."""
+
+    @property
+    def threat_level(self) -> int:
+        """``MAV_COLLISION_THREAT_LEVEL`` value."""
+
+    @property
+    def tau_s(self) -> float:
+        """Time to the closest approach [s]."""
+
+    @property
+    def vertical_miss_m(self) -> float:
+        """|up component of the miss vector| [m]."""
+
+    @property
+    def horizontal_miss_m(self) -> float:
+        """East–north norm of the miss vector [m]."""
 
 
 class CollisionAction(enum.IntEnum):
@@ -89,7 +117,7 @@ class OwnshipEncoder:
             vx=round(float(v[1]) * CM_PER_M),
             vy=round(float(v[0]) * CM_PER_M),
             vz=round(-float(v[2]) * CM_PER_M),
-            hdg=round(math.degrees(state.heading_rad % (2.0 * math.pi)) * CDEG_PER_DEG) % 36000,
+            hdg=round(math.degrees(wrap_2pi(state.heading_rad)) * CDEG_PER_DEG) % 36000,
         )
         return pack(self._mav, msg)
 
@@ -108,7 +136,7 @@ class OwnshipEncoder:
         return pack(self._mav, msg)
 
     def collision(
-        self, conflict: Conflict, action: CollisionAction = CollisionAction.REPORT
+        self, conflict: CollisionReport, action: CollisionAction = CollisionAction.REPORT
     ) -> bytes:
         """COLLISION for one conflict (src ADSB, id = ICAO)."""
         msg = mavlink.MAVLink_collision_message(

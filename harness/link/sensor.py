@@ -22,6 +22,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from harness.geometry import wrap_2pi
 from harness.link.frames import offset_geodetic
 from harness.world.state import AircraftState
 
@@ -137,7 +138,7 @@ class AdsbSensor:
             alt_msl_m=alt,
             roll_rad=truth.roll_rad + float(d_att[0]),
             pitch_rad=truth.pitch_rad + float(d_att[1]),
-            heading_rad=(truth.heading_rad + float(d_att[2])) % (2.0 * math.pi),
+            heading_rad=wrap_2pi(truth.heading_rad + float(d_att[2])),
         )
 
     def step(self, t_s: float, truths: Mapping[int, AircraftState]) -> list[SensedState]:

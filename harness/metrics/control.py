@@ -9,11 +9,11 @@ collects the result (:func:`control_summaries`) and ``expect.control`` bounds it
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
-if TYPE_CHECKING:
-    from harness.metrics.expect import Check
-    from harness.scenario.control_expect import ControlExpect
+from harness.geometry import wrap_pi
+from harness.metrics.check import Check
+from harness.scenario.control_expect import ControlExpect
 
 _DEG = 180.0 / math.pi
 
@@ -187,10 +187,6 @@ class ControlSample:
     saturated: bool
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
 class ControlMonitor:
     """Accumulates one aircraft's :class:`ControlSummary`.
 
@@ -231,12 +227,12 @@ class ControlMonitor:
             ("roll_rate", x.roll_rate_radps * _DEG),
             ("e_pitch", (x.pitch_rad - x.pitch_ref_rad) * _DEG),
             ("e_alt", x.altitude_m - x.altitude_ref_m),
-            ("e_heading", _wrap(x.heading_rad - x.heading_ref_rad) * _DEG),
+            ("e_heading", wrap_pi(x.heading_rad - x.heading_ref_rad) * _DEG),
             ("e_roll", (x.roll_rad - x.roll_ref_rad) * _DEG),
         ):
             s[key].add(value)
         if x.heading_settled:
-            s["settled"].add(_wrap(x.heading_rad - x.heading_target_rad) * _DEG)
+            s["settled"].add(wrap_pi(x.heading_rad - x.heading_target_rad) * _DEG)
 
     def summary(self) -> ControlSummary:
         """The statistics so far."""
@@ -325,15 +321,13 @@ _CRITERIA: tuple[tuple[str, str, str, str], ...] = (
 
 
 def check_control(
-    summaries: Iterable[ControlSummary], expect: Mapping[str, "ControlExpect"]
-) -> list["Check"]:
+    summaries: Iterable[ControlSummary], expect: Mapping[str, ControlExpect]
+) -> list[Check]:
     """The ``expect.control`` checks, per aircraft in the block's order, per criterion.
 
     A bound on a quantity that was not measured (NaN), or on an aircraft without a flight
     controller, fails and says so.
     """
-    from harness.metrics.expect import Check  # expect.py imports this module
-
     by_id = {s.aircraft: s for s in summaries}
     checks: list[Check] = []
     for aid, spec in expect.items():

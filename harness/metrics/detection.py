@@ -3,11 +3,11 @@ happened. This is a metric, so it may compare the station's perception with the 
 
 import math
 from dataclasses import asdict, dataclass, field
-from typing import Any
 
+from harness.detect.conflicts import ConflictSet
 from harness.link.receiver import RejectCounts
 from harness.metrics.separation import PairSummary
-from harness.sense.station import StationTick
+from harness.tracks.track import Track
 
 
 @dataclass(frozen=True)
@@ -108,16 +108,36 @@ class DetectionMonitor:
     def __post_init__(self) -> None:
         self._records = {icao: _Record() for icao in self.icaos.values()}
 
-    def update(self, tick: StationTick, sent_by_feed: int) -> None:
-        """Add one station tick (and how many datagrams the feed sent for it)."""
-        self.feed_sent += sent_by_feed
-        self.station_received += len(tick.received)
-        self.missing += tick.missing
-        self.ground_station_sent += len(tick.sent)
-        for tr in tick.tracks:
+    def update(
+        self,
+        tracks: list[Track],
+        conflicts: ConflictSet,
+        *,
+        feed_sent: int,
+        received: int,
+        missing: int,
+        ground_station_sent: int,
+    ) -> None:
+        """Add one station tick.
+
+        Parameters
+        ----------
+        tracks : list[Track]
+            The station's tracks after the tick.
+        conflicts : ConflictSet
+            The conflicts it predicted.
+        feed_sent, received, missing, ground_station_sent : int
+            Datagrams the feed sent for the tick, the station read (hostile ones included),
+            announced but not arrived in time, and sent to the ground station.
+        """
+        self.feed_sent += feed_sent
+        self.station_received += received
+        self.missing += missing
+        self.ground_station_sent += ground_station_sent
+        for tr in tracks:
             if tr.icao in self._records:
                 self._records[tr.icao].tracked = True
-        for c in tick.conflicts:
+        for c in conflicts:
             rec = self._records.get(c.icao)
             if rec is None:
                 continue
@@ -162,57 +182,3 @@ class DetectionMonitor:
             counts={k: int(v) for k, v in asdict(counts).items()},
             ground_station_sent=self.ground_station_sent,
         )
-
-
-def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
-    """The ``/sa/tracks`` and ``/sa/detections`` JSON messages of one tick."""
-    tracks = {
-        "t_s": tick.t_s,
-        "tracks": [
-            {
-                "icao": tr.icao,
-                "callsign": tr.callsign,
-                "pos_enu_m": [float(x) for x in tr.pos_enu_m],
-                "vel_enu_mps": [float(x) for x in tr.vel_enu_mps],
-                "pos_sigma_m": [float(x) for x in tr.pos_sigma_m],
-                "vel_sigma_mps": [float(x) for x in tr.vel_sigma_mps],
-                "last_update_s": tr.last_update_s,
-                "n_updates": tr.n_updates,
-            }
-            for tr in tick.tracks
-        ],
-    }
-    a = tick.assessment
-    detections = {
-        "t_s": tick.t_s,
-        "assessments": [
-            {
-                "icao": icao,
-                "tau_s": float(a.tau_s[i]),
-                "range_m": float(a.range_m[i]),
-                "miss_distance_m": float(a.miss_distance_m[i]),
-                "horizontal_miss_m": float(a.horizontal_miss_m[i]),
-                "vertical_miss_m": float(a.vertical_miss_m[i]),
-                "sigma_m": float(a.sigma_m[i]),
-                "probability": float(a.probability[i]),
-                "conflict": bool(a.in_conflict[i]),
-            }
-            for i, icao in enumerate(a.icaos)
-        ],
-        "conflicts": [
-            {
-                "icao": c.icao,
-                "threat_level": c.threat_level.name,
-                "tau_s": c.tau_s,
-                "t_cpa_s": c.t_cpa_s,
-                "miss_distance_m": c.miss_distance_m,
-                "horizontal_miss_m": c.horizontal_miss_m,
-                "vertical_miss_m": c.vertical_miss_m,
-                "probability": c.probability,
-                "own_cpa_enu_m": [float(x) for x in c.own_cpa_enu_m],
-                "intruder_cpa_enu_m": [float(x) for x in c.intruder_cpa_enu_m],
-            }
-            for c in tick.conflicts
-        ],
-    }
-    return tracks, detections

@@ -1,33 +1,11 @@
 """Pass criteria: a scenario's ``expect:`` block checked against a run's summary."""
 
 import math
-from dataclasses import dataclass
 
+from harness.metrics.check import Check
 from harness.metrics.control import check_control
-from harness.run.summary import RunSummary, StopReason
+from harness.metrics.summary import RunSummary, StopReason
 from harness.scenario.model import DetectionExpect, Expect, RouteExpect
-
-
-@dataclass(frozen=True)
-class Check:
-    """One criterion, its bound and what was measured.
-
-    Attributes
-    ----------
-    name : str
-        What is checked, e.g. ``min_separation_3d_m[own-intr1]``.
-    measured : str
-        The measured value, formatted with its unit.
-    bound : str
-        The bound, formatted with its comparison and unit.
-    passed : bool
-        Whether the measurement meets the bound.
-    """
-
-    name: str
-    measured: str
-    bound: str
-    passed: bool
 
 
 def check_expectations(

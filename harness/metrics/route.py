@@ -5,6 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.geometry import wrap_pi
 from harness.world.state import AircraftState
 
 
@@ -57,9 +58,7 @@ class RouteMonitor:
         self._last = ct
         if abs(ct) > abs(self._max):
             self._max = ct
-        self._last_heading_err = (s.heading_rad - self._heading0 + math.pi) % (
-            2 * math.pi
-        ) - math.pi
+        self._last_heading_err = wrap_pi(s.heading_rad - self._heading0)
 
     def summary(self) -> RouteSummary:
         """The route metrics so far."""

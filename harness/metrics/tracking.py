@@ -2,9 +2,38 @@
 
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
-from harness.pilots.scripted import PilotTargets
+from harness.geometry import wrap_pi
 from harness.world.state import AircraftState
+
+
+class HeldTargets(Protocol):
+    """What a pilot reports of its targets (``harness.pilots.events.PilotTargets`` is one)."""
+
+    @property
+    def heading_target_rad(self) -> float:
+        """Target heading [rad]."""
+
+    @property
+    def altitude_target_m(self) -> float:
+        """Target altitude MSL [m]."""
+
+    @property
+    def airspeed_target_mps(self) -> float:
+        """Target true airspeed [m/s]."""
+
+    @property
+    def heading_steady(self) -> bool:
+        """True when the heading reference sits on its target."""
+
+    @property
+    def altitude_steady(self) -> bool:
+        """True when the altitude reference sits on its target."""
+
+    @property
+    def airspeed_steady(self) -> bool:
+        """True when the airspeed reference sits on its target."""
 
 
 @dataclass(frozen=True)
@@ -53,12 +82,12 @@ class TrackingMonitor:
         self._a = math.nan
         self._v = math.nan
 
-    def update(self, s: AircraftState, t: PilotTargets) -> None:
+    def update(self, s: AircraftState, t: HeldTargets) -> None:
         """Add one sample."""
         if s.t_s < self.settle_s:
             return
         if t.heading_steady:
-            e = abs((t.heading_target_rad - s.heading_rad + math.pi) % (2.0 * math.pi) - math.pi)
+            e = abs(wrap_pi(t.heading_target_rad - s.heading_rad))
             self._h = e if math.isnan(self._h) else max(self._h, e)
         if t.altitude_steady:
             e = abs(t.altitude_target_m - s.alt_msl_m)

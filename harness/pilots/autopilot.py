@@ -10,12 +10,12 @@ Speed: airspeed reference → throttle (PI around the trimmed throttle).
 import math
 from dataclasses import dataclass, field
 
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.pilots.events import PilotTargets
 from harness.pilots.reference import RampedReference
+from harness.units import G_MPS2
 from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.state import AircraftState
-
-G_MPS2 = 9.80665  # [m/s²]
 
 
 @dataclass(frozen=True)
@@ -131,7 +131,7 @@ class Autopilot:
     # -- targets ---------------------------------------------------------------------------
     def set_heading(self, heading_rad: float, rate_radps: float, direction: int = 0) -> None:
         """Turn to a heading [rad] at a rate [rad/s]; direction +1 right, −1 left, 0 nearest."""
-        self.heading.target = heading_rad % (2.0 * math.pi)
+        self.heading.target = wrap_2pi(heading_rad)
         self.heading.rate_max = rate_radps
         self.heading.direction = direction
 
@@ -146,9 +146,9 @@ class Autopilot:
             Where the reference ends [rad] (reported as the target).
         """
         self._external_heading = True
-        self.heading.value = heading_rad % (2.0 * math.pi)
+        self.heading.value = wrap_2pi(heading_rad)
         self.heading.rate = rate_radps
-        self.heading.target = target_rad % (2.0 * math.pi)
+        self.heading.target = wrap_2pi(target_rad)
 
     def set_altitude(self, altitude_m: float, rate_mps: float) -> None:
         """Climb or descend to an altitude MSL [m] at a vertical speed [m/s]."""
@@ -191,7 +191,7 @@ class Autopilot:
         qbar_scale = self._qbar_trim / max(1.0, 0.5 * v * v)
 
         # Lateral: coordinated-turn feed-forward on the reference turn rate.
-        heading_err = (self.heading.value - s.heading_rad + math.pi) % (2.0 * math.pi) - math.pi
+        heading_err = wrap_pi(self.heading.value - s.heading_rad)
         i_heading = self._i_heading.add(g.heading_integral_ps2 * heading_err * dt)
         turn_rate = self.heading.rate + g.heading_rate_gain_ps * heading_err + i_heading
         bank_cmd = math.atan(v * turn_rate / G_MPS2)

@@ -20,6 +20,7 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, FlightCondition, Surfaces, isa_density
 from harness.control.models import model_for
 from harness.errors import ScenarioError
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.metrics.control import ControlMonitor, ControlSample, ControlSummary
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.scenario.energy import EnergyPilotSpec
@@ -36,7 +37,6 @@ from harness.smooth import (
     heading_reference,
     pitch_reference,
     waypoint_heading,
-    wrap_pi,
 )
 from harness.world.aircraft import Aircraft, ControlCommand
 from harness.world.limits import AircraftLimits, load_limits
@@ -310,8 +310,8 @@ class EnergyPilot:
             alt_target = alt_ref = self._own.alt_msl_m
             alt_steady = False
         return PilotTargets(
-            heading_target_rad=heading_target % (2.0 * math.pi),
-            heading_ref_rad=ref.heading_rad % (2.0 * math.pi),
+            heading_target_rad=wrap_2pi(heading_target),
+            heading_ref_rad=wrap_2pi(ref.heading_rad),
             altitude_target_m=alt_target,
             altitude_ref_m=alt_ref,
             airspeed_target_mps=ref.airspeed_mps,
@@ -330,7 +330,7 @@ class EnergyPilot:
             "pitch_rate_radps": pitch.pitch_rate_radps if pitch else 0.0,
             "roll_rad": ref.roll_rad,
             "roll_rate_radps": ref.roll_rate_radps,
-            "heading_rad": ref.heading_rad % (2.0 * math.pi),
+            "heading_rad": wrap_2pi(ref.heading_rad),
             "heading_rate_radps": ref.heading_rate_radps,
             "airspeed_mps": ref.airspeed_mps,
             "airspeed_rate_mps2": ref.airspeed_rate_mps2,

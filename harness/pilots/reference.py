@@ -3,6 +3,8 @@
 import math
 from dataclasses import dataclass
 
+from harness.geometry import wrap_pi
+
 
 @dataclass
 class RampedReference:
@@ -42,7 +44,7 @@ class RampedReference:
         err = self.target - self.value
         if not self.angular:
             return err
-        err = (err + math.pi) % (2.0 * math.pi) - math.pi
+        err = wrap_pi(err)
         if self.direction > 0 and err < -1e-9:
             err += 2.0 * math.pi
         elif self.direction < 0 and err > 1e-9:

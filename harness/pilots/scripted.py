@@ -10,6 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.pilots.autopilot import Autopilot, AutopilotGains
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
 from harness.plan.base import Perception
@@ -125,8 +126,8 @@ class ScriptedPilot:
             return
         index, enu, w = self._waypoints[self._wp_index]
         delta = enu - own.pos_enu_m[:2]
-        bearing = math.atan2(delta[0], delta[1]) % (2.0 * math.pi)
-        if abs((bearing - ap.heading.target + math.pi) % (2 * math.pi) - math.pi) > 1e-4:
+        bearing = wrap_2pi(math.atan2(delta[0], delta[1]))
+        if abs(wrap_pi(bearing - ap.heading.target)) > 1e-4:
             ap.set_heading(bearing, math.radians(w.turn_rate_dps))
         if w.altitude_m is not None and w.altitude_m != ap.altitude.target:
             ap.set_altitude(w.altitude_m, w.climb_rate_mps)

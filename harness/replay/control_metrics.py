@@ -21,6 +21,7 @@ from rich.console import Console
 from rich.table import Table
 
 from harness.errors import HarnessError, LogError
+from harness.geometry import wrap_pi_array
 from harness.smooth.basis import Array
 
 BANDS: dict[str, tuple[float, ...]] = {
@@ -188,7 +189,7 @@ def errors(ch: ControlChannels) -> dict[str, Array]:
     if "roll_rad" in ref:
         out["roll"] = np.degrees(st["roll_rad"] - ref["roll_rad"])
     if "heading_rad" in ref:
-        e = (st["heading_rad"] - ref["heading_rad"] + math.pi) % (2.0 * math.pi) - math.pi
+        e = wrap_pi_array(st["heading_rad"] - ref["heading_rad"])
         out["heading"] = np.degrees(e)
     if "altitude_m" in ref and not np.all(np.isnan(ref["altitude_m"])):
         out["altitude"] = st["alt_msl_m"] - ref["altitude_m"]

@@ -10,8 +10,8 @@ from mcap.exceptions import McapError
 from mcap.reader import make_reader
 
 from harness.errors import LogError
+from harness.metrics.summary import RunSummary
 from harness.record import channels as ch
-from harness.run.summary import RunSummary
 
 
 @dataclass

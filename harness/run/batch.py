@@ -14,7 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from harness.errors import HarnessError
-from harness.metrics.expect import Check, check_expectations
+from harness.metrics.check import Check
+from harness.metrics.expect import check_expectations
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,8 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from harness.metrics.expect import Check
-from harness.run.summary import RunSummary
+from harness.metrics.check import Check
+from harness.metrics.summary import RunSummary
 
 
 def summary_tables(summary: RunSummary) -> list[Table]:

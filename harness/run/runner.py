@@ -23,13 +23,13 @@ from harness.metrics.avoidance import avoidance_summaries
 from harness.metrics.control import control_summaries
 from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
+from harness.metrics.summary import RunSummary, StopReason
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot
 from harness.pilots.registry import build_pilot
+from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
-from harness.run.randomness import RandomStreams
-from harness.run.summary import RunSummary, StopReason
 from harness.scenario.model import Role, Scenario
 from harness.sense.loop import SensingLoop
 from harness.world.aircraft import ControlCommand

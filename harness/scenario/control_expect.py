@@ -8,7 +8,7 @@ from typing import Annotated
 
 from pydantic import Field
 
-from harness.scenario.model import _Strict
+from harness.scenario.base import StrictModel as _Strict
 
 _Pos = Annotated[float, Field(gt=0.0)]
 _NonNeg = Annotated[float, Field(ge=0.0)]

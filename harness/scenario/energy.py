@@ -10,7 +10,8 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from harness.scenario.model import TurnDirection, _Strict
+from harness.scenario.base import StrictModel as _Strict
+from harness.scenario.base import TurnDirection
 
 _Time = Annotated[float, Field(ge=0.0)]
 

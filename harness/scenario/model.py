@@ -8,8 +8,6 @@ from enum import StrEnum
 from typing import Annotated, Literal
 
 from pydantic import (
-    BaseModel,
-    ConfigDict,
     Discriminator,
     Field,
     Tag,
@@ -17,11 +15,11 @@ from pydantic import (
     model_validator,
 )
 
+from harness.scenario.base import StrictModel as _Strict
+from harness.scenario.base import TurnDirection
+from harness.scenario.control_expect import ControlExpect
+from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.sense import DetectSpec, LinkSpec
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
 
 
 class Role(StrEnum):
@@ -29,14 +27,6 @@ class Role(StrEnum):
 
     OWNSHIP = "ownship"
     INTRUDER = "intruder"
-
-
-class TurnDirection(StrEnum):
-    """Which way a commanded turn goes."""
-
-    SHORTEST = "shortest"
-    LEFT = "left"
-    RIGHT = "right"
 
 
 class Origin(_Strict):
@@ -191,16 +181,10 @@ class AutopilotSpec(_Strict):
     """The scripted pilot: hold the initial state, then commands, then waypoints."""
 
     type: Literal["autopilot"] = "autopilot"
-    commands: list[Command] = []
-    waypoints: list[Waypoint] = []
+    commands: list[Command] = Field(default=[])
+    waypoints: list[Waypoint] = Field(default=[])
     waypoint_radius_m: Annotated[float, Field(gt=0.0)] = 500.0
     gains: Gains = Gains()
-
-
-# The energy pilot's section and the control criteria live in their own modules, which
-# build on _Strict above.
-from harness.scenario.control_expect import ControlExpect  # noqa: E402
-from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
 
 
 class DggSpec(_Strict):
@@ -309,8 +293,8 @@ class Expect(_Strict):
     no_nmac: bool | None = None
     max_loss_of_separation_s: Annotated[float, Field(ge=0.0)] | None = None
     completes: bool = True
-    tracking: dict[str, Tracking] = {}
-    control: dict[str, ControlExpect] = {}
+    tracking: dict[str, Tracking] = Field(default={})
+    control: dict[str, ControlExpect] = Field(default={})
     detection: DetectionExpect | None = None
     route: RouteExpect | None = None
 

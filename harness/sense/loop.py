@@ -8,10 +8,10 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from harness.errors import HarnessError
-from harness.metrics.detection import DetectionMonitor, tick_messages
+from harness.metrics.detection import DetectionMonitor
 from harness.plan.base import Perception
+from harness.randomness import RandomStreams
 from harness.record.writer import LogWriter
-from harness.run.randomness import RandomStreams
 from harness.scenario.model import Role, Scenario
 from harness.sense.station import SenseStation, StationTick
 from harness.sense.traffic import SentDatagram, TrafficFeed, intruder_icaos, sensor_config
@@ -55,6 +55,60 @@ def _datagram(t_s: float, direction: str, peer: str, data: bytes) -> dict[str, A
         "length": len(data),
         "hex": data.hex(),
     }
+
+
+def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The ``/sa/tracks`` and ``/sa/detections`` JSON messages of one tick."""
+    tracks = {
+        "t_s": tick.t_s,
+        "tracks": [
+            {
+                "icao": tr.icao,
+                "callsign": tr.callsign,
+                "pos_enu_m": [float(x) for x in tr.pos_enu_m],
+                "vel_enu_mps": [float(x) for x in tr.vel_enu_mps],
+                "pos_sigma_m": [float(x) for x in tr.pos_sigma_m],
+                "vel_sigma_mps": [float(x) for x in tr.vel_sigma_mps],
+                "last_update_s": tr.last_update_s,
+                "n_updates": tr.n_updates,
+            }
+            for tr in tick.tracks
+        ],
+    }
+    a = tick.assessment
+    detections = {
+        "t_s": tick.t_s,
+        "assessments": [
+            {
+                "icao": icao,
+                "tau_s": float(a.tau_s[i]),
+                "range_m": float(a.range_m[i]),
+                "miss_distance_m": float(a.miss_distance_m[i]),
+                "horizontal_miss_m": float(a.horizontal_miss_m[i]),
+                "vertical_miss_m": float(a.vertical_miss_m[i]),
+                "sigma_m": float(a.sigma_m[i]),
+                "probability": float(a.probability[i]),
+                "conflict": bool(a.in_conflict[i]),
+            }
+            for i, icao in enumerate(a.icaos)
+        ],
+        "conflicts": [
+            {
+                "icao": c.icao,
+                "threat_level": c.threat_level.name,
+                "tau_s": c.tau_s,
+                "t_cpa_s": c.t_cpa_s,
+                "miss_distance_m": c.miss_distance_m,
+                "horizontal_miss_m": c.horizontal_miss_m,
+                "vertical_miss_m": c.vertical_miss_m,
+                "probability": c.probability,
+                "own_cpa_enu_m": [float(x) for x in c.own_cpa_enu_m],
+                "intruder_cpa_enu_m": [float(x) for x in c.intruder_cpa_enu_m],
+            }
+            for c in tick.conflicts
+        ],
+    }
+    return tracks, detections
 
 
 @dataclass
@@ -121,7 +175,14 @@ class SensingLoop:
         sent = self.feed.publish(t_s, states)
         feed = self.feed.endpoint.address
         tick = self.station.tick(t_s, states[self.ownship], feed, len(sent), backlog)
-        self.monitor.update(tick, len(sent))
+        self.monitor.update(
+            tick.tracks,
+            tick.conflicts,
+            feed_sent=len(sent),
+            received=len(tick.received),
+            missing=tick.missing,
+            ground_station_sent=len(tick.sent),
+        )
         return sent, tick
 
     def perception(self, tick: StationTick) -> Perception:

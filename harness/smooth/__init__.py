@@ -14,7 +14,7 @@ from harness.smooth.limits import (
     PitchLimits,
     fit_settling,
 )
-from harness.smooth.reference import ReferenceSample, ScalarReference, wrap_pi
+from harness.smooth.reference import ReferenceSample, ScalarReference
 from harness.smooth.schedule import (
     AltitudeLimits,
     altitude_reference,
@@ -49,5 +49,4 @@ __all__ = [
     "pitch_reference",
     "step_chain",
     "waypoint_heading",
-    "wrap_pi",
 ]

@@ -7,8 +7,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from harness.smooth.basis import Array
-from harness.smooth.limits import G_MPS2
 from harness.smooth.reference import ScalarReference
+from harness.units import G_MPS2
 
 
 @dataclass(frozen=True)

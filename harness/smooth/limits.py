@@ -34,8 +34,8 @@ from harness.smooth.basis import (
     step_settling_for_rate,
 )
 from harness.smooth.reference import ReferenceSample, ScalarReference
+from harness.units import G_MPS2
 
-G_MPS2 = 9.81  # [m/s²] the thesis's g
 _TOLERANCE = 1e-3  # relative margin kept below every limit, covers the grid's resolution
 _MAX_STRETCHES = 2000
 

@@ -1,6 +1,5 @@
 """Time-parameterised references: sums of critically damped components, evaluable at any t."""
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -113,8 +112,3 @@ class ScalarReference:
             for c, ts in zip(self.components, settling_s, strict=True)
         )
         return ScalarReference(self.initial, comps, self.name)
-
-
-def wrap_pi(angle_rad: float) -> float:
-    """An angle wrapped to [−π, π) [rad]."""
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi

@@ -13,16 +13,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.geometry import wrap_pi
 from harness.smooth.basis import Array, Component, Shape
 from harness.smooth.limits import (
-    G_MPS2,
     HeadingLimits,
     InfeasibleReferenceError,
     PitchAuthority,
     PitchLimits,
     fit_settling,
 )
-from harness.smooth.reference import ReferenceSample, ScalarReference, wrap_pi
+from harness.smooth.reference import ReferenceSample, ScalarReference
 
 
 def step_chain(
@@ -121,7 +121,7 @@ def heading_reference(
     Returns
     -------
     ScalarReference
-        Heading ψ* [rad], unwrapped (wrap with :func:`~harness.smooth.reference.wrap_pi`).
+        Heading ψ* [rad], unwrapped (wrap with :func:`~harness.geometry.wrap_pi`).
     """
     ts = [max(min_settling_s, limits.step_settling(d)) for _, d in changes]
     ref = step_chain(heading0_rad, changes, ts, "heading_rad")
@@ -318,7 +318,6 @@ def _travel(ref: ScalarReference, t0: float, t1: float, v: float) -> Array:
 
 
 __all__ = [
-    "G_MPS2",
     "AltitudeLimits",
     "HeadingLimits",
     "PitchAuthority",

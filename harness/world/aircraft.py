@@ -11,6 +11,7 @@ import jsbsim
 import numpy as np
 
 from harness.errors import ModelError, TrimError
+from harness.geometry import wrap_2pi
 from harness.units import FT_TO_M, M_TO_FT, MPS_TO_KT
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
@@ -244,7 +245,7 @@ class Aircraft:
             alt_msl_m=alt,
             roll_rad=phi,
             pitch_rad=theta,
-            heading_rad=psi % (2.0 * math.pi),
+            heading_rad=wrap_2pi(psi),
             rates_radps=np.array([p, q, r]),
             airspeed_mps=vt * FT_TO_M,
             alpha_rad=alpha,

@@ -62,4 +62,3 @@ class EnuFrame:
         e, n, u = (float(x) for x in enu_m)
         lat, lon, alt = pymap3d.enu2geodetic(e, n, u, self.lat0_deg, self.lon0_deg, self.alt0_m)
         return float(lat), float(lon), float(alt)
-

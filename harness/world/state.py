@@ -5,6 +5,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from harness.geometry import wrap_2pi
+
 
 @dataclass(frozen=True, slots=True)
 class Controls:
@@ -81,7 +83,7 @@ class AircraftState:
     @property
     def course_rad(self) -> float:
         """Course over ground, clockwise from north, in [0, 2π) [rad]."""
-        return float(np.arctan2(self.vel_enu_mps[0], self.vel_enu_mps[1]) % (2.0 * np.pi))
+        return wrap_2pi(float(np.arctan2(self.vel_enu_mps[0], self.vel_enu_mps[1])))
 
 
 def kinematic_state(
@@ -122,7 +124,7 @@ def kinematic_state(
         "alt_msl_m": alt,
         "roll_rad": 0.0,
         "pitch_rad": 0.0,
-        "heading_rad": float(np.arctan2(vel[0], vel[1]) % (2.0 * np.pi)),
+        "heading_rad": wrap_2pi(float(np.arctan2(vel[0], vel[1]))),
         "rates_radps": np.zeros(3),
         "airspeed_mps": float(np.linalg.norm(vel)),
         "alpha_rad": 0.0,

@@ -26,8 +26,9 @@ from harness.smooth import (
     pitch_reference,
     waypoint_heading,
 )
+from harness.units import G_MPS2
 
-G = 9.81
+G = G_MPS2  # [m/s²] the harness's g, the one the smoother uses
 # The RCAM at 80 m/s and 1000 m (harness.control.rcam at ρ = 1.112): I_y, M_θ,δe, c_q, trim.
 RCAM_AUTHORITY = PitchAuthority(
     inertia_kgm2=7.68e6,

@@ -1,0 +1,109 @@
+"""Plane and space geometry used across the harness: angle wrapping and eq. (16)'s CPA time."""
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+FloatArray = NDArray[np.float64]
+
+TWO_PI = 2.0 * math.pi
+REL_SPEED_EPS_M2PS2 = 1e-12  # [m²/s²] below this |V_r|² the aircraft are treated as co-moving
+
+
+def wrap_pi(angle_rad: float) -> float:
+    """An angle wrapped to [−π, π) [rad].
+
+    Parameters
+    ----------
+    angle_rad : float
+        Any angle [rad].
+
+    Returns
+    -------
+    float
+        The same direction in [−π, π) [rad].
+    """
+    return (angle_rad + math.pi) % TWO_PI - math.pi
+
+
+def wrap_2pi(angle_rad: float) -> float:
+    """An angle wrapped to [0, 2π) [rad], e.g. a heading from a bearing.
+
+    Parameters
+    ----------
+    angle_rad : float
+        Any angle [rad].
+
+    Returns
+    -------
+    float
+        The same direction in [0, 2π) [rad].
+    """
+    return angle_rad % TWO_PI
+
+
+def wrap_pi_array(angle_rad: ArrayLike) -> FloatArray:
+    """Angles wrapped to [−π, π) [rad], elementwise (any shape)."""
+    return np.asarray((np.asarray(angle_rad, dtype=np.float64) + np.pi) % TWO_PI - np.pi)
+
+
+def wrap_2pi_array(angle_rad: ArrayLike) -> FloatArray:
+    """Angles wrapped to [0, 2π) [rad], elementwise (any shape)."""
+    return np.asarray(np.asarray(angle_rad, dtype=np.float64) % TWO_PI)
+
+
+def tau_from_products_s(r_dot_v_m2ps: ArrayLike, v_dot_v_m2ps2: ArrayLike) -> FloatArray:
+    """Eq. (16) τ = −(r·v)/(v·v) from its two dot products, elementwise [s].
+
+    The zero-relative-velocity rule: where ``v·v < REL_SPEED_EPS_M2PS2`` the separation never
+    changes and τ is 0. τ is negative when the aircraft are diverging.
+
+    Parameters
+    ----------
+    r_dot_v_m2ps : array_like
+        r·v, relative position dotted with relative velocity [m²/s], shape S.
+    v_dot_v_m2ps2 : array_like
+        v·v [m²/s²], shape S.
+
+    Returns
+    -------
+    numpy.ndarray
+        τ [s], shape S.
+    """
+    dv = np.asarray(r_dot_v_m2ps, dtype=np.float64)
+    vv = np.asarray(v_dot_v_m2ps2, dtype=np.float64)
+    tau = np.zeros_like(vv)
+    np.divide(-dv, vv, out=tau, where=vv >= REL_SPEED_EPS_M2PS2)  # eq. (16)
+    return tau
+
+
+def time_of_closest_approach_s(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> float | FloatArray:
+    """Time from now to the closest approach of two bodies at constant velocity, eq. (16) [s].
+
+    τ = −(r·v)/(v·v) minimises |r + v t|; 0 when the relative velocity is below the
+    co-moving threshold (see :func:`tau_from_products_s`).
+
+    Parameters
+    ----------
+    rel_pos_m : array_like
+        r, the other body's position minus this one's [m], shape (3,) or (N, 3).
+    rel_vel_mps : array_like
+        v = dr/dt, velocity difference in the same order [m/s], the shape of ``rel_pos_m``.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        τ [s]: a float for one pair, shape (N,) for rows of pairs.
+    """
+    r = np.asarray(rel_pos_m, dtype=np.float64)
+    v = np.asarray(rel_vel_mps, dtype=np.float64)
+    if r.shape != v.shape or r.ndim not in (1, 2) or r.shape[-1] != 3:
+        raise ValueError(
+            f"relative position and velocity must both have shape (3,) or (N, 3); "
+            f"got {r.shape} and {v.shape}"
+        )
+    rv = r[..., 0] * v[..., 0] + r[..., 1] * v[..., 1] + r[..., 2] * v[..., 2]
+    vv = v[..., 0] * v[..., 0] + v[..., 1] * v[..., 1] + v[..., 2] * v[..., 2]
+    tau = tau_from_products_s(rv, vv)
+    return float(tau) if r.ndim == 1 else tau
