@@ -20,7 +20,7 @@ from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
 
 _DIRECTION = {TurnDirection.SHORTEST: 0, TurnDirection.LEFT: -1, TurnDirection.RIGHT: 1}
-_DEGREE_GAINS = {
+DEGREE_GAINS = {  # scenario gain in degrees → autopilot gain in radians
     "bank_max_deg": "bank_max_rad",
     "roll_rate_ref_dps": "roll_rate_ref_radps",
     "gamma_max_deg": "gamma_max_rad",
@@ -31,8 +31,8 @@ def autopilot_gains(overrides: Gains) -> AutopilotGains:
     """The default gains with a scenario's overrides applied (degrees converted to radians)."""
     changes: dict[str, float] = {}
     for name, value in overrides.model_dump(exclude_none=True).items():
-        if name in _DEGREE_GAINS:
-            changes[_DEGREE_GAINS[name]] = math.radians(value)
+        if name in DEGREE_GAINS:
+            changes[DEGREE_GAINS[name]] = math.radians(value)
         else:
             changes[name] = value
     return replace(AutopilotGains(), **changes)

@@ -25,6 +25,17 @@ from harness.tracks.tracker import Tracker, TrackerConfig
 from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
 
+DETECT_SPEC_ONLY = frozenset({"rate_hz"})  # read by the run loop, not the detector
+
+
+def detector_config(spec: DetectSpec) -> DetectorConfig:
+    """The detector's thresholds from the scenario's ``detect:`` section.
+
+    Every field but the station's ``rate_hz`` carries over by name; the two types' fields are
+    checked against each other in tests/scenario/test_spec_configs.py.
+    """
+    return DetectorConfig(**spec.model_dump(exclude=set(DETECT_SPEC_ONLY)))
+
 
 @dataclass(frozen=True)
 class Received:
@@ -130,14 +141,7 @@ class SenseStation:
                 stale_after_s=link.stale_after_s,
             )
         )
-        self._detector = Detector(
-            DetectorConfig(
-                d_safe_m=detect.d_safe_m,
-                p_na=detect.p_na,
-                lookahead_s=detect.lookahead_s,
-                high_threat_tau_s=detect.high_threat_tau_s,
-            )
-        )
+        self._detector = Detector(detector_config(detect))
         self._encoder = OwnshipEncoder(home_alt_m=home_alt_m)
         self._timeout_s = link.receive_timeout_s
         self._telemetry_period_s = 1.0 / link.telemetry_hz

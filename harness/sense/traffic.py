@@ -32,15 +32,11 @@ def intruder_icaos(aircraft: list[AircraftSpec]) -> dict[str, int]:
 
 
 def sensor_config(spec: SensorSpec) -> SensorConfig:
-    """The sensor model's configuration from the scenario's ``link.sensor`` section."""
-    return SensorConfig(
-        pos_sigma_m=spec.pos_sigma_m,
-        vel_sigma_mps=spec.vel_sigma_mps,
-        att_sigma_rad=spec.att_sigma_rad,
-        latency_s=spec.latency_s,
-        drop_prob=spec.drop_prob,
-        rate_hz=spec.rate_hz,
-    )
+    """The sensor model's configuration from the scenario's ``link.sensor`` section.
+
+    Field for field: the two types have the same fields (tests/scenario/test_spec_configs.py).
+    """
+    return SensorConfig(**spec.model_dump())
 
 
 def _emitter(speed_mps: float) -> EmitterType:
