@@ -48,11 +48,6 @@ def wrap_pi_array(angle_rad: ArrayLike) -> FloatArray:
     return np.asarray((np.asarray(angle_rad, dtype=np.float64) + np.pi) % TWO_PI - np.pi)
 
 
-def wrap_2pi_array(angle_rad: ArrayLike) -> FloatArray:
-    """Angles wrapped to [0, 2π) [rad], elementwise (any shape)."""
-    return np.asarray(np.asarray(angle_rad, dtype=np.float64) % TWO_PI)
-
-
 def tau_from_products_s(r_dot_v_m2ps: ArrayLike, v_dot_v_m2ps2: ArrayLike) -> FloatArray:
     """Eq. (16) τ = −(r·v)/(v·v) from its two dot products, elementwise [s].
 
@@ -87,7 +82,8 @@ def time_of_closest_approach_s(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> 
     Parameters
     ----------
     rel_pos_m : array_like
-        r, the other body's position minus this one's [m], shape (3,) or (N, 3).
+        r, the other body's position minus this one's [m], shape (k,) or (N, k): k = 3 for
+        ENU, 2 for the horizontal plane.
     rel_vel_mps : array_like
         v = dr/dt, velocity difference in the same order [m/s], the shape of ``rel_pos_m``.
 
@@ -98,12 +94,16 @@ def time_of_closest_approach_s(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> 
     """
     r = np.asarray(rel_pos_m, dtype=np.float64)
     v = np.asarray(rel_vel_mps, dtype=np.float64)
-    if r.shape != v.shape or r.ndim not in (1, 2) or r.shape[-1] != 3:
+    if r.shape != v.shape or r.ndim not in (1, 2) or r.shape[-1] == 0:
         raise ValueError(
-            f"relative position and velocity must both have shape (3,) or (N, 3); "
+            f"relative position and velocity must both have shape (k,) or (N, k); "
             f"got {r.shape} and {v.shape}"
         )
-    rv = r[..., 0] * v[..., 0] + r[..., 1] * v[..., 1] + r[..., 2] * v[..., 2]
-    vv = v[..., 0] * v[..., 0] + v[..., 1] * v[..., 1] + v[..., 2] * v[..., 2]
+    # Summed component by component, in order: the detector's arithmetic, bit for bit.
+    rv = r[..., 0] * v[..., 0]
+    vv = v[..., 0] * v[..., 0]
+    for k in range(1, r.shape[-1]):
+        rv = rv + r[..., k] * v[..., k]
+        vv = vv + v[..., k] * v[..., k]
     tau = tau_from_products_s(rv, vv)
     return float(tau) if r.ndim == 1 else tau

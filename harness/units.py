@@ -26,23 +26,3 @@ MM_PER_M = 1000.0  # [mm/m]
 CM_PER_M = 100.0  # [cm/m]
 MS_PER_S = 1000.0  # [ms/s]
 G_MPS2 = 9.80665  # [m/s²] standard gravity (ISO 80000-3), the one g of the harness
-
-
-def ft_to_m(x_ft: float) -> float:
-    """Feet to metres."""
-    return x_ft * FT_TO_M
-
-
-def m_to_ft(x_m: float) -> float:
-    """Metres to feet."""
-    return x_m * M_TO_FT
-
-
-def kt_to_mps(x_kt: float) -> float:
-    """Knots to metres per second."""
-    return x_kt * KT_TO_MPS
-
-
-def mps_to_kt(x_mps: float) -> float:
-    """Metres per second to knots."""
-    return x_mps * MPS_TO_KT

@@ -41,6 +41,8 @@ def cpa_loop(pos: np.ndarray, vel: np.ndarray) -> tuple[list[list[float]], list[
             dx, dy, dz = p[j][0] - pi[0], p[j][1] - pi[1], p[j][2] - pi[2]
             ux, uy, uz = v[j][0] - vi[0], v[j][1] - vi[1], v[j][2] - vi[2]
             vv = ux * ux + uy * uy + uz * uz
+            # eq. (16) written out on purpose: the benchmark checks the vectorised code against
+            # this independent loop (harness.geometry holds the one used in the harness).
             t = -(dx * ux + dy * uy + dz * uz) / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0
             tau[i][j] = t
             miss[i][j] = math.sqrt((dx + ux * t) ** 2 + (dy + uy * t) ** 2 + (dz + uz * t) ** 2)

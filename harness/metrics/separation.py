@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.geometry import time_of_closest_approach_s
 from harness.world.state import AircraftState
 
 NMAC_HORIZONTAL_M = 152.4  # [m] 500 ft
@@ -149,10 +150,8 @@ def _fraction_within(r0: np.ndarray, dr: np.ndarray, radius_m: float) -> float:
 
 
 def _argmin_fraction(r0: np.ndarray, dr: np.ndarray) -> float:
-    den = float(dr @ dr)
-    if den <= 0.0:
-        return 0.0
-    return min(1.0, max(0.0, -float(r0 @ dr) / den))
+    """Fraction s in [0, 1] of a step minimising |r0 + s·dr|: eq. (16) over the step, clipped."""
+    return min(1.0, max(0.0, float(time_of_closest_approach_s(r0, dr))))
 
 
 def _tuple3(v: np.ndarray) -> tuple[float, float, float]:

@@ -150,13 +150,6 @@ class Component:
             return self.omega_rps * abs(self.size) / math.e
         return abs(self.size)
 
-    def peak_accel(self) -> float:
-        """Largest |acceleration| of this component alone: ω²|Δ| at t₀, or ω|s|/e [unit/s²]."""
-        w = self.omega_rps
-        if self.shape is Shape.STEP:
-            return w * w * abs(self.size)
-        return w * abs(self.size) / math.e
-
 
 def step_settling_for_rate(size: float, rate_max: float) -> float:
     """Smallest t_s that keeps a step's rate within ``rate_max``: eq. (37) / eq. (46).
@@ -176,21 +169,6 @@ def step_settling_for_rate(size: float, rate_max: float) -> float:
         Settling time [s] (0 for a zero step).
     """
     return SETTLING_FACTOR * abs(size) / (math.e * rate_max)
-
-
-def step_settling_for_accel(size: float, accel_max: float) -> float:
-    """Smallest t_s that keeps a step's acceleration (largest at t₀: ω²|Δ|) within a bound.
-
-    t_s ≥ 5.83·√(|Δ| / accel_max).
-
-    Parameters
-    ----------
-    size : float
-        Step size Δ [unit].
-    accel_max : float
-        Acceleration bound [unit/s²], > 0.
-    """
-    return SETTLING_FACTOR * math.sqrt(abs(size) / accel_max)
 
 
 def slope_settling_for_accel(slope_change: float, accel_max: float) -> float:

@@ -77,11 +77,6 @@ class ScalarReference:
         return max((c.end_s for c in self.components), default=0.0)
 
     @property
-    def final_slope(self) -> float:
-        """The schedule's slope after the last slope change [unit/s]."""
-        return sum(c.size for c in self.components if c.shape is Shape.SLOPE)
-
-    @property
     def target(self) -> float:
         """Where the schedule r(t) ends when its final slope is zero [unit]: the last target."""
         value = self.initial

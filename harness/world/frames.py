@@ -48,15 +48,6 @@ class EnuFrame:
         """Geodetic position to ENU [m] (the link's ``GeodeticToEnu`` protocol)."""
         return self.to_enu(lat_deg, lon_deg, alt_m)
 
-    def to_enu_many(
-        self, lat_deg: np.ndarray, lon_deg: np.ndarray, alt_m: np.ndarray
-    ) -> np.ndarray:
-        """Geodetic positions to ENU [m], vectorised: inputs shape (N,), output (N, 3)."""
-        e, n, u = pymap3d.geodetic2enu(
-            lat_deg, lon_deg, alt_m, self.lat0_deg, self.lon0_deg, self.alt0_m
-        )
-        return np.stack([np.asarray(e), np.asarray(n), np.asarray(u)], axis=-1)
-
     def to_geodetic(self, enu_m: "np.ndarray | Sequence[float]") -> tuple[float, float, float]:
         """ENU position [m] to (lat [deg], lon [deg], altitude [m])."""
         e, n, u = (float(x) for x in enu_m)
