@@ -9,9 +9,11 @@ from pydantic import BaseModel
 from harness.control.gains import EnergyGains
 from harness.detect.conflicts import DetectorConfig
 from harness.link.sensor import SensorConfig
+from harness.metrics.control import ControlSummary, check_control
 from harness.pilots.autopilot import AutopilotGains
 from harness.pilots.energy import energy_gains
 from harness.pilots.scripted import DEGREE_GAINS, autopilot_gains
+from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyGainsSpec, EnergyPilotSpec
 from harness.scenario.model import Gains
 from harness.scenario.sense import DetectSpec, SensorSpec
@@ -88,3 +90,13 @@ def test_the_sensor_and_detector_take_every_value_of_their_sections() -> None:
 
 def test_the_detectors_defaults_are_the_scenarios() -> None:
     assert detector_config(DetectSpec()) == DetectorConfig()
+
+
+def test_every_control_criterion_of_a_scenario_is_checked() -> None:
+    # A bound in expect.control that no check reads would pass silently.
+    values = {f.name: 1.0 for f in dataclasses.fields(ControlSummary)}
+    summary = ControlSummary(**{**values, "aircraft": "own", "model": "rcam", "samples": 10})
+    bounds = dict.fromkeys(ControlExpect.model_fields, 0.5)
+    checks = check_control([summary], {"own": ControlExpect(**bounds)})
+    assert sorted(c.name for c in checks) == sorted(f"{name}[own]" for name in bounds)
+    assert all(c.measured != "not measured" for c in checks)
