@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.geometry import wrap_pi
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
     AltitudeProfile,
@@ -37,7 +38,7 @@ from harness.plan.base import (
 from harness.smooth.basis import Array, Component, Shape
 from harness.smooth.limits import HeadingLimits
 from harness.smooth.reference import ReferenceSample, ScalarReference
-from harness.units import G_MPS2, wrap_pi
+from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState

@@ -10,6 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.pilots.autopilot import Autopilot, AutopilotGains
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
 from harness.plan.base import Perception
@@ -19,7 +20,7 @@ from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
 
 _DIRECTION = {TurnDirection.SHORTEST: 0, TurnDirection.LEFT: -1, TurnDirection.RIGHT: 1}
-_DEGREE_GAINS = {
+DEGREE_GAINS = {  # scenario gain in degrees → autopilot gain in radians
     "bank_max_deg": "bank_max_rad",
     "roll_rate_ref_dps": "roll_rate_ref_radps",
     "gamma_max_deg": "gamma_max_rad",
@@ -30,8 +31,8 @@ def autopilot_gains(overrides: Gains) -> AutopilotGains:
     """The default gains with a scenario's overrides applied (degrees converted to radians)."""
     changes: dict[str, float] = {}
     for name, value in overrides.model_dump(exclude_none=True).items():
-        if name in _DEGREE_GAINS:
-            changes[_DEGREE_GAINS[name]] = math.radians(value)
+        if name in DEGREE_GAINS:
+            changes[DEGREE_GAINS[name]] = math.radians(value)
         else:
             changes[name] = value
     return replace(AutopilotGains(), **changes)
@@ -124,8 +125,8 @@ class ScriptedPilot:
             return
         index, enu, w = self._waypoints[self._wp_index]
         delta = enu - own.pos_enu_m[:2]
-        bearing = math.atan2(delta[0], delta[1]) % (2.0 * math.pi)
-        if abs((bearing - ap.heading.target + math.pi) % (2 * math.pi) - math.pi) > 1e-4:
+        bearing = wrap_2pi(math.atan2(delta[0], delta[1]))
+        if abs(wrap_pi(bearing - ap.heading.target)) > 1e-4:
             ap.set_heading(bearing, math.radians(w.turn_rate_dps))
         if w.altitude_m is not None and w.altitude_m != ap.altitude.target:
             ap.set_altitude(w.altitude_m, w.climb_rate_mps)

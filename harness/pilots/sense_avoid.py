@@ -10,13 +10,13 @@ ownship's own state only: no truth of the other aircraft reaches it.
 
 import math
 
+from harness.geometry import wrap_pi
 from harness.metrics.avoidance import AvoidanceSummary
 from harness.metrics.control import ControlSummary
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import HeadingTarget, Perception, Plan, Planner
-from harness.units import wrap_pi
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 

@@ -45,10 +45,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from harness.geometry import time_of_closest_approach_s, wrap_2pi, wrap_pi
 from harness.plan.base import HeadingTarget, Perception, Plan
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
-from harness.units import wrap_2pi, wrap_pi
 from harness.world.state import AircraftState
 
 CRUISE = "cruise"  # on the original plan, no conflict acted on
@@ -139,8 +139,7 @@ def predicted_miss_m(
 def _tau_s(own: AircraftState, track: Track) -> float:
     """Time to the closest approach from now, eq. (16) [s] (negative: behind)."""
     rel_p = track.pos_enu_m - own.pos_enu_m - track.vel_enu_mps * (track.t_s - own.t_s)
-    rel_v = track.vel_enu_mps - own.vel_enu_mps
-    return float(-(rel_p @ rel_v) / max(float(rel_v @ rel_v), 1e-9))
+    return float(time_of_closest_approach_s(rel_p, track.vel_enu_mps - own.vel_enu_mps))
 
 
 @dataclass

@@ -1,7 +1,19 @@
-"""The base of every scenario section: strict, frozen pydantic models."""
+"""Base of every scenario model: strict (unknown keys rejected), frozen; shared enums."""
+
+from enum import StrEnum
 
 from pydantic import BaseModel, ConfigDict
 
 
-class _Strict(BaseModel):
+class StrictModel(BaseModel):
+    """A frozen pydantic model that rejects unknown keys."""
+
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+class TurnDirection(StrEnum):
+    """Which way a commanded turn goes."""
+
+    SHORTEST = "shortest"
+    LEFT = "left"
+    RIGHT = "right"

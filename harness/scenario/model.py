@@ -15,7 +15,10 @@ from pydantic import (
     model_validator,
 )
 
-from harness.scenario.base import _Strict
+from harness.scenario.base import StrictModel as _Strict
+from harness.scenario.base import TurnDirection
+from harness.scenario.control_expect import ControlExpect
+from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.planners import DggSpec, PlannerSpec
 from harness.scenario.sense import DetectSpec, LinkSpec
 
@@ -25,14 +28,6 @@ class Role(StrEnum):
 
     OWNSHIP = "ownship"
     INTRUDER = "intruder"
-
-
-class TurnDirection(StrEnum):
-    """Which way a commanded turn goes."""
-
-    SHORTEST = "shortest"
-    LEFT = "left"
-    RIGHT = "right"
 
 
 class Origin(_Strict):
@@ -187,16 +182,12 @@ class AutopilotSpec(_Strict):
     """The scripted pilot: hold the initial state, then commands, then waypoints."""
 
     type: Literal["autopilot"] = "autopilot"
-    commands: list[Command] = Field(default_factory=list)
-    waypoints: list[Waypoint] = Field(default_factory=list)
+    commands: list[Command] = Field(default=[])
+    waypoints: list[Waypoint] = Field(default=[])
     waypoint_radius_m: Annotated[float, Field(gt=0.0)] = 500.0
     gains: Gains = Gains()
 
 
-# The energy pilot's section and the control criteria live in their own modules, which
-# build on _Strict above.
-from harness.scenario.control_expect import ControlExpect  # noqa: E402
-from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
 
 
 class SenseAvoidSpec(_Strict):
@@ -295,8 +286,8 @@ class Expect(_Strict):
     no_nmac: bool | None = None
     max_loss_of_separation_s: Annotated[float, Field(ge=0.0)] | None = None
     completes: bool = True
-    tracking: dict[str, Tracking] = Field(default_factory=dict)
-    control: dict[str, ControlExpect] = Field(default_factory=dict)
+    tracking: dict[str, Tracking] = Field(default={})
+    control: dict[str, ControlExpect] = Field(default={})
     detection: DetectionExpect | None = None
     route: RouteExpect | None = None
 

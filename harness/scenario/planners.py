@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Discriminator, Field, Tag
 
-from harness.scenario.base import _Strict
+from harness.scenario.base import StrictModel as _Strict
 
 
 class NoPlannerSpec(_Strict):
