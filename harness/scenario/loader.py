@@ -13,6 +13,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
 from harness.errors import ScenarioError
 from harness.scenario.model import Scenario
+from harness.scenario.rules import FieldError
 
 _UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
 
@@ -145,12 +146,14 @@ def _position(root: CommentedMap, loc: tuple[int | str, ...]) -> tuple[int, int]
     return line, col
 
 
-def _path(loc: tuple[int | str, ...]) -> str:
+def _path(loc: tuple[int | str, ...], tagged: int | None = None) -> str:
+    """``loc`` as a dotted path; union tags among its first ``tagged`` keys (all when None)
+    are pydantic's, not fields, and are left out."""
     parts: list[str] = []
-    for key in loc:
+    for n, key in enumerate(loc):
         if isinstance(key, int):
             parts.append(f"[{key}]")
-        elif key in _UNION_TAGS:
+        elif key in _UNION_TAGS and (tagged is None or n < tagged):
             continue
         else:
             parts.append(("." if parts else "") + key)
@@ -188,6 +191,11 @@ def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> l
     lines = []
     for err in exc.errors(include_url=False):
         loc = tuple(err["loc"])
+        tagged = len(loc)
+        cause = err.get("ctx", {}).get("error")
+        if isinstance(cause, FieldError):
+            # A cross-field rule: point at the field it names, below the model that raised it.
+            loc = (*loc, *cause.loc)
         line, col = _position(root, loc)
         kind = err["type"]
         if kind == "extra_forbidden":
@@ -205,6 +213,6 @@ def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> l
                 msg = msg[len("Value error, ") :]
             if not isinstance(err.get("input"), dict | list):
                 msg += f" (got {err.get('input')!r})"
-            path = _path(loc)
+            path = _path(loc, tagged)
         lines.append(f"{filename}:{line + 1}:{col + 1}: {path}: {msg}")
     return lines

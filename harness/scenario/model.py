@@ -17,6 +17,13 @@ from pydantic import (
     model_validator,
 )
 
+from harness.scenario.rules import (
+    FieldError,
+    assign_icaos,
+    check_divides,
+    check_expect_ids,
+    check_rates,
+)
 from harness.scenario.sense import DetectSpec, LinkSpec
 
 
@@ -56,10 +63,9 @@ class Rates(_Strict):
 
     @model_validator(mode="after")
     def _divides(self) -> "Rates":
-        for name in ("pilot_hz", "log_hz"):
+        for name, what in (("pilot_hz", "pilots tick"), ("log_hz", "the log records")):
             rate = getattr(self, name)
-            if rate > self.fdm_hz:
-                raise ValueError(f"{name} = {rate:g} exceeds fdm_hz = {self.fdm_hz:g}")
+            check_divides((name,), name, rate, "fdm_hz", self.fdm_hz, f"{what} on FDM steps")
         return self
 
 
@@ -333,43 +339,51 @@ class Scenario(_Strict):
     @model_validator(mode="after")
     def _references(self) -> "Scenario":
         ids = [a.id for a in self.aircraft]
-        dupes = sorted({i for i in ids if ids.count(i) > 1})
-        if dupes:
-            raise ValueError(f"aircraft ids must be unique, repeated: {', '.join(dupes)}")
-        if sum(a.role == Role.OWNSHIP for a in self.aircraft) > 1:
-            raise ValueError("at most one aircraft may have role ownship")
-        icaos = [a.icao for a in self.aircraft if a.icao is not None]
-        if len(icaos) != len(set(icaos)):
-            raise ValueError("icao addresses must be unique")
-        if self.link is not None and not any(a.role == Role.OWNSHIP for a in self.aircraft):
-            raise ValueError("a link: section needs an aircraft with role ownship")
-        for a in self.aircraft:
+        for j, aid in enumerate(ids):
+            if aid in ids[:j]:
+                raise FieldError(
+                    ("aircraft", j, "id"),
+                    f"aircraft id {aid!r} is repeated; expected unique aircraft ids",
+                )
+        owners = [j for j, a in enumerate(self.aircraft) if a.role == Role.OWNSHIP]
+        if len(owners) > 1:
+            raise FieldError(
+                ("aircraft", owners[1], "role"),
+                f"a second aircraft with role ownship ({ids[owners[1]]!r}, after "
+                f"{ids[owners[0]]!r}); expected at most one",
+            )
+        if self.link is not None and not owners:
+            raise FieldError(("link",), "a link: section needs an aircraft with role ownship")
+        for j, a in enumerate(self.aircraft):
             if isinstance(a.pilot, SenseAvoidSpec):
                 if a.role != Role.OWNSHIP:
-                    raise ValueError(f"aircraft {a.id!r}: only the ownship flies sense_and_avoid")
-                if self.link is None:
-                    raise ValueError(
-                        f"aircraft {a.id!r}: a sense_and_avoid pilot needs a link: section "
-                        "(it sees the traffic only through it)"
+                    raise FieldError(
+                        ("aircraft", j, "pilot", "type"),
+                        f"aircraft {a.id!r} is an {a.role}: only the ownship flies sense_and_avoid",
                     )
-        for a in self.aircraft:
+                if self.link is None:
+                    raise FieldError(
+                        ("aircraft", j, "pilot", "type"),
+                        f"aircraft {a.id!r}: a sense_and_avoid pilot needs a link: section "
+                        "(it sees the traffic only through it)",
+                    )
+        for j, a in enumerate(self.aircraft):
             commands = a.pilot.commands if isinstance(a.pilot, AutopilotSpec) else []
-            for c in commands:
+            for n, c in enumerate(commands):
                 for trig, name in ((c.when_range, "when_range"), (c.when_event, "when_event")):
                     if trig is not None and trig.aircraft not in ids:
-                        raise ValueError(
+                        raise FieldError(
+                            ("aircraft", j, "pilot", "commands", n, name, "aircraft"),
                             f"aircraft {a.id!r}: {name} names unknown aircraft "
-                            f"{trig.aircraft!r}, expected one of {', '.join(ids)}"
+                            f"{trig.aircraft!r}, expected one of {', '.join(ids)}",
                         )
         if self.expect is not None and self.expect.detection is not None and self.link is None:
-            raise ValueError("expect.detection needs a link: section")
-        if self.expect is not None:
-            for key in self.expect.tracking:
-                if key not in ids:
-                    raise ValueError(
-                        f"expect.tracking names unknown aircraft {key!r}, "
-                        f"expected one of {', '.join(ids)}"
-                    )
+            raise FieldError(("expect", "detection"), "expect.detection needs a link: section")
+        check_expect_ids(self)
+        check_rates(self)
+        # Every intruder's address is fixed here, so the validated scenario carries the
+        # addresses the link will use and no two aircraft share one.
+        object.__setattr__(self, "aircraft", assign_icaos(self.aircraft))
         return self
 
 

@@ -16,18 +16,34 @@ from harness.scenario.model import AircraftSpec, Role
 from harness.scenario.sense import LinkSpec, SensorSpec
 from harness.world.state import AircraftState
 
-DEFAULT_ICAO_BASE = 0xC00000  # intruder k without an ``icao`` gets 0xC00000 + k (k from 1)
-
 
 def intruder_icaos(aircraft: list[AircraftSpec]) -> dict[str, int]:
-    """ICAO address of every intruder by aircraft id: the scenario's, or a default."""
+    """ICAO address of every intruder by aircraft id, as the validated scenario gives it.
+
+    Raises
+    ------
+    RuntimeError
+        When an intruder has no address or two share one: the scenario validator assigns
+        every intruder a distinct address (``harness.scenario.rules.assign_icaos``), so this
+        is an internal error, never a user's.
+    """
     out: dict[str, int] = {}
-    k = 0
     for a in aircraft:
         if a.role != Role.INTRUDER:
             continue
-        k += 1
-        out[a.id] = a.icao if a.icao is not None else DEFAULT_ICAO_BASE + k
+        if a.icao is None:
+            raise RuntimeError(
+                f"internal error: intruder {a.id!r} has no ICAO address; the scenario "
+                "validator should have assigned one"
+            )
+        out[a.id] = a.icao
+    if len(set(out.values())) != len(out):
+        shared = sorted(f"{aid}={icao:#08x}" for aid, icao in out.items()
+                        if list(out.values()).count(icao) > 1)  # fmt: skip
+        raise RuntimeError(
+            f"internal error: the traffic feed's ICAO addresses are not one-to-one "
+            f"({', '.join(shared)}); one aircraft would hide another on the link"
+        )
     return out
 
 

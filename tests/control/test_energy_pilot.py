@@ -93,13 +93,16 @@ def test_noise_comes_from_the_pilots_seeded_stream(
     assert a.elevator_max_deg - a.elevator_min_deg > 0.5  # the noise reaches the elevator
 
 
-def test_a_control_rate_above_the_pilot_rate_is_an_error(
+def test_a_control_rate_above_the_pilot_rate_is_rejected_when_loaded(
     write_scenario: Callable[[str, str], Path],
 ) -> None:
     path = write_scenario(SCENARIO.format(duration=2.0, pilot="", pilot_hz=20), "s.yaml")
-    result = run_scenario(load_scenario(path), path.read_text(), None)
-    assert isinstance(result.error, ScenarioError)
-    assert "rates.pilot_hz >= 60" in str(result.error)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    message = str(info.value)
+    assert "s.yaml:14:7: aircraft[0].pilot.control_hz:" in message  # the control_hz line
+    assert "control_hz = 60" in message and "rates.pilot_hz = 20" in message
+    assert "rates.pilot_hz: 60" in message  # what would work
 
 
 @pytest.mark.parametrize(
