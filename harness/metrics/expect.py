@@ -30,9 +30,7 @@ class Check:
     passed: bool
 
 
-def check_expectations(
-    summary: RunSummary, expect: Expect, d_safe_m: float = 1852.0
-) -> list[Check]:
+def check_expectations(summary: RunSummary, expect: Expect, d_safe_m: float) -> list[Check]:
     """Every check the ``expect:`` block asks for, in a stable order.
 
     ``d_safe_m`` [m] is the scenario's detection separation (``detect.d_safe_m``): an intruder

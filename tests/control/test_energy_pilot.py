@@ -140,7 +140,10 @@ def test_expect_control_names_its_bounds_and_fails_unmeasured_ones(
     scenario = load_scenario(path)
     result = run_scenario(scenario, text, None)
     assert scenario.expect is not None
-    checks = {c.name: c for c in check_expectations(result.summary, scenario.expect)}
+    checks = {
+        c.name: c
+        for c in check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
+    }
     assert checks["max_pitch_error_deg[uav]"].passed
     assert checks["max_settled_heading_error_deg[uav]"].passed  # holds its initial heading
     assert not checks["max_altitude_error_m[uav]"].passed  # a pitch schedule: no altitude ref

@@ -26,7 +26,11 @@ def test_the_case_meets_its_expect_block(repo: Path, case: str) -> None:
     result = run_scenario(scenario, path.read_text(encoding="utf-8"), None)
     assert result.summary.stop_reason == StopReason.COMPLETED, result.summary.stop_detail
     assert scenario.expect is not None and scenario.expect.control
-    failed = [c for c in check_expectations(result.summary, scenario.expect) if not c.passed]
+    failed = [
+        c
+        for c in check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
+        if not c.passed
+    ]
     assert not failed, failed
     (control,) = result.summary.control
     assert control.saturated_fraction == 0.0  # no actuator ever clipped

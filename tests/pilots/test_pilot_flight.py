@@ -19,7 +19,7 @@ def test_pilot_holds_heading_altitude_and_airspeed(name: str) -> None:
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
     result = run_scenario(scenario, "", None)
     assert scenario.expect is not None
-    checks = check_expectations(result.summary, scenario.expect)
+    checks = check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
     failed = [f"{c.name}: {c.measured} ({c.bound})" for c in checks if not c.passed]
     assert not failed
 

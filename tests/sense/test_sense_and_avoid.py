@@ -32,7 +32,7 @@ def test_avoidance_keeps_dsafe_and_returns_to_the_track(name: str) -> None:
     assert abs(route.final_cross_track_m) < 200.0
     assert abs(math.degrees(route.final_heading_error_rad)) < 2.0
     assert scenario.expect is not None
-    assert all(c.passed for c in check_expectations(s, scenario.expect))
+    assert all(c.passed for c in check_expectations(s, scenario.expect, scenario.detect.d_safe_m))
 
 
 def test_a_faster_intruder_widens_the_turn() -> None:
