@@ -94,9 +94,11 @@ def _log_path(out: Path | None, name: str) -> Path:
     return path
 
 
-def _check_writable(path: Path) -> None:
-    """Fail early, before simulating, when the log cannot be written."""
+def _check_writable(path: Path) -> list[Path]:
+    """Fail early, before simulating, when the log cannot be written; returns the folders it
+    made (deepest first), for removal when the run fails before writing anything."""
     folder = path.parent
+    made = [p for p in (folder, *folder.parents) if not p.exists()]
     try:
         folder.mkdir(parents=True, exist_ok=True)
         probe = folder / f".{path.name}.probe"
@@ -106,6 +108,16 @@ def _check_writable(path: Path) -> None:
         raise HarnessError(
             f"cannot write the log into {folder}: {exc.strerror or exc}; expected a writable folder"
         ) from None
+    return made
+
+
+def _remove_empty(folders: list[Path]) -> None:
+    """Remove the folders made for a log that was never written, deepest first."""
+    for folder in folders:
+        try:
+            folder.rmdir()
+        except OSError:  # not empty, or already gone: leave it and its parents
+            return
 
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
@@ -125,9 +137,12 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         scenario = without_avoidance(scenario)
     text = args.scenario.read_text(encoding="utf-8")
     log_path = None if args.no_log else _log_path(args.out, scenario.name)
-    if log_path is not None:
-        _check_writable(log_path)
-    result = _run_with_progress(scenario, text, log_path, console)
+    made = _check_writable(log_path) if log_path is not None else []
+    try:
+        result = _run_with_progress(scenario, text, log_path, console)
+    except BaseException:
+        _remove_empty(made)  # it failed before the loop: no log, no folder left behind
+        raise
     print_summary(console, result.summary)
     if result.log_path is not None:
         console.print(f"log: {result.log_path}")

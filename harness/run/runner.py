@@ -119,23 +119,14 @@ def _fly(
     first = world.states()
     routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
-    if log is not None and sensing is not None:
-        sensing.register(log)
-    if log is not None:
-        # Safety bounds of D_safe/2 each touch when the pair is D_safe apart.
-        log.scene(0.0, ids, 0.5 * scenario.detect.d_safe_m)
-    if log is not None:
-        log.metadata(
-            "scenario",
-            {
-                "name": scenario.name,
-                "seed": str(scenario.seed),
-                "text": scenario_text,
-                "harness_version": harness.__version__,
-                "jsbsim_version": jsbsim.__version__,
-                "schema_version": str(scenario.schema_version),
-            },
-        )
+    try:
+        if log is not None:
+            _start_log(log, scenario, scenario_text, ids, sensing)
+    except BaseException:
+        # Nothing was simulated: leave no log behind.
+        if log is not None:
+            log.discard()
+        raise
 
     clock = world.clock
     n_steps = round(scenario.duration_s * clock.fdm_hz)
@@ -233,6 +224,31 @@ def _fly(
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
     return RunResult(summary, path, error)
+
+
+def _start_log(
+    log: LogWriter,
+    scenario: Scenario,
+    scenario_text: str,
+    ids: list[str],
+    sensing: SensingLoop | None,
+) -> None:
+    """The log's channels, scene and metadata, written before the first step."""
+    if sensing is not None:
+        sensing.register(log)
+    # Safety bounds of D_safe/2 each touch when the pair is D_safe apart.
+    log.scene(0.0, ids, 0.5 * scenario.detect.d_safe_m)
+    log.metadata(
+        "scenario",
+        {
+            "name": scenario.name,
+            "seed": str(scenario.seed),
+            "text": scenario_text,
+            "harness_version": harness.__version__,
+            "jsbsim_version": jsbsim.__version__,
+            "schema_version": str(scenario.schema_version),
+        },
+    )
 
 
 def _targets(pilot: Pilot) -> dict[str, float | bool]:

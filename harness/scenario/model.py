@@ -65,7 +65,9 @@ class Rates(_Strict):
     def _divides(self) -> "Rates":
         for name, what in (("pilot_hz", "pilots tick"), ("log_hz", "the log records")):
             rate = getattr(self, name)
-            check_divides((name,), name, rate, "fdm_hz", self.fdm_hz, f"{what} on FDM steps")
+            check_divides(
+                (name,), f"rates.{name}", rate, "rates.fdm_hz", self.fdm_hz, f"{what} on FDM steps"
+            )
         return self
 
 

@@ -103,8 +103,8 @@ def assign_icaos(aircraft: Sequence["AircraftSpec"]) -> list["AircraftSpec"]:
         if a.icao in written:
             raise FieldError(
                 ("aircraft", i, "icao"),
-                f"icao {a.icao:#08x} of aircraft {a.id!r} is already aircraft "
-                f"{written[a.icao]!r}'s; expected a unique address",
+                f"aircraft {a.id!r} has icao {a.icao:#08x}, which aircraft {written[a.icao]!r} "
+                "has too; expected a unique address",
             )
         written[a.icao] = a.id
     used = set(written)
@@ -126,18 +126,25 @@ def assign_icaos(aircraft: Sequence["AircraftSpec"]) -> list["AircraftSpec"]:
     return out
 
 
-def _controller_hz(spec: "AircraftSpec") -> tuple[float, Loc, str] | None:
-    """The flight controller's rate [Hz], where it is set and how, for pilots that have one."""
+def _controller_hz(spec: "AircraftSpec") -> tuple[float, Loc, str, str] | None:
+    """The flight controller's rate [Hz], where it is set, how to name it and how to change
+    it, for pilots that have one."""
     pilot = spec.pilot
     if pilot.type == "energy":
-        return pilot.control_hz, ("pilot", "control_hz"), "control_hz"
+        return pilot.control_hz, ("pilot", "control_hz"), "control_hz", "control_hz: {}"
     if pilot.type == "sense_and_avoid" and pilot.controller == "energy":
         if pilot.energy is not None:
-            return pilot.energy.control_hz, ("pilot", "energy", "control_hz"), "control_hz"
+            loc: Loc = ("pilot", "energy", "control_hz")
+            return pilot.energy.control_hz, loc, "energy.control_hz", "energy.control_hz: {}"
         from harness.scenario.energy import EnergyPilotSpec
 
         default = EnergyPilotSpec.model_fields["control_hz"].default
-        return default, ("pilot", "controller"), "controller: energy (default control_hz)"
+        return (
+            default,
+            ("pilot", "controller"),
+            "controller: energy, at the default control_hz",
+            "energy: {{type: energy, control_hz: {}}}",
+        )
     return None
 
 
@@ -181,20 +188,20 @@ def check_rates(scenario: "Scenario") -> None:
         found = _controller_hz(a)
         if found is None:
             continue
-        control_hz, where, what = found
+        control_hz, where, what, setting = found
         if whole_ratio(rates.pilot_hz, control_hz) is None:
             multiples = (
                 control_hz * m for m in range(1, math.floor(rates.fdm_hz / control_hz) + 1)
             )
             pilot_hz = [f for f in multiples if whole_ratio(rates.fdm_hz, f)][:1]
-            fixes = [f"control_hz: {_either(divisors_near(rates.pilot_hz, control_hz))}"]
+            fixes = [setting.format(_either(divisors_near(rates.pilot_hz, control_hz)))]
             if pilot_hz:
                 fixes.insert(0, f"rates.pilot_hz: {pilot_hz[0]:g}")
             raise FieldError(
                 ("aircraft", i, *where),
-                f"aircraft {a.id!r}: {what} = {control_hz:g} needs rates.pilot_hz to be a whole "
-                f"multiple of it (the controller ticks on pilot ticks), got rates.pilot_hz = "
-                f"{rates.pilot_hz:g}; expected {', or '.join(fixes)}",
+                f"aircraft {a.id!r}: {what} = {control_hz:g}{',' if ',' in what else ''} needs "
+                "rates.pilot_hz to be a whole multiple of it (the controller ticks on pilot "
+                f"ticks), got rates.pilot_hz = {rates.pilot_hz:g}; expected {', or '.join(fixes)}",
             )
 
 
