@@ -4,6 +4,7 @@ This stands in for the flight simulator's LAN output of the thesis (chapter 4.3.
 only part of the sensing path that reads intruder truth.
 """
 
+from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -37,9 +38,9 @@ def intruder_icaos(aircraft: list[AircraftSpec]) -> dict[str, int]:
                 "validator should have assigned one"
             )
         out[a.id] = a.icao
-    if len(set(out.values())) != len(out):
-        shared = sorted(f"{aid}={icao:#08x}" for aid, icao in out.items()
-                        if list(out.values()).count(icao) > 1)  # fmt: skip
+    counts = Counter(out.values())
+    shared = [f"{aid}={icao:#08x}" for aid, icao in out.items() if counts[icao] > 1]
+    if shared:
         raise RuntimeError(
             f"internal error: the traffic feed's ICAO addresses are not one-to-one "
             f"({', '.join(shared)}); one aircraft would hide another on the link"
