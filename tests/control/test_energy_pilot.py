@@ -93,13 +93,16 @@ def test_noise_comes_from_the_pilots_seeded_stream(
     assert a.elevator_max_deg - a.elevator_min_deg > 0.5  # the noise reaches the elevator
 
 
-def test_a_control_rate_above_the_pilot_rate_is_an_error(
+def test_a_control_rate_above_the_pilot_rate_is_rejected_when_loaded(
     write_scenario: Callable[[str, str], Path],
 ) -> None:
     path = write_scenario(SCENARIO.format(duration=2.0, pilot="", pilot_hz=20), "s.yaml")
-    result = run_scenario(load_scenario(path), path.read_text(), None)
-    assert isinstance(result.error, ScenarioError)
-    assert "rates.pilot_hz >= 60" in str(result.error)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    message = str(info.value)
+    assert "s.yaml:14:7: aircraft[0].pilot.control_hz:" in message  # the control_hz line
+    assert "control_hz = 60" in message and "rates.pilot_hz = 20" in message
+    assert "rates.pilot_hz: 60" in message  # what would work
 
 
 @pytest.mark.parametrize(
@@ -137,7 +140,10 @@ def test_expect_control_names_its_bounds_and_fails_unmeasured_ones(
     scenario = load_scenario(path)
     result = run_scenario(scenario, text, None)
     assert scenario.expect is not None
-    checks = {c.name: c for c in check_expectations(result.summary, scenario.expect)}
+    checks = {
+        c.name: c
+        for c in check_expectations(result.summary, scenario.expect, scenario.detect.d_safe_m)
+    }
     assert checks["max_pitch_error_deg[uav]"].passed
     assert checks["max_settled_heading_error_deg[uav]"].passed  # holds its initial heading
     assert not checks["max_altitude_error_m[uav]"].passed  # a pitch schedule: no altitude ref
