@@ -7,6 +7,7 @@ Conversions happen here and nowhere else.
 import math
 
 FT_TO_M = 0.3048  # [m/ft], exact by definition
+IN_TO_M = 0.0254  # [m/in], exact by definition
 M_TO_FT = 1.0 / FT_TO_M
 KT_TO_MPS = 1852.0 / 3600.0  # [m/s per knot], exact by definition
 MPS_TO_KT = 1.0 / KT_TO_MPS

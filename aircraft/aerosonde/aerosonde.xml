@@ -69,7 +69,74 @@
     </location>
   </mass_balance>
 
-  <ground_reactions/>
+  <!-- Tricycle gear and structural contact points; geometry and spring/damper sizing in
+       ../README.md (static deflection 3 cm, critical damping on each leg). -->
+  <ground_reactions>
+    <contact type="BOGEY" name="NOSE_GEAR">
+      <location unit="M"> <x> -0.5 </x> <y> 0.0 </y> <z> -0.25 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 495.969 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 54.8636 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 54.8636 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> NONE </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="BOGEY" name="LEFT_MAIN">
+      <location unit="M"> <x> 0.08 </x> <y> -0.25 </y> <z> -0.25 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 1549.9 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 171.449 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 171.449 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> LEFT </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="BOGEY" name="RIGHT_MAIN">
+      <location unit="M"> <x> 0.08 </x> <y> 0.25 </y> <z> -0.25 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 1549.9 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 171.449 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 171.449 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> RIGHT </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="STRUCTURE" name="NOSE_STRUCT">
+      <location unit="M"> <x> -0.6 </x> <y> 0.0 </y> <z> -0.1 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 15499 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 412.903 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="TAIL_STRUCT">
+      <location unit="M"> <x> 1.0 </x> <y> 0.0 </y> <z> 0.0 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 15499 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 412.903 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="LEFT_WING_TIP">
+      <location unit="M"> <x> 0.0 </x> <y> -1.45 </y> <z> 0.05 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 15499 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 412.903 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="RIGHT_WING_TIP">
+      <location unit="M"> <x> 0.0 </x> <y> 1.45 </y> <z> 0.05 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 15499 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 412.903 </damping_coeff>
+    </contact>
+  </ground_reactions>
 
   <propulsion>
     <engine file="aerosonde_motor">

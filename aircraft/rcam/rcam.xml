@@ -76,8 +76,74 @@
     </location>
   </mass_balance>
 
-  <!-- Airborne model: no contact points. -->
-  <ground_reactions/>
+  <!-- Tricycle gear and structural contact points; geometry and spring/damper sizing in
+       ../README.md (static deflection 5 cm, critical damping on each leg). -->
+  <ground_reactions>
+    <contact type="BOGEY" name="NOSE_GEAR">
+      <location unit="M"> <x> -14.0 </x> <y> 0.0 </y> <z> -3.34 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 2.3016e+06 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 328688 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 328688 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> NONE </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="BOGEY" name="LEFT_MAIN">
+      <location unit="M"> <x> 3.2 </x> <y> -4.7 </y> <z> -3.34 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 1.06172e+07 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 1.51623e+06 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 1.51623e+06 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> LEFT </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="BOGEY" name="RIGHT_MAIN">
+      <location unit="M"> <x> 3.2 </x> <y> 4.7 </y> <z> -3.34 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <rolling_friction> 0.02 </rolling_friction>
+      <spring_coeff unit="N/M"> 1.06172e+07 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 1.51623e+06 </damping_coeff>
+      <damping_coeff_rebound unit="N/M/SEC"> 1.51623e+06 </damping_coeff_rebound>
+      <max_steer unit="DEG"> 0.0 </max_steer>
+      <brake_group> RIGHT </brake_group>
+      <retractable> 0 </retractable>
+    </contact>
+    <contact type="STRUCTURE" name="NOSE_STRUCT">
+      <location unit="M"> <x> -22.0 </x> <y> 0.0 </y> <z> -1.5 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 1.06172e+08 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 3.5694e+06 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="TAIL_STRUCT">
+      <location unit="M"> <x> 28.0 </x> <y> 0.0 </y> <z> 1.0 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 1.06172e+08 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 3.5694e+06 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="LEFT_WING_TIP">
+      <location unit="M"> <x> 2.0 </x> <y> -19.7 </y> <z> 1.0 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 1.06172e+08 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 3.5694e+06 </damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="RIGHT_WING_TIP">
+      <location unit="M"> <x> 2.0 </x> <y> 19.7 </y> <z> 1.0 </z> </location>
+      <static_friction> 0.8 </static_friction>
+      <dynamic_friction> 0.5 </dynamic_friction>
+      <spring_coeff unit="N/M"> 1.06172e+08 </spring_coeff>
+      <damping_coeff unit="N/M/SEC"> 3.5694e+06 </damping_coeff>
+    </contact>
+  </ground_reactions>
 
   <propulsion>
     <!-- Thrust delta_th * m * g along body x (see Engines/rcam_engine.xml). Engine 1 left,

@@ -91,11 +91,13 @@ Position = Annotated[
 
 
 class InitialState(_Strict):
-    """Initial condition: straight and level flight at a position, heading and airspeed."""
+    """Initial condition: wings-level flight at a position, heading and airspeed, level or on
+    a straight climb or descent of ``flight_path_deg`` (−3 for a glide path)."""
 
     position: Position
     heading_deg: Annotated[float, Field(ge=0.0, lt=360.0)]
     airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)]
+    flight_path_deg: Annotated[float, Field(ge=-15.0, le=15.0)] = 0.0
 
 
 class RangeTrigger(_Strict):

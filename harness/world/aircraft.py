@@ -11,7 +11,7 @@ import jsbsim
 import numpy as np
 
 from harness.errors import ModelError, TrimError
-from harness.units import FT_TO_M, M_TO_FT, MPS_TO_KT
+from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
@@ -19,7 +19,7 @@ from harness.world.state import AircraftState, Controls
 
 @dataclass(frozen=True)
 class InitialCondition:
-    """Where and how an aircraft starts, straight and level.
+    """Where and how an aircraft starts: wings level, on a straight flight path.
 
     Attributes
     ----------
@@ -31,6 +31,10 @@ class InitialCondition:
         True heading [rad].
     airspeed_mps : float
         True airspeed [m/s].
+    flight_path_rad : float
+        Flight-path angle γ [rad], positive climbing (−3° is a glide path).
+    terrain_elevation_m : float
+        Elevation of the (flat) terrain above mean sea level [m].
     """
 
     lat_deg: float
@@ -38,6 +42,24 @@ class InitialCondition:
     alt_msl_m: float
     heading_rad: float
     airspeed_mps: float
+    flight_path_rad: float = 0.0
+    terrain_elevation_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class GroundContact:
+    """Which of the model's contact points touch the ground now.
+
+    Attributes
+    ----------
+    gear : bool
+        A landing-gear (BOGEY) contact has weight on it.
+    structure : bool
+        A structural contact (nose, tail, wing tip) touches the ground.
+    """
+
+    gear: bool
+    structure: bool
 
 
 @dataclass(frozen=True)
@@ -162,6 +184,7 @@ class Aircraft:
             _node(manager, f"fcs/throttle-cmd-norm[{i}]") for i in range(self.n_engines)
         ]
         self._wow = _node(manager, "gear/wow") if manager.hasNode("gear/wow") else None
+        self._gear_wow, self._structure_wow, self.gear_height_m = _contacts(self.fdm)
 
     def _trim(self, ic: InitialCondition) -> TrimResult:
         fdm = self.fdm
@@ -170,11 +193,13 @@ class Aircraft:
         fdm["ic/h-sl-ft"] = ic.alt_msl_m * M_TO_FT
         fdm["ic/psi-true-deg"] = math.degrees(ic.heading_rad)
         fdm["ic/vt-kts"] = ic.airspeed_mps * MPS_TO_KT
-        fdm["ic/gamma-deg"] = 0.0
+        fdm["ic/gamma-deg"] = math.degrees(ic.flight_path_rad)
         fdm["ic/phi-deg"] = 0.0
+        fdm["ic/terrain-elevation-ft"] = ic.terrain_elevation_m * M_TO_FT
         what = (
-            f"aircraft {self.id!r} (model {self.model!r}) cannot be trimmed straight and level at "
-            f"{ic.alt_msl_m:.0f} m MSL and {ic.airspeed_mps:.1f} m/s true airspeed"
+            f"aircraft {self.id!r} (model {self.model!r}) cannot be trimmed wings level at "
+            f"{ic.alt_msl_m:.0f} m MSL, {ic.airspeed_mps:.1f} m/s true airspeed and a flight "
+            f"path of {math.degrees(ic.flight_path_rad):+.1f}°"
         )
         if not fdm.run_ic():
             raise TrimError(f"{what}: JSBSim rejected the initial condition")
@@ -267,9 +292,39 @@ class Aircraft:
             return True
         return self.height_agl_m() <= 0.0
 
+    def contact(self) -> GroundContact:
+        """Which contact points touch the ground now (gear or structure)."""
+        return GroundContact(
+            gear=any(n.get_double_value() > 0.0 for n in self._gear_wow),
+            structure=any(n.get_double_value() > 0.0 for n in self._structure_wow),
+        )
+
     def sim_time_s(self) -> float:
         """The FDM's simulation time [s]."""
         return float(self._nodes[0].get_double_value())
+
+
+def _contacts(
+    fdm: "jsbsim.FGFDMExec",
+) -> tuple[list["jsbsim.FGPropertyNode"], list["jsbsim.FGPropertyNode"], float]:
+    """The WOW nodes of the gear and of the structural contacts, and the gear height.
+
+    JSBSim names a BOGEY's properties ``gear/unit[i]/...`` and a STRUCTURE's
+    ``contact/unit[i]/...``. The gear height is the CG's height above the lowest gear contact
+    with the legs unloaded [m], in the structural frame (0 for a model without gear).
+    """
+    manager = fdm.get_property_manager()
+    gear, structure, lowest_in = [], [], []
+    for i in range(fdm.get_ground_reactions().get_num_gear_units()):
+        if manager.hasNode(f"gear/unit[{i}]/WOW"):
+            gear.append(_node(manager, f"gear/unit[{i}]/WOW"))
+            lowest_in.append(float(fdm[f"gear/unit[{i}]/z-position"]))
+        elif manager.hasNode(f"contact/unit[{i}]/WOW"):
+            structure.append(_node(manager, f"contact/unit[{i}]/WOW"))
+    if not lowest_in:
+        return gear, structure, 0.0
+    height_in = float(fdm["inertia/cg-z-in"]) - min(lowest_in)
+    return gear, structure, height_in * IN_TO_M
 
 
 def _node(manager: "jsbsim.FGPropertyManager", path: str) -> "jsbsim.FGPropertyNode":
