@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from harness.metrics.control import check_control
 from harness.run.summary import RunSummary, StopReason
 from harness.scenario.model import DetectionExpect, Expect, RouteExpect
+from harness.scenario.runway import TouchdownExpect
 
 
 @dataclass(frozen=True)
@@ -40,8 +41,15 @@ def check_expectations(
     """
     checks: list[Check] = []
     if expect.completes:
-        ok = summary.stop_reason == StopReason.COMPLETED
-        checks.append(Check("completes", f"{summary.stop_reason}", "completed", ok))
+        good = [StopReason.COMPLETED]
+        if expect.landed:
+            good.append(StopReason.LANDED)  # a landing is a good end too
+        ok = summary.stop_reason in good
+        checks.append(Check("completes", f"{summary.stop_reason}", " or ".join(good), ok))
+    if expect.landed is not None:
+        checks.append(_landed_check(summary, expect.landed))
+    if expect.touchdown is not None:
+        checks.extend(_touchdown_checks(summary, expect.touchdown))
     for p in summary.pairs:
         pair = f"{p.a}-{p.b}"
         for name, value, bound, at_least in (
@@ -110,6 +118,46 @@ def _bounded(name: str, value: float, bound: float, at_least: bool, unit: str, f
     """A check that ``value`` is at least (or at most) ``bound``, both in ``unit``."""
     ok = value >= bound if at_least else value <= bound
     return Check(name, f"{value:{fmt}}{unit}", f"{'>=' if at_least else '<='} {bound:g}{unit}", ok)
+
+
+def _landed_check(summary: RunSummary, landed: bool) -> Check:
+    """Whether the run ended in a landing, as ``expect.landed`` asks."""
+    rec = summary.landing
+    if rec is None:
+        measured = "no touchdown"
+    else:
+        where = f"runway {rec.runway}" if rec.runway else "off every runway"
+        measured = f"{rec.outcome} ({where}) at {rec.t_s:.1f} s"
+    did = summary.stop_reason == StopReason.LANDED
+    return Check("landed", measured, "landed" if landed else "not landed", did == landed)
+
+
+def _touchdown_checks(summary: RunSummary, spec: TouchdownExpect) -> list[Check]:
+    """``expect.touchdown``'s bounds on the touchdown record; all fail without a landing."""
+    rec = summary.landing
+    bounds = (
+        ("sink_rate_mps", spec.max_sink_rate_mps, " m/s"),
+        ("aim_point_distance_m", spec.max_aim_point_distance_m, " m"),
+        ("centreline_offset_m", spec.max_centreline_offset_m, " m"),
+        ("bank_deg", spec.max_bank_deg, "°"),
+    )
+    checks: list[Check] = []
+    if spec.runway is not None:
+        got = rec.runway if rec is not None else None
+        checks.append(
+            Check("touchdown.runway", str(got or "none"), spec.runway, got == spec.runway)
+        )
+    for name, bound, unit in bounds:
+        if bound is None:
+            continue
+        if rec is None or rec.runway is None:
+            shown = "no touchdown" if rec is None else "off every runway"
+            checks.append(Check(f"touchdown.{name}", shown, f"<= {bound:g}{unit}", False))
+            continue
+        v = abs(float(getattr(rec, name)))
+        ok = not math.isnan(v) and v <= bound
+        checks.append(Check(f"touchdown.{name}", f"{v:.2f}{unit}", f"<= {bound:g}{unit}", ok))
+    return checks
 
 
 def _detection_checks(summary: RunSummary, spec: DetectionExpect, d_safe_m: float) -> list[Check]:

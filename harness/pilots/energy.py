@@ -21,6 +21,7 @@ from harness.control.model import AircraftModel, FlightCondition, Surfaces, isa_
 from harness.control.models import model_for
 from harness.errors import ScenarioError
 from harness.metrics.control import ControlMonitor, ControlSample, ControlSummary
+from harness.pilots.approach import ApproachGuidance, GuidanceLimits
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.model import TurnDirection
@@ -40,6 +41,7 @@ from harness.smooth import (
 )
 from harness.world.aircraft import Aircraft, ControlCommand
 from harness.world.limits import AircraftLimits, load_limits
+from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 _STEADY_RATE = 1e-5  # [unit/s] a reference slower than this sits on its target
@@ -175,6 +177,9 @@ class EnergyPilot:
             start.airspeed_mps, start.alpha_rad, 0.0, (0.0, 0.0, 0.0), self.trim.density_kgm3
         )
         authority = self.model.pitch_authority(cond, self.trim.surfaces.elevator_rad, self.limits)
+        self.authority = authority
+        self.gear_height_m = aircraft.gear_height_m
+        self.guidance: ApproachGuidance | None = None
         try:
             self.flight = build_reference(spec, start, self.trim, authority, self.limits)
         except ValueError as exc:
@@ -200,6 +205,34 @@ class EnergyPilot:
         self.flight = replace(self.flight, heading=heading)
         comps = heading.components
         self._heading_last_start_s = comps[-1].t0_s if comps else self._heading_last_start_s
+
+    def fly_approach(self, runway: Runway) -> ApproachGuidance:
+        """Fly the ``approach:`` section's approach to ``runway`` from now on: the guidance's
+        references replace the schedules (heading, altitude and airspeed). Returns the
+        guidance, whose :meth:`~ApproachGuidance.go_around` any caller may invoke."""
+        spec = self.spec.approach
+        if spec is None:
+            raise ScenarioError(f"aircraft {self.id!r}: the energy pilot has no approach: section")
+        k, lim, a = self.spec.limit_fraction, self.limits, self.authority
+        room = min(
+            lim.elevator_max_rad - a.elevator_trim_rad, a.elevator_trim_rad - lim.elevator_min_rad
+        )
+        limits = GuidanceLimits(
+            roll_max_rad=k * lim.roll_max_rad,
+            roll_rate_max_rps=k * lim.roll_rate_max_rps,
+            pitch_rate_max_rps=k * lim.pitch_rate_max_rps,
+            pitch_accel_max_rps2=k
+            * max(room, 0.0)
+            * abs(a.elevator_power_nm_per_rad)
+            / a.inertia_kgm2,  # eq. (47) at θ̇ = 0
+            gamma_min_rad=k * (lim.pitch_min_rad - self.trim.alpha_rad),
+            gamma_max_rad=k * (lim.pitch_max_rad - self.trim.alpha_rad),
+            gear_height_m=self.gear_height_m,
+        )
+        self.guidance = ApproachGuidance(
+            self.id, spec, runway, limits, self._own, self.events.append
+        )
+        return self.guidance
 
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
@@ -249,7 +282,10 @@ class EnergyPilot:
         if own.t_s + 1e-9 < self._next_s:
             return self._command
         self._next_s += self._period_s
-        self._sample = ref = self.flight.at(own.t_s)
+        if self.guidance is not None:
+            self._sample = ref = self.guidance.sample(own)
+        else:
+            self._sample = ref = self.flight.at(own.t_s)
         out = self.controller.update(self._measure(own, self._period_s), ref, self._period_s)
         self._output = out
         self._command = self.controller.command(out.surfaces)
@@ -262,6 +298,8 @@ class EnergyPilot:
         roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
         d, u = out.demand, out.surfaces
         thr_rad = d.throttle if self.limits.throttle_min_rad is not None else math.nan
+        guided = self.guidance is not None
+        heading_target = ref.heading_rad if guided else self.flight.heading.target
         self.monitor.update(
             ControlSample(
                 pitch_rad=s.pitch_rad,
@@ -275,9 +313,9 @@ class EnergyPilot:
                 roll_ref_rad=ref.roll_rad,
                 heading_ref_rad=ref.heading_rad,
                 altitude_ref_m=ref.altitude_m,
-                heading_target_rad=self.flight.heading.target,
+                heading_target_rad=heading_target,
                 heading_settled=s.t_s >= self._heading_last_start_s
-                and abs(ref.heading_rad - self.flight.heading.target) < _SETTLED_RAD,
+                and abs(ref.heading_rad - heading_target) < _SETTLED_RAD,
                 elevator_rad=d.elevator_rad,
                 aileron_rad=d.aileron_rad,
                 rudder_rad=d.rudder_rad,
@@ -296,6 +334,18 @@ class EnergyPilot:
     def targets(self) -> PilotTargets:
         """Heading, altitude and airspeed: the schedule's target and the smoothed reference."""
         ref, t = self._sample, self._own.t_s
+        if self.guidance is not None:  # closed-loop guidance: no schedule, never steady
+            return PilotTargets(
+                heading_target_rad=ref.heading_rad % (2.0 * math.pi),
+                heading_ref_rad=ref.heading_rad % (2.0 * math.pi),
+                altitude_target_m=ref.altitude_m,
+                altitude_ref_m=ref.altitude_m,
+                airspeed_target_mps=ref.airspeed_mps,
+                airspeed_ref_mps=ref.airspeed_mps,
+                heading_steady=False,
+                altitude_steady=False,
+                airspeed_steady=False,
+            )
         heading_target = self.flight.heading.schedule(t)
         heading_steady = abs(ref.heading_rate_radps) < _STEADY_RATE and (
             abs(wrap_pi(ref.heading_rad - heading_target)) < 1e-3

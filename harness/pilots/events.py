@@ -12,6 +12,11 @@ class EventKind(StrEnum):
     AVOID = "avoid"  # a sense-and-avoid manoeuvre started (first turn)
     RETURN = "return"  # it turned back towards the original track
     RESUME = "resume"  # it is back on the original track and heading
+    APPROACH = "approach"  # an approach started: glide path captured
+    FLARE = "flare"  # the flare started
+    GO_AROUND = "go_around"  # the approach was abandoned: climb and fly a circuit
+    CIRCUIT = "circuit"  # a leg of the circuit after a go-around started
+    TOUCHDOWN = "touchdown"  # the first ground contact (logged by the run loop)
 
 
 @dataclass(frozen=True)

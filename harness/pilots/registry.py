@@ -1,7 +1,7 @@
 """Pilot types by name: the scenario's ``pilot.type`` picks the builder."""
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -18,6 +18,7 @@ from harness.scenario.model import AircraftSpec, AutopilotSpec, SenseAvoidSpec
 from harness.world.aircraft import Aircraft
 from harness.world.frames import EnuFrame
 from harness.world.limits import load_limits
+from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 PilotBuilder = Callable[
@@ -93,8 +94,11 @@ def build_pilot(
     start: AircraftState,
     frame: EnuFrame,
     rng: np.random.Generator,
+    runways: Sequence[Runway] = (),
 ) -> Pilot:
     """The pilot the scenario asks for this aircraft.
+
+    An energy pilot with an ``approach:`` section flies it to its runway, one of ``runways``.
 
     Raises
     ------
@@ -109,4 +113,14 @@ def build_pilot(
             f"aircraft {spec.id!r}: unknown pilot type {kind!r}, expected one of "
             f"{', '.join(sorted(PILOTS))}"
         ) from None
-    return builder(spec, aircraft, start, frame, rng)
+    pilot = builder(spec, aircraft, start, frame, rng)
+    if isinstance(pilot, EnergyPilot) and pilot.spec.approach is not None:
+        by_id = {r.id: r for r in runways}
+        name = pilot.spec.approach.runway
+        if name not in by_id:
+            raise ScenarioError(
+                f"aircraft {spec.id!r}: approach runway {name!r} is not one of the scenario's "
+                f"runways ({', '.join(by_id) or 'none'})"
+            )
+        pilot.fly_approach(by_id[name])
+    return pilot

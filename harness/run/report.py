@@ -54,7 +54,39 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         tables.append(_link_table(summary))
     if summary.detection:
         tables.append(_detection_table(summary))
+    if summary.landing is not None:
+        tables.append(_landing_table(summary))
     return tables
+
+
+def _landing_table(summary: RunSummary) -> Table:
+    rec = summary.landing
+    assert rec is not None
+    table = Table(title=escape(f"touchdown: {rec.outcome} — {rec.detail}"), title_justify="left")
+    for col in (
+        "aircraft",
+        "runway",
+        "at [s]",
+        "sink rate [m/s]",
+        "from aim point [m]",
+        "centreline offset [m]",
+        "bank [°]",
+        "pitch [°]",
+        "ground speed [m/s]",
+    ):
+        table.add_column(col, justify="right" if "[" in col else "left")
+    table.add_row(
+        escape(rec.aircraft),
+        escape(rec.runway or "none"),
+        f"{rec.t_s:.2f}",
+        f"{rec.sink_rate_mps:.2f}",
+        _fmt(rec.aim_point_distance_m, "+.0f"),
+        _fmt(rec.centreline_offset_m, "+.1f"),
+        f"{rec.bank_deg:+.1f}",
+        f"{rec.pitch_deg:+.1f}",
+        f"{rec.ground_speed_mps:.1f}",
+    )
+    return table
 
 
 def _link_table(summary: RunSummary) -> Table:
@@ -136,5 +168,5 @@ def print_summary(console: Console, summary: RunSummary) -> None:
         console.print(table)
 
 
-def _fmt(x: float) -> str:
-    return "—" if math.isnan(x) else f"{x:.2f}"
+def _fmt(x: float, spec: str = ".2f") -> str:
+    return "—" if math.isnan(x) else f"{x:{spec}}"

@@ -2,13 +2,16 @@
 
 Each FDM step, in this order:
 
-1. at the pilot rate: read every aircraft's true state; update the separation and tracking
-   monitors; check for ground contact and divergence; each pilot computes its controls;
+1. at the pilot rate (and, in a scenario with runways, at the FDM step a contact point first
+   touches the ground): read every aircraft's true state; update the separation and tracking
+   monitors; check for touchdown, ground contact and divergence; each pilot computes its
+   controls;
 2. at the log rate: record states, controls, pilot targets, frame transforms;
 3. step every JSBSim FDM once (lock step).
 
 A run that is interrupted (Ctrl-C), crashes inside the loop, or whose aircraft hits the
 ground or diverges still finishes its log, with a summary saying why and when it stopped.
+With runways, the first touchdown ends the run as landed or crashed (``TouchdownMonitor``).
 """
 
 import math
@@ -21,10 +24,12 @@ import jsbsim
 import harness
 from harness.metrics.avoidance import avoidance_summaries
 from harness.metrics.control import control_summaries
+from harness.metrics.landing import LandingRecord, Outcome, TouchdownMonitor
 from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot
+from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
@@ -88,7 +93,12 @@ def run_scenario(
     streams = RandomStreams(scenario.seed)
     pilots = {
         spec.id: build_pilot(
-            spec, world.aircraft[spec.id], start[spec.id], world.frame, streams.pilot(spec.id)
+            spec,
+            world.aircraft[spec.id],
+            start[spec.id],
+            world.frame,
+            streams.pilot(spec.id),
+            world.runways,
         )
         for spec in scenario.aircraft
     }
@@ -118,6 +128,8 @@ def _fly(
     }
     first = world.states()
     routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
+    touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
+    landing: LandingRecord | None = None
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
     if log is not None and sensing is not None:
         sensing.register(log)
@@ -156,6 +168,11 @@ def _fly(
             log_tick = k % log_every == 0
             sense_tick = sensing is not None and k % sense_every == 0
             last = k == n_steps
+            # With runways, a touchdown is judged at the very step it happens.
+            touched = touchdown is not None and any(
+                c.gear or c.structure for c in (a.contact() for a in world.aircraft.values())
+            )
+            pilot_tick = pilot_tick or touched
             if pilot_tick or log_tick or sense_tick or last:
                 states = world.states()
             if sensing is not None and sense_tick and not last:
@@ -168,7 +185,16 @@ def _fly(
                 separation.update(states)
                 for route in routes:
                     route.update(states[route.aircraft])
-                stop = _check_flight(world, states)
+                if touched and touchdown is not None:
+                    landing = _touchdown(world, states, touchdown)
+                    reason = (
+                        StopReason.LANDED
+                        if landing.outcome == Outcome.LANDED
+                        else StopReason.CRASHED
+                    )
+                    detail = f"aircraft {landing.aircraft!r}: {landing.detail}"
+                    last = True
+                stop = None if touched else _check_flight(world, states)
                 if stop is not None:
                     reason, detail = stop
                     last = True
@@ -215,10 +241,23 @@ def _fly(
         detection=sensing.monitor.summaries(separation.summaries()) if sensing else [],
         control=control_summaries(pilots.values()),
         avoidance=avoidance_summaries(pilots.values()),
+        landing=landing,
     )
     path = None
     if log is not None:
         _log_events(log, pilots, n_events)
+        if landing is not None:
+            log.json(
+                ch.EVENTS_TOPIC,
+                landing.t_s,
+                {
+                    "t_s": round(landing.t_s, 9),
+                    "aircraft": landing.aircraft,
+                    "kind": str(EventKind.TOUCHDOWN),
+                    "index": 0,
+                    "detail": f"{landing.outcome}: {landing.detail}",
+                },
+            )
         log.json(
             ch.EVENTS_TOPIC,
             t_end,
@@ -285,6 +324,14 @@ def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
             },
         )
     return len(events)
+
+
+def _touchdown(
+    world: World, states: dict[str, AircraftState], monitor: TouchdownMonitor
+) -> LandingRecord:
+    """The record of the first aircraft (in scenario order) touching the ground now."""
+    aid = next(i for i, a in world.aircraft.items() if a.contact().gear or a.contact().structure)
+    return monitor.judge(aid, states[aid], world.aircraft[aid].contact())
 
 
 def _check_flight(world: World, states: dict[str, AircraftState]) -> tuple[StopReason, str] | None:

@@ -8,6 +8,7 @@ from typing import Any
 from harness.metrics.avoidance import AvoidanceSummary
 from harness.metrics.control import ControlSummary
 from harness.metrics.detection import DetectionSummary, LinkSummary
+from harness.metrics.landing import LandingRecord, Outcome
 from harness.metrics.route import RouteSummary
 from harness.metrics.separation import PairSummary
 from harness.metrics.tracking import TrackingSummary
@@ -19,6 +20,8 @@ class StopReason(StrEnum):
     COMPLETED = "completed"
     INTERRUPTED = "interrupted"
     GROUND_CONTACT = "ground_contact"
+    LANDED = "landed"
+    CRASHED = "crashed"
     DIVERGED = "diverged"
     ERROR = "error"
 
@@ -53,6 +56,10 @@ class RunSummary:
         Per intruder: alerts against the true closest approach (with a link).
     control : list[ControlSummary]
         Flight-control statistics of the pilots that have a flight controller.
+    avoidance : list[AvoidanceSummary]
+        Sense-and-avoid manoeuvres of the ownship.
+    landing : LandingRecord | None
+        The touchdown that ended the run, in a scenario with runways.
     """
 
     scenario: str
@@ -68,6 +75,7 @@ class RunSummary:
     detection: list[DetectionSummary] = field(default_factory=list)
     control: list[ControlSummary] = field(default_factory=list)
     avoidance: list[AvoidanceSummary] = field(default_factory=list)
+    landing: LandingRecord | None = None
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict (NaN becomes null)."""
@@ -110,7 +118,22 @@ class RunSummary:
             detection=[DetectionSummary(**x) for x in d.get("detection", [])],
             control=[ControlSummary.from_json(c) for c in d.get("control", [])],
             avoidance=[AvoidanceSummary(**a) for a in d.get("avoidance", [])],
+            landing=_landing(d.get("landing")),
         )
+
+
+def _landing(d: dict[str, Any] | None) -> LandingRecord | None:
+    if not d:
+        return None
+    nums = ("t_s", "sink_rate_mps", "aim_point_distance_m", "centreline_offset_m")
+    more = ("bank_deg", "pitch_deg", "ground_speed_mps")
+    return LandingRecord(
+        aircraft=d["aircraft"],
+        runway=d["runway"],
+        **{k: _nan(d[k]) for k in (*nums, *more)},
+        outcome=Outcome(d["outcome"]),
+        detail=d["detail"],
+    )
 
 
 def _nan(x: float | None) -> float:

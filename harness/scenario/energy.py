@@ -81,12 +81,44 @@ class EnergyGainsSpec(_Strict):
     heading_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
 
 
+class GoAroundSpec(_Strict):
+    """A scripted go-around: at ``at_height_m`` above the runway on the first approach, climb
+    to ``pattern_altitude_m`` (MSL), fly a circuit (upwind, crosswind, downwind, base, final)
+    on the ``circuit`` side and land on the second approach."""
+
+    at_height_m: Annotated[float, Field(gt=0.0, le=3000.0)]
+    pattern_altitude_m: float
+    circuit: Literal["left", "right"] = "left"
+
+
+class ApproachSpec(_Strict):
+    """Approach and landing on a runway of the scenario (``harness.pilots.approach``).
+
+    The pilot captures and tracks the extended centreline, descends on a glide path of
+    ``glide_slope_deg`` to the aim point once it meets it, and flares from ``flare_height_m``
+    (wheels above the runway) on h_dot = −(h + h0)/τ, which meets the glide path's sink rate
+    at the flare height and ``touchdown_sink_rate_mps`` on the ground. It slows to
+    ``approach_airspeed_mps`` (default: the initial airspeed) on the approach and to
+    ``touchdown_airspeed_mps`` (default: the approach airspeed) in the flare.
+    """
+
+    runway: Annotated[str, Field(min_length=1)]
+    glide_slope_deg: Annotated[float, Field(gt=0.0, le=10.0)] = 3.0
+    flare_height_m: Annotated[float, Field(gt=0.0, le=100.0)] = 12.0
+    touchdown_sink_rate_mps: Annotated[float, Field(gt=0.0, le=5.0)] = 0.5
+    approach_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
+    touchdown_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
+    intercept_angle_deg: Annotated[float, Field(gt=0.0, le=90.0)] = 30.0
+    go_around: GoAroundSpec | None = None
+
+
 class EnergyPilotSpec(_Strict):
     """The energy-based controller flying flatness-smoothed references (chapters 5.2, 6.2).
 
     Longitudinally it tracks either ``pitch_schedule`` (Table 5.1) or ``altitude_schedule``
     (Table 5.2), or holds its initial altitude without either; laterally it flies
-    ``heading_changes`` or ``waypoints`` (ENU east/north [m]) or holds its heading.
+    ``heading_changes`` or ``waypoints`` (ENU east/north [m]) or holds its heading. With
+    ``approach`` it flies an approach and landing on a runway instead.
     """
 
     type: Literal["energy"]
@@ -101,9 +133,17 @@ class EnergyPilotSpec(_Strict):
     control_hz: Annotated[float, Field(gt=0.0, le=1000.0)] = 60.0
     noise: NoiseSpec = NoiseSpec()
     gains: EnergyGainsSpec = EnergyGainsSpec()
+    approach: ApproachSpec | None = None
 
     @model_validator(mode="after")
     def _consistent(self) -> "EnergyPilotSpec":
+        if self.approach is not None and (
+            self.pitch_schedule or self.altitude_schedule or self.heading_changes or self.waypoints
+        ):
+            raise ValueError(
+                "approach: flies its own references; give no pitch_schedule, altitude_schedule, "
+                "heading_changes or waypoints with it"
+            )
         if self.pitch_schedule is not None and self.altitude_schedule is not None:
             raise ValueError("give pitch_schedule or altitude_schedule, not both")
         if self.heading_changes and self.waypoints:

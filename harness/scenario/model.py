@@ -203,6 +203,7 @@ class AutopilotSpec(_Strict):
 # build on _Strict above.
 from harness.scenario.control_expect import ControlExpect  # noqa: E402
 from harness.scenario.energy import EnergyPilotSpec  # noqa: E402
+from harness.scenario.runway import RunwaySpec, TouchdownExpect, check_runways  # noqa: E402
 
 
 class DggSpec(_Strict):
@@ -232,7 +233,13 @@ class SenseAvoidSpec(_Strict):
         if e is not None:
             if self.controller != "energy":
                 raise ValueError("energy: settings need controller: energy")
-            if e.pitch_schedule or e.altitude_schedule or e.heading_changes or e.waypoints:
+            if (
+                e.pitch_schedule
+                or e.altitude_schedule
+                or e.heading_changes
+                or e.waypoints
+                or e.approach is not None
+            ):
                 raise ValueError(
                     "energy: the planner makes the heading reference; give gains, noise and "
                     "control_hz only, no schedules"
@@ -315,6 +322,8 @@ class Expect(_Strict):
     control: dict[str, ControlExpect] = {}
     detection: DetectionExpect | None = None
     route: RouteExpect | None = None
+    landed: bool | None = None
+    touchdown: TouchdownExpect | None = None
 
 
 class Scenario(_Strict):
@@ -330,6 +339,7 @@ class Scenario(_Strict):
     aircraft: Annotated[list[AircraftSpec], Field(min_length=1)]
     link: LinkSpec | None = None
     detect: DetectSpec = DetectSpec()
+    runways: list[RunwaySpec] = []
     expect: Expect | None = None
 
     @model_validator(mode="after")
@@ -365,6 +375,23 @@ class Scenario(_Strict):
                         )
         if self.expect is not None and self.expect.detection is not None and self.link is None:
             raise ValueError("expect.detection needs a link: section")
+        approaches = {
+            a.id: a.pilot.approach.runway
+            for a in self.aircraft
+            if isinstance(a.pilot, EnergyPilotSpec) and a.pilot.approach is not None
+        }
+        check_runways(self.runways, self.origin.alt_m, approaches)
+        if self.expect is not None and (self.expect.landed or self.expect.touchdown):
+            if not self.runways:
+                raise ValueError("expect.landed and expect.touchdown need a runways: section")
+            if not any(a.role == Role.OWNSHIP for a in self.aircraft):
+                raise ValueError("expect.landed and expect.touchdown judge the ownship: add one")
+            rwy = self.expect.touchdown.runway if self.expect.touchdown else None
+            if rwy is not None and rwy not in [r.id for r in self.runways]:
+                raise ValueError(
+                    f"expect.touchdown.runway {rwy!r} is not in runways: (expected one of "
+                    f"{', '.join(r.id for r in self.runways)})"
+                )
         if self.expect is not None:
             for key in self.expect.tracking:
                 if key not in ids:

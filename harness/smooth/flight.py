@@ -110,34 +110,11 @@ class FlightReference:
 
     def at(self, t_s: float) -> FlightSample:
         """The reference at one time [s]."""
-        v, vd, vdd, _ = self.airspeed.at(t_s)
-        psi, psi_d, psi_dd, psi_ddd = self.heading.at(t_s)
-        g = self.g_mps2
-        # u = V ψ̇ / g, φ = atan u (eq. 75); φ̇ = u̇/(1+u²) (eq. 76 corrected).
-        u = v * psi_d / g
-        u_d = (vd * psi_d + v * psi_dd) / g
-        u_dd = (vdd * psi_d + 2.0 * vd * psi_dd + v * psi_ddd) / g
-        k = 1.0 + u * u
-        roll, roll_d = math.atan(u), u_d / k
-        roll_dd = u_dd / k - 2.0 * u * u_d * u_d / (k * k)
-        nan = math.nan
-        th = th_d = th_dd = nan
-        if self.pitch is not None:
-            th, th_d, th_dd, _ = self.pitch.at(t_s)
-        h = h_d = gam = gam_d = gam_dd = nan
-        if self.altitude is not None:
-            h, h_d, h_dd, h_ddd = self.altitude.at(t_s)
-            s = max(-0.999, min(0.999, h_d / v))
-            gam = math.asin(s)
-            vc = v * math.cos(gam)
-            gam_d = (h_dd - vd * s) / vc
-            gam_dd = (
-                h_ddd + v * gam_d * gam_d * s - vdd * s - 2.0 * vd * gam_d * math.cos(gam)
-            ) / vc
-        return FlightSample(
-            t_s, psi, psi_d, psi_dd, roll, roll_d, roll_dd, th, th_d, th_dd,
-            h, h_d, gam, gam_d, gam_dd, v, vd,
-        )  # fmt: skip
+        pitch = self.pitch.at(t_s) if self.pitch is not None else None
+        altitude = self.altitude.at(t_s) if self.altitude is not None else None
+        return flight_sample(
+            t_s, self.airspeed.at(t_s), self.heading.at(t_s), pitch, altitude, self.g_mps2
+        )
 
     def trajectory(
         self, t_s: ArrayLike, start_enu_m: ArrayLike = (0.0, 0.0, 0.0)
@@ -179,3 +156,59 @@ class FlightReference:
             altitude_m=col["altitude_m"],
             airspeed_mps=v,
         )
+
+
+Derivatives = tuple[float, float, float, float]
+"""A flat output and its first three time derivatives [unit, unit/s, unit/s², unit/s³]."""
+
+
+def flight_sample(
+    t_s: float,
+    airspeed: Derivatives,
+    heading: Derivatives,
+    pitch: Derivatives | None = None,
+    altitude: Derivatives | None = None,
+    g_mps2: float = G_MPS2,
+) -> FlightSample:
+    """The full reference from the flat outputs' derivatives at one time.
+
+    Roll from the coordinated turn, φ* = atan(V ψ̇*/g) (eq. 75), and, with an altitude, the
+    flight path γ* = asin(ḣ*/V) with its first two derivatives.
+
+    Parameters
+    ----------
+    t_s : float
+        Time [s].
+    airspeed, heading : Derivatives
+        V* [m/s] and ψ* [rad] with their derivatives.
+    pitch, altitude : Derivatives or None
+        θ* [rad] or h* [m] with their derivatives (NaN in the sample when None).
+    g_mps2 : float
+        Gravity [m/s²].
+    """
+    v, vd, vdd, _ = airspeed
+    psi, psi_d, psi_dd, psi_ddd = heading
+    g = g_mps2
+    # u = V ψ̇ / g, φ = atan u (eq. 75); φ̇ = u̇/(1+u²) (eq. 76 corrected).
+    u = v * psi_d / g
+    u_d = (vd * psi_d + v * psi_dd) / g
+    u_dd = (vdd * psi_d + 2.0 * vd * psi_dd + v * psi_ddd) / g
+    k = 1.0 + u * u
+    roll, roll_d = math.atan(u), u_d / k
+    roll_dd = u_dd / k - 2.0 * u * u_d * u_d / (k * k)
+    nan = math.nan
+    th = th_d = th_dd = nan
+    if pitch is not None:
+        th, th_d, th_dd, _ = pitch
+    h = h_d = gam = gam_d = gam_dd = nan
+    if altitude is not None:
+        h, h_d, h_dd, h_ddd = altitude
+        s = max(-0.999, min(0.999, h_d / v))
+        gam = math.asin(s)
+        vc = v * math.cos(gam)
+        gam_d = (h_dd - vd * s) / vc
+        gam_dd = (h_ddd + v * gam_d * gam_d * s - vdd * s - 2.0 * vd * gam_d * math.cos(gam)) / vc
+    return FlightSample(
+        t_s, psi, psi_d, psi_dd, roll, roll_d, roll_dd, th, th_d, th_dd,
+        h, h_d, gam, gam_d, gam_dd, v, vd,
+    )  # fmt: skip

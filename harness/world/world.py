@@ -7,6 +7,7 @@ from harness.scenario.model import EnuPosition, Scenario
 from harness.world.aircraft import Aircraft, InitialCondition
 from harness.world.frames import EnuFrame
 from harness.world.models import resolve_model
+from harness.world.runway import Runway, runways_of, terrain_elevation_m
 from harness.world.state import AircraftState
 
 
@@ -35,7 +36,8 @@ class WorldClock:
 
 
 class World:
-    """All aircraft of a scenario in one ENU frame.
+    """All aircraft of a scenario in one ENU frame, over flat terrain at the runways' elevation
+    (sea level without runways).
 
     Parameters
     ----------
@@ -55,6 +57,8 @@ class World:
         self.frame = EnuFrame(o.lat_deg, o.lon_deg, o.alt_m)
         self.clock = WorldClock(scenario.rates.fdm_hz)
         self.aircraft: dict[str, Aircraft] = {}
+        self.runways: list[Runway] = runways_of(scenario.runways, self.frame)
+        terrain_m = terrain_elevation_m(scenario.runways)
         for spec in scenario.aircraft:
             pos = spec.initial.position
             if isinstance(pos, EnuPosition):
@@ -67,6 +71,8 @@ class World:
                 alt_msl_m=alt,
                 heading_rad=math.radians(spec.initial.heading_deg),
                 airspeed_mps=spec.initial.airspeed_mps,
+                flight_path_rad=math.radians(spec.initial.flight_path_deg),
+                terrain_elevation_m=terrain_m,
             )
             location = resolve_model(spec.model)
             self.aircraft[spec.id] = Aircraft(spec.id, location, self.clock.dt_s, self.frame, ic)
