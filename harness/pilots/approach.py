@@ -41,6 +41,8 @@ FLARE_OMEGA_TAU = 3.0  # in the flare the climb-rate filter's frequency is this 
 SPEED_GAIN_PS = 0.1  # [1/s] airspeed reference approaches its target at this rate
 ACCEL_MAX_MPS2 = 0.5  # [m/s²] airspeed reference's acceleration bound
 CLIMB_RATE_MPS = 5.0  # [m/s] go-around climb rate (less if the flight-path range is smaller)
+CAPTURE_BAND_M = 5.0  # [m] the glide path is joined when it is this close above the aircraft
+DRIFT_TAU_S = 5.0  # [s] low-pass of the heading-to-course difference
 CIRCUIT_BANK_FRACTION = 0.7  # circuit turns are sized for this fraction of the bank limit
 
 
@@ -147,7 +149,7 @@ class ApproachGuidance:
         self._h = (start.alt_msl_m, climb, 0.0)
         self._v = (start.airspeed_mps, 0.0)
         self._flare: tuple[float, float] = (1.0, 0.0)  # τ [s], h₀ [m]
-        self._first = True  # the first sample has not been taken yet
+        self._drift_rad = 0.0  # heading less the ENU course over ground, low-passed
         self._event(
             start.t_s, EventKind.APPROACH, f"approach {self.approach_number} to {runway.id}"
         )
@@ -202,24 +204,26 @@ class ApproachGuidance:
         self._emit(PilotEvent(t_s, self.id, kind, self.approach_number - 1, detail))
 
     def _final(self) -> _Leg:
-        return _Leg("final", 0.0, 0.0, self.runway.heading_rad, "along", math.inf, 1.0)
+        return _Leg("final", 0.0, 0.0, self.runway.heading_rad, "along_m", math.inf, 1.0)
 
     def _circuit(self, side: float) -> list[_Leg]:
         """Upwind, crosswind, downwind, base and final, turns to the ``side`` (−1 left)."""
         rwy = self.runway
         bank = CIRCUIT_BANK_FRACTION * self.limits.roll_max_rad
         radius = self.v_app**2 / (G_MPS2 * math.tan(bank))
-        width = 3.0 * radius
+        width = 2.5 * radius
         height = self.hold_altitude_m - rwy.elevation_m - self.limits.gear_height_m
         final_m = max(height, 0.0) / self.tan_gs + 2.0 * radius + rwy.aim_point_m
         turn_out = rwy.length_m + 2.0 * radius
         psi = rwy.heading_rad
         quarter = side * 0.5 * math.pi
         return [
-            _Leg("upwind", 0.0, 0.0, psi, "along", turn_out - radius, 1.0),
-            _Leg("crosswind", turn_out, 0.0, psi + quarter, "cross", side * (width - radius), side),
-            _Leg("downwind", 0.0, side * width, psi + math.pi, "along", -final_m + radius, -1.0),
-            _Leg("base", -final_m, 0.0, psi - quarter, "cross", side * radius, -side),
+            _Leg("upwind", 0.0, 0.0, psi, "along_m", turn_out - radius, 1.0),
+            _Leg(
+                "crosswind", turn_out, 0.0, psi + quarter, "cross_m", side * (width - radius), side
+            ),
+            _Leg("downwind", 0.0, side * width, psi + math.pi, "along_m", -final_m + radius, -1.0),
+            _Leg("base", -final_m, 0.0, psi - quarter, "cross_m", side * radius, -side),
             self._final(),
         ]
 
@@ -237,16 +241,15 @@ class ApproachGuidance:
                 self._event(t_s, EventKind.CIRCUIT, leg.name)
 
     def _phase_changes(self, t_s: float, p: RunwayPosition, wheels_m: float, vg: float) -> None:
-        first, self._first = self._first, False
         if self.phase != Phase.APPROACH or self._legs[0].name != "final":
             return
         ga = self.spec.go_around
         if ga is not None and self.approach_number == 1 and wheels_m <= ga.at_height_m:
             self.go_around(t_s, f"scripted at {ga.at_height_m:g} m above the runway")
             return
-        # Joined from below, or at once when the approach starts above the glide path.
-        below = self._glide_height_m(p) >= wheels_m
-        if not self.captured and (below or first) and p.along_m < self.runway.aim_point_m:
+        # Joined once the path comes down to the aircraft (or at once when it is above it).
+        near = self._glide_height_m(p) - wheels_m <= CAPTURE_BAND_M
+        if not self.captured and near and p.along_m < self.runway.aim_point_m:
             self.captured = True
             self._event(t_s, EventKind.APPROACH, f"glide path captured at {wheels_m:.0f} m")
         if self.captured and wheels_m <= self.spec.flare_height_m:
@@ -274,7 +277,15 @@ class ApproachGuidance:
         if leg.name != "final":
             intercept = max(intercept, math.radians(45.0))
         psi, rate, _ = self._psi
-        command = leg.course_rad - _clip(math.atan(cross / lookahead), intercept)
+        # The controller holds the true heading at the aircraft, the legs are courses in the
+        # scenario's ENU frame: the difference (meridian convergence, sideslip, wind drift)
+        # is added to the command.
+        ve, vn = float(own.vel_enu_mps[0]), float(own.vel_enu_mps[1])
+        if math.hypot(ve, vn) > 1.0:
+            drift = wrap_pi(own.heading_rad - math.atan2(ve, vn))
+            self._drift_rad += min(1.0, dt / DRIFT_TAU_S) * (drift - self._drift_rad)
+        command = leg.course_rad + self._drift_rad
+        command -= _clip(math.atan(cross / lookahead), intercept)
         command = psi + wrap_pi(command - psi)
         lim = self.limits
         rate_max = G_MPS2 * math.tan(lim.roll_max_rad) / v

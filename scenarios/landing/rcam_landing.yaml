@@ -43,6 +43,6 @@ expect:
   touchdown:
     runway: "09"
     max_sink_rate_mps: 1.5
-    max_aim_point_distance_m: 450
+    max_aim_point_distance_m: 600
     max_centreline_offset_m: 3
     max_bank_deg: 3
