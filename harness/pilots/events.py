@@ -9,6 +9,11 @@ class EventKind(StrEnum):
 
     COMMAND = "command"  # a scripted command fired
     WAYPOINT = "waypoint"  # a waypoint was reached
+    APPROACH = "approach"  # an approach started: glide path captured
+    FLARE = "flare"  # the flare started
+    GO_AROUND = "go_around"  # the approach was abandoned: climb and fly a circuit
+    CIRCUIT = "circuit"  # a leg of the circuit after a go-around started
+    TOUCHDOWN = "touchdown"  # the first ground contact (logged by the run loop)
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from harness.scenario.base import TurnDirection
 from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.planners import DggSpec, PlannerSpec
+from harness.scenario.position import Position
 from harness.scenario.rules import (
     FieldError,
     assign_icaos,
@@ -27,6 +28,7 @@ from harness.scenario.rules import (
     check_expect_ids,
     check_rates,
 )
+from harness.scenario.runway import RunwaySpec, TouchdownExpect, check_runways
 from harness.scenario.sense import DetectSpec, LinkSpec
 
 
@@ -62,39 +64,14 @@ class Rates(_Strict):
         return self
 
 
-class EnuPosition(_Strict):
-    """A position in the scenario's ENU frame [m]: east, north, up (height above the origin)."""
-
-    enu_m: tuple[float, float, float]
-
-
-class GeodeticPosition(_Strict):
-    """A geodetic position: latitude, longitude [deg] and altitude above mean sea level [m]."""
-
-    lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)]
-    lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)]
-    alt_msl_m: float
-
-
-def _position_kind(value: object) -> str:
-    """Pick the position form by its keys: ``enu_m`` means ENU, anything else geodetic."""
-    if isinstance(value, dict):
-        return "enu" if "enu_m" in value else "geodetic"
-    return "enu" if isinstance(value, EnuPosition) else "geodetic"
-
-
-Position = Annotated[
-    Annotated[EnuPosition, Tag("enu")] | Annotated[GeodeticPosition, Tag("geodetic")],
-    Discriminator(_position_kind),
-]
-
-
 class InitialState(_Strict):
-    """Initial condition: straight and level flight at a position, heading and airspeed."""
+    """Initial condition: wings-level flight at a position, heading and airspeed, level or on
+    a straight climb or descent of ``flight_path_deg`` (−3 for a glide path)."""
 
     position: Position
     heading_deg: Annotated[float, Field(ge=0.0, lt=360.0)]
     airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)]
+    flight_path_deg: Annotated[float, Field(ge=-15.0, le=15.0)] = 0.0
 
 
 class RangeTrigger(_Strict):
@@ -223,7 +200,13 @@ class SenseAvoidSpec(_Strict):
         if e is not None:
             if self.controller != "energy":
                 raise ValueError("energy: settings need controller: energy")
-            if e.pitch_schedule or e.altitude_schedule or e.heading_changes or e.waypoints:
+            if (
+                e.pitch_schedule
+                or e.altitude_schedule
+                or e.heading_changes
+                or e.waypoints
+                or e.approach is not None
+            ):
                 raise ValueError(
                     "energy: the planner makes the heading reference; give gains, noise and "
                     "control_hz only, no schedules"
@@ -306,6 +289,8 @@ class Expect(_Strict):
     control: dict[str, ControlExpect] = Field(default={})
     detection: DetectionExpect | None = None
     route: RouteExpect | None = None
+    landed: bool | None = None
+    touchdown: TouchdownExpect | None = None
 
 
 class Scenario(_Strict):
@@ -321,6 +306,7 @@ class Scenario(_Strict):
     aircraft: Annotated[list[AircraftSpec], Field(min_length=1)]
     link: LinkSpec | None = None
     detect: DetectSpec = DetectSpec()
+    runways: list[RunwaySpec] = Field(default=[])
     expect: Expect | None = None
 
     @model_validator(mode="after")
@@ -366,6 +352,23 @@ class Scenario(_Strict):
                         )
         if self.expect is not None and self.expect.detection is not None and self.link is None:
             raise FieldError(("expect", "detection"), "expect.detection needs a link: section")
+        approaches = {
+            a.id: a.pilot.approach.runway
+            for a in self.aircraft
+            if isinstance(a.pilot, EnergyPilotSpec) and a.pilot.approach is not None
+        }
+        check_runways(self.runways, self.origin.alt_m, approaches)
+        if self.expect is not None and (self.expect.landed or self.expect.touchdown):
+            if not self.runways:
+                raise ValueError("expect.landed and expect.touchdown need a runways: section")
+            if not any(a.role == Role.OWNSHIP for a in self.aircraft):
+                raise ValueError("expect.landed and expect.touchdown judge the ownship: add one")
+            rwy = self.expect.touchdown.runway if self.expect.touchdown else None
+            if rwy is not None and rwy not in [r.id for r in self.runways]:
+                raise ValueError(
+                    f"expect.touchdown.runway {rwy!r} is not in runways: (expected one of "
+                    f"{', '.join(r.id for r in self.runways)})"
+                )
         check_expect_ids(self)
         check_rates(self)
         # Every intruder's address is fixed here, so the validated scenario carries the

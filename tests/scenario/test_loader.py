@@ -7,7 +7,8 @@ import pytest
 
 from harness.errors import ScenarioError
 from harness.scenario import load_scenario
-from harness.scenario.model import EnuPosition, GeodeticPosition, Role, Scenario
+from harness.scenario.model import Role, Scenario
+from harness.scenario.position import EnuPosition, GeodeticPosition
 
 MINIMAL = """\
 schema_version: 1

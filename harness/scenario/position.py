@@ -1,0 +1,34 @@
+"""Positions in a scenario: in its ENU frame, or geodetic; the form is picked by its keys."""
+
+from typing import Annotated
+
+from pydantic import Discriminator, Field, Tag
+
+from harness.scenario.base import StrictModel as _Strict
+
+
+class EnuPosition(_Strict):
+    """A position in the scenario's ENU frame [m]: east, north, up (height above the origin)."""
+
+    enu_m: tuple[float, float, float]
+
+
+class GeodeticPosition(_Strict):
+    """A geodetic position: latitude, longitude [deg] and altitude above mean sea level [m]."""
+
+    lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)]
+    lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)]
+    alt_msl_m: float
+
+
+def _position_kind(value: object) -> str:
+    """Pick the position form by its keys: ``enu_m`` means ENU, anything else geodetic."""
+    if isinstance(value, dict):
+        return "enu" if "enu_m" in value else "geodetic"
+    return "enu" if isinstance(value, EnuPosition) else "geodetic"
+
+
+Position = Annotated[
+    Annotated[EnuPosition, Tag("enu")] | Annotated[GeodeticPosition, Tag("geodetic")],
+    Discriminator(_position_kind),
+]
