@@ -226,6 +226,21 @@ class EnergyPilot:
         comps = heading.components
         self._heading_last_start_s = comps[-1].t0_s if comps else self._heading_last_start_s
 
+    def release_guidance(self, t_s: float) -> bool:
+        """Stop the approach guidance: from now on hold the heading, altitude and airspeed of
+        its last reference (their rates restart from zero). False when none was guiding."""
+        if self.guidance is None:
+            return False
+        ref = self._sample
+        self.guidance = None
+        self.flight = FlightReference(
+            ScalarReference(ref.airspeed_mps, (), "airspeed_mps"),
+            ScalarReference(ref.heading_rad, (), "heading_rad"),
+            altitude=ScalarReference(ref.altitude_m, (), "altitude_m"),
+        )
+        self._heading_last_start_s = t_s
+        return True
+
     def replace_altitude(self, altitude: ScalarReference) -> None:
         """Fly a new altitude reference MSL [m] from now on (agreeing with the present one up
         to now, as a reference with components added at the present time does)."""

@@ -26,11 +26,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.errors import HarnessError
 from harness.geometry import wrap_pi
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
     AltitudeProfile,
     CourseProfile,
+    GoAround,
     HeadingTarget,
     PathTarget,
     Plan,
@@ -42,6 +44,11 @@ from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
+
+
+class PlanError(HarnessError, RuntimeError):
+    """A plan the pilot cannot fly (a planner's mistake)."""
+
 
 _STRETCH = 1.02  # settling-time growth per try while a superposed reference breaks a limit
 _TRIES = 400
@@ -184,8 +191,22 @@ class PlanFollower:
 
     # -- plans ----------------------------------------------------------------------------
     def follow(self, plan: Plan, own: AircraftState) -> None:
-        """Fly a new plan from now on."""
+        """Fly a new plan from now on.
+
+        A go-around goes to the approach being flown; any other plan takes over from an
+        approach's guidance, from the heading, altitude and airspeed it flies now.
+        """
         target = plan.target
+        if isinstance(target, GoAround):
+            if not self.inner.go_around(own.t_s, target.reason):
+                raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
+            return
+        if self.inner.release(own.t_s):
+            heading = self.inner.heading_reference()
+            assert heading is not None
+            self.heading = heading
+            self.altitude = self.inner.altitude_reference()
+            self._path = None
         if isinstance(target, HeadingTarget):
             self._path = None
             change = wrap_pi(target.heading_rad - self._heading_target(own.t_s))

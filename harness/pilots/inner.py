@@ -11,7 +11,7 @@ from typing import Protocol
 from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.energy import EnergyPilot
-from harness.pilots.events import PilotTargets
+from harness.pilots.events import PilotEvent, PilotTargets
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import PitchLimits
 from harness.smooth.reference import ScalarReference
@@ -24,7 +24,16 @@ _AIRSPEED_ACCEL_MPS2 = 0.5  # [m/s²] how fast a planned airspeed change is flow
 
 
 class InnerLoop(Protocol):
-    """Flies heading and altitude references and an airspeed."""
+    """Flies heading and altitude references and an airspeed.
+
+    Attributes
+    ----------
+    events : list[PilotEvent]
+        What the controller reported (an approach's phases); the sense-and-avoid pilot logs
+        them with its own.
+    """
+
+    events: list[PilotEvent]
 
     def set_heading(self, heading: ScalarReference) -> None:
         """Fly this heading reference ψ*(t) [rad] from now on."""
@@ -44,6 +53,19 @@ class InnerLoop(Protocol):
 
     def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
         """Change to this airspeed [m/s] from ``t_s`` [s] on."""
+        ...
+
+    def heading_reference(self) -> ScalarReference | None:
+        """The heading reference flown now [rad], None while an approach guides it."""
+        ...
+
+    def go_around(self, t_s: float, reason: str) -> bool:
+        """Abandon the approach being flown; False when none is."""
+        ...
+
+    def release(self, t_s: float) -> bool:
+        """Stop an approach's guidance and hold the present heading, altitude and airspeed
+        from now on (a planner's plan takes over); False when none was guiding."""
         ...
 
     def fly(self, own: AircraftState) -> ControlCommand:
@@ -74,6 +96,7 @@ class AutopilotLoop:
     """
 
     def __init__(self, autopilot: Autopilot, limits: AircraftLimits) -> None:
+        self.events: list[PilotEvent] = []
         self.autopilot = autopilot
         self.limits = limits
         self._heading: ScalarReference | None = None
@@ -102,6 +125,18 @@ class AutopilotLoop:
     def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
         """Change airspeed at the planned acceleration."""
         self.autopilot.set_airspeed(airspeed_mps, _AIRSPEED_ACCEL_MPS2)
+
+    def heading_reference(self) -> ScalarReference | None:
+        """The heading reference set, None before one is."""
+        return self._heading
+
+    def go_around(self, t_s: float, reason: str) -> bool:
+        """The autopilot flies no approach."""
+        return False
+
+    def release(self, t_s: float) -> bool:
+        """The autopilot flies no approach."""
+        return False
 
     def fly(self, own: AircraftState) -> ControlCommand:
         """Advance the references and the autopilot."""
@@ -140,6 +175,7 @@ class EnergyLoop:
 
     def __init__(self, pilot: EnergyPilot) -> None:
         self.pilot = pilot
+        self.events = pilot.events  # the approach guidance reports into this list
 
     def set_heading(self, heading: ScalarReference) -> None:
         """Fly this heading reference from now on."""
@@ -172,6 +208,21 @@ class EnergyLoop:
             Component(Shape.SLOPE, t_s + dt, -slope, 2.0),
         )
         self.pilot.replace_airspeed(ScalarReference(base.initial, kept + ramp, base.name))
+
+    def heading_reference(self) -> ScalarReference | None:
+        """The controller's heading reference, None while an approach guides it."""
+        return None if self.pilot.guidance is not None else self.pilot.flight.heading
+
+    def go_around(self, t_s: float, reason: str) -> bool:
+        """The approach guidance's go-around."""
+        if self.pilot.guidance is None:
+            return False
+        self.pilot.guidance.go_around(t_s, reason)
+        return True
+
+    def release(self, t_s: float) -> bool:
+        """Hold what the approach guidance flies now, as references."""
+        return self.pilot.release_guidance(t_s)
 
     def fly(self, own: AircraftState) -> ControlCommand:
         """The controller's command for this tick."""

@@ -23,10 +23,12 @@ from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 PilotBuilder = Callable[
-    [AircraftSpec, Aircraft, AircraftState, EnuFrame, np.random.Generator], Pilot
+    [AircraftSpec, Aircraft, AircraftState, EnuFrame, np.random.Generator, Sequence[Runway]],
+    Pilot,
 ]
 """Builds a pilot from its aircraft's spec, the trimmed aircraft, its initial state, the
-scenario frame and the pilot's own random stream (for its sensor noise)."""
+scenario frame, the pilot's own random stream (for its sensor noise) and the scenario's
+runways (for an approach)."""
 
 
 def _autopilot(
@@ -35,6 +37,7 @@ def _autopilot(
     start: AircraftState,
     frame: EnuFrame,
     rng: np.random.Generator,
+    runways: Sequence[Runway],
 ) -> Pilot:
     assert isinstance(spec.pilot, AutopilotSpec)
     return ScriptedPilot(spec.id, spec.pilot, aircraft.trim, start, frame)
@@ -46,14 +49,18 @@ def _sense_and_avoid(
     start: AircraftState,
     frame: EnuFrame,
     rng: np.random.Generator,
+    runways: Sequence[Runway],
 ) -> Pilot:
     pilot = spec.pilot
     assert isinstance(pilot, SenseAvoidSpec)
     limits = load_limits(aircraft.model)
     inner: InnerLoop
     energy = pilot.energy or EnergyPilotSpec(type="energy")
+    approach = None
     if pilot.controller == "energy":
-        inner = EnergyLoop(EnergyPilot(spec.id, energy, aircraft, start, rng))
+        energy_pilot = EnergyPilot(spec.id, energy, aircraft, start, rng)
+        approach = _fly_approach(spec.id, energy_pilot, runways)
+        inner = EnergyLoop(energy_pilot)
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
@@ -63,6 +70,7 @@ def _sense_and_avoid(
         start=start,
         max_heading_rate_radps=math.radians(pilot.max_heading_rate_dps),
         predictor=follower,
+        approach=approach,
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)
@@ -74,9 +82,29 @@ def _energy(
     start: AircraftState,
     frame: EnuFrame,
     rng: np.random.Generator,
+    runways: Sequence[Runway],
 ) -> Pilot:
     assert isinstance(spec.pilot, EnergyPilotSpec)
-    return EnergyPilot(spec.id, spec.pilot, aircraft, start, rng)
+    pilot = EnergyPilot(spec.id, spec.pilot, aircraft, start, rng)
+    _fly_approach(spec.id, pilot, runways)
+    return pilot
+
+
+def _fly_approach(
+    aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]
+) -> Runway | None:
+    """Start the energy pilot's ``approach:`` to its runway, if it has one; the runway."""
+    if pilot.spec.approach is None:
+        return None
+    by_id = {r.id: r for r in runways}
+    name = pilot.spec.approach.runway
+    if name not in by_id:
+        raise ScenarioError(
+            f"aircraft {aircraft_id!r}: approach runway {name!r} is not one of the scenario's "
+            f"runways ({', '.join(by_id) or 'none'})"
+        )
+    pilot.fly_approach(by_id[name])
+    return by_id[name]
 
 
 PILOTS: dict[str, PilotBuilder] = {
@@ -96,7 +124,9 @@ def build_pilot(
 ) -> Pilot:
     """The pilot the scenario asks for this aircraft.
 
-    An energy pilot with an ``approach:`` section flies it to its runway, one of ``runways``.
+    An energy pilot with an ``approach:`` section flies it to its runway, one of ``runways``;
+    so does a sense-and-avoid pilot whose ``energy:`` section has one, until its planner's
+    first plan takes over (or asks for a go-around).
 
     Raises
     ------
@@ -111,14 +141,4 @@ def build_pilot(
             f"aircraft {spec.id!r}: unknown pilot type {kind!r}, expected one of "
             f"{', '.join(sorted(PILOTS))}"
         ) from None
-    pilot = builder(spec, aircraft, start, frame, rng)
-    if isinstance(pilot, EnergyPilot) and pilot.spec.approach is not None:
-        by_id = {r.id: r for r in runways}
-        name = pilot.spec.approach.runway
-        if name not in by_id:
-            raise ScenarioError(
-                f"aircraft {spec.id!r}: approach runway {name!r} is not one of the scenario's "
-                f"runways ({', '.join(by_id) or 'none'})"
-            )
-        pilot.fly_approach(by_id[name])
-    return pilot
+    return builder(spec, aircraft, start, frame, rng, runways)

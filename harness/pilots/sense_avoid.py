@@ -56,7 +56,8 @@ class SenseAvoidPilot:
         self.inner = inner
         self.initial = initial
         self.avoid = avoid
-        self.events: list[PilotEvent] = []
+        # One list with the inner loop's: an approach's phases and the plans, in time order.
+        self.events: list[PilotEvent] = inner.events
         self.plans: list[Plan] = []
 
     def perceive(self, own: AircraftState, perception: Perception) -> None:

@@ -4,8 +4,8 @@ A planner sees the ownship's own navigation state and the :class:`Perception` (t
 predicted conflicts, never intruder truth) and answers with a :class:`Plan` whose target is
 one of three kinds — a :class:`HeadingTarget`, an :class:`AltitudeProfile` or a
 :class:`PathTarget` — which the pilot's plan follower (``harness.pilots.follower``) smooths
-with the flatness formulas and flies. Planners are built by name
-(``harness.plan.registry``).
+with the flatness formulas and flies, or a :class:`GoAround` of the approach being flown.
+Planners are built by name (``harness.plan.registry``).
 """
 
 from collections.abc import Callable
@@ -120,8 +120,22 @@ class PathTarget:
             )
 
 
-PlanTarget = HeadingTarget | AltitudeProfile | PathTarget
-"""The three kinds of plan a follower flies."""
+@dataclass(frozen=True)
+class GoAround:
+    """Abandon the approach in progress (a planner's choice on a landing): climb to the
+    pattern altitude, fly the circuit and approach again (``harness.pilots.approach``).
+
+    Attributes
+    ----------
+    reason : str
+        Why, for the log.
+    """
+
+    reason: str
+
+
+PlanTarget = HeadingTarget | AltitudeProfile | PathTarget | GoAround
+"""The kinds of plan a follower flies: three kinds of reference, and the go-around."""
 
 
 @dataclass(frozen=True)

@@ -37,6 +37,14 @@ always relative to the original track ψ_i. The turn back waits until every thre
 a threat whose track has dropped out counts as clear only once its last predicted closest
 approach is ``lost_track_margin_s`` behind and its track, extrapolated, is beyond D_safe and
 opening — losing a track never ends an avoidance by itself.
+
+**On final approach, go around.** An ownship that flies an approach (the pilot hands the
+planner its runway) and is on final — within ``final_approach_m`` before the threshold (or
+over the runway), within 1 km of the extended centreline and below ``go_around_below_m``
+above the runway — does not turn off the centreline when a conflict appears: it goes
+around (climb to the pattern altitude and fly the circuit, ``harness.pilots.approach``). The
+planner then waits in its ``go_around`` phase until every threat is clear, and acts on later
+conflicts with its turns again.
 """
 
 import math
@@ -46,16 +54,19 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from harness.geometry import time_of_closest_approach_s, wrap_2pi, wrap_pi
-from harness.plan.base import HeadingTarget, Perception, Plan
+from harness.plan.base import GoAround, HeadingTarget, Perception, Plan
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
+from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 CRUISE = "cruise"  # on the original plan, no conflict acted on
 AVOID = "avoid"  # turned away from the threats
 RETURN = "return"  # heading back towards the original track
 RESUME = "resume"  # back on the original track and heading
-PHASES = (CRUISE, AVOID, RETURN, RESUME)
+GO_AROUND = "go_around"  # a conflict on final approach: the approach abandoned
+PHASES = (CRUISE, AVOID, RETURN, RESUME, GO_AROUND)
+_FINAL_CROSS_M = 1000.0  # [m] on final: this close to the extended centreline
 _MAX_TURN_DEG = 80.0  # the largest lag-corrected turn tried [deg]
 
 
@@ -77,6 +88,11 @@ class DggConfig:
     lost_track_margin_s : float
         How long past its last predicted closest approach a threat whose track was lost
         is still avoided [s].
+    go_around_below_m : float
+        On final approach below this height above the runway, a conflict means a go-around
+        instead of a turn [m] (0: never).
+    final_approach_m : float
+        How far before the threshold the final approach begins [m].
     """
 
     detection_range_m: float = 10000.0
@@ -84,6 +100,8 @@ class DggConfig:
     rejoin_tolerance_m: float = 50.0
     margin: float = 1.0
     lost_track_margin_s: float = 10.0
+    go_around_below_m: float = 300.0
+    final_approach_m: float = 10000.0
 
     @classmethod
     def from_spec(cls, spec: DggSpec, max_heading_rate_radps: float) -> "DggConfig":
@@ -94,6 +112,8 @@ class DggConfig:
             rejoin_tolerance_m=spec.rejoin_tolerance_m,
             margin=spec.margin,
             lost_track_margin_s=spec.lost_track_margin_s,
+            go_around_below_m=spec.go_around_below_m,
+            final_approach_m=spec.final_approach_m,
         )
 
 
@@ -161,16 +181,20 @@ class DggPlanner:
     heading_profile : HeadingProfileFn | None
         The smoother the pilot flies, for the turn-lag correction; None applies eq. (26) as
         printed.
+    approach : Runway | None
+        The runway the ownship flies an approach to, None without one.
     """
 
     config: DggConfig = field(default_factory=DggConfig)
     heading_profile: HeadingProfileFn | None = None
+    approach: Runway | None = None
     name: str = "dgg"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
     psi_star_rad: float = 0.0
     rho: float = 1.0
     avoidances: int = 0
+    go_arounds: int = 0
     _offset_rad: float = 0.0
     _largest_rad: float = 0.0
     _psi_i: float | None = None
@@ -188,24 +212,55 @@ class DggPlanner:
                 if tau > 0.0:
                     threat.t_cpa_s = own.t_s + tau
         new = self._new_threats(own, perception, tracks)
+        d_safe = perception.d_safe_m
+        if self.phase == GO_AROUND:
+            for track, tau in new:
+                self._threats[track.icao] = _Threat(track, own.t_s + tau)
+            if all(self._threat_clear(own, icao, tracks, d_safe) for icao in self._threats):
+                self._threats.clear()
+                self.phase = CRUISE
+            return None
+        if new and self.phase in (CRUISE, RESUME) and self._on_final(own):
+            return self._go_around(own, new)
         if self.phase in (CRUISE, RETURN, RESUME):
             return self._start(own, perception, new) if new else self._maybe_rejoin(own)
         if new:
             return self._widen(own, perception, new)
-        d_safe = perception.d_safe_m
         if all(self._threat_clear(own, icao, tracks, d_safe) for icao in self._threats):
             return self._turn_back(own)
         return self._maybe_widen(own, perception)
 
+    def _on_final(self, own: AircraftState) -> bool:
+        """On the final approach to the runway, low enough that a go-around beats a turn."""
+        if self.approach is None or self.config.go_around_below_m <= 0.0:
+            return False
+        p = self.approach.locate(own.pos_enu_m, own.alt_msl_m)
+        return (
+            -self.config.final_approach_m <= p.along_m <= self.approach.length_m
+            and abs(p.cross_m) <= _FINAL_CROSS_M
+            and p.height_m <= self.config.go_around_below_m
+        )
+
+    def _go_around(self, own: AircraftState, new: list[tuple[Track, float]]) -> Plan:
+        for track, tau in new:
+            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        self.phase = GO_AROUND
+        self.go_arounds += 1
+        names = ", ".join(f"{t.icao:06X} (τ = {tau:.1f} s)" for t, tau in new)
+        reason = f"conflict on final approach with {names}"
+        return Plan(own.t_s, GO_AROUND, GoAround(reason), note=f"{reason}: go around")
+
     def summary(self) -> dict[str, float | None]:
-        """The largest turn ψ* [deg], the influence factor ρ of the first avoidance and the
-        number of avoidances started."""
+        """The largest turn ψ* [deg], the influence factor ρ of the first avoidance, and the
+        numbers of avoidances and go-arounds."""
+        go_arounds = float(self.go_arounds)
         if not self.avoidances:
-            return {"psi_star_deg": None, "rho": None, "avoidances": 0.0}
+            return {"psi_star_deg": None, "rho": None, "avoidances": 0.0, "go_arounds": go_arounds}
         return {
             "psi_star_deg": math.degrees(self._largest_rad),
             "rho": self.rho,
             "avoidances": float(self.avoidances),
+            "go_arounds": go_arounds,
         }
 
     def _new_threats(

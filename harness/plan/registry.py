@@ -15,6 +15,7 @@ from harness.errors import ScenarioError
 from harness.plan.base import ManoeuvrePredictor, Planner
 from harness.plan.dgg import DggConfig, DggPlanner
 from harness.scenario.planners import DggSpec, PlannerSpec
+from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 
@@ -32,12 +33,15 @@ class PlannerContext:
         Largest heading rate of its manoeuvres [rad/s].
     predictor : ManoeuvrePredictor
         The pilot's prediction of the course it would fly.
+    approach : Runway | None
+        The runway the pilot flies an approach to, None without one.
     """
 
     aircraft_id: str
     start: AircraftState
     max_heading_rate_radps: float
     predictor: ManoeuvrePredictor
+    approach: Runway | None = None
 
 
 PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
@@ -50,7 +54,8 @@ def _none(spec: Any, context: PlannerContext) -> None:
 def _dgg(spec: Any, context: PlannerContext) -> Planner:
     assert isinstance(spec, DggSpec)
     config = DggConfig.from_spec(spec, context.max_heading_rate_radps)
-    return DggPlanner(config, context.predictor.predict_course if spec.lag_correction else None)
+    profile = context.predictor.predict_course if spec.lag_correction else None
+    return DggPlanner(config, profile, context.approach)
 
 
 PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg}

@@ -200,16 +200,10 @@ class SenseAvoidSpec(_Strict):
         if e is not None:
             if self.controller != "energy":
                 raise ValueError("energy: settings need controller: energy")
-            if (
-                e.pitch_schedule
-                or e.altitude_schedule
-                or e.heading_changes
-                or e.waypoints
-                or e.approach is not None
-            ):
+            if e.pitch_schedule or e.altitude_schedule or e.heading_changes or e.waypoints:
                 raise ValueError(
-                    "energy: the planner makes the heading reference; give gains, noise and "
-                    "control_hz only, no schedules"
+                    "energy: the planner makes the references; give gains, noise, control_hz "
+                    "and an approach: only, no schedules"
                 )
         return self
 
@@ -353,9 +347,9 @@ class Scenario(_Strict):
         if self.expect is not None and self.expect.detection is not None and self.link is None:
             raise FieldError(("expect", "detection"), "expect.detection needs a link: section")
         approaches = {
-            a.id: a.pilot.approach.runway
+            a.id: energy.approach.runway
             for a in self.aircraft
-            if isinstance(a.pilot, EnergyPilotSpec) and a.pilot.approach is not None
+            if (energy := _energy_section(a.pilot)) is not None and energy.approach is not None
         }
         check_runways(self.runways, self.origin.alt_m, approaches)
         if self.expect is not None and (self.expect.landed or self.expect.touchdown):
@@ -375,6 +369,15 @@ class Scenario(_Strict):
         # addresses the link will use and no two aircraft share one.
         object.__setattr__(self, "aircraft", assign_icaos(self.aircraft))
         return self
+
+
+def _energy_section(pilot: object) -> EnergyPilotSpec | None:
+    """The energy controller's section of a pilot: its own, or a sense-and-avoid pilot's."""
+    if isinstance(pilot, EnergyPilotSpec):
+        return pilot
+    if isinstance(pilot, SenseAvoidSpec):
+        return pilot.energy
+    return None
 
 
 def without_avoidance(scenario: Scenario) -> Scenario:

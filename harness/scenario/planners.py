@@ -26,6 +26,8 @@ class DggSpec(_Strict):
     margin: Annotated[float, Field(gt=0.0, le=5.0)] = 1.0
     lag_correction: bool = True
     lost_track_margin_s: Annotated[float, Field(ge=0.0, le=600.0)] = 10.0
+    go_around_below_m: Annotated[float, Field(ge=0.0, le=3000.0)] = 300.0
+    final_approach_m: Annotated[float, Field(gt=0.0, le=50000.0)] = 10000.0
 
 
 def _planner_kind(value: object) -> str:
