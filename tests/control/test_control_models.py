@@ -33,11 +33,12 @@ R_GEOPOTENTIAL_M = 6356766.0  # [m] the standard atmosphere's earth radius
 
 def _random_condition(rng: np.random.Generator) -> tuple[FlightCondition, Surfaces]:
     """A state and controls inside the RCAM's envelope and limits (rcam.md)."""
+    p, q, r = np.radians(rng.uniform(-8.0, 8.0, 3))
     cond = FlightCondition(
         airspeed_mps=rng.uniform(60.0, 160.0),
         alpha_rad=math.radians(rng.uniform(-8.0, 18.0)),  # both sides of the 14.5° break
         beta_rad=math.radians(rng.uniform(-8.0, 8.0)),
-        rates_radps=tuple(float(x) for x in np.radians(rng.uniform(-8.0, 8.0, 3))),  # type: ignore[arg-type]
+        rates_radps=(float(p), float(q), float(r)),
         density_kgm3=rng.uniform(0.7, 1.225),
     )
     u = Surfaces(

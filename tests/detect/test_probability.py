@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 from scipy.stats import norm
 
 from harness.detect.cpa import closest_approach
@@ -15,17 +16,28 @@ D_SAFE_M = 1852.0
 
 
 def test_closed_forms():
-    # Centred on a direct hit with σ = D_safe: the one-sigma mass 2Φ(1) − 1.
+    """Eq. (17) is ∫_{−D}^{D} N(x; μ, σ²) dx. With z = (x − μ)/σ it is Φ((D − μ)/σ) −
+    Φ((−D − μ)/σ), so: μ = 0, σ = D gives Φ(1) − Φ(−1) = 2Φ(1) − 1; μ = D gives
+    Φ(0) − Φ(−2D/σ) → ½ as σ/D → 0; σ → 0 gives the indicator μ ≤ D."""
     assert conflict_probability(0.0, D_SAFE_M, D_SAFE_M) == pytest.approx(2 * norm.cdf(1) - 1)
-    # Mean exactly at D_safe with small σ: half the mass inside.
     assert conflict_probability(D_SAFE_M, 1.0, D_SAFE_M) == pytest.approx(0.5)
-    # σ = 0 is the indicator.
     np.testing.assert_array_equal(
         conflict_probability([100.0, 1852.0, 2000.0], 0.0, D_SAFE_M), [1.0, 1.0, 0.0]
     )
     # Far outside: tiny but not negative, and monotone in the mean.
     p = conflict_probability(np.linspace(0, 10 * D_SAFE_M, 50), 300.0, D_SAFE_M)
     assert np.all(np.diff(p) <= 0) and np.all(p >= 0) and p[-1] < 1e-12
+
+
+@pytest.mark.parametrize("sigma_m", [5.0, 150.0, 900.0, 4000.0])
+def test_probability_is_the_gaussian_mass_inside_dsafe_by_quadrature(sigma_m: float) -> None:
+    """Eq. (17) against numerical integration of the normal density over [−D_safe, D_safe]."""
+    means = np.array([0.0, 300.0, 1500.0, 1852.0, 2200.0, 4000.0])
+    p = conflict_probability(means, sigma_m, D_SAFE_M)
+    for mean, p_eq17 in zip(means, p, strict=True):
+        peak = [mean] if mean < D_SAFE_M else None  # a narrow peak inside the interval
+        mass, _ = quad(norm.pdf, -D_SAFE_M, D_SAFE_M, args=(mean, sigma_m), points=peak)
+        assert p_eq17 == pytest.approx(mass, abs=1e-9)
 
 
 def test_rejects_bad_parameters():
@@ -80,16 +92,25 @@ def test_probability_close_to_full_nonlinear_monte_carlo():
     assert 0.0 < p_eq17 - p_mc < 0.03
 
 
-def test_separation_covariance_propagation():
-    cov = np.diag([4.0, 9.0, 1.0, 0.25, 0.5, 0.1])
-    cov[0, 3] = cov[3, 0] = 0.5
-    out = separation_covariance(cov, 10.0)
-    expected = cov[:3, :3] + 10.0 * (cov[:3, 3:] + cov[3:, :3]) + 100.0 * cov[3:, 3:]
-    np.testing.assert_allclose(out, expected)
+def test_separation_covariance_is_the_sampled_covariance_of_the_prediction():
+    """Σ_D(τ) against the covariance of D + V_r τ over sampled relative states."""
+    rng = np.random.default_rng(7)
+    root = rng.normal(size=(6, 6)) * np.array([30.0, 50.0, 10.0, 1.0, 2.0, 0.5])[:, None]
+    cov = root @ root.T  # a full covariance, position-velocity correlations included
+    x = rng.multivariate_normal(np.zeros(6), cov, 400_000)
+    for tau_s in (0.0, 10.0, 60.0):
+        sampled = np.cov((x[:, :3] + tau_s * x[:, 3:]).T)
+        out = separation_covariance(cov, tau_s)
+        # sampling error of a covariance entry: ≈ √(2/n) of the diagonal scale
+        scale = np.sqrt(np.outer(np.diag(out), np.diag(out)))
+        assert np.max(np.abs(out - sampled) / scale) < 0.01
+    batch = separation_covariance(np.stack([cov, 2 * cov]), np.array([10.0, 60.0]))
+    np.testing.assert_allclose(batch[1], 2 * separation_covariance(cov, 60.0))
 
 
 def test_direct_hit_uses_plane_perpendicular_to_relative_velocity():
-    # Isotropic noise, zero miss: σ² = σ_p² + τ² σ_v² whatever the direction.
+    """Isotropic noise, uncorrelated: Σ_D(τ) = (σ_p² + τ² σ_v²) I, so the variance along any
+    direction of the perpendicular plane is σ_p² + τ² σ_v² = 100 + 400 m²."""
     cov = np.diag([100.0] * 3 + [1.0] * 3)
     s = miss_sigma_m(cov[None], np.array([20.0]), np.zeros((1, 3)), np.array([[0, -100.0, 0]]))
     assert s[0] == pytest.approx(np.sqrt(100.0 + 400.0))
