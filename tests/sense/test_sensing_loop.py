@@ -41,8 +41,8 @@ expect:
 """
 
 
-# Sends the length-prefixed datagrams read from stdin at the port, round and round, about
-# about 5 000 a second, until killed; prints how many it sent when its stdout is read.
+# Sends the length-prefixed datagrams read from stdin at the port, round and round,
+# about 5 000 a second, until SIGTERM, on which it prints how many it sent and exits 0.
 ATTACKER = """
 import signal, socket, sys, time
 port = int(sys.argv[1]); blob = sys.stdin.buffer.read(); items = []; i = 0
@@ -195,11 +195,16 @@ def test_hostile_datagrams_are_counted_and_valid_reports_all_arrive(tmp_path: Pa
     try:
         fuzzed = run_scenario(load_scenario_text(t), t, tmp_path / "fuzzed.mcap")
     finally:
-        attacker.kill()
-        sent = int(attacker.stdout.read() or b"0")
-        attacker.wait()
+        attacker.terminate()  # SIGTERM: the attacker prints how many datagrams it sent
+        reply = attacker.stdout.read()
+        attacker.wait(timeout=10)
+    assert attacker.returncode == 0 and reply.strip().isdigit(), (attacker.returncode, reply)
+    sent = int(reply)
     link = fuzzed.summary.link
-    assert link is not None and link.station_received > link.feed_sent + 100, sent
+    assert link is not None
+    # The station saw the attacker's datagrams beside the feed, and no more than it sent.
+    hostile_received = link.station_received - link.feed_sent
+    assert 100 < hostile_received <= sent, (hostile_received, sent)
     assert link.counts["accepted"] == link.feed_sent == clean.summary.link.feed_sent
     assert link.missing == 0
     assert link.counts["unknown_icao"] > 0 and link.counts["spoofed"] > 0

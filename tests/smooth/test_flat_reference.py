@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from harness.smooth import (
@@ -145,23 +145,25 @@ pitch_knots = st.lists(
 )
 
 
+def _pitch_schedule(segments: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Knots (time [s], pitch [rad]) from (duration [s], pitch [deg]) segments, from (0, 0)."""
+    t, knots = 0.0, [(0.0, 0.0)]
+    for dt, value_deg in segments:
+        t += dt
+        knots.append((t, math.radians(value_deg)))
+    return knots
+
+
 @settings(max_examples=30, deadline=None)
 @given(segments=pitch_knots, min_settling=st.floats(0.0, 20.0))
 def test_pitch_references_keep_pitch_rate_elevator_and_range(
     segments: list[tuple[float, float]], min_settling: float
 ) -> None:
-    t, knots = 0.0, [(0.0, 0.0)]
-    for dt, value_deg in segments:
-        t += dt
-        knots.append((t, math.radians(value_deg)))
-    slopes = [abs(b[1] - a[1]) / (b[0] - a[0]) for a, b in itertools.pairwise(knots)]
-    if max(slopes) > PITCH_LIMITS.pitch_rate_max_rps * 0.99:
-        with pytest.raises(InfeasibleReferenceError):
-            pitch_reference(0.0, knots, PITCH_LIMITS, min_settling)
-        return
+    # Ramps of at most 20° over at least 5 s: 4°/s, always inside the 5°/s rate limit.
+    knots = _pitch_schedule(segments)
     ref = pitch_reference(0.0, knots, PITCH_LIMITS, min_settling)
     if not ref.components:  # a flat schedule
-        assert ref.at(1e3)[0] == 0.0
+        assert all(v == 0.0 for _, v in knots) and ref.at(1e3)[0] == 0.0
         return
     s = ref.eval(_fine(ref, pad_s=10.0))
     assert np.max(np.abs(s.rate)) <= PITCH_LIMITS.pitch_rate_max_rps * SLACK
@@ -171,6 +173,35 @@ def test_pitch_references_keep_pitch_rate_elevator_and_range(
     assert ref.at(knots[-1][0] + 50.0 * max(c.settling_s for c in ref.components))[
         0
     ] == pytest.approx(knots[-1][1], abs=1e-6)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    segments=st.lists(
+        st.tuples(st.floats(0.5, 3.0), st.floats(-25.0, 30.0)), min_size=1, max_size=4
+    )
+)
+def test_a_pitch_ramp_steeper_than_the_rate_limit_is_slowed_down_to_it(
+    segments: list[tuple[float, float]],
+) -> None:
+    # The schedule's total change is bounded, so a slower reference always fits: it lags the
+    # steep ramp instead of following it, and still ends on the last knot.
+    knots = _pitch_schedule(segments)
+    slopes = [abs(b[1] - a[1]) / (b[0] - a[0]) for a, b in itertools.pairwise(knots)]
+    assume(max(slopes) > PITCH_LIMITS.pitch_rate_max_rps * 1.05)
+    ref = pitch_reference(0.0, knots, PITCH_LIMITS)
+    s = ref.eval(_fine(ref, pad_s=10.0))
+    assert np.max(np.abs(s.rate)) <= PITCH_LIMITS.pitch_rate_max_rps * SLACK
+    assert np.max(RCAM_AUTHORITY.ratio(s.rate, s.accel)) <= SLACK
+    assert ref.at(knots[-1][0] + 50.0 * max(c.settling_s for c in ref.components))[
+        0
+    ] == pytest.approx(knots[-1][1], abs=1e-6)
+
+
+def test_a_pitch_schedule_outside_the_pitch_range_is_infeasible() -> None:
+    knots = [(0.0, 0.0), (20.0, math.radians(35.0))]  # the range is −25°…30°
+    with pytest.raises(InfeasibleReferenceError, match="outside the limits"):
+        pitch_reference(0.0, knots, PITCH_LIMITS)
 
 
 def test_a_pitch_step_elevator_bound_is_the_thesis_eq_50_form_at_t0() -> None:
@@ -199,8 +230,7 @@ def test_altitude_references_keep_flight_path_pitch_rate_and_elevator(
         t, h = t + dt, h + dh
         knots.append((t, h))
     climb = max(abs(b[1] - a[1]) / (b[0] - a[0]) for a, b in itertools.pairwise(knots))
-    if climb > v * math.sin(math.radians(10.0)) * 0.99:
-        return  # steeper than the flight-path limit: not a feasible schedule
+    assume(climb <= v * math.sin(math.radians(10.0)) * 0.99)  # else steeper than γ allows
     ref = altitude_reference(knots, limits, 5.0)
     s = ref.eval(_fine(ref, pad_s=10.0))
     gamma, gamma_rate, gamma_accel = flight_path(s, v)
