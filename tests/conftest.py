@@ -1,9 +1,16 @@
-"""Shared fixtures: paths of the repository and a writer of small scenario files."""
+"""Shared fixtures: repository paths, small scenario files and flights shared across tests."""
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+
+from harness.run.runner import RunResult, run_scenario
+from harness.scenario import load_scenario, load_scenario_text
+from harness.scenario.model import Scenario
+from harness.world.state import AircraftState
+from harness.world.world import World
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -60,3 +67,72 @@ def short_head_on() -> Callable[..., str]:
         return SHORT_HEAD_ON.format(duration=duration, min_sep=min_sep)
 
     return make
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One finished run of a scenario, with its log and every true state the loop read.
+
+    Attributes
+    ----------
+    text : str
+        The scenario's YAML text.
+    scenario : Scenario
+        The scenario as loaded.
+    result : RunResult
+        The run's summary, log path and error.
+    states : dict[str, dict[float, AircraftState]]
+        Per aircraft, the states the loop read from JSBSim, by simulation time [s].
+    """
+
+    text: str
+    scenario: Scenario
+    result: RunResult
+    states: dict[str, dict[float, AircraftState]]
+
+
+def fly(scenario: Scenario, text: str, log_path: Path) -> Flight:
+    """Fly a scenario with a log, keeping the states the loop read (``World.states``)."""
+    seen: dict[str, dict[float, AircraftState]] = {}
+    read = World.states
+
+    def recorded(world: World) -> dict[str, AircraftState]:
+        states = read(world)
+        for aid, s in states.items():
+            seen.setdefault(aid, {})[s.t_s] = s
+        return states
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(World, "states", recorded)
+        result = run_scenario(scenario, text, log_path)
+    return Flight(text, scenario, result, seen)
+
+
+@pytest.fixture(scope="session")
+def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Flight]:
+    """Fly ``scenarios/<relative path>`` once per test process and share the finished run.
+
+    The flights are expensive and deterministic, so every test that reads the same scenario
+    gets the same :class:`Flight` (read it, do not change it). Under pytest-xdist each worker
+    has its own cache; tests that share a flight carry ``xdist_group`` marks so that
+    ``--dist loadgroup`` (the project's default) sends them to one worker.
+    """
+    flights: dict[str, Flight] = {}
+
+    def get(relative: str) -> Flight:
+        if relative not in flights:
+            path = REPO / "scenarios" / relative
+            out = tmp_path_factory.mktemp("flights") / f"{path.stem}.mcap"
+            text = path.read_text(encoding="utf-8")
+            flights[relative] = fly(load_scenario(path), text, out)
+        return flights[relative]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def head_on_flight(tmp_path_factory: pytest.TempPathFactory) -> Flight:
+    """The short head-on (10 s, seed 7) flown once per test process, with its log."""
+    out = tmp_path_factory.mktemp("head_on") / "run.mcap"
+    text = SHORT_HEAD_ON.format(duration=10.0, min_sep=100.0)
+    return fly(load_scenario_text(text), text, out)

@@ -1,16 +1,36 @@
-"""The MCAP log: readable by stock readers, documented channels, deterministic, always finished."""
+"""The MCAP log: readable by stock readers, holds the run's states, deterministic, finished."""
 
 import json
+import math
 from pathlib import Path
 
+import jsbsim
+import numpy as np
 import pytest
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
+from scipy.spatial.transform import Rotation
 
+from harness.record.channels import LOG_EPOCH_NS
 from harness.replay.reader import read_log
 from harness.run.runner import run_scenario
 from harness.run.summary import StopReason
 from harness.scenario import load_scenario_text
+
+STATE_FIELDS = (
+    "pos_enu_m",
+    "vel_enu_mps",
+    "lat_deg",
+    "lon_deg",
+    "alt_msl_m",
+    "roll_rad",
+    "pitch_rad",
+    "heading_rad",
+    "rates_radps",
+    "airspeed_mps",
+    "alpha_rad",
+    "beta_rad",
+)
 
 
 def run(text: str, path: Path, progress=None):
@@ -26,12 +46,26 @@ def messages(path: Path, topic_prefix: str = "") -> list[tuple[str, int, bytes]]
         ]
 
 
-def test_log_has_the_documented_channels_and_metadata(short_head_on, tmp_path: Path) -> None:
-    text = short_head_on(duration=10)
-    result = run(text, tmp_path / "run.mcap")
-    assert result.log_path == tmp_path / "run.mcap"
-    assert not list(tmp_path.glob("*.part"))
-    with open(result.log_path, "rb") as f:
+def decoded(path: Path, topic: str) -> list:
+    """Protobuf messages of a topic, decoded by the stock mcap-protobuf decoder."""
+    with open(path, "rb") as f:
+        reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
+        return [m for _s, _c, _m, m in reader.iter_decoded_messages(topics=[topic])]
+
+
+def by_stamp(states: dict) -> dict[int, object]:
+    """States by their log timestamp: the log's epoch plus the simulation time [ns]."""
+    return {LOG_EPOCH_NS + round(t * 1e9): s for t, s in states.items()}
+
+
+def stamp_ns(msg) -> int:
+    return msg.timestamp.seconds * 1_000_000_000 + msg.timestamp.nanos
+
+
+def test_log_has_the_documented_channels_and_metadata(head_on_flight) -> None:
+    path = head_on_flight.result.log_path
+    assert path is not None and path.is_file() and not list(path.parent.glob("*.part"))
+    with open(path, "rb") as f:
         reader = make_reader(f)
         summary = reader.get_summary()
         assert summary is not None
@@ -45,68 +79,101 @@ def test_log_has_the_documented_channels_and_metadata(short_head_on, tmp_path: P
     assert schemas[topics["/tf"].schema_id].name == "foxglove.FrameTransforms"
     assert schemas[topics["/scene"].schema_id].name == "foxglove.SceneUpdate"
     assert {"/summary", "/events"} <= set(topics)
-    assert meta["scenario"]["text"] == text
-    assert meta["scenario"]["seed"] == "7"
-    assert meta["scenario"]["jsbsim_version"]
-    # 20 Hz state for 10 s, both ends included.
-    states = [m for m in messages(result.log_path, "/aircraft/own/state")]
-    assert len(states) == 201
-    first = json.loads(states[0][2])
-    for field in (
-        "t_s",
-        "pos_enu_m",
-        "vel_enu_mps",
-        "lat_deg",
-        "lon_deg",
-        "alt_msl_m",
-        "roll_rad",
-        "pitch_rad",
-        "heading_rad",
-        "rates_radps",
-        "airspeed_mps",
-        "alpha_rad",
-        "beta_rad",
-    ):
-        assert field in first
-    assert first["pos_enu_m"] == pytest.approx([0.0, -3000.0, 3000.0], abs=1.0)
-    controls = json.loads(messages(result.log_path, "/aircraft/own/controls")[5][2])
-    assert {"aileron_rad", "elevator_rad", "rudder_rad", "throttle_norm"} <= set(controls)
-    assert len(controls["throttle_norm"]) == 2
+    assert meta["scenario"]["text"] == head_on_flight.text
+    assert meta["scenario"]["seed"] == str(head_on_flight.scenario.seed)
+    assert meta["scenario"]["jsbsim_version"] == jsbsim.__version__
 
 
-def test_foxglove_messages_decode_with_a_stock_protobuf_decoder(
-    short_head_on, tmp_path: Path
+def test_logged_states_and_controls_are_the_states_the_run_read(head_on_flight) -> None:
+    scenario = head_on_flight.scenario
+    path = head_on_flight.result.log_path
+    n_log = round(scenario.duration_s * scenario.rates.log_hz) + 1  # both ends included
+    for spec in scenario.aircraft:
+        produced = head_on_flight.states[spec.id]
+        logged = [json.loads(d) for _t, _l, d in messages(path, f"/aircraft/{spec.id}/state")]
+        assert len(logged) == n_log
+        assert logged[0]["pos_enu_m"] == pytest.approx(spec.initial.position.enu_m, abs=1.0)
+        for msg in logged:
+            s = produced[msg["t_s"]]
+            for field in STATE_FIELDS:
+                assert msg[field] == pytest.approx(np.asarray(getattr(s, field)), abs=0), field
+        controls = [json.loads(d) for _t, _l, d in messages(path, f"/aircraft/{spec.id}/controls")]
+        assert len(controls) == n_log
+        for msg in controls:
+            c = produced[msg["t_s"]].controls
+            assert (msg["aileron_rad"], msg["elevator_rad"], msg["rudder_rad"]) == (
+                c.aileron_rad,
+                c.elevator_rad,
+                c.rudder_rad,
+            )
+            assert msg["throttle_norm"] == list(c.throttle_norm) and len(c.throttle_norm) == 2
+
+
+def test_logged_summary_is_the_runs_and_its_closest_approach_is_in_the_logged_states(
+    head_on_flight,
 ) -> None:
-    result = run(short_head_on(duration=3), tmp_path / "run.mcap")
-    with open(result.log_path, "rb") as f:
-        reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
-        fixes = [
-            m for _s, c, _m, m in reader.iter_decoded_messages(topics=["/aircraft/own/location"])
-        ]
-    with open(result.log_path, "rb") as f:
-        reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
-        tfs = [m for _s, c, _m, m in reader.iter_decoded_messages(topics=["/tf"])]
-    assert fixes[0].latitude == pytest.approx(45.5 - 3000 / 111_000, abs=0.01)
-    assert fixes[0].altitude == pytest.approx(3000.0, abs=1.0)
-    assert {t.child_frame_id for t in tfs[0].transforms} == {"own", "intr"}
-    own = next(t for t in tfs[0].transforms if t.child_frame_id == "own")
-    assert own.parent_frame_id == "enu"
-    assert own.translation.y == pytest.approx(-3000.0, abs=1.0)
-    # Flying north: the body x axis (forward) is ENU north, so yaw is +90° about up.
-    assert own.rotation.z == pytest.approx(2**-0.5, abs=0.02)
-    with open(result.log_path, "rb") as f:
-        reader = make_reader(f, decoder_factories=[ProtobufDecoderFactory()])
-        (scene,) = [m for _s, _c, _m, m in reader.iter_decoded_messages(topics=["/scene"])]
+    path = head_on_flight.result.log_path
+    ((_t, _l, data),) = messages(path, "/summary")
+    logged = json.loads(data)
+    assert logged == json.loads(json.dumps(head_on_flight.result.summary.to_json()))
+    own, intr = (
+        {m["t_s"]: np.array(m["pos_enu_m"]) for m in map(json.loads, (d for *_, d in
+         messages(path, f"/aircraft/{aid}/state")))}
+        for aid in ("own", "intr")
+    )  # fmt: skip
+    d_log = min(float(np.linalg.norm(own[t] - intr[t])) for t in own)
+    (pair,) = logged["pairs"]
+    # the monitor samples at the pilot rate, the log at its own: both 20 Hz here
+    assert d_log == pytest.approx(pair["min_3d_m"], abs=1e-3)
+    # Head on at 2 × 150 m/s from 6 km apart with a 200 m offset: still closing at 10 s.
+    t_end = max(own)
+    assert d_log == pytest.approx(float(np.linalg.norm(own[t_end] - intr[t_end])))
+    assert d_log == pytest.approx(math.hypot(200.0, 6000.0 - 300.0 * t_end), abs=20.0)
+
+
+def test_foxglove_messages_decode_with_a_stock_protobuf_decoder(head_on_flight) -> None:
+    path = head_on_flight.result.log_path
+    produced = {aid: by_stamp(states) for aid, states in head_on_flight.states.items()}
+    fixes = decoded(path, "/aircraft/own/location")
+    assert len(fixes) == len(messages(path, "/aircraft/own/state"))
+    for fix in fixes:
+        s = produced["own"][stamp_ns(fix)]
+        assert (fix.latitude, fix.longitude, fix.altitude) == pytest.approx(
+            (s.lat_deg, s.lon_deg, s.alt_msl_m), abs=1e-12
+        )
+    tfs = decoded(path, "/tf")
+    assert len(tfs) == len(fixes)
+    for tf in tfs[::10]:
+        assert {t.child_frame_id for t in tf.transforms} == {"own", "intr"}
+        for t in tf.transforms:
+            s = produced[t.child_frame_id][stamp_ns(t)]
+            assert t.parent_frame_id == "enu"
+            translation = [t.translation.x, t.translation.y, t.translation.z]
+            assert translation == pytest.approx(list(s.pos_enu_m), abs=1e-9)
+            q = t.rotation
+            rot = Rotation.from_quat([q.x, q.y, q.z, q.w])
+            # The frame is x forward, y left, z up: its x axis is the nose, its y axis the
+            # left wing, in ENU from the heading ψ (from north), pitch θ and roll φ.
+            psi, theta, phi = s.heading_rad, s.pitch_rad, s.roll_rad
+            nose = [
+                math.sin(psi) * math.cos(theta),
+                math.cos(psi) * math.cos(theta),
+                math.sin(theta),
+            ]
+            assert rot.apply([1.0, 0.0, 0.0]) == pytest.approx(nose, abs=1e-9)
+            up_body = rot.apply([0.0, 0.0, 1.0])
+            right = [math.cos(psi), -math.sin(psi), 0.0]  # the right wing when level
+            assert float(np.dot(up_body, right)) == pytest.approx(math.sin(phi), abs=1e-9)
+    (scene,) = decoded(path, "/scene")
     entity = {e.id: e for e in scene.entities}["intr"]
     assert entity.frame_id == "intr" and entity.frame_locked
-    assert entity.spheres[0].size.x == pytest.approx(1852.0)  # D_safe/2 radius
+    # a sphere of radius D_safe/2 about each aircraft: they touch at D_safe
+    assert entity.spheres[0].size.x == pytest.approx(head_on_flight.scenario.detect.d_safe_m)
 
 
-def test_same_seed_gives_identical_message_data(short_head_on, tmp_path: Path) -> None:
-    text = short_head_on(duration=15)
-    a = run(text, tmp_path / "a.mcap")
-    b = run(text, tmp_path / "b.mcap")
-    ma, mb = messages(a.log_path), messages(b.log_path)
+def test_same_seed_gives_identical_message_data(head_on_flight, tmp_path: Path) -> None:
+    again = run(head_on_flight.text, tmp_path / "again.mcap")
+    ma, mb = messages(head_on_flight.result.log_path), messages(again.log_path)
     assert len(ma) == len(mb) > 0
     assert ma == mb
 
