@@ -1,5 +1,8 @@
 """Shared fixtures: repository paths, small scenario files and flights shared across tests."""
 
+import fcntl
+import os
+import pickle
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -108,23 +111,48 @@ def fly(scenario: Scenario, text: str, log_path: Path) -> Flight:
     return Flight(text, scenario, result, seen)
 
 
+def shared_flight(
+    tmp_path_factory: pytest.TempPathFactory, key: str, make: Callable[[Path], Flight]
+) -> Flight:
+    """The flight ``key``, flown by the first test process that asks and read by the others.
+
+    ``make`` flies it, given the log's path. Under pytest-xdist the workers' temporary folders
+    share a parent, where the first worker leaves the pickled flight and its log; a file lock
+    (POSIX ``flock``) makes the others wait for it instead of flying it again.
+    """
+    base = tmp_path_factory.getbasetemp()
+    folder = (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "flights"
+    own = folder / key  # one folder per flight: a log being written leaves no stray .part
+    own.mkdir(parents=True, exist_ok=True)
+    data = own / "flight.pickle"
+    with open(own / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if data.exists():
+            flight: Flight = pickle.loads(data.read_bytes())
+            return flight
+        flight = make(own / f"{key}.mcap")
+        data.write_bytes(pickle.dumps(flight))
+        return flight
+
+
 @pytest.fixture(scope="session")
 def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Flight]:
     """Fly ``scenarios/<relative path>`` once per test process and share the finished run.
 
     The flights are expensive and deterministic, so every test that reads the same scenario
-    gets the same :class:`Flight` (read it, do not change it). Under pytest-xdist each worker
-    has its own cache; tests that share a flight carry ``xdist_group`` marks so that
-    ``--dist loadgroup`` (the project's default) sends them to one worker.
+    gets the same :class:`Flight` (read it, do not change it), across pytest-xdist workers
+    too (:func:`shared_flight`).
     """
     flights: dict[str, Flight] = {}
 
     def get(relative: str) -> Flight:
         if relative not in flights:
             path = REPO / "scenarios" / relative
-            out = tmp_path_factory.mktemp("flights") / f"{path.stem}.mcap"
             text = path.read_text(encoding="utf-8")
-            flights[relative] = fly(load_scenario(path), text, out)
+            key = relative.replace("/", "__").removesuffix(".yaml")
+            flights[relative] = shared_flight(
+                tmp_path_factory, key, lambda out: fly(load_scenario(path), text, out)
+            )
         return flights[relative]
 
     return get
@@ -132,7 +160,8 @@ def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str],
 
 @pytest.fixture(scope="session")
 def head_on_flight(tmp_path_factory: pytest.TempPathFactory) -> Flight:
-    """The short head-on (10 s, seed 7) flown once per test process, with its log."""
-    out = tmp_path_factory.mktemp("head_on") / "run.mcap"
+    """The short head-on (10 s, seed 7) with its log, flown once for the whole test run."""
     text = SHORT_HEAD_ON.format(duration=10.0, min_sep=100.0)
-    return fly(load_scenario_text(text), text, out)
+    return shared_flight(
+        tmp_path_factory, "short_head_on", lambda out: fly(load_scenario_text(text), text, out)
+    )

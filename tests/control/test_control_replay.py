@@ -9,16 +9,12 @@ from rich.console import Console
 
 from harness.replay.command import replay
 from harness.replay.control_metrics import control_metrics, read_control_channels
-from harness.run.runner import run_scenario
-from harness.scenario import load_scenario
 
 
-@pytest.fixture(scope="module")
-def turn_log(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, object]:
-    repo = Path(__file__).resolve().parents[2]
-    path = repo / "scenarios/thesis/ch6_turn.yaml"
-    out = tmp_path_factory.mktemp("logs") / "turn.mcap"
-    result = run_scenario(load_scenario(path), path.read_text(encoding="utf-8"), out)
+@pytest.fixture
+def turn_log(scenario_flight) -> tuple[Path, object]:
+    """The chapter 6 turn's log and summary (one flight, shared with the thesis-case test)."""
+    result = scenario_flight("thesis/ch6_turn.yaml").result
     assert result.log_path is not None
     return result.log_path, result.summary
 

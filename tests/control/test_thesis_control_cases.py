@@ -1,13 +1,9 @@
 """The thesis's chapter-5 and chapter-6 path-following cases, and the Aerosonde's: checks pass."""
 
-from pathlib import Path
-
 import pytest
 
 from harness.metrics.expect import check_expectations
-from harness.run.runner import run_scenario
 from harness.run.summary import RunSummary, StopReason
-from harness.scenario import load_scenario
 
 CASES = [
     "thesis/ch5_pitch_tracking.yaml",
@@ -20,10 +16,9 @@ CASES = [
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_the_case_meets_its_expect_block(repo: Path, case: str) -> None:
-    path = repo / "scenarios" / case
-    scenario = load_scenario(path)
-    result = run_scenario(scenario, path.read_text(encoding="utf-8"), None)
+def test_the_case_meets_its_expect_block(scenario_flight, case: str) -> None:
+    flight = scenario_flight(case)
+    result, scenario = flight.result, flight.scenario
     assert result.summary.stop_reason == StopReason.COMPLETED, result.summary.stop_detail
     assert scenario.expect is not None and scenario.expect.control
     failed = [c for c in check_expectations(result.summary, scenario.expect) if not c.passed]
@@ -35,10 +30,8 @@ def test_the_case_meets_its_expect_block(repo: Path, case: str) -> None:
     assert again.control[0].samples == control.samples
 
 
-def test_the_pitch_case_tracks_table_5_1_within_the_issues_targets(repo: Path) -> None:
-    path = repo / "scenarios/thesis/ch5_pitch_tracking.yaml"
-    result = run_scenario(load_scenario(path), path.read_text(encoding="utf-8"), None)
-    (c,) = result.summary.control
+def test_the_pitch_case_tracks_table_5_1_within_the_issues_targets(scenario_flight) -> None:
+    (c,) = scenario_flight("thesis/ch5_pitch_tracking.yaml").result.summary.control
     assert c.pitch_error_rms_deg <= 0.2
     assert c.elevator_min_deg >= -25.0 and c.elevator_max_deg <= 10.0
     assert c.throttle_min_deg >= 0.5 and c.throttle_max_deg <= 10.0
