@@ -137,7 +137,7 @@ def shared_flight(
 
 @pytest.fixture(scope="session")
 def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Flight]:
-    """Fly ``scenarios/<relative path>`` once per test process and share the finished run.
+    """Fly ``scenarios/<relative path>`` once per test run and share the finished flight.
 
     The flights are expensive and deterministic, so every test that reads the same scenario
     gets the same :class:`Flight` (read it, do not change it), across pytest-xdist workers

@@ -45,10 +45,8 @@ def test_run_prints_summary_and_writes_a_log(write_scenario, short_head_on, tmp_
     assert pair["nmac"] is False
 
 
-def test_replay_writes_plots(write_scenario, short_head_on, tmp_path: Path) -> None:
-    path = write_scenario(short_head_on(duration=10))
-    log = tmp_path / "x.mcap"
-    assert harness("run", str(path), "--out", str(log)).returncode == 0
+def test_replay_writes_plots(head_on_flight, tmp_path: Path) -> None:
+    log = head_on_flight.result.log_path  # a finished log, shared with the log tests
     proc = harness("replay", str(log), "--plots", str(tmp_path / "plots"))
     assert proc.returncode == 0, proc.stderr
     pngs = sorted(p.name for p in (tmp_path / "plots").glob("*.png"))
