@@ -85,7 +85,8 @@ class Flight:
     result : RunResult
         The run's summary, log path and error.
     states : dict[str, dict[float, AircraftState]]
-        Per aircraft, the states the loop read from JSBSim, by simulation time [s].
+        Per aircraft, the states the loop read from JSBSim, by simulation time [s] (empty
+        unless the flight was flown to keep them).
     """
 
     text: str
@@ -94,9 +95,12 @@ class Flight:
     states: dict[str, dict[float, AircraftState]]
 
 
-def fly(scenario: Scenario, text: str, log_path: Path) -> Flight:
-    """Fly a scenario with a log, keeping the states the loop read (``World.states``)."""
+def fly(scenario: Scenario, text: str, log_path: Path, keep_states: bool = False) -> Flight:
+    """Fly a scenario with a log; with ``keep_states``, keep the states the loop read
+    (``World.states``) as well."""
     seen: dict[str, dict[float, AircraftState]] = {}
+    if not keep_states:
+        return Flight(text, scenario, run_scenario(scenario, text, log_path), seen)
     read = World.states
 
     def recorded(world: World) -> dict[str, AircraftState]:
@@ -163,5 +167,7 @@ def head_on_flight(tmp_path_factory: pytest.TempPathFactory) -> Flight:
     """The short head-on (10 s, seed 7) with its log, flown once for the whole test run."""
     text = SHORT_HEAD_ON.format(duration=10.0, min_sep=100.0)
     return shared_flight(
-        tmp_path_factory, "short_head_on", lambda out: fly(load_scenario_text(text), text, out)
+        tmp_path_factory,
+        "short_head_on",
+        lambda out: fly(load_scenario_text(text), text, out, keep_states=True),
     )

@@ -1,12 +1,9 @@
 """Golden regression of Table 4.1: the chapter 4 encounters' closest approach with S&A.
 
-Flies ``scenarios/thesis/ch4_s1.yaml`` … ``ch4_s4.yaml`` with sense and avoid and compares
-the closest approach of the pair (``pairs[0].min_3d_m`` of the summary, the number
-``harness table41`` prints) with the value measured when the golden file
-``tests/golden/table41.json`` was written. The flights are the shared ones of
-``tests/conftest.py`` (``scenario_flight``), so any other test of these encounters reuses
-them; the refresh script flies them as ``harness table41`` does (``run_jobs``), and the two
-agree to the micrometre (writing a log does not change a run).
+Flies ``scenarios/thesis/ch4_s1.yaml`` … ``ch4_s4.yaml`` as ``harness table41`` does (one
+:class:`~harness.run.batch.Job` each, with sense and avoid, through
+:func:`~harness.run.batch.run_job`) and compares the closest approach of the pair with the
+value measured when the golden file ``tests/golden/table41.json`` was written.
 
 The runs are deterministic (same seed, same log), so on one machine the distances repeat to
 the micrometre; the tolerance stored in the file (±5 m) is for numerics across platforms and
@@ -29,8 +26,9 @@ from pathlib import Path
 
 import pytest
 
-from harness.run.summary import StopReason
+from harness.run.batch import Job, run_job
 from harness.run.table41 import THESIS_TABLE_4_1_M
+from harness.scenario import load_scenario
 
 GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "table41.json"
 
@@ -47,15 +45,17 @@ def test_the_golden_file_covers_table_4_1(golden: dict) -> None:
 
 @pytest.mark.parametrize("name", sorted(THESIS_TABLE_4_1_M))
 def test_closest_approach_with_sense_and_avoid_matches_the_golden_value(
-    scenario_flight, golden: dict, name: str
+    repo: Path, golden: dict, name: str
 ) -> None:
-    flight = scenario_flight(f"thesis/{name}.yaml")
-    summary = flight.result.summary
-    assert summary.stop_reason == StopReason.COMPLETED, summary.stop_detail
-    (avoid,) = summary.avoidance
-    assert avoid.plans > 0  # the avoidance flew, this is the with-S&A column
-    (pair,) = summary.pairs
-    expect = flight.scenario.expect
+    path = repo / "scenarios" / "thesis" / f"{name}.yaml"
+    result = run_job(Job(str(path)))  # one cell of ``harness table41``'s with-S&A column
+    assert result.error is None and result.summary is not None, result.error
+    assert result.summary["stop_reason"] == "completed", result.summary["stop_detail"]
+    (avoid,) = result.summary["avoidance"]
+    assert avoid["plans"] > 0  # the avoidance flew
+    (pair,) = result.summary["pairs"]
+    distance_m = pair["min_3d_m"]
+    expect = load_scenario(path).expect
     assert expect is not None and expect.min_separation_3d_m is not None
-    assert pair.min_3d_m >= expect.min_separation_3d_m  # the separation S&A must keep
-    assert pair.min_3d_m == pytest.approx(golden["min_3d_m"][name], abs=golden["tolerance_m"])
+    assert distance_m >= expect.min_separation_3d_m  # the separation S&A must keep
+    assert distance_m == pytest.approx(golden["min_3d_m"][name], abs=golden["tolerance_m"])

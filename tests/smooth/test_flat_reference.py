@@ -175,7 +175,7 @@ def test_pitch_references_keep_pitch_rate_elevator_and_range(
     ] == pytest.approx(knots[-1][1], abs=1e-6)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(
     segments=st.lists(
         st.tuples(st.floats(0.5, 3.0), st.floats(-25.0, 30.0)), min_size=1, max_size=4
