@@ -95,9 +95,9 @@ class Flight:
     states: dict[str, dict[float, AircraftState]]
 
 
-def fly(scenario: Scenario, text: str, log_path: Path, keep_states: bool = False) -> Flight:
-    """Fly a scenario with a log; with ``keep_states``, keep the states the loop read
-    (``World.states``) as well."""
+def fly(scenario: Scenario, text: str, log_path: Path | None, keep_states: bool = False) -> Flight:
+    """Fly a scenario, with a log when ``log_path`` is given; with ``keep_states``, keep the
+    states the loop read (``World.states``) as well."""
     seen: dict[str, dict[float, AircraftState]] = {}
     if not keep_states:
         return Flight(text, scenario, run_scenario(scenario, text, log_path), seen)
@@ -120,7 +120,7 @@ def shared_flight(
 ) -> Flight:
     """The flight ``key``, flown by the first test process that asks and read by the others.
 
-    ``make`` flies it, given the log's path. Under pytest-xdist the workers' temporary folders
+    ``make`` flies it, given a path for its log. Under pytest-xdist the workers' temporary folders
     share a parent, where the first worker leaves the pickled flight and its log; a file lock
     (POSIX ``flock``) makes the others wait for it instead of flying it again.
     """
@@ -140,24 +140,27 @@ def shared_flight(
 
 
 @pytest.fixture(scope="session")
-def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Flight]:
+def scenario_flight(tmp_path_factory: pytest.TempPathFactory) -> Callable[..., Flight]:
     """Fly ``scenarios/<relative path>`` once per test run and share the finished flight.
 
-    The flights are expensive and deterministic, so every test that reads the same scenario
-    gets the same :class:`Flight` (read it, do not change it), across pytest-xdist workers
-    too (:func:`shared_flight`).
+    Call it as ``scenario_flight(relative, log=False)``; ``log=True`` flies it with an MCAP
+    log (``result.log_path``). The flights are expensive and deterministic, so every test that
+    asks for the same scenario and log gets the same :class:`Flight` (read it, do not change
+    it), across pytest-xdist workers too (:func:`shared_flight`).
     """
-    flights: dict[str, Flight] = {}
+    flights: dict[tuple[str, bool], Flight] = {}
 
-    def get(relative: str) -> Flight:
-        if relative not in flights:
+    def get(relative: str, log: bool = False) -> Flight:
+        if (relative, log) not in flights:
             path = REPO / "scenarios" / relative
             text = path.read_text(encoding="utf-8")
-            key = relative.replace("/", "__").removesuffix(".yaml")
-            flights[relative] = shared_flight(
-                tmp_path_factory, key, lambda out: fly(load_scenario(path), text, out)
+            key = relative.replace("/", "__").removesuffix(".yaml") + ("-log" if log else "")
+            flights[relative, log] = shared_flight(
+                tmp_path_factory,
+                key,
+                lambda out: fly(load_scenario(path), text, out if log else None),
             )
-        return flights[relative]
+        return flights[relative, log]
 
     return get
 

@@ -14,7 +14,7 @@ from harness.replay.control_metrics import control_metrics, read_control_channel
 @pytest.fixture
 def turn_log(scenario_flight) -> tuple[Path, object]:
     """The chapter 6 turn's log and summary (one flight, shared with the thesis-case test)."""
-    result = scenario_flight("thesis/ch6_turn.yaml").result
+    result = scenario_flight("thesis/ch6_turn.yaml", log=True).result
     assert result.log_path is not None
     return result.log_path, result.summary
 

@@ -17,7 +17,8 @@ CASES = [
 
 @pytest.mark.parametrize("case", CASES)
 def test_the_case_meets_its_expect_block(scenario_flight, case: str) -> None:
-    flight = scenario_flight(case)
+    # The replay test reads the turn's log: asking for it too makes it one flight for both.
+    flight = scenario_flight(case, log=case == "thesis/ch6_turn.yaml")
     result, scenario = flight.result, flight.scenario
     assert result.summary.stop_reason == StopReason.COMPLETED, result.summary.stop_detail
     assert scenario.expect is not None and scenario.expect.control
