@@ -1,7 +1,6 @@
 """The sense-and-avoid pilot on a landing: its planner chooses a go-around for a conflict on
 final approach, and the approach guidance flies the circuit and lands on the second approach."""
 
-from pathlib import Path
 
 import pytest
 
@@ -9,19 +8,16 @@ from harness.metrics.expect import check_expectations
 from harness.metrics.summary import StopReason
 from harness.replay.reader import read_log
 from harness.run.runner import run_scenario
-from harness.scenario import load_scenario
 from harness.scenario.model import without_avoidance
 
-SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "landing"
 NAME = "rcam_sense_avoid_go_around"
 
 
-@pytest.fixture(scope="module")
-def flown(tmp_path_factory: pytest.TempPathFactory):
-    scenario = load_scenario(SCENARIO / f"{NAME}.yaml")
-    log = tmp_path_factory.mktemp("sa_landing") / "run.mcap"
-    result = run_scenario(scenario, "", log)
-    return scenario, result.summary, read_log(log).events
+@pytest.fixture
+def flown(scenario_flight):
+    flight = scenario_flight(f"landing/{NAME}.yaml", log=True)
+    assert flight.result.log_path is not None
+    return flight.scenario, flight.result.summary, read_log(flight.result.log_path).events
 
 
 def test_the_planner_goes_around_and_the_second_approach_lands(flown) -> None:

@@ -1,8 +1,8 @@
 """Golden regression of Table 4.1: the chapter 4 encounters' closest approach with S&A.
 
-Flies ``scenarios/thesis/ch4_s1.yaml`` … ``ch4_s4.yaml`` as ``harness table41`` does (one
-:class:`~harness.run.batch.Job` each, with sense and avoid, through
-:func:`~harness.run.batch.run_job`) and compares the closest approach of the pair with the
+Flies ``scenarios/thesis/ch4_s1.yaml`` … ``ch4_s4.yaml`` as ``harness table41`` does (the
+file as it is, with sense and avoid, no log: the shared ``scenario_flight``, which other
+tests of these scenarios read too) and compares the closest approach of the pair with the
 value measured when the golden file ``tests/golden/table41.json`` was written.
 
 The runs are deterministic (same seed, same log), so on one machine the distances repeat to
@@ -26,7 +26,6 @@ from pathlib import Path
 
 import pytest
 
-from harness.run.batch import Job, run_job
 from harness.run.table41 import THESIS_TABLE_4_1_M
 from harness.scenario import load_scenario
 
@@ -45,15 +44,18 @@ def test_the_golden_file_covers_table_4_1(golden: dict) -> None:
 
 @pytest.mark.parametrize("name", sorted(THESIS_TABLE_4_1_M))
 def test_closest_approach_with_sense_and_avoid_matches_the_golden_value(
-    repo: Path, golden: dict, name: str
+    repo: Path, golden: dict, name: str, scenario_flight
 ) -> None:
     path = repo / "scenarios" / "thesis" / f"{name}.yaml"
-    result = run_job(Job(str(path)))  # one cell of ``harness table41``'s with-S&A column
-    assert result.error is None and result.summary is not None, result.error
-    assert result.summary["stop_reason"] == "completed", result.summary["stop_detail"]
-    (avoid,) = result.summary["avoidance"]
+    # One cell of ``harness table41``'s with-S&A column: its job loads the file and flies it
+    # without a log, as this shared flight does.
+    flight = scenario_flight(f"thesis/{name}.yaml")
+    assert flight.result.error is None, flight.result.error
+    summary = flight.result.summary.to_json()
+    assert summary["stop_reason"] == "completed", summary["stop_detail"]
+    (avoid,) = summary["avoidance"]
     assert avoid["plans"] > 0  # the avoidance flew
-    (pair,) = result.summary["pairs"]
+    (pair,) = summary["pairs"]
     distance_m = pair["min_3d_m"]
     expect = load_scenario(path).expect
     assert expect is not None and expect.min_separation_3d_m is not None

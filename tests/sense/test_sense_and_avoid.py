@@ -15,12 +15,11 @@ from harness.scenario.model import without_avoidance
 THESIS = Path(__file__).resolve().parents[2] / "scenarios" / "thesis"
 
 
-@pytest.fixture(scope="module")
-def with_avoidance() -> dict[str, RunSummary]:
-    """Chapter 4's scenarios 1 and 2 with sense and avoid, flown once for this module."""
+@pytest.fixture
+def with_avoidance(scenario_flight) -> dict[str, RunSummary]:
+    """Chapter 4's scenarios 1 and 2 with sense and avoid, flown once for the test run."""
     return {
-        name: run_scenario(load_scenario(THESIS / f"{name}.yaml"), "", None).summary
-        for name in ("ch4_s1", "ch4_s2")
+        name: scenario_flight(f"thesis/{name}.yaml").result.summary for name in ("ch4_s1", "ch4_s2")
     }
 
 
