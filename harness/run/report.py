@@ -54,9 +54,32 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         tables.append(_link_table(summary))
     if summary.detection:
         tables.append(_detection_table(summary))
+    if summary.avoidance:
+        tables.append(_avoidance_table(summary))
     if summary.landing is not None:
         tables.append(_landing_table(summary))
     return tables
+
+
+def _avoidance_table(summary: RunSummary) -> Table:
+    """Each sense-and-avoid pilot's planner: its phases in order and its own figures."""
+    table = Table(title="sense and avoid: the planner's decisions", title_justify="left")
+    for col in ("aircraft", "planner", "plans", "phases [s]", "first turn [°]", "planner's own"):
+        table.add_column(col, justify="right" if col in ("plans", "first turn [°]") else "left")
+    for a in summary.avoidance:
+        phases = ", ".join(f"{p} {t:.1f}" for p, t in a.phases) or "—"
+        details = ", ".join(
+            f"{k} {v:.4g}" for k, v in a.details.items() if v is not None
+        )  # fmt: skip
+        table.add_row(
+            escape(a.aircraft),
+            escape(a.planner),
+            str(a.plans),
+            escape(phases),
+            _opt(a.first_turn_deg, 1),
+            escape(details or "—"),
+        )
+    return table
 
 
 def _landing_table(summary: RunSummary) -> Table:
