@@ -69,3 +69,30 @@ def test_without_avoidance_the_aircraft_come_closer_than_dsafe(name: str) -> Non
     (det,) = s.detection
     assert det.first_alert_s is not None and det.warning_time_s is not None
     assert det.warning_time_s > 60.0
+
+
+def test_a_second_conflict_after_the_rejoin_gets_a_second_avoidance(scenario_flight) -> None:
+    s = scenario_flight("thesis/ch4_sequential.yaml").result.summary
+    (avoid,) = s.avoidance
+    phases = [p for p, _ in avoid.phases]
+    # A, then back on the track, then C: the second avoidance starts after the rejoin.
+    assert phases[:3] == ["avoid", "return", "resume"]
+    assert "avoid" in phases[3:] and phases[-1] == "resume"
+    assert avoid.details["avoidances"] == 2.0
+    assert all(p.min_3d_m >= 1852.0 for p in s.pairs)
+    (route,) = s.route
+    assert abs(route.final_cross_track_m) < 200.0
+
+
+def test_simultaneous_conflicts_are_avoided_in_one_manoeuvre(scenario_flight) -> None:
+    s = scenario_flight("thesis/ch4_simultaneous.yaml").result.summary
+    (avoid,) = s.avoidance
+    assert [p for p, _ in avoid.phases][:3] == ["avoid", "return", "resume"]
+    assert avoid.details["avoidances"] == 1.0
+    # Both intruders kept beyond D_safe by the one turn; it turned back only once both were
+    # clear (B2 crosses 20 s after A's closest approach).
+    assert {p.b for p in s.pairs} == {"aircraft_a", "aircraft_b2"}
+    assert all(p.min_3d_m >= 1852.0 for p in s.pairs)
+    t_return = avoid.phase_start_s("return")
+    assert t_return is not None
+    assert t_return >= max(p.t_min_3d_s for p in s.pairs) - 1.0
