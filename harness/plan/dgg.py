@@ -105,16 +105,15 @@ class DggConfig:
 
     @classmethod
     def from_spec(cls, spec: DggSpec, max_heading_rate_radps: float) -> "DggConfig":
-        """The configuration of a scenario's ``planner: {type: dgg}`` section."""
-        return cls(
-            detection_range_m=spec.detection_range_m,
-            max_heading_rate_radps=max_heading_rate_radps,
-            rejoin_tolerance_m=spec.rejoin_tolerance_m,
-            margin=spec.margin,
-            lost_track_margin_s=spec.lost_track_margin_s,
-            go_around_below_m=spec.go_around_below_m,
-            final_approach_m=spec.final_approach_m,
-        )
+        """The configuration of a scenario's ``planner: {type: dgg}`` section (every field
+        but ``type`` and ``lag_correction``, which picks the planner's predictor), with the
+        pilot's heading-rate bound [rad/s]."""
+        fields = spec.model_dump(exclude=set(DGG_SPEC_ONLY))
+        return cls(max_heading_rate_radps=max_heading_rate_radps, **fields)
+
+
+DGG_SPEC_ONLY = ("type", "lag_correction")
+"""Fields of the scenario's DGG section that are not :class:`DggConfig`'s."""
 
 
 def dgg_heading_change(d_safe_m: float, range_m: float) -> float:

@@ -13,16 +13,21 @@ from harness.metrics.control import ControlSummary, check_control
 from harness.pilots.autopilot import AutopilotGains
 from harness.pilots.energy import energy_gains
 from harness.pilots.scripted import DEGREE_GAINS, autopilot_gains
+from harness.plan.dgg import DGG_SPEC_ONLY, DggConfig
 from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyGainsSpec, EnergyPilotSpec
 from harness.scenario.model import Gains
+from harness.scenario.planners import DggSpec
 from harness.scenario.sense import DetectSpec, SensorSpec
 from harness.sense.station import DETECT_SPEC_ONLY, detector_config
 from harness.sense.traffic import sensor_config
 
+# Set by the pilot, not by the planner's section.
+FROM_THE_PILOT = {"max_heading_rate_radps"}
+
 
 def _config_fields(config: type) -> set[str]:
-    return {f.name for f in dataclasses.fields(config)}
+    return {f.name for f in dataclasses.fields(config)} - FROM_THE_PILOT
 
 
 def _spec_fields(spec: type[BaseModel], renamed: dict[str, str] | None = None) -> set[str]:
@@ -37,8 +42,9 @@ def _spec_fields(spec: type[BaseModel], renamed: dict[str, str] | None = None) -
         (EnergyGainsSpec, EnergyGains, {}, set()),
         (SensorSpec, SensorConfig, {}, set()),
         (DetectSpec, DetectorConfig, {}, set(DETECT_SPEC_ONLY)),
+        (DggSpec, DggConfig, {}, set(DGG_SPEC_ONLY)),
     ],
-    ids=["autopilot gains", "energy gains", "sensor", "detector"],
+    ids=["autopilot gains", "energy gains", "sensor", "detector", "dgg planner"],
 )
 def test_a_scenario_section_and_its_runtime_config_have_the_same_fields(
     spec: type[BaseModel], config: type, renamed: dict[str, str], spec_only: set[str]
