@@ -48,13 +48,20 @@ conflicts with its turns again.
 """
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from harness.geometry import time_of_closest_approach_s, wrap_2pi, wrap_pi
+from harness.geometry import wrap_2pi, wrap_pi
 from harness.plan.base import GoAround, HeadingTarget, Perception, Plan
+from harness.plan.dgg_geometry import (
+    HeadingProfileFn,
+    clear_of,
+    dgg_heading_change,
+    influence_factor,
+    predicted_miss_m,
+    tau_s,
+)
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
 from harness.world.runway import Runway
@@ -116,51 +123,6 @@ DGG_SPEC_ONLY = ("type", "lag_correction")
 """Fields of the scenario's DGG section that are not :class:`DggConfig`'s."""
 
 
-def dgg_heading_change(d_safe_m: float, range_m: float) -> float:
-    """ψ of eq. (25): the angle between the line of sight and the tangent to the safety
-    circle of radius ``d_safe_m`` seen from ``range_m`` [rad]."""
-    return 2.0 * math.atan(d_safe_m / range_m)
-
-
-def influence_factor(own_vel_mps: np.ndarray, intruder_vel_mps: np.ndarray) -> float:
-    """ρ = |V_r| / (2 |V_own|) (see the module docstring), horizontal components."""
-    v_own = float(np.hypot(own_vel_mps[0], own_vel_mps[1]))
-    v_rel = float(np.hypot(*(np.asarray(intruder_vel_mps[:2]) - np.asarray(own_vel_mps[:2]))))
-    return v_rel / (2.0 * max(v_own, 1e-6))
-
-
-HeadingProfileFn = Callable[[AircraftState, float, float], Callable[[np.ndarray], np.ndarray]]
-"""Given the ownship's state, a further heading change [rad] and the heading-rate bound
-[rad/s], the course over ground [rad] the pilot would fly (vectorised over times [s])."""
-
-
-def predicted_miss_m(
-    own: AircraftState,
-    track: Track,
-    heading: Callable[[np.ndarray], np.ndarray],
-    horizon_s: float,
-    step_s: float = 0.25,
-) -> float:
-    """Closest predicted horizontal distance [m] between the ownship flying the course
-    profile ``heading(t)`` [rad] at its present ground speed and the intruder's track
-    extrapolated at constant velocity, over ``horizon_s`` [s] from ``own.t_s``."""
-    t = own.t_s + np.arange(0.0, horizon_s + step_s, step_s)
-    psi = heading(t)
-    v = own.ground_speed_mps
-    own_xy = np.asarray(own.pos_enu_m[:2]) + np.cumsum(
-        np.stack([v * np.sin(psi), v * np.cos(psi)], axis=1) * step_s, axis=0
-    )
-    dt = (t - track.t_s)[:, None]
-    intr_xy = np.asarray(track.pos_enu_m[:2]) + dt * np.asarray(track.vel_enu_mps[:2])
-    return float(np.min(np.linalg.norm(intr_xy - own_xy, axis=1)))
-
-
-def _tau_s(own: AircraftState, track: Track) -> float:
-    """Time to the closest approach from now, eq. (16) [s] (negative: behind)."""
-    rel_p = track.pos_enu_m - own.pos_enu_m - track.vel_enu_mps * (track.t_s - own.t_s)
-    return float(time_of_closest_approach_s(rel_p, track.vel_enu_mps - own.vel_enu_mps))
-
-
 @dataclass
 class _Threat:
     """An intruder the manoeuvre avoids: its last track and predicted closest approach."""
@@ -207,7 +169,7 @@ class DggPlanner:
         for icao, threat in self._threats.items():
             if icao in tracks:
                 threat.track = tracks[icao]
-                tau = _tau_s(own, tracks[icao])
+                tau = tau_s(own, tracks[icao])
                 if tau > 0.0:
                     threat.t_cpa_s = own.t_s + tau
         new = self._new_threats(own, perception, tracks)
@@ -215,7 +177,7 @@ class DggPlanner:
         if self.phase == GO_AROUND:
             for track, tau in new:
                 self._threats[track.icao] = _Threat(track, own.t_s + tau)
-            if all(self._threat_clear(own, icao, tracks, d_safe) for icao in self._threats):
+            if all(self._threatclear_of(own, icao, tracks, d_safe) for icao in self._threats):
                 self._threats.clear()
                 self.phase = CRUISE
             return None
@@ -225,7 +187,7 @@ class DggPlanner:
             return self._start(own, perception, new) if new else self._maybe_rejoin(own)
         if new:
             return self._widen(own, perception, new)
-        if all(self._threat_clear(own, icao, tracks, d_safe) for icao in self._threats):
+        if all(self._threatclear_of(own, icao, tracks, d_safe) for icao in self._threats):
             return self._turn_back(own)
         return self._maybe_widen(own, perception)
 
@@ -276,12 +238,12 @@ class DggPlanner:
                 out.append((track, c.tau_s))
         return out
 
-    def _threat_clear(
+    def _threatclear_of(
         self, own: AircraftState, icao: int, tracks: dict[int, Track], d_safe_m: float
     ) -> bool:
         threat = self._threats[icao]
         if icao in tracks:
-            return _clear(own, tracks[icao], d_safe_m)
+            return clear_of(own, tracks[icao], d_safe_m)
         # A lost track: keep avoiding until its predicted CPA is well behind.
         if own.t_s < threat.t_cpa_s + self.config.lost_track_margin_s:
             return False
@@ -289,7 +251,7 @@ class DggPlanner:
         extrapolated = t.pos_enu_m + t.vel_enu_mps * (own.t_s - t.t_s)
         ghost = Track(t.icao, t.callsign, own.t_s, extrapolated, t.vel_enu_mps, t.cov,
                       t.last_update_s, t.n_updates)  # fmt: skip
-        return _clear(own, ghost, d_safe_m)
+        return clear_of(own, ghost, d_safe_m)
 
     def _geometric_turn(
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
@@ -378,7 +340,7 @@ class DggPlanner:
             return None
         self._next_check_s = own.t_s + 1.0
         visible = {t.icao for t in perception.tracks}
-        taus = [_tau_s(own, th.track) for i, th in self._threats.items() if i in visible]
+        taus = [tau_s(own, th.track) for i, th in self._threats.items() if i in visible]
         taus = [t for t in taus if t > 0.0]
         if not taus:
             return None
@@ -459,9 +421,18 @@ class DggPlanner:
         )
 
 
-def _clear(own: AircraftState, track: Track, d_safe_m: float) -> bool:
-    """The closest approach is behind and the range is opening past D_safe."""
-    rel_p = track.pos_enu_m - own.pos_enu_m
-    rel_v = track.vel_enu_mps - own.vel_enu_mps
-    opening = float(rel_p @ rel_v) > 0.0
-    return opening and float(np.linalg.norm(rel_p)) > d_safe_m
+__all__ = [
+    "AVOID",
+    "CRUISE",
+    "DGG_SPEC_ONLY",
+    "GO_AROUND",
+    "PHASES",
+    "RESUME",
+    "RETURN",
+    "DggConfig",
+    "DggPlanner",
+    "HeadingProfileFn",
+    "dgg_heading_change",
+    "influence_factor",
+    "predicted_miss_m",
+]
