@@ -1,0 +1,242 @@
+"""Biogeography-based optimisation (BBO) of chapter 5, eqs. (38)–(43), vectorised over habitats.
+
+The algorithm is Simon (2008)'s BBO as chapter 5 describes it, minimising a cost (a lower cost
+is a higher habitat suitability index, HSI). One generation:
+
+1. **Rank.** Sort the habitats by cost, best first (stable sort). The habitat of rank
+   ``r = 0 … P−1`` holds ``k_r = S_max − r`` species with ``S_max = P − 1``, so the best habitat
+   has ``k = S_max`` and the worst ``k = 0``. The thesis leaves S_max and the species counts
+   open (its k is also the waypoint count, reference §5 item 5); this rank-based count is
+   Simon's, shifted by one so that the chain of eq. (42) has exactly one state per habitat.
+2. **Rates**, eqs. (38)–(40) with ``I = E = 1``: ``μ_k = k/S_max``, ``λ_k = 1 − k/S_max``.
+   The best habitat has λ = 0, μ = 1; the worst λ = 1, μ = 0.
+3. **Elitism.** The best ``D = elites`` habitats are copied aside and get λ = 0 (L865), so
+   migration never changes them.
+4. **Migration**, eq. (41) and Fig. 5.2, SIV by SIV: every decision variable ``s`` of habitat
+   ``i`` immigrates with probability λ_i; its new value is variable ``s`` of an emigrating
+   habitat ``j`` drawn with probability ``μ_j / Σμ`` (roulette wheel). Fig. 5.2 prints
+   "∝ μ_i" at step 7; it must be μ_j, the emigrant's own rate (reference §5 item 7). The
+   emigrants are drawn from the population as it was before this generation's migration
+   (synchronous, as in Simon's code). The variable keeps its index ("the selected SIV" of
+   Fig. 5.2 is read as the same variable, as in Simon 2008: a waypoint altitude only means
+   anything at its own station).
+5. **Mutation**, eqs. (42)–(43) and Fig. 5.3: ``m_i = m_max (1 − P_i/P_max)`` where ``P_i`` is
+   the species-count probability of habitat ``i``'s count and ``P_max = max_k P_k``. Only the
+   worst half (ranks ``r ≥ P // 2``, Step 5, L1015) mutates; each of its variables is replaced,
+   with probability m_i, by a uniform draw between its bounds.
+6. **Evaluate** the whole new population in one call of ``cost`` (P rows).
+7. **Replace** the ``D`` worst habitats by the elites of step 3 (Step 6, L1019).
+
+Species-count probabilities. Eq. (42) is the birth–death (Kolmogorov forward) equation
+``dP/dt = A P`` of the species count, tridiagonal with ``A[k, k] = −(λ_k + μ_k)``,
+``A[k+1, k] = λ_k`` and ``A[k−1, k] = μ_k``; its columns sum to zero, so Σ P_k = 1 holds. The
+thesis says only "initialize the solution probability P_i" and "compute the new
+probabilities" each generation (Step 4). As in Simon (2008), P starts uniform (``1/P``) and
+advances by one unit of time per generation; here it advances *exactly*,
+``P(g) = expm(A) P(g−1)`` (Simon takes one Euler step of unit length, which for λ + μ = 1 is
+the period-2 discrete chain; the exact flow has no such oscillation). P(g) depends only on the
+ranks, never on the costs, so the whole table is computed once per run
+(:func:`species_probabilities`). It tends to the binomial ``C(S_max, k) / 2^S_max`` (the
+stationary law of eq. (42) with linear rates), so the median ranks mutate least and the
+extreme ranks at nearly m_max.
+
+Choices the thesis leaves open, besides the above: the initial population is uniform in the
+bounds; variables are continuous (no snapping to a grid); no legality repair (the bounds are
+the only constraint and every operator keeps to them); Simon's duplicate clearing is not
+done. Evaluations: ``P`` for the initial population plus ``P`` per generation, i.e.
+``P (1 + generations)`` (30 habitats, 500 generations: 15 030), the unchanged elites included
+so that every call has the same shape.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import scipy.linalg
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["BboResult", "immigration_emigration", "minimize", "species_probabilities"]
+
+FloatArray = NDArray[np.float64]
+CostFunction = Callable[[FloatArray], ArrayLike]
+
+IMMIGRATION_MAX = 1.0  # I of eq. (39), as the thesis sets it (L844)
+EMIGRATION_MAX = 1.0  # E of eq. (38)
+
+
+@dataclass(frozen=True, slots=True)
+class BboResult:
+    """The outcome of one BBO run.
+
+    Attributes
+    ----------
+    x : numpy.ndarray
+        Best habitat found, shape (d,) [units of the decision variables].
+    cost : float
+        Its cost [units of the cost].
+    history : numpy.ndarray
+        Best cost after each generation, shape (generations,); non-increasing.
+    evaluations : int
+        Number of candidate evaluations (rows passed to ``cost``), ``P (1 + generations)``.
+    """
+
+    x: FloatArray
+    cost: float
+    history: FloatArray
+    evaluations: int
+
+
+def immigration_emigration(population: int) -> tuple[FloatArray, FloatArray]:
+    """Immigration and emigration rates by rank, eqs. (38)–(39) with I = E = 1.
+
+    Parameters
+    ----------
+    population : int
+        Number of habitats P (≥ 2); ``S_max = P − 1``.
+
+    Returns
+    -------
+    lam, mu : numpy.ndarray
+        λ and μ of the habitats of rank 0 (best) … P−1 (worst), each shape (P,).
+    """
+    s_max = population - 1
+    k = s_max - np.arange(population, dtype=np.float64)  # species count by rank
+    mu = EMIGRATION_MAX * k / s_max  # eq. (38)
+    lam = IMMIGRATION_MAX * (1.0 - k / s_max)  # eq. (39)
+    return lam, mu
+
+
+@lru_cache(maxsize=8)
+def _probability_table(population: int, generations: int) -> FloatArray:
+    s_max = population - 1
+    k = np.arange(population, dtype=np.float64)  # indexed by species count here
+    mu = EMIGRATION_MAX * k / s_max
+    lam = IMMIGRATION_MAX * (1.0 - k / s_max)
+    a = np.diag(-(lam + mu)) + np.diag(lam[:-1], -1) + np.diag(mu[1:], 1)  # eq. (42)
+    step = scipy.linalg.expm(a)
+    table = np.empty((generations, population))
+    p = np.full(population, 1.0 / population)
+    for g in range(generations):
+        p = step @ p
+        p /= p.sum()  # guards round-off only; A conserves Σ P exactly
+        table[g] = p[::-1]  # by rank: rank r has k = S_max − r
+    table.setflags(write=False)
+    return table
+
+
+def species_probabilities(population: int, generations: int) -> FloatArray:
+    """Species-count probabilities P_i of eq. (42) at each generation, by rank.
+
+    Parameters
+    ----------
+    population : int
+        Number of habitats P (≥ 2).
+    generations : int
+        Number of generations.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``P[g, r]``, the probability of the species count of rank ``r`` after ``g + 1`` unit
+        time steps of eq. (42) from the uniform law, shape (generations, P); rows sum to 1.
+        Read-only (cached).
+    """
+    if population < 2 or generations < 1:
+        raise ValueError(
+            f"population must be ≥ 2 and generations ≥ 1; got {population}, {generations}"
+        )
+    return _probability_table(population, generations)
+
+
+def minimize(
+    cost: CostFunction,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    *,
+    population: int = 30,
+    generations: int = 500,
+    elites: int = 2,
+    mutation_max: float = 0.005,
+    seed: int | np.random.Generator | None = None,
+) -> BboResult:
+    """Minimise ``cost`` within box bounds by chapter 5's BBO (see the module docstring).
+
+    Parameters
+    ----------
+    cost : callable
+        Maps candidates of shape (P, d) to costs of shape (P,); called once per generation
+        with the whole population (and once for the initial one). Lower is better.
+    lower, upper : array_like
+        Bounds of the decision variables, shape (d,) [units of the variables]; lower < upper.
+    population : int
+        Number of habitats P, the thesis's n = 30.
+    generations : int
+        Number of generations, the thesis's T_max = 500.
+    elites : int
+        Habitats kept from one generation to the next, the thesis's D = 2 (0 ≤ D < P).
+    mutation_max : float
+        m_max of eq. (43), the thesis's 0.005 [probability per variable and generation].
+    seed : int, numpy.random.Generator or None
+        Seed of the one random generator of the run (same seed, same result).
+
+    Returns
+    -------
+    BboResult
+        The best habitat, its cost, the best cost per generation and the evaluation count.
+    """
+    lo = np.atleast_1d(np.asarray(lower, dtype=np.float64))
+    hi = np.atleast_1d(np.asarray(upper, dtype=np.float64))
+    if lo.ndim != 1 or lo.shape != hi.shape or not np.all(lo < hi):
+        raise ValueError(f"bounds must be two (d,) arrays with lower < upper; got {lo}, {hi}")
+    if not 0 <= elites < population:
+        raise ValueError(f"elites must be in [0, population); got {elites} of {population}")
+    if not 0.0 <= mutation_max <= 1.0:
+        raise ValueError(f"mutation_max must be a probability; got {mutation_max}")
+    rng = np.random.default_rng(seed)
+    n_var = lo.size
+    span = hi - lo
+    probs = species_probabilities(population, generations)
+    lam, mu = immigration_emigration(population)
+    lam = lam.copy()
+    lam[:elites] = 0.0  # elites never immigrate (L865)
+    cum_mu = np.cumsum(mu)
+    worst = population // 2  # first rank of the worst half (Step 5)
+
+    def evaluate(x: FloatArray) -> FloatArray:
+        c = np.asarray(cost(x), dtype=np.float64)
+        if c.shape != (x.shape[0],):
+            raise ValueError(f"cost must return shape ({x.shape[0]},); got {c.shape}")
+        return c
+
+    cols = np.arange(n_var)
+    mut_rate = mutation_max * (1.0 - probs[:, worst:] / probs.max(axis=1, keepdims=True))
+    pop = lo + span * rng.random((population, n_var))
+    costs = evaluate(pop)
+    history = np.empty(generations)
+    for g in range(generations):
+        order = np.argsort(costs, kind="stable")
+        pop, costs = pop[order], costs[order]
+        elite_x, elite_c = pop[:elites].copy(), costs[:elites].copy()
+        # One draw per generation: immigration test, emigrant roulette, mutation test, value.
+        u = rng.random((4, population, n_var))
+        # Migration, eq. (41): each variable immigrates with λ_i from a μ-roulette emigrant.
+        donors = np.searchsorted(cum_mu, u[1] * cum_mu[-1], side="right")
+        np.minimum(donors, population - 1, out=donors)
+        new = np.where(u[0] < lam[:, None], pop[donors, cols], pop)
+        # Mutation, eq. (43), worst half only: a uniform draw within the bounds.
+        mutate = u[2, worst:] < mut_rate[g][:, None]
+        new[worst:] = np.where(mutate, lo + span * u[3, worst:], new[worst:])
+        new_costs = evaluate(new)
+        if elites:
+            replace = np.argpartition(new_costs, population - elites)[population - elites :]
+            new[replace], new_costs[replace] = elite_x, elite_c
+        pop, costs = new, new_costs
+        history[g] = costs.min()
+    best = int(np.argmin(costs))
+    return BboResult(
+        x=pop[best].copy(),
+        cost=float(costs[best]),
+        history=history,
+        evaluations=population * (1 + generations),
+    )
