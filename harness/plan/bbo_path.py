@@ -42,6 +42,7 @@ whole path flown before).
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -211,14 +212,12 @@ def _min_distance2(
     return np.asarray(dx * dx + dz * dz)
 
 
-def _segment_costs(
-    problem: PathProblem,
-    x0: FloatArray,
-    z0: FloatArray,
-    x1: FloatArray,
-    z1: FloatArray,
-) -> FloatArray:
-    """Eqs. (20)–(22) for static zones: segment lengths, × J_t where a zone is crossed."""
+def _segment_costs(problem: PathProblem, x0: Any, z0: Any, x1: Any, z1: Any) -> FloatArray:
+    """Eqs. (20)–(22) for static zones: segment lengths, × J_t where a zone is crossed.
+
+    ``x0, z0`` and ``x1, z1`` are the segments' ends [m], float arrays (or floats) that
+    broadcast together to the result's shape.
+    """
     dx, dz = x1 - x0, z1 - z0
     length = np.sqrt(dx * dx + dz * dz)  # eq. (22)
     if not len(problem.conflicts_m):
