@@ -92,8 +92,14 @@ def _parser() -> argparse.ArgumentParser:
     t41.add_argument("--folder", type=Path, default=Path("scenarios/thesis"))
     t41.add_argument("--jobs", type=int, default=None)
 
-    bench = sub.add_parser("bench", help="time bare JSBSim stepping against the full harness")
-    bench.add_argument("scenario", type=Path)
+    bench = sub.add_parser(
+        "bench",
+        help="time bare JSBSim stepping against the full harness (or: bench bbo)",
+        description="bench SCENARIO.yaml: bare JSBSim against the full harness; "
+        "bench bbo: chapter 5's BBO plan against DE and the DP optimum",
+    )
+    bench.add_argument("scenario", type=Path, help="a scenario file, or bbo")
+    bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
@@ -288,6 +294,10 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     """``harness bench``."""
+    if str(args.scenario) == "bbo" and not args.scenario.exists():
+        from harness.run.bench_bbo import bench_bbo
+
+        return bench_bbo(console, seeds=args.seeds)
     from harness.run.bench import bench
 
     return bench(args.scenario, console)

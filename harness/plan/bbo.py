@@ -221,8 +221,8 @@ def minimize(
         # One draw per generation: immigration test, emigrant roulette, mutation test, value.
         u = rng.random((4, population, n_var))
         # Migration, eq. (41): each variable immigrates with λ_i from a μ-roulette emigrant.
+        # u < 1, so u·Σμ < Σμ = cum_mu[-1] and the index is always a valid habitat.
         donors = np.searchsorted(cum_mu, u[1] * cum_mu[-1], side="right")
-        np.minimum(donors, population - 1, out=donors)
         new = np.where(u[0] < lam[:, None], pop[donors, cols], pop)
         # Mutation, eq. (43), worst half only: a uniform draw within the bounds.
         mutate = u[2, worst:] < mut_rate[g][:, None]
