@@ -157,6 +157,14 @@ class ApproachGuidance:
 
     # -- public -------------------------------------------------------------------------------
 
+    def resume_from(self, sample: FlightSample) -> None:
+        """Take over again from another reference (a planner's plan flown meanwhile): the
+        filters restart from its heading, altitude and airspeed and their rates."""
+        self._t_s = sample.t_s
+        self._psi = (sample.heading_rad, sample.heading_rate_radps, 0.0)
+        self._h = (sample.altitude_m, sample.altitude_rate_mps, 0.0)
+        self._v = (sample.airspeed_mps, sample.airspeed_rate_mps2)
+
     def go_around(self, t_s: float, reason: str) -> None:
         """Abandon the approach now: climb to the pattern altitude, fly a circuit and approach
         again. Without a ``go_around:`` section the pattern altitude is the initial altitude

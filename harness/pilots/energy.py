@@ -83,6 +83,7 @@ class EnergyPilot:
         self.authority = authority
         self.gear_height_m = aircraft.gear_height_m
         self.guidance: ApproachGuidance | None = None
+        self._released: ApproachGuidance | None = None  # paused while a planner's plan flies
         try:
             self.flight = build_reference(spec, start, self.trim, authority, self.limits)
         except ValueError as exc:
@@ -115,13 +116,25 @@ class EnergyPilot:
         if self.guidance is None:
             return False
         ref = self._sample
-        self.guidance = None
+        self._released, self.guidance = self.guidance, None
         self.flight = FlightReference(
             ScalarReference(ref.airspeed_mps, (), "airspeed_mps"),
             ScalarReference(ref.heading_rad, (), "heading_rad"),
             altitude=ScalarReference(ref.altitude_m, (), "altitude_m"),
         )
         self._heading_last_start_s = t_s
+        return True
+
+    def go_around(self, t_s: float, reason: str) -> bool:
+        """Go around on the approach being flown, or on the one a planner's plan took over
+        from (its guidance takes over again, from the present reference). False when the
+        pilot flies no approach."""
+        if self.guidance is None and self._released is not None:
+            self.guidance, self._released = self._released, None
+            self.guidance.resume_from(self.flight.at(t_s))
+        if self.guidance is None:
+            return False
+        self.guidance.go_around(t_s, reason)
         return True
 
     def replace_altitude(self, altitude: ScalarReference) -> None:

@@ -200,6 +200,7 @@ class PlanFollower:
         if isinstance(target, GoAround):
             if not self.inner.go_around(own.t_s, target.reason):
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
+            self._path = None  # the approach guidance flies the circuit
             return
         if self.inner.release(own.t_s):
             heading = self.inner.heading_reference()

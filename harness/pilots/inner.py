@@ -214,11 +214,8 @@ class EnergyLoop:
         return None if self.pilot.guidance is not None else self.pilot.flight.heading
 
     def go_around(self, t_s: float, reason: str) -> bool:
-        """The approach guidance's go-around."""
-        if self.pilot.guidance is None:
-            return False
-        self.pilot.guidance.go_around(t_s, reason)
-        return True
+        """The approach guidance's go-around (also after a plan took over from it)."""
+        return self.pilot.go_around(t_s, reason)
 
     def release(self, t_s: float) -> bool:
         """Hold what the approach guidance flies now, as references."""
