@@ -7,6 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import hypothesis
 import pytest
 
 from harness.run.runner import RunResult, run_scenario
@@ -14,6 +15,11 @@ from harness.scenario import load_scenario, load_scenario_text
 from harness.scenario.model import Scenario
 from harness.world.state import AircraftState
 from harness.world.world import World
+
+# Property tests draw their examples from a fixed seed, so a run of the suite is repeatable
+# (the same examples every time) and a failure found once is found again.
+hypothesis.settings.register_profile("repeatable", derandomize=True)
+hypothesis.settings.load_profile("repeatable")
 
 REPO = Path(__file__).resolve().parent.parent
 

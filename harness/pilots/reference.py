@@ -79,3 +79,5 @@ class RampedReference:
             self.value += step
         if self.angular:
             self.value %= 2.0 * math.pi
+        if self.rate == 0.0 and abs(self.remaining()) < 1e-12:
+            self.value = self.target  # at rest within rounding of the target: on it
