@@ -48,6 +48,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from harness.geometry import tau_from_products_s
+from harness.plan.path_kernel import path_cost_kernel
 
 __all__ = [
     "DpOptimum",
@@ -235,27 +236,6 @@ def _zone_axis(points: FloatArray, ndim: int) -> tuple[FloatArray, FloatArray]:
     return points[:, 0].reshape(shape), points[:, 1].reshape(shape)
 
 
-def _moving_segment_costs(problem: PathProblem, z: FloatArray) -> FloatArray:
-    """Segment costs against the zones' centres at the times the UAV flies each segment."""
-    xs = problem.stations_m
-    dx = np.diff(xs)[None, :]
-    dz = np.diff(z, axis=1)
-    length = np.sqrt(dx * dx + dz * dz)
-    dt = length / problem.ground_speed_mps  # [s] time to fly each segment
-    t0 = np.cumsum(dt, axis=1) - dt  # [s] time at each segment's start
-    ux, uz = dx / dt, dz / dt  # UAV velocity on the segment [m/s]
-    if not len(problem.conflicts_m):
-        return np.asarray(length)
-    assert problem.intruder_vel_mps is not None  # set by __post_init__
-    cx, cz = _zone_axis(problem.conflicts_m, 2)
-    vx, vz = _zone_axis(problem.intruder_vel_mps, 2)
-    r0x = xs[:-1] - (cx + vx * t0)  # UAV minus intruder at the segment's start [m]
-    r0z = z[:, :-1] - (cz + vz * t0)
-    d2 = _min_distance2(r0x, r0z, ux - vx, uz - vz, dt)
-    crossed = (d2 < problem.zone_radius_m**2).any(axis=0)
-    return np.where(crossed, problem.threat_weight * length, length)
-
-
 def path_cost(problem: PathProblem, x: ArrayLike, *, moving: bool = False) -> FloatArray:
     """Chapter 5 path cost, eqs. (20)–(22) summed over the k − 1 segments, of P paths.
 
@@ -274,11 +254,7 @@ def path_cost(problem: PathProblem, x: ArrayLike, *, moving: bool = False) -> Fl
     numpy.ndarray
         Costs [m, weighted], shape (P,).
     """
-    z = full_altitudes_m(problem, x)
-    if moving:
-        return _moving_segment_costs(problem, z).sum(axis=1)
-    xs = problem.stations_m
-    return _segment_costs(problem, xs[:-1], z[:, :-1], xs[1:], z[:, 1:]).sum(axis=1)
+    return path_cost_function(problem, moving=moving)(np.atleast_2d(np.asarray(x)))
 
 
 def path_cost_function(
@@ -296,11 +272,34 @@ def path_cost_function(
     Returns
     -------
     callable
-        ``cost(X)`` with X of shape (P, k − 2) [m] returning shape (P,).
+        ``cost(X)`` with X of shape (P, k − 2) [m] returning shape (P,): one call of the
+        compiled :func:`harness.plan.path_kernel.path_cost_kernel`, no numpy temporaries.
     """
 
+    # Everything the kernel reads, unpacked once: a call is then one compiled pass.
+    stations = np.ascontiguousarray(problem.stations_m)
+    centres = np.ascontiguousarray(problem.conflicts_m)
+    velocities = np.ascontiguousarray(problem.intruder_vel_mps)
+    args = (
+        float(problem.start_alt_m),
+        float(problem.goal_alt_m),
+        centres,
+        velocities,
+        float(problem.zone_radius_m),
+        float(problem.threat_weight),
+        float(problem.ground_speed_mps),
+        bool(moving),
+    )
+
+    dimension = problem.dimension
+
     def cost(x: FloatArray) -> FloatArray:
-        return path_cost(problem, x, moving=moving)
+        z = np.ascontiguousarray(x, dtype=np.float64)  # no copy for minimize's populations
+        if z.ndim != 2 or z.shape[1] != dimension:  # the kernel does not check its bounds
+            raise ValueError(f"expected (P, {dimension}) altitudes; got {z.shape}")
+        out = np.empty(z.shape[0])
+        path_cost_kernel(stations, z, *args, out)
+        return out
 
     return cost
 
