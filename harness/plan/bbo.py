@@ -54,6 +54,7 @@ from functools import lru_cache
 
 import numpy as np
 import scipy.linalg
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["BboResult", "immigration_emigration", "minimize", "species_probabilities"]
@@ -158,6 +159,7 @@ def minimize(
     generations: int = 500,
     elites: int = 2,
     mutation_max: float = 0.005,
+    clear_duplicates: bool = True,
     seed: int | np.random.Generator | None = None,
 ) -> BboResult:
     """Minimise ``cost`` within box bounds by chapter 5's BBO (see the module docstring).
@@ -177,6 +179,9 @@ def minimize(
         Habitats kept from one generation to the next, the thesis's D = 2 (0 ≤ D < P).
     mutation_max : float
         m_max of eq. (43), the thesis's 0.005 [probability per variable and generation].
+    clear_duplicates : bool
+        Redraw one variable of every non-elite candidate that repeats a better-ranked one
+        (Simon 2008's duplicate clearing; step 5b of the module docstring).
     seed : int, numpy.random.Generator or None
         Seed of the one random generator of the run (same seed, same result).
 
@@ -202,37 +207,37 @@ def minimize(
     lam[:elites] = 0.0  # elites never immigrate (L865)
     cum_mu = np.cumsum(mu)
     worst = population // 2  # first rank of the worst half (Step 5)
+    mut_rate = mutation_max * (1.0 - probs[:, worst:] / probs.max(axis=1, keepdims=True))
 
-    def evaluate(x: FloatArray) -> FloatArray:
+    # Buffers reused by every generation; `draws` is refilled in place, `u` and `dup` view it.
+    draws = np.empty(4 * population * n_var + 2 * population)
+    u = draws[: 4 * population * n_var].reshape(4, population, n_var)
+    dup = draws[4 * population * n_var :].reshape(2, population)
+    ranked = np.empty((population, n_var))
+    new = np.empty((population, n_var))
+    elite_x = np.empty((elites, n_var))
+    elite_c = np.empty(elites)
+    costs = np.empty(population)
+    clear = bool(clear_duplicates)
+
+    def evaluate(x: FloatArray) -> None:
         c = np.asarray(cost(x), dtype=np.float64)
         if c.shape != (x.shape[0],):
             raise ValueError(f"cost must return shape ({x.shape[0]},); got {c.shape}")
-        return c
+        costs[:] = c
 
-    cols = np.arange(n_var)
-    mut_rate = mutation_max * (1.0 - probs[:, worst:] / probs.max(axis=1, keepdims=True))
     pop = lo + span * rng.random((population, n_var))
-    costs = evaluate(pop)
+    evaluate(pop)
     history = np.empty(generations)
     for g in range(generations):
-        order = np.argsort(costs, kind="stable")
-        pop, costs = pop[order], costs[order]
-        elite_x, elite_c = pop[:elites].copy(), costs[:elites].copy()
-        # One draw per generation: immigration test, emigrant roulette, mutation test, value.
-        u = rng.random((4, population, n_var))
-        # Migration, eq. (41): each variable immigrates with λ_i from a μ-roulette emigrant.
-        # u < 1, so u·Σμ < Σμ = cum_mu[-1] and the index is always a valid habitat.
-        donors = np.searchsorted(cum_mu, u[1] * cum_mu[-1], side="right")
-        new = np.where(u[0] < lam[:, None], pop[donors, cols], pop)
-        # Mutation, eq. (43), worst half only: a uniform draw within the bounds.
-        mutate = u[2, worst:] < mut_rate[g][:, None]
-        new[worst:] = np.where(mutate, lo + span * u[3, worst:], new[worst:])
-        new_costs = evaluate(new)
-        if elites:
-            replace = np.argpartition(new_costs, population - elites)[population - elites :]
-            new[replace], new_costs[replace] = elite_x, elite_c
-        pop, costs = new, new_costs
-        history[g] = costs.min()
+        rng.random(out=draws)
+        rates = mut_rate[g]
+        _breed(
+            pop, costs, u, dup, lam, cum_mu, rates, lo, span, clear, ranked, new, elite_x, elite_c
+        )
+        evaluate(new)
+        history[g] = _restore_elites(new, costs, elite_x, elite_c)
+        pop, new = new, pop
     best = int(np.argmin(costs))
     return BboResult(
         x=pop[best].copy(),
@@ -240,3 +245,80 @@ def minimize(
         history=history,
         evaluations=population * (1 + generations),
     )
+
+
+@njit(cache=True, nogil=True)
+def _breed(
+    pop: FloatArray,
+    costs: FloatArray,
+    u: FloatArray,
+    dup: FloatArray,
+    lam: FloatArray,
+    cum_mu: FloatArray,
+    mut_rate: FloatArray,
+    lo: FloatArray,
+    span: FloatArray,
+    clear: bool,
+    ranked: FloatArray,
+    new: FloatArray,
+    elite_x: FloatArray,
+    elite_c: FloatArray,
+) -> None:  # pragma: no cover - compiled; covered through minimize
+    """Steps 1–5b of one generation: rank, set the elites aside, migrate, mutate, clear duplicates.
+
+    Writes the ranked population into ``ranked``, the elites into ``elite_x``/``elite_c`` and
+    the next candidates into ``new``; ``u`` (4, P, d) and ``dup`` (2, P) are uniform draws.
+    """
+    n_pop, n_var = pop.shape
+    n_elite = elite_c.shape[0]
+    order = np.argsort(costs, kind="mergesort")  # stable
+    for r in range(n_pop):
+        ranked[r] = pop[order[r]]
+    for r in range(n_elite):
+        elite_x[r] = ranked[r]
+        elite_c[r] = costs[order[r]]
+    total_mu = cum_mu[-1]
+    worst = n_pop - mut_rate.shape[0]
+    for i in range(n_pop):
+        for s in range(n_var):
+            value = ranked[i, s]
+            if u[0, i, s] < lam[i]:  # eq. (41): immigrate this SIV
+                # Roulette wheel on μ: the first j with cum_mu[j] > u·Σμ (u < 1, so j < P).
+                target = u[1, i, s] * total_mu
+                j = 0
+                while cum_mu[j] <= target:
+                    j += 1
+                value = ranked[j, s]
+            if i >= worst and u[2, i, s] < mut_rate[i - worst]:  # eq. (43), worst half
+                value = lo[s] + span[s] * u[3, i, s]
+            new[i, s] = value
+    # Clear duplicates (Simon 2008): a copy of a better-ranked candidate gets one SIV redrawn.
+    for i in range(n_elite, n_pop if clear else 0):
+        for r in range(i):
+            same = True
+            for s in range(n_var):
+                if new[i, s] != new[r, s]:
+                    same = False
+                    break
+            if same:
+                s = min(int(dup[0, i] * n_var), n_var - 1)
+                new[i, s] = lo[s] + span[s] * dup[1, i]
+                break
+
+
+@njit(cache=True, nogil=True)
+def _restore_elites(
+    new: FloatArray, costs: FloatArray, elite_x: FloatArray, elite_c: FloatArray
+) -> float:  # pragma: no cover - compiled; covered through minimize
+    """Step 7: the D worst candidates (stable order) become the elites; returns the best cost."""
+    n_pop = costs.shape[0]
+    n_elite = elite_c.shape[0]
+    order = np.argsort(costs, kind="mergesort")
+    for r in range(n_elite):
+        slot = order[n_pop - n_elite + r]
+        new[slot] = elite_x[r]
+        costs[slot] = elite_c[r]
+    best = costs[0]
+    for i in range(1, n_pop):
+        best = min(best, costs[i])
+    return best

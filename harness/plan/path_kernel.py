@@ -1,4 +1,4 @@
-"""Compiled kernel of chapter 5's path cost, eqs. (16) and (20)–(22), one pass over paths × segments × zones."""
+"""Chapter 5's path cost, eqs. (16), (20)–(22), as one compiled pass over paths and segments."""
 
 import numpy as np
 from numba import njit

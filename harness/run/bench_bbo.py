@@ -1,10 +1,12 @@
 """``harness bench bbo``: chapter 5's BBO plan timed and costed against DE and the DP optimum.
 
-One plan of chapter 5's size (30 habitats, 500 generations, 15 030 evaluations) on the
-three-conflict path problem (:func:`harness.plan.bbo_path.chapter5_problem`), once per seed.
-Beside it: scipy's ``differential_evolution`` on the same cost and budget (30 individuals,
-500 generations, vectorised, no polishing, no early stop), mealpy's ``OriginalBBO`` when
-mealpy is importable (the ``bench`` extra), and the DP optimum on a 1 m altitude grid.
+One plan of chapter 5's size (30 habitats, 500 generations, 15 030 evaluations, the thesis's
+m_max = 0.005) on the three-conflict path problem
+(:func:`harness.plan.bbo_path.chapter5_problem`), once per seed, with and without Simon's
+duplicate clearing. Beside it: scipy's ``differential_evolution`` on the same cost and budget
+(30 individuals, 500 generations, vectorised, no polishing, no early stop), mealpy's
+``OriginalBBO`` when mealpy is importable (the ``bench`` extra), and the DP optimum on a 1 m
+altitude grid.
 """
 
 import time
@@ -52,9 +54,22 @@ def bench_bbo(console: Console, seeds: int = 20) -> int:
     dp = dp_optimum(problem, DP_STEP_M)
     dp_s = time.perf_counter() - t0
 
-    def bbo(seed: int) -> tuple[float, int]:
-        r = minimize(cost, lo, hi, population=POPULATION, generations=GENERATIONS, seed=seed)
+    def bbo(seed: int, clear_duplicates: bool = True) -> tuple[float, int]:
+        r = minimize(
+            cost,
+            lo,
+            hi,
+            population=POPULATION,
+            generations=GENERATIONS,
+            clear_duplicates=clear_duplicates,
+            seed=seed,
+        )
         return r.cost, r.evaluations
+
+    def bbo_dups(seed: int) -> tuple[float, int]:
+        return bbo(seed, clear_duplicates=False)
+
+    bbo(0)  # compiles (or loads) the numba kernels outside the timings
 
     def de(seed: int) -> tuple[float, int]:
         count = [0]
@@ -79,7 +94,11 @@ def bench_bbo(console: Console, seeds: int = 20) -> int:
         )
         return float(r.fun), count[0]
 
-    runs = [_timed("BBO (chapter 5)", bbo, seeds), _timed("scipy DE", de, seeds)]
+    runs = [
+        _timed("BBO (chapter 5)", bbo, seeds),
+        _timed("BBO, no dup. clearing", bbo_dups, seeds),
+        _timed("scipy DE", de, seeds),
+    ]
     try:
         from mealpy import BBO, FloatVar  # optional: pip install 'harness[bench]'
     except ImportError:
@@ -114,7 +133,7 @@ def bench_bbo(console: Console, seeds: int = 20) -> int:
         q1, q3 = np.percentile(r.costs, [25, 75])
         wall = float(np.median(r.wall_s))
         console.print(
-            f"{r.name:20s}: {r.evaluations} evaluations, median wall {wall * 1e3:7.1f} ms "
+            f"{r.name:21s}: {r.evaluations} evaluations, median wall {wall * 1e3:7.1f} ms "
             f"({wall / base:5.2f}× BBO); cost median {med:.1f} m (IQR {q1:.1f}–{q3:.1f}, "
             f"range {r.costs.min():.1f}–{r.costs.max():.1f}); median gap to DP "
             f"{100.0 * (med / dp.cost - 1.0):+.2f} %"
