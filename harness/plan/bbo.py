@@ -1,4 +1,4 @@
-"""Biogeography-based optimisation (BBO) of chapter 5, eqs. (38)–(43), vectorised over habitats.
+"""Biogeography-based optimisation (BBO) of chapter 5, eqs. (38)–(43), its step compiled by numba.
 
 The algorithm is Simon (2008)'s BBO as chapter 5 describes it, minimising a cost (a lower cost
 is a higher habitat suitability index, HSI). One generation:
@@ -24,6 +24,16 @@ is a higher habitat suitability index, HSI). One generation:
    the species-count probability of habitat ``i``'s count and ``P_max = max_k P_k``. Only the
    worst half (ranks ``r ≥ P // 2``, Step 5, L1015) mutates; each of its variables is replaced,
    with probability m_i, by a uniform draw between its bounds.
+5b. **Clear duplicates** (Simon 2008's ``ClearDups``; the thesis does not mention it): in
+   rank order, every non-elite candidate equal to a better-ranked one gets one variable,
+   drawn uniformly, replaced by a uniform draw between its bounds. Done before the
+   evaluation, so the one call per generation stays (Simon clears after the elites' return
+   and evaluates again). It is what makes the thesis's m_max = 0.005 enough: elitism leaves
+   two copies of each elite (λ = 0 keeps the originals, step 7 adds copies) and the μ
+   roulette copies the best habitats' values into most others, so without it the population
+   collapses (chapter 5 path, seed 0: a median 2 distinct paths among the 30 evaluated per
+   generation after generation 50, against 29 with clearing), the only new values being the
+   ≈ 1 mutation per generation. ``clear_duplicates=False`` turns it off.
 6. **Evaluate** the whole new population in one call of ``cost`` (P rows).
 7. **Replace** the ``D`` worst habitats by the elites of step 3 (Step 6, L1019).
 
@@ -42,10 +52,15 @@ extreme ranks at nearly m_max.
 
 Choices the thesis leaves open, besides the above: the initial population is uniform in the
 bounds; variables are continuous (no snapping to a grid); no legality repair (the bounds are
-the only constraint and every operator keeps to them); Simon's duplicate clearing is not
-done. Evaluations: ``P`` for the initial population plus ``P`` per generation, i.e.
+the only constraint and every operator keeps to them). Evaluations: ``P`` for the initial population plus ``P`` per generation, i.e.
 ``P (1 + generations)`` (30 habitats, 500 generations: 15 030), the unchanged elites included
 so that every call has the same shape.
+
+Implementation: the random draws of a generation are one ``Generator.random`` into a reused
+buffer (the immigration test, the roulette, the mutation test and value, per variable, and the
+duplicate clearing's variable and value, per habitat); steps 1–5b are one compiled call
+(``_breed``) and step 7 another (``_restore_elites``), over preallocated arrays. The cost
+stays any Python callable; only its call is outside the compiled code.
 """
 
 from collections.abc import Callable

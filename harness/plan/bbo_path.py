@@ -1,4 +1,4 @@
-"""Chapter 5's longitudinal path cost, eqs. (20)–(22), vectorised over habitats, and its DP optimum.
+"""Chapter 5's longitudinal path cost, eqs. (20)–(22), compiled over habitats, and its DP optimum.
 
 The path
 --------
@@ -28,9 +28,11 @@ Moving intruders (``moving=True``): the UAV flies the path at a constant ground 
 start at t = 0; the centre of each zone moves at its intruder's constant velocity from its
 position at t = 0. A segment is weighted when the UAV, flying it, comes closer than ``R_zone``
 to an intruder: the minimum over the segment's time interval of the relative distance, with
-eq. (16)'s τ from :func:`harness.geometry.tau_from_products_s` clipped to the interval. The
-static cost is the same computation with the intruders at rest, over the segment's
-parameter instead of time.
+eq. (16)'s τ (as in :func:`harness.geometry.tau_from_products_s`, the same co-moving
+threshold) clipped to the interval. The static cost is the same computation with the
+intruders at rest, over the segment's parameter instead of time. Both are one compiled pass
+over paths × segments × zones (:func:`harness.plan.path_kernel.path_cost_kernel`); the DP's
+stage costs, over grids of altitude pairs, are the numpy form of the same static formula.
 
 The DP optimum
 --------------

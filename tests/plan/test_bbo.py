@@ -150,3 +150,36 @@ def test_bbo_within_one_percent_of_dp_on_a_small_path() -> None:
     for seed in range(4):
         result = minimize(cost, problem.lower_m, problem.upper_m, seed=seed)
         assert result.cost <= 1.01 * dp.cost
+
+
+def test_compiled_path_cost_equals_the_dp_stage_cost() -> None:
+    # The BBO's compiled kernel and the DP's numpy stage costs must price a path alike.
+    from harness.plan.bbo_path import _segment_costs
+
+    problem = chapter5_problem()
+    x = np.random.default_rng(5).uniform(0.0, 1000.0, (200, problem.dimension))
+    z = np.column_stack([np.full(200, 300.0), x, np.full(200, 900.0)])
+    xs = problem.stations_m
+    by_numpy = _segment_costs(problem, xs[:-1], z[:, :-1], xs[1:], z[:, 1:]).sum(axis=1)
+    np.testing.assert_allclose(path_cost(problem, x), by_numpy, rtol=1e-12)
+    assert (by_numpy > 2.0 * 10100.0).any()  # some random paths do cross zones
+
+
+def test_bbo_within_half_a_percent_of_dp_on_the_chapter5_problem() -> None:
+    # Thesis parameters (30 × 500, m_max = 0.005, D = 2) on the 18-altitude, 3-conflict path.
+    problem = chapter5_problem()
+    dp = dp_optimum(problem, 10.0)  # a 10 m grid: within 0.01 % of the 1 m optimum
+    cost = path_cost_function(problem)
+
+    def gaps(clear: bool) -> np.ndarray:
+        runs = [
+            minimize(cost, problem.lower_m, problem.upper_m, clear_duplicates=clear, seed=s)
+            for s in range(8)
+        ]
+        return np.array([r.cost / dp.cost - 1.0 for r in runs])
+
+    cleared, kept = gaps(True), gaps(False)
+    assert float(np.median(cleared)) <= 0.005
+    assert cleared.max() <= 0.01
+    # Without Simon's duplicate clearing the same budget ends further from the optimum.
+    assert float(np.median(kept)) > float(np.median(cleared)) + 0.002
