@@ -52,9 +52,9 @@ extreme ranks at nearly m_max.
 
 Choices the thesis leaves open, besides the above: the initial population is uniform in the
 bounds; variables are continuous (no snapping to a grid); no legality repair (the bounds are
-the only constraint and every operator keeps to them). Evaluations: ``P`` for the initial population plus ``P`` per generation, i.e.
-``P (1 + generations)`` (30 habitats, 500 generations: 15 030), the unchanged elites included
-so that every call has the same shape.
+the only constraint and every operator keeps to them). Evaluations: ``P`` for the initial
+population plus ``P`` per generation, i.e. ``P (1 + generations)`` (30 habitats, 500
+generations: 15 030), the unchanged elites included so that every call has the same shape.
 
 Implementation: the random draws of a generation are one ``Generator.random`` into a reused
 buffer (the immigration test, the roulette, the mutation test and value, per variable, and the
