@@ -36,10 +36,22 @@ from harness.smooth import (
     FlightSample,
     ScalarReference,
 )
+from harness.smooth.basis import Component, Shape
 from harness.world.aircraft import Aircraft, ControlCommand
 from harness.world.limits import load_limits
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
+
+_HANDOVER_LEAD_S = 1.0  # [s] a continued slope starts this long before the handover
+
+
+def _continuing(value: float, rate: float, t_s: float, name: str) -> ScalarReference:
+    """A reference through ``value`` at ``t_s`` [s] with slope ``rate`` [unit/s] and no
+    acceleration: a slope begun ``_HANDOVER_LEAD_S`` earlier, already settled at ``t_s``."""
+    start = value - rate * _HANDOVER_LEAD_S
+    slope = Component(Shape.SLOPE, t_s - _HANDOVER_LEAD_S, rate, 1e-3)
+    return ScalarReference(start, (slope,), name)
+
 
 _STEADY_RATE = 1e-5  # [unit/s] a reference slower than this sits on its target
 _SETTLED_RAD = math.radians(0.1)  # heading reference this close to its last target: settled
@@ -111,8 +123,10 @@ class EnergyPilot:
         self._heading_last_start_s = comps[-1].t0_s if comps else self._heading_last_start_s
 
     def release_guidance(self, t_s: float) -> bool:
-        """Stop the approach guidance: from now on hold the heading, altitude and airspeed of
-        its last reference (their rates restart from zero). False when none was guiding."""
+        """Stop the approach guidance: from now on hold the heading and airspeed of its last
+        reference (their rates restart from zero) and continue its altitude at its present
+        climb rate (a plan's altitude profile turns from that slope; dropping it would step
+        the flight-path reference, a pitch-rate spike). False when none was guiding."""
         if self.guidance is None:
             return False
         ref = self._sample
@@ -120,7 +134,7 @@ class EnergyPilot:
         self.flight = FlightReference(
             ScalarReference(ref.airspeed_mps, (), "airspeed_mps"),
             ScalarReference(ref.heading_rad, (), "heading_rad"),
-            altitude=ScalarReference(ref.altitude_m, (), "altitude_m"),
+            altitude=_continuing(ref.altitude_m, ref.altitude_rate_mps, t_s, "altitude_m"),
         )
         self._heading_last_start_s = t_s
         return True

@@ -71,6 +71,9 @@ def _sense_and_avoid(
         max_heading_rate_radps=math.radians(pilot.max_heading_rate_dps),
         predictor=follower,
         approach=approach,
+        # The planner's stream: spawned from the pilot's, so independent of its noise draws
+        # and, like every stream of the run, fixed by the scenario seed and the aircraft id.
+        rng=rng.spawn(1)[0],
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)

@@ -1,8 +1,9 @@
 """Planners by name: a scenario's ``planner: {type: NAME}`` picks the builder.
 
 A builder gets the planner's scenario section and a :class:`PlannerContext` — the ownship's
-id, its start state, the heading-rate bound of its manoeuvres and the pilot's
-:class:`~harness.plan.base.ManoeuvrePredictor` — and returns the planner, or None for
+id, its start state, the heading-rate bound of its manoeuvres, the pilot's
+:class:`~harness.plan.base.ManoeuvrePredictor`, the approach runway and the planner's own
+random stream — and returns the planner, or None for
 ``type: none``. A new planner adds its section to ``harness/scenario/planners.py`` and its
 builder to :data:`PLANNERS`.
 """
@@ -11,10 +12,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from harness.errors import ScenarioError
 from harness.plan.base import ManoeuvrePredictor, Planner
+from harness.plan.bbo_planner import BboPlanner
 from harness.plan.dgg import DggConfig, DggPlanner
-from harness.scenario.planners import DggSpec, PlannerSpec
+from harness.scenario.planners import BboSpec, DggSpec, PlannerSpec
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -35,6 +39,9 @@ class PlannerContext:
         The pilot's prediction of the course it would fly.
     approach : Runway | None
         The runway the pilot flies an approach to, None without one.
+    rng : numpy.random.Generator | None
+        The planner's own random stream, derived from the run's seed (None: a planner that
+        needs one draws from a fresh unseeded generator).
     """
 
     aircraft_id: str
@@ -42,6 +49,7 @@ class PlannerContext:
     max_heading_rate_radps: float
     predictor: ManoeuvrePredictor
     approach: Runway | None = None
+    rng: np.random.Generator | None = None
 
 
 PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
@@ -58,7 +66,13 @@ def _dgg(spec: Any, context: PlannerContext) -> Planner:
     return DggPlanner(config, profile, context.approach)
 
 
-PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg}
+def _bbo(spec: Any, context: PlannerContext) -> Planner:
+    assert isinstance(spec, BboSpec)
+    rng = context.rng if context.rng is not None else np.random.default_rng()
+    return BboPlanner(spec, rng, context.approach)
+
+
+PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo}
 
 
 def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:

@@ -1,0 +1,114 @@
+schema_version: 1
+name: ch5_bbo_landing
+description: >
+  Thesis chapter 5 end to end: the RCAM at 80 m/s from Table 5.3's initial state (x = 1000 m,
+  1000 m, level), flown by the sense-and-avoid pilot with the energy-based controller and the
+  thesis's measurement noise, on an approach to runway 09 30 km east of the origin: level
+  until it meets the 3° glide path at x ≈ 11 km, then down it (the thesis gives no runway;
+  Table 5.2's descents are 4.5° and 5.4°, a 3° glide path is the usual one). Three Cessna 172s
+  at 60 m/s, level, seen only through ADS-B, cross the descent at right angles where and when
+  the RCAM would be there without avoidance: at x = 17000 m (700 m MSL, from the south),
+  20500 m (520 m, from the north) and 24000 m (335 m, from the south), 200, 244 and 288 s
+  after the start. The BBO planner acts on a conflict whose track is within 3750 m, so no
+  threat is acted on before x ≈ 14000 m (the thesis's narrative); it plans a path of 20
+  waypoints in the 10 km × 1 km longitudinal plane ahead, replans as the conflicts change,
+  and once the last intruder is clear goes around: the approach guidance climbs to the
+  pattern altitude (the initial 1000 m), flies a left-hand circuit and lands.
+  D_safe = 200 m here: the thesis's only D_safe (1852 m) is wider than its 1000 m planning
+  range; 200 m is above the NMAC horizontal radius (152 m), and the planner's safety zones
+  (300 m) leave 100 m for the path-following error.
+seed: 5
+duration_s: 2400
+rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 10}
+origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
+runways:
+  - id: "09"
+    # 30 km east of the origin (ENU (30000, 0, -70): the ground falls away from the tangent plane)
+    threshold: {lat_deg: 45.4993551, lon_deg: -73.2161682, alt_msl_m: 0}
+    heading_deg: 90
+    elevation_m: 0
+    length_m: 3000
+    width_m: 45
+    aim_point_m: 300
+aircraft:
+  - id: rcam
+    role: ownship
+    model: rcam
+    icao: 0xC0FFEE
+    initial: {position: {enu_m: [1000, 0, 1000]}, heading_deg: 90, airspeed_mps: 80}
+    pilot:
+      type: sense_and_avoid
+      controller: energy
+      planner:
+        type: bbo
+        detection_range_m: 3750
+        threat_weight: 10
+        zone_radius_m: 300
+        waypoints: 20
+        range_m: 10000
+        height_m: 1000
+        floor_height_m: 100
+        max_path_angle_deg: 6
+        population: 30
+        generations: 500
+        mutation_max: 0.005
+        moving: false
+        replan_tolerance_m: 300
+      energy:
+        control_hz: 60
+        min_settling_s: 20
+        noise: {enabled: true, angle_sigma_rad: 0.01, velocity_sigma_mps: 1.5, filter_tau_s: 1.0}
+        approach:
+          runway: "09"
+          glide_slope_deg: 3
+          flare_height_m: 12
+          touchdown_sink_rate_mps: 0.5
+          approach_airspeed_mps: 80
+          touchdown_airspeed_mps: 80
+  - id: cessna1
+    role: intruder
+    model: c172p
+    icao: 0xC17201
+    initial: {position: {lat_deg: 45.3918224, lon_deg: -73.382908, alt_msl_m: 700}, heading_deg: 0, airspeed_mps: 60}
+    pilot: {type: autopilot}
+  - id: cessna2
+    role: intruder
+    model: c172p
+    icao: 0xC17202
+    initial: {position: {lat_deg: 45.6314197, lon_deg: -73.3370998, alt_msl_m: 520}, heading_deg: 180, airspeed_mps: 60}
+    pilot: {type: autopilot}
+  - id: cessna3
+    role: intruder
+    model: c172p
+    icao: 0xC17203
+    initial: {position: {lat_deg: 45.3441103, lon_deg: -73.2937757, alt_msl_m: 335}, heading_deg: 0, airspeed_mps: 60}
+    pilot: {type: autopilot}
+link:
+  sensor: {rate_hz: 5}
+detect: {rate_hz: 10, d_safe_m: 200, p_na: 0.1, lookahead_s: 120}
+expect:
+  completes: true
+  landed: true
+  no_nmac: true
+  min_separation_3d_m: 200
+  detection: {all_conflicts_alerted: true}
+  control:
+    rcam:
+      min_elevator_deg: -25
+      max_elevator_deg: 10
+      min_throttle_deg: 0.5
+      max_throttle_deg: 10
+      min_pitch_deg: -25
+      max_pitch_deg: 30
+      max_pitch_rate_dps: 5
+      max_saturated_fraction: 0
+      min_airspeed_mps: 78
+      max_airspeed_mps: 82
+  touchdown:
+    runway: "09"
+    # Wider than the 70 m/s landings' 1.5 m/s and 600 m: the RCAM touches down at the
+    # thesis's 80 m/s with the chapter's measurement noise on (measured: 1.6 m/s, 614 m).
+    max_sink_rate_mps: 2.0
+    max_aim_point_distance_m: 800
+    max_centreline_offset_m: 3
+    max_bank_deg: 3
