@@ -19,9 +19,7 @@ Components superpose (eq. 29 is linear): a new plan leaves the reference continu
 and rate however far the previous one had got.
 """
 
-import itertools
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,9 +35,10 @@ from harness.plan.base import (
     PathTarget,
     Plan,
 )
-from harness.smooth.basis import Array, Component, Shape
+from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
-from harness.smooth.reference import ReferenceSample, ScalarReference
+from harness.smooth.reference import ScalarReference
+from harness.smooth.superpose import profile_components, superpose, truncated
 from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
@@ -50,8 +49,6 @@ class PlanError(HarnessError, RuntimeError):
     """A plan the pilot cannot fly (a planner's mistake)."""
 
 
-_STRETCH = 1.02  # settling-time growth per try while a superposed reference breaks a limit
-_TRIES = 400
 
 
 def heading_limits(
@@ -70,61 +67,6 @@ def heading_limits(
 def _bearing(a_en_m: np.ndarray, b_en_m: np.ndarray) -> float:
     """Bearing from a to b, clockwise from north [rad]."""
     return math.atan2(float(b_en_m[0] - a_en_m[0]), float(b_en_m[1] - a_en_m[1]))
-
-
-def truncated(ref: ScalarReference, t_s: float) -> ScalarReference:
-    """The reference without its components that start after ``t_s`` (the part already
-    under way)."""
-    return ScalarReference(
-        ref.initial, tuple(c for c in ref.components if c.t0_s <= t_s), ref.name
-    )
-
-
-def superpose(
-    base: ScalarReference,
-    new: list[Component],
-    ratios: Callable[[ReferenceSample], Array],
-    t_s: float,
-) -> ScalarReference:
-    """``base`` plus the ``new`` components, their (common) settling time stretched until the
-    sum keeps its limits from ``t_s`` on (use ≤ 1 − 10⁻³ of each)."""
-    if not new:
-        return base
-    scale = 1.0
-    candidate = base
-    for _ in range(_TRIES):
-        comps = tuple(Component(c.shape, c.t0_s, c.size, c.settling_s * scale) for c in new)
-        candidate = ScalarReference(base.initial, (*base.components, *comps), base.name)
-        end = max(c.t0_s + 3.0 * c.settling_s for c in comps) + 1.0
-        t = np.arange(t_s, end, min(0.1, 0.02 * min(c.settling_s for c in comps)))
-        if float(np.max(ratios(candidate.eval(t)))) <= 1.0 - 1e-3:
-            return candidate
-        scale *= _STRETCH
-    return candidate
-
-
-def profile_components(
-    base: ScalarReference, knots: tuple[tuple[float, float], ...], t_s: float, settling_s: float
-) -> list[Component]:
-    """Components that turn ``base``'s schedule (as under way at ``t_s``) into the
-    piecewise-linear ``knots`` from ``t_s`` on, ending level (zero slope)."""
-    value0 = base.schedule(t_s)
-    slope0 = base.final_slope
-    points = [(t_s, value0)] + [(max(t, t_s), v) for t, v in knots]
-    comps: list[Component] = []
-    slope = slope0
-    for (ta, va), (tb, vb) in itertools.pairwise(points):
-        if tb - ta < 1e-6:
-            if abs(vb - va) > 1e-9:
-                comps.append(Component(Shape.STEP, ta, vb - va, settling_s))
-            continue
-        wanted = (vb - va) / (tb - ta)
-        if wanted != slope:
-            comps.append(Component(Shape.SLOPE, ta, wanted - slope, settling_s))
-        slope = wanted
-    if slope != 0.0:
-        comps.append(Component(Shape.SLOPE, points[-1][0], -slope, settling_s))
-    return comps
 
 
 @dataclass

@@ -12,10 +12,10 @@ from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.energy import EnergyPilot
 from harness.pilots.events import PilotEvent, PilotTargets
-from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import PitchLimits
 from harness.smooth.reference import ScalarReference
 from harness.smooth.schedule import AltitudeLimits
+from harness.smooth.superpose import profile_components, truncated
 from harness.world.aircraft import ControlCommand
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
@@ -197,17 +197,13 @@ class EnergyLoop:
 
     def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
         """A ramp to the new airspeed at the planned acceleration, smoothed (eq. 29)."""
-        v0 = self.pilot.flight.airspeed.schedule(t_s)
+        base = truncated(self.pilot.flight.airspeed, t_s)
+        v0 = base.schedule(t_s)
         dt = max(abs(airspeed_mps - v0) / _AIRSPEED_ACCEL_MPS2, 1e-3)
-        slope = (airspeed_mps - v0) / dt
-        base = self.pilot.flight.airspeed
-        kept = tuple(c for c in base.components if c.t0_s <= t_s)
-        residual = sum(c.size for c in kept if c.shape is Shape.SLOPE)
-        ramp = (
-            Component(Shape.SLOPE, t_s, slope - residual, 2.0),
-            Component(Shape.SLOPE, t_s + dt, -slope, 2.0),
+        ramp = profile_components(base, ((t_s, v0), (t_s + dt, airspeed_mps)), t_s, 2.0)
+        self.pilot.replace_airspeed(
+            ScalarReference(base.initial, (*base.components, *ramp), base.name)
         )
-        self.pilot.replace_airspeed(ScalarReference(base.initial, kept + ramp, base.name))
 
     def heading_reference(self) -> ScalarReference | None:
         """The controller's heading reference, None while an approach guides it."""

@@ -154,6 +154,8 @@ def _fly(
     states: dict[str, AircraftState] = world.states()
     n_events = 0
     events = _EventBus(pilots)
+    # Decided once: a protocol isinstance check is too slow for every pilot tick.
+    truth_fed = {aid: p for aid, p in pilots.items() if isinstance(p, TruthFedPilot)}
     k = 0
     try:
         for k in range(n_steps + 1):
@@ -192,10 +194,11 @@ def _fly(
                     reason, detail = stop
                     last = True
                 if not last:
-                    truth = pilot_truth(states)
+                    if truth_fed:
+                        truth = pilot_truth(states)
+                        for fed in truth_fed.values():
+                            fed.see_truth(truth)
                     for aid, pilot in pilots.items():
-                        if isinstance(pilot, TruthFedPilot):
-                            pilot.see_truth(truth)
                         commands[aid] = cmd = pilot.update(states[aid])
                         world.aircraft[aid].command(cmd)
                         tracking[aid].update(states[aid], pilot.targets())
