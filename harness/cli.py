@@ -59,6 +59,15 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
     rep.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    rec = sub.add_parser(
+        "recover", help="write a finished log from an unfinished (.part) or damaged one"
+    )
+    rec.add_argument("log", type=Path)
+    rec.add_argument(
+        "--out", type=Path, default=None, help="the finished log (default: LOG without .part)"
+    )
+    rec.add_argument("--force", action="store_true", help="overwrite an existing --out")
+
     reg = sub.add_parser("regress", help="run every scenario with an expect: block, in parallel")
     reg.add_argument("paths", type=Path, nargs="*", default=[Path("scenarios")])
     reg.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
@@ -150,29 +159,34 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.metrics.expect import check_expectations
     from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
+    from harness.run.signals import stop_on_signals
     from harness.scenario import load_scenario
+    from harness.scenario.loader import read_scenario_text
     from harness.scenario.model import without_avoidance
 
     scenario = load_scenario(args.scenario, args.overrides)
     if args.seed is not None:
-        if args.seed < 0:
-            raise HarnessError(f"--seed: got {args.seed}, expected a non-negative integer")
+        if not 0 <= args.seed < 2**63:
+            raise HarnessError(f"--seed: got {args.seed}, expected an integer from 0 to 2**63 - 1")
         scenario = scenario.model_copy(update={"seed": args.seed})
     if args.no_avoid:
         scenario = without_avoidance(scenario)
-    text = args.scenario.read_text(encoding="utf-8")
+    text = read_scenario_text(args.scenario)
     log_path = None if args.no_log else _log_path(args.out, scenario.name)
     made = _check_writable(log_path) if log_path is not None else []
-    try:
-        result = _run_with_progress(scenario, text, log_path, console)
-    except BaseException:
-        _remove_empty(made)  # it failed before the loop: no log, no folder left behind
-        raise
-    print_summary(console, result.summary)
-    if result.log_path is not None:
-        console.print(f"log: {result.log_path}")
+    with stop_on_signals() as stop:
+        try:
+            result = _run_with_progress(scenario, text, log_path, console, stop)
+        except BaseException:
+            _remove_empty(made)  # it failed before the loop: no log, no folder left behind
+            raise
+        print_summary(console, result.summary)
+        if result.log_path is not None:
+            console.print(f"log: {result.log_path}")
     status = EXIT_OK
-    if result.summary.stop_reason == StopReason.INTERRUPTED:
+    if stop.requested:
+        status = stop.exit_code  # 130, 143 or 129, even if the run had just ended
+    elif result.summary.stop_reason == StopReason.INTERRUPTED:
         status = EXIT_INTERRUPTED
     elif result.summary.stop_reason == StopReason.ERROR:
         print(
@@ -192,13 +206,13 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     return status
 
 
-def _run_with_progress(scenario, text, log_path, console):  # type: ignore[no-untyped-def]
+def _run_with_progress(scenario, text, log_path, console, stop):  # type: ignore[no-untyped-def]
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from harness.run.runner import run_scenario
 
     if not console.is_terminal:
-        return run_scenario(scenario, text, log_path)
+        return run_scenario(scenario, text, log_path, stop=stop)
     with Progress(
         TextColumn(f"[bold]{scenario.name}"),
         BarColumn(),
@@ -208,7 +222,9 @@ def _run_with_progress(scenario, text, log_path, console):  # type: ignore[no-un
         transient=True,
     ) as bar:
         task = bar.add_task("run", total=scenario.duration_s)
-        return run_scenario(scenario, text, log_path, lambda t: bar.update(task, completed=t))
+        return run_scenario(
+            scenario, text, log_path, lambda t: bar.update(task, completed=t), stop=stop
+        )
 
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> int:
@@ -247,6 +263,27 @@ def cmd_replay(args: argparse.Namespace, console: Console) -> int:
     from harness.replay.command import replay
 
     return replay(args.log, args.plots, args.json, console)
+
+
+def cmd_recover(args: argparse.Namespace, console: Console) -> int:
+    """``harness recover``."""
+    from harness.replay.salvage import recover
+
+    src: Path = args.log
+    out: Path = args.out
+    if out is None:
+        stem = src.name[: -len(".part")] if src.name.endswith(".part") else src.stem
+        out = src.with_name(stem if stem.endswith(".mcap") else f"{stem}-recovered.mcap")
+    if out.resolve() == src.resolve():
+        raise HarnessError(f"--out {out}: is the log being recovered, expected another file")
+    if out.exists() and not args.force:
+        raise HarnessError(f"{out}: exists; give --force to overwrite it or --out another file")
+    salvage = recover(src, out)
+    console.print(
+        f"recovered {len(salvage.messages)} messages on {len(salvage.channels)} channels "
+        f"into {out}" + (f" (lost: {salvage.lost})" if salvage.lost else " (nothing lost)")
+    )
+    return EXIT_OK
 
 
 def cmd_regress(args: argparse.Namespace, console: Console) -> int:
@@ -308,6 +345,7 @@ _COMMANDS = {
     "validate": cmd_validate,
     "schema": cmd_schema,
     "replay": cmd_replay,
+    "recover": cmd_recover,
     "regress": cmd_regress,
     "bench": cmd_bench,
     "sweep": cmd_sweep,

@@ -45,6 +45,9 @@ def state_message(s: AircraftState) -> dict[str, Any]:
     }
 
 
+CHUNK_BYTES = 256 * 1024  # [B] uncompressed data per MCAP chunk
+
+
 class LogWriter:
     """Writes one run's MCAP log.
 
@@ -71,7 +74,9 @@ class LogWriter:
             self._file: BinaryIO = open(self.part, "wb")  # noqa: SIM115 - closed in close()
         except OSError as exc:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
-        self._w = Writer(self._file, compression=CompressionType.ZSTD)
+        # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
+        # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
+        self._w = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._w.start(profile="", library=library)
         self._seq: dict[int, int] = {}
         self._channels: dict[str, int] = {}

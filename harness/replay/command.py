@@ -1,6 +1,7 @@
 """``harness replay``: the run's summary and plots from its log alone."""
 
 import json
+import sys
 from pathlib import Path
 
 from rich.console import Console
@@ -25,9 +26,18 @@ D_SAFE_M = 1852.0  # [m] the thesis's avoidance separation (chapter 4), drawn on
 def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) -> int:
     """Print the log's summary (and write plots); returns the exit code."""
     log = read_log(log_path)
-    if log.summary is None:
+    if log.lost:
+        end = max((float(t.t_s[-1]) for t in log.tracks.values() if len(t.t_s)), default=0.0)
+        print(
+            f"harness: {log_path}: unfinished or damaged log ({log.lost}); replaying what was"
+            f" read, states up to t = {end:.2f} s (harness recover writes a finished copy)",
+            file=sys.stderr,
+        )
+    if log.summary is None and not log.lost:
         raise LogError(f"{log_path}: the log has no /summary message")
-    if as_json:
+    if log.summary is None:
+        pass  # a run cut off before its summary: only the plots can be drawn
+    elif as_json:
         print(json.dumps(log.summary.to_json(), indent=2))
     else:
         print_summary(console, log.summary)
@@ -38,7 +48,7 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         try:
             paths = plot_run(log, plots, D_SAFE_M)
             paths += plot_control(channels, plots, log.scenario.get("name", log_path.stem))
-            if has_detections(log):
+            if has_detections(log) and log.summary is not None:
                 name = log.scenario.get("name", log_path.stem)
                 d_safe, p_na = _detect_thresholds(log)
                 paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))

@@ -15,13 +15,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from mcap.exceptions import McapError
-from mcap.reader import make_reader
 from rich.console import Console
 from rich.table import Table
 
 from harness.errors import HarnessError, LogError
 from harness.geometry import wrap_pi_array
+from harness.replay.salvage import read_messages
 from harness.smooth.basis import Array
 
 BANDS: dict[str, tuple[float, ...]] = {
@@ -120,26 +119,24 @@ def read_control_channels(path: Path) -> dict[str, ControlChannels]:
     refs: dict[str, dict[float, dict[str, Any]]] = {}
     states: dict[str, dict[float, dict[str, Any]]] = {}
     ctrls: dict[str, dict[float, dict[str, Any]]] = {}
-    scenario_text = ""
+    salvage = read_messages(path)
+    scenario_text = next(
+        (m.metadata.get("text", "") for m in salvage.metadata if m.name == "scenario"), ""
+    )
     try:
-        with open(path, "rb") as f:
-            reader = make_reader(f)
-            for meta in reader.iter_metadata():
-                if meta.name == "scenario":
-                    scenario_text = meta.metadata.get("text", "")
-            for _schema, channel, message in reader.iter_messages(log_time_order=True):
-                topic = channel.topic
-                if channel.message_encoding != "json" or not topic.startswith("/aircraft/"):
-                    continue
-                aid, _, kind = topic[len("/aircraft/") :].rpartition("/")
-                target = {"reference": refs, "state": states, "controls": ctrls}.get(kind)
-                if target is not None:
-                    row = json.loads(message.data)
-                    target.setdefault(aid, {})[round(float(row["t_s"]), 6)] = row
-    except FileNotFoundError:
-        raise LogError(f"{path}: no such log file") from None
-    except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
-        raise LogError(f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc})") from None
+        for channel, message in salvage.iter_messages():
+            topic = channel.topic
+            if channel.message_encoding != "json" or not topic.startswith("/aircraft/"):
+                continue
+            aid, _, kind = topic[len("/aircraft/") :].rpartition("/")
+            target = {"reference": refs, "state": states, "controls": ctrls}.get(kind)
+            if target is not None:
+                row = json.loads(message.data)
+                target.setdefault(aid, {})[round(float(row["t_s"]), 6)] = row
+    except (ValueError, KeyError, TypeError) as exc:
+        raise LogError(
+            f"{path}: a control message does not decode ({type(exc).__name__}: {exc})"
+        ) from None
     models = _models(scenario_text)
     out = {}
     for aid, rows in refs.items():

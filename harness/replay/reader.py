@@ -6,12 +6,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from mcap.exceptions import McapError
-from mcap.reader import make_reader
 
 from harness.errors import LogError
 from harness.metrics.summary import RunSummary
 from harness.record import channels as ch
+from harness.replay.salvage import read_messages
 
 
 @dataclass
@@ -57,6 +56,8 @@ class RunLog:
     topics : dict[str, list[dict]]
         Every other JSON channel's messages in log-time order, by topic (for example
         ``/sa/detections``, ``/sa/tracks``, ``/aircraft/<id>/controls``).
+    lost : str
+        For an unfinished or damaged log, what could not be read; empty for a whole log.
     """
 
     path: Path
@@ -65,6 +66,7 @@ class RunLog:
     summary: RunSummary | None
     events: list[dict[str, Any]] = field(default_factory=list)
     topics: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
+    lost: str = ""
 
 
 def read_log(path: Path) -> RunLog:
@@ -75,45 +77,44 @@ def read_log(path: Path) -> RunLog:
     LogError
         When the file is missing, is not an MCAP, or is not a harness log.
     """
-    try:
-        f = open(path, "rb")  # noqa: SIM115 - closed below
-    except FileNotFoundError:
-        raise LogError(f"{path}: no such log file") from None
-    except OSError as exc:
-        raise LogError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+    salvage = read_messages(path)
     rows: dict[str, list[dict[str, Any]]] = {}
     summary: RunSummary | None = None
     events: list[dict[str, Any]] = []
     topics: dict[str, list[dict[str, Any]]] = {}
     scenario: dict[str, str] = {}
+    for meta in salvage.metadata:
+        if meta.name == "scenario":
+            scenario = dict(meta.metadata)
     try:
-        with f:
-            reader = make_reader(f)
-            for meta in reader.iter_metadata():
-                if meta.name == "scenario":
-                    scenario = dict(meta.metadata)
-            for _schema, channel, message in reader.iter_messages(log_time_order=True):
-                topic = channel.topic
-                if channel.message_encoding != "json":
-                    continue
-                if topic.startswith("/aircraft/") and topic.endswith("/state"):
-                    aid = topic[len("/aircraft/") : -len("/state")]
-                    rows.setdefault(aid, []).append(json.loads(message.data))
-                elif topic == ch.SUMMARY_TOPIC:
-                    summary = RunSummary.from_json(json.loads(message.data))
-                elif topic == ch.EVENTS_TOPIC:
-                    events.append(json.loads(message.data))
-                elif topic != "/link/datagrams":
-                    topics.setdefault(topic, []).append(json.loads(message.data))
-    except (McapError, ValueError, KeyError, EOFError, OSError) as exc:
+        for channel, message in salvage.iter_messages():
+            topic = channel.topic
+            if channel.message_encoding != "json":
+                continue
+            if topic.startswith("/aircraft/") and topic.endswith("/state"):
+                aid = topic[len("/aircraft/") : -len("/state")]
+                rows.setdefault(aid, []).append(json.loads(message.data))
+            elif topic == ch.SUMMARY_TOPIC:
+                summary = RunSummary.from_json(json.loads(message.data))
+            elif topic == ch.EVENTS_TOPIC:
+                events.append(json.loads(message.data))
+            elif topic != "/link/datagrams":
+                topics.setdefault(topic, []).append(json.loads(message.data))
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:
         raise LogError(
-            f"{path}: not a readable MCAP log ({type(exc).__name__}: {exc}); "
-            "expected a log written by 'harness run'"
+            f"{path}: a message does not decode as a harness log's ({type(exc).__name__}:"
+            f" {exc}); expected a log written by 'harness run'"
         ) from None
     if not scenario or not rows:
         raise LogError(f"{path}: not a harness log (no scenario metadata or no aircraft states)")
-    tracks = {aid: _track(r) for aid, r in rows.items()}
-    return RunLog(path, scenario, tracks, summary, events, topics)
+    try:
+        tracks = {aid: _track(r) for aid, r in rows.items()}
+    except (ValueError, KeyError, TypeError) as exc:
+        raise LogError(
+            f"{path}: an aircraft state does not decode ({type(exc).__name__}: {exc}); "
+            "expected a log written by 'harness run'"
+        ) from None
+    return RunLog(path, scenario, tracks, summary, events, topics, salvage.lost)
 
 
 def _track(rows: list[dict[str, Any]]) -> AircraftTrack:

@@ -37,6 +37,7 @@ from harness.pilots.registry import build_pilot
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
+from harness.run.signals import StopFlag
 from harness.scenario.model import Role, Scenario
 from harness.sense.loop import SensingLoop
 from harness.world.aircraft import ControlCommand
@@ -71,6 +72,7 @@ def run_scenario(
     scenario_text: str,
     log_path: Path | None,
     progress: ProgressFn | None = None,
+    stop: StopFlag | None = None,
 ) -> RunResult:
     """Fly a scenario to its end and write its log.
 
@@ -84,6 +86,9 @@ def run_scenario(
         Where to write the MCAP log; None writes none.
     progress : callable, optional
         Called with the simulation time [s] about once per simulated second.
+    stop : StopFlag, optional
+        Read once a step; when a stop signal has set it the run ends there with
+        ``StopReason.INTERRUPTED`` and a finished log (``harness.run.signals``).
 
     Raises
     ------
@@ -106,7 +111,7 @@ def run_scenario(
     }
     sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
     try:
-        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing)
+        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing, stop)
     finally:
         if sensing is not None:
             sensing.close()
@@ -120,6 +125,7 @@ def _fly(
     world: World,
     pilots: dict[str, Pilot],
     sensing: SensingLoop | None,
+    stop: StopFlag | None,
 ) -> RunResult:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
@@ -163,6 +169,8 @@ def _fly(
             log_tick = k % log_every == 0
             sense_tick = sensing is not None and k % sense_every == 0
             last = k == n_steps
+            if stop is not None and stop.signum is not None:
+                reason, detail, last = StopReason.INTERRUPTED, f"stopped by {stop.name}", True
             # With runways, a touchdown is judged at the very step it happens.
             touched = touchdown is not None and any(
                 c.gear or c.structure for c in (a.contact() for a in world.aircraft.values())
@@ -189,9 +197,9 @@ def _fly(
                     )
                     detail = f"aircraft {landing.aircraft!r}: {landing.detail}"
                     last = True
-                stop = None if touched else _check_flight(world, states)
-                if stop is not None:
-                    reason, detail = stop
+                ended = None if touched else _check_flight(world, states)
+                if ended is not None:
+                    reason, detail = ended
                     last = True
                 if not last:
                     if truth_fed:

@@ -2,6 +2,8 @@
 
 import contextlib
 import io
+import os
+import stat
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, get_args
@@ -14,6 +16,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from harness.errors import ScenarioError
 from harness.scenario.model import Scenario
 from harness.scenario.rules import FieldError
+from harness.scenario.yaml_limits import MAX_FILE_BYTES, check_limits
 
 _UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
 
@@ -27,15 +30,54 @@ def load_scenario(path: str | Path, overrides: Sequence[str] = ()) -> Scenario:
         With one line per problem, each ``FILE:LINE:COL: field.path: message``.
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ScenarioError(f"{p}: no such scenario file") from None
-    except IsADirectoryError:
-        raise ScenarioError(f"{p}: is a folder, expected a scenario YAML file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError(f"{p}: cannot be read: {exc}") from None
+    text = read_scenario_text(p)
     return load_scenario_text(text, str(p), overrides)
+
+
+def read_scenario_text(path: Path) -> str:
+    """The text of a scenario file: a regular UTF-8 file of at most :data:`MAX_FILE_BYTES`.
+
+    A FIFO, a device (``/dev/zero``) or a folder is refused before anything is read, and no
+    more than the limit is ever read, so a hostile path can neither hang nor exhaust memory.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file and what it is instead.
+    """
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: no such scenario file") from None
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise ScenarioError(f"{path}: is a folder, expected a scenario YAML file")
+    if not stat.S_ISREG(st.st_mode):
+        raise ScenarioError(
+            f"{path}: is not a regular file (a FIFO, socket or device), expected a scenario"
+            " YAML file"
+        )
+    if st.st_size > MAX_FILE_BYTES:
+        raise ScenarioError(
+            f"{path}: is {st.st_size} bytes, expected a scenario of at most {MAX_FILE_BYTES}"
+        )
+    try:
+        with open(path, "rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{path}: grew past {MAX_FILE_BYTES} bytes while being read")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ScenarioError(
+            f"{path}:{line}:1: not UTF-8 text (byte 0x{raw[exc.start]:02x}), expected a"
+            " scenario YAML file"
+        ) from None
+    return text
 
 
 def load_scenario_text(
@@ -89,6 +131,7 @@ def _override(data: CommentedMap, item: str, filename: str) -> None:
 
 
 def _parse_yaml(text: str, filename: str) -> Any:
+    check_limits(text, filename)
     yaml = YAML(typ="rt")
     yaml.allow_duplicate_keys = False
     try:
