@@ -26,10 +26,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("scenario", type=Path)
     run.add_argument(
         "--out",
-        type=Path,
         default=None,
         help="folder (or .mcap file name) for the log; default logs/",
     )
+    run.add_argument("--force", action="store_true", help="overwrite an existing --out FILE.mcap")
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     run.add_argument(
         "--check",
@@ -115,10 +115,32 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def _log_path(out: Path | None, name: str) -> Path:
+def _log_path(raw: str | None, name: str, force: bool = False) -> Path:
+    """Where the run's log goes: ``--out FILE.mcap``, or a new time-stamped file in ``--out
+    DIR`` (default ``logs/``).
+
+    Raises
+    ------
+    HarnessError
+        For an empty ``--out``, a ``.mcap`` path that is a folder, or an existing log without
+        ``--force`` — before anything is simulated.
+    """
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
+    if raw is not None and not raw.strip():
+        raise HarnessError("--out: got an empty path, expected a folder or a FILE.mcap")
+    out = Path(raw) if raw is not None else None
     if out is not None and out.suffix == ".mcap":
+        if out.is_dir():
+            raise HarnessError(f"--out {out}: is a folder, expected a FILE.mcap to write")
+        if out.exists() and not force:
+            raise HarnessError(
+                f"--out {out}: a log is already there; give --force to overwrite it"
+            )
         return out
+    if out is not None and out.exists() and not out.is_dir():
+        raise HarnessError(
+            f"--out {out}: is a file that is not a .mcap log, expected a folder or a FILE.mcap"
+        )
     folder = out if out is not None else Path("logs")
     path = folder / f"{name}-{stamp}.mcap"
     n = 1
@@ -172,7 +194,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     if args.no_avoid:
         scenario = without_avoidance(scenario)
     text = read_scenario_text(args.scenario)
-    log_path = None if args.no_log else _log_path(args.out, scenario.name)
+    log_path = None if args.no_log else _log_path(args.out, scenario.name, args.force)
     made = _check_writable(log_path) if log_path is not None else []
     with stop_on_signals() as stop:
         try:

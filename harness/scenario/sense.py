@@ -22,9 +22,9 @@ class SensorSpec(_Strict):
     """
 
     rate_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
-    pos_sigma_m: Annotated[float, Field(ge=0.0)] = 0.0
-    vel_sigma_mps: Annotated[float, Field(ge=0.0)] = 0.0
-    att_sigma_rad: Annotated[float, Field(ge=0.0)] = 0.0
+    pos_sigma_m: Annotated[float, Field(ge=0.0, le=10_000.0)] = 0.0  # ADS-B NACp 0 is 18.5 km
+    vel_sigma_mps: Annotated[float, Field(ge=0.0, le=100.0)] = 0.0
+    att_sigma_rad: Annotated[float, Field(ge=0.0, le=3.2)] = 0.0
     latency_s: Annotated[float, Field(ge=0.0, le=10.0)] = 0.0
     drop_prob: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.0
 
@@ -43,7 +43,7 @@ class LinkSpec(_Strict):
     ground_station: Endpoint | None = Endpoint(port=14550)
     telemetry_hz: Annotated[float, Field(gt=0.0, le=50.0)] = 5.0
     sensor: SensorSpec = SensorSpec()
-    stale_after_s: Annotated[float, Field(gt=0.0)] = 5.0
+    stale_after_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 5.0
     receive_timeout_s: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
 
     @field_validator("ground_station", mode="before")
@@ -59,7 +59,7 @@ class DetectSpec(_Strict):
     """
 
     rate_hz: Annotated[float, Field(gt=0.0, le=120.0)] = 10.0
-    d_safe_m: Annotated[float, Field(gt=0.0)] = 1852.0
+    d_safe_m: Annotated[float, Field(gt=0.0, le=100_000.0)] = 1852.0
     p_na: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1
-    lookahead_s: Annotated[float, Field(gt=0.0)] = 120.0
-    high_threat_tau_s: Annotated[float, Field(gt=0.0)] = 35.0
+    lookahead_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 120.0
+    high_threat_tau_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 35.0

@@ -102,6 +102,23 @@ def test_unwritable_log_path(write_scenario, short_head_on, tmp_path: Path) -> N
     assert_clean_error(proc, "cannot write the log", str(blocker))
 
 
+def test_out_is_checked_before_the_run(write_scenario, short_head_on, tmp_path: Path) -> None:
+    path = str(write_scenario(short_head_on(duration=5)))
+    folder_named_like_a_log = tmp_path / "looks.mcap"
+    folder_named_like_a_log.mkdir()
+    proc = harness("run", path, "--out", str(folder_named_like_a_log))
+    assert_clean_error(proc, "is a folder, expected a FILE.mcap")
+    assert_clean_error(harness("run", path, "--out", ""), "--out: got an empty path")
+    log = tmp_path / "run.mcap"
+    assert harness("run", path, "--out", str(log)).returncode == 0
+    before = log.read_bytes()
+    assert_clean_error(harness("run", path, "--out", str(log), "--seed", "9"), "--force")
+    assert log.read_bytes() == before  # the existing log is untouched
+    assert harness("run", path, "--out", str(log), "--seed", "9", "--force").returncode == 0
+    assert log.read_bytes() != before
+    assert_clean_error(harness("run", path, "--seed", str(2**64)), "--seed", "2**63 - 1")
+
+
 def test_validate_reports_each_bad_file(write_scenario, repo: Path) -> None:
     good = repo / "scenarios" / "encounters" / "head_on.yaml"
     bad = write_scenario("schema_version: 2\n", "bad.yaml")
