@@ -133,9 +133,7 @@ def _log_path(raw: str | None, name: str, force: bool = False) -> Path:
         if out.is_dir():
             raise HarnessError(f"--out {out}: is a folder, expected a FILE.mcap to write")
         if out.exists() and not force:
-            raise HarnessError(
-                f"--out {out}: a log is already there; give --force to overwrite it"
-            )
+            raise HarnessError(f"--out {out}: a log is already there; give --force to overwrite it")
         return out
     if out is not None and out.exists() and not out.is_dir():
         raise HarnessError(

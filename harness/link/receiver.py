@@ -48,6 +48,8 @@ from pymavlink.dialects.v20 import common as mavlink
 from harness.link.adsb import ICAO_MAX, AdsbFlags, AdsbReport, decode_adsb
 from harness.link.frames import GeodeticToEnu
 
+_START_MARKERS = (0xFD, 0xFE)  # MAVLink 2 and MAVLink 1
+
 
 class RejectReason(enum.Enum):
     """Why the receiver threw a datagram or packet away."""
@@ -111,6 +113,10 @@ class ReceiverConfig:
         Largest believable ground speed for the jump check [m/s].
     jump_margin_m : float
         Position slack of the jump check [m] (noise and quantisation).
+    start_marker_first : bool
+        Count a datagram that does not begin with a MAVLink start marker as GARBAGE at once,
+        without scanning it for a packet further in (for senders that never feed the
+        tracker: scanning 1.4 kB of garbage byte by byte costs about a millisecond).
     """
 
     allowed_icaos: frozenset[int] | None = None
@@ -119,6 +125,7 @@ class ReceiverConfig:
     max_packets_per_datagram: int = 16
     max_speed_mps: float = 400.0
     jump_margin_m: float = 500.0
+    start_marker_first: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,6 +157,10 @@ class LinkReceiver:
         """Snapshot of accepted and rejected totals since construction."""
         return RejectCounts(**self._counts)
 
+    def count_flood(self, n: int = 1) -> None:
+        """Count datagrams read off the socket and dropped unparsed as FLOOD."""
+        self._counts[RejectReason.FLOOD.value] += n
+
     def _reject(self, reason: RejectReason, n: int = 1) -> None:
         self._counts[reason.value] += n
 
@@ -180,7 +191,7 @@ class LinkReceiver:
         return reports
 
     def _parse_datagram(self, data: bytes) -> list[mavlink.MAVLink_message]:
-        if not data:
+        if not data or (self.config.start_marker_first and data[0] not in _START_MARKERS):
             self._reject(RejectReason.GARBAGE)
             return []
         mav = mavlink.MAVLink(None)

@@ -24,13 +24,22 @@ class UdpEndpoint:
         Port to bind; 0 lets the kernel choose.
     peer : tuple[str, int] | None
         Default destination of ``send``.
+    shared : bool
+        Let a second endpoint bind the same address (``SO_REUSEADDR``), as a socket
+        :meth:`connect`-ed to one sender does beside the one that listens to everyone.
     """
 
     def __init__(
-        self, host: str = LOOPBACK, port: int = 0, peer: tuple[str, int] | None = None
+        self,
+        host: str = LOOPBACK,
+        port: int = 0,
+        peer: tuple[str, int] | None = None,
+        shared: bool = False,
     ) -> None:
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:
+            if shared:
+                self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
             self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, RECV_BUFFER_BYTES)
             self._sock.bind((host, port))
             self._sock.setblocking(False)
@@ -49,6 +58,15 @@ class UdpEndpoint:
     def port(self) -> int:
         """The bound port."""
         return self.address[1]
+
+    def connect(self, sender: tuple[str, int]) -> None:
+        """Accept datagrams from ``sender`` only.
+
+        The kernel then queues that sender's datagrams on this socket alone, ahead of any
+        unconnected socket bound to the same address (which gets everyone else's): a flood
+        from elsewhere can neither fill this socket's buffer nor delay its datagrams.
+        """
+        self._sock.connect(sender)
 
     def send(self, data: bytes, addr: tuple[str, int] | None = None) -> None:
         """Send one datagram to ``addr`` (or the default peer).

@@ -111,6 +111,9 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
     return tracks, detections
 
 
+FOREIGN_LOGGED_PER_S = 4  # datagrams from other senders kept in the log per simulated second
+
+
 @dataclass
 class SensingLoop:
     """The link and the station of one run.
@@ -136,6 +139,7 @@ class SensingLoop:
     gcs: tuple[str, int] | None
     d_safe_m: float
     _last_counts: dict[str, int] = field(default_factory=dict)
+    _foreign_logged: dict[int, int] = field(default_factory=dict)  # second -> datagrams
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
@@ -157,6 +161,7 @@ class SensingLoop:
                 home_alt_m=frame.alt0_m,
             )
             feed = TrafficFeed(link, scenario.aircraft, station.address, streams.stream("sensor"))
+            station.connect_feed(feed.endpoint.address)
         except OSError as exc:
             if station is not None:
                 station.close()
@@ -171,15 +176,16 @@ class SensingLoop:
         self, t_s: float, states: dict[str, AircraftState]
     ) -> tuple[list[SentDatagram], StationTick]:
         """Publish what is due and run one station tick at ``t_s`` [s]."""
-        backlog = self.station.collect(t_s)
-        sent = self.feed.publish(t_s, states)
         feed = self.feed.endpoint.address
+        due = self.feed.prepare(t_s, states)  # encoded first: the send follows the drain at once
+        backlog = self.station.collect(t_s, feed)
+        sent = self.feed.send(due)
         tick = self.station.tick(t_s, states[self.ownship], feed, len(sent), backlog)
         self.monitor.update(
             tick.tracks,
             tick.conflicts,
             feed_sent=len(sent),
-            received=len(tick.received),
+            received=len(tick.received) + tick.dropped,
             missing=tick.missing,
             ground_station_sent=len(tick.sent),
         )
@@ -197,17 +203,28 @@ class SensingLoop:
         log.register_json(STATS_TOPIC, _STATS_SCHEMA)
 
     def record(self, log: LogWriter, sent: list[SentDatagram], tick: StationTick) -> None:
-        """Log every datagram of the tick (raw bytes as hex), the tracks and the detection.
+        """Log the tick's datagrams (raw bytes as hex), the tracks and the detection.
 
-        Peers are named ``feed``, ``station`` and ``gcs`` (the kernel picks the sockets'
-        ports, so naming them keeps logs of one seed identical); any other sender is logged
-        with its address.
+        Every datagram of the feed and of the ground-station link is logged; of other
+        senders' only a sample, :data:`FOREIGN_LOGGED_PER_S` a simulated second, since a
+        flood would otherwise fill the log — their counts by reject reason are all in
+        ``/link/stats``. Peers are named ``feed``, ``station`` and ``gcs`` (the kernel picks
+        the sockets' ports, so naming them keeps logs of one seed identical); any other
+        sender is logged with its address.
         """
         feed = self.feed.endpoint.address
         for d in sent:
             log.json(DATAGRAMS_TOPIC, d.t_s, _datagram(d.t_s, "feed_to_station", "feed", d.data))
         for r in tick.received:
-            peer = "feed" if r.source == feed else _addr(r.source)
+            if r.source == feed:
+                peer = "feed"
+            else:
+                second = int(r.t_s)
+                logged = self._foreign_logged.get(second, 0)
+                if logged >= FOREIGN_LOGGED_PER_S:
+                    continue
+                self._foreign_logged = {second: logged + 1}
+                peer = _addr(r.source)
             log.json(DATAGRAMS_TOPIC, r.t_s, _datagram(r.t_s, "station_received", peer, r.data))
         for data in tick.sent:
             log.json(

@@ -5,13 +5,18 @@ receive (waiting, in wall time, for the datagrams the feed announced so runs are
 deterministic) → validate and count rejects → update tracks → detect conflicts (eqs. 11–17)
 → send the ownship's telemetry and a COLLISION per threat to the ground station.
 
-Only datagrams from the configured traffic source feed the tracker; anything else on the
-socket is parsed, counted by reject reason and dropped.
+Only datagrams from the configured traffic source feed the tracker. They arrive on a
+socket of their own, connected to the source and bound to the station's port beside the
+listening one (:meth:`SenseStation.connect_feed`), so the kernel queues them apart: a flood
+on the port can neither crowd them out of a full buffer nor delay them. Anything else on the
+port is parsed, counted by reject reason and dropped — at most :data:`MAX_FOREIGN_PER_TICK`
+datagrams a tick; past that they are read off the socket and counted as a flood without
+being parsed or kept, so a flood costs a ``recvfrom`` a datagram and no memory.
 """
 
 import select
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 from harness.detect.conflicts import Assessment, ConflictSet, Detector, DetectorConfig
 from harness.link.adsb import AdsbReport
@@ -26,6 +31,7 @@ from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
 
 DETECT_SPEC_ONLY = frozenset({"rate_hz"})  # read by the run loop, not the detector
+MAX_FOREIGN_PER_TICK = 64  # datagrams from other senders parsed (and kept) per tick
 
 
 def detector_config(spec: DetectSpec) -> DetectorConfig:
@@ -78,6 +84,8 @@ class StationTick:
         Datagrams sent to the ground station this tick.
     missing : int
         Datagrams announced by the feed that did not arrive within the timeout.
+    dropped : int
+        Datagrams from other senders read past the tick's budget and dropped unparsed.
     """
 
     t_s: float
@@ -88,6 +96,7 @@ class StationTick:
     conflicts: ConflictSet
     sent: list[bytes]
     missing: int
+    dropped: int = 0
 
 
 class SenseStation:
@@ -122,7 +131,8 @@ class SenseStation:
         own_icao: int | None,
         home_alt_m: float,
     ) -> None:
-        self.endpoint = UdpEndpoint(link.receiver.host, link.receiver.port)
+        self.endpoint = UdpEndpoint(link.receiver.host, link.receiver.port, shared=True)
+        self._feed_endpoint: UdpEndpoint | None = None
         self._gcs = (
             (link.ground_station.host, link.ground_station.port) if link.ground_station else None
         )
@@ -131,7 +141,9 @@ class SenseStation:
         # Datagrams from any sender but the configured traffic source are parsed by a
         # receiver of their own, only to count them: they never reach the tracker, and a
         # well-formed report among them counts as spoofed.
-        self._foreign = LinkReceiver(frame.to_enu, config)
+        self._foreign = LinkReceiver(frame.to_enu, replace(config, start_marker_first=True))
+        self._foreign_kept = 0
+        self._dropped = 0
         self._latency_s = link.sensor.latency_s
         self._tracker = Tracker(
             TrackerConfig.from_sensor(
@@ -163,13 +175,38 @@ class SenseStation:
         merged["spoofed"] += foreign["accepted"]
         return RejectCounts(**merged)
 
-    def collect(self, t_s: float) -> list[Received]:
+    def collect(self, t_s: float, feed: tuple[str, int]) -> list[Received]:
         """Read what is waiting now (before the feed sends, so a flood that filled the
         socket's buffer cannot make the kernel drop the feed's datagrams)."""
-        return [
-            Received(t_s, (str(src[0]), int(src[1])), data)
-            for data, src in self.endpoint.drain_with_source()
-        ]
+        got: list[Received] = []
+        self._read(t_s, feed, got)
+        return got
+
+    def connect_feed(self, feed: tuple[str, int]) -> None:
+        """Receive the traffic source's datagrams on a socket connected to it alone."""
+        host, port = self.endpoint.address
+        self._feed_endpoint = UdpEndpoint(host, port, shared=True)
+        self._feed_endpoint.connect(feed)
+
+    def _read(self, t_s: float, feed: tuple[str, int], got: list[Received]) -> int:
+        """Drain the sockets into ``got``; returns how many came from the feed."""
+        from_feed = 0
+        if self._feed_endpoint is not None:
+            for data in self._feed_endpoint.drain():
+                got.append(Received(t_s, feed, data))
+                from_feed += 1
+        for data, src in self.endpoint.drain_with_source():
+            source = (str(src[0]), int(src[1]))
+            if source == feed:  # before connect_feed
+                from_feed += 1
+            elif self._foreign_kept >= MAX_FOREIGN_PER_TICK:
+                self._foreign.count_flood()
+                self._dropped += 1
+                continue
+            else:
+                self._foreign_kept += 1
+            got.append(Received(t_s, source, data))
+        return from_feed
 
     def _receive(
         self, t_s: float, feed: tuple[str, int], expected: int, backlog: list[Received]
@@ -179,15 +216,14 @@ class SenseStation:
         from_feed = sum(1 for r in backlog if r.source == feed)
         deadline = time.monotonic() + self._timeout_s
         while True:
-            for data, src in self.endpoint.drain_with_source():
-                source = (str(src[0]), int(src[1]))
-                got.append(Received(t_s, source, data))
-                if source == feed:
-                    from_feed += 1
+            from_feed += self._read(t_s, feed, got)
             remaining = deadline - time.monotonic()
             if from_feed >= expected or remaining <= 0.0:
                 break
-            select.select([self.endpoint.fileno()], [], [], remaining)
+            sockets = [self.endpoint.fileno()]
+            if self._feed_endpoint is not None:
+                sockets = [self._feed_endpoint.fileno()]  # the others are read when it is in
+            select.select(sockets, [], [], remaining)
         return got, max(0, expected - from_feed)
 
     def tick(
@@ -224,7 +260,10 @@ class SenseStation:
         assessment = self._detector.assess(own, tracks)
         conflicts = self._detector.conflict_set(assessment, tracks)
         sent = self._report(t_s, own, conflicts)
-        return StationTick(t_s, received, reports, tracks, assessment, conflicts, sent, missing)
+        dropped, self._dropped, self._foreign_kept = self._dropped, 0, 0  # the next tick's budget
+        return StationTick(
+            t_s, received, reports, tracks, assessment, conflicts, sent, missing, dropped
+        )
 
     def _report(self, t_s: float, own: AircraftState, conflicts: ConflictSet) -> list[bytes]:
         if self._gcs is None:
@@ -243,5 +282,7 @@ class SenseStation:
         return out
 
     def close(self) -> None:
-        """Close the socket."""
+        """Close the sockets."""
         self.endpoint.close()
+        if self._feed_endpoint is not None:
+            self._feed_endpoint.close()

@@ -124,13 +124,26 @@ class TrafficFeed:
 
     def publish(self, t_s: float, truths: Mapping[str, AircraftState]) -> list[SentDatagram]:
         """Sample, corrupt and send what is due at ``t_s``; returns what was sent."""
+        return self.send(self.prepare(t_s, truths))
+
+    def prepare(self, t_s: float, truths: Mapping[str, AircraftState]) -> list[SentDatagram]:
+        """Sample, corrupt and encode what is due at ``t_s``, without sending it."""
         by_icao = {icao: truths[aid] for aid, icao in self.icaos.items()}
-        sent = []
-        for sample in self._sensor.step(t_s, by_icao):
-            data = self._encoder.encode(sample.state, self._identities[sample.icao])
-            self.endpoint.send(data)
-            sent.append(SentDatagram(t_s, sample.icao, sample.t_sampled_s, data))
-        return sent
+        return [
+            SentDatagram(
+                t_s,
+                sample.icao,
+                sample.t_sampled_s,
+                self._encoder.encode(sample.state, self._identities[sample.icao]),
+            )
+            for sample in self._sensor.step(t_s, by_icao)
+        ]
+
+    def send(self, due: list[SentDatagram]) -> list[SentDatagram]:
+        """Send prepared datagrams, back to back; returns them."""
+        for d in due:
+            self.endpoint.send(d.data)
+        return due
 
     def close(self) -> None:
         """Close the socket."""

@@ -216,3 +216,59 @@ def test_hostile_datagrams_are_counted_and_valid_reports_all_arrive(tmp_path: Pa
     # The valid reports, and so the tracks and detections, are exactly those of the clean run.
     for topic in ("/sa/tracks", "/sa/detections"):
         assert topic_data(fuzzed.log_path, topic) == topic_data(clean.log_path, topic)
+
+
+# Sends 1400-byte garbage datagrams at the port as fast as it can, until SIGTERM.
+FLOODER = """
+import os, signal, socket, sys
+port = int(sys.argv[1]); junk = [os.urandom(1400) for _ in range(64)]
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); sent = 0
+def done(*_):
+    print(sent, flush=True); sys.exit(0)
+signal.signal(signal.SIGTERM, done)
+while True:
+    for d in junk:
+        try:
+            s.sendto(d, ("127.0.0.1", port)); sent += 1
+        except OSError:
+            pass
+"""
+
+
+def test_a_full_rate_flood_changes_nothing_the_station_concludes(tmp_path: Path) -> None:
+    """Garbage at full rate on the station's port: the same tracks, detections and
+    separations as the clean run, a bounded log and bounded memory."""
+    import resource
+    import time
+
+    port = free_port()
+    t = text(duration=30, station_port=port)
+    start = time.perf_counter()
+    clean = run_scenario(load_scenario_text(t), t, tmp_path / "clean.mcap")
+    clean_wall_s = time.perf_counter() - start
+    rss_before_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    flooder = subprocess.Popen(
+        [sys.executable, "-c", FLOODER, str(port)], stdout=subprocess.PIPE, text=True
+    )
+    time.sleep(0.5)  # at full rate before the run starts
+    try:
+        start = time.perf_counter()
+        flooded = run_scenario(load_scenario_text(t), t, tmp_path / "flooded.mcap")
+        flooded_wall_s = time.perf_counter() - start
+    finally:
+        flooder.terminate()
+        out, _ = flooder.communicate(timeout=10)
+    sent = int(out.strip())
+    link = flooded.summary.link
+    assert link is not None and clean.summary.link is not None
+    assert link.counts["garbage"] + link.counts["flood"] > 1000, (sent, link.counts)
+    assert link.missing == 0 and link.counts["accepted"] == clean.summary.link.feed_sent
+    for topic in ("/sa/tracks", "/sa/detections"):
+        assert topic_data(flooded.log_path, topic) == topic_data(clean.log_path, topic)
+    assert flooded.summary.pairs == clean.summary.pairs
+    size_ratio = flooded.log_path.stat().st_size / clean.log_path.stat().st_size
+    assert size_ratio < 2.0, size_ratio
+    grown_mib = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss_before_kib) / 1024
+    assert grown_mib < 50, grown_mib
+    # Wall time is reported, not asserted (speed belongs to benchmarks).
+    print(f"flood: {sent} datagrams sent; wall {flooded_wall_s / clean_wall_s:.2f}x the clean run")
