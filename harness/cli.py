@@ -69,7 +69,9 @@ def _parser() -> argparse.ArgumentParser:
     rec.add_argument("--force", action="store_true", help="overwrite an existing --out")
 
     reg = sub.add_parser("regress", help="run every scenario with an expect: block, in parallel")
-    reg.add_argument("paths", type=Path, nargs="*", default=[Path("scenarios")])
+    reg.add_argument(
+        "paths", type=Path, nargs="*", help="files or folders (default: the shipped scenarios)"
+    )
     reg.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
     reg.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
     reg.add_argument("--out", type=Path, default=None, help="folder for the runs' logs")
@@ -98,7 +100,9 @@ def _parser() -> argparse.ArgumentParser:
     swp.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
 
     t41 = sub.add_parser("table41", help="the thesis's Table 4.1 beside the measured values")
-    t41.add_argument("--folder", type=Path, default=Path("scenarios/thesis"))
+    t41.add_argument(
+        "--folder", type=Path, default=None, help="with ch4_s1..s4.yaml (default: shipped)"
+    )
     t41.add_argument("--jobs", type=int, default=None)
 
     bench = sub.add_parser(
@@ -109,6 +113,9 @@ def _parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("scenario", type=Path, help="a scenario file, or bbo")
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
+
+    sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
+    sub.add_parser("models", help="list the aircraft models and the airspeeds flown with them")
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
@@ -176,6 +183,7 @@ def _remove_empty(folders: list[Path]) -> None:
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
+    from harness.catalog import find_scenario
     from harness.metrics.expect import check_expectations
     from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
@@ -184,6 +192,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.scenario.loader import read_scenario_text
     from harness.scenario.model import without_avoidance
 
+    args.scenario = find_scenario(args.scenario)
     scenario = load_scenario(args.scenario, args.overrides)
     if args.seed is not None:
         if not 0 <= args.seed < 2**63:
@@ -249,13 +258,14 @@ def _run_with_progress(scenario, text, log_path, console, stop):  # type: ignore
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> int:
     """``harness validate``."""
+    from harness.catalog import find_scenario
     from harness.scenario import load_scenario
     from harness.world.models import resolve_model
 
     failed = 0
     for f in args.files:
         try:
-            s = load_scenario(f)
+            s = load_scenario(find_scenario(f))
             for a in s.aircraft:
                 resolve_model(a.model)
         except HarnessError as exc:
@@ -308,20 +318,26 @@ def cmd_recover(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_regress(args: argparse.Namespace, console: Console) -> int:
     """``harness regress``."""
+    from harness.catalog import find_scenario, shipped_scenarios_dir
     from harness.run.regress import regress
 
-    return regress(args.paths, args.junit, args.jobs, args.out, console)
+    paths = [p if p.is_dir() else find_scenario(p) for p in args.paths]
+    if not paths:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give the files or folders to run")
+        paths = [root]
+    return regress(paths, args.junit, args.jobs, args.out, console)
 
 
 def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
     """``harness sweep``."""
+    from harness.catalog import find_scenario
     from harness.run.sweep import sweep
 
     if args.seeds < 1:
         raise HarnessError(f"--seeds: got {args.seeds}, expected at least 1")
-    for p in args.paths:
-        if not p.is_file():
-            raise HarnessError(f"{p}: no such scenario file")
+    args.paths = [find_scenario(p) for p in args.paths]
     overrides = list(args.overrides)
     if args.set_file is not None:
         try:
@@ -344,9 +360,16 @@ def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_table41(args: argparse.Namespace, console: Console) -> int:
     """``harness table41``."""
+    from harness.catalog import shipped_scenarios_dir
     from harness.run.table41 import table41
 
-    return table41(args.folder, args.jobs, console)
+    folder = args.folder
+    if folder is None:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give --folder with ch4_s1..s4.yaml")
+        folder = root / "thesis"
+    return table41(folder, args.jobs, console)
 
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
@@ -355,9 +378,33 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.run.bench_bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
+    from harness.catalog import find_scenario
     from harness.run.bench import bench
 
-    return bench(args.scenario, console)
+    return bench(find_scenario(args.scenario), console)
+
+
+def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
+    """``harness scenarios``."""
+    from rich.table import Table
+
+    from harness.catalog import shipped_scenarios, shipped_scenarios_dir
+
+    table = Table(title=f"shipped scenarios ({shipped_scenarios_dir()})", title_justify="left")
+    for column in ("name", "folder", "what it flies"):
+        table.add_column(column, overflow="fold")
+    for s in shipped_scenarios():
+        table.add_row(s.name, s.folder, s.description)
+    console.print(table)
+    console.print("run one by name: harness run NAME (or FOLDER/NAME, or a path)")
+    return EXIT_OK
+
+
+def cmd_models(args: argparse.Namespace, console: Console) -> int:
+    """``harness models``."""
+    from harness.run.models import print_models
+
+    return print_models(console)
 
 
 _COMMANDS = {
@@ -370,6 +417,8 @@ _COMMANDS = {
     "bench": cmd_bench,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
+    "scenarios": cmd_scenarios,
+    "models": cmd_models,
 }
 
 

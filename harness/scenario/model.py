@@ -15,6 +15,8 @@ from pydantic import (
     model_validator,
 )
 
+from harness.catalog import resolve_model
+from harness.errors import ModelError
 from harness.scenario.base import StrictModel as _Strict
 from harness.scenario.base import TurnDirection
 from harness.scenario.control_expect import ControlExpect
@@ -239,6 +241,15 @@ class AircraftSpec(_Strict):
     def _model_name(cls, value: object) -> object:
         # Unquoted names such as 737 arrive from YAML as integers.
         return str(value) if isinstance(value, int) and not isinstance(value, bool) else value
+
+    @field_validator("model")
+    @classmethod
+    def _model_exists(cls, value: str) -> str:
+        try:
+            resolve_model(value)
+        except ModelError as exc:
+            raise ValueError(str(exc)) from None
+        return value
 
 
 class Tracking(_Strict):

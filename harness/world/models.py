@@ -1,87 +1,30 @@
-"""Finding aircraft models by name: the project's ``aircraft/`` folder, then JSBSim's own."""
+"""Aircraft models loaded into a silent JSBSim ``FGFDMExec`` (found by ``harness.catalog``)."""
 
 import contextlib
 import os
 import sys
 from collections.abc import Iterator
-from dataclasses import dataclass
-from pathlib import Path
 
 import jsbsim
 
+from harness.catalog import (
+    ModelLocation,
+    available_models,
+    project_aircraft_dir,
+    resolve_model,
+    stock_root_dir,
+)
 from harness.errors import ModelError
 
-_ENV_VAR = "HARNESS_AIRCRAFT_DIR"
-
-
-@dataclass(frozen=True)
-class ModelLocation:
-    """Where a JSBSim model lives.
-
-    Attributes
-    ----------
-    name : str
-        Model name, as given to ``FGFDMExec.load_model``.
-    aircraft_dir : pathlib.Path
-        Folder that holds ``<name>/<name>.xml``.
-    root_dir : pathlib.Path
-        JSBSim root folder (engines, systems) used for this model.
-    project : bool
-        True for a model of the project's ``aircraft/`` folder.
-    """
-
-    name: str
-    aircraft_dir: Path
-    root_dir: Path
-    project: bool
-
-
-def project_aircraft_dir() -> Path | None:
-    """The project's aircraft folder: $HARNESS_AIRCRAFT_DIR, the checkout's, or the installed."""
-    env = os.environ.get(_ENV_VAR)
-    if env:
-        return Path(env)
-    package = Path(__file__).resolve().parent.parent
-    checkout = package.parent
-    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft").is_dir():
-        return checkout / "aircraft"
-    installed = package / "_aircraft"
-    return installed if installed.is_dir() else None
-
-
-def stock_root_dir() -> Path:
-    """JSBSim's shipped data folder (aircraft, engine, systems)."""
-    return Path(jsbsim.get_default_root_dir())
-
-
-def available_models() -> list[str]:
-    """Names of every model that :func:`resolve_model` can find, sorted."""
-    names: set[str] = set()
-    for folder in (project_aircraft_dir(), stock_root_dir() / "aircraft"):
-        if folder is None or not folder.is_dir():
-            continue
-        names.update(p.name for p in folder.iterdir() if (p / f"{p.name}.xml").is_file())
-    return sorted(names)
-
-
-def resolve_model(name: str) -> ModelLocation:
-    """Locate a model by name, the project's ``aircraft/`` folder first.
-
-    Raises
-    ------
-    ModelError
-        When no model of that name exists; the message lists a few that do.
-    """
-    project = project_aircraft_dir()
-    if project is not None and (project / name / f"{name}.xml").is_file():
-        return ModelLocation(name, project, stock_root_dir(), True)
-    stock = stock_root_dir() / "aircraft"
-    if (stock / name / f"{name}.xml").is_file():
-        return ModelLocation(name, stock, stock_root_dir(), False)
-    known = available_models()
-    hint = ", ".join(known[:12]) + (", …" if len(known) > 12 else "")
-    raise ModelError(f"unknown aircraft model {name!r}: expected one of {hint}")
-
+__all__ = [
+    "ModelLocation",
+    "available_models",
+    "new_fdm",
+    "project_aircraft_dir",
+    "quiet_native_output",
+    "resolve_model",
+    "stock_root_dir",
+]
 
 def new_fdm(location: ModelLocation, dt_s: float) -> "jsbsim.FGFDMExec":
     """A silent ``FGFDMExec`` with the model loaded and the time step set.

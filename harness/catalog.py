@@ -1,0 +1,186 @@
+"""What the harness ships, by name: aircraft models (the project's ``aircraft/`` folder, then
+JSBSim's) and scenarios (``scenarios/`` in a checkout, ``harness/_scenarios`` installed).
+
+A leaf module (file lookups only), so scenario validation can check a model name without
+importing the world that flies it, and every command can take a shipped scenario's name.
+"""
+
+import difflib
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import jsbsim
+from ruamel.yaml import YAML
+from ruamel.yaml.error import YAMLError
+
+from harness.errors import HarnessError, ModelError
+
+MODEL_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$")  # a folder name, never a path
+
+_ENV_VAR = "HARNESS_AIRCRAFT_DIR"
+
+
+@dataclass(frozen=True)
+class ModelLocation:
+    """Where a JSBSim model lives.
+
+    Attributes
+    ----------
+    name : str
+        Model name, as given to ``FGFDMExec.load_model``.
+    aircraft_dir : pathlib.Path
+        Folder that holds ``<name>/<name>.xml``.
+    root_dir : pathlib.Path
+        JSBSim root folder (engines, systems) used for this model.
+    project : bool
+        True for a model of the project's ``aircraft/`` folder.
+    """
+
+    name: str
+    aircraft_dir: Path
+    root_dir: Path
+    project: bool
+
+
+def project_aircraft_dir() -> Path | None:
+    """The project's aircraft folder: $HARNESS_AIRCRAFT_DIR, the checkout's, or the installed."""
+    env = os.environ.get(_ENV_VAR)
+    if env:
+        return Path(env)
+    package = Path(__file__).resolve().parent
+    checkout = package.parent
+    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft").is_dir():
+        return checkout / "aircraft"
+    installed = package / "_aircraft"
+    return installed if installed.is_dir() else None
+
+
+def stock_root_dir() -> Path:
+    """JSBSim's shipped data folder (aircraft, engine, systems)."""
+    return Path(jsbsim.get_default_root_dir())
+
+
+def available_models() -> list[str]:
+    """Names of every model that :func:`resolve_model` can find, sorted."""
+    names: set[str] = set()
+    for folder in (project_aircraft_dir(), stock_root_dir() / "aircraft"):
+        if folder is None or not folder.is_dir():
+            continue
+        names.update(p.name for p in folder.iterdir() if (p / f"{p.name}.xml").is_file())
+    return sorted(names)
+
+
+def resolve_model(name: str) -> ModelLocation:
+    """Locate a model by name, the project's ``aircraft/`` folder first.
+
+    Raises
+    ------
+    ModelError
+        When the name is not a plain model name (a path, say) or no model of that name
+        exists; the message lists a few that do and points to ``harness models``.
+    """
+    if not MODEL_NAME.match(name):
+        raise ModelError(
+            f"model {name!r} is not a model name, expected a folder name of letters, digits,"
+            " '_', '-' and '.' such as 'rcam' (harness models lists them)"
+        )
+    project = project_aircraft_dir()
+    if project is not None and (project / name / f"{name}.xml").is_file():
+        return ModelLocation(name, project, stock_root_dir(), True)
+    stock = stock_root_dir() / "aircraft"
+    if (stock / name / f"{name}.xml").is_file():
+        return ModelLocation(name, stock, stock_root_dir(), False)
+    known = available_models()
+    hint = ", ".join(known[:12]) + (", …" if len(known) > 12 else "")
+    raise ModelError(
+        f"unknown aircraft model {name!r}: expected one of {hint} (harness models lists all)"
+    )
+
+
+@dataclass(frozen=True)
+class ShippedScenario:
+    """A scenario file that comes with the harness.
+
+    Attributes
+    ----------
+    name : str
+        Its file name without ``.yaml``; ``harness run NAME`` finds it.
+    folder : str
+        Its folder below the scenarios root (``thesis``, ``encounters``, ...).
+    path : pathlib.Path
+        The file.
+    description : str
+        The first sentence of its ``description:``.
+    """
+
+    name: str
+    folder: str
+    path: Path
+    description: str
+
+
+def shipped_scenarios_dir() -> Path | None:
+    """The shipped scenarios: the checkout's ``scenarios/`` or the installed package's."""
+    package = Path(__file__).resolve().parent
+    checkout = package.parent
+    if (checkout / "pyproject.toml").is_file() and (checkout / "scenarios").is_dir():
+        return checkout / "scenarios"
+    installed = package / "_scenarios"
+    return installed if installed.is_dir() else None
+
+
+def shipped_scenarios() -> list[ShippedScenario]:
+    """Every shipped scenario, by folder then name."""
+    root = shipped_scenarios_dir()
+    if root is None:
+        return []
+    out = []
+    for path in sorted(root.rglob("*.yaml")):
+        folder = path.parent.relative_to(root).as_posix()
+        folder = "" if folder == "." else folder
+        out.append(ShippedScenario(path.stem, folder, path, _first_sentence(path)))
+    return out
+
+
+def find_scenario(given: str | Path) -> Path:
+    """The scenario file a command was given: a path, or a shipped scenario's name.
+
+    ``NAME`` and ``FOLDER/NAME`` (with or without ``.yaml``) name shipped scenarios; a path
+    that exists is taken as it is.
+
+    Raises
+    ------
+    HarnessError
+        When it is neither, naming the closest shipped names and ``harness scenarios``.
+    """
+    path = Path(given)
+    if path.exists():
+        return path
+    text = str(given).removesuffix(".yaml")
+    shipped = shipped_scenarios()
+    matches = [s.path for s in shipped if text in (s.name, f"{s.folder}/{s.name}")]
+    if len(matches) == 1:
+        return matches[0]
+    names = [s.name for s in shipped]
+    if len(matches) > 1:
+        folders = ", ".join(f"{s.folder}/{s.name}" for s in shipped if s.name == text)
+        raise HarnessError(f"{given}: more than one shipped scenario has that name: {folders}")
+    close = difflib.get_close_matches(text.rpartition("/")[2], names, n=3)
+    hint = f" (did you mean {', '.join(close)}?)" if close else ""
+    raise HarnessError(
+        f"{given}: no such scenario file or shipped scenario{hint}; harness scenarios lists"
+        " the shipped ones"
+    )
+
+
+def _first_sentence(path: Path) -> str:
+    """The first sentence of a shipped file's ``description:`` (empty if it has none)."""
+    try:
+        data = YAML(typ="safe").load(path.read_text(encoding="utf-8"))
+    except (OSError, YAMLError, UnicodeDecodeError):
+        return ""
+    text = " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
+    head, dot, _ = text.partition(". ")
+    return head + ("." if dot else "")
