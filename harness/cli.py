@@ -13,7 +13,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from harness.errors import HarnessError
+from harness.errors import HarnessError, TrimError
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -189,7 +189,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.run.report import checks_table, print_summary
     from harness.run.signals import stop_on_signals
     from harness.scenario import load_scenario
-    from harness.scenario.loader import read_scenario_text
+    from harness.scenario.loader import locate, read_scenario_text
     from harness.scenario.model import without_avoidance
 
     args.scenario = find_scenario(args.scenario)
@@ -206,8 +206,19 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     with stop_on_signals() as stop:
         try:
             result = _run_with_progress(scenario, text, log_path, console, stop)
-        except BaseException:
+        except TrimError as exc:
             _remove_empty(made)  # it failed before the loop: no log, no folder left behind
+            ids = [a.id for a in scenario.aircraft]
+            if exc.aircraft_id not in ids:
+                raise
+            where = locate(
+                text, str(args.scenario), ("aircraft", ids.index(exc.aircraft_id), "initial")
+            )
+            raise HarnessError(
+                f"{where}: aircraft[{ids.index(exc.aircraft_id)}].initial: {exc}"
+            ) from None
+        except BaseException:
+            _remove_empty(made)
             raise
         print_summary(console, result.summary)
         if result.log_path is not None:

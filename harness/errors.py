@@ -17,7 +17,17 @@ class ModelError(HarnessError, ValueError):
 
 
 class TrimError(HarnessError, RuntimeError):
-    """An aircraft cannot be trimmed at its initial condition."""
+    """An aircraft cannot be trimmed at its initial condition.
+
+    Attributes
+    ----------
+    aircraft_id : str | None
+        The aircraft, so the command line can point at its ``initial:`` in the file.
+    """
+
+    def __init__(self, message: str, aircraft_id: str | None = None) -> None:
+        super().__init__(message)
+        self.aircraft_id = aircraft_id
 
 
 class LogError(HarnessError, RuntimeError):

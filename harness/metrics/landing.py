@@ -81,7 +81,7 @@ class TouchdownMonitor:
 
     def judge(self, aircraft: str, s: AircraftState, contact: GroundContact) -> LandingRecord:
         """The record of a touchdown happening now."""
-        sink = -float(s.vel_enu_mps[2])
+        sink = -s.vertical_speed_mps
         ground_speed = math.hypot(float(s.vel_enu_mps[0]), float(s.vel_enu_mps[1]))
         bank, pitch = math.degrees(s.roll_rad), math.degrees(s.pitch_rad)
         on = None

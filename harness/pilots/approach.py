@@ -146,7 +146,7 @@ class ApproachGuidance:
         self._legs: list[_Leg] = [self._final()]
         self._t_s = start.t_s
         self._psi = (start.heading_rad, 0.0, 0.0)
-        climb = float(start.vel_enu_mps[2])
+        climb = start.vertical_speed_mps
         self._h = (start.alt_msl_m, climb, 0.0)
         self._v = (start.airspeed_mps, 0.0)
         self._flare: tuple[float, float] = (1.0, 0.0)  # τ [s], h₀ [m]

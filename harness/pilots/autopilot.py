@@ -226,7 +226,7 @@ class Autopilot:
         gamma_cmd = max(-g.gamma_max_rad, min(g.gamma_max_rad, gamma_cmd))
         # Flight-path-angle hold: the pitch loop closes on γ, so a turn's extra lift
         # demand (a falling γ) is met without a load-factor model of the aircraft.
-        gamma = math.asin(max(-1.0, min(1.0, float(s.vel_enu_mps[2]) / v)))
+        gamma = math.asin(max(-1.0, min(1.0, s.vertical_speed_mps / v)))
         gamma_err = gamma_cmd - gamma
         i_pitch = self._i_pitch.add(g.pitch_integral_per_rad_s * gamma_err * dt)
         # JSBSim: positive elevator command is trailing edge down, i.e. nose down.

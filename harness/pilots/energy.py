@@ -203,7 +203,7 @@ class EnergyPilot:
         draw = self._rng.normal(0.0, 1.0, 7) if n.enabled else np.zeros(7)
         air = (
             s.airspeed_mps + vel * draw[5],
-            float(s.vel_enu_mps[2]) + vel * draw[6],
+            s.vertical_speed_mps + vel * draw[6],
             s.alpha_rad + ang * draw[0],
             s.beta_rad + ang * draw[1],
         )

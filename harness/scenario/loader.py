@@ -18,6 +18,7 @@ from harness.scenario.model import Scenario
 from harness.scenario.rules import FieldError
 from harness.scenario.yaml_limits import MAX_FILE_BYTES, check_limits
 
+MAX_ERROR_LINES = 10  # the first errors, then a count: 20 000 unknown keys stay readable
 _UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
 
 
@@ -96,7 +97,22 @@ def load_scenario_text(
     try:
         return Scenario.model_validate(_plain(data))
     except ValidationError as exc:
-        raise ScenarioError("\n".join(_format_errors(exc, data, filename))) from None
+        lines = _format_errors(exc, data, filename)
+        if len(lines) > MAX_ERROR_LINES:
+            more = len(lines) - MAX_ERROR_LINES
+            lines = [*lines[:MAX_ERROR_LINES], f"{filename}: … and {more} more errors"]
+        raise ScenarioError("\n".join(lines)) from None
+
+
+def locate(text: str, filename: str, loc: tuple[int | str, ...]) -> str:
+    """``FILE:LINE:COL`` of the deepest node of ``loc`` in a scenario's text (for errors found
+    after validation, such as an initial condition that cannot be trimmed)."""
+    try:
+        root = _parse_yaml(text, filename)
+    except ScenarioError:
+        return f"{filename}:1:1"
+    line, col = _position(root, loc) if isinstance(root, CommentedMap) else (0, 0)
+    return f"{filename}:{line + 1}:{col + 1}"
 
 
 def _override(data: CommentedMap, item: str, filename: str) -> None:

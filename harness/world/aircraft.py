@@ -203,15 +203,17 @@ class Aircraft:
             f"path of {math.degrees(ic.flight_path_rad):+.1f}°"
         )
         if not fdm.run_ic():
-            raise TrimError(f"{what}: JSBSim rejected the initial condition")
+            raise TrimError(f"{what}: JSBSim rejected the initial condition", self.id)
         if fdm["position/h-agl-ft"] <= 0.0:
-            raise TrimError(f"{what}: the initial position is at or below the ground")
+            raise TrimError(f"{what}: the initial position is at or below the ground", self.id)
         fdm["propulsion/set-running"] = -1
         try:
             with quiet_native_output():
                 fdm["simulation/do_simple_trim"] = 1
         except jsbsim.TrimFailureError as exc:
-            raise TrimError(f"{what}: {str(exc).strip() or 'trim did not converge'}") from None
+            raise TrimError(
+                f"{what}: {str(exc).strip() or 'trim did not converge'}", self.id
+            ) from None
         return TrimResult(
             pitch_trim_norm=float(fdm["fcs/pitch-trim-cmd-norm"]),
             throttle_norm=float(fdm["fcs/throttle-cmd-norm[0]"]),
@@ -281,6 +283,7 @@ class Aircraft:
                 rudder_rad=rud,
                 throttle_norm=tuple(n.get_double_value() for n in self._throttle_nodes),
             ),
+            climb_mps=-vd * FT_TO_M,
         )
 
     def height_agl_m(self) -> float:

@@ -58,6 +58,11 @@ class AircraftState:
         Angle of attack and sideslip [rad].
     controls : Controls
         Surface and throttle positions.
+    climb_mps : float | None
+        Vertical speed along the local vertical, the rate of ``alt_msl_m`` [m/s]; None for
+        hand-made states, whose ENU up velocity stands in. Far from the scenario origin the
+        ENU up axis leans away from the local vertical (0.15° at 17 km), so the ENU up
+        velocity of a level aircraft is not zero: use :attr:`vertical_speed_mps` for climb.
     """
 
     t_s: float
@@ -74,6 +79,12 @@ class AircraftState:
     alpha_rad: float
     beta_rad: float
     controls: Controls
+    climb_mps: float | None = None
+
+    @property
+    def vertical_speed_mps(self) -> float:
+        """Rate of climb along the local vertical [m/s] (the ENU up velocity if unknown)."""
+        return float(self.vel_enu_mps[2]) if self.climb_mps is None else self.climb_mps
 
     @property
     def ground_speed_mps(self) -> float:

@@ -90,8 +90,12 @@ def test_unknown_model_and_nothing_left_behind(
 
 def test_impossible_initial_condition(write_scenario, short_head_on, tmp_path: Path) -> None:
     text = short_head_on().replace('model: "737"', "model: c172p", 1)
-    proc = harness("run", str(write_scenario(text)), "--out", str(tmp_path / "logs"))
+    path = write_scenario(text)
+    proc = harness("run", str(path), "--out", str(tmp_path / "logs"))
     assert_clean_error(proc, "aircraft 'own'", "cannot be trimmed", "150.0 m/s")
+    where, _, rest = proc.stderr.partition(": aircraft[0].initial:")
+    assert rest and where.startswith(f"harness: {path}:")  # FILE:LINE:COL of its initial:
+    assert where.rsplit(":", 2)[1].isdigit()
     assert not (tmp_path / "logs").exists() or not any((tmp_path / "logs").iterdir())
 
 
