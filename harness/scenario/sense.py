@@ -1,5 +1,7 @@
 """Scenario sections of the sensing side: the MAVLink traffic link and conflict detection."""
 
+import ipaddress
+import socket
 from typing import Annotated, Literal
 
 from pydantic import Field, field_validator
@@ -12,6 +14,24 @@ class Endpoint(_Strict):
 
     host: str = "127.0.0.1"
     port: Annotated[int, Field(ge=0, le=65535)] = 0
+
+    @field_validator("host")
+    @classmethod
+    def _resolvable(cls, value: str) -> str:
+        # Resolved now, so an unknown name is a located error before anything runs.
+        try:
+            ipaddress.IPv4Address(value)
+            return value
+        except ValueError:
+            pass
+        try:
+            socket.getaddrinfo(value, None, socket.AF_INET, socket.SOCK_DGRAM)
+        except (OSError, UnicodeError):
+            raise ValueError(
+                f"host {value!r} does not resolve to an IPv4 address, expected an address"
+                " such as 127.0.0.1 or a name this machine resolves"
+            ) from None
+        return value
 
 
 class SensorSpec(_Strict):

@@ -168,6 +168,54 @@ BROKEN = [
         "detection",
         "expect.detection",
     ),
+    (
+        "nan_in_a_position",
+        scenario().replace("enu_m: [0, 0, 1000]", "enu_m: [0, .nan, 1000]"),
+        ".nan",
+        "aircraft[0].initial.position.enu_m[1]",
+    ),
+    (
+        "infinite_airspeed",
+        scenario().replace("airspeed_mps: 80", "airspeed_mps: .inf"),
+        "airspeed_mps: .inf",
+        "aircraft[0].initial.airspeed_mps",
+    ),
+    (
+        "a_number_beyond_double",
+        scenario().replace("lat_deg: 45.5", "lat_deg: 1e309"),
+        "lat_deg",
+        "origin.lat_deg",
+    ),
+    (
+        "a_boolean_duration",
+        scenario().replace("duration_s: 5", "duration_s: true"),
+        "duration_s",
+        "duration_s",
+    ),
+    (
+        "a_path_as_model",
+        scenario().replace("model: rcam", "model: ../../etc/passwd"),
+        "../../etc",
+        "aircraft[0].model",
+    ),
+    (
+        "an_unknown_model",
+        scenario().replace("model: rcam", "model: rcam2"),
+        "rcam2",
+        "aircraft[0].model",
+    ),
+    (
+        "absurd_sensor_noise",
+        scenario(tail="link: {sensor: {pos_sigma_m: 1e300}}"),
+        "pos_sigma_m: 1e300",
+        "link.sensor.pos_sigma_m",
+    ),
+    (
+        "unresolvable_ground_station",
+        scenario(tail="link: {ground_station: {host: no-such-host.invalid, port: 14550}}"),
+        "host: no-such",
+        "link.ground_station.host",
+    ),
 ]
 
 
