@@ -4,7 +4,7 @@ from collections.abc import Mapping
 from typing import Protocol, runtime_checkable
 
 from harness.pilots.events import PilotEvent, PilotTargets
-from harness.plan.base import Perception
+from harness.plan.base import Perception, PlanRecordMessage
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
@@ -55,4 +55,19 @@ class TruthFedPilot(Protocol):
 
     def see_truth(self, traffic: Mapping[str, AircraftState]) -> None:
         """Every aircraft's true state now, before this tick's :meth:`Pilot.update`."""
+        ...
+
+
+@runtime_checkable
+class PlanRecordingPilot(Protocol):
+    """A pilot whose planner may keep a record of each plan (a
+    :class:`harness.plan.base.RecordingPlanner`); the loop logs them on ``/planner``."""
+
+    def records_plans(self) -> bool:
+        """True when its planner keeps plan records (the loop then opens ``/planner``)."""
+        ...
+
+    def drain_plan_records(self) -> list[PlanRecordMessage]:
+        """The records of the plans made since the last call, each with ``t_s`` [s],
+        ``aircraft``, ``planner`` (the registry name) and the planner's own fields."""
         ...

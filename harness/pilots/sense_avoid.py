@@ -16,7 +16,14 @@ from harness.metrics.control import ControlSummary
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import InnerLoop
-from harness.plan.base import HeadingTarget, Perception, Plan, Planner
+from harness.plan.base import (
+    HeadingTarget,
+    Perception,
+    Plan,
+    Planner,
+    PlanRecordMessage,
+    RecordingPlanner,
+)
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
@@ -59,6 +66,8 @@ class SenseAvoidPilot:
         # One list with the inner loop's: an approach's phases and the plans, in time order.
         self.events: list[PilotEvent] = inner.events
         self.plans: list[Plan] = []
+        # Decided once: a protocol isinstance check is too slow for every tick.
+        self._recorder = planner if isinstance(planner, RecordingPlanner) else None
 
     def perceive(self, own: AircraftState, perception: Perception) -> None:
         """One sense-and-avoid tick: let the planner act on what the station perceived."""
@@ -71,6 +80,21 @@ class SenseAvoidPilot:
         self.plans.append(plan)
         self.follower.follow(plan, own)
         self.events.append(PilotEvent(own.t_s, self.id, plan.phase, len(self.plans) - 1, plan.note))
+
+    def records_plans(self) -> bool:
+        """True when its planner keeps a record of each plan (logged on ``/planner``)."""
+        return self._recorder is not None
+
+    def drain_plan_records(self) -> list[PlanRecordMessage]:
+        """The planner's records of its plans since the last call, with ``aircraft`` and
+        ``planner`` added."""
+        if self._recorder is None or self.planner is None:
+            return []
+        name = self.planner.name
+        return [
+            {"t_s": r["t_s"], "aircraft": self.id, "planner": name, **r}
+            for r in self._recorder.drain_records()
+        ]
 
     def avoidance_summary(self) -> AvoidanceSummary:
         """The phases the planner went through, its first turn and its own figures."""

@@ -10,7 +10,7 @@ Planners are built by name (``harness.plan.registry``).
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -207,4 +207,25 @@ class Planner(Protocol):
 
     def summary(self) -> dict[str, float | None]:
         """Its own figures for the run summary (SI or named with their unit)."""
+        ...
+
+
+PlanRecordMessage = dict[str, Any]
+"""One plan's record as a JSON-able object: ``t_s`` [s] and the planner's own fields (SI,
+named with their unit), logged on ``/planner`` (docs/log-format.md)."""
+
+
+@runtime_checkable
+class RecordingPlanner(Protocol):
+    """A planner that offers a record of each plan it makes, for the log and the figures.
+
+    Optional beside :class:`Planner`: the sense-and-avoid pilot asks for the records after
+    each ``update`` when its planner has this method; a planner without it logs nothing on
+    ``/planner``. The pilot adds ``aircraft`` and ``planner`` (the registry name) to each.
+    """
+
+    def drain_records(self) -> list[PlanRecordMessage]:
+        """The records of the plans made since the last call, oldest first, each with
+        ``t_s`` [s]; the planner's fields must be JSON-able (numbers, strings, lists,
+        dicts, None), never arrays."""
         ...

@@ -51,9 +51,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from harness.detect.conflicts import Conflict
-from harness.plan.base import GoAround, PathTarget, Perception, Plan
+from harness.plan.base import GoAround, PathTarget, Perception, Plan, PlanRecordMessage
 from harness.plan.bbo import BboResult, minimize
 from harness.plan.bbo_path import PathProblem, dp_optimum, full_altitudes_m, path_cost_function
+from harness.plan.bbo_record import PlanFrame, plan_message
 from harness.plan.dgg_geometry import clear_of
 from harness.scenario.planners import BboSpec
 from harness.tracks.track import Track
@@ -135,6 +136,8 @@ class BboPlanner:
     _threats: dict[int, _Threat] = field(default_factory=dict)
     _planned: dict[int, np.ndarray] = field(default_factory=dict)
     _original: tuple[float, float, float] | None = None  # t [s], altitude [m], climb [m/s]
+    _frames: list[PlanFrame] = field(default_factory=list)  # one per record, for the log
+    _drained: int = 0  # records handed out by drain_records
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A new path when the conflicts change, a go-around when they are clear."""
@@ -161,7 +164,22 @@ class BboPlanner:
         points = self._points_ahead(own)
         if self.phase == AVOID and not self._changed(points):
             return None
-        return self._plan(own, perception, points)
+        plan = self._plan(own, perception, points)
+        t_cpa = {i: self._threats[i].conflict.t_cpa_s for i in points}
+        self._frames.append(PlanFrame.of(own, points, t_cpa))
+        return plan
+
+    def drain_records(self) -> list[PlanRecordMessage]:
+        """The ``/planner`` objects of the plans made since the last call
+        (:func:`harness.plan.bbo_record.plan_message`)."""
+        out = [
+            plan_message(r, f, self._drained + k, self.spec.moving)
+            for k, (r, f) in enumerate(
+                zip(self.records[self._drained :], self._frames[self._drained :], strict=True)
+            )
+        ]
+        self._drained = len(self.records)
+        return out
 
     def summary(self) -> dict[str, float | None]:
         """Plans made, the last plan's cost, its gap to the DP optimum [%], the generations

@@ -95,6 +95,21 @@ REFERENCE_SCHEMA: dict[str, Any] = {
     "additionalProperties": _NUM,
 }
 
+PLANNER_SCHEMA: dict[str, Any] = {
+    "title": "harness.PlanRecord",
+    "type": "object",
+    "properties": {
+        "t_s": _NUM,
+        "aircraft": {"type": "string"},
+        "planner": {"type": "string"},
+        "index": {"type": "integer"},
+        "kind": {"type": "string"},
+    },
+    "required": ["t_s", "aircraft", "planner"],
+    "additionalProperties": True,
+}
+"""One plan's record; beside the required fields, the planner's own (docs/log-format.md)."""
+
 SUMMARY_SCHEMA: dict[str, Any] = {
     "title": "harness.RunSummary",
     "type": "object",
@@ -135,5 +150,6 @@ TF_TOPIC = "/tf"
 SCENE_TOPIC = "/scene"
 EVENTS_TOPIC = "/events"
 SUMMARY_TOPIC = "/summary"
+PLANNER_TOPIC = "/planner"
 ENU_FRAME_ID = "enu"
 LOG_EPOCH_NS = 1_577_836_800 * 1_000_000_000  # 2020-01-01T00:00:00Z: log time = epoch + sim time

@@ -3,7 +3,8 @@
 Each FDM step, in this order:
 
 1. at the sense-and-avoid rate: the traffic feed sends the intruders' ADS-B reports, the
-   station tracks them and predicts conflicts, and the ownship's pilot perceives the result;
+   station tracks them and predicts conflicts, and the ownship's pilot perceives the result
+   (the records of any plans its planner made are logged on ``/planner``);
 2. at the pilot rate (and, in a scenario with runways, at the FDM step a contact point first
    touches the ground): read every aircraft's true state; update the separation and tracking
    monitors; check for touchdown, ground contact and divergence; scripted pilots get the true
@@ -17,7 +18,7 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 """
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,7 +32,7 @@ from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.summary import RunSummary, StopReason
 from harness.metrics.tracking import TrackingMonitor
-from harness.pilots.base import Pilot, TruthFedPilot
+from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
 from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
 from harness.randomness import RandomStreams
@@ -133,9 +134,15 @@ def _fly(
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
     landing: LandingRecord | None = None
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
+    # Pilots whose planners keep a record of each plan, logged on /planner.
+    recorders = [
+        p for p in pilots.values() if isinstance(p, PlanRecordingPilot) and p.records_plans()
+    ]
     try:
         if log is not None:
             _start_log(log, scenario, scenario_text, ids, sensing)
+            if recorders:
+                log.register_json(ch.PLANNER_TOPIC, ch.PLANNER_SCHEMA)
     except BaseException:
         # Nothing was simulated: leave no log behind.
         if log is not None:
@@ -176,6 +183,8 @@ def _fly(
                     sensing.record(log, sent, station_tick)
                 own = sensing.ownship
                 pilots[own].perceive(states[own], sensing.perception(station_tick))
+                if log is not None:
+                    _log_plan_records(log, recorders)
             if pilot_tick or last:
                 separation.update(states)
                 for route in routes:
@@ -354,6 +363,13 @@ def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
             },
         )
     return len(events)
+
+
+def _log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) -> None:
+    """Log the plan records the planners made since the last call, one message each."""
+    for pilot in recorders:
+        for record in pilot.drain_plan_records():
+            log.json(ch.PLANNER_TOPIC, float(record["t_s"]), record)
 
 
 def _touchdown(
