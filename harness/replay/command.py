@@ -7,6 +7,7 @@ from rich.console import Console
 
 from harness.errors import HarnessError, LogError
 from harness.replay.avoidance_plots import has_avoidance, plot_avoidance
+from harness.replay.bbo_plots import plot_bbo
 from harness.replay.control_metrics import (
     control_metrics,
     print_control_metrics,
@@ -44,6 +45,7 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
                 paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))
                 if has_avoidance(log):
                     paths.append(plot_avoidance(log, plots / f"{name}-avoidance.png", d_safe))
+            paths += plot_bbo(log, channels, plots)  # none without a bbo planner's records
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:

@@ -35,14 +35,15 @@ def plot_control(channels: dict[str, ControlChannels], folder: Path, name: str) 
     folder.mkdir(parents=True, exist_ok=True)
     paths: list[Path] = []
     for aid, ch in channels.items():
-        limits = _limits(ch.model)
+        limits = aircraft_limits(ch.model)
         paths.append(_outputs(ch, folder / f"{name}-{aid}-outputs.png"))
         paths.append(_actuators(ch, limits, folder / f"{name}-{aid}-actuators.png"))
         paths.append(_errors(ch, folder / f"{name}-{aid}-errors.png"))
     return paths
 
 
-def _limits(model: str) -> AircraftLimits | None:
+def aircraft_limits(model: str) -> AircraftLimits | None:
+    """The limits file of a JSBSim model, None when the model is unknown or has none."""
     if not model:
         return None
     try:
@@ -85,9 +86,14 @@ def _outputs(ch: ControlChannels, path: Path) -> Path:
     return path
 
 
-def _actuators(ch: ControlChannels, limits: AircraftLimits | None, path: Path) -> Path:
-    """Fig. 5.9 / 5.11 / 6.15: elevator and throttle (and aileron, rudder) with their limits."""
-    t, c = ch.t_s, ch.controls
+Panel = tuple[str, np.ndarray, tuple[float, float] | None]
+"""(axis label, values against time, (lower, upper) limit or None) of one actuator panel."""
+
+
+def actuator_panels(ch: ControlChannels, limits: AircraftLimits | None) -> list[Panel]:
+    """Elevator [°], throttle ([°] for a model whose throttle is an angle, else 0…1),
+    right aileron [°] and rudder [°], with the aircraft's limits, in that order."""
+    c = ch.controls
     model = MODELS.get(ch.model)
     angle_throttle = limits is not None and limits.throttle_min_rad is not None and model
     if angle_throttle and model is not None:
@@ -105,12 +111,18 @@ def _actuators(ch: ControlChannels, limits: AircraftLimits | None, path: Path) -
         elev_lim = (math.degrees(limits.elevator_min_rad), math.degrees(limits.elevator_max_rad))
         ail_lim = (-math.degrees(limits.aileron_max_rad), math.degrees(limits.aileron_max_rad))
         rud_lim = (-math.degrees(limits.rudder_max_rad), math.degrees(limits.rudder_max_rad))
-    panels = [
+    return [
         ("elevator δe [°]", np.degrees(c["elevator_rad"]), elev_lim),
-        (thr_label, throttle, thr_lim),
+        (thr_label, np.asarray(throttle, dtype=float), thr_lim),
         ("right aileron [°]", np.degrees(c["aileron_rad"]), ail_lim),
         ("rudder δr [°]", np.degrees(c["rudder_rad"]), rud_lim),
     ]
+
+
+def _actuators(ch: ControlChannels, limits: AircraftLimits | None, path: Path) -> Path:
+    """Fig. 5.9 / 5.11 / 6.15: elevator and throttle (and aileron, rudder) with their limits."""
+    t = ch.t_s
+    panels = actuator_panels(ch, limits)
     fig, axes = plt.subplots(len(panels), 1, figsize=(9, 8), sharex=True)
     for ax, (label, y, lim) in zip(axes, panels, strict=True):
         ax.plot(t, y, "b", lw=1.0)
