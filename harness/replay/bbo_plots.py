@@ -17,6 +17,7 @@ from the ENU origin (the east coordinate for a course of 90°), and the altitude
 """
 
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -28,10 +29,10 @@ import numpy as np
 from matplotlib.patches import Circle, Ellipse
 
 from harness.plan.bbo_planner import PHASES
+from harness.record import channels as ch
 from harness.replay.control_metrics import ControlChannels
 from harness.replay.control_plots import actuator_panels, aircraft_limits
 from harness.replay.reader import AircraftTrack, RunLog
-from harness.record import channels as ch
 
 FIGURES = (
     "fig5_6_scene.png",
@@ -46,6 +47,7 @@ FIGURES = (
 _PHASE_COLOURS = {"cruise": "tab:blue", "avoid": "tab:orange", "go_around": "tab:green"}
 _PLAN_COLOURS = ("tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
 _MAX_CONVERGENCE_PANELS = 12
+_GAP_FLOOR_PERCENT = 1e-3  # [%] the convergence axis's floor (log scale)
 _SCENE_MARGIN_S = 30.0  # [s] of flight drawn before the first plan
 
 
@@ -88,10 +90,13 @@ def plot_bbo(log: RunLog, channels: dict[str, ControlChannels], folder: Path) ->
         _profile(track, control, axis, folder / FIGURES[1]),
     ]
     if control is not None:
+        # Figs. 5.12-5.14 show the first pass, the part of the flight the thesis has: the
+        # descent, the avoidance and the climb; the circuit and the landing come after.
+        first = _first_pass(control, float(track.t_s[_first_pass_end(track, axis) - 1]))
         paths += [
-            _pitch(control, folder / FIGURES[2]),
-            _altitude_speed(control, folder / FIGURES[3]),
-            _elevator_throttle(control, folder / FIGURES[4]),
+            _pitch(first, folder / FIGURES[2]),
+            _altitude_speed(first, folder / FIGURES[3]),
+            _elevator_throttle(first, folder / FIGURES[4]),
         ]
     paths.append(_convergence(plans, folder / FIGURES[5]))
     return paths
@@ -126,14 +131,17 @@ def _scene(log: RunLog, own: str, plans: list[dict[str, Any]], axis: _Axis, path
         label = f"{aid} flown" if aid == own else f"{aid} (intruder, truth)"
         (line,) = ax_xy.plot(pos[:, 0] / 1000, pos[:, 1] / 1000, label=label, **style)
         ax_xy.plot(pos[0, 0] / 1000, pos[0, 1] / 1000, "o", ms=3, color=line.get_color())
-        ax_xz.plot(axis.along_m(pos) / 1000, tr.alt_msl_m[k], label=label, **style)
-        if aid != own:
+        if aid == own:
+            ax_xz.plot(axis.along_m(pos) / 1000, tr.alt_msl_m[k], label=label, **style)
+        else:  # a crossing track is a short line or a dot in this plane
             ax_xz.plot(
-                axis.along_m(pos[-1:]) / 1000,
-                tr.alt_msl_m[k][-1:],
-                ">",
-                ms=5,
+                axis.along_m(pos) / 1000,
+                tr.alt_msl_m[k],
+                "o-",
+                ms=3,
+                lw=1,
                 color=line.get_color(),
+                label=label,
             )
     for i, plan in enumerate(plans):
         colour = _PLAN_COLOURS[i % len(_PLAN_COLOURS)]
@@ -223,17 +231,34 @@ def _shade_avoid(ax: Any, control: ControlChannels) -> None:
         ax.axvspan(control.t_s[a], control.t_s[b - 1], color="tab:orange", alpha=0.15, lw=0)
 
 
+def _first_pass_end(track: AircraftTrack, axis: _Axis) -> int:
+    """The sample where the ownship first turns 60° off the plane's course (a circuit), or
+    the number of samples."""
+    course = np.arctan2(track.vel_enu_mps[:, 0], track.vel_enu_mps[:, 1])
+    off = np.abs(np.angle(np.exp(1j * (course - math.atan2(axis.u[0], axis.u[1])))))
+    turned = np.flatnonzero(off > math.radians(60.0))
+    return int(turned[0]) if turned.size else len(track.t_s)
+
+
+def _first_pass(control: ControlChannels, t_end_s: float) -> ControlChannels:
+    """The channels up to ``t_end_s`` [s]."""
+    k = control.t_s <= t_end_s
+    return replace(
+        control,
+        t_s=control.t_s[k],
+        reference={n: v[k] for n, v in control.reference.items()},
+        state={n: v[k] for n, v in control.state.items()},
+        controls={n: v[k] for n, v in control.controls.items()},
+    )
+
+
 def _profile(
     track: AircraftTrack, control: ControlChannels | None, axis: _Axis, path: Path
 ) -> Path:
     """Fig. 5.7: the flown trajectory in the longitudinal plane, the phases coloured."""
     phases = _phases(control, track.t_s)
     along = axis.along_m(track.pos_enu_m)
-    # The first pass: until the ownship turns away from the plane's course (a circuit).
-    course = np.arctan2(track.vel_enu_mps[:, 0], track.vel_enu_mps[:, 1])
-    off = np.abs(np.angle(np.exp(1j * (course - math.atan2(axis.u[0], axis.u[1])))))
-    turned = np.flatnonzero(off > math.radians(60.0))
-    end = int(turned[0]) if turned.size else len(track.t_s)
+    end = _first_pass_end(track, axis)
     fig, (ax_x, ax_t) = plt.subplots(2, 1, figsize=(11, 7))
     _coloured(ax_x, along[:end] / 1000, track.alt_msl_m[:end], phases[:end])
     ax_x.set_xlabel("distance along the first plan's course [km]")
@@ -270,7 +295,7 @@ def _pitch(control: ControlChannels, path: Path) -> Path:
         _shade_avoid(a, control)
         a.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    fig.suptitle(f"{control.aircraft}: pitch flown against desired (Fig. 5.12)")
+    fig.suptitle(f"{control.aircraft}: pitch flown against desired (Fig. 5.12), first pass")
     return _save(fig, path)
 
 
@@ -291,7 +316,9 @@ def _altitude_speed(control: ControlChannels, path: Path) -> Path:
         _shade_avoid(a, control)
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
-    fig.suptitle(f"{control.aircraft}: altitude and velocity (Fig. 5.13); shaded: avoid")
+    fig.suptitle(
+        f"{control.aircraft}: altitude and velocity (Fig. 5.13), first pass; shaded: avoid"
+    )
     return _save(fig, path)
 
 
@@ -309,7 +336,8 @@ def _elevator_throttle(control: ControlChannels, path: Path) -> Path:
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(
-        f"{control.aircraft}: elevator and throttle (Fig. 5.14); dashed: limits, shaded: avoid"
+        f"{control.aircraft}: elevator and throttle (Fig. 5.14), first pass; dashed: limits, "
+        "shaded: avoid"
     )
     return _save(fig, path)
 
@@ -322,32 +350,42 @@ def _convergence(plans: list[dict[str, Any]], path: Path) -> Path:
     fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3.4 * rows), squeeze=False)
     for ax, plan in zip(axes.flat, shown, strict=False):
         history = np.asarray(plan["history_m"], dtype=float)
-        ax.plot(np.arange(1, len(history) + 1), history, "b", lw=1.2, label="best cost")
-        ax.axhline(plan["cost_m"], color="b", ls=":", lw=1, label=f"plan {plan['cost_m']:.0f} m")
-        if plan.get("dp_cost_m") is not None:
+        generations = np.arange(1, len(history) + 1)
+        dp = plan.get("dp_cost_m")
+        restarts = ", ".join(f"{c:.0f}" for c in plan.get("restart_costs_m", []))
+        if dp is not None:
+            # The gap to the DP optimum on a log axis shows the whole descent and the end;
+            # the continuous BBO may beat the 10 m grid's optimum, so the gap is floored.
+            gap = np.maximum(100.0 * (history / dp - 1.0), _GAP_FLOOR_PERCENT)
+            ax.plot(generations, gap, "b", lw=1.2, label="best cost of the run chosen")
+            final = 100.0 * (plan["cost_m"] / dp - 1.0)
             ax.axhline(
-                plan["dp_cost_m"],
+                max(final, _GAP_FLOOR_PERCENT),
+                color="b",
+                ls=":",
+                lw=1,
+                label=f"plan: {plan['cost_m']:.1f} m ({final:+.3f} %)",
+            )
+            ax.axhline(
+                _GAP_FLOOR_PERCENT,
                 color="red",
                 ls="--",
                 lw=1,
-                label=f"DP optimum {plan['dp_cost_m']:.0f} m",
+                label=f"DP optimum {dp:.1f} m (floor of the axis)",
             )
-        finite = history[np.isfinite(history)]
-        if finite.size and finite[0] > 3.0 * finite[-1]:
             ax.set_yscale("log")
-        restarts = ", ".join(f"{c:.0f}" for c in plan.get("restart_costs_m", []))
-        ax.set_title(f"plan {plan['index'] + 1} at {plan['t_s']:.1f} s", fontsize=9)
-        ax.text(
-            0.98,
-            0.6,
-            f"restarts: {restarts} m",
-            transform=ax.transAxes,
-            fontsize=6,
-            ha="right",
-            wrap=True,
+            ax.set_ylabel("gap to the DP optimum [%]")
+        else:
+            ax.plot(generations, history, "b", lw=1.2, label="best cost of the run chosen")
+            ax.axhline(
+                plan["cost_m"], color="b", ls=":", lw=1, label=f"plan: {plan['cost_m']:.1f} m"
+            )
+            ax.set_ylabel("cost [m]")
+        ax.set_title(
+            f"plan {plan['index'] + 1} at {plan['t_s']:.1f} s\nbest of each restart: {restarts} m",
+            fontsize=7,
         )
         ax.set_xlabel("generation")
-        ax.set_ylabel("cost [m]")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     for ax in list(axes.flat)[len(shown) :]:
