@@ -343,21 +343,22 @@ def _elevator_throttle(control: ControlChannels, path: Path) -> Path:
 
 
 def _convergence(plans: list[dict[str, Any]], path: Path) -> Path:
-    """Best cost per generation of each plan's chosen run, with its DP optimum."""
+    """Best cost per generation of each plan's chosen run, as its gap to the DP optimum
+    (to the plan's own final cost with ``moving``, which has no DP optimum), log axis."""
     shown = plans[:_MAX_CONVERGENCE_PANELS]
     cols = min(3, len(shown))
     rows = math.ceil(len(shown) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3.4 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(6.5, 5.8 * cols), 3.8 * rows), squeeze=False)
     for ax, plan in zip(axes.flat, shown, strict=False):
         history = np.asarray(plan["history_m"], dtype=float)
         generations = np.arange(1, len(history) + 1)
         dp = plan.get("dp_cost_m")
-        restarts = ", ".join(f"{c:.0f}" for c in plan.get("restart_costs_m", []))
+        base, name = (dp, "DP optimum") if dp is not None else (plan["cost_m"], "final cost")
+        # A log axis shows the whole descent and the end; the continuous BBO may beat the
+        # 10 m grid's optimum, so the gap is floored.
+        gap = np.maximum(100.0 * (history / base - 1.0), _GAP_FLOOR_PERCENT)
+        ax.plot(generations, gap, "b", lw=1.2, label="best cost of the run chosen")
         if dp is not None:
-            # The gap to the DP optimum on a log axis shows the whole descent and the end;
-            # the continuous BBO may beat the 10 m grid's optimum, so the gap is floored.
-            gap = np.maximum(100.0 * (history / dp - 1.0), _GAP_FLOOR_PERCENT)
-            ax.plot(generations, gap, "b", lw=1.2, label="best cost of the run chosen")
             final = 100.0 * (plan["cost_m"] / dp - 1.0)
             ax.axhline(
                 max(final, _GAP_FLOOR_PERCENT),
@@ -366,21 +367,16 @@ def _convergence(plans: list[dict[str, Any]], path: Path) -> Path:
                 lw=1,
                 label=f"plan: {plan['cost_m']:.1f} m ({final:+.3f} %)",
             )
-            ax.axhline(
-                _GAP_FLOOR_PERCENT,
-                color="red",
-                ls="--",
-                lw=1,
-                label=f"DP optimum {dp:.1f} m (floor of the axis)",
-            )
-            ax.set_yscale("log")
-            ax.set_ylabel("gap to the DP optimum [%]")
-        else:
-            ax.plot(generations, history, "b", lw=1.2, label="best cost of the run chosen")
-            ax.axhline(
-                plan["cost_m"], color="b", ls=":", lw=1, label=f"plan: {plan['cost_m']:.1f} m"
-            )
-            ax.set_ylabel("cost [m]")
+        ax.axhline(
+            _GAP_FLOOR_PERCENT,
+            color="red",
+            ls="--",
+            lw=1,
+            label=f"{name} {base:.1f} m (floor of the axis)",
+        )
+        ax.set_yscale("log")
+        ax.set_ylabel(f"gap to the {name} [%]")
+        restarts = ", ".join(f"{c:.0f}" for c in plan.get("restart_costs_m", []))
         ax.set_title(
             f"plan {plan['index'] + 1} at {plan['t_s']:.1f} s\nbest of each restart: {restarts} m",
             fontsize=7,
