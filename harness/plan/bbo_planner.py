@@ -172,13 +172,12 @@ class BboPlanner:
     def drain_records(self) -> list[PlanRecordMessage]:
         """The ``/planner`` objects of the plans made since the last call
         (:func:`harness.plan.bbo_record.plan_message`)."""
+        pairs = list(zip(self.records, self._frames, strict=False))[self._drained :]
         out = [
             plan_message(r, f, self._drained + k, self.spec.moving)
-            for k, (r, f) in enumerate(
-                zip(self.records[self._drained :], self._frames[self._drained :], strict=True)
-            )
+            for k, (r, f) in enumerate(pairs)
         ]
-        self._drained = len(self.records)
+        self._drained += len(pairs)
         return out
 
     def summary(self) -> dict[str, float | None]:
