@@ -87,7 +87,7 @@ def plot_bbo(log: RunLog, channels: dict[str, ControlChannels], folder: Path) ->
     axis = _Axis.of(plans[0])
     paths = [
         _scene(log, own, plans, axis, folder / FIGURES[0]),
-        _profile(track, control, axis, folder / FIGURES[1]),
+        _profile(track, control, axis, plans, folder / FIGURES[1]),
     ]
     if control is not None:
         # Figs. 5.12-5.14 show the first pass, the part of the flight the thesis has: the
@@ -253,18 +253,36 @@ def _first_pass(control: ControlChannels, t_end_s: float) -> ControlChannels:
 
 
 def _profile(
-    track: AircraftTrack, control: ControlChannels | None, axis: _Axis, path: Path
+    track: AircraftTrack,
+    control: ControlChannels | None,
+    axis: _Axis,
+    plans: list[dict[str, Any]],
+    path: Path,
 ) -> Path:
-    """Fig. 5.7: the flown trajectory in the longitudinal plane, the phases coloured."""
+    """Fig. 5.7: the flown trajectory in the longitudinal plane, the phases coloured and the
+    start of each plan marked."""
     phases = _phases(control, track.t_s)
     along = axis.along_m(track.pos_enu_m)
     end = _first_pass_end(track, axis)
     fig, (ax_x, ax_t) = plt.subplots(2, 1, figsize=(11, 7))
     _coloured(ax_x, along[:end] / 1000, track.alt_msl_m[:end], phases[:end])
+    _coloured(ax_t, track.t_s, track.alt_msl_m, phases)
     ax_x.set_xlabel("distance along the first plan's course [km]")
     ax_x.set_ylabel("altitude MSL [m]")
     ax_x.set_title("(a) flown trajectory in the longitudinal plane, first pass")
-    _coloured(ax_t, track.t_s, track.alt_msl_m, phases)
+    for plan in plans:
+        x_km = float(axis.along_m(np.asarray(plan["origin_enu_m"]))[0]) / 1000
+        ax_x.axvline(x_km, color="tab:orange", ls=":", lw=1)
+        ax_x.annotate(
+            f"plan {plan['index'] + 1}: x = {1000 * x_km:.0f} m",
+            (x_km, 0.03),
+            xycoords=("data", "axes fraction"),
+            rotation=90,
+            fontsize=7,
+            ha="right",
+            color="tab:orange",
+        )
+        ax_t.axvline(plan["t_s"], color="tab:orange", ls=":", lw=1)
     ax_t.set_xlabel("time [s]")
     ax_t.set_ylabel("altitude MSL [m]")
     ax_t.set_title("(b) altitude over the whole flight")
