@@ -12,8 +12,9 @@ import pytest
 from mcap.reader import make_reader
 from rich.console import Console
 
-from harness.replay.bbo_plots import FIGURES
+from harness.replay.bbo_plots import FIGURES, plot_bbo
 from harness.replay.command import replay
+from harness.replay.reader import read_log
 from harness.run.runner import run_scenario
 from harness.scenario import load_scenario
 
@@ -98,3 +99,17 @@ def test_the_same_seed_logs_the_same_plans(tmp_path: Path) -> None:
     first = _planner_bytes(tmp_path, "a")
     assert first
     assert _planner_bytes(tmp_path, "b") == first
+
+
+def test_a_planner_without_records_opens_no_planner_channel(
+    scenario_flight, tmp_path: Path
+) -> None:
+    # The DGG planner offers no plan records: its log has no /planner channel, and replay
+    # draws no chapter 5 figure.
+    flight = scenario_flight("landing/rcam_sense_avoid_go_around.yaml", log=True)
+    with open(flight.result.log_path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None
+    assert flight.result.summary.avoidance[0].planner == "dgg"
+    assert "/planner" not in {c.topic for c in summary.channels.values()}
+    assert plot_bbo(read_log(flight.result.log_path), {}, tmp_path) == []
