@@ -1,4 +1,5 @@
-"""The ``harness`` command: run, validate, replay, regress, bench and schema.
+"""The harness command line: run, replay, recover, regress, sweep, table41, bench, validate,
+scenarios, models and schema.
 
 Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
 exit code 2; a failed ``--check`` or regression exits 1.
@@ -19,7 +20,13 @@ EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="harness", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(
+        prog="harness",
+        description="JSBSim flight simulation harness for UAV sense and avoid: fly scenario"
+        " files headless, replay their MCAP logs, run regressions and sweeps.",
+        epilog="A shipped scenario can be named instead of given as a path (harness"
+        " scenarios lists them). Errors in the input exit 2, failed checks exit 1.",
+    )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     run = sub.add_parser("run", help="run a scenario headless and write its MCAP log")
@@ -30,6 +37,26 @@ def _parser() -> argparse.ArgumentParser:
         help="folder (or .mcap file name) for the log; default logs/",
     )
     run.add_argument("--force", action="store_true", help="overwrite an existing --out FILE.mcap")
+    run.add_argument(
+        "--gcs",
+        default=None,
+        metavar="HOST:PORT",
+        help="where the ground-station telemetry goes (default: the scenario's, usually"
+        " 127.0.0.1:14550); 'off' sends none",
+    )
+    run.add_argument(
+        "--system-id", type=int, default=None, help="the ownship's MAVLink system id (1-254)"
+    )
+    run.add_argument(
+        "--realtime",
+        nargs="?",
+        const=1.0,
+        default=None,
+        type=float,
+        metavar="FACTOR",
+        help="pace the run against the wall clock (FACTOR times real time, default 1), so a"
+        " ground station or Foxglove watches it live",
+    )
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     run.add_argument(
         "--check",
@@ -200,12 +227,15 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         scenario = scenario.model_copy(update={"seed": args.seed})
     if args.no_avoid:
         scenario = without_avoidance(scenario)
+    scenario = _with_ground_station(scenario, args.gcs, args.system_id)
+    if args.realtime is not None and not 0.01 <= args.realtime <= 1000:
+        raise HarnessError(f"--realtime: got {args.realtime}, expected a factor from 0.01 to 1000")
     text = read_scenario_text(args.scenario)
     log_path = None if args.no_log else _log_path(args.out, scenario.name, args.force)
     made = _check_writable(log_path) if log_path is not None else []
     with stop_on_signals() as stop:
         try:
-            result = _run_with_progress(scenario, text, log_path, console, stop)
+            result = _run_with_progress(scenario, text, log_path, console, stop, args.realtime)
         except TrimError as exc:
             _remove_empty(made)  # it failed before the loop: no log, no folder left behind
             ids = [a.id for a in scenario.aircraft]
@@ -246,13 +276,44 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     return status
 
 
-def _run_with_progress(scenario, text, log_path, console, stop):  # type: ignore[no-untyped-def]
+def _with_ground_station(scenario, gcs: str | None, system_id: int | None):  # type: ignore[no-untyped-def]
+    """The scenario with ``--gcs`` and ``--system-id`` applied to its link."""
+    from harness.scenario.sense import Endpoint
+
+    if gcs is None and system_id is None:
+        return scenario
+    if scenario.link is None:
+        raise HarnessError("--gcs/--system-id: the scenario has no link: section to apply them to")
+    update: dict[str, object] = {}
+    if gcs is not None:
+        if gcs.lower() in ("off", "none"):
+            update["ground_station"] = None
+        else:
+            host, sep, port = gcs.rpartition(":")
+            if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+                raise HarnessError(
+                    f"--gcs: got {gcs!r}, expected HOST:PORT such as 127.0.0.1:14551"
+                )
+            try:
+                update["ground_station"] = Endpoint(host=host, port=int(port))
+            except ValueError as exc:
+                reason = str(exc).splitlines()[-2].strip() if "\n" in str(exc) else str(exc)
+                raise HarnessError(f"--gcs: {reason}") from None
+    if system_id is not None:
+        if not 1 <= system_id <= 254:
+            raise HarnessError(f"--system-id: got {system_id}, expected 1 to 254")
+        update["system_id"] = system_id
+    return scenario.model_copy(update={"link": scenario.link.model_copy(update=update)})
+
+
+def _run_with_progress(scenario, text, log_path, console, stop, realtime=None):  # type: ignore[no-untyped-def]
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from harness.run.runner import run_scenario
+    from harness.run.runner import run_scenario, wall_clock_pacer
 
+    pace = wall_clock_pacer(realtime) if realtime is not None else None
     if not console.is_terminal:
-        return run_scenario(scenario, text, log_path, stop=stop)
+        return run_scenario(scenario, text, log_path, stop=stop, pace=pace)
     with Progress(
         TextColumn(f"[bold]{scenario.name}"),
         BarColumn(),
@@ -263,7 +324,12 @@ def _run_with_progress(scenario, text, log_path, console, stop):  # type: ignore
     ) as bar:
         task = bar.add_task("run", total=scenario.duration_s)
         return run_scenario(
-            scenario, text, log_path, lambda t: bar.update(task, completed=t), stop=stop
+            scenario,
+            text,
+            log_path,
+            lambda t: bar.update(task, completed=t),
+            stop=stop,
+            pace=pace,
         )
 
 

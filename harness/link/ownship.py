@@ -27,6 +27,9 @@ from harness.link.adsb import pack
 from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, MS_PER_S
 from harness.world.state import AircraftState
 
+MODE_AUTO = 10  # ArduPlane's AUTO: flying the plan
+MODE_AVOID_ADSB = 14  # ArduPlane's AVOID_ADSB: a threat reported
+
 _UINT32_MAX = 2**32 - 1
 
 
@@ -93,13 +96,19 @@ class OwnshipEncoder:
         self._mav = mavlink.MAVLink(None, srcSystem=system_id, srcComponent=component_id)
         self.home_alt_m = home_alt_m
 
-    def heartbeat(self) -> bytes:
-        """HEARTBEAT of an armed, active fixed-wing aircraft with a generic autopilot."""
+    def heartbeat(self, avoiding: bool = False) -> bytes:
+        """HEARTBEAT of an armed, active fixed-wing aircraft with a generic autopilot.
+
+        Its custom mode uses ArduPlane's numbers, the ones ground stations name for a fixed
+        wing: AUTO (10) on the plan, AVOID_ADSB (14) while the station reports a threat.
+        """
         msg = mavlink.MAVLink_heartbeat_message(
             type=mavlink.MAV_TYPE_FIXED_WING,
             autopilot=mavlink.MAV_AUTOPILOT_GENERIC,
-            base_mode=mavlink.MAV_MODE_FLAG_SAFETY_ARMED | mavlink.MAV_MODE_FLAG_AUTO_ENABLED,
-            custom_mode=0,
+            base_mode=mavlink.MAV_MODE_FLAG_SAFETY_ARMED
+            | mavlink.MAV_MODE_FLAG_AUTO_ENABLED
+            | mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED,
+            custom_mode=MODE_AVOID_ADSB if avoiding else MODE_AUTO,
             system_status=mavlink.MAV_STATE_ACTIVE,
             mavlink_version=3,
         )
@@ -116,7 +125,7 @@ class OwnshipEncoder:
             relative_alt=round((state.alt_msl_m - self.home_alt_m) * MM_PER_M),
             vx=round(float(v[1]) * CM_PER_M),
             vy=round(float(v[0]) * CM_PER_M),
-            vz=round(-float(v[2]) * CM_PER_M),
+            vz=round(-state.vertical_speed_mps * CM_PER_M),
             hdg=round(math.degrees(wrap_2pi(state.heading_rad)) * CDEG_PER_DEG) % 36000,
         )
         return pack(self._mav, msg)

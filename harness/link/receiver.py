@@ -20,7 +20,10 @@ Reject reasons (``RejectReason``), checked in this order:
 * MALFORMED — any other header or payload fault pymavlink reports;
 * TRUNCATED — a datagram that ends inside a packet;
 * UNKNOWN_MESSAGE — a message id the ``common`` dialect does not define;
-* NOT_ADSB — a valid MAVLink message other than ``ADSB_VEHICLE`` (ignored, not hostile);
+* NOT_ADSB — a valid MAVLink message other than ``ADSB_VEHICLE`` (ignored, not hostile),
+  unless it is a ground station's: a message from system 255 (the ground stations'
+  convention: QGroundControl, MAVProxy) or a HEARTBEAT of type GCS is counted as
+  ``ground_station`` traffic, not as a reject;
 * OUT_OF_RANGE — ICAO > 0xFFFFFF, |lat| > 90°, |lon| > 180° (with VALID_COORDS set), or
   heading ≥ 360° (with VALID_HEADING set);
 * NO_POSITION — neither VALID_COORDS nor VALID_ALTITUDE set (ArduPilot drops these too);
@@ -49,6 +52,14 @@ from harness.link.adsb import ICAO_MAX, AdsbFlags, AdsbReport, decode_adsb
 from harness.link.frames import GeodeticToEnu
 
 _START_MARKERS = (0xFD, 0xFE)  # MAVLink 2 and MAVLink 1
+GCS_SYSTEM_ID = 255  # the system id ground stations use by convention
+
+
+def _from_ground_station(msg: mavlink.MAVLink_message) -> bool:
+    """A ground station's ordinary message (its heartbeat, parameter or stream requests)."""
+    if msg.get_srcSystem() == GCS_SYSTEM_ID:
+        return True
+    return isinstance(msg, mavlink.MAVLink_heartbeat_message) and msg.type == mavlink.MAV_TYPE_GCS
 
 
 class RejectReason(enum.Enum):
@@ -69,9 +80,11 @@ class RejectReason(enum.Enum):
 
 @dataclass(frozen=True, slots=True)
 class RejectCounts:
-    """Running totals of accepted reports and of rejects by reason (one field per reason)."""
+    """Running totals of accepted reports, of ground-station messages (ordinary traffic, not
+    rejects) and of rejects by reason (one field per reason)."""
 
     accepted: int = 0
+    ground_station: int = 0
     flood: int = 0
     garbage: int = 0
     bad_crc: int = 0
@@ -92,7 +105,11 @@ class RejectCounts:
     @property
     def rejected(self) -> int:
         """Total of all rejects."""
-        return sum(getattr(self, f.name) for f in fields(self) if f.name != "accepted")
+        return sum(
+            getattr(self, f.name)
+            for f in fields(self)
+            if f.name not in ("accepted", "ground_station")
+        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -221,7 +238,10 @@ class LinkReceiver:
 
     def _check(self, msg: mavlink.MAVLink_message, t_s: float) -> AdsbReport | None:
         if not isinstance(msg, mavlink.MAVLink_adsb_vehicle_message):
-            self._reject(RejectReason.NOT_ADSB)
+            if _from_ground_station(msg):
+                self._counts["ground_station"] += 1
+            else:
+                self._reject(RejectReason.NOT_ADSB)
             return None
         flags = int(msg.flags)
         has_coords = bool(flags & AdsbFlags.VALID_COORDS)

@@ -59,6 +59,9 @@ class LogWriter:
         Aircraft whose channels to register.
     library : str
         Written into the MCAP header.
+    reference_ids : list[str] | None
+        Aircraft whose pilots log a flight controller's reference (all when None); the
+        others get no ``/aircraft/<id>/reference`` channel, rather than an empty one.
 
     Raises
     ------
@@ -66,7 +69,13 @@ class LogWriter:
         When the file cannot be created.
     """
 
-    def __init__(self, path: Path, aircraft_ids: list[str], library: str) -> None:
+    def __init__(
+        self,
+        path: Path,
+        aircraft_ids: list[str],
+        library: str,
+        reference_ids: list[str] | None = None,
+    ) -> None:
         self.path = path
         self.part = path.with_name(path.name + ".part")
         try:
@@ -92,7 +101,8 @@ class LogWriter:
         for a in aircraft_ids:
             self._channel(ch.state_topic(a), json_schemas["state"])
             self._channel(ch.controls_topic(a), json_schemas["controls"])
-            self._channel(ch.reference_topic(a), json_schemas["reference"])
+            if reference_ids is None or a in reference_ids:
+                self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
         scene = fm.SceneUpdate.get_schema()

@@ -18,6 +18,7 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 """
 
 import math
+import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -74,6 +75,7 @@ def run_scenario(
     log_path: Path | None,
     progress: ProgressFn | None = None,
     stop: StopFlag | None = None,
+    pace: ProgressFn | None = None,
 ) -> RunResult:
     """Fly a scenario to its end and write its log.
 
@@ -90,6 +92,9 @@ def run_scenario(
     stop : StopFlag, optional
         Read once a step; when a stop signal has set it the run ends there with
         ``StopReason.INTERRUPTED`` and a finished log (``harness.run.signals``).
+    pace : callable, optional
+        Called with the simulation time [s] at every log tick, before the step; a pacer
+        (:func:`wall_clock_pacer`) sleeps there to hold the run to the wall clock.
 
     Raises
     ------
@@ -112,7 +117,7 @@ def run_scenario(
     }
     sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
     try:
-        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing, stop)
+        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing, stop, pace)
     finally:
         if sensing is not None:
             sensing.close()
@@ -127,6 +132,7 @@ def _fly(
     pilots: dict[str, Pilot],
     sensing: SensingLoop | None,
     stop: StopFlag | None,
+    pace: ProgressFn | None,
 ) -> RunResult:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
@@ -139,7 +145,12 @@ def _fly(
     routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
     landing: LandingRecord | None = None
-    log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
+    with_reference = [aid for aid, p in pilots.items() if p.reference() is not None]
+    log = (
+        LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference)
+        if log_path
+        else None
+    )
     # Pilots whose planners keep a record of each plan, logged on /planner.
     recorders = [
         p for p in pilots.values() if isinstance(p, PlanRecordingPilot) and p.records_plans()
@@ -233,6 +244,8 @@ def _fly(
                 break
             if progress is not None and k % progress_every == 0:
                 progress(k * clock.dt_s)
+            if pace is not None and log_tick:
+                pace(k * clock.dt_s)
             world.step()
     except KeyboardInterrupt as exc:
         reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
@@ -288,6 +301,18 @@ def _fly(
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
     return RunResult(summary, path, error)
+
+
+def wall_clock_pacer(factor: float) -> ProgressFn:
+    """A ``pace`` callback that holds simulated time to ``factor`` × the wall clock."""
+    start = time.monotonic()
+
+    def pace(t_s: float) -> None:
+        delay = start + t_s / factor - time.monotonic()
+        if delay > 0.0:
+            time.sleep(delay)
+
+    return pace
 
 
 def pilot_truth(states: dict[str, AircraftState]) -> Mapping[str, AircraftState]:

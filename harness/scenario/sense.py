@@ -54,13 +54,18 @@ class LinkSpec(_Strict):
 
     ``traffic`` is the socket the intruders' ADS-B reports leave from (the flight simulator's
     side); ``receiver`` is the sense-and-avoid side's socket; ``ground_station`` receives the
-    ownship's HEARTBEAT, GLOBAL_POSITION_INT, ATTITUDE and a COLLISION per threat (null: none).
+    ownship's HEARTBEAT, GLOBAL_POSITION_INT, ATTITUDE and a COLLISION per threat (null: none),
+    from MAVLink system ``system_id``. The default, 127.0.0.1:14550 as system 1, is where
+    QGroundControl and MAVProxy listen; two runs at once, or another user's ground station on
+    the machine, then see each other's vehicles — give each run its own port or system id
+    (``harness run --gcs HOST:PORT --system-id N``).
     """
 
     transport: Literal["udp"] = "udp"
     traffic: Endpoint = Endpoint()
     receiver: Endpoint = Endpoint()
     ground_station: Endpoint | None = Endpoint(port=14550)
+    system_id: Annotated[int, Field(ge=1, le=254)] = 1  # 255 is the ground stations' own
     telemetry_hz: Annotated[float, Field(gt=0.0, le=50.0)] = 5.0
     sensor: SensorSpec = SensorSpec()
     stale_after_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 5.0

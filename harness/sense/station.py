@@ -154,7 +154,7 @@ class SenseStation:
             )
         )
         self._detector = Detector(detector_config(detect))
-        self._encoder = OwnshipEncoder(home_alt_m=home_alt_m)
+        self._encoder = OwnshipEncoder(system_id=link.system_id, home_alt_m=home_alt_m)
         self._timeout_s = link.receive_timeout_s
         self._telemetry_period_s = 1.0 / link.telemetry_hz
         self._next_telemetry_s = 0.0
@@ -270,7 +270,7 @@ class SenseStation:
             return []
         out: list[bytes] = []
         if t_s + 1e-9 >= self._next_heartbeat_s:
-            out.append(self._encoder.heartbeat())
+            out.append(self._encoder.heartbeat(avoiding=bool(conflicts)))
             self._next_heartbeat_s += 1.0
         if t_s + 1e-9 >= self._next_telemetry_s:
             out.append(self._encoder.global_position_int(own))

@@ -1,6 +1,7 @@
 """The sensing stage in real runs: ADS-B over real UDP, tracks, detection, ground station,
 hostile input — with real JSBSim aircraft and real sockets on 127.0.0.1."""
 
+import contextlib
 import json
 import socket
 import subprocess
@@ -272,3 +273,79 @@ def test_a_full_rate_flood_changes_nothing_the_station_concludes(tmp_path: Path)
     assert grown_mib < 50, grown_mib
     # Wall time is reported, not asserted (speed belongs to benchmarks).
     print(f"flood: {sent} datagrams sent; wall {flooded_wall_s / clean_wall_s:.2f}x the clean run")
+
+
+def _gcs_heartbeat() -> bytes:
+    gcs = mavlink.MAVLink(None, srcSystem=255, srcComponent=190)
+    msg = mavlink.MAVLink_heartbeat_message(
+        mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0, 3
+    )
+    return bytes(msg.pack(gcs))
+
+
+def test_a_run_reports_to_the_ground_station_given_on_the_command_line(tmp_path: Path) -> None:
+    """--gcs and --system-id route the telemetry; the heartbeat names the mode; the ground
+    station's own heartbeats are ground-station traffic, not rejects; --realtime paces."""
+    from pymavlink import mavutil
+
+    from harness.cli import main
+
+    station_port = free_port()
+    path = tmp_path / "sense.yaml"
+    path.write_text(text(duration=6, station_port=station_port), encoding="utf-8")
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as gcs:
+        gcs.bind(("127.0.0.1", 0))
+        gcs.settimeout(0.05)
+        port = gcs.getsockname()[1]
+        # The ground station talks first, as MAVProxy and QGroundControl do.
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "harness",
+                "run",
+                str(path),
+                "--out",
+                str(tmp_path / "run.mcap"),
+                "--gcs",
+                f"127.0.0.1:{port}",
+                "--system-id",
+                "42",
+                "--realtime",
+                "4",
+            ],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        heard: list[bytes] = []
+        while proc.poll() is None:
+            gcs.sendto(_gcs_heartbeat(), ("127.0.0.1", station_port))
+            with contextlib.suppress(TimeoutError):
+                heard.append(gcs.recv(65535))
+        _out, err = proc.communicate()
+    assert proc.returncode == 0, err
+    parser = mavlink.MAVLink(None)
+    messages = [m for d in heard for m in (parser.parse_buffer(d) or [])]
+    beats = [m for m in messages if m.get_type() == "HEARTBEAT"]
+    assert beats and all(m.get_srcSystem() == 42 for m in messages)
+    assert {mavutil.mode_string_v10(m) for m in beats} <= {"AUTO", "AVOID_ADSB"}
+    from harness.replay.reader import read_log
+
+    log = read_log(tmp_path / "run.mcap")
+    assert log.summary is not None and log.summary.link is not None
+    counts = log.summary.link.counts
+    assert counts["ground_station"] > 0 and counts["not_adsb"] == 0
+    assert main(["run", str(path), "--no-log", "--gcs", "nowhere"]) == 2
+
+
+def test_the_wall_clock_pacer_never_lets_simulated_time_run_ahead() -> None:
+    import time
+
+    from harness.run.runner import wall_clock_pacer
+
+    pace = wall_clock_pacer(4.0)
+    start = time.monotonic()
+    for k in range(1, 9):
+        pace(0.1 * k)  # 0.8 s simulated at 4× real time: 0.2 s of wall clock at least
+        assert time.monotonic() - start >= 0.1 * k / 4.0
