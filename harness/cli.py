@@ -86,6 +86,12 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
     rep.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    cmp = sub.add_parser(
+        "compare", help="two logs' closest approaches side by side (e.g. with and without S&A)"
+    )
+    cmp.add_argument("first", type=Path)
+    cmp.add_argument("second", type=Path)
+
     rec = sub.add_parser(
         "recover", help="write a finished log from an unfinished (.part) or damaged one"
     )
@@ -372,6 +378,13 @@ def cmd_replay(args: argparse.Namespace, console: Console) -> int:
     return replay(args.log, args.plots, args.json, console)
 
 
+def cmd_compare(args: argparse.Namespace, console: Console) -> int:
+    """``harness compare``."""
+    from harness.replay.compare import compare
+
+    return compare(args.first, args.second, console)
+
+
 def cmd_recover(args: argparse.Namespace, console: Console) -> int:
     """``harness recover``."""
     from harness.replay.salvage import recover
@@ -490,6 +503,7 @@ _COMMANDS = {
     "schema": cmd_schema,
     "replay": cmd_replay,
     "recover": cmd_recover,
+    "compare": cmd_compare,
     "regress": cmd_regress,
     "bench": cmd_bench,
     "sweep": cmd_sweep,

@@ -47,7 +47,7 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         print_control_metrics(console, [control_metrics(c) for c in channels.values()])
     if plots is not None:
         try:
-            paths = plot_run(log, plots, D_SAFE_M)
+            paths = plot_run(log, plots, _detect_thresholds(log)[0])
             paths += plot_control(channels, plots, log.scenario.get("name", log_path.stem))
             if has_detections(log) and log.summary is not None:
                 name = log.scenario.get("name", log_path.stem)

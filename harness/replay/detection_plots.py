@@ -29,8 +29,11 @@ def plot_detection(log: RunLog, path: Path, d_safe_m: float, p_na: float) -> Pat
     series: dict[int, dict[str, list[float]]] = {}
     for msg in log.topics[DETECTIONS_TOPIC]:
         for a in msg["assessments"]:
-            s = series.setdefault(a["icao"], {"t": [], "miss": [], "p": [], "conflict": []})
+            s = series.setdefault(
+                a["icao"], {"t": [], "miss": [], "p": [], "conflict": [], "tau": []}
+            )
             s["t"].append(msg["t_s"])
+            s["tau"].append(a["tau_s"])
             s["miss"].append(a["miss_distance_m"])
             s["p"].append(a["probability"])
             s["conflict"].append(1.0 if a["conflict"] else 0.0)
@@ -39,11 +42,16 @@ def plot_detection(log: RunLog, path: Path, d_safe_m: float, p_na: float) -> Pat
     for icao, s in sorted(series.items()):
         label = f"{names.get(icao, hex(icao))} ({icao:06X})"
         t = np.array(s["t"])
-        (line,) = ax_miss.plot(t, s["miss"], label=f"{label} predicted |D_m|")
-        ax_p.plot(t, s["p"], color=line.get_color(), label=label)
+        # A closest approach in the past (τ ≤ 0) is no prediction: the detector raises no
+        # conflict there, so neither the miss distance nor P(conflict) is drawn.
+        ahead = np.array(s["tau"]) > 0.0
+        miss = np.where(ahead, np.maximum(np.array(s["miss"]), 1.0), np.nan)
+        p = np.where(ahead, np.array(s["p"]), np.nan)
+        (line,) = ax_miss.plot(t, miss, label=f"{label} predicted |D_m|")
+        ax_p.plot(t, p, color=line.get_color(), label=label)
         alert = np.array(s["conflict"]) > 0
         if alert.any():
-            ax_p.plot(t[alert], np.array(s["p"])[alert], ".", ms=3, color=line.get_color())
+            ax_p.plot(t[alert], p[alert], ".", ms=3, color=line.get_color())
         det = next((d for d in summary.detection if d.icao == icao), None)
         if det is not None:
             ax_miss.axhline(
@@ -57,11 +65,11 @@ def plot_detection(log: RunLog, path: Path, d_safe_m: float, p_na: float) -> Pat
                     ax.axvline(det.first_alert_s, color=line.get_color(), ls="--", lw=0.8)
         _track_error(log, icao, names.get(icao), ax_err, line.get_color())
     ax_miss.axhline(d_safe_m, color="red", lw=1, label=f"D_safe {d_safe_m:.0f} m")
-    ax_miss.set_ylabel("miss distance [m]")
-    ax_miss.set_yscale("symlog", linthresh=100.0)
+    ax_miss.set_ylabel("predicted miss distance [m]\n(while the CPA is ahead, τ > 0)")
+    ax_miss.set_yscale("log")
     ax_miss.legend(fontsize=7)
     ax_p.axhline(p_na, color="red", lw=1, label=f"P_NA {p_na:g}")
-    ax_p.set_ylabel("P(conflict), eq. 17")
+    ax_p.set_ylabel("P(conflict), eq. 17\n(τ > 0 only)")
     ax_p.set_ylim(-0.02, 1.02)
     ax_p.legend(fontsize=7)
     ax_err.set_ylabel("track position error [m]")

@@ -11,6 +11,9 @@ import numpy as np
 from harness.metrics.separation import NMAC_HORIZONTAL_M
 from harness.replay.reader import RunLog
 
+# Plain axes: ticks read 150, not "+1.5e2" over a column of 0.1s.
+matplotlib.rcParams["axes.formatter.useoffset"] = False
+
 
 def plot_run(log: RunLog, folder: Path, safety_m: float) -> list[Path]:
     """Write the replay plots into ``folder``; returns their paths.
@@ -75,6 +78,7 @@ def _altitude(log: RunLog, path: Path) -> Path:
         ax.plot(tr.t_s, tr.alt_msl_m, label=aid)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("altitude MSL [m]")
+    ax.set_title(f"{log.scenario.get('name', '')}: altitude")
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -85,7 +89,12 @@ def _altitude(log: RunLog, path: Path) -> Path:
 
 def _separation(log: RunLog, path: Path, safety_m: float) -> Path:
     fig, ax = plt.subplots(figsize=(9, 4))
-    pairs = [(p.a, p.b) for p in log.summary.pairs] if log.summary else []
+    ids = list(log.tracks)
+    pairs = (
+        [(p.a, p.b) for p in log.summary.pairs]
+        if log.summary
+        else [(a, b) for i, a in enumerate(ids) for b in ids[i + 1 :]]
+    )
     for a, b in pairs:
         ta, tb = log.tracks[a], log.tracks[b]
         n = min(len(ta.t_s), len(tb.t_s))
@@ -98,6 +107,7 @@ def _separation(log: RunLog, path: Path, safety_m: float) -> Path:
     ax.set_yscale("log")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("separation [m]")
+    ax.set_title(f"{log.scenario.get('name', '')}: separation between each pair")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

@@ -96,7 +96,7 @@ def read_messages(path: Path) -> Salvage:
 
 
 def _indexed(data: bytes) -> Salvage:
-    reader = make_reader(io.BytesIO(data))
+    reader = make_reader(io.BytesIO(data), validate_crcs=True)
     out = Salvage(metadata=list(reader.iter_metadata()))
     for schema, channel, message in reader.iter_messages(log_time_order=True):
         if schema is not None:

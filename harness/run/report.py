@@ -27,7 +27,7 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         "CPA at [s]",
         "NMAC",
     ):
-        sep.add_column(col, justify="right" if "[" in col else "left")
+        sep.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
     for p in summary.pairs:
         sep.add_row(
             escape(f"{p.a} – {p.b}"),
@@ -41,7 +41,7 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         )
     trk = Table(title="pilot hold errors (while a target is steady)", title_justify="left")
     for col in ("aircraft", "heading [°]", "altitude [m]", "airspeed [m/s]"):
-        trk.add_column(col, justify="right" if "[" in col else "left")
+        trk.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
     for t in summary.tracking:
         trk.add_row(
             escape(t.aircraft),
@@ -58,6 +58,9 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         tables.append(_avoidance_table(summary))
     if summary.landing is not None:
         tables.append(_landing_table(summary))
+    for table in tables:
+        # Names stay whole (a narrow terminal wraps the numbers' headers instead).
+        table.columns[0].no_wrap = True
     return tables
 
 
@@ -65,7 +68,11 @@ def _avoidance_table(summary: RunSummary) -> Table:
     """Each sense-and-avoid pilot's planner: its phases in order and its own figures."""
     table = Table(title="sense and avoid: the planner's decisions", title_justify="left")
     for col in ("aircraft", "planner", "plans", "phases [s]", "first turn [°]", "planner's own"):
-        table.add_column(col, justify="right" if col in ("plans", "first turn [°]") else "left")
+        table.add_column(
+            escape(col),
+            justify="right" if col in ("plans", "first turn [°]") else "left",
+            overflow="fold",
+        )
     for a in summary.avoidance:
         phases = ", ".join(f"{p} {t:.1f}" for p, t in a.phases) or "—"
         details = ", ".join(
@@ -97,7 +104,7 @@ def _landing_table(summary: RunSummary) -> Table:
         "pitch [°]",
         "ground speed [m/s]",
     ):
-        table.add_column(col, justify="right" if "[" in col else "left")
+        table.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
     table.add_row(
         escape(rec.aircraft),
         escape(rec.runway or "none"),
@@ -124,7 +131,9 @@ def _link_table(summary: RunSummary) -> Table:
         "rejected (by reason)",
         "to ground station",
     ):
-        table.add_column(col, justify="left" if col.startswith("rejected") else "right")
+        table.add_column(
+            escape(col), justify="left" if col.startswith("rejected") else "right", overflow="fold"
+        )
     rejects = {k: v for k, v in link.counts.items() if k != "accepted" and v}
     table.add_row(
         str(link.feed_sent),
@@ -138,19 +147,28 @@ def _link_table(summary: RunSummary) -> Table:
 
 
 def _detection_table(summary: RunSummary) -> Table:
-    table = Table(title="conflict detection against truth", title_justify="left")
+    table = Table(
+        title="conflict detection against truth (alert: first alert; lead: time from it to"
+        " the true CPA; P and pred. miss: eq. 17 and the miss predicted then; ticks:"
+        " detection ticks in conflict)",
+        title_justify="left",
+    )
     for col in (
         "intruder",
         "ICAO",
-        "first alert [s]",
-        "warning [s]",
-        "P at alert",
-        "predicted miss [m]",
-        "actual min 3-D [m]",
-        "actual CPA at [s]",
-        "alert ticks",
+        "alert [s]",
+        "lead [s]",
+        "P",
+        "pred. miss [m]",
+        "min 3-D [m]",
+        "CPA [s]",
+        "ticks",
     ):
-        table.add_column(col, justify="right" if "[" in col or col.startswith("P") else "left")
+        table.add_column(
+            escape(col),
+            justify="right" if "[" in col or col in ("P", "ticks") else "left",
+            overflow="fold",
+        )
     for d in summary.detection:
         table.add_row(
             escape(d.aircraft),
@@ -174,7 +192,7 @@ def checks_table(checks: list[Check], title: str = "expect") -> Table:
     """A pass/fail table of checks with the measured values beside the bounds."""
     table = Table(title=title, title_justify="left")
     for col in ("check", "measured", "bound", "result"):
-        table.add_column(col)
+        table.add_column(escape(col), overflow="fold")
     for c in checks:
         table.add_row(
             escape(c.name),
@@ -185,10 +203,26 @@ def checks_table(checks: list[Check], title: str = "expect") -> Table:
     return table
 
 
+def verdict(summary: RunSummary) -> str:
+    """One line: how the run ended and its closest approach."""
+    ended = f"{summary.stop_reason} at {summary.t_end_s:.1f} s"
+    if not summary.pairs:
+        return f"verdict: {ended}"
+    closest = min(summary.pairs, key=lambda p: p.min_3d_m)
+    nmacs = [p for p in summary.pairs if p.nmac]
+    nmac = f"NMAC between {', '.join(f'{p.a}–{p.b}' for p in nmacs)}" if nmacs else "no NMAC"
+    return (
+        f"verdict: {ended}; closest approach {closest.min_3d_m:.0f} m "
+        f"({closest.a}–{closest.b} at {closest.t_min_3d_s:.1f} s); {nmac}"
+    )
+
+
 def print_summary(console: Console, summary: RunSummary) -> None:
-    """Print the summary tables."""
+    """Print a heading, the summary tables and the one-line verdict."""
+    console.rule(escape(f"{summary.scenario} · seed {summary.seed}"), align="left")
     for table in summary_tables(summary):
         console.print(table)
+    console.print(escape(verdict(summary)))
 
 
 def _fmt(x: float, spec: str = ".2f") -> str:

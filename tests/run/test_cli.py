@@ -206,3 +206,11 @@ def test_set_overrides_a_field_and_sweep_reports_the_distribution(
     # The override moved the intruder 400 m east: the closest approach is about 400 m.
     assert 350 < float(cells[3]) <= float(cells[5]) < 450
     assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_compare_puts_two_runs_side_by_side(head_on_flight, tmp_path: Path) -> None:
+    log = str(head_on_flight.result.log_path)
+    proc = harness("compare", log, log)
+    assert proc.returncode == 0, proc.stderr
+    assert "closest approach per pair" in proc.stdout and "+0" in proc.stdout
+    assert_clean_error(harness("compare", log, str(tmp_path / "missing.mcap")), "no such log")
