@@ -21,14 +21,22 @@ class GeodeticPosition(_Strict):
     alt_msl_m: float
 
 
-def _position_kind(value: object) -> str:
-    """Pick the position form by its keys: ``enu_m`` means ENU, anything else geodetic."""
+def _position_kind(value: object) -> str | None:
+    """Pick the position form by its keys: ``enu_m`` means ENU, anything else geodetic;
+    None (no form) for anything but a mapping."""
     if isinstance(value, dict):
         return "enu" if "enu_m" in value else "geodetic"
-    return "enu" if isinstance(value, EnuPosition) else "geodetic"
+    if isinstance(value, EnuPosition | GeodeticPosition):
+        return "enu" if isinstance(value, EnuPosition) else "geodetic"
+    return None
 
 
 Position = Annotated[
     Annotated[EnuPosition, Tag("enu")] | Annotated[GeodeticPosition, Tag("geodetic")],
-    Discriminator(_position_kind),
+    Discriminator(
+        _position_kind,
+        custom_error_type="position_form",
+        custom_error_message="expected a mapping in one of two forms: {enu_m: [east, north, up]}"
+        " in metres, or {lat_deg: ..., lon_deg: ..., alt_msl_m: ...}",
+    ),
 ]

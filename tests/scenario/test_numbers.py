@@ -1,4 +1,5 @@
-"""Numbers in a scenario are finite, inside a sensible range, and never booleans."""
+"""Numbers in a scenario are finite, inside a sensible range, and never booleans; a value
+of the wrong form names the forms it may take."""
 
 from pathlib import Path
 
@@ -19,6 +20,7 @@ SHIPPED = Path(__file__).resolve().parents[2] / "scenarios" / "thesis" / "ch4_s1
         ("aircraft.0.initial.position.enu_m=[0, .nan, 1000]", "enu_m[1]: Input should be"),
         ("link.sensor.pos_sigma_m=1e300", "pos_sigma_m: Input should be less than or equal"),
         ("detect.d_safe_m=-.inf", "d_safe_m: Input should be a finite number"),
+        ("aircraft.0.initial.position=[0, 0, 1000]", "{enu_m: [east, north, up]}"),
     ],
 )
 def test_a_number_that_cannot_fly_is_a_located_error(
