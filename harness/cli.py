@@ -86,6 +86,12 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
     rep.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    lay = sub.add_parser(
+        "layout", help="write a Foxglove layout for a log (map, 3-D scene, range, P(conflict))"
+    )
+    lay.add_argument("log", type=Path)
+    lay.add_argument("--out", type=Path, default=None, help="default: LOG.layout.json")
+
     cmp = sub.add_parser(
         "compare", help="two logs' closest approaches side by side (e.g. with and without S&A)"
     )
@@ -378,6 +384,19 @@ def cmd_replay(args: argparse.Namespace, console: Console) -> int:
     return replay(args.log, args.plots, args.json, console)
 
 
+def cmd_layout(args: argparse.Namespace, console: Console) -> int:
+    """``harness layout``."""
+    from harness.replay.layout import write_layout
+
+    out = args.out if args.out is not None else args.log.with_suffix(".layout.json")
+    try:
+        write_layout(args.log, out)
+    except OSError as exc:
+        raise HarnessError(f"{out}: cannot be written: {exc.strerror or exc}") from None
+    console.print(f"layout: {out} (Foxglove: Layouts → Import, then open {args.log})")
+    return EXIT_OK
+
+
 def cmd_compare(args: argparse.Namespace, console: Console) -> int:
     """``harness compare``."""
     from harness.replay.compare import compare
@@ -504,6 +523,7 @@ _COMMANDS = {
     "replay": cmd_replay,
     "recover": cmd_recover,
     "compare": cmd_compare,
+    "layout": cmd_layout,
     "regress": cmd_regress,
     "bench": cmd_bench,
     "sweep": cmd_sweep,

@@ -223,3 +223,41 @@ aircraft:
     assert log.summary.stop_reason is StopReason.GROUND_CONTACT
     assert 20.0 < log.summary.t_end_s < 60.0
     assert "c172" in log.summary.stop_detail
+
+
+def test_the_foxglove_layout_names_only_topics_the_log_has(head_on_flight, tmp_path: Path) -> None:
+    from harness.cli import main
+    from harness.replay.layout import foxglove_layout
+
+    log_path = head_on_flight.result.log_path
+    out = tmp_path / "layout.json"
+    assert main(["layout", str(log_path), "--out", str(out)]) == 0
+    layout = json.loads(out.read_text())
+    with open(log_path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None
+    topics = {c.topic for c in summary.channels.values()}
+
+    def named(node: object) -> list[str]:
+        if isinstance(node, dict):
+            found = [v for k, v in node.items() if k in ("followTopic", "value")]
+            found += [k for k in node.get("topics", {})] if "topics" in node else []
+            return found + [t for v in node.values() for t in named(v)]
+        if isinstance(node, list):
+            return [t for v in node for t in named(v)]
+        return []
+
+    referenced = {t.split(".")[0] for t in named(layout)}
+    assert referenced and referenced <= topics, referenced - topics
+    assert {p["panelType"] for p in _panels(layout)} >= {"Map", "ThreeDee", "Plot"}
+    with_sensing = json.loads(foxglove_layout(["a", "b"], "a", True))
+    assert any(".probability" in t for t in named(with_sensing))
+
+
+def _panels(node: object) -> list[dict]:
+    if isinstance(node, dict):
+        here = [node] if node.get("type") == "panel" else []
+        return here + [p for v in node.values() for p in _panels(v)]
+    if isinstance(node, list):
+        return [p for v in node for p in _panels(v)]
+    return []
