@@ -184,3 +184,13 @@ def _first_sentence(path: Path) -> str:
     text = " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
     head, dot, _ = text.partition(". ")
     return head + ("." if dot else "")
+
+
+def docs_dir() -> Path | None:
+    """The documentation: the checkout's ``docs/`` or the installed package's copy."""
+    package = Path(__file__).resolve().parent
+    checkout = package.parent
+    if (checkout / "pyproject.toml").is_file() and (checkout / "docs").is_dir():
+        return checkout / "docs"
+    installed = package / "_docs"
+    return installed if installed.is_dir() else None

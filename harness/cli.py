@@ -154,6 +154,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
 
     sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
+    sub.add_parser("docs", help="where the documentation is, and what each page covers")
     sub.add_parser("models", help="list the aircraft models and the airspeeds flown with them")
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
@@ -509,6 +510,21 @@ def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
     return EXIT_OK
 
 
+def cmd_docs(args: argparse.Namespace, console: Console) -> int:
+    """``harness docs``."""
+    from harness.catalog import docs_dir
+
+    folder = docs_dir()
+    if folder is None:
+        raise HarnessError("no documentation found beside this installation")
+    console.print(f"documentation: {folder}")
+    for page in sorted(folder.glob("*.md")):
+        lines = page.read_text(encoding="utf-8").splitlines()
+        title = next((x.lstrip("# ").strip() for x in lines if x.startswith("#")), page.stem)
+        console.print(f"  {page.name:28} {title}")
+    return EXIT_OK
+
+
 def cmd_models(args: argparse.Namespace, console: Console) -> int:
     """``harness models``."""
     from harness.run.models import print_models
@@ -530,6 +546,7 @@ _COMMANDS = {
     "table41": cmd_table41,
     "scenarios": cmd_scenarios,
     "models": cmd_models,
+    "docs": cmd_docs,
 }
 
 

@@ -68,6 +68,10 @@ def test_the_installed_package_runs_shipped_scenarios_by_name(
     assert regress.returncode == 0, regress.stderr + regress.stdout
     assert "1 passed" in regress.stdout or "passed" in regress.stdout
 
+    docs = harness(installed, tmp_path, "docs")
+    assert docs.returncode == 0, docs.stderr
+    assert "_docs" in docs.stdout and "log-format.md" in docs.stdout
+
     unknown = harness(installed, tmp_path, "run", "hed_on")
     assert unknown.returncode == 2
     assert "did you mean head_on" in unknown.stderr and "harness scenarios" in unknown.stderr
