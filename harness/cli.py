@@ -86,6 +86,12 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
     rep.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    lay = sub.add_parser(
+        "layout", help="write a Foxglove layout for a log (map, 3-D scene, range, P(conflict))"
+    )
+    lay.add_argument("log", type=Path)
+    lay.add_argument("--out", type=Path, default=None, help="default: LOG.layout.json")
+
     cmp = sub.add_parser(
         "compare", help="two logs' closest approaches side by side (e.g. with and without S&A)"
     )
@@ -148,6 +154,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
 
     sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
+    sub.add_parser("docs", help="where the documentation is, and what each page covers")
     sub.add_parser("models", help="list the aircraft models and the airspeeds flown with them")
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
@@ -378,6 +385,19 @@ def cmd_replay(args: argparse.Namespace, console: Console) -> int:
     return replay(args.log, args.plots, args.json, console)
 
 
+def cmd_layout(args: argparse.Namespace, console: Console) -> int:
+    """``harness layout``."""
+    from harness.replay.layout import write_layout
+
+    out = args.out if args.out is not None else args.log.with_suffix(".layout.json")
+    try:
+        write_layout(args.log, out)
+    except OSError as exc:
+        raise HarnessError(f"{out}: cannot be written: {exc.strerror or exc}") from None
+    console.print(f"layout: {out} (Foxglove: Layouts → Import, then open {args.log})")
+    return EXIT_OK
+
+
 def cmd_compare(args: argparse.Namespace, console: Console) -> int:
     """``harness compare``."""
     from harness.replay.compare import compare
@@ -490,6 +510,21 @@ def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
     return EXIT_OK
 
 
+def cmd_docs(args: argparse.Namespace, console: Console) -> int:
+    """``harness docs``."""
+    from harness.catalog import docs_dir
+
+    folder = docs_dir()
+    if folder is None:
+        raise HarnessError("no documentation found beside this installation")
+    console.print(f"documentation: {folder}")
+    for page in sorted(folder.glob("*.md")):
+        lines = page.read_text(encoding="utf-8").splitlines()
+        title = next((x.lstrip("# ").strip() for x in lines if x.startswith("#")), page.stem)
+        console.print(f"  {page.name:28} {title}")
+    return EXIT_OK
+
+
 def cmd_models(args: argparse.Namespace, console: Console) -> int:
     """``harness models``."""
     from harness.run.models import print_models
@@ -504,12 +539,14 @@ _COMMANDS = {
     "replay": cmd_replay,
     "recover": cmd_recover,
     "compare": cmd_compare,
+    "layout": cmd_layout,
     "regress": cmd_regress,
     "bench": cmd_bench,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
     "scenarios": cmd_scenarios,
     "models": cmd_models,
+    "docs": cmd_docs,
 }
 
 
