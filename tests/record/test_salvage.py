@@ -98,3 +98,24 @@ def test_a_foreign_file_is_one_line_and_exit_2(
     assert main(["replay", str(path)]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+@pytest.mark.parametrize("payload", [b"[1, 2, 3]", b'{"t_s": "soon", "pos_enu_m": "here"}'])
+def test_a_log_with_malformed_states_is_one_line_and_exit_2(
+    payload: bytes, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from mcap.writer import Writer
+
+    path = tmp_path / "odd.mcap"
+    with open(path, "wb") as f:
+        w = Writer(f)
+        w.start()
+        w.add_metadata("scenario", {"name": "odd", "text": ""})
+        schema = w.register_schema("harness.AircraftState", "jsonschema", b"{}")
+        channel = w.register_channel("/aircraft/a/state", "json", schema)
+        for i in range(3):
+            w.add_message(channel, i, payload, i)
+        w.finish()
+    assert main(["replay", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
