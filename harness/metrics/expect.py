@@ -86,8 +86,19 @@ def check_expectations(summary: RunSummary, expect: Expect, d_safe_m: float) -> 
             ok = not math.isnan(measured) and measured <= bound
             shown = "never steady" if math.isnan(measured) else f"{measured:.2f}{unit}"
             checks.append(Check(f"{label}[{aid}]", shown, f"<= {bound:g}{unit}", ok))
+    if expect.goal is not None:
+        checks.append(_goal_check(summary, expect.goal.aircraft))
     checks.extend(check_control(summary.control, expect.control))
     return checks
+
+
+def _goal_check(summary: RunSummary, aircraft: str) -> Check:
+    """Whether ``aircraft`` came within the goal's distance (``expect.goal``)."""
+    g = next((x for x in summary.goals if x.aircraft == aircraft), None)
+    if g is None:
+        return Check(f"goal[{aircraft}]", "not monitored", "reached", False)
+    shown = f"closest {g.min_distance_m:.1f} m at {g.t_min_s:.1f} s"
+    return Check(f"goal[{aircraft}]", shown, f"<= {g.within_m:g} m", g.reached_s is not None)
 
 
 def _bounded(name: str, value: float, bound: float, at_least: bool, unit: str, fmt: str) -> Check:

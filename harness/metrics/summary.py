@@ -8,7 +8,9 @@ from typing import Any
 from harness.metrics.avoidance import AvoidanceSummary
 from harness.metrics.control import ControlSummary
 from harness.metrics.detection import DetectionSummary, LinkSummary
+from harness.metrics.goal import GoalSummary
 from harness.metrics.landing import LandingRecord, Outcome
+from harness.metrics.path_tracking import PathTrackingSummary
 from harness.metrics.route import RouteSummary
 from harness.metrics.separation import PairSummary
 from harness.metrics.tracking import TrackingSummary
@@ -60,6 +62,10 @@ class RunSummary:
         Sense-and-avoid manoeuvres of the ownship.
     landing : LandingRecord | None
         The touchdown that ended the run, in a scenario with runways.
+    path_tracking : list[PathTrackingSummary]
+        The flown track against the smoothed path, for pilots that flew planned paths.
+    goals : list[GoalSummary]
+        The approach to the goal point of ``expect.goal``.
     """
 
     scenario: str
@@ -76,6 +82,8 @@ class RunSummary:
     control: list[ControlSummary] = field(default_factory=list)
     avoidance: list[AvoidanceSummary] = field(default_factory=list)
     landing: LandingRecord | None = None
+    path_tracking: list[PathTrackingSummary] = field(default_factory=list)
+    goals: list[GoalSummary] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict (NaN becomes null)."""
@@ -119,6 +127,16 @@ class RunSummary:
             control=[ControlSummary.from_json(c) for c in d.get("control", [])],
             avoidance=[AvoidanceSummary.from_json(a) for a in d.get("avoidance", [])],
             landing=_landing(d.get("landing")),
+            path_tracking=[
+                PathTrackingSummary(**{k: _nan(v) if k not in ("aircraft", "samples") else v
+                                       for k, v in x.items()})
+                for x in d.get("path_tracking", [])
+            ],
+            goals=[
+                GoalSummary(**{**g, "goal_enu_m": tuple(g["goal_enu_m"]),
+                               "t_min_s": _nan(g["t_min_s"])})
+                for g in d.get("goals", [])
+            ],
         )
 
 

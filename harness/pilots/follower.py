@@ -27,6 +27,7 @@ import numpy as np
 from harness.errors import HarnessError
 from harness.geometry import wrap_pi
 from harness.pilots.inner import InnerLoop
+from harness.metrics.path_tracking import PathErrorLog
 from harness.plan.base import (
     AltitudeProfile,
     CourseProfile,
@@ -37,6 +38,7 @@ from harness.plan.base import (
 )
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
+from harness.smooth.path import bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
 from harness.units import G_MPS2
@@ -47,8 +49,6 @@ from harness.world.state import AircraftState
 
 class PlanError(HarnessError, RuntimeError):
     """A plan the pilot cannot fly (a planner's mistake)."""
-
-
 
 
 def heading_limits(
@@ -64,9 +64,7 @@ def heading_limits(
     )
 
 
-def _bearing(a_en_m: np.ndarray, b_en_m: np.ndarray) -> float:
-    """Bearing from a to b, clockwise from north [rad]."""
-    return math.atan2(float(b_en_m[0] - a_en_m[0]), float(b_en_m[1] - a_en_m[1]))
+_bearing = bearing_rad
 
 
 @dataclass
@@ -130,6 +128,9 @@ class PlanFollower:
         self.heading = ScalarReference(initial.heading_rad, (), "heading_rad")
         self.altitude = inner.altitude_reference()
         self._path: _ActivePath | None = None
+        # The flown track against the smoothed path of the plan in force (Figs. 6.4–6.7).
+        self.errors = PathErrorLog()
+        self.desired_en_m: np.ndarray | None = None
 
     # -- plans ----------------------------------------------------------------------------
     def follow(self, plan: Plan, own: AircraftState) -> None:
@@ -143,6 +144,7 @@ class PlanFollower:
             if not self.inner.go_around(own.t_s, target.reason):
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
             self._path = None  # the approach guidance flies the circuit
+            self.errors.stop()
             return
         if self.inner.release(own.t_s):
             heading = self.inner.heading_reference()
@@ -152,6 +154,7 @@ class PlanFollower:
             self._path = None
         if isinstance(target, HeadingTarget):
             self._path = None
+            self.errors.stop()
             change = wrap_pi(target.heading_rad - self._heading_target(own.t_s))
             self._set_heading(self._with_step(own, change, target.heading_rate_radps))
         elif isinstance(target, AltitudeProfile):
@@ -160,6 +163,17 @@ class PlanFollower:
             wp = np.asarray(target.waypoints_enu_m, dtype=float)
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
+            limits = heading_limits(self.limits, own.airspeed_mps, None)
+            self.errors.start(
+                smoothed_path_m(
+                    np.asarray(own.pos_enu_m[:2], dtype=float),
+                    self._heading_target(own.t_s),
+                    wp[:, :2],
+                    limits,
+                    max(own.ground_speed_mps, 1.0),
+                    self.reach_m,
+                )
+            )
             self._fly_path(own)
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
@@ -171,8 +185,10 @@ class PlanFollower:
         ``aim_tolerance_rad`` off its bearing."""
         path = self._path
         if path is None:
+            self.desired_en_m = None
             return
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        self.desired_en_m = self.errors.sample(own.t_s, pos)
         wp = path.waypoints_enu_m[:, :2]
         advanced = False
         while path.leg < len(wp) and self._reached(own, pos, path):
@@ -182,6 +198,7 @@ class PlanFollower:
             advanced = True
         if path.leg >= len(wp):
             self._path = None
+            self.errors.stop()
             return
         if advanced and path.prev_en_m is not None:
             # The fly-by turn: onto the new leg's course, which it ends on.
@@ -230,35 +247,11 @@ class PlanFollower:
         self, own: AircraftState, from_rad: float, to_rad: float, rate_radps: float | None
     ) -> float:
         """How far before a waypoint the turn from one leg's course onto the next must start
-        for the smoothed turn to end on the next leg [m].
-
-        The turn, flown as the follower will fly it (one step, eqs. 29–37 and 75–78), moves
-        the aircraft by D; started L before the waypoint W on the old leg (unit vector u₁),
-        it ends on the new leg (u₂) through W when u₂ × (D − L u₁) = 0, so
-        L = (u₂ × D)/(u₂ × u₁).
-        """
-        change = wrap_pi(to_rad - from_rad)
-        if abs(change) < math.radians(0.5) or abs(change) > math.radians(175.0):
-            return self.reach_m
-        v = max(own.ground_speed_mps, 1.0)
+        for the smoothed turn to end on the next leg [m] (:func:`corner_lead_m`)."""
         limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
-        ts = max(limits.step_settling(change), 1e-3)
-        ref = superpose(
-            ScalarReference(from_rad, (), "heading_rad"),
-            [Component(Shape.STEP, 0.0, change, ts)],
-            limits.ratios,
-            0.0,
+        return corner_lead_m(
+            from_rad, to_rad, limits, max(own.ground_speed_mps, 1.0), self.reach_m
         )
-        dt = 0.05
-        psi = ref.eval(np.arange(0.0, ref.end_s + 1.0, dt)).value
-        d = v * dt * np.array([np.sum(np.sin(psi)), np.sum(np.cos(psi))])
-        u1 = np.array([math.sin(from_rad), math.cos(from_rad)])
-        u2 = np.array([math.sin(to_rad), math.cos(to_rad)])
-
-        def cross(x: np.ndarray, y: np.ndarray) -> float:
-            return float(x[0] * y[1] - x[1] * y[0])
-
-        return max(self.reach_m, cross(u2, d) / cross(u2, u1))
 
     def predict_course(
         self, own: AircraftState, change_rad: float, rate_radps: float

@@ -13,6 +13,7 @@ import math
 from harness.geometry import wrap_pi
 from harness.metrics.avoidance import AvoidanceSummary
 from harness.metrics.control import ControlSummary
+from harness.metrics.path_tracking import PathTrackingSummary
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import InnerLoop
@@ -90,6 +91,10 @@ class SenseAvoidPilot:
             details=planner.summary() if planner is not None else {},
         )
 
+    def path_tracking_summary(self) -> PathTrackingSummary | None:
+        """The flown track against the smoothed path of each plan (None without a path)."""
+        return self.follower.errors.summary(self.id)
+
     def control_summary(self) -> ControlSummary | None:
         """The inner loop's flight-control statistics (the energy controller keeps them)."""
         return self.inner.control_summary()
@@ -106,8 +111,12 @@ class SenseAvoidPilot:
         return self.inner.targets()
 
     def reference(self) -> dict[str, float] | None:
-        """The inner loop's reference and the index of the planner's phase in its
-        ``phases``."""
+        """The inner loop's reference, the index of the planner's phase in its ``phases``
+        and, while a path is flown, its desired point (``path_east_m``, ``path_north_m``)."""
         planner = self.planner
         index = planner.phases.index(planner.phase) if planner is not None else 0
-        return {**self.inner.reference(), "phase_index": float(index)}
+        out = {**self.inner.reference(), "phase_index": float(index)}
+        desired = self.follower.desired_en_m
+        if desired is not None:  # the desired point of the path flown (Fig. 6.4)
+            out["path_east_m"], out["path_north_m"] = float(desired[0]), float(desired[1])
+        return out

@@ -18,7 +18,8 @@ from harness.errors import ScenarioError
 from harness.plan.base import ManoeuvrePredictor, Planner
 from harness.plan.bbo_planner import BboPlanner
 from harness.plan.dgg import DggConfig, DggPlanner
-from harness.scenario.planners import BboSpec, DggSpec, PlannerSpec
+from harness.plan.mdp_planner import MdpPlanner
+from harness.scenario.planners import BboSpec, DggSpec, MdpSpec, PlannerSpec
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -72,7 +73,12 @@ def _bbo(spec: Any, context: PlannerContext) -> Planner:
     return BboPlanner(spec, rng, context.approach)
 
 
-PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo}
+def _mdp(spec: Any, context: PlannerContext) -> Planner:
+    assert isinstance(spec, MdpSpec)
+    return MdpPlanner(spec)
+
+
+PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo, "mdp": _mdp}
 
 
 def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:

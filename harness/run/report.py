@@ -56,6 +56,10 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         tables.append(_detection_table(summary))
     if summary.avoidance:
         tables.append(_avoidance_table(summary))
+    if summary.path_tracking:
+        tables.append(path_tracking_table(summary))
+    if summary.goals:
+        tables.append(_goal_table(summary))
     if summary.landing is not None:
         tables.append(_landing_table(summary))
     return tables
@@ -193,3 +197,62 @@ def print_summary(console: Console, summary: RunSummary) -> None:
 
 def _fmt(x: float, spec: str = ".2f") -> str:
     return "—" if math.isnan(x) else f"{x:{spec}}"
+
+
+# The thesis's chapter 6.1 tracking result (§6.1.4), printed beside ours for comparison.
+THESIS_PATH_TRACKING = {
+    "x_within_fraction": 0.89,
+    "x_peak_m": 0.55,
+    "x_sum_m": 26.8433,
+    "y_within_fraction": 0.85,
+    "y_peak_m": 1.3,
+    "y_sum_m": 67.0565,
+}
+
+
+def path_tracking_table(summary: RunSummary) -> Table:
+    """The flown track against the smoothed desired path, beside the thesis's §6.1.4."""
+    table = Table(
+        title="path following: flown against the smoothed desired path (thesis Figs. 6.5–6.7)",
+        title_justify="left",
+    )
+    for col in ("aircraft", "axis", "within band", "peak [m]", "RMS [m]", "Σ|e| [m]",
+                "∫|e|dt [m·s]", "samples", "thesis: within, peak, Σ"):  # fmt: skip
+        table.add_column(col, justify="left" if col in ("aircraft", "axis") else "right")
+    th = THESIS_PATH_TRACKING
+    for p in summary.path_tracking:
+        for axis, band, within, peak, rms, total, integral in (
+            ("x (east)", p.x_band_m, p.x_within_fraction, p.x_peak_m, p.x_rms_m, p.x_sum_m,
+             p.x_integral_m_s),
+            ("y (north)", p.y_band_m, p.y_within_fraction, p.y_peak_m, p.y_rms_m, p.y_sum_m,
+             p.y_integral_m_s),
+        ):  # fmt: skip
+            key = axis[0]
+            table.add_row(
+                escape(p.aircraft),
+                axis,
+                f"{100 * within:.1f} % in ±{band:g} m",
+                _fmt(peak),
+                _fmt(rms),
+                f"{total:.2f}",
+                f"{integral:.2f}",
+                str(p.samples),
+                f"{100 * th[f'{key}_within_fraction']:.0f} %, {th[f'{key}_peak_m']:g} m, "
+                f"{th[f'{key}_sum_m']:g} m",
+            )
+    return table
+
+
+def _goal_table(summary: RunSummary) -> Table:
+    table = Table(title="goal", title_justify="left")
+    for col in ("aircraft", "goal (E, N) [m]", "closest [m]", "at [s]", "reached at [s]"):
+        table.add_column(col, justify="right" if "[" in col else "left")
+    for g in summary.goals:
+        table.add_row(
+            escape(g.aircraft),
+            f"({g.goal_enu_m[0]:.0f}, {g.goal_enu_m[1]:.0f})",
+            f"{g.min_distance_m:.1f}",
+            _fmt(g.t_min_s, ".1f"),
+            "never" if g.reached_s is None else f"{g.reached_s:.1f}",
+        )
+    return table

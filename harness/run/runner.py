@@ -26,7 +26,9 @@ import jsbsim
 import harness
 from harness.metrics.avoidance import avoidance_summaries
 from harness.metrics.control import control_summaries
+from harness.metrics.goal import GoalMonitor
 from harness.metrics.landing import LandingRecord, Outcome, TouchdownMonitor
+from harness.metrics.path_tracking import path_tracking_summaries
 from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.summary import RunSummary, StopReason
@@ -130,6 +132,8 @@ def _fly(
     }
     first = world.states()
     routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
+    goal = scenario.expect.goal if scenario.expect else None
+    goals = [GoalMonitor(goal.aircraft, goal.position_enu_m, goal.within_m)] if goal else []
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
     landing: LandingRecord | None = None
     log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
@@ -180,6 +184,8 @@ def _fly(
                 separation.update(states)
                 for route in routes:
                     route.update(states[route.aircraft])
+                for g in goals:
+                    g.update(states[g.aircraft])
                 if touched and touchdown is not None:
                     landing = _touchdown(world, states, touchdown)
                     reason = (
@@ -241,6 +247,8 @@ def _fly(
         control=control_summaries(pilots.values()),
         avoidance=avoidance_summaries(pilots.values()),
         landing=landing,
+        path_tracking=path_tracking_summaries(pilots.values()),
+        goals=[g.summary() for g in goals],
     )
     path = None
     if log is not None:

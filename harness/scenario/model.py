@@ -270,6 +270,14 @@ class RouteExpect(_Strict):
     max_final_heading_error_deg: Annotated[float, Field(gt=0.0)] | None = None
 
 
+class GoalExpect(_Strict):
+    """Pass criterion: an aircraft comes within ``within_m`` of a goal point (horizontally)."""
+
+    aircraft: str
+    position_enu_m: tuple[float, float]
+    within_m: Annotated[float, Field(gt=0.0)]
+
+
 class Expect(_Strict):
     """Pass criteria checked by ``harness run --check`` and ``harness regress``."""
 
@@ -285,6 +293,7 @@ class Expect(_Strict):
     route: RouteExpect | None = None
     landed: bool | None = None
     touchdown: TouchdownExpect | None = None
+    goal: GoalExpect | None = None
 
 
 class Scenario(_Strict):
@@ -334,6 +343,13 @@ class Scenario(_Strict):
                         f"aircraft {a.id!r}: a sense_and_avoid pilot needs a link: section "
                         "(it sees the traffic only through it)",
                     )
+        goal = self.expect.goal if self.expect is not None else None
+        if goal is not None and goal.aircraft not in ids:
+            raise FieldError(
+                ("expect", "goal", "aircraft"),
+                f"expect.goal names unknown aircraft {goal.aircraft!r}, expected one of "
+                f"{', '.join(ids)}",
+            )
         for j, a in enumerate(self.aircraft):
             commands = a.pilot.commands if isinstance(a.pilot, AutopilotSpec) else []
             for n, c in enumerate(commands):

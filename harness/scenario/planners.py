@@ -83,6 +83,59 @@ class BboSpec(_Strict):
     lost_track_margin_s: Annotated[float, Field(ge=0.0, le=600.0)] = 10.0
 
 
+class MdpSpec(_Strict):
+    """The chapter 6.1 grid-MDP planner (``harness.plan.mdp_planner``).
+
+    Attributes
+    ----------
+    cells : tuple[int, int]
+        Cells east and north of the grid (the thesis's 40 × 40).
+    cell_m : float
+        Side of a square cell [m] (the thesis's 20 m).
+    area_origin_enu_m : tuple[float, float]
+        ENU (east, north) of the grid's south-west corner [m]; the area spans
+        ``cells × cell_m`` from there.
+    goal_enu_m : tuple[float, float]
+        ENU (east, north) of the goal; its cell is the MDP's absorbing goal [m].
+    w_intruder : float | None
+        w₁ of eq. (65) [1/m]; None keeps the core's default.
+    w_goal : float | None
+        w₂ of eq. (66) [1/m]; None keeps the core's default.
+    d_safe_m : float | None
+        d_safe of eq. (65) [m]; None takes the scenario's ``detect.d_safe_m``.
+    sensing_range_m : float | None
+        D_max of eq. (66) [m]; None keeps the core's default.
+    goal_reward, collision_penalty : float | None
+        Reward on entering the goal and the extra penalty inside d_safe of an intruder;
+        None keeps the core's defaults.
+    gamma : float | None
+        Discount factor γ [-]; None keeps the core's default.
+    replan_hz : float
+        Rate at which the MDP is rebuilt from the latest tracks and re-solved while any
+        threat is held [Hz]; a change of the conflict set re-solves at once.
+    detection_range_m : float
+        An intruder in conflict is acted on when its track is this close, horizontally [m].
+    goal_reach_m : float
+        The goal counts as reached within this horizontal distance [m].
+    """
+
+    type: Literal["mdp"]
+    cells: tuple[Annotated[int, Field(ge=2, le=400)], Annotated[int, Field(ge=2, le=400)]] = (40, 40)
+    cell_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 20.0
+    area_origin_enu_m: tuple[float, float] = (0.0, 0.0)
+    goal_enu_m: tuple[float, float]
+    w_intruder: Annotated[float, Field(ge=0.0)] | None = None
+    w_goal: Annotated[float, Field(ge=0.0)] | None = None
+    d_safe_m: Annotated[float, Field(gt=0.0)] | None = None
+    sensing_range_m: Annotated[float, Field(gt=0.0)] | None = None
+    goal_reward: float | None = None
+    collision_penalty: Annotated[float, Field(ge=0.0)] | None = None
+    gamma: Annotated[float, Field(gt=0.0, lt=1.0)] | None = None
+    replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
+    detection_range_m: Annotated[float, Field(gt=0.0)] = 2000.0
+    goal_reach_m: Annotated[float, Field(gt=0.0)] = 30.0
+
+
 def _planner_kind(value: object) -> str:
     if isinstance(value, dict):
         return str(value.get("type", ""))
@@ -97,6 +150,7 @@ def _bare_name(value: object) -> object:
 PlannerSpec = Annotated[
     Annotated[DggSpec, Tag("dgg")]
     | Annotated[BboSpec, Tag("bbo")]
+    | Annotated[MdpSpec, Tag("mdp")]
     | Annotated[NoPlannerSpec, Tag("none")],
     Discriminator(_planner_kind),
     BeforeValidator(_bare_name),

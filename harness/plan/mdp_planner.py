@@ -1,0 +1,321 @@
+"""The chapter 6.1 planner in the loop: a grid MDP around the predicted conflicts, re-solved.
+
+On every perception the planner takes the conflicts of ``perception.conflicts`` whose tracks
+are within ``detection_range_m`` (never intruder truth) as threats, and keeps a threat until
+it is clear (its closest approach behind and the range opening past d_safe,
+:func:`harness.plan.dgg_geometry.clear_of`; a lost track once its predicted time of closest
+approach is behind): an intruder the avoidance has taken out of conflict stays in the MDP,
+or the next path would lead straight back into it.
+
+- **The MDP.** ``harness.plan.mdp``'s :class:`GridMdp` on the scenario's grid (the thesis's
+  40 × 40 cells of 20 m), its eight actions and kernel (eq. 63), the reward of eqs. (65)–(66)
+  with the goal cell absorbing.
+- **Predicted intruder positions** (the thesis's "currently predicted conflict position",
+  L1437). For each threat, its track extrapolated at constant velocity to the time of its
+  closest approach to the ownship flying straight from its present position to the goal
+  at its present ground speed: the conflict point of the original route from here, which
+  does not move with the avoidance manoeuvre itself (the CPA against the ownship's present
+  velocity would, and the path would chase it).
+- **When it solves.** When the threat set changes (an intruder new or clear), and at
+  ``replan_hz`` while any threat is held. A plan is only sent when its waypoints differ
+  from the rest of the path being flown.
+- **The plan.** The most likely path of the policy from the ownship's cell (the intended
+  move of each action) is simplified to its corners: the cells where the move changes,
+  thinned by Ramer–Douglas–Peucker with a tolerance of half a cell (an E, NE, E, NE
+  staircase is one straight leg); the corners and the goal, as a 2-D
+  :class:`~harness.plan.base.PathTarget`, go to the plan follower, whose fly-by turns are
+  the roll-limited heading smoothing of eqs. (75)–(78).
+
+Phases: ``cruise`` (no threat: flying the original route or the last path), ``avoid`` (a
+path around the threats) and ``goal`` (the goal reached). When the last threat is clear the
+planner plans once more, with no intruder: the straight path to the goal (``cruise``).
+"""
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from harness.detect.cpa import closest_approach
+from harness.plan.base import PathTarget, Perception, Plan
+from harness.plan.dgg_geometry import clear_of
+from harness.plan.mdp import GridMdp, RewardSpec, chapter6_2d
+from harness.scenario.planners import MdpSpec
+from harness.tracks.track import Track
+from harness.world.state import AircraftState
+
+CRUISE = "cruise"  # no threat held
+AVOID = "avoid"  # flying the MDP path around the threats
+GOAL = "goal"  # the goal reached
+PHASES = (CRUISE, AVOID, GOAL)
+_SAME_WAYPOINT_M = 1.0  # [m] waypoints this close are the same
+
+__all__ = ["AVOID", "CRUISE", "GOAL", "PHASES", "MdpPlanRecord", "MdpPlanner", "corners"]
+
+
+@dataclass(frozen=True)
+class MdpPlanRecord:
+    """One MDP solve, for the summary, the log and the figures.
+
+    Attributes
+    ----------
+    t_s : float
+        When it was made [s].
+    phase : str
+        The phase it began.
+    start_cell : tuple[int, ...]
+        The ownship's cell.
+    intruders_m : numpy.ndarray
+        Predicted intruder positions used (east, north), shape (n, 2) [m].
+    path_cells : numpy.ndarray
+        The policy's most likely path, shape (K, 2) cell indices.
+    waypoints_m : numpy.ndarray
+        The corners sent to the follower (east, north), shape (W, 2) [m].
+    iterations : int
+        Policy-improvement rounds of the solve.
+    solve_s : float
+        Wall time of building and solving the MDP [s] (not logged: it varies run to run).
+    sent : bool
+        Whether it was sent as a new plan (False: the same path as the one flown).
+    """
+
+    t_s: float
+    phase: str
+    start_cell: tuple[int, ...]
+    intruders_m: np.ndarray
+    path_cells: np.ndarray
+    waypoints_m: np.ndarray
+    iterations: int
+    solve_s: float
+    sent: bool
+
+    def message(self) -> dict[str, Any]:
+        """A JSON-able record (``/planner``): everything but the wall time."""
+        return {
+            "t_s": self.t_s,
+            "kind": "path",
+            "phase": self.phase,
+            "start_cell": [int(c) for c in self.start_cell],
+            "intruders_enu_m": np.round(self.intruders_m, 3).tolist(),
+            "path_cells": self.path_cells.astype(int).tolist(),
+            "waypoints_enu_m": np.round(self.waypoints_m, 3).tolist(),
+            "iterations": self.iterations,
+            "sent": self.sent,
+        }
+
+
+@dataclass
+class MdpPlanner:
+    """The chapter 6.1 planner: grid-MDP paths to the goal around the predicted conflicts.
+
+    Parameters
+    ----------
+    spec : MdpSpec
+        Its scenario section.
+    """
+
+    spec: MdpSpec
+    name: str = "mdp"
+    phases: tuple[str, ...] = PHASES
+    phase: str = CRUISE
+    records: list[MdpPlanRecord] = field(default_factory=list)
+    goal_reached_s: float | None = None
+    _threats: dict[int, Track] = field(default_factory=dict)
+    _t_cpa: dict[int, float] = field(default_factory=dict)
+    _solved_for: frozenset[int] | None = None
+    _last_solve_s: float = -math.inf
+    _flown: np.ndarray | None = None  # waypoints of the path being flown, (W, 2)
+    _drained: int = 0
+
+    def update(self, own: AircraftState, perception: Perception) -> Plan | None:
+        """A new path when the threats change or at the replanning rate."""
+        if self.phase == GOAL:
+            return None
+        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
+        if float(np.hypot(*(own.pos_enu_m[:2] - goal))) <= self.spec.goal_reach_m:
+            self.phase = GOAL
+            self.goal_reached_s = own.t_s
+            return None
+        self._update_threats(own, perception)
+        key = frozenset(self._threats)
+        changed = key != self._solved_for
+        due = bool(key) and own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
+        if not changed and not due:
+            return None
+        if not key and self._solved_for is None:
+            self._solved_for = key  # nothing to avoid from the start: fly the route
+            return None
+        return self._plan(own, perception, key)
+
+    def summary(self) -> dict[str, float | None]:
+        """Solves, plans sent, the largest iteration count and when the goal was reached."""
+        return {
+            "solves": float(len(self.records)),
+            "plans_sent": float(sum(r.sent for r in self.records)),
+            "max_iterations": float(max((r.iterations for r in self.records), default=0)),
+            "goal_reached_s": self.goal_reached_s,
+        }
+
+    def drain_records(self) -> list[dict[str, Any]]:
+        """The records of the solves since the last call (logged on ``/planner``)."""
+        out = [r.message() for r in self.records[self._drained :]]
+        self._drained = len(self.records)
+        return out
+
+    # -- threats ----------------------------------------------------------------------------
+    def _update_threats(self, own: AircraftState, perception: Perception) -> None:
+        tracks = {t.icao: t for t in perception.tracks}
+        for icao in list(self._threats):
+            if icao in tracks:
+                self._threats[icao] = tracks[icao]
+        for c in perception.conflicts:
+            track = tracks.get(c.icao)
+            if track is None:
+                continue
+            if float(np.hypot(*(track.pos_enu_m[:2] - own.pos_enu_m[:2]))) <= (
+                self.spec.detection_range_m
+            ):
+                self._threats[c.icao] = track
+                self._t_cpa[c.icao] = c.t_cpa_s
+        in_conflict = {c.icao for c in perception.conflicts}
+        for icao in list(self._threats):
+            if icao in in_conflict:
+                continue
+            gone = icao not in tracks and own.t_s > self._t_cpa.get(icao, -math.inf)
+            if gone or (icao in tracks and clear_of(own, tracks[icao], perception.d_safe_m)):
+                del self._threats[icao]
+
+    def predicted_positions_m(self, own: AircraftState) -> np.ndarray:
+        """Each threat's track extrapolated to its closest approach to the ownship flying
+        straight to the goal at its ground speed (east, north), shape (n, 2) [m]."""
+        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        to_goal = goal - pos
+        dist = float(np.hypot(*to_goal))
+        speed = max(own.ground_speed_mps, 1.0)
+        v_own = to_goal / max(dist, 1e-6) * speed
+        out = []
+        for icao in sorted(self._threats):
+            tr = self._threats[icao]
+            p = tr.pos_enu_m[:2] + tr.vel_enu_mps[:2] * (own.t_s - tr.t_s)
+            cpa = closest_approach(pos, v_own, p, tr.vel_enu_mps[:2])
+            tau = float(np.clip(np.asarray(cpa.tau_s), 0.0, dist / speed))
+            out.append(p + tr.vel_enu_mps[:2] * tau)
+        return np.array(out, dtype=float).reshape(-1, 2)
+
+    # -- planning ---------------------------------------------------------------------------
+    def problem(self, own: AircraftState, d_safe_m: float) -> GridMdp:
+        """The MDP of the present situation."""
+        spec = self.spec
+        intruders = self.predicted_positions_m(own)
+        base = chapter6_2d(own.pos_enu_m[:2], np.asarray(spec.goal_enu_m), intruders)
+        reward = _reward(base.reward_spec, spec, d_safe_m)
+        origin = np.asarray(spec.area_origin_enu_m, dtype=float) + 0.5 * spec.cell_m
+        grid = replace(
+            base,
+            shape=tuple(spec.cells),
+            cell_m=(spec.cell_m, spec.cell_m),
+            origin_m=origin,
+            reward_spec=reward,
+            gamma=base.gamma if spec.gamma is None else spec.gamma,
+        )
+        return replace(grid, goal=grid.cell_of(np.asarray(spec.goal_enu_m, dtype=float)))
+
+    def _plan(self, own: AircraftState, perception: Perception, key: frozenset[int]) -> Plan | None:
+        t0 = time.perf_counter()
+        mdp = self.problem(own, perception.d_safe_m)
+        solution = mdp.solve("policy_iteration")
+        start = mdp.cell_of(np.asarray(own.pos_enu_m[:2], dtype=float))
+        cells = np.asarray(mdp.most_likely_path(solution.policy, start), dtype=int)
+        solve_s = time.perf_counter() - t0
+        centres = np.array([mdp.centre_m(tuple(c)) for c in cells], dtype=float)
+        waypoints = corners(centres, 0.5 * self.spec.cell_m)
+        if len(waypoints) > 1 and float(
+            np.hypot(*(waypoints[0] - own.pos_enu_m[:2]))
+        ) < 0.75 * self.spec.cell_m:
+            waypoints = waypoints[1:]  # the ownship's own cell centre: not a waypoint
+        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
+        waypoints[-1] = goal
+        phase = AVOID if key else CRUISE
+        sent = phase != self.phase or not self._same_as_flown(waypoints)
+        self.records.append(
+            MdpPlanRecord(own.t_s, phase, tuple(int(c) for c in start), mdp.intruders_m,
+                          cells, waypoints, solution.iterations, solve_s, sent)  # fmt: skip
+        )
+        self._solved_for = key
+        self._last_solve_s = own.t_s
+        if not sent:
+            return None
+        self._flown = waypoints
+        self.phase = phase
+        note = (
+            f"MDP path {sum(r.sent for r in self.records)}: {len(waypoints)} waypoints from "
+            f"cell {start} around {len(key)} predicted conflict(s), "
+            f"{solution.iterations} policy iterations"
+        )
+        return Plan(own.t_s, phase, PathTarget(waypoints.copy()), note=note)
+
+    def _same_as_flown(self, waypoints: np.ndarray) -> bool:
+        """The new corners are the last ones of the path being flown."""
+        flown = self._flown
+        if flown is None or len(waypoints) > len(flown):
+            return False
+        tail = flown[len(flown) - len(waypoints) :]
+        return bool(np.all(np.hypot(*(tail - waypoints).T) < _SAME_WAYPOINT_M))
+
+
+def _reward(base: RewardSpec, spec: MdpSpec, d_safe_m: float) -> RewardSpec:
+    """The core's default reward with the scenario's values where it gives them."""
+    given = {
+        "w_intruder": spec.w_intruder,
+        "w_goal": spec.w_goal,
+        "sensing_range_m": spec.sensing_range_m,
+        "goal_reward": spec.goal_reward,
+        "collision_penalty": spec.collision_penalty,
+    }
+    d_safe = spec.d_safe_m if spec.d_safe_m is not None else d_safe_m
+    return replace(base, d_safe_m=d_safe, **{k: v for k, v in given.items() if v is not None})
+
+
+def corners(points_m: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """The corners of a path of cell centres: its first point, the points where the move
+    changes, its last point, thinned by Ramer–Douglas–Peucker within ``tolerance_m``.
+
+    Parameters
+    ----------
+    points_m : numpy.ndarray
+        The path, shape (K, 2) [m].
+    tolerance_m : float
+        Largest distance of a dropped point from the simplified path [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The kept points in order, shape (W, 2) [m], first and last included.
+    """
+    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    if len(p) <= 2:
+        return p.copy()
+    keep = np.zeros(len(p), dtype=bool)
+    keep[0] = keep[-1] = True
+    stack = [(0, len(p) - 1)]
+    while stack:
+        i, j = stack.pop()
+        if j <= i + 1:
+            continue
+        a, b = p[i], p[j]
+        ab = b - a
+        length = float(np.hypot(*ab))
+        inner = p[i + 1 : j]
+        if length < 1e-9:
+            d = np.hypot(*(inner - a).T)
+        else:
+            d = np.abs(ab[0] * (inner[:, 1] - a[1]) - ab[1] * (inner[:, 0] - a[0])) / length
+        k = int(np.argmax(d))
+        if d[k] > tolerance_m:
+            m = i + 1 + k
+            keep[m] = True
+            stack.extend([(i, m), (m, j)])
+    return p[keep]
