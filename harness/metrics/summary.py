@@ -127,17 +127,19 @@ class RunSummary:
             control=[ControlSummary.from_json(c) for c in d.get("control", [])],
             avoidance=[AvoidanceSummary.from_json(a) for a in d.get("avoidance", [])],
             landing=_landing(d.get("landing")),
-            path_tracking=[
-                PathTrackingSummary(**{k: _nan(v) if k not in ("aircraft", "samples") else v
-                                       for k, v in x.items()})
-                for x in d.get("path_tracking", [])
-            ],
+            path_tracking=[_path_tracking(x) for x in d.get("path_tracking", [])],
             goals=[
-                GoalSummary(**{**g, "goal_enu_m": tuple(g["goal_enu_m"]),
-                               "t_min_s": _nan(g["t_min_s"])})
+                GoalSummary(
+                    **{**g, "goal_enu_m": tuple(g["goal_enu_m"]), "t_min_s": _nan(g["t_min_s"])}
+                )
                 for g in d.get("goals", [])
             ],
         )
+
+
+def _path_tracking(d: dict[str, Any]) -> PathTrackingSummary:
+    nums = {k: _nan(v) for k, v in d.items() if k not in ("aircraft", "samples")}
+    return PathTrackingSummary(aircraft=d["aircraft"], samples=int(d["samples"]), **nums)
 
 
 def _landing(d: dict[str, Any] | None) -> LandingRecord | None:

@@ -26,8 +26,8 @@ import numpy as np
 
 from harness.errors import HarnessError
 from harness.geometry import wrap_pi
-from harness.pilots.inner import InnerLoop
 from harness.metrics.path_tracking import PathErrorLog
+from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
     AltitudeProfile,
     CourseProfile,
@@ -249,9 +249,7 @@ class PlanFollower:
         """How far before a waypoint the turn from one leg's course onto the next must start
         for the smoothed turn to end on the next leg [m] (:func:`corner_lead_m`)."""
         limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
-        return corner_lead_m(
-            from_rad, to_rad, limits, max(own.ground_speed_mps, 1.0), self.reach_m
-        )
+        return corner_lead_m(from_rad, to_rad, limits, max(own.ground_speed_mps, 1.0), self.reach_m)
 
     def predict_course(
         self, own: AircraftState, change_rad: float, rate_radps: float

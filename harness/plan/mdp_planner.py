@@ -41,7 +41,8 @@ import numpy as np
 from harness.detect.cpa import closest_approach
 from harness.plan.base import PathTarget, Perception, Plan
 from harness.plan.dgg_geometry import clear_of
-from harness.plan.mdp import GridMdp, RewardSpec, chapter6_2d
+from harness.plan.mdp import GridMdp, RewardSpec, actions_2d
+from harness.plan.mdp.problems import GAMMA, REWARD_2D
 from harness.scenario.planners import MdpSpec
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
@@ -200,28 +201,28 @@ class MdpPlanner:
         for icao in sorted(self._threats):
             tr = self._threats[icao]
             p = tr.pos_enu_m[:2] + tr.vel_enu_mps[:2] * (own.t_s - tr.t_s)
-            cpa = closest_approach(pos, v_own, p, tr.vel_enu_mps[:2])
-            tau = float(np.clip(np.asarray(cpa.tau_s), 0.0, dist / speed))
+            cpa = closest_approach(_xy0(pos), _xy0(v_own), _xy0(p), _xy0(tr.vel_enu_mps[:2]))
+            tau = float(np.clip(np.asarray(cpa.tau_s).reshape(-1)[0], 0.0, dist / speed))
             out.append(p + tr.vel_enu_mps[:2] * tau)
         return np.array(out, dtype=float).reshape(-1, 2)
 
     # -- planning ---------------------------------------------------------------------------
     def problem(self, own: AircraftState, d_safe_m: float) -> GridMdp:
-        """The MDP of the present situation."""
+        """The MDP of the present situation: the scenario's grid, the predicted intruder
+        positions and the goal (``thesis_2d_problem()`` is the shipped scenario's first)."""
         spec = self.spec
-        intruders = self.predicted_positions_m(own)
-        base = chapter6_2d(own.pos_enu_m[:2], np.asarray(spec.goal_enu_m), intruders)
-        reward = _reward(base.reward_spec, spec, d_safe_m)
         origin = np.asarray(spec.area_origin_enu_m, dtype=float) + 0.5 * spec.cell_m
-        grid = replace(
-            base,
+        probe = GridMdp(
             shape=tuple(spec.cells),
             cell_m=(spec.cell_m, spec.cell_m),
             origin_m=origin,
-            reward_spec=reward,
-            gamma=base.gamma if spec.gamma is None else spec.gamma,
+            actions=actions_2d(),
+            goal=(0, 0),
+            intruders_m=self.predicted_positions_m(own),
+            reward_spec=_reward(REWARD_2D, spec, d_safe_m),
+            gamma=GAMMA if spec.gamma is None else spec.gamma,
         )
-        return replace(grid, goal=grid.cell_of(np.asarray(spec.goal_enu_m, dtype=float)))
+        return replace(probe, goal=probe.cell_of(np.asarray(spec.goal_enu_m, dtype=float)))
 
     def _plan(self, own: AircraftState, perception: Perception, key: frozenset[int]) -> Plan | None:
         t0 = time.perf_counter()
@@ -232,17 +233,27 @@ class MdpPlanner:
         solve_s = time.perf_counter() - t0
         centres = np.array([mdp.centre_m(tuple(c)) for c in cells], dtype=float)
         waypoints = corners(centres, 0.5 * self.spec.cell_m)
-        if len(waypoints) > 1 and float(
-            np.hypot(*(waypoints[0] - own.pos_enu_m[:2]))
-        ) < 0.75 * self.spec.cell_m:
+        if (
+            len(waypoints) > 1
+            and float(np.hypot(*(waypoints[0] - own.pos_enu_m[:2]))) < 0.75 * self.spec.cell_m
+        ):
             waypoints = waypoints[1:]  # the ownship's own cell centre: not a waypoint
         goal = np.asarray(self.spec.goal_enu_m, dtype=float)
         waypoints[-1] = goal
         phase = AVOID if key else CRUISE
         sent = phase != self.phase or not self._same_as_flown(waypoints)
         self.records.append(
-            MdpPlanRecord(own.t_s, phase, tuple(int(c) for c in start), mdp.intruders_m,
-                          cells, waypoints, solution.iterations, solve_s, sent)  # fmt: skip
+            MdpPlanRecord(
+                own.t_s,
+                phase,
+                tuple(int(c) for c in start),
+                mdp.intruders_m,
+                cells,
+                waypoints,
+                solution.iterations,
+                solve_s,
+                sent,
+            )
         )
         self._solved_for = key
         self._last_solve_s = own.t_s
@@ -250,10 +261,11 @@ class MdpPlanner:
             return None
         self._flown = waypoints
         self.phase = phase
+        via = " ".join(f"({x:.0f}, {y:.0f})" for x, y in waypoints)
         note = (
-            f"MDP path {sum(r.sent for r in self.records)}: {len(waypoints)} waypoints from "
-            f"cell {start} around {len(key)} predicted conflict(s), "
-            f"{solution.iterations} policy iterations"
+            f"MDP path {sum(r.sent for r in self.records)} from cell {start} around "
+            f"{len(key)} predicted conflict(s), {solution.iterations} policy iterations; "
+            f"waypoints {via}"
         )
         return Plan(own.t_s, phase, PathTarget(waypoints.copy()), note=note)
 
@@ -264,6 +276,11 @@ class MdpPlanner:
             return False
         tail = flown[len(flown) - len(waypoints) :]
         return bool(np.all(np.hypot(*(tail - waypoints).T) < _SAME_WAYPOINT_M))
+
+
+def _xy0(v: np.ndarray) -> np.ndarray:
+    """(east, north) → (east, north, 0): the planning is in the horizontal plane."""
+    return np.array([float(v[0]), float(v[1]), 0.0])
 
 
 def _reward(base: RewardSpec, spec: MdpSpec, d_safe_m: float) -> RewardSpec:

@@ -2,6 +2,7 @@
 
 import json
 from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 
@@ -14,10 +15,12 @@ from harness.replay.control_metrics import (
 )
 from harness.replay.control_plots import plot_control
 from harness.replay.detection_plots import has_detections, plot_detection
+from harness.replay.mdp_plots import has_mdp, plot_mdp
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
 from harness.run.report import print_summary
 from harness.scenario import load_scenario_text
+from harness.scenario.planners import MdpSpec
 
 D_SAFE_M = 1852.0  # [m] the thesis's avoidance separation (chapter 4), drawn on plots
 
@@ -44,6 +47,9 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
                 paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))
                 if has_avoidance(log):
                     paths.append(plot_avoidance(log, plots / f"{name}-avoidance.png", d_safe))
+            grid = _mdp_grid(log)
+            if has_mdp(log) and grid is not None:
+                paths += plot_mdp(log, plots, grid)
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:
@@ -59,3 +65,23 @@ def _detect_thresholds(log: RunLog) -> tuple[float, float]:
     except HarnessError:
         return D_SAFE_M, 0.1
     return scenario.detect.d_safe_m, scenario.detect.p_na
+
+
+def _mdp_grid(log: RunLog) -> dict[str, Any] | None:
+    """The grid of the logged ownship's mdp planner section, None without one."""
+    try:
+        scenario = load_scenario_text(log.scenario.get("text", ""), str(log.path))
+    except HarnessError:
+        return None
+    for a in scenario.aircraft:
+        planner = getattr(a.pilot, "planner", None)
+        if isinstance(planner, MdpSpec):
+            d_safe = planner.d_safe_m if planner.d_safe_m is not None else scenario.detect.d_safe_m
+            return {
+                "cells": planner.cells,
+                "cell_m": planner.cell_m,
+                "area_origin_enu_m": planner.area_origin_enu_m,
+                "goal_enu_m": planner.goal_enu_m,
+                "d_safe_m": d_safe,
+            }
+    return None

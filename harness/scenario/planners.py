@@ -83,6 +83,9 @@ class BboSpec(_Strict):
     lost_track_margin_s: Annotated[float, Field(ge=0.0, le=600.0)] = 10.0
 
 
+_Cells = Annotated[int, Field(ge=2, le=400)]
+
+
 class MdpSpec(_Strict):
     """The chapter 6.1 grid-MDP planner (``harness.plan.mdp_planner``).
 
@@ -120,7 +123,7 @@ class MdpSpec(_Strict):
     """
 
     type: Literal["mdp"]
-    cells: tuple[Annotated[int, Field(ge=2, le=400)], Annotated[int, Field(ge=2, le=400)]] = (40, 40)
+    cells: tuple[_Cells, _Cells] = (40, 40)
     cell_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 20.0
     area_origin_enu_m: tuple[float, float] = (0.0, 0.0)
     goal_enu_m: tuple[float, float]
