@@ -1,0 +1,120 @@
+"""Chapter 6's per-cell reward, eqs. (65)–(66), with the terms the thesis leaves out.
+
+The reward of a transition is the reward of the cell it arrives in (§6.2, L1472: "the value of
+arriving in state s′"), ``R^a_{ss'} = r(s')`` in eq. (64), with
+
+    r(s) = r_1(s) + r_2(s) − B − c_step − C · #{i : d_i < d_safe}      (s not the goal)
+    r(goal) = G                                                        (then absorbing, 0)
+
+* ``r_1 = Σ_i (min(d_i, D_max) − d_safe) · w_1`` — eq. (65), d_i the Euclidean distance from the
+  cell centre to the i-th predicted conflict position [m]. The distance is saturated at the
+  sensing range D_max: an intruder farther than the sensor reaches adds nothing that depends
+  on the cell. Eq. (65) as printed grows without bound with distance, so far from every
+  intruder it pays the UAV to stay away for ever rather than end the episode at the goal.
+* ``r_2 = (D_max − D_goal) · w_2`` — eq. (66), D_goal the distance to the goal cell's centre.
+* ``B = n · w_1 · (D_max − d_safe) + w_2 · D_max`` is the largest value r_1 + r_2 can take, so
+  with ``c_step > 0`` every cell but the goal costs at least ``c_step`` per step: the
+  policy's value is then highest by ending the episode, and a UAV never loiters. Subtracting a
+  constant leaves the gradients of (65)–(66) unchanged; what is left of d_safe is the
+  collision penalty below.
+* ``C`` (``collision_penalty``) per intruder closer than d_safe: inside eq. (65)'s zone the
+  linear term alone is only ``w_1 · d_safe`` deep, too shallow to keep a path out.
+* ``G`` (``goal_reward``) on entering the goal, which is absorbing and then pays nothing.
+
+The thesis gives none of w_1, w_2, d_safe, D_max (reference §2, §5 item 25); the defaults
+below are chosen for the 800 m × 800 m, 20 m grid of §6.1 (``chapter6_3d`` passes its own).
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["RewardSpec", "cell_rewards"]
+
+
+@dataclass(frozen=True)
+class RewardSpec:
+    """Weights and distances of the per-cell reward (see the module docstring).
+
+    Attributes
+    ----------
+    w_intruder : float
+        w_1 of eq. (65) [1/m].
+    w_goal : float
+        w_2 of eq. (66) [1/m].
+    d_safe_m : float
+        Safe distance d_safe of eq. (65) [m]; inside it the collision penalty applies.
+    sensing_range_m : float
+        D_max of eq. (66) [m]; also where eq. (65)'s distance saturates.
+    goal_reward : float
+        G, paid on entering the goal [-].
+    collision_penalty : float
+        C, per intruder closer than d_safe, per step [-].
+    step_cost : float
+        c_step > 0, the least cost of a step outside the goal [-].
+    """
+
+    w_intruder: float = 0.01
+    w_goal: float = 0.0025
+    d_safe_m: float = 60.0
+    sensing_range_m: float = 300.0
+    goal_reward: float = 100.0
+    collision_penalty: float = 50.0
+    step_cost: float = 1.0
+
+    def __post_init__(self) -> None:
+        for name in ("w_intruder", "w_goal", "d_safe_m", "goal_reward", "collision_penalty"):
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"RewardSpec.{name}: expected ≥ 0, got {getattr(self, name)}")
+        if not self.sensing_range_m > self.d_safe_m:
+            raise ValueError(
+                f"RewardSpec.sensing_range_m: expected > d_safe_m = {self.d_safe_m} m, "
+                f"got {self.sensing_range_m} m"
+            )
+        if not self.step_cost > 0.0:
+            raise ValueError(f"RewardSpec.step_cost: expected > 0, got {self.step_cost}")
+
+
+def cell_rewards(
+    axes_m: Sequence[np.ndarray],
+    goal_m: np.ndarray,
+    goal_index: int,
+    intruders_m: np.ndarray,
+    spec: RewardSpec,
+) -> np.ndarray:
+    """Per-cell reward r(s) of every cell of a grid, C-order raveled.
+
+    Parameters
+    ----------
+    axes_m : sequence of numpy.ndarray
+        Cell-centre coordinates along each grid axis [m], shapes (n_k,).
+    goal_m : numpy.ndarray
+        Goal cell centre [m], shape (ndim,).
+    goal_index : int
+        State index of the goal cell.
+    intruders_m : numpy.ndarray
+        Predicted conflict positions [m], shape (n, ndim).
+    spec : RewardSpec
+        Weights and distances.
+
+    Returns
+    -------
+    numpy.ndarray
+        r(s), shape (S,), float64.
+    """
+    ndim = len(axes_m)
+    grids = np.meshgrid(*axes_m, indexing="ij", sparse=True)
+    d_max = spec.sensing_range_m
+    d_goal = np.sqrt(sum((g - goal_m[k]) ** 2 for k, g in enumerate(grids)))
+    r = spec.w_goal * (d_max - d_goal) - spec.w_goal * d_max  # eq. (66) minus its maximum
+    r = r - spec.step_cost
+    for c in np.asarray(intruders_m, dtype=float).reshape(-1, ndim):
+        d = np.sqrt(sum((g - c[k]) ** 2 for k, g in enumerate(grids)))
+        # eq. (65), saturated at D_max, minus its maximum w_1 (D_max − d_safe)
+        r = r + spec.w_intruder * (np.minimum(d, d_max) - d_max)
+        r = r - spec.collision_penalty * (d < spec.d_safe_m)
+    out = np.ascontiguousarray(np.broadcast_to(r, tuple(a.size for a in axes_m))).ravel()
+    out = out.astype(np.float64, copy=True)
+    out[goal_index] = spec.goal_reward
+    return out
