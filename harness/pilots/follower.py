@@ -38,7 +38,7 @@ from harness.plan.base import (
 )
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
-from harness.smooth.path import bearing_rad, corner_lead_m, smoothed_path_m
+from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
 from harness.units import G_MPS2
@@ -101,6 +101,9 @@ class PlanFollower:
         target, makes the follower steer again [rad].
     lookahead_s : float
         How far ahead on the leg the carrot is, in time of flight [s].
+    settle_tolerance_rad : float | None
+        How close the heading reference must be to its target before the carrot is steered
+        to [rad]; None: ``aim_tolerance_rad``.
     min_settling_s : float
         Floor on the settling time of an altitude profile's corners [s] (the energy pilot's
         ``min_settling_s``: its pitch loop is not fast enough for the sharpest reference the
@@ -117,12 +120,16 @@ class PlanFollower:
         aim_tolerance_rad: float = math.radians(1.0),
         lookahead_s: float = 20.0,
         min_settling_s: float = 5.0,
+        settle_tolerance_rad: float | None = None,
     ) -> None:
         self.lookahead_s = lookahead_s
         self.inner = inner
         self.frame = frame
         self.reach_m = reach_m
         self.aim_tolerance_rad = aim_tolerance_rad
+        self.settle_tolerance_rad = (
+            aim_tolerance_rad if settle_tolerance_rad is None else settle_tolerance_rad
+        )
         self.min_settling_s = min_settling_s
         self.limits = limits
         self.heading = ScalarReference(initial.heading_rad, (), "heading_rad")
@@ -163,20 +170,26 @@ class PlanFollower:
             wp = np.asarray(target.waypoints_enu_m, dtype=float)
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
-            limits = heading_limits(self.limits, own.airspeed_mps, None)
-            self.errors.start(
-                smoothed_path_m(
-                    np.asarray(own.pos_enu_m[:2], dtype=float),
-                    self._heading_target(own.t_s),
-                    wp[:, :2],
-                    limits,
-                    max(own.ground_speed_mps, 1.0),
-                    self.reach_m,
-                )
-            )
             self._fly_path(own)
+            self._start_desired_path(own, wp[:, :2])
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
+
+    def _start_desired_path(self, own: AircraftState, waypoints_en_m: np.ndarray) -> None:
+        """The smoothed path this plan's references fly (the error's reference): the
+        heading reference now in force until it settles, flown from here at the present
+        ground speed, then the legs and their fly-by corners."""
+        v = max(own.ground_speed_mps, 1.0)
+        end = max(self.heading.end_s, own.t_s)
+        t = np.arange(own.t_s, end + TURN_DT_S, TURN_DT_S)
+        psi = self.heading.eval(t).value
+        step = v * TURN_DT_S * np.column_stack([np.sin(psi), np.cos(psi)])
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        first = pos + np.vstack([np.zeros((1, 2)), np.cumsum(step[:-1], axis=0)])
+        limits = heading_limits(self.limits, own.airspeed_mps, None)
+        self.errors.start(
+            smoothed_path_m(pos, float(psi[-1]), waypoints_en_m, limits, v, self.reach_m, first)
+        )
 
     def check(self, own: AircraftState) -> None:
         """Keep a path on track (every sense-and-avoid tick): fly by a waypoint when the turn
@@ -207,7 +220,7 @@ class PlanFollower:
         carrot = self._carrot(own, pos, path)
         target = self._heading_target(own.t_s)
         off = wrap_pi(_bearing(pos, carrot) - target)
-        settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.aim_tolerance_rad
+        settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.settle_tolerance_rad
         if settled and abs(off) > self.aim_tolerance_rad:
             self._steer(own, _bearing(pos, carrot))
 

@@ -64,7 +64,19 @@ def _sense_and_avoid(
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
-    follower = PlanFollower(inner, limits, start, frame, min_settling_s=energy.min_settling_s)
+    follower = PlanFollower(
+        inner,
+        limits,
+        start,
+        frame,
+        reach_m=pilot.path_reach_m,
+        aim_tolerance_rad=math.radians(pilot.path_aim_tolerance_deg),
+        lookahead_s=pilot.path_lookahead_s,
+        min_settling_s=energy.min_settling_s,
+        settle_tolerance_rad=None
+        if pilot.path_settle_tolerance_deg is None
+        else math.radians(pilot.path_settle_tolerance_deg),
+    )
     context = PlannerContext(
         aircraft_id=spec.id,
         start=start,

@@ -128,6 +128,8 @@ class MdpPlanner:
     _solved_for: frozenset[int] | None = None
     _last_solve_s: float = -math.inf
     _flown: np.ndarray | None = None  # waypoints of the path being flown, (W, 2)
+    _sent_for: frozenset[int] | None = None  # the threats the path flown was planned for
+    _start: np.ndarray | None = None  # where the path flown began, (2,)
     _drained: int = 0
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
@@ -142,7 +144,9 @@ class MdpPlanner:
         self._update_threats(own, perception)
         key = frozenset(self._threats)
         changed = key != self._solved_for
-        due = bool(key) and own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
+        due = (bool(key) or self._flown is not None) and (
+            own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
+        )
         if not changed and not due:
             return None
         if not key and self._solved_for is None:
@@ -233,15 +237,21 @@ class MdpPlanner:
         solve_s = time.perf_counter() - t0
         centres = np.array([mdp.centre_m(tuple(c)) for c in cells], dtype=float)
         waypoints = corners(centres, 0.5 * self.spec.cell_m)
-        if (
-            len(waypoints) > 1
-            and float(np.hypot(*(waypoints[0] - own.pos_enu_m[:2]))) < 0.75 * self.spec.cell_m
-        ):
-            waypoints = waypoints[1:]  # the ownship's own cell centre: not a waypoint
+        # Corners not at least a cell ahead along the course (the ownship's own cell centre,
+        # one it is passing) would make the follower turn back: the path starts after them.
+        course = np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
+        while len(waypoints) > 1 and float(
+            (waypoints[0] - own.pos_enu_m[:2]) @ course
+        ) < self.spec.cell_m:
+            waypoints = waypoints[1:]
         goal = np.asarray(self.spec.goal_enu_m, dtype=float)
         waypoints[-1] = goal
         phase = AVOID if key else CRUISE
-        sent = phase != self.phase or not self._same_as_flown(waypoints)
+        sent = (
+            phase != self.phase
+            or key != self._sent_for
+            or not self._flown_clear(own, mdp.intruders_m, mdp.reward_spec.d_safe_m)
+        ) and not self._same_as_flown(waypoints)
         self.records.append(
             MdpPlanRecord(
                 own.t_s,
@@ -260,6 +270,8 @@ class MdpPlanner:
         if not sent:
             return None
         self._flown = waypoints
+        self._start = np.asarray(own.pos_enu_m[:2], dtype=float)
+        self._sent_for = key
         self.phase = phase
         via = " ".join(f"({x:.0f}, {y:.0f})" for x, y in waypoints)
         note = (
@@ -269,6 +281,23 @@ class MdpPlanner:
         )
         return Plan(own.t_s, phase, PathTarget(waypoints.copy()), note=note)
 
+    def _flown_clear(self, own: AircraftState, intruders_m: np.ndarray, d_safe_m: float) -> bool:
+        """The ownship is within two cells of the path being flown, and the rest of that path
+        keeps d_safe plus a cell from every predicted intruder position (then a new solve
+        is not sent: the follower keeps its path)."""
+        if self._flown is None:
+            return False
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        flown = np.vstack([self._start, self._flown])
+        dense = _densify(flown, 5.0)
+        near = np.hypot(*(dense - pos).T)
+        k = int(np.argmin(near))
+        if float(near[k]) > 2.0 * self.spec.cell_m:
+            return False  # off the path flown (a waypoint missed): a path from here
+        ahead = dense[k:]
+        margin = d_safe_m + self.spec.cell_m
+        return all(float(np.min(np.hypot(*(ahead - c).T))) >= margin for c in intruders_m)
+
     def _same_as_flown(self, waypoints: np.ndarray) -> bool:
         """The new corners are the last ones of the path being flown."""
         flown = self._flown
@@ -276,6 +305,15 @@ class MdpPlanner:
             return False
         tail = flown[len(flown) - len(waypoints) :]
         return bool(np.all(np.hypot(*(tail - waypoints).T) < _SAME_WAYPOINT_M))
+
+
+def _densify(points_m: np.ndarray, step_m: float) -> np.ndarray:
+    """A polyline (K, 2) [m] with points at most about ``step_m`` apart, shape (M, 2)."""
+    parts = [points_m[:1]]
+    for a, b in zip(points_m[:-1], points_m[1:], strict=True):
+        n = max(1, int(np.ceil(float(np.hypot(*(b - a))) / step_m)))
+        parts.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.vstack(parts)
 
 
 def _xy0(v: np.ndarray) -> np.ndarray:

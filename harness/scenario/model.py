@@ -185,6 +185,15 @@ class SenseAvoidSpec(_Strict):
     controller: Literal["autopilot", "energy"] = "autopilot"
     gains: Gains = Gains()
     energy: EnergyPilotSpec | None = None
+    # The plan follower's path keeping (harness.pilots.follower): a carrot this far ahead on
+    # the leg, in time of flight [s], steered to when the heading target is this far off its
+    # bearing [deg] ...
+    path_lookahead_s: Annotated[float, Field(gt=0.0, le=600.0)] = 20.0
+    path_aim_tolerance_deg: Annotated[float, Field(gt=0.0, le=30.0)] = 1.0
+    # ... once the heading reference is this close to its target [deg] (None: the same) ...
+    path_settle_tolerance_deg: Annotated[float, Field(gt=0.0, le=90.0)] | None = None
+    # ... and a path's last waypoint counts as reached this close [m].
+    path_reach_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 50.0
 
     @field_validator("energy", mode="before")
     @classmethod

@@ -92,6 +92,7 @@ def smoothed_path_m(
     limits: HeadingLimits,
     speed_mps: float,
     floor_m: float,
+    first_turn_m: np.ndarray | None = None,
 ) -> np.ndarray:
     """The desired ground track through waypoints, flown by at their smoothed corners.
 
@@ -114,6 +115,11 @@ def smoothed_path_m(
         Ground speed [m/s].
     floor_m : float
         Smallest lead of a corner (the follower's waypoint reach) [m].
+    first_turn_m : numpy.ndarray | None
+        The track of the turn onto the first leg, shape (N, 2) [m], from ``start_en_m``
+        (ending on ``course_rad``), when the heading reference flying it is known (a turn
+        begun before this path adds to it); None: one smoothed turn from ``course_rad``
+        onto the bearing of the first waypoint.
 
     Returns
     -------
@@ -123,11 +129,12 @@ def smoothed_path_m(
     wp = np.asarray(waypoints_en_m, dtype=float).reshape(-1, 2)
     pos = np.asarray(start_en_m, dtype=float)[:2]
     parts = [pos[None, :]]
-    first = bearing_rad(pos, wp[0])
-    change = wrap_pi(first - course_rad)
-    if abs(change) >= _NO_TURN_RAD:
-        parts.append(pos + turn_track_m(course_rad, change, limits, speed_mps)[1:])
-        pos = parts[-1][-1]
+    if first_turn_m is not None:
+        parts.append(np.asarray(first_turn_m, dtype=float).reshape(-1, 2))
+    else:
+        change = wrap_pi(bearing_rad(pos, wp[0]) - course_rad)
+        if abs(change) >= _NO_TURN_RAD:
+            parts.append(pos + turn_track_m(course_rad, change, limits, speed_mps)[1:])
     leg_from = np.asarray(start_en_m, dtype=float)[:2]
     for k in range(len(wp)):
         leg = bearing_rad(leg_from, wp[k])
