@@ -2,6 +2,7 @@
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -64,9 +65,14 @@ def _sense_and_avoid(
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
+    k = pilot.path_limit_fraction
     follower = PlanFollower(
         inner,
-        limits,
+        replace(
+            limits,
+            roll_max_rad=k * limits.roll_max_rad,
+            roll_rate_max_rps=k * limits.roll_rate_max_rps,
+        ),
         start,
         frame,
         reach_m=pilot.path_reach_m,
@@ -105,9 +111,7 @@ def _energy(
     return pilot
 
 
-def _fly_approach(
-    aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]
-) -> Runway | None:
+def _fly_approach(aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]) -> Runway | None:
     """Start the energy pilot's ``approach:`` to its runway, if it has one; the runway."""
     if pilot.spec.approach is None:
         return None

@@ -240,9 +240,10 @@ class MdpPlanner:
         # Corners not at least a cell ahead along the course (the ownship's own cell centre,
         # one it is passing) would make the follower turn back: the path starts after them.
         course = np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
-        while len(waypoints) > 1 and float(
-            (waypoints[0] - own.pos_enu_m[:2]) @ course
-        ) < self.spec.cell_m:
+        while (
+            len(waypoints) > 1
+            and float((waypoints[0] - own.pos_enu_m[:2]) @ course) < self.spec.cell_m
+        ):
             waypoints = waypoints[1:]
         goal = np.asarray(self.spec.goal_enu_m, dtype=float)
         waypoints[-1] = goal

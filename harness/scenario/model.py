@@ -192,8 +192,11 @@ class SenseAvoidSpec(_Strict):
     path_aim_tolerance_deg: Annotated[float, Field(gt=0.0, le=30.0)] = 1.0
     # ... once the heading reference is this close to its target [deg] (None: the same) ...
     path_settle_tolerance_deg: Annotated[float, Field(gt=0.0, le=90.0)] | None = None
-    # ... and a path's last waypoint counts as reached this close [m].
+    # ... and a path's last waypoint counts as reached this close [m]. Its heading steps are
+    # smoothed within this fraction of the roll and roll-rate limits (eqs. 75-78), leaving
+    # the rest for the controller's tracking error and the measurement noise.
     path_reach_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 50.0
+    path_limit_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
 
     @field_validator("energy", mode="before")
     @classmethod

@@ -15,7 +15,7 @@ description: >
   planner re-solves at 2 Hz and when the threats change; the policy's path, cut to its
   corners, is flown by the plan follower's roll-limited fly-by turns (eqs. 75–78).
 seed: 11
-duration_s: 60
+duration_s: 75
 rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 10}
 origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
 aircraft:
@@ -31,6 +31,7 @@ aircraft:
       path_aim_tolerance_deg: 0.25
       path_reach_m: 10
       path_settle_tolerance_deg: 3
+      path_limit_fraction: 0.6
       planner:
         type: mdp
         cells: [40, 40]
