@@ -31,6 +31,7 @@ path around the threats) and ``goal`` (the goal reached). When the last threat i
 planner plans once more, with no intruder: the straight path to the goal (``cruise``).
 """
 
+import itertools
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -286,7 +287,7 @@ class MdpPlanner:
         """The ownship is within two cells of the path being flown, and the rest of that path
         keeps d_safe plus a cell from every predicted intruder position (then a new solve
         is not sent: the follower keeps its path)."""
-        if self._flown is None:
+        if self._flown is None or self._start is None:
             return False
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         flown = np.vstack([self._start, self._flown])
@@ -311,7 +312,7 @@ class MdpPlanner:
 def _densify(points_m: np.ndarray, step_m: float) -> np.ndarray:
     """A polyline (K, 2) [m] with points at most about ``step_m`` apart, shape (M, 2)."""
     parts = [points_m[:1]]
-    for a, b in zip(points_m[:-1], points_m[1:], strict=True):
+    for a, b in itertools.pairwise(points_m):
         n = max(1, int(np.ceil(float(np.hypot(*(b - a))) / step_m)))
         parts.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
     return np.vstack(parts)

@@ -50,11 +50,15 @@ def test_the_nearest_point_searches_forward_only() -> None:
 def test_the_smoothed_corner_ends_on_the_next_leg() -> None:
     """A 90° fly-by: the smoothed turn starts its lead before the corner and ends on the
     new leg, its bank within the roll limit (eqs. 75–78)."""
-    limits = HeadingLimits(airspeed_mps=20.0, heading_rate_max_rps=None,
-                           roll_max_rad=math.radians(45), roll_rate_max_rps=math.radians(60))  # fmt: skip
+    limits = HeadingLimits(
+        airspeed_mps=20.0,
+        heading_rate_max_rps=None,
+        roll_max_rad=math.radians(45),
+        roll_rate_max_rps=math.radians(60),
+    )
     lead = corner_lead_m(0.0, math.pi / 2, limits, 20.0, 1.0)
-    track = smoothed_path_m(np.zeros(2), 0.0, np.array([[0.0, 400.0], [400.0, 400.0]]),
-                            limits, 20.0, 1.0)  # fmt: skip
+    legs = np.array([[0.0, 400.0], [400.0, 400.0]])
+    track = smoothed_path_m(np.zeros(2), 0.0, legs, limits, 20.0, 1.0)
     # Straight north to the turn's start, then the turn ends on the line north = 400 m.
     assert np.allclose(track[1], [0.0, 400.0 - lead])
     turn_end = track[-2]  # the last sample of the turn, before the final waypoint
