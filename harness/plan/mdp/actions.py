@@ -1,4 +1,4 @@
-"""Chapter 6's action sets and their slip kernels: 8 compass moves (2-D), a 9-move forward fan (3-D).
+"""Chapter 6's action sets and slip kernels: 8 compass moves (2-D), a 9-move forward fan (3-D).
 
 An action is an intended one-cell move; the UAV makes it with probability 0.9 and slips to a
 nearby move otherwise (eq. (63), Fig 6.2 and L1471). ``kernel[a, b]`` is the probability of

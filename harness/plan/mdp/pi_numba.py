@@ -6,10 +6,11 @@ filled once per solve by :func:`fill_targets`. One round of :func:`policy_iterat
 1. the policy's transitions as a compact table — for each state its ``m`` outcome states and
    probabilities (the nonzeros of row s of P_π, never a matrix) and its expected reward;
 2. policy evaluation, eq. (69), by in-place Gauss-Seidel sweeps with self-loop elimination,
-   visiting the states in decreasing order of the previous round's values (first round:
-   increasing distance to the goal) — along a policy's flow the value grows towards the goal,
-   so this order meets a state's successors before the state and a sweep is nearly exact —
-   alternately forwards and backwards, until a sweep changes no value by more than ``tol``;
+   visiting the states by increasing distance to the goal — a goal-directed policy's
+   successors are mostly nearer the goal, so a sweep meets them first and is nearly exact
+   (measured on §6.1's problem: 97 sweeps over 8 rounds, against 164 when the order is
+   re-sorted by value each round and sweeps alternate direction) — until a sweep changes no
+   value by more than ``tol``;
 3. greedy improvement, eq. (71), with the lowest-index tie rule of
    :mod:`harness.plan.mdp.solve_numba`; it stops when the policy repeats.
 """
@@ -18,7 +19,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["fill_targets", "greedy_table", "policy_iteration_kernel"]
+__all__ = ["fill_targets", "greedy_table", "policy_iteration_kernel", "towards_goal"]
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -46,8 +47,7 @@ def greedy_table(
     r: FloatArray,
     T: IntArray,
     goal: int,
-    nzb: IntArray,
-    nzp: FloatArray,
+    K: FloatArray,
     gamma: float,
     tie: float,
     policy: IntArray,
@@ -55,10 +55,11 @@ def greedy_table(
 ) -> float:  # pragma: no cover - compiled; covered through harness.plan.mdp.solve
     """Bellman step and greedy policy from the outcome table; returns the residual.
 
-    Same as :func:`harness.plan.mdp.solve_numba.bellman_greedy`, with ``T`` for the stencil.
+    Same as :func:`harness.plan.mdp.solve_numba.bellman_greedy`, with ``T`` for the stencil
+    and the dense kernel ``K`` (A, A) (at most 81 products a state, no indirection).
     """
     n_s, n_out = T.shape
-    n_act, m = nzb.shape
+    n_act = K.shape[0]
     w = np.empty(n_out)
     q = np.empty(n_act)
     res = 0.0
@@ -74,11 +75,10 @@ def greedy_table(
         best_q = -np.inf
         for a in range(n_act):
             c = 0.0
-            for k in range(m):
-                c += nzp[a, k] * w[nzb[a, k]]
+            for b in range(n_out):
+                c += K[a, b] * w[b]
             q[a] = c
-            if c > best_q:
-                best_q = c
+            best_q = max(best_q, c)
         tol = tie * max(1.0, abs(best_q))
         best = 0
         for a in range(n_act):
@@ -86,9 +86,51 @@ def greedy_table(
                 best = a
                 break
         policy[s] = best
-        V_new[s] = q[best]
-        res = max(res, abs(q[best] - V[s]))
+        V_new[s] = best_q
+        res = max(res, abs(best_q - V[s]))
     return res
+
+
+@njit(cache=True, nogil=True)
+def towards_goal(
+    dims: IntArray,
+    off: IntArray,
+    cell_m: FloatArray,
+    goal: int,
+    policy: IntArray,
+    dist_m: FloatArray,
+) -> None:  # pragma: no cover - compiled
+    """Per state, the move pointing closest to the goal (lowest index on ties) into
+    ``policy`` and the distance to the goal [m] into ``dist_m`` (both shape (S,))."""
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    gx, gy, gz = goal // (ny * nz), (goal // nz) % ny, goal % nz
+    n_act = off.shape[0]
+    norm = np.empty(n_act)
+    for a in range(n_act):
+        e = 0.0
+        for k in range(3):
+            e += (off[a, k] * cell_m[k]) ** 2
+        norm[a] = np.sqrt(e)
+    for ix in range(nx):
+        for iy in range(ny):
+            for iz in range(nz):
+                s = (ix * ny + iy) * nz + iz
+                dx = (gx - ix) * cell_m[0]
+                dy = (gy - iy) * cell_m[1]
+                dz = (gz - iz) * cell_m[2]
+                best = 0
+                best_c = -np.inf
+                for a in range(n_act):
+                    c = (
+                        dx * off[a, 0] * cell_m[0]
+                        + dy * off[a, 1] * cell_m[1]
+                        + dz * off[a, 2] * cell_m[2]
+                    ) / norm[a]
+                    if c > best_c + 1e-9:
+                        best_c = c
+                        best = a
+                policy[s] = best
+                dist_m[s] = np.sqrt(dx * dx + dy * dy + dz * dz)
 
 
 @njit(cache=True, nogil=True)
@@ -96,30 +138,24 @@ def _evaluate(
     V: FloatArray,
     order: IntArray,
     tgt: IntArray,
-    pr: FloatArray,
-    rew: FloatArray,
-    goal: int,
-    gamma: float,
+    coef: FloatArray,
+    base: FloatArray,
     tol: float,
     max_sweeps: int,
 ) -> int:  # pragma: no cover - compiled
-    """Gauss-Seidel evaluation of one policy's table in ``order``; returns the sweeps made."""
+    """Gauss-Seidel sweeps ``V[s] ← base[s] + Σ_k coef[s, k] V[tgt[s, k]]`` in ``order``.
+
+    The table has the self-loops eliminated (``coef = γ p / (1 − γ p_self)``, ``base`` the
+    expected reward over ``1 − γ p_self``; the goal's row is empty). Returns the sweeps made.
+    """
     n_s, m = tgt.shape
     for sweep in range(max_sweeps):
         change = 0.0
         for i in range(n_s):
-            s = order[i] if sweep % 2 == 0 else order[n_s - 1 - i]
-            if s == goal:
-                continue
-            c = rew[s]
-            ps = 0.0
+            s = order[i]
+            v = base[s]
             for k in range(m):
-                t = tgt[s, k]
-                if t == s:
-                    ps += pr[s, k]
-                else:
-                    c += gamma * pr[s, k] * V[t]
-            v = c / (1.0 - gamma * ps)
+                v += coef[s, k] * V[tgt[s, k]]
             d = abs(v - V[s])
             if d > change:
                 change = d
@@ -136,6 +172,7 @@ def policy_iteration_kernel(
     goal: int,
     nzb: IntArray,
     nzp: FloatArray,
+    K: FloatArray,
     gamma: float,
     tie: float,
     policy: IntArray,
@@ -151,28 +188,39 @@ def policy_iteration_kernel(
     """
     n_s = T.shape[0]
     m = nzb.shape[1]
-    tgt = np.empty((n_s, m), dtype=np.int64)
-    pr = np.empty((n_s, m))
-    rew = np.empty(n_s)
+    tgt = np.zeros((n_s, m), dtype=np.int64)
+    coef = np.zeros((n_s, m))
+    base = np.zeros(n_s)
     new = np.empty(n_s, dtype=np.int64)
     V_new = np.empty(n_s)
-    order = first_order.copy()
+    order = first_order
     sweeps = 0
     res = np.inf
     rounds = 0
     for rounds in range(1, max_iter + 1):  # noqa: B007
-        for s in range(n_s):
+        for s in range(n_s):  # P_π's rows, self-loops eliminated (eq. (69) per state)
+            if s == goal:
+                continue
             a = policy[s]
             acc = 0.0
+            p_self = 0.0
+            j = 0
             for k in range(m):
+                p = nzp[a, k]
                 t = T[s, nzb[a, k]]
-                tgt[s, k] = t
-                pr[s, k] = nzp[a, k]
-                acc += nzp[a, k] * r[t]
-            rew[s] = acc
-        rew[goal] = 0.0
-        sweeps += _evaluate(V, order, tgt, pr, rew, goal, gamma, tol, max_sweeps)
-        res = greedy_table(V, r, T, goal, nzb, nzp, gamma, tie, new, V_new)
+                acc += p * r[t]
+                if t == s:
+                    p_self += p
+                else:
+                    tgt[s, j] = t
+                    coef[s, j] = gamma * p
+                    j += 1
+            inv = 1.0 / (1.0 - gamma * p_self)
+            for k in range(m):
+                coef[s, k] = coef[s, k] * inv if k < j else 0.0
+            base[s] = acc * inv
+        sweeps += _evaluate(V, order, tgt, coef, base, tol, max_sweeps)
+        res = greedy_table(V, r, T, goal, K, gamma, tie, new, V_new)
         same = True
         for s in range(n_s):
             if new[s] != policy[s]:
@@ -180,5 +228,4 @@ def policy_iteration_kernel(
                 policy[s] = new[s]
         if same:
             break
-        order = np.argsort(-V)
     return rounds, sweeps, res

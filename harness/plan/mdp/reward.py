@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = ["RewardSpec", "cell_rewards"]
 
@@ -55,10 +56,10 @@ class RewardSpec:
         c_step > 0, the least cost of a step outside the goal [-].
     """
 
-    w_intruder: float = 0.01
+    w_intruder: float = 0.004
     w_goal: float = 0.0025
-    d_safe_m: float = 60.0
-    sensing_range_m: float = 300.0
+    d_safe_m: float = 50.0
+    sensing_range_m: float = 160.0
     goal_reward: float = 100.0
     collision_penalty: float = 50.0
     step_cost: float = 1.0
@@ -76,6 +77,40 @@ class RewardSpec:
             raise ValueError(f"RewardSpec.step_cost: expected > 0, got {self.step_cost}")
 
 
+@njit(cache=True, nogil=True, fastmath=True)
+def _rewards_kernel(
+    ax: np.ndarray,
+    ay: np.ndarray,
+    az: np.ndarray,
+    goal_m: np.ndarray,
+    intr_m: np.ndarray,
+    w1: float,
+    w2: float,
+    d_max: float,
+    d_safe: float,
+    penalty: float,
+    step: float,
+    out: np.ndarray,
+) -> None:  # pragma: no cover - compiled; covered through cell_rewards
+    """r(s) of every cell but the goal into ``out`` (S,), C order over (x, y, z)."""
+    nx, ny, nz = ax.size, ay.size, az.size
+    n = intr_m.shape[0]
+    d_safe2 = d_safe * d_safe
+    for ix in range(nx):
+        for iy in range(ny):
+            for iz in range(nz):
+                x, y, z = ax[ix], ay[iy], az[iz]
+                d_goal = np.sqrt((x - goal_m[0]) ** 2 + (y - goal_m[1]) ** 2 + (z - goal_m[2]) ** 2)
+                v = -w2 * d_goal - step  # eq. (66) minus its maximum w_2 D_max
+                for i in range(n):
+                    d2 = (x - intr_m[i, 0]) ** 2 + (y - intr_m[i, 1]) ** 2 + (z - intr_m[i, 2]) ** 2
+                    # eq. (65), saturated at D_max, minus its maximum w_1 (D_max − d_safe)
+                    v += w1 * (min(np.sqrt(d2), d_max) - d_max)
+                    if d2 < d_safe2:
+                        v -= penalty
+                out[(ix * ny + iy) * nz + iz] = v
+
+
 def cell_rewards(
     axes_m: Sequence[np.ndarray],
     goal_m: np.ndarray,
@@ -88,7 +123,7 @@ def cell_rewards(
     Parameters
     ----------
     axes_m : sequence of numpy.ndarray
-        Cell-centre coordinates along each grid axis [m], shapes (n_k,).
+        Cell-centre coordinates along each grid axis [m], shapes (n_k,), 2 or 3 axes.
     goal_m : numpy.ndarray
         Goal cell centre [m], shape (ndim,).
     goal_index : int
@@ -104,17 +139,26 @@ def cell_rewards(
         r(s), shape (S,), float64.
     """
     ndim = len(axes_m)
-    grids = np.meshgrid(*axes_m, indexing="ij", sparse=True)
-    d_max = spec.sensing_range_m
-    d_goal = np.sqrt(sum((g - goal_m[k]) ** 2 for k, g in enumerate(grids)))
-    r = spec.w_goal * (d_max - d_goal) - spec.w_goal * d_max  # eq. (66) minus its maximum
-    r = r - spec.step_cost
-    for c in np.asarray(intruders_m, dtype=float).reshape(-1, ndim):
-        d = np.sqrt(sum((g - c[k]) ** 2 for k, g in enumerate(grids)))
-        # eq. (65), saturated at D_max, minus its maximum w_1 (D_max − d_safe)
-        r = r + spec.w_intruder * (np.minimum(d, d_max) - d_max)
-        r = r - spec.collision_penalty * (d < spec.d_safe_m)
-    out = np.ascontiguousarray(np.broadcast_to(r, tuple(a.size for a in axes_m))).ravel()
-    out = out.astype(np.float64, copy=True)
+    axes = [np.asarray(a, dtype=np.float64) for a in axes_m] + [np.zeros(1)] * (3 - ndim)
+    goal = np.zeros(3)
+    goal[:ndim] = np.asarray(goal_m, dtype=float)[:ndim]
+    intr_in = np.asarray(intruders_m, dtype=float).reshape(-1, ndim)
+    intr = np.zeros((intr_in.shape[0], 3))
+    intr[:, :ndim] = intr_in
+    out = np.empty(int(np.prod([a.size for a in axes])))
+    _rewards_kernel(
+        axes[0],
+        axes[1],
+        axes[2],
+        goal,
+        intr,
+        spec.w_intruder,
+        spec.w_goal,
+        spec.sensing_range_m,
+        spec.d_safe_m,
+        spec.collision_penalty,
+        spec.step_cost,
+        out,
+    )
     out[goal_index] = spec.goal_reward
     return out

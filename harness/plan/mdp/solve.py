@@ -30,7 +30,8 @@ from itertools import product
 
 import numpy as np
 
-from harness.plan.mdp.pi_numba import fill_targets, policy_iteration_kernel
+from harness.plan.mdp.fan_numba import fan_pass
+from harness.plan.mdp.pi_numba import fill_targets, policy_iteration_kernel, towards_goal
 from harness.plan.mdp.solve_numba import bellman_greedy, gauss_seidel_sweep
 
 __all__ = ["METHODS", "MdpSolution", "Stencil", "solve_stencil"]
@@ -128,6 +129,11 @@ class Stencil:
         return cls(dims, ndim, off, kern, nzb, nzp, int(goal), float(gamma), cell)
 
     @property
+    def is_fan(self) -> bool:
+        """Every move advances one cell along y (the 3-D forward fan)."""
+        return bool(np.all(self.off[:, 1] == 1))
+
+    @property
     def n_states(self) -> int:
         """S."""
         return int(np.prod(self.dims))
@@ -139,15 +145,12 @@ class Stencil:
         return T
 
     def towards_goal(self) -> tuple[np.ndarray, np.ndarray]:
-        """π_0 and a first sweep order: the move pointing closest to the goal, per state
-        (lowest index on ties), and the states by increasing distance to the goal [m]."""
-        cells = np.indices(tuple(self.dims)).reshape(3, -1).T
-        g = np.array(np.unravel_index(self.goal, tuple(self.dims)))
-        to_goal = (g - cells) * self.cell_m  # (S, 3) [m]
-        dist = np.sqrt((to_goal**2).sum(axis=1))
-        step = self.off * self.cell_m
-        cos = (to_goal @ step.T) / (np.linalg.norm(step, axis=1) * np.maximum(dist, 1e-9)[:, None])
-        return np.argmax(cos, axis=1).astype(np.int64), np.argsort(dist, kind="stable")
+        """π_0 and a sweep order: per state the move pointing closest to the goal (lowest
+        index on ties), and the states by increasing distance to the goal."""
+        policy = np.empty(self.n_states, dtype=np.int64)
+        dist = np.empty(self.n_states)
+        towards_goal(self.dims, self.off, self.cell_m, self.goal, policy, dist)
+        return policy, np.argsort(dist, kind="stable")
 
     def orders(self) -> list[tuple[np.ndarray, np.ndarray]]:
         """Sweep orderings (loop nesting, per-axis reverse flags) to cycle through."""
@@ -223,6 +226,7 @@ def policy_iteration(st: Stencil, r: np.ndarray, tol: float, max_iter: int) -> M
         st.goal,
         st.nzb,
         st.nzp,
+        st.kernel,
         st.gamma,
         TIE_RTOL,
         policy,
@@ -254,10 +258,23 @@ def modified_policy_iteration(
 def gauss_seidel(
     st: Stencil, r: np.ndarray, tol: float, max_iter: int, dtype: type = np.float64
 ) -> MdpSolution:
-    """In-place value iteration with self-loop elimination (module docstring)."""
-    rr = r.astype(dtype, copy=False)
+    """In-place value iteration with self-loop elimination (module docstring).
+
+    A forward fan (every move one cell along y, :mod:`harness.plan.mdp.fan_numba`) is solved
+    by one exact sweep from the north edge; a Jacobi pass then gives the policy and the
+    Bellman residual. Other grids sweep, cycling the orderings, until a sweep changes no
+    value by more than ``tol``.
+    """
+    rr = np.ascontiguousarray(r, dtype=dtype)
     V = np.zeros(r.size, dtype=dtype)
     policy = np.zeros(r.size, dtype=np.int64)
+    if st.is_fan:
+        K = st.kernel.astype(dtype)
+        args = (st.goal, st.dims, st.off, K, st.gamma, TIE_RTOL)
+        fan_pass(V, V, rr, policy, *args, True)
+        V_new = np.empty_like(V)
+        res = fan_pass(V, V_new, rr, policy, *args, False)
+        return MdpSolution(V, policy, 1, float(res), "gauss_seidel")
     sweeps = _sweeps(st, V, rr, policy, False, tol, max_iter)
     policy, _, res = _greedy(st, V, rr)
     return MdpSolution(V, policy, sweeps, res, "gauss_seidel")

@@ -14,7 +14,8 @@ is exactly ``V(s) = max_a c_a / (1 − γ p_a)`` (each line's fixed point; the l
 dominates). A sweep therefore never iterates on a state's own value.
 
 Ties: an action is taken as the best when its value is within ``tie · max(1, |best|)`` of the
-largest, and among those the lowest index wins — in every kernel, so that solvers agree.
+largest, and among those the lowest index wins — in every kernel, so that solvers agree; the
+value is the largest.
 """
 
 import numpy as np
@@ -133,7 +134,9 @@ def gauss_seidel_sweep(
                     v = q[0]
                 else:
                     best = _pick(q, n_act, tie)
-                    v = q[best]
+                    v = q[0]
+                    for a in range(1, n_act):
+                        v = max(v, q[a])
                     policy[s] = best
                 d = abs(v - V[s])
                 if d > change:
@@ -190,7 +193,10 @@ def bellman_greedy(
                         c += nzp[a, k] * w[nzb[a, k]]
                     q[a] = c
                 best = _pick(q, n_act, tie)
+                v = q[0]
+                for a in range(1, n_act):
+                    v = max(v, q[a])
                 policy[s] = best
-                V_new[s] = q[best]
-                res = max(res, abs(q[best] - V[s]))
+                V_new[s] = v
+                res = max(res, abs(v - V[s]))
     return res
