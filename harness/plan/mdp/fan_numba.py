@@ -1,14 +1,14 @@
 """Compiled pass of a forward-fan grid MDP (every move one cell along y): §6.2's 3-D grid.
 
-When every move advances one cell north (the 9-move fan of Fig 6.8), a state's successors
-other than itself all lie in the next row ``iy + 1``; visiting rows from the north edge down
-(Gauss-Seidel, in place) finds them final, so one pass with self-loop elimination (see
-:mod:`harness.plan.mdp.solve_numba`) is the exact solution, and a Jacobi pass (the Bellman
-operator, self-loops as transitions) measures its residual. The work of a column
-``(ix, iy, ·)`` is laid out along z so that the compiler vectorises it: the outcome values
-``w[b, z]`` of the 9 moves, then ``q[a, z] = Σ_b K[a, b] w[b, z]`` and the probability of
-staying in place ``p_a(z)`` (off-grid outcomes), then the greedy choice with the lowest-index
-tie rule.
+When every move advances one cell north (the 9-move fan of Fig 6.8), the successors of a
+state all lie in the next row ``iy + 1`` (x and z clipped to the grid), except in the last
+row, where every move stays in place (the boundary rule of
+:func:`harness.plan.mdp.solve_numba.step_target`). Visiting rows from the north edge down
+(Gauss-Seidel, in place) therefore finds every successor final: one pass, with the last row's
+self-loops eliminated (``V = r / (1 − γ)``), is the exact solution, and a Jacobi pass (the
+Bellman operator) measures its residual. The work of a column ``(ix, iy, ·)`` is laid out
+along z so that the compiler vectorises it: the outcome values ``w[b, z]`` of the 9 moves, then
+``q[a, z] = Σ_b K[a, b] w[b, z]``, then the greedy choice with the lowest-index tie rule.
 """
 
 import numpy as np
@@ -66,32 +66,29 @@ def fan_pass(
     w = np.empty((n_act, nz))
     q = np.empty((n_act, nz))
     best_q = np.empty(nz)
-    col_ok = np.empty(n_act, dtype=np.bool_)
     res = 0.0
     for iy in range(ny - 1, -1, -1):
         for ix in range(nx):
             base = (ix * ny + iy) * nz
-            interior = True
-            for b in range(n_act):
-                jx = ix + off[b, 0]
-                jy = iy + off[b, 1]
+            if iy == ny - 1:  # the last row: every move leaves the window and stays in place
+                for iz in range(nz):
+                    s = base + iz
+                    rs = r[s]
+                    v = rs / (1.0 - gamma) if eliminate else rs + gamma * V_in[s]
+                    if s == goal:
+                        v = 0.0
+                    res = max(res, abs(v - V_in[s]))
+                    V_out[s] = v
+                    policy[s] = 0
+                continue
+            for b in range(n_act):  # outcome values, x and z clipped to the grid
+                jx = min(max(ix + off[b, 0], 0), nx - 1)
                 dz = off[b, 2]
-                col_ok[b] = 0 <= jx < nx and 0 <= jy < ny
-                if col_ok[b]:
-                    tb = (jx * ny + jy) * nz + dz
-                    lo = max(0, -dz)
-                    hi = min(nz, nz - dz)
-                    for iz in range(lo, hi):
-                        w[b, iz] = r[tb + iz] + gamma * V_in[tb + iz]
-                    for iz in range(0, lo):
-                        w[b, iz] = 0.0
-                    for iz in range(hi, nz):
-                        w[b, iz] = 0.0
-                else:
-                    interior = False
-                    for iz in range(nz):
-                        w[b, iz] = 0.0
-            for a in range(n_act):  # the bulk, vectorised along z: Σ_b K[a, b] w[b, z]
+                tb = (jx * ny + iy + 1) * nz
+                for iz in range(nz):
+                    jz = min(max(iz + dz, 0), nz - 1)
+                    w[b, iz] = r[tb + jz] + gamma * V_in[tb + jz]
+            for a in range(n_act):  # Σ_b K[a, b] w[b, z], vectorised along z
                 for iz in range(nz):
                     q[a, iz] = 0.0
                 for b in range(n_act):
@@ -99,25 +96,6 @@ def fan_pass(
                     if k != 0.0:
                         for iz in range(nz):
                             q[a, iz] += k * w[b, iz]
-            # outcomes off the grid stay in place: only the bottom and top cells of an
-            # interior column, every cell of a column at the grid's edge
-            n_fix = 2 if interior else nz
-            for j in range(n_fix):
-                iz = (0 if j == 0 else nz - 1) if interior else j
-                if interior and j == 1 and nz == 1:
-                    break
-                rs = r[base + iz]
-                for a in range(n_act):
-                    p_stay = 0.0
-                    for b in range(n_act):
-                        jz = iz + off[b, 2]
-                        if not col_ok[b] or jz < 0 or jz >= nz:
-                            p_stay += K[a, b]
-                    if p_stay > 0.0:
-                        if eliminate:
-                            q[a, iz] = (q[a, iz] + p_stay * rs) / (1.0 - gamma * p_stay)
-                        else:
-                            q[a, iz] += p_stay * (rs + gamma * V_in[base + iz])
             for iz in range(nz):
                 best_q[iz] = q[0, iz]
             for a in range(1, n_act):

@@ -12,9 +12,14 @@ ours flipped vertically. The state index is the C-order ravel of the cell tuple,
 
 Boundary
 --------
-A move whose outcome cell is off the grid leaves the UAV where it is (a self-loop; the thesis
-says nothing, reference §2): the grid is the whole airspace the planner may use, so a slip
-against an edge wastes a step and costs that cell's reward again.
+The thesis says nothing (reference §2). A move that would leave the grid is clipped to it per
+axis: the UAV slides along the boundary (into the west wall, NW becomes N and W stays in
+place; below the floor of the 3-D grid, Down becomes N). The exception is an axis along which
+every move advances — the 3-D fan's north: beyond its far edge the UAV has left the planning
+window, and every move from that last row stays in place (an absorbing, costly row, reached
+only by missing the goal). The alternative "an off-grid move stays in place" everywhere would
+let the 3-D UAV hover by diving into the floor (Down at z = 0 keeps it in place 98 % of the
+time and never overshoots), which the optimal policy exploits next to a goal on the ground.
 
 Goal
 ----
@@ -27,6 +32,7 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse
+import scipy.sparse.csgraph
 
 from harness.errors import HarnessError
 from harness.plan.mdp.actions import ActionSet
@@ -155,22 +161,12 @@ class GridMdp:
         )
 
     def outcome_targets(self) -> np.ndarray:
-        """Outcome cell of every move from every state, shape (A, S), int32 or int64.
+        """Outcome state of every move from every state, shape (A, S), int64.
 
-        ``targets[b, s]`` is the state reached from ``s`` by ``offsets[b]``, or ``s`` itself
-        when that is off the grid. Vectorised over the grid, one move at a time.
+        ``targets[b, s]`` is the state reached from ``s`` by ``offsets[b]`` under the boundary
+        rule (module docstring); the compiled kernels use the same function.
         """
-        idx_type = np.int32 if self.n_states < 2**31 else np.int64
-        cells = np.indices(self.shape, dtype=idx_type).reshape(self.ndim, -1)
-        own = np.arange(self.n_states, dtype=idx_type)
-        out = np.empty((self.actions.n_actions, self.n_states), dtype=idx_type)
-        upper = np.asarray(self.shape).reshape(-1, 1)
-        for b, d in enumerate(self.actions.offsets):
-            nxt = cells + d.reshape(-1, 1).astype(idx_type)
-            ok = np.all((nxt >= 0) & (nxt < upper), axis=0)
-            flat = np.ravel_multi_index(tuple(np.where(ok, nxt, cells)), self.shape)
-            out[b] = np.where(ok, flat, own)
-        return out
+        return np.ascontiguousarray(self.stencil().targets().T)
 
     def transition_matrices(self) -> list[scipy.sparse.csr_matrix]:
         """P^a of eq. (63), one sparse S × S matrix per action (rows sum to 1).
@@ -260,7 +256,8 @@ class GridMdp:
         starts: np.ndarray,
         max_steps: int,
         rng: np.random.Generator | None = None,
-    ) -> tuple[np.ndarray, np.ndarray]:
+        keep_cells: bool = True,
+    ) -> tuple[np.ndarray | None, np.ndarray]:
         """Fly many starts at once under a policy, intended moves or sampled slips.
 
         Parameters
@@ -273,35 +270,63 @@ class GridMdp:
             Most moves.
         rng : numpy.random.Generator, optional
             Samples each move from the slip kernel; without it every move is the intended one.
+        keep_cells : bool
+            Return the cells visited (else only the step counts, for many starts).
 
         Returns
         -------
-        cells : numpy.ndarray
-            Cells visited, shape (max_steps + 1, M, ndim); a path stays on the goal once there.
+        cells : numpy.ndarray or None
+            Cells visited, shape (K + 1, M, ndim), K ≤ ``max_steps``; a path stays on the goal
+            once there.
         steps : numpy.ndarray
             Moves to the goal per start, shape (M,), −1 if not reached.
         """
-        shape = np.asarray(self.shape)
-        cur = np.array(starts, dtype=np.int64).reshape(-1, self.ndim)
-        goal = np.asarray(self.goal)
-        out = np.empty((max_steps + 1, *cur.shape), dtype=np.int64)
-        out[0] = cur
-        steps = np.where(np.all(cur == goal, axis=1), 0, -1)
+        T = self.stencil().targets()  # (S, A): the boundary rule, as the solvers see it
+        cur = np.asarray(
+            np.ravel_multi_index(
+                tuple(np.asarray(starts, dtype=np.int64).reshape(-1, self.ndim).T), self.shape
+            ),
+            dtype=np.int64,
+        ).reshape(-1)
+        goal = self.goal_state
+        trail = [cur] if keep_cells else []
+        steps = np.where(cur == goal, 0, -1)
         cdf = np.cumsum(self.actions.kernel, axis=1)
         for k in range(1, max_steps + 1):
-            a = policy[np.ravel_multi_index(tuple(cur.T), self.shape)]
+            if np.all(steps >= 0):
+                break
+            a = policy[cur]
             if rng is not None:
                 u = rng.random(a.size)
                 a = np.minimum((u[:, None] > cdf[a]).sum(axis=1), self.actions.n_actions - 1)
-            nxt = cur + self.actions.offsets[a]
-            ok = np.all((nxt >= 0) & (nxt < shape), axis=1) & (steps < 0)
-            cur = np.where(ok[:, None], nxt, cur)
-            out[k] = cur
-            arrived = (steps < 0) & np.all(cur == goal, axis=1)
-            steps[arrived] = k
-            if np.all(steps >= 0):
-                return out[: k + 1], steps
-        return out, steps
+            cur = np.where(steps < 0, T[cur, a], cur)
+            if keep_cells:
+                trail.append(cur)
+            steps[(steps < 0) & (cur == goal)] = k
+        if not keep_cells:
+            return None, steps
+        cells = np.stack(np.unravel_index(np.stack(trail), self.shape), axis=-1)
+        return cells, steps
+
+    def goal_reachable(self) -> np.ndarray:
+        """Cells from which some sequence of moves reaches the goal, shape (S,), bool.
+
+        Every cell of a 2-D compass grid; in the 3-D forward fan the cone south of the goal
+        (``|Δx| ≤ Δy`` and ``|Δz| ≤ Δy`` in cells). A breadth-first search over the reversed
+        moves (scipy's csgraph).
+        """
+        targets = self.outcome_targets()
+        n_s = self.n_states
+        src = np.broadcast_to(np.arange(n_s), targets.shape).ravel()
+        back = scipy.sparse.csr_matrix(
+            (np.ones(src.size, dtype=np.int8), (targets.ravel(), src)), shape=(n_s, n_s)
+        )
+        order = scipy.sparse.csgraph.breadth_first_order(
+            back, self.goal_state, directed=True, return_predecessors=False
+        )
+        out = np.zeros(n_s, dtype=bool)
+        out[order] = True
+        return out
 
     def most_likely_path(
         self, policy: np.ndarray, start: tuple[int, ...], max_steps: int | None = None
@@ -316,6 +341,7 @@ class GridMdp:
         """
         n = self.n_states if max_steps is None else max_steps
         cells, steps = self.follow(policy, np.asarray([start]), n)
+        assert cells is not None
         k = int(steps[0]) if steps[0] >= 0 else cells.shape[0] - 1
         return cells[: k + 1, 0]
 
@@ -327,5 +353,6 @@ class GridMdp:
         Ends on the goal, or after ``max_steps`` moves.
         """
         cells, steps = self.follow(policy, np.asarray([start]), max_steps, rng)
+        assert cells is not None
         k = int(steps[0]) if steps[0] >= 0 else cells.shape[0] - 1
         return cells[: k + 1, 0]

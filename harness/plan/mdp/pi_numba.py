@@ -1,6 +1,7 @@
 """Compiled policy iteration (§6.1.2) on the grid's stencil, with an outcome table.
 
-``T[s, b]`` is the state reached from ``s`` by move b (``s`` itself off the grid); it is
+``T[s, b]`` is the state reached from ``s`` by move b (boundary rule of
+:func:`harness.plan.mdp.solve_numba.step_target`); it is
 filled once per solve by :func:`fill_targets`. One round of :func:`policy_iteration_kernel`:
 
 1. the policy's transitions as a compact table — for each state its ``m`` outcome states and
@@ -19,6 +20,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from harness.plan.mdp.solve_numba import step_target
+
 __all__ = ["fill_targets", "greedy_table", "policy_iteration_kernel", "towards_goal"]
 
 IntArray = NDArray[np.int64]
@@ -26,19 +29,18 @@ FloatArray = NDArray[np.float64]
 
 
 @njit(cache=True, nogil=True)
-def fill_targets(dims: IntArray, off: IntArray, T: IntArray) -> None:  # pragma: no cover
-    """Write the outcome table ``T`` (S, B) of a grid (nx, ny, nz) and moves ``off`` (B, 3)."""
+def fill_targets(
+    dims: IntArray, off: IntArray, flow: IntArray, T: IntArray
+) -> None:  # pragma: no cover - compiled
+    """Write the outcome table ``T`` (S, B) of a grid (nx, ny, nz) and moves ``off`` (B, 3),
+    with the boundary rule of :func:`harness.plan.mdp.solve_numba.step_target`."""
     nx, ny, nz = dims[0], dims[1], dims[2]
     for ix in range(nx):
         for iy in range(ny):
             for iz in range(nz):
                 s = (ix * ny + iy) * nz + iz
                 for b in range(off.shape[0]):
-                    jx, jy, jz = ix + off[b, 0], iy + off[b, 1], iz + off[b, 2]
-                    if 0 <= jx < nx and 0 <= jy < ny and 0 <= jz < nz:
-                        T[s, b] = (jx * ny + jy) * nz + jz
-                    else:
-                        T[s, b] = s
+                    T[s, b] = step_target(ix, iy, iz, b, dims, off, flow)
 
 
 @njit(cache=True, nogil=True)

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.plan.mdp.actions import actions_2d, actions_3d
+from harness.plan.mdp.actions import ActionSet, actions_2d, actions_3d
 from harness.plan.mdp.grid import GridMdp, MdpError
 from harness.plan.mdp.reward import RewardSpec
 
@@ -47,7 +47,7 @@ CELLS_2D = (40, 40)  # L1258: 800 m / 20 m
 CELL_2D_M = (20.0, 20.0)  # [m]
 CELLS_3D = (150, 150, 100)  # L1469: 15 000 m / 100 m, 1000 m / 10 m
 CELL_3D_M = (100.0, 100.0, 10.0)  # [m]
-GAMMA = 0.99  # not given (reference §2); horizon ≈ 100 steps, longer than every path here
+GAMMA = 0.999  # not given (reference §2); see the module docstring
 
 REWARD_2D = RewardSpec()  # the defaults are chosen for §6.1's grid
 REWARD_3D = RewardSpec(
@@ -183,7 +183,7 @@ def _build(
     shape: tuple[int, ...],
     cell_m: tuple[float, ...],
     origin_m: np.ndarray,
-    actions: object,
+    actions: ActionSet,
     start_m: np.ndarray | None,
     goal_m: np.ndarray,
     intruders_m: np.ndarray,
@@ -198,7 +198,7 @@ def _build(
         tuple(0 for _ in shape),
         intruders_m,
         reward,
-        gamma,  # type: ignore[arg-type]
+        gamma,
     )
     for name, p in (("start_m", start_m), ("goal_m", goal_m)):
         if p is not None and not probe.contains(p):

@@ -129,6 +129,14 @@ class Stencil:
         return cls(dims, ndim, off, kern, nzb, nzp, int(goal), float(gamma), cell)
 
     @property
+    def flow(self) -> np.ndarray:
+        """Per axis (3,), 1 where every move advances along it (the boundary rule's flow axes)."""
+        out = np.zeros(3, dtype=np.int64)
+        for k in range(self.ndim):
+            out[k] = np.all(self.off[:, k] > 0) or np.all(self.off[:, k] < 0)
+        return out
+
+    @property
     def is_fan(self) -> bool:
         """Every move advances one cell along y (the 3-D forward fan)."""
         return bool(np.all(self.off[:, 1] == 1))
@@ -139,9 +147,10 @@ class Stencil:
         return int(np.prod(self.dims))
 
     def targets(self) -> np.ndarray:
-        """Outcome table T (S, A), int64: the state each move reaches (itself off the grid)."""
+        """Outcome table T (S, A), int64: the state each move reaches (boundary rule of
+        :func:`harness.plan.mdp.solve_numba.step_target`)."""
         T = np.empty((self.n_states, self.off.shape[0]), dtype=np.int64)
-        fill_targets(self.dims, self.off, T)
+        fill_targets(self.dims, self.off, self.flow, T)
         return T
 
     def towards_goal(self) -> tuple[np.ndarray, np.ndarray]:
@@ -190,6 +199,7 @@ def _sweeps(
             st.goal,
             st.dims,
             st.off,
+            st.flow,
             st.nzb,
             st.nzp,
             st.gamma,
@@ -207,7 +217,7 @@ def _greedy(st: Stencil, V: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.n
     policy = np.zeros(V.size, dtype=np.int64)
     V_new = np.empty_like(V)
     res = bellman_greedy(
-        V, r, st.goal, st.dims, st.off, st.nzb, st.nzp, st.gamma, TIE_RTOL, policy, V_new
+        V, r, st.goal, st.dims, st.off, st.flow, st.nzb, st.nzp, st.gamma, TIE_RTOL, policy, V_new
     )
     return policy, V_new, float(res)
 
@@ -265,11 +275,11 @@ def gauss_seidel(
     Bellman residual. Other grids sweep, cycling the orderings, until a sweep changes no
     value by more than ``tol``.
     """
-    rr = np.ascontiguousarray(r, dtype=dtype)
-    V = np.zeros(r.size, dtype=dtype)
+    rr: np.ndarray = np.ascontiguousarray(r, dtype=dtype)
+    V: np.ndarray = np.zeros(r.size, dtype=dtype)
     policy = np.zeros(r.size, dtype=np.int64)
     if st.is_fan:
-        K = st.kernel.astype(dtype)
+        K: np.ndarray = st.kernel.astype(dtype)
         args = (st.goal, st.dims, st.off, K, st.gamma, TIE_RTOL)
         fan_pass(V, V, rr, policy, *args, True)
         V_new = np.empty_like(V)
@@ -285,7 +295,7 @@ def value_iteration(
 ) -> MdpSolution:
     """Plain numpy value iteration: ``V ← max_a K (r + γ V)[targets]``, all states at once.
 
-    ``targets`` (B, S) gives each state's outcome cells (itself off the grid).
+    ``targets`` (B, S) gives each state's outcome cells.
     """
     V = np.zeros(r.size)
     res = np.inf

@@ -2,10 +2,10 @@
 
 Every kernel works on the grid's stencil, never on a matrix: a cell (ix, iy, iz) of a grid of
 shape (nx, ny, nz) (2-D grids pass nz = 1) is the state ``s = (ix · ny + iy) · nz + iz`` (C
-order) and its outcome b lands in the cell ``+ off[b]``, or stays in place when that is off
-the grid. The slip kernel is given sparse: ``nzb[a, k]`` the outcome and ``nzp[a, k]`` its
-probability (0 pads). The goal is absorbing with value 0; ``r`` is the reward of arriving in
-a cell (:mod:`harness.plan.mdp.reward`).
+order) and its outcome b lands in the cell ``+ off[b]``, with the boundary rule of
+:func:`step_target`. The slip kernel is given sparse: ``nzb[a, k]`` the outcome and
+``nzp[a, k]`` its probability (0 pads). The goal is absorbing with value 0; ``r`` is the
+reward of arriving in a cell (:mod:`harness.plan.mdp.reward`).
 
 Self-loop elimination: when outcomes of action a stay in place with total probability p_a,
 the Bellman equation of that state under a is ``Q = c_a + γ p_a V(s)`` (c_a the part through
@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["bellman_greedy", "gauss_seidel_sweep"]
+__all__ = ["bellman_greedy", "gauss_seidel_sweep", "step_target"]
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.floating]
@@ -42,6 +42,30 @@ def _pick(q: FloatArray, n: int, tie: float) -> int:  # pragma: no cover - compi
     return 0
 
 
+@njit(cache=True, nogil=True, inline="always")
+def step_target(
+    ix: int, iy: int, iz: int, b: int, dims: IntArray, off: IntArray, flow: IntArray
+) -> int:  # pragma: no cover - compiled
+    """State reached from cell (ix, iy, iz) by move b, with the grid's boundary rule.
+
+    A coordinate that would leave the grid is clipped to it (the UAV slides along the
+    boundary), except on a flow axis (``flow[k] = 1``: every move advances along it, the 3-D
+    fan's y): beyond its end the UAV has left the planning window, and the move stays in place.
+    """
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    j = (ix + off[b, 0], iy + off[b, 1], iz + off[b, 2])
+    n = (nx, ny, nz)
+    out = [0, 0, 0]
+    for k in range(3):
+        v = j[k]
+        if v < 0 or v >= n[k]:
+            if flow[k]:
+                return (ix * ny + iy) * nz + iz
+            v = 0 if v < 0 else n[k] - 1
+        out[k] = v
+    return (out[0] * ny + out[1]) * nz + out[2]
+
+
 @njit(cache=True, nogil=True)
 def gauss_seidel_sweep(
     V: FloatArray,
@@ -51,6 +75,7 @@ def gauss_seidel_sweep(
     goal: int,
     dims: IntArray,
     off: IntArray,
+    flow: IntArray,
     nzb: IntArray,
     nzp: FloatArray,
     gamma: float,
@@ -87,7 +112,7 @@ def gauss_seidel_sweep(
     tie : float
         Relative tie tolerance of the greedy choice.
     """
-    nx, ny, nz = dims[0], dims[1], dims[2]
+    ny, nz = dims[1], dims[2]
     n_out = off.shape[0]
     n_act, m = nzb.shape
     w = np.empty(n_out, dtype=np.float64)
@@ -107,14 +132,9 @@ def gauss_seidel_sweep(
                 if s == goal:
                     continue
                 for b in range(n_out):
-                    jx, jy, jz = ix + off[b, 0], iy + off[b, 1], iz + off[b, 2]
-                    if 0 <= jx < nx and 0 <= jy < ny and 0 <= jz < nz:
-                        t = (jx * ny + jy) * nz + jz
-                        stay[b] = False
-                        w[b] = r[t] + gamma * V[t]
-                    else:
-                        stay[b] = True
-                        w[b] = 0.0
+                    t = step_target(ix, iy, iz, b, dims, off, flow)
+                    stay[b] = t == s
+                    w[b] = 0.0 if t == s else r[t] + gamma * V[t]
                 a0 = policy[s] if fixed else 0
                 a1 = a0 + 1 if fixed else n_act
                 for a in range(a0, a1):
@@ -152,6 +172,7 @@ def bellman_greedy(
     goal: int,
     dims: IntArray,
     off: IntArray,
+    flow: IntArray,
     nzb: IntArray,
     nzp: FloatArray,
     gamma: float,
@@ -182,10 +203,7 @@ def bellman_greedy(
                     res = max(res, abs(V[s]))
                     continue
                 for b in range(n_out):
-                    jx, jy, jz = ix + off[b, 0], iy + off[b, 1], iz + off[b, 2]
-                    t = s
-                    if 0 <= jx < nx and 0 <= jy < ny and 0 <= jz < nz:
-                        t = (jx * ny + jy) * nz + jz
+                    t = step_target(ix, iy, iz, b, dims, off, flow)
                     w[b] = r[t] + gamma * V[t]
                 for a in range(n_act):
                     c = 0.0
