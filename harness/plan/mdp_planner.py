@@ -15,7 +15,11 @@ or the next path would lead straight back into it.
   closest approach to the ownship flying straight from its present position to the goal
   at its present ground speed: the conflict point of the original route from here, which
   does not move with the avoidance manoeuvre itself (the CPA against the ownship's present
-  velocity would, and the path would chase it).
+  velocity would, and the path would chase it). The MDP is static, the intruder is not:
+  with ``window_s`` > 0 the track is also extrapolated to ``window_points`` times around
+  that one, so the zones cover the stretch the intruder flies while the ownship crosses
+  (a path then passes behind a crossing intruder, not just around where it will be at
+  one instant). Each point enters eqs. (65) and the collision penalty as an intruder.
 - **When it solves.** When the threat set changes (an intruder new or clear), and at
   ``replan_hz`` while any threat is held. A plan is only sent when its waypoints differ
   from the rest of the path being flown.
@@ -195,20 +199,26 @@ class MdpPlanner:
 
     def predicted_positions_m(self, own: AircraftState) -> np.ndarray:
         """Each threat's track extrapolated to its closest approach to the ownship flying
-        straight to the goal at its ground speed (east, north), shape (n, 2) [m]."""
+        straight to the goal at its ground speed, and with ``window_s`` > 0 also at
+        ``window_points`` times spread evenly over ± ``window_s`` around it (the stretch of
+        track the intruder flies while the ownship crosses), east and north, shape
+        (n × window_points, 2) [m], threats in ICAO order."""
         goal = np.asarray(self.spec.goal_enu_m, dtype=float)
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         to_goal = goal - pos
         dist = float(np.hypot(*to_goal))
         speed = max(own.ground_speed_mps, 1.0)
         v_own = to_goal / max(dist, 1e-6) * speed
+        n = self.spec.window_points if self.spec.window_s > 0.0 else 1
+        offsets = np.linspace(-self.spec.window_s, self.spec.window_s, n) if n > 1 else [0.0]
         out = []
         for icao in sorted(self._threats):
             tr = self._threats[icao]
             p = tr.pos_enu_m[:2] + tr.vel_enu_mps[:2] * (own.t_s - tr.t_s)
             cpa = closest_approach(_xy0(pos), _xy0(v_own), _xy0(p), _xy0(tr.vel_enu_mps[:2]))
             tau = float(np.clip(np.asarray(cpa.tau_s).reshape(-1)[0], 0.0, dist / speed))
-            out.append(p + tr.vel_enu_mps[:2] * tau)
+            for dt in offsets:
+                out.append(p + tr.vel_enu_mps[:2] * max(tau + dt, 0.0))
         return np.array(out, dtype=float).reshape(-1, 2)
 
     # -- planning ---------------------------------------------------------------------------

@@ -120,6 +120,11 @@ class MdpSpec(_Strict):
         An intruder in conflict is acted on when its track is this close, horizontally [m].
     goal_reach_m : float
         The goal counts as reached within this horizontal distance [m].
+    window_s : float
+        Half-width of the time window around each threat's predicted conflict time over
+        which its track is extrapolated into the MDP [s]; 0: the conflict point alone.
+    window_points : int
+        Points of that window (odd: the conflict point is one).
     """
 
     type: Literal["mdp"]
@@ -137,6 +142,8 @@ class MdpSpec(_Strict):
     replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
     detection_range_m: Annotated[float, Field(gt=0.0)] = 2000.0
     goal_reach_m: Annotated[float, Field(gt=0.0)] = 30.0
+    window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 0.0
+    window_points: Annotated[int, Field(ge=1, le=51)] = 5
 
 
 def _planner_kind(value: object) -> str:

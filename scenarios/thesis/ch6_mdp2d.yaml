@@ -38,6 +38,8 @@ aircraft:
         cell_m: 20
         area_origin_enu_m: [0, 0]
         goal_enu_m: [710, 710]
+        window_s: 3
+        window_points: 5
         replan_hz: 2
         detection_range_m: 800
         goal_reach_m: 30
