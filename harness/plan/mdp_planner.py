@@ -259,11 +259,10 @@ class MdpPlanner:
         goal = np.asarray(self.spec.goal_enu_m, dtype=float)
         waypoints[-1] = goal
         phase = AVOID if key else CRUISE
-        sent = (
-            phase != self.phase
-            or key != self._sent_for
-            or not self._flown_clear(own, mdp.intruders_m, mdp.reward_spec.d_safe_m)
-        ) and not self._same_as_flown(waypoints)
+        on_path = self._near_flown(own)
+        clear = on_path and self._flown_clear(own, mdp.intruders_m, mdp.reward_spec.d_safe_m)
+        same = on_path and self._same_as_flown(waypoints)
+        sent = phase != self.phase or ((key != self._sent_for or not clear) and not same)
         self.records.append(
             MdpPlanRecord(
                 own.t_s,
@@ -293,19 +292,26 @@ class MdpPlanner:
         )
         return Plan(own.t_s, phase, PathTarget(waypoints.copy()), note=note)
 
-    def _flown_clear(self, own: AircraftState, intruders_m: np.ndarray, d_safe_m: float) -> bool:
-        """The ownship is within two cells of the path being flown, and the rest of that path
-        keeps d_safe plus a cell from every predicted intruder position (then a new solve
-        is not sent: the follower keeps its path)."""
+    def _flown_dense(self) -> np.ndarray:
+        """The path being flown from where it began, points about 5 m apart, (M, 2) [m]."""
+        assert self._flown is not None and self._start is not None
+        return _densify(np.vstack([self._start, self._flown]), 5.0)
+
+    def _near_flown(self, own: AircraftState) -> bool:
+        """The ownship is within two cells of the path being flown (not off it, a waypoint
+        missed, or past its end)."""
         if self._flown is None or self._start is None:
             return False
-        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
-        flown = np.vstack([self._start, self._flown])
-        dense = _densify(flown, 5.0)
-        near = np.hypot(*(dense - pos).T)
-        k = int(np.argmin(near))
-        if float(near[k]) > 2.0 * self.spec.cell_m:
-            return False  # off the path flown (a waypoint missed): a path from here
+        dense = self._flown_dense()
+        near = float(np.min(np.hypot(*(dense - own.pos_enu_m[:2]).T)))
+        past_end = float(np.hypot(*(dense[-1] - own.pos_enu_m[:2]))) <= near + 1e-9
+        return near <= 2.0 * self.spec.cell_m and not (past_end and near > self.spec.cell_m)
+
+    def _flown_clear(self, own: AircraftState, intruders_m: np.ndarray, d_safe_m: float) -> bool:
+        """The rest of the path being flown keeps d_safe plus a cell from every predicted
+        intruder position (then a new solve is not sent: the follower keeps its path)."""
+        dense = self._flown_dense()
+        k = int(np.argmin(np.hypot(*(dense - own.pos_enu_m[:2]).T)))
         ahead = dense[k:]
         margin = d_safe_m + self.spec.cell_m
         return all(float(np.min(np.hypot(*(ahead - c).T))) >= margin for c in intruders_m)
