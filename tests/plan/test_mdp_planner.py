@@ -2,6 +2,8 @@
 keeps clear of the tracks' predicted positions and reaches the goal, it re-solves at its
 rate, and what it avoids comes from the tracks it is given."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -45,7 +47,7 @@ def crossing(t: float) -> Track:
 def _min_distance(waypoints: np.ndarray, start: np.ndarray, point: np.ndarray) -> float:
     pts = np.vstack([start, waypoints])
     d = []
-    for a, b in zip(pts[:-1], pts[1:], strict=True):
+    for a, b in itertools.pairwise(pts):
         s = np.linspace(0.0, 1.0, 200)[:, None]
         d.append(np.min(np.hypot(*((a + s * (b - a)) - point).T)))
     return float(min(d))
