@@ -94,12 +94,16 @@ def _parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="time bare JSBSim stepping against the full harness (or: bench bbo)",
+        help="time bare JSBSim stepping against the full harness (or: bench bbo|mdp2d|mdp3d)",
         description="bench SCENARIO.yaml: bare JSBSim against the full harness; "
-        "bench bbo: chapter 5's BBO plan against DE and the DP optimum",
+        "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
+        "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI",
     )
-    bench.add_argument("scenario", type=Path, help="a scenario file, or bbo")
+    bench.add_argument("scenario", type=Path, help="a scenario file, or bbo, mdp2d, mdp3d")
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
+    bench.add_argument(
+        "--repeats", type=int, default=None, help="bench mdp2d/mdp3d: solves (default 20/10)"
+    )
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
@@ -298,6 +302,12 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.run.bench_bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
+    if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
+        from harness.run.bench_mdp import bench_mdp2d, bench_mdp3d
+
+        if str(args.scenario) == "mdp2d":
+            return bench_mdp2d(console, repeats=args.repeats or 20)
+        return bench_mdp3d(console, repeats=args.repeats or 10)
     from harness.run.bench import bench
 
     return bench(args.scenario, console)

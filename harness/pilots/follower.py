@@ -49,8 +49,6 @@ class PlanError(HarnessError, RuntimeError):
     """A plan the pilot cannot fly (a planner's mistake)."""
 
 
-
-
 def heading_limits(
     limits: AircraftLimits, airspeed_mps: float, heading_rate_radps: float | None
 ) -> HeadingLimits:

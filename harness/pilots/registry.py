@@ -93,9 +93,7 @@ def _energy(
     return pilot
 
 
-def _fly_approach(
-    aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]
-) -> Runway | None:
+def _fly_approach(aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]) -> Runway | None:
     """Start the energy pilot's ``approach:`` to its runway, if it has one; the runway."""
     if pilot.spec.approach is None:
         return None

@@ -233,13 +233,13 @@ class LogWriter:
         os.replace(self.part, self.path)
         return self.path
 
-
     def discard(self) -> None:
         """Abandon the file (used only when nothing was simulated)."""
         if not self._closed:
             self._closed = True
             self._file.close()
             self.part.unlink(missing_ok=True)
+
 
 _PALETTE = (
     (0.12, 0.47, 0.71),

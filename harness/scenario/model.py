@@ -173,8 +173,6 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
-
-
 class SenseAvoidSpec(_Strict):
     """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
 

@@ -16,9 +16,7 @@ _TRIES = 400
 def truncated(ref: ScalarReference, t_s: float) -> ScalarReference:
     """The reference without its components that start after ``t_s`` (the part already
     under way)."""
-    return ScalarReference(
-        ref.initial, tuple(c for c in ref.components if c.t0_s <= t_s), ref.name
-    )
+    return ScalarReference(ref.initial, tuple(c for c in ref.components if c.t0_s <= t_s), ref.name)
 
 
 def superpose(

@@ -178,14 +178,14 @@ class GridMdp:
         g = self.goal_state
         targets[:, g] = g
         s_all = self.n_states
+        idx_type = np.int32 if s_all < 2**31 else np.int64
         mats = []
         for row in self.actions.kernel:
             cols = np.flatnonzero(row > 0.0)
-            data = np.broadcast_to(row[cols].reshape(-1, 1), (cols.size, s_all)).T.ravel()
-            data = data.copy()
+            data = np.tile(row[cols], s_all)
             data[g * cols.size : (g + 1) * cols.size] = 1.0 / cols.size
-            ind = np.ascontiguousarray(targets[cols].T).ravel()
-            ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=np.int64)
+            ind = np.ascontiguousarray(targets[cols].T, dtype=idx_type).ravel()
+            ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=idx_type)
             m = scipy.sparse.csr_matrix((data, ind, ptr), shape=(s_all, s_all))
             m.sum_duplicates()
             mats.append(m)

@@ -22,7 +22,13 @@ from numpy.typing import NDArray
 
 from harness.plan.mdp.solve_numba import step_target
 
-__all__ = ["fill_targets", "greedy_table", "policy_iteration_kernel", "towards_goal"]
+__all__ = [
+    "fill_targets",
+    "greedy_table",
+    "modified_policy_iteration_kernel",
+    "policy_iteration_kernel",
+    "towards_goal",
+]
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -168,6 +174,89 @@ def _evaluate(
 
 
 @njit(cache=True, nogil=True)
+def _policy_table(
+    policy: IntArray,
+    r: FloatArray,
+    T: IntArray,
+    goal: int,
+    nzb: IntArray,
+    nzp: FloatArray,
+    gamma: float,
+    tgt: IntArray,
+    coef: FloatArray,
+    base: FloatArray,
+) -> None:  # pragma: no cover - compiled
+    """P_π's rows as a table, self-loops eliminated (eq. (69) per state), into tgt/coef/base."""
+    n_s = T.shape[0]
+    m = nzb.shape[1]
+    for s in range(n_s):
+        if s == goal:
+            for k in range(m):
+                coef[s, k] = 0.0
+                tgt[s, k] = 0
+            base[s] = 0.0
+            continue
+        a = policy[s]
+        acc = 0.0
+        p_self = 0.0
+        j = 0
+        for k in range(m):
+            p = nzp[a, k]
+            t = T[s, nzb[a, k]]
+            acc += p * r[t]
+            if t == s:
+                p_self += p
+            else:
+                tgt[s, j] = t
+                coef[s, j] = gamma * p
+                j += 1
+        inv = 1.0 / (1.0 - gamma * p_self)
+        for k in range(m):
+            coef[s, k] = coef[s, k] * inv if k < j else 0.0
+            if k >= j:
+                tgt[s, k] = 0
+        base[s] = acc * inv
+
+
+@njit(cache=True, nogil=True)
+def modified_policy_iteration_kernel(
+    r: FloatArray,
+    T: IntArray,
+    goal: int,
+    nzb: IntArray,
+    nzp: FloatArray,
+    K: FloatArray,
+    gamma: float,
+    tie: float,
+    policy: IntArray,
+    order: IntArray,
+    V: FloatArray,
+    tol: float,
+    max_iter: int,
+    sweeps_per_eval: int,
+) -> tuple[int, float]:  # pragma: no cover - compiled
+    """Modified policy iteration into ``V`` and ``policy``: a greedy Bellman step, then
+    ``sweeps_per_eval`` Gauss-Seidel sweeps of its policy, until the Bellman residual of ``V``
+    is at most ``tol``. Returns the rounds and that residual."""
+    n_s = T.shape[0]
+    m = nzb.shape[1]
+    tgt = np.zeros((n_s, m), dtype=np.int64)
+    coef = np.zeros((n_s, m))
+    base = np.zeros(n_s)
+    V_new = np.empty(n_s)
+    res = np.inf
+    rounds = 0
+    for rounds in range(1, max_iter + 1):  # noqa: B007
+        res = greedy_table(V, r, T, goal, K, gamma, tie, policy, V_new)
+        if res <= tol:
+            break
+        V[:] = V_new
+        _policy_table(policy, r, T, goal, nzb, nzp, gamma, tgt, coef, base)
+        _evaluate(V, order, tgt, coef, base, -1.0, sweeps_per_eval)
+    return rounds, res
+
+
+@njit(cache=True, nogil=True)
 def policy_iteration_kernel(
     r: FloatArray,
     T: IntArray,
@@ -200,27 +289,7 @@ def policy_iteration_kernel(
     res = np.inf
     rounds = 0
     for rounds in range(1, max_iter + 1):  # noqa: B007
-        for s in range(n_s):  # P_π's rows, self-loops eliminated (eq. (69) per state)
-            if s == goal:
-                continue
-            a = policy[s]
-            acc = 0.0
-            p_self = 0.0
-            j = 0
-            for k in range(m):
-                p = nzp[a, k]
-                t = T[s, nzb[a, k]]
-                acc += p * r[t]
-                if t == s:
-                    p_self += p
-                else:
-                    tgt[s, j] = t
-                    coef[s, j] = gamma * p
-                    j += 1
-            inv = 1.0 / (1.0 - gamma * p_self)
-            for k in range(m):
-                coef[s, k] = coef[s, k] * inv if k < j else 0.0
-            base[s] = acc * inv
+        _policy_table(policy, r, T, goal, nzb, nzp, gamma, tgt, coef, base)
         sweeps += _evaluate(V, order, tgt, coef, base, tol, max_sweeps)
         res = greedy_table(V, r, T, goal, K, gamma, tie, new, V_new)
         same = True

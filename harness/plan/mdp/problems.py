@@ -51,10 +51,10 @@ GAMMA = 0.999  # not given (reference §2); see the module docstring
 
 REWARD_2D = RewardSpec()  # the defaults are chosen for §6.1's grid
 REWARD_3D = RewardSpec(
-    w_intruder=0.001,  # [1/m]: 0.1 per 100 m cell of approach
+    w_intruder=0.002,  # [1/m]: 0.2 per 100 m cell of approach
     w_goal=0.00025,  # [1/m]
     d_safe_m=300.0,  # [m]
-    sensing_range_m=3000.0,  # [m]
+    sensing_range_m=1000.0,  # [m]: the intruder term acts within 1 km
     goal_reward=100.0,
     collision_penalty=50.0,
     step_cost=1.0,

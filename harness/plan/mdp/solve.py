@@ -31,7 +31,12 @@ from itertools import product
 import numpy as np
 
 from harness.plan.mdp.fan_numba import fan_pass
-from harness.plan.mdp.pi_numba import fill_targets, policy_iteration_kernel, towards_goal
+from harness.plan.mdp.pi_numba import (
+    fill_targets,
+    modified_policy_iteration_kernel,
+    policy_iteration_kernel,
+    towards_goal,
+)
 from harness.plan.mdp.solve_numba import bellman_greedy, gauss_seidel_sweep
 
 __all__ = ["METHODS", "MdpSolution", "Stencil", "solve_stencil"]
@@ -252,33 +257,48 @@ def policy_iteration(st: Stencil, r: np.ndarray, tol: float, max_iter: int) -> M
 def modified_policy_iteration(
     st: Stencil, r: np.ndarray, tol: float, max_iter: int, sweeps_per_eval: int = 10
 ) -> MdpSolution:
-    """Modified PI: a greedy Bellman step, then ``sweeps_per_eval`` sweeps of its policy."""
+    """Modified PI, compiled: a greedy Bellman step, then ``sweeps_per_eval`` sweeps of its
+    policy (in order of distance to the goal), until the Bellman residual is ≤ ``tol``."""
+    policy, order = st.towards_goal()
     V = np.zeros(r.size)
-    it = 0
-    for it in range(1, max_iter + 1):
-        policy, V_new, res = _greedy(st, V, r)
-        if res <= tol:
-            return MdpSolution(V, policy, it, res, "modified_policy_iteration")
-        V = V_new
-        _sweeps(st, V, r, policy, True, 0.0, sweeps_per_eval)
-    policy, _, res = _greedy(st, V, r)
-    return MdpSolution(V, policy, it, res, "modified_policy_iteration")
+    rounds, res = modified_policy_iteration_kernel(
+        np.ascontiguousarray(r, dtype=np.float64),
+        st.targets(),
+        st.goal,
+        st.nzb,
+        st.nzp,
+        st.kernel,
+        st.gamma,
+        TIE_RTOL,
+        policy,
+        order,
+        V,
+        tol,
+        max_iter,
+        sweeps_per_eval,
+    )
+    return MdpSolution(V, policy, int(rounds), float(res), "modified_policy_iteration")
 
 
 def gauss_seidel(
-    st: Stencil, r: np.ndarray, tol: float, max_iter: int, dtype: type = np.float64
+    st: Stencil,
+    r: np.ndarray,
+    tol: float,
+    max_iter: int,
+    dtype: type = np.float64,
+    fan: bool | None = None,
 ) -> MdpSolution:
     """In-place value iteration with self-loop elimination (module docstring).
 
     A forward fan (every move one cell along y, :mod:`harness.plan.mdp.fan_numba`) is solved
     by one exact sweep from the north edge; a Jacobi pass then gives the policy and the
     Bellman residual. Other grids sweep, cycling the orderings, until a sweep changes no
-    value by more than ``tol``.
+    value by more than ``tol``. ``fan=False`` forces the generic sweeps on a fan (a check).
     """
     rr: np.ndarray = np.ascontiguousarray(r, dtype=dtype)
     V: np.ndarray = np.zeros(r.size, dtype=dtype)
     policy = np.zeros(r.size, dtype=np.int64)
-    if st.is_fan:
+    if st.is_fan if fan is None else fan:
         K: np.ndarray = st.kernel.astype(dtype)
         args = (st.goal, st.dims, st.off, K, st.gamma, TIE_RTOL)
         fan_pass(V, V, rr, policy, *args, True)
