@@ -53,17 +53,20 @@ def step_target(
     fan's y): beyond its end the UAV has left the planning window, and the move stays in place.
     """
     nx, ny, nz = dims[0], dims[1], dims[2]
-    j = (ix + off[b, 0], iy + off[b, 1], iz + off[b, 2])
-    n = (nx, ny, nz)
-    out = [0, 0, 0]
-    for k in range(3):
-        v = j[k]
-        if v < 0 or v >= n[k]:
-            if flow[k]:
-                return (ix * ny + iy) * nz + iz
-            v = 0 if v < 0 else n[k] - 1
-        out[k] = v
-    return (out[0] * ny + out[1]) * nz + out[2]
+    jx, jy, jz = ix + off[b, 0], iy + off[b, 1], iz + off[b, 2]
+    if jx < 0 or jx >= nx:
+        if flow[0]:
+            return (ix * ny + iy) * nz + iz
+        jx = 0 if jx < 0 else nx - 1
+    if jy < 0 or jy >= ny:
+        if flow[1]:
+            return (ix * ny + iy) * nz + iz
+        jy = 0 if jy < 0 else ny - 1
+    if jz < 0 or jz >= nz:
+        if flow[2]:
+            return (ix * ny + iy) * nz + iz
+        jz = 0 if jz < 0 else nz - 1
+    return (jx * ny + jy) * nz + jz
 
 
 @njit(cache=True, nogil=True)

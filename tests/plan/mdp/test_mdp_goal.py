@@ -84,4 +84,4 @@ def test_random_3d_goal_reached_from_every_start(seed: int, layout_3d) -> None:
 
 
 def test_thesis_3d_goal_reached_from_sampled_starts() -> None:
-    check_3d(thesis_3d_problem(), "§6.2 problem", 5000)
+    check_3d(thesis_3d_problem(), "§6.2 problem", 20_000)  # all 1.31 M: 48 s, docs

@@ -5,6 +5,7 @@ import pytest
 
 from harness.plan.mdp import (
     LAYOUT_2D,
+    LAYOUT_3D,
     GridMdp,
     MdpError,
     RewardSpec,
@@ -12,6 +13,7 @@ from harness.plan.mdp import (
     actions_3d,
     chapter6_2d,
     thesis_2d_problem,
+    thesis_3d_problem,
 )
 
 
@@ -159,3 +161,16 @@ def test_bad_input_names_the_field() -> None:
         RewardSpec(step_cost=0.0)
     with pytest.raises(MdpError, match="unknown MDP solver"):
         thesis_2d_problem().solve("simplex")
+
+
+def test_thesis_problems_are_built_from_their_layouts() -> None:
+    two = thesis_2d_problem()
+    assert two.shape == (40, 40) and two.cell_m == (20.0, 20.0)  # L1258: 800 m in 20 m cells
+    assert two.goal == two.cell_of(LAYOUT_2D.goal_m)
+    np.testing.assert_array_equal(two.intruders_m, LAYOUT_2D.intruders_m)
+    assert two.contains(LAYOUT_2D.start_m)
+    three = thesis_3d_problem()
+    assert three.shape == (150, 150, 100) and three.cell_m == (100.0, 100.0, 10.0)  # L1469
+    assert three.goal == three.cell_of(LAYOUT_3D.goal_m)
+    np.testing.assert_array_equal(three.intruders_m, LAYOUT_3D.intruders_m)
+    np.testing.assert_allclose(three.centre_m(three.cell_of(LAYOUT_3D.start_m)), [0, 0, 920])
