@@ -15,6 +15,7 @@ number of sweeps and extrapolated to the sweeps its error bound needs.
 """
 
 import math
+import os
 import resource
 import time
 import tracemalloc
@@ -37,14 +38,17 @@ VI_SWEEPS = 30  # capped sweeps of plain numpy value iteration (3-D)
 T = TypeVar("T")
 
 
-def _median_s(run: Callable[[], T], repeats: int) -> tuple[float, T]:
+def _median_s(run: Callable[[], T], repeats: int) -> tuple[float, float, T]:
+    """Median wall time [s], median process CPU time [s] (less sensitive to other jobs on
+    the machine; single-threaded code only) and the last result, after one warm-up run."""
     out = run()  # warm-up: compiles or loads the numba kernels
-    walls = []
+    walls, cpus = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         out = run()
         walls.append(time.perf_counter() - t0)
-    return float(np.median(walls)), out
+        cpus.append(time.process_time() - c0)
+    return float(np.median(walls)), float(np.median(cpus)), out
 
 
 def _quantecon(mdp: GridMdp, dense: bool) -> Any:
@@ -65,10 +69,10 @@ def _quantecon(mdp: GridMdp, dense: bool) -> Any:
 def bench_mdp2d(console: Console, repeats: int = 20) -> int:
     """Run ``harness bench mdp2d`` and print its table; returns the exit code."""
     mdp = thesis_2d_problem()
-    rows: list[tuple[str, float, int, np.ndarray]] = []
+    rows: list[tuple[str, float, float, int, np.ndarray]] = []
     for method in ("policy_iteration", "modified_policy_iteration", "gauss_seidel"):
-        wall, sol = _median_s(partial(mdp.solve, method), repeats)
-        rows.append((f"ours {method}", wall, sol.iterations, sol.policy))
+        wall, cpu, sol = _median_s(partial(mdp.solve, method), repeats)
+        rows.append((f"ours {method}", wall, cpu, sol.iterations, sol.policy))
     t0 = time.perf_counter()
     mdp.transition_matrices()
     mdp.reward_matrix()
@@ -79,8 +83,8 @@ def bench_mdp2d(console: Console, repeats: int = 20) -> int:
             ddp = _quantecon(mdp, dense)
             kind = "dense" if dense else "sparse"
             for method, label in (("policy_iteration", "PI"), ("modified_policy_iteration", "MPI")):
-                wall, res = _median_s(partial(ddp.solve, method=method), slow)
-                rows.append((f"quantecon {label} ({kind})", wall, res.num_iter, res.sigma))
+                wall, cpu, res = _median_s(partial(ddp.solve, method=method), slow)
+                rows.append((f"quantecon {label} ({kind})", wall, cpu, res.num_iter, res.sigma))
         quantecon_note = ""
     except ImportError:
         quantecon_note = "quantecon: not measured (not importable; pip install 'harness[test]')"
@@ -97,19 +101,21 @@ def bench_mdp2d(console: Console, repeats: int = 20) -> int:
             pi.run()
             return pi
 
-        wall, pi = _median_s(toolbox, slow)
-        rows.append(("pymdptoolbox PI (sparse)", wall, pi.iter, np.asarray(pi.policy)))
+        wall, cpu, pi = _median_s(toolbox, slow)
+        rows.append(("pymdptoolbox PI (sparse)", wall, cpu, pi.iter, np.asarray(pi.policy)))
         toolbox_note = ""
-    base, ref = rows[0][1], rows[0][3]
+    base, base_cpu, ref = rows[0][1], rows[0][2], rows[0][4]
     console.print(
         f"§6.1 problem: {mdp.n_states} states × {mdp.actions.n_actions} actions, γ = {mdp.gamma}; "
-        f"median of {repeats} solves (ours; others {slow}), each from the intruders"
+        f"median of {repeats} solves (ours; others {slow}), each from the intruders; "
+        f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
     )
-    for name, wall, iters, policy in rows:
+    console.print(f"{'':34s}  {'wall':>10s} {'(ratio)':>9s}  {'CPU':>10s} {'(ratio)':>9s}")
+    for name, wall, cpu, iters, policy in rows:
         agree = "same policy" if np.array_equal(policy, ref) else f"{np.sum(policy != ref)} differ"
         console.print(
-            f"{name:34s}: {wall * 1e3:9.3f} ms  ({wall / base:8.1f}× ours PI), "
-            f"{iters} iterations, {agree}"
+            f"{name:34s}: {wall * 1e3:7.2f} ms ({wall / base:7.1f}×) {cpu * 1e3:7.2f} ms "
+            f"({cpu / base_cpu:7.1f}×), {iters} iterations, {agree}"
         )
     console.print(
         f"building the sparse matrices and R(s, a) for the others: {build_s * 1e3:.1f} ms"
@@ -118,7 +124,10 @@ def bench_mdp2d(console: Console, repeats: int = 20) -> int:
         if note:
             console.print(note)
     verdict = "met" if base <= TARGET_2D_S else "NOT met"
-    console.print(f"aim: ours PI median ≤ {TARGET_2D_S * 1e3:g} ms → {verdict}")
+    console.print(
+        f"aim: ours PI median wall ≤ {TARGET_2D_S * 1e3:g} ms → {verdict} "
+        f"(median CPU {base_cpu * 1e3:.2f} ms)"
+    )
     return 0
 
 
@@ -148,7 +157,7 @@ def bench_mdp3d(console: Console, repeats: int = 10) -> int:
     ok = True
     V_star = None
     for dtype in (np.float64, np.float32):
-        wall, sol = _median_s(partial(mdp.solve, "gauss_seidel", dtype=dtype), repeats)
+        wall, cpu, sol = _median_s(partial(mdp.solve, "gauss_seidel", dtype=dtype), repeats)
         tracemalloc.start()
         mdp.solve("gauss_seidel", dtype=dtype)
         peak = tracemalloc.get_traced_memory()[1] / 1e6
@@ -163,7 +172,8 @@ def bench_mdp3d(console: Console, repeats: int = 10) -> int:
         met = wall <= TARGET_3D_S and rel <= TARGET_3D_REL and peak <= TARGET_3D_MB
         ok &= met if dtype is np.float64 else True
         lines.append(
-            f"ours gauss_seidel {np.dtype(dtype).name:7s}: median {wall * 1e3:7.1f} ms, "
+            f"ours gauss_seidel {np.dtype(dtype).name:7s}: median {wall * 1e3:7.1f} ms wall "
+            f"({cpu * 1e3:.1f} ms CPU), "
             f"{sol.iterations} sweep(s) + 1 residual pass, Bellman residual {sol.residual:.2e}, "
             f"error ≤ {rel:.1e} of the value range ({span:.1f}), peak traced memory "
             f"{peak:.0f} MB → {'met' if met else 'NOT met'}"
@@ -177,7 +187,8 @@ def bench_mdp3d(console: Console, repeats: int = 10) -> int:
     )
     console.print(
         f"§6.2 problem: {mdp.n_states} states × {mdp.actions.n_actions} actions, γ = {mdp.gamma}; "
-        f"median of {repeats} solves, each from the intruders (compilation excluded)"
+        f"median of {repeats} solves, each from the intruders (compilation excluded); "
+        f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
     )
     for line in lines:
         console.print(line)
