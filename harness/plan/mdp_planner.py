@@ -21,12 +21,15 @@ or the next path would lead straight back into it.
   (a path then passes behind a crossing intruder, not just around where it will be at
   one instant). Each point enters eqs. (65) and the collision penalty as an intruder.
 - **When it solves.** When the threat set changes (an intruder new or clear), and at
-  ``replan_hz`` while any threat is held. A plan is only sent when its waypoints differ
-  from the rest of the path being flown.
+  ``replan_hz`` while a threat is held or a path is flown. A solve is sent as a plan when
+  the phase changes, or when the threats changed or the path flown is no longer good (the
+  ownship more than two cells off it, or its rest within d_safe plus a cell of a predicted
+  position) and the new corners are not the rest of the old ones.
 - **The plan.** The most likely path of the policy from the ownship's cell (the intended
-  move of each action) is simplified to its corners: the cells where the move changes,
-  thinned by Ramer–Douglas–Peucker with a tolerance of half a cell (an E, NE, E, NE
-  staircase is one straight leg); the corners and the goal, as a 2-D
+  move of each action) is simplified to its corners by Ramer–Douglas–Peucker with a
+  tolerance of half a cell (an E, NE, E, NE staircase is one straight leg); corners less
+  than a cell ahead along the course are dropped (flying to them means turning back), the
+  last is the goal itself; the corners, as a 2-D
   :class:`~harness.plan.base.PathTarget`, go to the plan follower, whose fly-by turns are
   the roll-limited heading smoothing of eqs. (75)–(78).
 
