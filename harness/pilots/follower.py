@@ -26,6 +26,7 @@ import numpy as np
 
 from harness.errors import HarnessError
 from harness.geometry import wrap_pi
+from harness.metrics.path_tracking import PathErrorLog
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
     AltitudeProfile,
@@ -37,6 +38,7 @@ from harness.plan.base import (
 )
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
+from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
 from harness.units import G_MPS2
@@ -47,8 +49,6 @@ from harness.world.state import AircraftState
 
 class PlanError(HarnessError, RuntimeError):
     """A plan the pilot cannot fly (a planner's mistake)."""
-
-
 
 
 def heading_limits(
@@ -64,9 +64,7 @@ def heading_limits(
     )
 
 
-def _bearing(a_en_m: np.ndarray, b_en_m: np.ndarray) -> float:
-    """Bearing from a to b, clockwise from north [rad]."""
-    return math.atan2(float(b_en_m[0] - a_en_m[0]), float(b_en_m[1] - a_en_m[1]))
+_bearing = bearing_rad
 
 
 @dataclass
@@ -103,6 +101,9 @@ class PlanFollower:
         target, makes the follower steer again [rad].
     lookahead_s : float
         How far ahead on the leg the carrot is, in time of flight [s].
+    settle_tolerance_rad : float | None
+        How close the heading reference must be to its target before the carrot is steered
+        to [rad]; None: ``aim_tolerance_rad``.
     min_settling_s : float
         Floor on the settling time of an altitude profile's corners [s] (the energy pilot's
         ``min_settling_s``: its pitch loop is not fast enough for the sharpest reference the
@@ -119,17 +120,24 @@ class PlanFollower:
         aim_tolerance_rad: float = math.radians(1.0),
         lookahead_s: float = 20.0,
         min_settling_s: float = 5.0,
+        settle_tolerance_rad: float | None = None,
     ) -> None:
         self.lookahead_s = lookahead_s
         self.inner = inner
         self.frame = frame
         self.reach_m = reach_m
         self.aim_tolerance_rad = aim_tolerance_rad
+        self.settle_tolerance_rad = (
+            aim_tolerance_rad if settle_tolerance_rad is None else settle_tolerance_rad
+        )
         self.min_settling_s = min_settling_s
         self.limits = limits
         self.heading = ScalarReference(initial.heading_rad, (), "heading_rad")
         self.altitude = inner.altitude_reference()
         self._path: _ActivePath | None = None
+        # The flown track against the smoothed path of the plan in force (Figs. 6.4–6.7).
+        self.errors = PathErrorLog()
+        self.desired_en_m: np.ndarray | None = None
 
     # -- plans ----------------------------------------------------------------------------
     def follow(self, plan: Plan, own: AircraftState) -> None:
@@ -143,6 +151,7 @@ class PlanFollower:
             if not self.inner.go_around(own.t_s, target.reason):
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
             self._path = None  # the approach guidance flies the circuit
+            self.errors.stop()
             return
         if self.inner.release(own.t_s):
             heading = self.inner.heading_reference()
@@ -152,6 +161,7 @@ class PlanFollower:
             self._path = None
         if isinstance(target, HeadingTarget):
             self._path = None
+            self.errors.stop()
             change = wrap_pi(target.heading_rad - self._heading_target(own.t_s))
             self._set_heading(self._with_step(own, change, target.heading_rate_radps))
         elif isinstance(target, AltitudeProfile):
@@ -161,8 +171,25 @@ class PlanFollower:
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
             self._fly_path(own)
+            self._start_desired_path(own, wp[:, :2])
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
+
+    def _start_desired_path(self, own: AircraftState, waypoints_en_m: np.ndarray) -> None:
+        """The smoothed path this plan's references fly (the error's reference): the
+        heading reference now in force until it settles, flown from here at the present
+        ground speed, then the legs and their fly-by corners."""
+        v = max(own.ground_speed_mps, 1.0)
+        end = max(self.heading.end_s, own.t_s)
+        t = np.arange(own.t_s, end + TURN_DT_S, TURN_DT_S)
+        psi = self.heading.eval(t).value
+        step = v * TURN_DT_S * np.column_stack([np.sin(psi), np.cos(psi)])
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        first = pos + np.vstack([np.zeros((1, 2)), np.cumsum(step[:-1], axis=0)])
+        limits = heading_limits(self.limits, own.airspeed_mps, None)
+        self.errors.start(
+            smoothed_path_m(pos, float(psi[-1]), waypoints_en_m, limits, v, self.reach_m, first)
+        )
 
     def check(self, own: AircraftState) -> None:
         """Keep a path on track (every sense-and-avoid tick): fly by a waypoint when the turn
@@ -171,8 +198,10 @@ class PlanFollower:
         ``aim_tolerance_rad`` off its bearing."""
         path = self._path
         if path is None:
+            self.desired_en_m = None
             return
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        self.desired_en_m = self.errors.sample(own.t_s, pos)
         wp = path.waypoints_enu_m[:, :2]
         advanced = False
         while path.leg < len(wp) and self._reached(own, pos, path):
@@ -182,6 +211,7 @@ class PlanFollower:
             advanced = True
         if path.leg >= len(wp):
             self._path = None
+            self.errors.stop()
             return
         if advanced and path.prev_en_m is not None:
             # The fly-by turn: onto the new leg's course, which it ends on.
@@ -190,7 +220,7 @@ class PlanFollower:
         carrot = self._carrot(own, pos, path)
         target = self._heading_target(own.t_s)
         off = wrap_pi(_bearing(pos, carrot) - target)
-        settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.aim_tolerance_rad
+        settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.settle_tolerance_rad
         if settled and abs(off) > self.aim_tolerance_rad:
             self._steer(own, _bearing(pos, carrot))
 
@@ -230,35 +260,9 @@ class PlanFollower:
         self, own: AircraftState, from_rad: float, to_rad: float, rate_radps: float | None
     ) -> float:
         """How far before a waypoint the turn from one leg's course onto the next must start
-        for the smoothed turn to end on the next leg [m].
-
-        The turn, flown as the follower will fly it (one step, eqs. 29–37 and 75–78), moves
-        the aircraft by D; started L before the waypoint W on the old leg (unit vector u₁),
-        it ends on the new leg (u₂) through W when u₂ × (D − L u₁) = 0, so
-        L = (u₂ × D)/(u₂ × u₁).
-        """
-        change = wrap_pi(to_rad - from_rad)
-        if abs(change) < math.radians(0.5) or abs(change) > math.radians(175.0):
-            return self.reach_m
-        v = max(own.ground_speed_mps, 1.0)
+        for the smoothed turn to end on the next leg [m] (:func:`corner_lead_m`)."""
         limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
-        ts = max(limits.step_settling(change), 1e-3)
-        ref = superpose(
-            ScalarReference(from_rad, (), "heading_rad"),
-            [Component(Shape.STEP, 0.0, change, ts)],
-            limits.ratios,
-            0.0,
-        )
-        dt = 0.05
-        psi = ref.eval(np.arange(0.0, ref.end_s + 1.0, dt)).value
-        d = v * dt * np.array([np.sum(np.sin(psi)), np.sum(np.cos(psi))])
-        u1 = np.array([math.sin(from_rad), math.cos(from_rad)])
-        u2 = np.array([math.sin(to_rad), math.cos(to_rad)])
-
-        def cross(x: np.ndarray, y: np.ndarray) -> float:
-            return float(x[0] * y[1] - x[1] * y[0])
-
-        return max(self.reach_m, cross(u2, d) / cross(u2, u1))
+        return corner_lead_m(from_rad, to_rad, limits, max(own.ground_speed_mps, 1.0), self.reach_m)
 
     def predict_course(
         self, own: AircraftState, change_rad: float, rate_radps: float

@@ -2,6 +2,7 @@
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -64,7 +65,24 @@ def _sense_and_avoid(
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
-    follower = PlanFollower(inner, limits, start, frame, min_settling_s=energy.min_settling_s)
+    k = pilot.path_limit_fraction
+    follower = PlanFollower(
+        inner,
+        replace(
+            limits,
+            roll_max_rad=k * limits.roll_max_rad,
+            roll_rate_max_rps=k * limits.roll_rate_max_rps,
+        ),
+        start,
+        frame,
+        reach_m=pilot.path_reach_m,
+        aim_tolerance_rad=math.radians(pilot.path_aim_tolerance_deg),
+        lookahead_s=pilot.path_lookahead_s,
+        min_settling_s=energy.min_settling_s,
+        settle_tolerance_rad=None
+        if pilot.path_settle_tolerance_deg is None
+        else math.radians(pilot.path_settle_tolerance_deg),
+    )
     context = PlannerContext(
         aircraft_id=spec.id,
         start=start,
@@ -93,9 +111,7 @@ def _energy(
     return pilot
 
 
-def _fly_approach(
-    aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]
-) -> Runway | None:
+def _fly_approach(aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway]) -> Runway | None:
     """Start the energy pilot's ``approach:`` to its runway, if it has one; the runway."""
     if pilot.spec.approach is None:
         return None

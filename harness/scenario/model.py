@@ -175,8 +175,6 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
-
-
 class SenseAvoidSpec(_Strict):
     """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
 
@@ -187,6 +185,18 @@ class SenseAvoidSpec(_Strict):
     controller: Literal["autopilot", "energy"] = "autopilot"
     gains: Gains = Gains()
     energy: EnergyPilotSpec | None = None
+    # The plan follower's path keeping (harness.pilots.follower): a carrot this far ahead on
+    # the leg, in time of flight [s], steered to when the heading target is this far off its
+    # bearing [deg] ...
+    path_lookahead_s: Annotated[float, Field(gt=0.0, le=600.0)] = 20.0
+    path_aim_tolerance_deg: Annotated[float, Field(gt=0.0, le=30.0)] = 1.0
+    # ... once the heading reference is this close to its target [deg] (None: the same) ...
+    path_settle_tolerance_deg: Annotated[float, Field(gt=0.0, le=90.0)] | None = None
+    # ... and a path's last waypoint counts as reached this close [m]. Its heading steps are
+    # smoothed within this fraction of the roll and roll-rate limits (eqs. 75-78), leaving
+    # the rest for the controller's tracking error and the measurement noise.
+    path_reach_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 50.0
+    path_limit_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
 
     @field_validator("energy", mode="before")
     @classmethod
@@ -281,6 +291,14 @@ class RouteExpect(_Strict):
     max_final_heading_error_deg: Annotated[float, Field(gt=0.0)] | None = None
 
 
+class GoalExpect(_Strict):
+    """Pass criterion: an aircraft comes within ``within_m`` of a goal point (horizontally)."""
+
+    aircraft: str
+    position_enu_m: tuple[float, float]
+    within_m: Annotated[float, Field(gt=0.0)]
+
+
 class Expect(_Strict):
     """Pass criteria checked by ``harness run --check`` and ``harness regress``."""
 
@@ -296,6 +314,7 @@ class Expect(_Strict):
     route: RouteExpect | None = None
     landed: bool | None = None
     touchdown: TouchdownExpect | None = None
+    goal: GoalExpect | None = None
 
 
 class Scenario(_Strict):
@@ -345,6 +364,13 @@ class Scenario(_Strict):
                         f"aircraft {a.id!r}: a sense_and_avoid pilot needs a link: section "
                         "(it sees the traffic only through it)",
                     )
+        goal = self.expect.goal if self.expect is not None else None
+        if goal is not None and goal.aircraft not in ids:
+            raise FieldError(
+                ("expect", "goal", "aircraft"),
+                f"expect.goal names unknown aircraft {goal.aircraft!r}, expected one of "
+                f"{', '.join(ids)}",
+            )
         for j, a in enumerate(self.aircraft):
             commands = a.pilot.commands if isinstance(a.pilot, AutopilotSpec) else []
             for n, c in enumerate(commands):

@@ -1,0 +1,121 @@
+"""Compiled pass of a forward-fan grid MDP (every move one cell along y): §6.2's 3-D grid.
+
+When every move advances one cell north (the 9-move fan of Fig 6.8), the successors of a
+state all lie in the next row ``iy + 1`` (x and z clipped to the grid), except in the last
+row, where every move stays in place (the boundary rule of
+:func:`harness.plan.mdp.solve_numba.step_target`). Visiting rows from the north edge down
+(Gauss-Seidel, in place) therefore finds every successor final: one pass, with the last row's
+self-loops eliminated (``V = r / (1 − γ)``), is the exact solution, and a Jacobi pass (the
+Bellman operator) measures its residual. The work of a column ``(ix, iy, ·)`` is laid out
+along z so that the compiler vectorises it: the outcome values ``w[b, z]`` of the 9 moves, then
+``q[a, z] = Σ_b K[a, b] w[b, z]``, then the greedy choice with the lowest-index tie rule.
+"""
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+__all__ = ["fan_pass"]
+
+IntArray = NDArray[np.int64]
+FloatArray = NDArray[np.floating]
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def fan_pass(
+    V_in: FloatArray,
+    V_out: FloatArray,
+    r: FloatArray,
+    policy: IntArray,
+    goal: int,
+    dims: IntArray,
+    off: IntArray,
+    K: FloatArray,
+    gamma: float,
+    tie: float,
+    eliminate: bool,
+) -> float:  # pragma: no cover - compiled; covered through harness.plan.mdp.solve
+    """One pass over the grid, rows from the north edge down; returns ``max |V_out − V_in|``.
+
+    Parameters
+    ----------
+    V_in, V_out : numpy.ndarray
+        Values read and written, shape (S,); the same array for an in-place (Gauss-Seidel)
+        pass, which with ``eliminate`` solves the problem exactly.
+    r : numpy.ndarray
+        Reward of arriving in each cell, shape (S,).
+    policy : numpy.ndarray
+        Greedy actions, shape (S,), int64, written.
+    goal : int
+        Goal state (absorbing, value 0).
+    dims : numpy.ndarray
+        (nx, ny, nz), int64.
+    off : numpy.ndarray
+        Moves, shape (A, 3), int64, every ``off[a, 1] == 1``.
+    K : numpy.ndarray
+        Dense slip kernel, shape (A, A).
+    gamma : float
+        Discount factor.
+    tie : float
+        Relative tie tolerance.
+    eliminate : bool
+        Self-loop elimination (Gauss-Seidel) instead of the plain Bellman operator.
+    """
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    n_act = K.shape[0]
+    w = np.empty((n_act, nz))
+    q = np.empty((n_act, nz))
+    best_q = np.empty(nz)
+    res = 0.0
+    for iy in range(ny - 1, -1, -1):
+        for ix in range(nx):
+            base = (ix * ny + iy) * nz
+            if iy == ny - 1:  # the last row: every move leaves the window and stays in place
+                for iz in range(nz):
+                    s = base + iz
+                    rs = r[s]
+                    v = rs / (1.0 - gamma) if eliminate else rs + gamma * V_in[s]
+                    if s == goal:
+                        v = 0.0
+                    res = max(res, abs(v - V_in[s]))
+                    V_out[s] = v
+                    policy[s] = 0
+                continue
+            for b in range(n_act):  # outcome values, x and z clipped to the grid
+                jx = min(max(ix + off[b, 0], 0), nx - 1)
+                dz = off[b, 2]
+                tb = (jx * ny + iy + 1) * nz
+                for iz in range(nz):
+                    jz = min(max(iz + dz, 0), nz - 1)
+                    w[b, iz] = r[tb + jz] + gamma * V_in[tb + jz]
+            for a in range(n_act):  # Σ_b K[a, b] w[b, z], vectorised along z
+                for iz in range(nz):
+                    q[a, iz] = 0.0
+                for b in range(n_act):
+                    k = K[a, b]
+                    if k != 0.0:
+                        for iz in range(nz):
+                            q[a, iz] += k * w[b, iz]
+            for iz in range(nz):
+                best_q[iz] = q[0, iz]
+            for a in range(1, n_act):
+                for iz in range(nz):
+                    best_q[iz] = max(best_q[iz], q[a, iz])
+            for iz in range(nz):
+                s = base + iz
+                bq = best_q[iz]
+                tol = tie * max(1.0, abs(bq))
+                best = 0
+                for a in range(n_act):
+                    if q[a, iz] >= bq - tol:
+                        best = a
+                        break
+                if s == goal:
+                    best = 0
+                    bq = 0.0
+                d = abs(bq - V_in[s])
+                if d > res:
+                    res = d
+                V_out[s] = bq
+                policy[s] = best
+    return res
