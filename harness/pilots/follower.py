@@ -11,8 +11,9 @@ components added, from now on, to the references the inner loop already flies:
   flight-path, pitch-rate and elevator limits (eqs. 44–51 through γ = asin(ḣ/V));
 - a path (:class:`PathTarget`): heading steps onto the bearing of each waypoint in turn,
   flown by (the smoothed turn onto the next leg starts where it ends on that leg), and for
-  a 3-D path the altitude profile through the waypoints' heights, paced by their times or by
-  the ground speed. The follower checks the path at every sense-and-avoid tick and steers
+  a path with heights the altitude profile through them (the plan's altitudes MSL, or 3-D
+  waypoints' ENU heights converted to altitude), paced by their times or by the ground
+  speed. The follower checks the path at every sense-and-avoid tick and steers
   towards a point ahead on the leg (carrot chasing) when it has drifted off it.
 
 Components superpose (eq. 29 is linear): a new plan leaves the reference continuous in value
@@ -79,6 +80,7 @@ class _ActivePath:
     leg: int = 0
     prev_en_m: np.ndarray | None = None
     lead_m: float | None = None  # where the turn onto the next leg starts, before the waypoint
+    altitudes_m: np.ndarray | None = None  # (K,) MSL [m] of a path with heights, else None
 
 
 class PlanFollower:
@@ -160,6 +162,7 @@ class PlanFollower:
             wp = np.asarray(target.waypoints_enu_m, dtype=float)
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
+            self._path.altitudes_m = self._altitudes_m(target, wp)
             self._fly_path(own)
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
@@ -320,9 +323,8 @@ class PlanFollower:
         path = self._path
         assert path is not None
         self._steer(own)
-        rest = path.waypoints_enu_m[path.leg :]
-        if rest.shape[1] == 3:
-            self._set_altitude(self._with_profile(own, self._path_knots(own, path, rest)))
+        if path.altitudes_m is not None:
+            self._set_altitude(self._with_profile(own, self._path_knots(own, path)))
 
     def _steer(self, own: AircraftState, course_rad: float | None = None) -> None:
         """A heading step onto ``course_rad``, by default the bearing of the current
@@ -337,15 +339,26 @@ class PlanFollower:
         if abs(change) > 1e-6:
             self._set_heading(self._with_step(own, change, path.rate_radps))
 
+    def _altitudes_m(self, target: PathTarget, wp: np.ndarray) -> np.ndarray | None:
+        """Altitudes MSL of a path's waypoints [m], shape (K,): as the plan gives them, or
+        from 3-D waypoints' ENU heights through the frame; None for a 2-D path."""
+        if target.altitudes_msl_m is not None:
+            return np.asarray(target.altitudes_msl_m, dtype=float)
+        if wp.shape[1] == 3:
+            return np.array([self.frame.to_geodetic(p)[2] for p in wp])
+        return None
+
     def _path_knots(
-        self, own: AircraftState, path: _ActivePath, rest: np.ndarray
+        self, own: AircraftState, path: _ActivePath
     ) -> tuple[tuple[float, float], ...]:
-        """(time [s], altitude MSL [m]) of the remaining waypoints of a 3-D path."""
+        """(time [s], altitude MSL [m]) of the remaining waypoints of a path with heights."""
+        assert path.altitudes_m is not None
+        rest = path.waypoints_enu_m[path.leg :]
         if path.times_s is not None:
             times = path.times_s[path.leg :]
         else:
             pts = np.vstack([np.asarray(own.pos_enu_m[:2]), rest[:, :2]])
             dist = np.cumsum(np.hypot(*np.diff(pts, axis=0).T))
             times = own.t_s + dist / max(own.ground_speed_mps, 1.0)
-        alts = [self.frame.to_geodetic(p)[2] for p in rest]
+        alts = path.altitudes_m[path.leg :]
         return tuple((float(t), float(h)) for t, h in zip(times, alts, strict=True))

@@ -74,6 +74,7 @@ def _sense_and_avoid(
         # The planner's stream: spawned from the pilot's, so independent of its noise draws
         # and, like every stream of the run, fixed by the scenario seed and the aircraft id.
         rng=rng.spawn(1)[0],
+        frame=frame,
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)

@@ -105,10 +105,16 @@ class PathTarget:
     times_s : numpy.ndarray | None
         When each waypoint should be reached, shape (K,) [s]; None flies the path at the
         present ground speed. Times pace the altitude profile of a 3-D path.
+    altitudes_msl_m : numpy.ndarray | None
+        Altitude MSL of each waypoint, shape (K,) [m], for (K, 2) waypoints: the altitudes
+        the follower flies, as a planner that plans in altitude writes them (ENU "up" falls
+        away from the altitude with the distance from the origin, ≈ 45 m at 24 km). None:
+        the heights of (K, 3) waypoints, or the altitude kept.
     """
 
     waypoints_enu_m: np.ndarray
     times_s: np.ndarray | None = None
+    altitudes_msl_m: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         wp = np.asarray(self.waypoints_enu_m, dtype=float)
@@ -117,6 +123,13 @@ class PathTarget:
         if self.times_s is not None and np.shape(self.times_s) != (wp.shape[0],):
             raise ValueError(
                 f"times_s must have shape ({wp.shape[0]},), got {np.shape(self.times_s)}"
+            )
+        if self.altitudes_msl_m is not None and (
+            wp.shape[1] != 2 or np.shape(self.altitudes_msl_m) != (wp.shape[0],)
+        ):
+            raise ValueError(
+                f"altitudes_msl_m needs (K, 2) waypoints and shape (K,); got waypoints "
+                f"{wp.shape} and altitudes {np.shape(self.altitudes_msl_m)}"
             )
 
 

@@ -32,7 +32,8 @@ predicted conflict point moves by more than ``replan_tolerance_m``, it plans a p
   detours are found, on jagged paths). The plan is the best run clear of every zone, by
   the slope-limited cost; a path through a zone only when no run found another.
 - **The plan.** ``Plan(phase="avoid", target=PathTarget(...))`` with the k − 1 waypoints
-  after the start in ENU (east, north, up), flown by the plan follower.
+  after the start in ENU (east, north) and their planned altitudes MSL
+  (``PathTarget.altitudes_msl_m``), flown by the plan follower as altitudes.
 
 When no conflict is predicted any more and every threat is clear (the closest approach
 behind and the range opening past D_safe, :func:`harness.plan.dgg_geometry.clear_of`; a
@@ -57,6 +58,7 @@ from harness.plan.bbo_path import PathProblem, dp_optimum, full_altitudes_m, pat
 from harness.plan.dgg_geometry import clear_of
 from harness.scenario.planners import BboSpec
 from harness.tracks.track import Track
+from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -122,11 +124,16 @@ class BboPlanner:
         Its own random stream (from the run's seed).
     approach : Runway | None
         The runway the ownship flies an approach to, None without one.
+    frame : EnuFrame | None
+        The scenario's ENU frame: conflict points' altitudes come from it, and the path's
+        waypoints carry the planned altitudes MSL (None: ENU heights are taken for
+        altitudes, about 45 m wrong at 24 km from the origin).
     """
 
     spec: BboSpec
     rng: np.random.Generator
     approach: Runway | None = None
+    frame: EnuFrame | None = None
     name: str = "bbo"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
@@ -275,8 +282,8 @@ class BboPlanner:
         u = _course_unit(own)
         xs = problem.stations_m[1:]
         east_north = np.asarray(own.pos_enu_m[:2])[None, :] + xs[:, None] * u[None, :]
-        up = own.pos_enu_m[2] + (altitudes[1:] - own.alt_msl_m)
-        waypoints = np.column_stack([east_north, up])
+        # The plane's heights are altitudes MSL: the follower flies them as they are.
+        target = PathTarget(east_north, altitudes_msl_m=altitudes[1:].copy())
         zones = ", ".join(
             f"{i:06X} at ({x:.0f}, {z:.0f}) m"
             for i, (x, z) in zip(sorted(points), problem.conflicts_m, strict=True)
@@ -286,7 +293,7 @@ class BboPlanner:
             f"{problem.goal_alt_m:.0f} m around {zones or 'no conflict point'}: cost "
             f"{best_cost:.0f} m" + ("" if dp_cost is None else f", DP optimum {dp_cost:.0f} m")
         )
-        return Plan(own.t_s, AVOID, PathTarget(waypoints), note=note)
+        return Plan(own.t_s, AVOID, target, note=note)
 
     def _search(
         self, cost: Callable[[FloatArray], FloatArray], lower: FloatArray, upper: FloatArray
@@ -327,10 +334,10 @@ class BboPlanner:
             if spec.moving and icao in tracks:
                 tr = tracks[icao]
                 now = tr.pos_enu_m + tr.vel_enu_mps * (own.t_s - tr.t_s)
-                centres.append(_in_plane(own, u, now))
+                centres.append(self._in_plane(own, u, now))
                 velocities.append([float(tr.vel_enu_mps[:2] @ u), float(tr.vel_enu_mps[2])])
             else:
-                centres.append(_in_plane(own, u, p))
+                centres.append(self._in_plane(own, u, p))
                 velocities.append([0.0, 0.0])
         return PathProblem(
             start_alt_m=start,
@@ -347,15 +354,17 @@ class BboPlanner:
         )
 
 
+    def _in_plane(self, own: AircraftState, u: np.ndarray, p_enu_m: np.ndarray) -> list[float]:
+        """(along-track x [m], altitude MSL [m]) of an ENU point in the ownship's plane."""
+        along = float((np.asarray(p_enu_m[:2]) - own.pos_enu_m[:2]) @ u)
+        if self.frame is not None:
+            return [along, float(self.frame.to_geodetic(np.asarray(p_enu_m, float))[2])]
+        return [along, own.alt_msl_m + float(p_enu_m[2] - own.pos_enu_m[2])]
+
+
 def _course_unit(own: AircraftState) -> np.ndarray:
     """Unit vector (east, north) along the ownship's course."""
     return np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
-
-
-def _in_plane(own: AircraftState, u: np.ndarray, p_enu_m: np.ndarray) -> list[float]:
-    """(along-track x [m], altitude MSL [m]) of an ENU point in the ownship's plane."""
-    along = float((np.asarray(p_enu_m[:2]) - own.pos_enu_m[:2]) @ u)
-    return [along, own.alt_msl_m + float(p_enu_m[2] - own.pos_enu_m[2])]
 
 
 def _with_slope_limit(

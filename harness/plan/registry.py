@@ -19,6 +19,7 @@ from harness.plan.base import ManoeuvrePredictor, Planner
 from harness.plan.bbo_planner import BboPlanner
 from harness.plan.dgg import DggConfig, DggPlanner
 from harness.scenario.planners import BboSpec, DggSpec, PlannerSpec
+from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -42,6 +43,9 @@ class PlannerContext:
     rng : numpy.random.Generator | None
         The planner's own random stream, derived from the run's seed (None: a planner that
         needs one draws from a fresh unseeded generator).
+    frame : EnuFrame | None
+        The scenario's ENU frame, for a planner that plans in altitude (None: ENU heights
+        are taken for altitudes).
     """
 
     aircraft_id: str
@@ -50,6 +54,7 @@ class PlannerContext:
     predictor: ManoeuvrePredictor
     approach: Runway | None = None
     rng: np.random.Generator | None = None
+    frame: EnuFrame | None = None
 
 
 PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
@@ -69,7 +74,7 @@ def _dgg(spec: Any, context: PlannerContext) -> Planner:
 def _bbo(spec: Any, context: PlannerContext) -> Planner:
     assert isinstance(spec, BboSpec)
     rng = context.rng if context.rng is not None else np.random.default_rng()
-    return BboPlanner(spec, rng, context.approach)
+    return BboPlanner(spec, rng, context.approach, context.frame)
 
 
 PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo}

@@ -173,3 +173,21 @@ def test_a_3d_path_flies_by_its_waypoints(model: str) -> None:
     assert np.min(np.hypot(*(f.pos_enu_m[:, :2] - waypoints[2, :2]).T)) < 50.0
     top = FRAME.to_geodetic(waypoints[1])[2]
     assert np.max(f.alt_m) == pytest.approx(top, abs=0.15 * climb)
+
+
+def test_a_path_planned_in_altitude_flies_its_altitudes_far_from_the_origin() -> None:
+    # Waypoints every 5 km to 20 km north, on a gentle 0.3° descent planned in altitude MSL:
+    # ENU "up" falls 7.8 m below the altitude at 10 km and 31 m at 20 km, so a path flown in
+    # "up" would be that much low there.
+    h0 = CASES["rcam"]["alt_m"]
+    north = np.array([5000.0, 10000.0, 15000.0, 20000.0])
+    altitudes = h0 - math.tan(math.radians(0.3)) * north
+    waypoints = np.column_stack([np.zeros_like(north), north])
+
+    def plan(s):
+        return Plan(s.t_s, "path", PathTarget(waypoints, altitudes_msl_m=altitudes))
+
+    f = fly("rcam", 2.0, plan, 20500.0 / CASES["rcam"]["v_mps"])
+    for wp, planned in zip(waypoints[1:], altitudes[1:], strict=True):
+        k = int(np.argmin(np.hypot(*(f.pos_enu_m[:, :2] - wp).T)))
+        assert f.alt_m[k] == pytest.approx(planned, abs=3.0), f"at {wp[1]:.0f} m north"

@@ -45,9 +45,15 @@ def crossing(t: float, icao: int = 0xC17201) -> Track:
     return track(t, [17000.0, -60.0 * (200.0 - t), 700.0], [0.0, 60.0, 0.0], icao)
 
 
-def path_alt_at(plan: Plan, x_m: float) -> float:
+def path_points(plan: Plan) -> np.ndarray:
+    """(east, north, altitude MSL) of a plan's waypoints [m], shape (K, 3)."""
     assert isinstance(plan.target, PathTarget)
-    wp = np.asarray(plan.target.waypoints_enu_m)
+    assert plan.target.altitudes_msl_m is not None  # planned in altitude, flown as altitude
+    return np.column_stack([plan.target.waypoints_enu_m, plan.target.altitudes_msl_m])
+
+
+def path_alt_at(plan: Plan, x_m: float) -> float:
+    wp = path_points(plan)
     return float(np.interp(x_m, wp[:, 0], wp[:, 2]))
 
 
@@ -57,8 +63,7 @@ def test_a_path_over_the_conflict_point_clear_of_its_zone() -> None:
     own = own_at(137.5, 12000.0, 700.0)
     plan = p.update(own, perceive(own, crossing(137.5)))
     assert plan is not None and plan.phase == bbo_planner.AVOID
-    assert isinstance(plan.target, PathTarget)
-    wp = np.asarray(plan.target.waypoints_enu_m)
+    wp = path_points(plan)
     assert wp.shape == (19, 3)  # k = 20 waypoints, the start (here) left out
     assert np.allclose(wp[:, 1], 0.0)  # along the present course
     assert wp[-1, 0] == 22000.0  # 10 km ahead
@@ -78,7 +83,7 @@ def test_from_above_the_intruder_a_flyable_path_near_the_optimum() -> None:
     plan = p.update(own, perceive(own, crossing(162.5)))
     assert plan is not None and isinstance(plan.target, PathTarget)
     assert path_alt_at(plan, 17000.0) >= 700.0 + 300.0
-    wp = np.vstack([[14000.0, 0.0, 860.0], np.asarray(plan.target.waypoints_enu_m)])
+    wp = np.vstack([[14000.0, 0.0, 860.0], path_points(plan)])
     slopes = np.diff(wp, axis=0)
     assert np.max(np.abs(slopes[:, 2] / slopes[:, 0])) <= math.tan(math.radians(6.0)) + 1e-9
     (record,) = p.records
@@ -123,7 +128,7 @@ def test_the_same_stream_gives_the_same_plan() -> None:
     plans = [planner(seed).update(own, perceive(own, crossing(162.5))) for seed in (4, 4, 5)]
     targets = [p.target for p in plans if p is not None]
     assert all(isinstance(t, PathTarget) for t in targets)
-    a, b, c = (np.asarray(t.waypoints_enu_m) for t in targets if isinstance(t, PathTarget))
+    a, b, c = (path_points(p) for p in plans if p is not None)
     assert np.array_equal(a, b)
     assert not np.array_equal(a, c)
 
