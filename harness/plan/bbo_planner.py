@@ -45,7 +45,7 @@ Without an approach the planner returns to ``cruise`` and the path is flown to i
 """
 
 import math
-from collections.abc import Callable
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -53,8 +53,8 @@ from numpy.typing import NDArray
 
 from harness.detect.conflicts import Conflict
 from harness.plan.base import GoAround, PathTarget, Perception, Plan
-from harness.plan.bbo import BboResult, minimize
-from harness.plan.bbo_path import PathProblem, dp_optimum, full_altitudes_m, path_cost_function
+from harness.plan.bbo_path import PathProblem, dp_optimum
+from harness.plan.bbo_search import search_path
 from harness.plan.dgg_geometry import clear_of
 from harness.scenario.planners import BboSpec
 from harness.tracks.track import Track
@@ -95,6 +95,9 @@ class PlanRecord:
         ``moving``): a lower bound of the slope-limited cost.
     restart_costs : tuple[float, ...]
         The best cost of each BBO restart [m, weighted].
+    icaos : tuple[int, ...]
+        The intruders whose zones the problem holds, in the order of
+        ``problem.conflicts_m``; empty for a return to the descent profile.
     """
 
     t_s: float
@@ -104,6 +107,7 @@ class PlanRecord:
     history: np.ndarray
     dp_cost: float | None
     restart_costs: tuple[float, ...] = ()
+    icaos: tuple[int, ...] = ()
 
 
 @dataclass
@@ -141,7 +145,8 @@ class BboPlanner:
     go_arounds: int = 0
     _threats: dict[int, _Threat] = field(default_factory=dict)
     _planned: dict[int, np.ndarray] = field(default_factory=dict)
-    _original: tuple[float, float, float] | None = None  # t [s], altitude [m], climb [m/s]
+    _profile: "_Profile | None" = None  # the vertical plan when the first avoidance began
+    _returned: bool = False  # the return to the profile after the last threat cleared is planned
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A new path when the conflicts change, a go-around when they are clear."""
@@ -161,9 +166,14 @@ class BboPlanner:
                 self._threats[c.icao] = _Threat(track, c)
         if not self._threats:
             return None
-        if not len(perception.conflicts) and all(
-            self._clear(own, icao, tracks, perception.d_safe_m) for icao in self._threats
-        ):
+        clear = all(self._clear(own, i, tracks, perception.d_safe_m) for i in self._threats)
+        if clear and self.phase == AVOID and _traffic_ahead(own, perception.tracks, self.spec):
+            # Traffic still ahead: back down to the descent profile, so that it is met where
+            # the approach meets it; the go-around waits until no traffic is left ahead.
+            if self._returned:
+                return None
+            return self._plan(own, perception, {})
+        if clear and not len(perception.conflicts):
             return self._done(own)
         points = self._points_ahead(own)
         if self.phase == AVOID and not self._changed(points):
@@ -200,6 +210,7 @@ class BboPlanner:
         was_avoiding = self.phase == AVOID
         self._threats.clear()
         self._planned.clear()
+        self._returned = False
         if not was_avoiding:
             return None
         if self.approach is None:
@@ -239,86 +250,59 @@ class BboPlanner:
     def _plan(
         self, own: AircraftState, perception: Perception, points: dict[int, np.ndarray]
     ) -> Plan:
-        if self._original is None:
-            self._original = (own.t_s, own.alt_msl_m, float(own.vel_enu_mps[2]))
+        """A BBO path around ``points`` (none: the return to the descent profile)."""
+        if self._profile is None:
+            self._profile = _Profile.of(own)
         problem = self._problem(own, perception, points)
         spec = self.spec
-        zone_cost = path_cost_function(problem, moving=spec.moving)
-        cost = _with_slope_limit(problem, zone_cost, spec.max_path_angle_deg)
-        climbs = _ClimbVariables(problem, spec.max_path_angle_deg)
-
-        def climb_cost(c: FloatArray) -> FloatArray:
-            return cost(climbs.inner_altitudes_m(c))
-
-        runs: list[tuple[bool, float, FloatArray, BboResult]] = []
-        for i in range(spec.restarts):
-            if i % 2 == 0:  # on the climbs: flyable paths
-                run = self._search(climb_cost, -climbs.bound_m, climbs.bound_m)
-                x = climbs.inner_altitudes_m(run.x[None, :])
-            else:  # on the altitudes, the thesis's SIVs: reaches detours the climbs miss
-                run = self._search(zone_cost, problem.lower_m, problem.upper_m)
-                x = run.x[None, :]
-            crosses = bool(zone_cost(x)[0] > _length_m(problem, x)[0] + 1e-6)
-            runs.append((crosses, float(cost(x)[0]), x, run))
-        # Safety first: a path clear of every zone, then the lowest slope-limited cost.
-        _, best_cost, inner, result = min(runs, key=lambda r: (r[0], r[1]))
-        altitudes = full_altitudes_m(problem, inner)[0]
+        found = search_path(problem, spec, self.rng)
         # The zone-only DP optimum is a lower bound of the slope-limited cost (the slope
         # term only adds), so the gap reported is an upper bound of the true gap.
         dp_cost = None if spec.moving else dp_optimum(problem, DP_STEP_M).cost
+        icaos = tuple(sorted(points))
         self.records.append(
             PlanRecord(
                 own.t_s,
                 problem,
-                altitudes,
-                best_cost,
-                result.history,
+                found.altitudes_m,
+                found.cost,
+                found.history,
                 dp_cost,
-                tuple(r[1] for r in runs),
+                found.restart_costs,
+                icaos,
             )
         )
         self._planned = dict(points)
+        self._returned = not points
         self.phase = AVOID
         u = _course_unit(own)
         xs = problem.stations_m[1:]
         east_north = np.asarray(own.pos_enu_m[:2])[None, :] + xs[:, None] * u[None, :]
         # The plane's heights are altitudes MSL: the follower flies them as they are.
-        target = PathTarget(east_north, altitudes_msl_m=altitudes[1:].copy())
+        target = PathTarget(east_north, altitudes_msl_m=found.altitudes_m[1:].copy())
         zones = ", ".join(
             f"{i:06X} at ({x:.0f}, {z:.0f}) m"
-            for i, (x, z) in zip(sorted(points), problem.conflicts_m, strict=True)
+            for i, (x, z) in zip(icaos, problem.conflicts_m, strict=True)
         )
+        what = f"around {zones}" if zones else "back to the descent profile"
         note = (
             f"BBO path {len(self.records)} from {problem.start_alt_m:.0f} m to "
-            f"{problem.goal_alt_m:.0f} m around {zones or 'no conflict point'}: cost "
-            f"{best_cost:.0f} m" + ("" if dp_cost is None else f", DP optimum {dp_cost:.0f} m")
+            f"{problem.goal_alt_m:.0f} m {what}: cost {found.cost:.0f} m"
+            + ("" if dp_cost is None else f", DP optimum {dp_cost:.0f} m")
         )
         return Plan(own.t_s, AVOID, target, note=note)
-
-    def _search(
-        self, cost: Callable[[FloatArray], FloatArray], lower: FloatArray, upper: FloatArray
-    ) -> BboResult:
-        """One BBO run from the planner's stream."""
-        spec = self.spec
-        return minimize(
-            cost,
-            lower,
-            upper,
-            population=spec.population,
-            generations=spec.generations,
-            mutation_max=spec.mutation_max,
-            seed=self.rng,
-        )
 
     def _problem(
         self, own: AircraftState, perception: Perception, points: dict[int, np.ndarray]
     ) -> PathProblem:
         spec = self.spec
-        assert self._original is not None
-        t0, alt0, climb0 = self._original
+        assert self._profile is not None
         speed = max(own.ground_speed_mps, 1.0)
-        goal = alt0 + climb0 * (own.t_s - t0 + spec.range_m / speed)
-        reach = spec.range_m * math.tan(math.radians(spec.max_path_angle_deg)) / 3.0
+        goal = self._profile.altitude_m(own, spec.range_m)
+        # A detour needs a third of the steepest climb over the range; a return, with no
+        # zone to pass, two thirds.
+        share = 1.0 / 3.0 if points else 2.0 / 3.0
+        reach = spec.range_m * math.tan(math.radians(spec.max_path_angle_deg)) * share
         goal = float(np.clip(goal, own.alt_msl_m - reach, own.alt_msl_m + reach))
         lowest = (self.approach.elevation_m if self.approach is not None else 0.0) + (
             spec.floor_height_m
@@ -353,7 +337,6 @@ class BboPlanner:
             ground_speed_mps=speed,
         )
 
-
     def _in_plane(self, own: AircraftState, u: np.ndarray, p_enu_m: np.ndarray) -> list[float]:
         """(along-track x [m], altitude MSL [m]) of an ENU point in the ownship's plane."""
         along = float((np.asarray(p_enu_m[:2]) - own.pos_enu_m[:2]) @ u)
@@ -367,47 +350,32 @@ def _course_unit(own: AircraftState) -> np.ndarray:
     return np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
 
 
-def _with_slope_limit(
-    problem: PathProblem, cost: Callable[[FloatArray], FloatArray], max_path_angle_deg: float
-) -> Callable[[FloatArray], FloatArray]:
-    """``cost`` plus (J_t − 1) × the length of every segment steeper than the angle."""
-    dx = float(problem.stations_m[1] - problem.stations_m[0])
-    max_dz = dx * math.tan(math.radians(max_path_angle_deg))
-    extra = problem.threat_weight - 1.0
-
-    def limited(x: FloatArray) -> FloatArray:
-        z = full_altitudes_m(problem, x)
-        dz = np.diff(z, axis=1)
-        steep = np.abs(dz) > max_dz
-        length = np.sqrt(dx * dx + dz * dz)
-        return np.asarray(cost(x)) + extra * np.sum(np.where(steep, length, 0.0), axis=1)
-
-    return limited
+def _traffic_ahead(own: AircraftState, tracks: Iterable[Track], spec: BboSpec) -> bool:
+    """A track ahead of the ownship (along its course) within the planning range."""
+    u = _course_unit(own)
+    for t in tracks:
+        rel = np.asarray(t.pos_enu_m[:2]) - own.pos_enu_m[:2]
+        if float(rel @ u) > 0.0 and float(np.hypot(*rel)) <= spec.range_m:
+            return True
+    return False
 
 
-def _length_m(problem: PathProblem, x: FloatArray) -> FloatArray:
-    """Lengths of the paths with inner altitudes ``x`` (P, k − 2) [m], shape (P,)."""
-    z = full_altitudes_m(problem, x)
-    dx = np.diff(problem.stations_m)[None, :]
-    return np.asarray(np.sqrt(dx * dx + np.diff(z, axis=1) ** 2).sum(axis=1))
+@dataclass(frozen=True)
+class _Profile:
+    """The original vertical plan: the altitude and flight-path slope when the first
+    avoidance began, along its course (on an approach's glide path, the glide path)."""
 
+    start_en_m: np.ndarray  # (2,) [m]
+    course_unit: np.ndarray  # (2,)
+    alt_m: float
+    slope: float  # [m/m]
 
-class _ClimbVariables:
-    """The decision variables of a plan: the climbs of the first k − 2 segments.
+    @classmethod
+    def of(cls, own: AircraftState) -> "_Profile":
+        slope = float(own.vel_enu_mps[2]) / max(own.ground_speed_mps, 1.0)
+        return cls(np.array(own.pos_enu_m[:2], float), _course_unit(own), own.alt_msl_m, slope)
 
-    A habitat's SIVs are the altitude changes [m] of the segments from the start, each
-    within ± the largest climb ``max_path_angle_deg`` allows on a segment; the altitudes
-    are their running sum, clipped to the range. Every segment but the last (onto the fixed
-    goal) is flyable by construction.
-    """
-
-    def __init__(self, problem: PathProblem, max_path_angle_deg: float) -> None:
-        dx = float(problem.stations_m[1] - problem.stations_m[0])
-        self.problem = problem
-        self.bound_m = np.full(problem.dimension, dx * math.tan(math.radians(max_path_angle_deg)))
-
-    def inner_altitudes_m(self, climbs_m: FloatArray) -> FloatArray:
-        """Inner altitudes [m], shape (P, k − 2), of climbs [m] of the same shape."""
-        p = self.problem
-        z = p.start_alt_m + np.cumsum(np.atleast_2d(climbs_m), axis=1)
-        return np.asarray(np.clip(z, p.floor_m, p.ceiling_m))
+    def altitude_m(self, own: AircraftState, ahead_m: float) -> float:
+        """The profile's altitude ``ahead_m`` beyond the ownship along the course [m]."""
+        along = float((np.asarray(own.pos_enu_m[:2]) - self.start_en_m) @ self.course_unit)
+        return self.alt_m + self.slope * (along + ahead_m)

@@ -6,14 +6,19 @@ description: >
   thesis's measurement noise, on an approach to runway 09 30 km east of the origin: level
   until it meets the 3° glide path at x ≈ 11 km, then down it (the thesis gives no runway;
   Table 5.2's descents are 4.5° and 5.4°, a 3° glide path is the usual one). Three Cessna 172s
-  at 60 m/s, level, seen only through ADS-B, cross the descent at right angles where and when
-  the RCAM would be there without avoidance: at x = 17000 m (700 m MSL, from the south),
-  20500 m (520 m, from the north) and 24000 m (335 m, from the south), 200, 244 and 288 s
-  after the start. The BBO planner acts on a conflict whose track is within 3750 m, so no
+  at 60 m/s, level, seen only through ADS-B, cross the RCAM's track at right angles, each
+  100 m below where the RCAM flies when it gets there without avoiding that one (inside
+  D_safe, so a conflict): Cessna 1 at x = 17000 m, 597 m MSL, 200 s, from the south, 100 m
+  below the glide path; Cessna 2 at x = 21500 m, 465 m, 256.5 s, from the north, and
+  Cessna 3 at x = 26000 m, 359 m, 312.8 s, from the south, each 100 m below the RCAM's
+  return to the descent profile after the one before (measured with seed 5). The BBO
+  planner acts on a conflict whose track is within 3750 m (3 km before the crossing), so no
   threat is acted on before x ≈ 14000 m (the thesis's narrative); it plans a path of 20
-  waypoints in the 10 km × 1 km longitudinal plane ahead, replans as the conflicts change,
-  and once the last intruder is clear goes around: the approach guidance climbs to the
-  pattern altitude (the initial 1000 m), flies a left-hand circuit and lands.
+  waypoints in the 10 km × 1 km longitudinal plane ahead, over each Cessna, towards the
+  descent profile's altitude 10 km ahead; once a Cessna is clear with traffic still ahead
+  it plans the return down to the descent profile, and once the last one is clear it goes
+  around: the approach guidance climbs to the pattern altitude (the initial 1000 m), flies
+  a left-hand circuit and lands.
   D_safe = 200 m here: the thesis's only D_safe (1852 m) is wider than its 1000 m planning
   range; 200 m is above the NMAC horizontal radius (152 m), and the planner's safety zones
   (300 m) leave 100 m for the path-following error.
@@ -69,19 +74,22 @@ aircraft:
     role: intruder
     model: c172p
     icao: 0xC17201
-    initial: {position: {lat_deg: 45.3918224, lon_deg: -73.382908, alt_msl_m: 700}, heading_deg: 0, airspeed_mps: 60}
+    # crossing x = 17000 m at 200 s, from (17000, -12000) m ENU
+    initial: {position: {lat_deg: 45.3918224, lon_deg: -73.382908, alt_msl_m: 597}, heading_deg: 0, airspeed_mps: 60}
     pilot: {type: autopilot}
   - id: cessna2
     role: intruder
     model: c172p
     icao: 0xC17202
-    initial: {position: {lat_deg: 45.6314197, lon_deg: -73.3370998, alt_msl_m: 520}, heading_deg: 180, airspeed_mps: 60}
+    # crossing x = 21500 m at 256.5 s, from (21500, 15390) m ENU
+    initial: {position: {lat_deg: 45.6381373, lon_deg: -73.3242426, alt_msl_m: 465}, heading_deg: 180, airspeed_mps: 60}
     pilot: {type: autopilot}
   - id: cessna3
     role: intruder
     model: c172p
     icao: 0xC17203
-    initial: {position: {lat_deg: 45.3441103, lon_deg: -73.2937757, alt_msl_m: 335}, heading_deg: 0, airspeed_mps: 60}
+    # crossing x = 26000 m at 312.8 s, from (26000, -18768) m ENU
+    initial: {position: {lat_deg: 45.3306507, lon_deg: -73.2683359, alt_msl_m: 359}, heading_deg: 0, airspeed_mps: 60}
     pilot: {type: autopilot}
 link:
   sensor: {rate_hz: 5}
