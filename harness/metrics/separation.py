@@ -87,18 +87,29 @@ class _PairTracker:
         r0 = prev.pb - prev.pa
         r1 = cur.pb - cur.pa
         dr = r1 - r0
-        # Fraction s in [0, 1] of the interval minimising |r0 + s·dr| (3-D and horizontal).
-        s3 = _argmin_fraction(r0, dr)
-        sh = _argmin_fraction(r0[:2], dr[:2])
-        d3 = float(np.linalg.norm(r0 + s3 * dr))
-        dh = float(np.linalg.norm(r0[:2] + sh * dr[:2]))
-        self.time_lost_s += dt * _fraction_within(r0, dr, self.loss_threshold_m)
-        if d3 < self.d3[0]:
-            pa = prev.pa + s3 * (cur.pa - prev.pa)
-            pb = prev.pb + s3 * (cur.pb - prev.pb)
-            self.d3 = (d3, prev.t + s3 * dt, _tuple3(pa), _tuple3(pb))
-        if dh < self.h[0]:
-            self.h = (dh, prev.t + sh * dt)
+        # Every point of the step is within |dr|/2 of an end: a lower bound of the distance
+        # on it. A step farther than the minima so far and the loss threshold changes
+        # nothing but the vertical minimum (most of a run, once the closest approach is past).
+        x0, y0, z0_ = (float(c) for c in r0)
+        x1, y1, z1_ = (float(c) for c in r1)
+        half = 0.5 * math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1_ - z0_) ** 2)
+        near3 = min(math.hypot(x0, y0, z0_), math.hypot(x1, y1, z1_)) - half
+        nearh = min(math.hypot(x0, y0), math.hypot(x1, y1)) - half
+        if near3 <= max(self.d3[0], self.loss_threshold_m):
+            # Fraction s in [0, 1] of the interval minimising |r0 + s·dr|.
+            s3 = _argmin_fraction(r0, dr)
+            d3 = float(np.linalg.norm(r0 + s3 * dr))
+            self.time_lost_s += dt * _fraction_within(r0, dr, self.loss_threshold_m)
+            if d3 < self.d3[0]:
+                pa = prev.pa + s3 * (cur.pa - prev.pa)
+                pb = prev.pb + s3 * (cur.pb - prev.pb)
+                self.d3 = (d3, prev.t + s3 * dt, _tuple3(pa), _tuple3(pb))
+        dh = math.inf
+        if nearh <= max(self.h[0], NMAC_HORIZONTAL_M):
+            sh = _argmin_fraction(r0[:2], dr[:2])
+            dh = float(np.linalg.norm(r0[:2] + sh * dr[:2]))
+            if dh < self.h[0]:
+                self.h = (dh, prev.t + sh * dt)
         # Vertical: minimum |dz| on the segment, zero if it changes sign.
         z0, z1 = prev.dz, cur.dz
         if z0 * z1 <= 0.0 and z0 != z1:

@@ -253,7 +253,12 @@ class ApproachGuidance:
         if self.phase != Phase.APPROACH or self._legs[0].name != "final":
             return
         ga = self.spec.go_around
-        if ga is not None and self.approach_number == 1 and wheels_m <= ga.at_height_m:
+        if (
+            ga is not None
+            and ga.at_height_m is not None
+            and self.approach_number == 1
+            and wheels_m <= ga.at_height_m
+        ):
             self.go_around(t_s, f"scripted at {ga.at_height_m:g} m above the runway")
             return
         # Joined once the path comes down to the aircraft (or at once when it is above it).

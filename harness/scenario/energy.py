@@ -83,11 +83,12 @@ class EnergyGainsSpec(_Strict):
 
 
 class GoAroundSpec(_Strict):
-    """A scripted go-around: at ``at_height_m`` above the runway on the first approach, climb
-    to ``pattern_altitude_m`` (MSL), fly a circuit (upwind, crosswind, downwind, base, final)
-    on the ``circuit`` side and land on the second approach."""
+    """A go-around: climb to ``pattern_altitude_m`` (MSL), fly a circuit (upwind, crosswind,
+    downwind, base, final) on the ``circuit`` side and land on the second approach; scripted
+    at ``at_height_m`` above the runway on the first approach, or without it only when a
+    planner calls one."""
 
-    at_height_m: Annotated[float, Field(gt=0.0, le=3000.0)]
+    at_height_m: Annotated[float, Field(gt=0.0, le=3000.0)] | None = None
     pattern_altitude_m: float
     circuit: Literal["left", "right"] = "left"
 

@@ -56,6 +56,9 @@ aircraft:
         max_path_angle_deg: 6
         population: 30
         generations: 500
+        # 2 runs on each encoding: within 0.01 % of the DP optimum on the first plan (6
+        # seeds), as the default 8 are, at half the time.
+        restarts: 4
         mutation_max: 0.005
         moving: false
         replan_tolerance_m: 300
@@ -70,6 +73,9 @@ aircraft:
           touchdown_sink_rate_mps: 0.5
           approach_airspeed_mps: 80
           touchdown_airspeed_mps: 80
+          # The planner's go-around: a climb to 750 m (the avoidance ends near 650 m), whose
+          # circuit joins the 3° glide path 14 km out.
+          go_around: {pattern_altitude_m: 750, circuit: left}
   - id: cessna1
     role: intruder
     model: c172p
@@ -93,7 +99,7 @@ aircraft:
     pilot: {type: autopilot}
 link:
   sensor: {rate_hz: 5}
-detect: {rate_hz: 10, d_safe_m: 200, p_na: 0.1, lookahead_s: 120}
+detect: {rate_hz: 5, d_safe_m: 200, p_na: 0.1, lookahead_s: 120}
 expect:
   completes: true
   landed: true

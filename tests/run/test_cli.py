@@ -185,3 +185,13 @@ def test_set_overrides_a_field_and_sweep_reports_the_distribution(
     # The override moved the intruder 400 m east: the closest approach is about 400 m.
     assert 350 < float(cells[3]) <= float(cells[5]) < 450
     assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_sweep_fails_when_a_seed_fails_its_expect_block(write_scenario, short_head_on) -> None:
+    # The closest approach is about 200 m: an expect block asking for 1000 m fails every seed.
+    path = write_scenario(short_head_on(duration=25, min_sep=1000))
+    sweep = harness("sweep", str(path), "--seeds", "2", "--jobs", "1")
+    assert sweep.returncode == 1, sweep.stderr
+    row = next(line for line in sweep.stdout.splitlines() if "own – intr" in line)
+    cells = [c.strip() for c in row.split("│") if c.strip()]
+    assert cells[2] == "2" and cells[6] == "0/2" and cells[7] == "0"
