@@ -1,8 +1,9 @@
 """``harness sweep``: one or more scenarios over many seeds, with the distribution of results.
 
 For each scenario it prints the number of runs, the minimum, median and maximum of the
-closest approach (per pair) and how many runs met the ``expect:`` block, and can draw the
-distributions as a PNG. Exit code 1 when any run fails its checks.
+closest approach (per pair) and how many runs met the ``expect:`` block, the spread of the
+touchdowns when runs land, and can draw the distributions as a PNG. Exit code 1 when any run
+fails its checks.
 """
 
 from pathlib import Path
@@ -82,10 +83,44 @@ def sweep(
         for r in errors[:3]:
             console.print(f"[red]{escape(name)} seed {r.job.seed}: {escape(str(r.error))}[/]")
     console.print(table)
+    landings = _landing_table(by_path)
+    if landings is not None:
+        console.print(landings)
     if plot is not None and distributions:
         _plot(distributions, plot)
         console.print(f"plot: {plot}")
     return 1 if failed else 0
+
+
+def _landing_table(by_path: dict[str, list[JobResult]]) -> Table | None:
+    """Min, median and max of the touchdown figures per scenario, for runs that touched
+    down; None when none did."""
+    table = Table(title="touchdowns", title_justify="left")
+    for col in ("scenario", "touched down", "sink [m/s]", "from aim point [m]",
+                "centreline [m]"):  # fmt: skip
+        table.add_column(col, justify="left" if col == "scenario" else "right")
+    rows = 0
+    for rs in by_path.values():
+        records = [r.summary["landing"] for r in rs if r.summary and r.summary.get("landing")]
+        if not records:
+            continue
+        rows += 1
+
+        def spread(key: str, records: list[dict] = records) -> str:
+            v = [float(x[key]) for x in records]
+            return f"{min(v):.2f} / {float(np.median(v)):.2f} / {max(v):.2f}"
+
+        table.add_row(
+            escape(rs[0].name),
+            f"{len(records)}/{len(rs)}",
+            spread("sink_rate_mps"),
+            spread("aim_point_distance_m"),
+            spread("centreline_offset_m"),
+        )
+    if not rows:
+        return None
+    table.caption = "min / median / max"
+    return table
 
 
 def _plot(distributions: dict[str, list[float]], path: Path) -> None:
