@@ -10,38 +10,39 @@ predicted conflict point moves by more than ``replan_tolerance_m``, it plans a p
   present position, z the altitude; ``range_m`` ahead and ``height_m`` tall (the thesis's
   10000 × 1000 m), the range centred on the start and goal altitudes but never below
   ``floor_height_m`` above the approach runway.
-- **Start and goal.** The start is the present altitude; the goal is where the original
-  vertical plan would be at the goal: the altitude and climb rate when the first avoidance
-  began, extrapolated at the present ground speed (on an approach's glide path at constant
-  speed, the glide path itself), but at most a third of the steepest planned climb over the
-  range away from the start: with a goal as low as the glide path, a detour over a zone
-  early in the range has to come down steeper than ``max_path_angle_deg`` afterwards, and
-  no flyable path is left.
+- **Start and goal.** The start is the present altitude; the goal is the descent
+  profile's altitude at the end of the range: the original vertical plan, the altitude and
+  flight-path slope when the first avoidance began, continued along that course (on an
+  approach's glide path, the glide path itself; altitudes MSL, through the frame). It is
+  kept within a third of the steepest planned climb over the range from the start (two
+  thirds for a return, which has no zone to pass): with a goal on the glide path, a detour
+  over a zone early in the range has to come down steeper than ``max_path_angle_deg``
+  afterwards, and no flyable path is left.
 - **Zones.** Each predicted conflict point is the intruder's predicted position at the CPA
   (``Conflict.intruder_cpa_enu_m``), projected on the plane (the planner replans when a
   point comes within the range or moves; a point being passed keeps the path flown); with
   ``moving`` the zones start at the intruders' present tracked positions and move with
   their tracked velocities projected on the plane (``harness.plan.bbo_path``).
-- **Cost and search.** :func:`harness.plan.bbo_path.path_cost_function` (eqs. 20–22), plus
-  — beyond the thesis — the same J_t weight on a segment steeper than
-  ``max_path_angle_deg``, which keeps the planned climb within what the pitch and elevator
-  limits fly. :func:`harness.plan.bbo.minimize` runs ``restarts`` times from the planner's
-  own random stream, alternately on the segments' climbs (each within that angle, see
-  :class:`_ClimbVariables`: flyable paths, but a detour that must begin far from the
-  straight line is rarely found) and on the altitudes themselves (the thesis's SIVs: the
-  detours are found, on jagged paths). The plan is the best run clear of every zone, by
-  the slope-limited cost; a path through a zone only when no run found another.
+- **Cost and search.** :func:`harness.plan.bbo_search.search_path`: the zone cost of
+  eqs. 20–22 with — beyond the thesis — a slope limit, minimised by ``restarts`` BBO runs
+  on two encodings; the path clear of every zone with the lowest cost.
 - **The plan.** ``Plan(phase="avoid", target=PathTarget(...))`` with the k − 1 waypoints
   after the start in ENU (east, north) and their planned altitudes MSL
   (``PathTarget.altitudes_msl_m``), flown by the plan follower as altitudes.
 
-When no conflict is predicted any more and every threat is clear (the closest approach
-behind and the range opening past D_safe, :func:`harness.plan.dgg_geometry.clear_of`; a
-lost track once its predicted CPA is
-``lost_track_margin_s`` behind), an ownship on an approach goes around
-(``Plan(phase="go_around", target=GoAround(...))``): the approach guidance climbs to the
-pattern altitude, flies the circuit and lands — beyond the thesis, which stops at the climb.
-Without an approach the planner returns to ``cruise`` and the path is flown to its end.
+Once every threat is clear (the closest approach behind and the range opening past D_safe,
+:func:`harness.plan.dgg_geometry.clear_of`; a lost track once its predicted CPA is
+``lost_track_margin_s`` behind):
+
+- with traffic still ahead (a track ahead along the course within ``range_m``), the planner
+  plans once the return to the descent profile — a BBO path with no zone, to the profile's
+  altitude at the end of the range — so that the next intruder is met on the descent, where
+  the original plan would meet it; the next conflict gets its own plan;
+- with no traffic left ahead and no conflict predicted, an ownship on an approach goes
+  around (``Plan(phase="go_around", target=GoAround(...))``): the approach guidance climbs
+  to the pattern altitude, flies the circuit and lands — beyond the thesis, which stops at
+  the climb. Without an approach the planner returns to ``cruise`` and the path is flown to
+  its end.
 """
 
 import math
