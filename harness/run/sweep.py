@@ -82,6 +82,12 @@ def sweep(
             )
         for r in errors[:3]:
             console.print(f"[red]{escape(name)} seed {r.job.seed}: {escape(str(r.error))}[/]")
+        for r in rs:
+            missed = [f"{c.name} {c.measured} ({c.bound})" for c in r.checks if not c.passed]
+            if r.error is None and missed:
+                console.print(
+                    f"[red]{escape(name)} seed {r.job.seed}: {escape('; '.join(missed))}[/]"
+                )
     console.print(table)
     landings = _landing_table(by_path)
     if landings is not None:

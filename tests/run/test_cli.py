@@ -195,3 +195,5 @@ def test_sweep_fails_when_a_seed_fails_its_expect_block(write_scenario, short_he
     row = next(line for line in sweep.stdout.splitlines() if "own – intr" in line)
     cells = [c.strip() for c in row.split("│") if c.strip()]
     assert cells[2] == "2" and cells[6] == "0/2" and cells[7] == "0"
+    # Each failing seed names the checks it missed.
+    assert "seed 1: min_separation_3d_m[own-intr]" in sweep.stdout.replace("\n", "")
