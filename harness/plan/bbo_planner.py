@@ -10,41 +10,43 @@ predicted conflict point moves by more than ``replan_tolerance_m``, it plans a p
   present position, z the altitude; ``range_m`` ahead and ``height_m`` tall (the thesis's
   10000 × 1000 m), the range centred on the start and goal altitudes but never below
   ``floor_height_m`` above the approach runway.
-- **Start and goal.** The start is the present altitude; the goal is where the original
-  vertical plan would be at the goal: the altitude and climb rate when the first avoidance
-  began, extrapolated at the present ground speed (on an approach's glide path at constant
-  speed, the glide path itself), but at most a third of the steepest planned climb over the
-  range away from the start: with a goal as low as the glide path, a detour over a zone
-  early in the range has to come down steeper than ``max_path_angle_deg`` afterwards, and
-  no flyable path is left.
+- **Start and goal.** The start is the present altitude; the goal is the descent
+  profile's altitude at the end of the range: the original vertical plan, the altitude and
+  flight-path slope when the first avoidance began, continued along that course (on an
+  approach's glide path, the glide path itself; altitudes MSL, through the frame). It is
+  kept within a third of the steepest planned climb over the range from the start (two
+  thirds for a return, which has no zone to pass): with a goal on the glide path, a detour
+  over a zone early in the range has to come down steeper than ``max_path_angle_deg``
+  afterwards, and no flyable path is left.
 - **Zones.** Each predicted conflict point is the intruder's predicted position at the CPA
   (``Conflict.intruder_cpa_enu_m``), projected on the plane (the planner replans when a
   point comes within the range or moves; a point being passed keeps the path flown); with
   ``moving`` the zones start at the intruders' present tracked positions and move with
   their tracked velocities projected on the plane (``harness.plan.bbo_path``).
-- **Cost and search.** :func:`harness.plan.bbo_path.path_cost_function` (eqs. 20–22), plus
-  — beyond the thesis — the same J_t weight on a segment steeper than
-  ``max_path_angle_deg``, which keeps the planned climb within what the pitch and elevator
-  limits fly. :func:`harness.plan.bbo.minimize` runs ``restarts`` times from the planner's
-  own random stream, alternately on the segments' climbs (each within that angle, see
-  :class:`_ClimbVariables`: flyable paths, but a detour that must begin far from the
-  straight line is rarely found) and on the altitudes themselves (the thesis's SIVs: the
-  detours are found, on jagged paths). The plan is the best run clear of every zone, by
-  the slope-limited cost; a path through a zone only when no run found another.
+- **Cost and search.** :func:`harness.plan.bbo_search.search_path`: the zone cost of
+  eqs. 20–22 with — beyond the thesis — a slope limit, minimised by ``restarts`` BBO runs
+  on two encodings; the path clear of every zone with the lowest cost.
 - **The plan.** ``Plan(phase="avoid", target=PathTarget(...))`` with the k − 1 waypoints
-  after the start in ENU (east, north, up), flown by the plan follower.
+  after the start in ENU (east, north) and their planned altitudes MSL
+  (``PathTarget.altitudes_msl_m``), flown by the plan follower as altitudes.
 
-When no conflict is predicted any more and every threat is clear (the closest approach
-behind and the range opening past D_safe, :func:`harness.plan.dgg_geometry.clear_of`; a
-lost track once its predicted CPA is
-``lost_track_margin_s`` behind), an ownship on an approach goes around
-(``Plan(phase="go_around", target=GoAround(...))``): the approach guidance climbs to the
-pattern altitude, flies the circuit and lands — beyond the thesis, which stops at the climb.
-Without an approach the planner returns to ``cruise`` and the path is flown to its end.
+Once every threat is clear (the closest approach behind and the range opening past D_safe,
+:func:`harness.plan.dgg_geometry.clear_of`; a lost track once its predicted CPA is
+``lost_track_margin_s`` behind):
+
+- with traffic still ahead (a track ahead along the course within ``range_m``), the planner
+  plans once the return to the descent profile — a BBO path with no zone, to the profile's
+  altitude at the end of the range — so that the next intruder is met on the descent, where
+  the original plan would meet it; the next conflict gets its own plan;
+- with no traffic left ahead and no conflict predicted, an ownship on an approach goes
+  around (``Plan(phase="go_around", target=GoAround(...))``): the approach guidance climbs
+  to the pattern altitude, flies the circuit and lands — beyond the thesis, which stops at
+  the climb. Without an approach the planner returns to ``cruise`` and the path is flown to
+  its end.
 """
 
 import math
-from collections.abc import Callable
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -52,12 +54,13 @@ from numpy.typing import NDArray
 
 from harness.detect.conflicts import Conflict
 from harness.plan.base import GoAround, PathTarget, Perception, Plan, PlanRecordMessage
-from harness.plan.bbo import BboResult, minimize
-from harness.plan.bbo_path import PathProblem, dp_optimum, full_altitudes_m, path_cost_function
+from harness.plan.bbo_path import PathProblem, dp_optimum
 from harness.plan.bbo_record import PlanFrame, plan_message
+from harness.plan.bbo_search import search_path
 from harness.plan.dgg_geometry import clear_of
 from harness.scenario.planners import BboSpec
 from harness.tracks.track import Track
+from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -94,6 +97,9 @@ class PlanRecord:
         ``moving``): a lower bound of the slope-limited cost.
     restart_costs : tuple[float, ...]
         The best cost of each BBO restart [m, weighted].
+    icaos : tuple[int, ...]
+        The intruders whose zones the problem holds, in the order of
+        ``problem.conflicts_m``; empty for a return to the descent profile.
     """
 
     t_s: float
@@ -103,6 +109,7 @@ class PlanRecord:
     history: np.ndarray
     dp_cost: float | None
     restart_costs: tuple[float, ...] = ()
+    icaos: tuple[int, ...] = ()
 
 
 @dataclass
@@ -123,11 +130,16 @@ class BboPlanner:
         Its own random stream (from the run's seed).
     approach : Runway | None
         The runway the ownship flies an approach to, None without one.
+    frame : EnuFrame | None
+        The scenario's ENU frame: conflict points' altitudes come from it, and the path's
+        waypoints carry the planned altitudes MSL (None: ENU heights are taken for
+        altitudes, about 45 m wrong at 24 km from the origin).
     """
 
     spec: BboSpec
     rng: np.random.Generator
     approach: Runway | None = None
+    frame: EnuFrame | None = None
     name: str = "bbo"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
@@ -138,6 +150,8 @@ class BboPlanner:
     _original: tuple[float, float, float] | None = None  # t [s], altitude [m], climb [m/s]
     _frames: list[PlanFrame] = field(default_factory=list)  # one per record, for the log
     _drained: int = 0  # records handed out by drain_records
+    _profile: "_Profile | None" = None  # the vertical plan when the first avoidance began
+    _returned: bool = False  # the return to the profile after the last threat cleared is planned
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A new path when the conflicts change, a go-around when they are clear."""
@@ -157,9 +171,16 @@ class BboPlanner:
                 self._threats[c.icao] = _Threat(track, c)
         if not self._threats:
             return None
-        if not len(perception.conflicts) and all(
-            self._clear(own, icao, tracks, perception.d_safe_m) for icao in self._threats
-        ):
+        clear = all(self._clear(own, i, tracks, perception.d_safe_m) for i in self._threats)
+        if clear and self.phase == AVOID and _traffic_ahead(own, perception.tracks, self.spec):
+            # Traffic still ahead: back down to the descent profile, so that it is met where
+            # the approach meets it; the go-around waits until no traffic is left ahead.
+            if self._returned:
+                return None
+            plan = self._plan(own, perception, {})
+            self._frames.append(PlanFrame.of(own, {}, {}))  # one frame per record
+            return plan
+        if clear and not len(perception.conflicts):
             return self._done(own)
         points = self._points_ahead(own)
         if self.phase == AVOID and not self._changed(points):
@@ -210,6 +231,7 @@ class BboPlanner:
         was_avoiding = self.phase == AVOID
         self._threats.clear()
         self._planned.clear()
+        self._returned = False
         if not was_avoiding:
             return None
         if self.approach is None:
@@ -249,86 +271,59 @@ class BboPlanner:
     def _plan(
         self, own: AircraftState, perception: Perception, points: dict[int, np.ndarray]
     ) -> Plan:
-        if self._original is None:
-            self._original = (own.t_s, own.alt_msl_m, float(own.vel_enu_mps[2]))
+        """A BBO path around ``points`` (none: the return to the descent profile)."""
+        if self._profile is None:
+            self._profile = _Profile.of(own)
         problem = self._problem(own, perception, points)
         spec = self.spec
-        zone_cost = path_cost_function(problem, moving=spec.moving)
-        cost = _with_slope_limit(problem, zone_cost, spec.max_path_angle_deg)
-        climbs = _ClimbVariables(problem, spec.max_path_angle_deg)
-
-        def climb_cost(c: FloatArray) -> FloatArray:
-            return cost(climbs.inner_altitudes_m(c))
-
-        runs: list[tuple[bool, float, FloatArray, BboResult]] = []
-        for i in range(spec.restarts):
-            if i % 2 == 0:  # on the climbs: flyable paths
-                run = self._search(climb_cost, -climbs.bound_m, climbs.bound_m)
-                x = climbs.inner_altitudes_m(run.x[None, :])
-            else:  # on the altitudes, the thesis's SIVs: reaches detours the climbs miss
-                run = self._search(zone_cost, problem.lower_m, problem.upper_m)
-                x = run.x[None, :]
-            crosses = bool(zone_cost(x)[0] > _length_m(problem, x)[0] + 1e-6)
-            runs.append((crosses, float(cost(x)[0]), x, run))
-        # Safety first: a path clear of every zone, then the lowest slope-limited cost.
-        _, best_cost, inner, result = min(runs, key=lambda r: (r[0], r[1]))
-        altitudes = full_altitudes_m(problem, inner)[0]
+        found = search_path(problem, spec, self.rng)
         # The zone-only DP optimum is a lower bound of the slope-limited cost (the slope
         # term only adds), so the gap reported is an upper bound of the true gap.
         dp_cost = None if spec.moving else dp_optimum(problem, DP_STEP_M).cost
+        icaos = tuple(sorted(points))
         self.records.append(
             PlanRecord(
                 own.t_s,
                 problem,
-                altitudes,
-                best_cost,
-                result.history,
+                found.altitudes_m,
+                found.cost,
+                found.history,
                 dp_cost,
-                tuple(r[1] for r in runs),
+                found.restart_costs,
+                icaos,
             )
         )
         self._planned = dict(points)
+        self._returned = not points
         self.phase = AVOID
         u = _course_unit(own)
         xs = problem.stations_m[1:]
         east_north = np.asarray(own.pos_enu_m[:2])[None, :] + xs[:, None] * u[None, :]
-        up = own.pos_enu_m[2] + (altitudes[1:] - own.alt_msl_m)
-        waypoints = np.column_stack([east_north, up])
+        # The plane's heights are altitudes MSL: the follower flies them as they are.
+        target = PathTarget(east_north, altitudes_msl_m=found.altitudes_m[1:].copy())
         zones = ", ".join(
             f"{i:06X} at ({x:.0f}, {z:.0f}) m"
-            for i, (x, z) in zip(sorted(points), problem.conflicts_m, strict=True)
+            for i, (x, z) in zip(icaos, problem.conflicts_m, strict=True)
         )
+        what = f"around {zones}" if zones else "back to the descent profile"
         note = (
             f"BBO path {len(self.records)} from {problem.start_alt_m:.0f} m to "
-            f"{problem.goal_alt_m:.0f} m around {zones or 'no conflict point'}: cost "
-            f"{best_cost:.0f} m" + ("" if dp_cost is None else f", DP optimum {dp_cost:.0f} m")
+            f"{problem.goal_alt_m:.0f} m {what}: cost {found.cost:.0f} m"
+            + ("" if dp_cost is None else f", DP optimum {dp_cost:.0f} m")
         )
-        return Plan(own.t_s, AVOID, PathTarget(waypoints), note=note)
-
-    def _search(
-        self, cost: Callable[[FloatArray], FloatArray], lower: FloatArray, upper: FloatArray
-    ) -> BboResult:
-        """One BBO run from the planner's stream."""
-        spec = self.spec
-        return minimize(
-            cost,
-            lower,
-            upper,
-            population=spec.population,
-            generations=spec.generations,
-            mutation_max=spec.mutation_max,
-            seed=self.rng,
-        )
+        return Plan(own.t_s, AVOID, target, note=note)
 
     def _problem(
         self, own: AircraftState, perception: Perception, points: dict[int, np.ndarray]
     ) -> PathProblem:
         spec = self.spec
-        assert self._original is not None
-        t0, alt0, climb0 = self._original
+        assert self._profile is not None
         speed = max(own.ground_speed_mps, 1.0)
-        goal = alt0 + climb0 * (own.t_s - t0 + spec.range_m / speed)
-        reach = spec.range_m * math.tan(math.radians(spec.max_path_angle_deg)) / 3.0
+        goal = self._profile.altitude_m(own, spec.range_m)
+        # A detour needs a third of the steepest climb over the range; a return, with no
+        # zone to pass, two thirds.
+        share = 1.0 / 3.0 if points else 2.0 / 3.0
+        reach = spec.range_m * math.tan(math.radians(spec.max_path_angle_deg)) * share
         goal = float(np.clip(goal, own.alt_msl_m - reach, own.alt_msl_m + reach))
         lowest = (self.approach.elevation_m if self.approach is not None else 0.0) + (
             spec.floor_height_m
@@ -344,10 +339,10 @@ class BboPlanner:
             if spec.moving and icao in tracks:
                 tr = tracks[icao]
                 now = tr.pos_enu_m + tr.vel_enu_mps * (own.t_s - tr.t_s)
-                centres.append(_in_plane(own, u, now))
+                centres.append(self._in_plane(own, u, now))
                 velocities.append([float(tr.vel_enu_mps[:2] @ u), float(tr.vel_enu_mps[2])])
             else:
-                centres.append(_in_plane(own, u, p))
+                centres.append(self._in_plane(own, u, p))
                 velocities.append([0.0, 0.0])
         return PathProblem(
             start_alt_m=start,
@@ -363,59 +358,45 @@ class BboPlanner:
             ground_speed_mps=speed,
         )
 
+    def _in_plane(self, own: AircraftState, u: np.ndarray, p_enu_m: np.ndarray) -> list[float]:
+        """(along-track x [m], altitude MSL [m]) of an ENU point in the ownship's plane."""
+        along = float((np.asarray(p_enu_m[:2]) - own.pos_enu_m[:2]) @ u)
+        if self.frame is not None:
+            return [along, float(self.frame.to_geodetic(np.asarray(p_enu_m, float))[2])]
+        return [along, own.alt_msl_m + float(p_enu_m[2] - own.pos_enu_m[2])]
+
 
 def _course_unit(own: AircraftState) -> np.ndarray:
     """Unit vector (east, north) along the ownship's course."""
     return np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
 
 
-def _in_plane(own: AircraftState, u: np.ndarray, p_enu_m: np.ndarray) -> list[float]:
-    """(along-track x [m], altitude MSL [m]) of an ENU point in the ownship's plane."""
-    along = float((np.asarray(p_enu_m[:2]) - own.pos_enu_m[:2]) @ u)
-    return [along, own.alt_msl_m + float(p_enu_m[2] - own.pos_enu_m[2])]
+def _traffic_ahead(own: AircraftState, tracks: Iterable[Track], spec: BboSpec) -> bool:
+    """A track ahead of the ownship (along its course) within the planning range."""
+    u = _course_unit(own)
+    for t in tracks:
+        rel = np.asarray(t.pos_enu_m[:2]) - own.pos_enu_m[:2]
+        if float(rel @ u) > 0.0 and float(np.hypot(*rel)) <= spec.range_m:
+            return True
+    return False
 
 
-def _with_slope_limit(
-    problem: PathProblem, cost: Callable[[FloatArray], FloatArray], max_path_angle_deg: float
-) -> Callable[[FloatArray], FloatArray]:
-    """``cost`` plus (J_t − 1) × the length of every segment steeper than the angle."""
-    dx = float(problem.stations_m[1] - problem.stations_m[0])
-    max_dz = dx * math.tan(math.radians(max_path_angle_deg))
-    extra = problem.threat_weight - 1.0
+@dataclass(frozen=True)
+class _Profile:
+    """The original vertical plan: the altitude and flight-path slope when the first
+    avoidance began, along its course (on an approach's glide path, the glide path)."""
 
-    def limited(x: FloatArray) -> FloatArray:
-        z = full_altitudes_m(problem, x)
-        dz = np.diff(z, axis=1)
-        steep = np.abs(dz) > max_dz
-        length = np.sqrt(dx * dx + dz * dz)
-        return np.asarray(cost(x)) + extra * np.sum(np.where(steep, length, 0.0), axis=1)
+    start_en_m: np.ndarray  # (2,) [m]
+    course_unit: np.ndarray  # (2,)
+    alt_m: float
+    slope: float  # [m/m]
 
-    return limited
+    @classmethod
+    def of(cls, own: AircraftState) -> "_Profile":
+        slope = float(own.vel_enu_mps[2]) / max(own.ground_speed_mps, 1.0)
+        return cls(np.array(own.pos_enu_m[:2], float), _course_unit(own), own.alt_msl_m, slope)
 
-
-def _length_m(problem: PathProblem, x: FloatArray) -> FloatArray:
-    """Lengths of the paths with inner altitudes ``x`` (P, k − 2) [m], shape (P,)."""
-    z = full_altitudes_m(problem, x)
-    dx = np.diff(problem.stations_m)[None, :]
-    return np.asarray(np.sqrt(dx * dx + np.diff(z, axis=1) ** 2).sum(axis=1))
-
-
-class _ClimbVariables:
-    """The decision variables of a plan: the climbs of the first k − 2 segments.
-
-    A habitat's SIVs are the altitude changes [m] of the segments from the start, each
-    within ± the largest climb ``max_path_angle_deg`` allows on a segment; the altitudes
-    are their running sum, clipped to the range. Every segment but the last (onto the fixed
-    goal) is flyable by construction.
-    """
-
-    def __init__(self, problem: PathProblem, max_path_angle_deg: float) -> None:
-        dx = float(problem.stations_m[1] - problem.stations_m[0])
-        self.problem = problem
-        self.bound_m = np.full(problem.dimension, dx * math.tan(math.radians(max_path_angle_deg)))
-
-    def inner_altitudes_m(self, climbs_m: FloatArray) -> FloatArray:
-        """Inner altitudes [m], shape (P, k − 2), of climbs [m] of the same shape."""
-        p = self.problem
-        z = p.start_alt_m + np.cumsum(np.atleast_2d(climbs_m), axis=1)
-        return np.asarray(np.clip(z, p.floor_m, p.ceiling_m))
+    def altitude_m(self, own: AircraftState, ahead_m: float) -> float:
+        """The profile's altitude ``ahead_m`` beyond the ownship along the course [m]."""
+        along = float((np.asarray(own.pos_enu_m[:2]) - self.start_en_m) @ self.course_unit)
+        return self.alt_m + self.slope * (along + ahead_m)

@@ -214,3 +214,15 @@ def test_compare_puts_two_runs_side_by_side(head_on_flight, tmp_path: Path) -> N
     assert proc.returncode == 0, proc.stderr
     assert "closest approach per pair" in proc.stdout and "+0" in proc.stdout
     assert_clean_error(harness("compare", log, str(tmp_path / "missing.mcap")), "no such log")
+
+
+def test_sweep_fails_when_a_seed_fails_its_expect_block(write_scenario, short_head_on) -> None:
+    # The closest approach is about 200 m: an expect block asking for 1000 m fails every seed.
+    path = write_scenario(short_head_on(duration=25, min_sep=1000))
+    sweep = harness("sweep", str(path), "--seeds", "2", "--jobs", "1")
+    assert sweep.returncode == 1, sweep.stderr
+    row = next(line for line in sweep.stdout.splitlines() if "own – intr" in line)
+    cells = [c.strip() for c in row.split("│") if c.strip()]
+    assert cells[2] == "2" and cells[6] == "0/2" and cells[7] == "0"
+    # Each failing seed names the checks it missed.
+    assert "seed 1: min_separation_3d_m[own-intr]" in sweep.stdout.replace("\n", "")
