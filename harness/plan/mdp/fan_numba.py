@@ -9,6 +9,10 @@ self-loops eliminated (``V = r / (1 − γ)``), is the exact solution, and a Jac
 Bellman operator) measures its residual. The work of a column ``(ix, iy, ·)`` is laid out
 along z so that the compiler vectorises it: the outcome values ``w[b, z]`` of the 9 moves, then
 ``q[a, z] = Σ_b K[a, b] w[b, z]``, then the greedy choice with the lowest-index tie rule.
+
+The columns of a row are independent, but spreading them over the threads (``prange``, one
+parallel region a row) was measured 9× slower on this 2-core machine under load (612 ms
+against 70 ms a pass), so the pass is serial.
 """
 
 import numpy as np
@@ -19,6 +23,82 @@ __all__ = ["fan_pass"]
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.floating]
+
+
+@njit(cache=True, nogil=True, fastmath=True, inline="always")
+def _column(
+    ix: int,
+    iy: int,
+    V_in: FloatArray,
+    V_out: FloatArray,
+    r: FloatArray,
+    policy: IntArray,
+    goal: int,
+    dims: IntArray,
+    off: IntArray,
+    K: FloatArray,
+    gamma: float,
+    tie: float,
+    eliminate: bool,
+    w: FloatArray,
+    q: FloatArray,
+    best_q: FloatArray,
+) -> float:  # pragma: no cover - compiled
+    """One column (ix, iy, ·) of :func:`fan_pass`, with scratch ``w``, ``q`` (A, nz) and
+    ``best_q`` (nz,); returns its largest change."""
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    n_act = K.shape[0]
+    res = 0.0
+    base = (ix * ny + iy) * nz
+    if iy == ny - 1:  # the last row: every move leaves the window and stays in place
+        for iz in range(nz):
+            s = base + iz
+            rs = r[s]
+            v = rs / (1.0 - gamma) if eliminate else rs + gamma * V_in[s]
+            if s == goal:
+                v = 0.0
+            res = max(res, abs(v - V_in[s]))
+            V_out[s] = v
+            policy[s] = 0
+        return res
+    for b in range(n_act):  # outcome values, x and z clipped to the grid
+        jx = min(max(ix + off[b, 0], 0), nx - 1)
+        dz = off[b, 2]
+        tb = (jx * ny + iy + 1) * nz
+        for iz in range(nz):
+            jz = min(max(iz + dz, 0), nz - 1)
+            w[b, iz] = r[tb + jz] + gamma * V_in[tb + jz]
+    for a in range(n_act):  # Σ_b K[a, b] w[b, z], vectorised along z
+        for iz in range(nz):
+            q[a, iz] = 0.0
+        for b in range(n_act):
+            k = K[a, b]
+            if k != 0.0:
+                for iz in range(nz):
+                    q[a, iz] += k * w[b, iz]
+    for iz in range(nz):
+        best_q[iz] = q[0, iz]
+    for a in range(1, n_act):
+        for iz in range(nz):
+            best_q[iz] = max(best_q[iz], q[a, iz])
+    for iz in range(nz):
+        s = base + iz
+        bq = best_q[iz]
+        tol = tie * max(1.0, abs(bq))
+        best = 0
+        for a in range(n_act):
+            if q[a, iz] >= bq - tol:
+                best = a
+                break
+        if s == goal:
+            best = 0
+            bq = 0.0
+        d = abs(bq - V_in[s])
+        if d > res:
+            res = d
+        V_out[s] = bq
+        policy[s] = best
+    return res
 
 
 @njit(cache=True, nogil=True, fastmath=True)
@@ -69,53 +149,23 @@ def fan_pass(
     res = 0.0
     for iy in range(ny - 1, -1, -1):
         for ix in range(nx):
-            base = (ix * ny + iy) * nz
-            if iy == ny - 1:  # the last row: every move leaves the window and stays in place
-                for iz in range(nz):
-                    s = base + iz
-                    rs = r[s]
-                    v = rs / (1.0 - gamma) if eliminate else rs + gamma * V_in[s]
-                    if s == goal:
-                        v = 0.0
-                    res = max(res, abs(v - V_in[s]))
-                    V_out[s] = v
-                    policy[s] = 0
-                continue
-            for b in range(n_act):  # outcome values, x and z clipped to the grid
-                jx = min(max(ix + off[b, 0], 0), nx - 1)
-                dz = off[b, 2]
-                tb = (jx * ny + iy + 1) * nz
-                for iz in range(nz):
-                    jz = min(max(iz + dz, 0), nz - 1)
-                    w[b, iz] = r[tb + jz] + gamma * V_in[tb + jz]
-            for a in range(n_act):  # Σ_b K[a, b] w[b, z], vectorised along z
-                for iz in range(nz):
-                    q[a, iz] = 0.0
-                for b in range(n_act):
-                    k = K[a, b]
-                    if k != 0.0:
-                        for iz in range(nz):
-                            q[a, iz] += k * w[b, iz]
-            for iz in range(nz):
-                best_q[iz] = q[0, iz]
-            for a in range(1, n_act):
-                for iz in range(nz):
-                    best_q[iz] = max(best_q[iz], q[a, iz])
-            for iz in range(nz):
-                s = base + iz
-                bq = best_q[iz]
-                tol = tie * max(1.0, abs(bq))
-                best = 0
-                for a in range(n_act):
-                    if q[a, iz] >= bq - tol:
-                        best = a
-                        break
-                if s == goal:
-                    best = 0
-                    bq = 0.0
-                d = abs(bq - V_in[s])
-                if d > res:
-                    res = d
-                V_out[s] = bq
-                policy[s] = best
+            d = _column(
+                ix,
+                iy,
+                V_in,
+                V_out,
+                r,
+                policy,
+                goal,
+                dims,
+                off,
+                K,
+                gamma,
+                tie,
+                eliminate,
+                w,
+                q,
+                best_q,
+            )
+            res = max(res, d)
     return res
