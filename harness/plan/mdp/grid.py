@@ -38,6 +38,7 @@ from harness.errors import HarnessError
 from harness.plan.mdp.actions import ActionSet
 from harness.plan.mdp.reward import RewardSpec, cell_rewards
 from harness.plan.mdp.solve import MdpSolution, Stencil, solve_stencil
+from harness.plan.mdp.solve_numba import step_many
 
 __all__ = ["GridMdp", "MdpError"]
 
@@ -281,7 +282,7 @@ class GridMdp:
         steps : numpy.ndarray
             Moves to the goal per start, shape (M,), −1 if not reached.
         """
-        T = self.stencil().targets()  # (S, A): the boundary rule, as the solvers see it
+        st = self.stencil()
         cur = np.asarray(
             np.ravel_multi_index(
                 tuple(np.asarray(starts, dtype=np.int64).reshape(-1, self.ndim).T), self.shape
@@ -299,7 +300,8 @@ class GridMdp:
             if rng is not None:
                 u = rng.random(a.size)
                 a = np.minimum((u[:, None] > cdf[a]).sum(axis=1), self.actions.n_actions - 1)
-            cur = np.where(steps < 0, T[cur, a], cur)
+            nxt = step_many(cur, a.astype(np.int64), st.dims, st.off, st.flow)  # the solvers' rule
+            cur = np.where(steps < 0, nxt, cur)
             if keep_cells:
                 trail.append(cur)
             steps[(steps < 0) & (cur == goal)] = k

@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["bellman_greedy", "gauss_seidel_sweep", "step_target"]
+__all__ = ["bellman_greedy", "gauss_seidel_sweep", "step_many", "step_target"]
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.floating]
@@ -67,6 +67,20 @@ def step_target(
             return (ix * ny + iy) * nz + iz
         jz = 0 if jz < 0 else nz - 1
     return (jx * ny + jy) * nz + jz
+
+
+@njit(cache=True, nogil=True)
+def step_many(
+    states: IntArray, moves: IntArray, dims: IntArray, off: IntArray, flow: IntArray
+) -> IntArray:  # pragma: no cover - compiled
+    """States reached from ``states`` (M,) by ``moves`` (M,), with :func:`step_target`."""
+    ny, nz = dims[1], dims[2]
+    out = np.empty_like(states)
+    for i in range(states.size):
+        s = states[i]
+        ix, rest = s // (ny * nz), s % (ny * nz)
+        out[i] = step_target(ix, rest // nz, rest % nz, moves[i], dims, off, flow)
+    return out
 
 
 @njit(cache=True, nogil=True)
