@@ -1,17 +1,17 @@
 """Compiled policy iteration (§6.1.2) on the grid's stencil, with an outcome table.
 
 ``T[s, b]`` is the state reached from ``s`` by move b (boundary rule of
-:func:`harness.plan.mdp.solve_numba.step_target`); it is
-filled once per solve by :func:`fill_targets`. One round of :func:`policy_iteration_kernel`:
+:func:`harness.plan.mdp.solve_numba.step_target`); it is filled once per solve by
+:func:`fill_targets`. One round of :func:`policy_iteration_kernel`:
 
 1. the policy's transitions as a compact table — for each state its ``m`` outcome states and
    probabilities (the nonzeros of row s of P_π, never a matrix) and its expected reward;
 2. policy evaluation, eq. (69), by in-place Gauss-Seidel sweeps with self-loop elimination,
    visiting the states by increasing distance to the goal — a goal-directed policy's
    successors are mostly nearer the goal, so a sweep meets them first and is nearly exact
-   (measured on §6.1's problem: 97 sweeps over 8 rounds, against 164 when the order is
-   re-sorted by value each round and sweeps alternate direction) — until a sweep changes no
-   value by more than ``tol``;
+   (measured on §6.1's problem at γ = 0.99: 97 sweeps over 8 rounds, against 164 when the
+   order is re-sorted by value each round and sweeps alternate direction; 106 at γ = 0.999)
+   — until a sweep changes no value by more than ``tol``;
 3. greedy improvement, eq. (71), with the lowest-index tie rule of
    :mod:`harness.plan.mdp.solve_numba`; it stops when the policy repeats.
 """

@@ -6,22 +6,25 @@ All solvers maximise the expected discounted reward of eq. (67) with the Bellman
 
 (printed with V^π inside; the optimum needs V*), and return the greedy policy of eq. (73) with
 ties broken by the lowest action index. None builds an S × S matrix and none loops over states
-in Python: they call the compiled sweeps of :mod:`harness.plan.mdp.solve_numba`.
+in Python: they call the compiled kernels of :mod:`harness.plan.mdp.pi_numba`,
+:mod:`harness.plan.mdp.solve_numba` and :mod:`harness.plan.mdp.fan_numba`.
 
 * ``policy_iteration`` — the thesis's loop, eq. (72) (π_0 →PE→ V^π0 →PI→ π_1 →PE→ …, printed
-  "π 1"): π_0 is greedy in the immediate reward; policy evaluation, eq. (69) (printed with
-  r_{r+1}, V_k(s_t+1) and R^a_ss for r_{t+1}, V_k(s_{t+1}) and R^a_ss'), is solved "exactly"
-  by Gauss-Seidel sweeps of the fixed policy to ``tol · (1 − γ)`` of change per sweep
-  (eq. (69)'s successive approximation, in place, as L1341 describes: "the new value … is
-  substituted for the old value"), warm-started from the previous policy's values; the
-  improvement is eq. (71); it stops when the policy no longer changes.
-* ``modified_policy_iteration`` — the same with ``sweeps_per_eval`` sweeps per evaluation,
-  stopped on the Bellman residual.
+  "π 1"). π_0, which the thesis does not give, takes in each cell the move pointing closest to
+  the goal. Policy evaluation, eq. (69) (printed with r_{r+1}, V_k(s_t+1) and R^a_ss for
+  r_{t+1}, V_k(s_{t+1}) and R^a_ss'), is the successive approximation done in place, as L1341
+  describes ("the new value … is substituted for the old value"): Gauss-Seidel sweeps of the
+  fixed policy, states by increasing distance to the goal, warm-started from the previous
+  policy's values, until no value changes by more than ``tol · (1 − γ)``. The improvement is
+  eq. (71); the loop stops when the policy repeats.
+* ``modified_policy_iteration`` — a greedy Bellman step, then ``sweeps_per_eval`` sweeps of its
+  policy, until the Bellman residual is at most ``tol``.
 * ``gauss_seidel`` — value iteration in place, with self-loop elimination, sweeping against
-  the flow: a grid axis along which every move goes forward (the 3-D fan's north) is the
-  outermost loop, swept from its far end, so a problem whose moves all advance on that axis is
-  solved exactly in one sweep (a second confirms it); the other axes alternate direction from
-  sweep to sweep (2^d orderings, as in fast sweeping). float32 is allowed.
+  the flow. An axis along which every move goes forward (the 3-D fan's north) is the outermost
+  loop and is swept from its far end. A problem whose moves all advance on that axis is
+  therefore solved exactly in one sweep (:mod:`harness.plan.mdp.fan_numba`), and a Jacobi
+  pass gives its residual. The other axes alternate direction from sweep to sweep (2^d
+  orderings, as in fast sweeping). float32 is allowed.
 * ``value_iteration`` — plain numpy (Jacobi) value iteration, the benchmarks' baseline.
 """
 
