@@ -2,6 +2,7 @@
 transition matrices and the reward matrix, and the fan pass against the generic sweeps."""
 
 import numpy as np
+from mdp_layouts import random_layout_3d
 
 from harness.plan.mdp import GridMdp, thesis_3d_problem
 from harness.plan.mdp.solve import gauss_seidel, policy_iteration
@@ -35,9 +36,9 @@ def test_thesis_3d_gauss_seidel_satisfies_the_sparse_bellman_equation() -> None:
     assert np.all(best >= q.max(axis=1) - 1e-9 * np.maximum(1.0, np.abs(q.max(axis=1))))
 
 
-def test_fan_pass_matches_generic_sweeps_and_policy_iteration(layout_3d) -> None:
+def test_fan_pass_matches_generic_sweeps_and_policy_iteration() -> None:
     for seed in range(3):
-        mdp = layout_3d(seed)
+        mdp = random_layout_3d(seed)
         st, r = mdp.stencil(), mdp.state_reward()
         fan = gauss_seidel(st, r, 1e-12, 10_000)
         sweeps = gauss_seidel(st, r, 1e-12, 10_000, fan=False)
@@ -47,4 +48,3 @@ def test_fan_pass_matches_generic_sweeps_and_policy_iteration(layout_3d) -> None
         np.testing.assert_allclose(fan.values, pi.values, atol=1e-8)
         np.testing.assert_array_equal(fan.policy, sweeps.policy)
         np.testing.assert_array_equal(fan.policy, pi.policy)
-

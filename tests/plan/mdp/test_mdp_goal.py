@@ -5,6 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from mdp_layouts import random_layout_2d, random_layout_3d
 
 from harness.plan.mdp import GridMdp, thesis_2d_problem, thesis_3d_problem
 from harness.plan.mdp.problems import GAMMA
@@ -55,8 +56,8 @@ def test_thesis_2d_goal_reached_from_every_start() -> None:
 
 
 @pytest.mark.parametrize("seed", range(16))
-def test_random_2d_goal_reached_from_every_start(seed: int, layout_2d) -> None:
-    check_2d(replace(layout_2d(seed), gamma=GAMMA), f"random 2-D layout {seed}", seed)
+def test_random_2d_goal_reached_from_every_start(seed: int) -> None:
+    check_2d(replace(random_layout_2d(seed), gamma=GAMMA), f"random 2-D layout {seed}", seed)
 
 
 def check_3d(mdp: GridMdp, label: str, sample: int | None, seed: int = 0) -> None:
@@ -79,8 +80,8 @@ def check_3d(mdp: GridMdp, label: str, sample: int | None, seed: int = 0) -> Non
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_random_3d_goal_reached_from_every_start(seed: int, layout_3d) -> None:
-    check_3d(replace(layout_3d(seed), gamma=GAMMA), f"random 3-D layout {seed}", None, seed)
+def test_random_3d_goal_reached_from_every_start(seed: int) -> None:
+    check_3d(replace(random_layout_3d(seed), gamma=GAMMA), f"random 3-D layout {seed}", None, seed)
 
 
 def test_thesis_3d_goal_reached_from_sampled_starts() -> None:

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import scipy.sparse
+from mdp_layouts import random_layout_2d, random_layout_3d
 from quantecon.markov import DiscreteDP
 
 from harness.plan.mdp import GridMdp, thesis_2d_problem
@@ -50,13 +51,13 @@ def test_thesis_2d_problem_matches_quantecon(method: str) -> None:
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_random_2d_layouts_match_quantecon(seed: int, layout_2d) -> None:
-    assert_same_solution(layout_2d(seed), "policy_iteration")
+def test_random_2d_layouts_match_quantecon(seed: int) -> None:
+    assert_same_solution(random_layout_2d(seed), "policy_iteration")
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_policy_iteration_and_modified_policy_iteration_agree(seed: int, layout_2d) -> None:
-    mdp = layout_2d(seed)
+def test_policy_iteration_and_modified_policy_iteration_agree(seed: int) -> None:
+    mdp = random_layout_2d(seed)
     pi = mdp.solve("policy_iteration")
     mpi = mdp.solve("modified_policy_iteration")
     gs = mdp.solve("gauss_seidel")
@@ -66,8 +67,8 @@ def test_policy_iteration_and_modified_policy_iteration_agree(seed: int, layout_
 
 
 @pytest.mark.parametrize("seed", range(3))
-def test_small_3d_fan_matches_quantecon(seed: int, layout_3d) -> None:
-    big = layout_3d(seed)
+def test_small_3d_fan_matches_quantecon(seed: int) -> None:
+    big = random_layout_3d(seed)
     # a 3-D grid small enough for quantecon's sparse policy iteration
     mdp = GridMdp(
         (9, 12, 8),

@@ -1,13 +1,9 @@
-"""Seeded random layouts of small grid MDPs, shared by the MDP tests."""
-
-from collections.abc import Callable
+"""Seeded random layouts of small grid MDPs, shared by the MDP tests (a helper module, not a
+conftest: a second ``conftest`` module would shadow the root one's picklable classes)."""
 
 import numpy as np
-import pytest
 
 from harness.plan.mdp import GridMdp, RewardSpec, actions_2d, actions_3d
-
-RandomLayout = Callable[[int], GridMdp]
 
 
 def random_layout_2d(seed: int) -> GridMdp:
@@ -57,13 +53,3 @@ def random_layout_3d(seed: int) -> GridMdp:
         ]
     )[: int(rng.integers(1, 4))]
     return GridMdp(shape, (100.0, 100.0, 10.0), np.zeros(3), actions_3d(), goal, intr, spec, 0.99)
-
-
-@pytest.fixture
-def layout_2d() -> RandomLayout:
-    return random_layout_2d
-
-
-@pytest.fixture
-def layout_3d() -> RandomLayout:
-    return random_layout_3d
