@@ -49,6 +49,10 @@ from harness.world.state import AircraftState
 from harness.world.world import World
 
 ProgressFn = Callable[[float], None]
+# Below a watch height an aircraft's ground contact is checked every FDM step: the height it
+# could lose between two pilot ticks at this sink rate, and at least this floor.
+CONTACT_WATCH_SINK_MPS = 150.0  # [m/s] faster than anything here sinks
+CONTACT_WATCH_M = 50.0  # [m]
 _MAX_ATTITUDE_RAD = math.radians(120.0)  # |roll| or |pitch| past this: the aircraft departed
 
 
@@ -184,6 +188,8 @@ def _fly(
     events = _EventBus(pilots)
     # Decided once: a protocol isinstance check is too slow for every pilot tick.
     truth_fed = {aid: p for aid, p in pilots.items() if isinstance(p, TruthFedPilot)}
+    near_ground = list(world.aircraft.values())
+    watch_m = max(CONTACT_WATCH_M, CONTACT_WATCH_SINK_MPS * pilot_every * clock.dt_s)
     k = 0
     try:
         for k in range(n_steps + 1):
@@ -193,9 +199,10 @@ def _fly(
             last = k == n_steps
             if stop is not None and stop.signum is not None:
                 reason, detail, last = StopReason.INTERRUPTED, f"stopped by {stop.name}", True
-            # With runways, a touchdown is judged at the very step it happens.
+            # With runways, a touchdown is judged at the very step it happens; only aircraft
+            # near the ground (as of the last pilot tick) can touch it before the next one.
             touched = touchdown is not None and any(
-                c.gear or c.structure for c in (a.contact() for a in world.aircraft.values())
+                c.gear or c.structure for c in (a.contact() for a in near_ground)
             )
             pilot_tick = pilot_tick or touched
             if pilot_tick or log_tick or sense_tick or last:
@@ -209,6 +216,10 @@ def _fly(
                 if log is not None:
                     _log_plan_records(log, recorders)
             if pilot_tick or last:
+                if touchdown is not None:
+                    near_ground = [
+                        a for a in world.aircraft.values() if a.height_agl_m() < watch_m
+                    ]
                 separation.update(states)
                 for route in routes:
                     route.update(states[route.aircraft])
