@@ -174,7 +174,10 @@ class PlanFollower:
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
             self._path.altitudes_m = self._altitudes_m(target, wp)
             self._fly_path(own)
-            self._start_desired_path(own, wp[:, :2])
+            if wp.shape[1] == 2:  # the lateral path error of chapter 6.1 (Figs. 6.4-6.7)
+                self._start_desired_path(own, wp[:, :2])
+            else:
+                self.errors.stop()
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
 
