@@ -97,10 +97,10 @@ def load_scenario_text(
     try:
         return Scenario.model_validate(_plain(data))
     except ValidationError as exc:
-        lines = _format_errors(exc, data, filename)
-        if len(lines) > MAX_ERROR_LINES:
-            more = len(lines) - MAX_ERROR_LINES
-            lines = [*lines[:MAX_ERROR_LINES], f"{filename}: … and {more} more errors"]
+        lines = _format_errors(exc, data, filename, MAX_ERROR_LINES)
+        more = exc.error_count() - len(lines)
+        if more > 0:
+            lines.append(f"{filename}: … and {more} more errors")
         raise ScenarioError("\n".join(lines)) from None
 
 
@@ -246,9 +246,13 @@ def _first_model(annotation: Any) -> Any:
     return None
 
 
-def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> list[str]:
-    lines = []
+def _format_errors(
+    exc: ValidationError, root: CommentedMap, filename: str, limit: int | None = None
+) -> list[str]:
+    lines: list[str] = []
     for err in exc.errors(include_url=False):
+        if limit is not None and len(lines) >= limit:
+            break
         loc = tuple(err["loc"])
         tagged = len(loc)
         cause = err.get("ctx", {}).get("error")

@@ -69,3 +69,15 @@ def test_only_a_regular_text_file_of_sensible_size_is_read(
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and err.startswith(str(path)), err
+
+
+def test_thousands_of_unknown_keys_give_the_first_errors_and_a_count(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    shipped = SHIPPED.read_text(encoding="utf-8")
+    path = tmp_path / "many.yaml"
+    path.write_text(shipped + "".join(f"junk_{i}: 1\n" for i in range(3000)), encoding="utf-8")
+    assert main(["validate", str(path)]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 11, lines[:3]
+    assert "unknown key 'junk_0'" in lines[0] and lines[-1].endswith("and 2990 more errors")
