@@ -195,13 +195,13 @@ BROKEN = [
     (
         "a_path_as_model",
         scenario().replace("model: rcam", "model: ../../etc/passwd"),
-        "../../etc",
+        "model: ../../etc",
         "aircraft[0].model",
     ),
     (
         "an_unknown_model",
         scenario().replace("model: rcam", "model: rcam2"),
-        "rcam2",
+        "model: rcam2",
         "aircraft[0].model",
     ),
     (
