@@ -1,15 +1,27 @@
 """Differential geometric guidance (thesis chapter 4.1): avoid a face-to-face intruder.
 
-When an intruder in conflict is within the detection distance R, the ownship turns right
-(right-of-way rules) to the reference heading ψ_r = ψ_i + ψ* (eq. 24), with ψ from the
-tangent to the intruder's safety circle seen at range R (eq. 25):
+When an intruder in conflict is within the detection distance R, the ownship turns to the
+reference heading ψ_r = ψ_i ± ψ* (eq. 24; right, by the right-of-way rules, unless the left
+turn is the one that opens the miss: see below), with ψ from the tangent to the intruder's
+safety circle seen at range R (eq. 25):
 
     sin ψ / (1 + cos ψ) = tan(ψ/2) = D_safe / R,   so   ψ = 2 atan(D_safe / R),
 
 scaled by the influence factor of the relative velocity, ψ* = ρ ψ (eq. 26). When the ownship
 is out of the intruder's safety bound — the closest approach is behind it and the range is
-opening beyond D_safe — it turns by −2ψ* (to ψ_i − ψ*), which brings it back to its original
-track along the mirror image of its first leg; on reaching the track it turns +ψ* back to ψ_i.
+opening beyond D_safe — it turns by ∓2ψ* (to ψ_i ∓ ψ*), which brings it back to its original
+track along the mirror image of its first leg; on reaching the track it turns back to ψ_i.
+
+**Turn direction.** The thesis always turns right: its encounters are head-on, where the
+right turn opens the miss as well as the left. An intruder that would pass a little to the
+ownship's right (chapter 4 scenario 1 with the intruder's heading turned by −6°: unavoided
+miss 1808 m, just inside D_safe) is the counter-example: turning right crosses its path, and
+the 80° right turn flown as printed ended at 1393 m, closer than with no avoidance. So the
+planner predicts both turns (with the smoother below, or a turn at the heading-rate bound
+without one) and takes the right one if it reaches D_safe·margin with a turn at most
+``_RIGHT_OF_WAY_DEG`` wider than the left's, else the left one; when neither reaches it,
+the side with the larger predicted miss, and no turn at all when even that predicts less
+than holding the present heading. A turn widened later stays on its side.
 
 **Influence factor.** The thesis names ρ but gives no formula. Here ρ = |V_r| / (2 |V_own|):
 eq. (25) is the geometry of two aircraft of equal speed meeting head-on, for which the
@@ -25,8 +37,8 @@ limits (±25°, ±3°/s) hold it below about 1.7°/s — and the lateral offset 
 on is not built in time: flown as printed, the chapter 4 turn misses the 1852 m circle by
 several hundred metres. With ``heading_profile`` given (the smoother the pilot will fly), the
 planner predicts the closest approach of the smoothed turn against the intruder's track and
-takes the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted miss distance
-reaches D_safe·margin, or the best one when none does.
+takes, on each side, the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted
+miss distance reaches D_safe·margin, or the best one when none does.
 
 **More than one conflict, more than once.** Every intruder in conflict within R becomes a
 threat of the manoeuvre. The turn ψ' is the smallest whose predicted miss reaches
@@ -55,11 +67,15 @@ import numpy as np
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.plan.base import GoAround, HeadingTarget, Perception, Plan
 from harness.plan.dgg_geometry import (
+    LEFT,
+    RIGHT,
     HeadingProfileFn,
+    choose_turn,
     clear_of,
     dgg_heading_change,
     influence_factor,
     predicted_miss_m,
+    rate_limited_course,
     tau_s,
 )
 from harness.scenario.planners import DggSpec
@@ -75,6 +91,7 @@ GO_AROUND = "go_around"  # a conflict on final approach: the approach abandoned
 PHASES = (CRUISE, AVOID, RETURN, RESUME, GO_AROUND)
 _FINAL_CROSS_M = 1000.0  # [m] on final: this close to the extended centreline
 _MAX_TURN_DEG = 80.0  # the largest lag-corrected turn tried [deg]
+_RIGHT_OF_WAY_DEG = 5.0  # the right turn is taken if no wider than the left by this [deg]
 
 
 @dataclass(frozen=True)
@@ -133,7 +150,7 @@ class _Threat:
 
 @dataclass
 class DggPlanner:
-    """The chapter 4 planner: right turn around every threat, then back to the track.
+    """The chapter 4 planner: a turn around every threat, then back to the track.
 
     Parameters
     ----------
@@ -157,6 +174,7 @@ class DggPlanner:
     avoidances: int = 0
     go_arounds: int = 0
     _offset_rad: float = 0.0
+    _side: float = RIGHT
     _largest_rad: float = 0.0
     _psi_i: float | None = None
     _track_origin: np.ndarray | None = None
@@ -279,13 +297,17 @@ class DggPlanner:
         for track, tau in new:
             self._threats[track.icao] = _Threat(track, own.t_s + tau)
         psi_star, note = self._geometric_turn(own, perception, new)
-        if self.heading_profile is not None:
-            horizon = max(tau for _, tau in new)
-            psi_star = self._lag_corrected(own, psi_star, perception.d_safe_m, horizon)
+        horizon = max(tau for _, tau in new)
+        offset = self._chosen_turn(own, max(psi_star, 0.0), perception.d_safe_m, horizon,
+                                   (RIGHT, LEFT))  # fmt: skip
         self.avoidances += 1
         self.phase = AVOID
         self._next_check_s = own.t_s + 1.0
-        return self._turn_to(own.t_s, max(psi_star, 0.0), f"{note}: turn right to ψ_i + ψ*")
+        if offset == self._offset_rad and offset == 0.0:
+            verb = "no turn opens the miss: hold the heading"
+        else:
+            verb = "turn right to ψ_i + ψ*" if offset >= 0.0 else "turn left to ψ_i − ψ*"
+        return self._turn_to(own.t_s, offset, f"{note}: {verb}")
 
     def _widen(
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
@@ -294,44 +316,54 @@ class DggPlanner:
         for track, tau in new:
             self._threats[track.icao] = _Threat(track, own.t_s + tau)
         psi_star, note = self._geometric_turn(own, perception, new)
-        wanted = max(psi_star, self._offset_rad)
-        if self.heading_profile is not None:
-            horizon = max(tau for _, tau in new)
-            wanted = self._lag_corrected(own, wanted, perception.d_safe_m, horizon)
-        if wanted - self._offset_rad < math.radians(0.5):
+        wanted = max(psi_star, abs(self._offset_rad))
+        horizon = max(tau for _, tau in new)
+        wanted = self._chosen_turn(own, wanted, perception.d_safe_m, horizon, self._sides())
+        if abs(wanted) - abs(self._offset_rad) < math.radians(0.5):
             return None
         return self._turn_to(own.t_s, wanted, f"{note}: widen the turn")
 
-    def _lag_corrected(
-        self, own: AircraftState, psi_star: float, d_safe_m: float, tau_s: float
+    def _sides(self) -> tuple[float, ...]:
+        """The sides a wider turn may take: its own once the turn has one."""
+        if self._offset_rad > 0.0:
+            return (RIGHT,)
+        if self._offset_rad < 0.0:
+            return (LEFT,)
+        return (RIGHT, LEFT)
+
+    def _chosen_turn(
+        self,
+        own: AircraftState,
+        psi_star: float,
+        d_safe_m: float,
+        tau_s: float,
+        sides: tuple[float, ...],
     ) -> float:
-        """The smallest ψ' ≥ ψ* whose smoothed turn is predicted to miss every threat by
-        D_safe·margin (relative to ψ_i; the present target is ψ_i + the present offset)."""
-        profile = self.heading_profile
-        assert profile is not None
+        """The signed offset from ψ_i [rad] (positive right) of the turn to fly: on each of
+        ``sides``, the smallest magnitude ≥ ``psi_star`` [rad] predicted to miss every threat
+        by D_safe·margin (only ``psi_star`` itself without a smoother), then the side by the
+        rule of the module docstring; the present offset when no turn beats holding it."""
         horizon = 1.5 * max(tau_s, 1.0)
         need = d_safe_m * self.config.margin
         tracks = [t.track for t in self._threats.values()]
         rate = self.config.max_heading_rate_radps
+        profile = self.heading_profile or rate_limited_course
 
-        def miss(psi: float) -> float:
-            course = profile(own, psi - self._offset_rad, rate)
+        def miss(offset: float) -> float:
+            course = profile(own, offset - self._offset_rad, rate)
             return min(predicted_miss_m(own, tr, course, horizon) for tr in tracks)
 
-        # The predicted miss is not monotonic in ψ': a larger step gets a longer settling
-        # time (eq. 37, roll limits) and so a slower start. Scan upwards in 1° steps and take
-        # the first that suffices, or the best when none does.
-        lo = psi_star
-        best, best_miss = lo, miss(lo)
-        if best_miss >= need:
-            return lo
-        for psi in np.arange(math.ceil(math.degrees(lo)) + 1.0, _MAX_TURN_DEG + 1.0, 1.0):
-            m = miss(math.radians(float(psi)))
-            if m >= need:
-                return math.radians(float(psi))
-            if m > best_miss:
-                best, best_miss = math.radians(float(psi)), m
-        return best
+        if self.heading_profile is None:
+            magnitudes = [psi_star]
+        else:
+            # The predicted miss is not monotonic in ψ': a larger step gets a longer
+            # settling time (eq. 37, roll limits) and so a slower start. Scan upwards in 1°
+            # steps and take the first that suffices, or the best when none does.
+            first = math.ceil(math.degrees(psi_star)) + 1.0
+            scan = np.arange(first, _MAX_TURN_DEG + 1.0, 1.0)
+            magnitudes = [psi_star, *(math.radians(float(d)) for d in scan)]
+        right_of_way = math.radians(_RIGHT_OF_WAY_DEG)
+        return choose_turn(miss, magnitudes, sides, need, self._offset_rad, right_of_way)
 
     def _maybe_widen(self, own: AircraftState, perception: Perception) -> Plan | None:
         """Re-check the turn once a second while closing: when a threat's track has
@@ -344,8 +376,10 @@ class DggPlanner:
         taus = [t for t in taus if t > 0.0]
         if not taus:
             return None
-        wider = self._lag_corrected(own, self._offset_rad, perception.d_safe_m, max(taus))
-        if wider - self._offset_rad < math.radians(0.5):
+        wider = self._chosen_turn(
+            own, abs(self._offset_rad), perception.d_safe_m, max(taus), self._sides()
+        )
+        if abs(wider) - abs(self._offset_rad) < math.radians(0.5):
             return None
         return self._turn_to(
             own.t_s,
@@ -357,11 +391,12 @@ class DggPlanner:
         self.phase = RETURN
         self._threats.clear()
         self.psi_star_rad = psi_star = self._offset_rad
+        self._side = RIGHT if psi_star >= 0.0 else LEFT
         return self._turn_to(
             own.t_s,
             -psi_star,
-            f"out of every threat's safety bound: turn by −2ψ* = "
-            f"{-2 * math.degrees(psi_star):.2f}°",
+            f"out of every threat's safety bound: turn by {-2 * math.degrees(psi_star):.2f}°"
+            f" (−2ψ*)",
         )
 
     def _maybe_rejoin(self, own: AircraftState) -> Plan | None:
@@ -369,10 +404,11 @@ class DggPlanner:
             return None
         # Lead the last turn by the cross-track distance the turn itself covers, so that it
         # ends on the track rather than beyond it.
-        if self.cross_track_m(own) > self._rejoin_lead_m(own) + self.config.rejoin_tolerance_m:
+        away = self._side * self.cross_track_m(own)
+        if away > self._rejoin_lead_m(own) + self.config.rejoin_tolerance_m:
             return None
         self.phase = RESUME
-        return self._turn_to(own.t_s, 0.0, "back on the original track: turn by +ψ*")
+        return self._turn_to(own.t_s, 0.0, "back on the original track: turn back to ψ_i")
 
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
@@ -386,8 +422,8 @@ class DggPlanner:
         t = own.t_s + np.arange(0.0, 600.0, step)
         # The final turn goes from the return heading ψ_i − ψ* back to ψ_i.
         course = self.heading_profile(own, -self._offset_rad, self.config.max_heading_rate_radps)
-        across = v * np.sin(psi_i - course(t)) * step  # towards the track, positive
-        return float(np.sum(across))
+        across = v * np.sin(psi_i - course(t)) * step  # towards the track from the right
+        return self._side * float(np.sum(across))
 
     def cross_track_m(self, own: AircraftState) -> float:
         """Signed distance right of the original track [m] (0 before any avoidance)."""
@@ -409,7 +445,7 @@ class DggPlanner:
         self._offset_rad = offset_rad
         if self.phase == AVOID:
             self.psi_star_rad = offset_rad
-            self._largest_rad = max(self._largest_rad, offset_rad)
+            self._largest_rad = max(self._largest_rad, abs(offset_rad))
         return Plan(
             t_s=t_s,
             phase=self.phase,
@@ -426,9 +462,11 @@ __all__ = [
     "CRUISE",
     "DGG_SPEC_ONLY",
     "GO_AROUND",
+    "LEFT",
     "PHASES",
     "RESUME",
     "RETURN",
+    "RIGHT",
     "DggConfig",
     "DggPlanner",
     "HeadingProfileFn",

@@ -1,8 +1,9 @@
 """The geometry of differential geometric guidance: eqs. (25)–(26), the influence factor,
-the predicted miss of a smoothed turn, the time to the closest approach and the clear test."""
+the predicted miss of a smoothed turn, the choice of its side, the time to the closest
+approach and the clear test."""
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -23,6 +24,8 @@ def influence_factor(own_vel_mps: np.ndarray, intruder_vel_mps: np.ndarray) -> f
     v_rel = float(np.hypot(*(np.asarray(intruder_vel_mps[:2]) - np.asarray(own_vel_mps[:2]))))
     return v_rel / (2.0 * max(v_own, 1e-6))
 
+
+RIGHT, LEFT = 1.0, -1.0  # signs of a heading offset from the original heading ψ_i
 
 HeadingProfileFn = Callable[[AircraftState, float, float], Callable[[np.ndarray], np.ndarray]]
 """Given the ownship's state, a further heading change [rad] and the heading-rate bound
@@ -62,3 +65,77 @@ def clear_of(own: AircraftState, track: Track, d_safe_m: float) -> bool:
     rel_v = track.vel_enu_mps - own.vel_enu_mps
     opening = float(rel_p @ rel_v) > 0.0
     return opening and float(np.linalg.norm(rel_p)) > d_safe_m
+
+
+def rate_limited_course(
+    own: AircraftState, change_rad: float, rate_radps: float
+) -> Callable[[np.ndarray], np.ndarray]:
+    """The course [rad] of a turn by ``change_rad`` begun now at the constant rate
+    ``rate_radps`` [rad/s] (vectorised over times [s]): the predictor of eq. (26) as
+    printed, when no smoother is given."""
+    t0, psi0 = own.t_s, own.course_rad
+    limit = abs(change_rad)
+    sign = 1.0 if change_rad >= 0.0 else -1.0
+
+    def course(t: np.ndarray) -> np.ndarray:
+        return psi0 + sign * np.minimum(limit, rate_radps * np.maximum(t - t0, 0.0))
+
+    return course
+
+
+def choose_turn(
+    miss_m: Callable[[float], float],
+    magnitudes_rad: Sequence[float],
+    sides: Sequence[float],
+    need_m: float,
+    hold_rad: float,
+    right_of_way_rad: float,
+) -> float:
+    """The signed heading offset [rad] (positive right) of the turn to fly.
+
+    Parameters
+    ----------
+    miss_m : callable
+        Predicted miss distance [m] of flying a signed offset [rad] from the original heading.
+    magnitudes_rad : sequence of float
+        Turn magnitudes to try on each side, smallest first [rad].
+    sides : sequence of float
+        ``RIGHT`` and/or ``LEFT``.
+    need_m : float
+        The miss distance a turn must reach [m].
+    hold_rad : float
+        The present offset [rad]: kept when every turn predicts a closer miss than it.
+    right_of_way_rad : float
+        The right turn is taken if it reaches ``need_m`` with a magnitude at most this much
+        larger than the left turn's [rad].
+
+    Returns
+    -------
+    float
+        On each side the smallest magnitude that reaches ``need_m`` (else that side's best);
+        the right one by the rule above, else the left one if it reaches ``need_m``; when
+        neither does, the side with the larger miss, or ``hold_rad`` if holding predicts a
+        larger miss still.
+    """
+    found: dict[float, tuple[float, float, bool]] = {}
+    for side in sides:
+        best = (side * magnitudes_rad[0], -math.inf, False)
+        for mag in magnitudes_rad:
+            m = miss_m(side * mag)
+            if m >= need_m:
+                best = (side * mag, m, True)
+                break
+            if m > best[1]:
+                best = (side * mag, m, False)
+        found[side] = best
+    right, left = found.get(RIGHT), found.get(LEFT)
+    if right is not None and right[2]:
+        if left is None or not left[2] or abs(right[0]) <= abs(left[0]) + right_of_way_rad:
+            return right[0]
+        return left[0]
+    if left is not None and left[2]:
+        return left[0]
+    offset, best_miss, _ = max(found.values(), key=lambda f: f[1])
+    if best_miss < miss_m(hold_rad):
+        return hold_rad  # every turn predicts a closer miss than holding on
+    return offset
