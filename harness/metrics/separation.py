@@ -1,4 +1,5 @@
-"""Separation between aircraft pairs: minima over a run, closest point of approach, NMAC.
+"""Separation between aircraft pairs: minima over a run, closest point of approach, NMAC,
+and DO-365 loss of well clear (:mod:`harness.metrics.wellclear`).
 
 Horizontal separation is the east-north distance in the scenario's ENU frame, vertical
 separation the difference of altitudes above mean sea level, 3-D separation the ENU distance.
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.geometry import time_of_closest_approach_s
+from harness.metrics.wellclear import loss_of_well_clear
 from harness.world.state import AircraftState
 
 NMAC_HORIZONTAL_M = 152.4  # [m] 500 ft
@@ -42,6 +44,13 @@ class PairSummary:
         The separation the pair counts as lost below (3-D) [m].
     time_lost_s : float
         Total time closer than ``loss_threshold_m`` [s].
+    lowc : bool
+        True when the pair lost DO-365 well clear at some sample.
+    t_lowc_s : float | None
+        First sample in loss of well clear [s].
+    time_lowc_s : float
+        Total time in loss of well clear [s] (each sample in loss counts the interval
+        since the previous one).
     """
 
     a: str
@@ -58,6 +67,9 @@ class PairSummary:
     t_nmac_s: float | None
     loss_threshold_m: float = 0.0
     time_lost_s: float = 0.0
+    lowc: bool = False
+    t_lowc_s: float | None = None
+    time_lowc_s: float = 0.0
 
 
 @dataclass
@@ -78,6 +90,8 @@ class _PairTracker:
         self.v = (np.inf, 0.0)
         self.d3 = (np.inf, 0.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
         self.t_nmac: float | None = None
+        self.t_lowc: float | None = None
+        self.time_lowc_s = 0.0
 
     def update(self, sa: AircraftState, sb: AircraftState) -> None:
         cur = _Sample(sa.t_s, sa.pos_enu_m, sb.pos_enu_m, sb.alt_msl_m - sa.alt_msl_m)
@@ -114,6 +128,12 @@ class _PairTracker:
             and min(abs(z0), abs(z1)) < NMAC_VERTICAL_M
         ):
             self.t_nmac = cur.t
+        rv = sb.vel_enu_mps - sa.vel_enu_mps
+        rel = (float(r1[0]), float(r1[1]), cur.dz)
+        if loss_of_well_clear(rel, (float(rv[0]), float(rv[1]), float(rv[2]))):
+            if self.t_lowc is None:
+                self.t_lowc = cur.t
+            self.time_lowc_s += dt
 
     def summary(self) -> PairSummary:
         return PairSummary(
@@ -131,6 +151,9 @@ class _PairTracker:
             t_nmac_s=self.t_nmac,
             loss_threshold_m=self.loss_threshold_m,
             time_lost_s=self.time_lost_s,
+            lowc=self.t_lowc is not None,
+            t_lowc_s=self.t_lowc,
+            time_lowc_s=self.time_lowc_s,
         )
 
 
