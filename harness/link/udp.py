@@ -29,6 +29,8 @@ class UdpEndpoint:
         :meth:`connect`-ed to one sender does beside the one that listens to everyone.
     """
 
+    synchronous = False  # datagrams take the kernel's time: the station may wait for them
+
     def __init__(
         self,
         host: str = LOOPBACK,

@@ -58,10 +58,12 @@ class LinkSpec(_Strict):
     from MAVLink system ``system_id``. The default, 127.0.0.1:14550 as system 1, is where
     QGroundControl and MAVProxy listen; two runs at once, or another user's ground station on
     the machine, then see each other's vehicles — give each run its own port or system id
-    (``harness run --gcs HOST:PORT --system-id N``).
+    (``harness run --gcs HOST:PORT --system-id N``). ``transport: memory`` carries the same
+    bytes through a network in memory instead of sockets (no wall-clock waits, no ports: for
+    campaigns, ``harness.link.transport``); a ground station is then never reached.
     """
 
-    transport: Literal["udp"] = "udp"
+    transport: Literal["udp", "memory"] = "udp"
     traffic: Endpoint = Endpoint()
     receiver: Endpoint = Endpoint()
     ground_station: Endpoint | None = Endpoint(port=14550)

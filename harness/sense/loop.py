@@ -8,6 +8,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from harness.errors import HarnessError
+from harness.link.transport import endpoint_factory
 from harness.metrics.detection import DetectionMonitor
 from harness.plan.base import Perception
 from harness.randomness import RandomStreams
@@ -143,9 +144,11 @@ class SensingLoop:
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
-        """Open the sockets of a scenario that has a ``link:`` section."""
+        """Open the endpoints of a scenario that has a ``link:`` section: UDP sockets, or a
+        network in memory of its own (``link.transport``, :mod:`harness.link.transport`)."""
         link = scenario.link
         assert link is not None
+        open_endpoint = endpoint_factory(link.transport)
         own = next(a for a in scenario.aircraft if a.role == Role.OWNSHIP)
         icaos = intruder_icaos(scenario.aircraft)
         station: SenseStation | None = None
@@ -159,8 +162,11 @@ class SensingLoop:
                 allowed_icaos=frozenset(icaos.values()),
                 own_icao=own.icao,
                 home_alt_m=frame.alt0_m,
+                open_endpoint=open_endpoint,
             )
-            feed = TrafficFeed(link, scenario.aircraft, station.address, streams.stream("sensor"))
+            feed = TrafficFeed(
+                link, scenario.aircraft, station.address, streams.stream("sensor"), open_endpoint
+            )
             station.connect_feed(feed.endpoint.address)
         except OSError as exc:
             if station is not None:

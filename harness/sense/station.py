@@ -23,6 +23,7 @@ from harness.link.adsb import AdsbReport
 from harness.link.ownship import CollisionAction, OwnshipEncoder
 from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectCounts
 from harness.link.sensor import SensorConfig
+from harness.link.transport import Endpoint, EndpointFactory
 from harness.link.udp import UdpEndpoint
 from harness.scenario.sense import DetectSpec, LinkSpec
 from harness.tracks.track import Track
@@ -119,6 +120,8 @@ class SenseStation:
         The ownship's own address (a report claiming it is spoofed).
     home_alt_m : float
         Altitude of the scenario origin [m], datum of GLOBAL_POSITION_INT's relative_alt.
+    open_endpoint : EndpointFactory
+        Opens the station's endpoints (:mod:`harness.link.transport`; UDP sockets by default).
     """
 
     def __init__(
@@ -130,9 +133,11 @@ class SenseStation:
         allowed_icaos: frozenset[int],
         own_icao: int | None,
         home_alt_m: float,
+        open_endpoint: EndpointFactory = UdpEndpoint,
     ) -> None:
-        self.endpoint = UdpEndpoint(link.receiver.host, link.receiver.port, shared=True)
-        self._feed_endpoint: UdpEndpoint | None = None
+        self._open = open_endpoint
+        self.endpoint: Endpoint = open_endpoint(link.receiver.host, link.receiver.port, shared=True)
+        self._feed_endpoint: Endpoint | None = None
         self._gcs = (
             (link.ground_station.host, link.ground_station.port) if link.ground_station else None
         )
@@ -185,7 +190,7 @@ class SenseStation:
     def connect_feed(self, feed: tuple[str, int]) -> None:
         """Receive the traffic source's datagrams on a socket connected to it alone."""
         host, port = self.endpoint.address
-        self._feed_endpoint = UdpEndpoint(host, port, shared=True)
+        self._feed_endpoint = self._open(host, port, shared=True)
         self._feed_endpoint.connect(feed)
 
     def _read(self, t_s: float, feed: tuple[str, int], got: list[Received]) -> int:
@@ -218,8 +223,8 @@ class SenseStation:
         while True:
             from_feed += self._read(t_s, feed, got)
             remaining = deadline - time.monotonic()
-            if from_feed >= expected or remaining <= 0.0:
-                break
+            if from_feed >= expected or remaining <= 0.0 or self.endpoint.synchronous:
+                break  # (in memory, whatever was sent is in already: waiting brings no more)
             sockets = [self.endpoint.fileno()]
             if self._feed_endpoint is not None:
                 sockets = [self._feed_endpoint.fileno()]  # the others are read when it is in

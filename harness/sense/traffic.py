@@ -12,6 +12,7 @@ import numpy as np
 
 from harness.link.adsb import AdsbEncoder, AdsbIdentity, EmitterType
 from harness.link.sensor import AdsbSensor, SensorConfig
+from harness.link.transport import Endpoint, EndpointFactory
 from harness.link.udp import UdpEndpoint
 from harness.scenario.model import AircraftSpec, Role
 from harness.scenario.sense import LinkSpec, SensorSpec
@@ -100,6 +101,8 @@ class TrafficFeed:
         The receiving socket's address.
     rng : numpy.random.Generator
         The sensor model's random stream.
+    open_endpoint : EndpointFactory
+        Opens the feed's endpoint (:mod:`harness.link.transport`; a UDP socket by default).
     """
 
     def __init__(
@@ -108,6 +111,7 @@ class TrafficFeed:
         aircraft: list[AircraftSpec],
         destination: tuple[str, int],
         rng: np.random.Generator,
+        open_endpoint: EndpointFactory = UdpEndpoint,
     ) -> None:
         self.config = sensor_config(spec.sensor)
         self._sensor = AdsbSensor(self.config, rng)
@@ -120,7 +124,9 @@ class TrafficFeed:
             )
             for aid, icao in self.icaos.items()
         }
-        self.endpoint = UdpEndpoint(spec.traffic.host, spec.traffic.port, peer=destination)
+        self.endpoint: Endpoint = open_endpoint(
+            spec.traffic.host, spec.traffic.port, peer=destination
+        )
 
     def publish(self, t_s: float, truths: Mapping[str, AircraftState]) -> list[SentDatagram]:
         """Sample, corrupt and send what is due at ``t_s``; returns what was sent."""

@@ -16,7 +16,8 @@ OFFSETS_DEG = (-10.0, -6.0, -3.0, 3.0, 6.0, 10.0)
 
 def fly(repo, offset_deg: float, avoid: bool) -> JobResult:
     heading = (INTRUDER_HEADING_DEG + offset_deg) % 360.0
-    overrides = (f"aircraft.1.initial.heading_deg={heading}", "duration_s=150")
+    overrides = (f"aircraft.1.initial.heading_deg={heading}", "duration_s=150",
+                 "link.transport=memory")  # fmt: skip
     job = Job(str(repo / "scenarios" / "thesis" / "ch4_s1.yaml"), overrides=overrides, avoid=avoid)
     result = run_job(job)
     assert result.error is None, result.error
