@@ -131,13 +131,26 @@ def shipped_scenarios_dir() -> Path | None:
     return installed if installed.is_dir() else None
 
 
+CAMPAIGNS_FOLDER = "campaigns"  # campaign files (harness campaign run), not scenarios
+
+
+def scenario_files(root: Path) -> list[Path]:
+    """The scenario YAML files under ``root``, sorted: every ``*.yaml`` but the campaign
+    files of a ``campaigns/`` folder."""
+    return [
+        p
+        for p in sorted(root.rglob("*.yaml"))
+        if CAMPAIGNS_FOLDER not in p.relative_to(root).parts[:-1]
+    ]
+
+
 def shipped_scenarios() -> list[ShippedScenario]:
     """Every shipped scenario, by folder then name."""
     root = shipped_scenarios_dir()
     if root is None:
         return []
     out = []
-    for path in sorted(root.rglob("*.yaml")):
+    for path in scenario_files(root):
         folder = path.parent.relative_to(root).as_posix()
         folder = "" if folder == "." else folder
         out.append(ShippedScenario(path.stem, folder, path, _first_sentence(path)))

@@ -14,6 +14,8 @@ from pathlib import Path
 
 from rich.console import Console
 
+from harness.campaign.command import add_parsers as add_campaign_parsers
+from harness.campaign.command import cmd_campaign, cmd_import
 from harness.errors import HarnessError, TrimError
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -159,6 +161,7 @@ def _parser() -> argparse.ArgumentParser:
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
+    add_campaign_parsers(sub)
     return p
 
 
@@ -348,14 +351,20 @@ def _run_with_progress(scenario, text, log_path, console, stop, realtime=None): 
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> int:
     """``harness validate``."""
-    from harness.catalog import find_scenario
+    from harness.campaign.spec import load_campaign
+    from harness.catalog import CAMPAIGNS_FOLDER, find_scenario
     from harness.scenario import load_scenario
     from harness.world.models import resolve_model
 
     failed = 0
     for f in args.files:
         try:
-            s = load_scenario(find_scenario(f))
+            path = find_scenario(f)
+            if CAMPAIGNS_FOLDER in Path(path).parts[:-1]:
+                load_campaign(path)  # a campaign file: its own model
+                console.print(f"{f}: ok")
+                continue
+            s = load_scenario(path)
             for a in s.aircraft:
                 resolve_model(a.model)
         except HarnessError as exc:
@@ -547,6 +556,8 @@ _COMMANDS = {
     "scenarios": cmd_scenarios,
     "models": cmd_models,
     "docs": cmd_docs,
+    "campaign": cmd_campaign,
+    "import": cmd_import,
 }
 
 

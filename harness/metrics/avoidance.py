@@ -60,6 +60,41 @@ class AvoidingPilot(Protocol):
         ...
 
 
+@dataclass
+class PlannerTiming:
+    """Wall-clock cost of a planner over a run (kept out of the logged summary, which must
+    repeat exactly for one seed).
+
+    Attributes
+    ----------
+    calls : int
+        Planner updates.
+    plans : int
+        Updates that made a plan.
+    total_s : float
+        Wall time of every update [s].
+    plan_total_s : float
+        Wall time of the updates that made a plan [s].
+    plan_max_s : float
+        The longest of those [s].
+    """
+
+    calls: int = 0
+    plans: int = 0
+    total_s: float = 0.0
+    plan_total_s: float = 0.0
+    plan_max_s: float = 0.0
+
+    def add(self, wall_s: float, planned: bool) -> None:
+        """Count one update that took ``wall_s`` [s]."""
+        self.calls += 1
+        self.total_s += wall_s
+        if planned:
+            self.plans += 1
+            self.plan_total_s += wall_s
+            self.plan_max_s = max(self.plan_max_s, wall_s)
+
+
 def avoidance_summaries(pilots: Iterable[object]) -> list[AvoidanceSummary]:
     """The avoidance record of every pilot that has one."""
     return [p.avoidance_summary() for p in pilots if isinstance(p, AvoidingPilot)]

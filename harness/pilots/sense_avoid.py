@@ -9,9 +9,10 @@ ownship's own state only: no truth of the other aircraft reaches it.
 """
 
 import math
+import time
 
 from harness.geometry import wrap_pi
-from harness.metrics.avoidance import AvoidanceSummary
+from harness.metrics.avoidance import AvoidanceSummary, PlannerTiming
 from harness.metrics.control import ControlSummary
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
@@ -66,6 +67,7 @@ class SenseAvoidPilot:
         # One list with the inner loop's: an approach's phases and the plans, in time order.
         self.events: list[PilotEvent] = inner.events
         self.plans: list[Plan] = []
+        self.planner_timing = PlannerTiming()
         # Decided once: a protocol isinstance check is too slow for every tick.
         self._recorder = planner if isinstance(planner, RecordingPlanner) else None
 
@@ -74,7 +76,9 @@ class SenseAvoidPilot:
         self.follower.check(own)
         if not self.avoid or self.planner is None:
             return
+        start = time.perf_counter()
         plan = self.planner.update(own, perception)
+        self.planner_timing.add(time.perf_counter() - start, plan is not None)
         if plan is None:
             return
         self.plans.append(plan)

@@ -13,6 +13,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from harness.catalog import scenario_files
 from harness.errors import HarnessError
 from harness.run.batch import Job, JobResult, progress_runner, run_jobs
 
@@ -22,7 +23,7 @@ def discover(paths: list[Path]) -> list[Path]:
     found: list[Path] = []
     for p in paths:
         if p.is_dir():
-            found.extend(sorted(p.rglob("*.yaml")))
+            found.extend(scenario_files(p))
         elif p.is_file():
             found.append(p)
         else:

@@ -20,13 +20,13 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 import math
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import jsbsim
 
 import harness
-from harness.metrics.avoidance import avoidance_summaries
+from harness.metrics.avoidance import PlannerTiming, avoidance_summaries
 from harness.metrics.control import control_summaries
 from harness.metrics.landing import LandingRecord, Outcome, TouchdownMonitor
 from harness.metrics.route import RouteMonitor
@@ -62,11 +62,15 @@ class RunResult:
         The finished MCAP log, if one was written.
     error : BaseException | None
         The exception that stopped the loop, for ``StopReason.ERROR`` and ``INTERRUPTED``.
+    planner_timing : dict[str, PlannerTiming]
+        Wall-clock cost of each sense-and-avoid pilot's planner, by aircraft id (not in the
+        summary: it differs from run to run).
     """
 
     summary: RunSummary
     log_path: Path | None
     error: BaseException | None = None
+    planner_timing: dict[str, PlannerTiming] = field(default_factory=dict)
 
 
 def run_scenario(
@@ -300,7 +304,12 @@ def _fly(
         )
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
-    return RunResult(summary, path, error)
+    timing = {
+        aid: pt
+        for aid, p in pilots.items()
+        if isinstance(pt := getattr(p, "planner_timing", None), PlannerTiming)
+    }
+    return RunResult(summary, path, error, timing)
 
 
 def wall_clock_pacer(factor: float) -> ProgressFn:

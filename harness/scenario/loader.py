@@ -6,7 +6,7 @@ import os
 import stat
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, get_args
+from typing import Any, TypeVar, get_args
 
 from pydantic import BaseModel, ValidationError
 from ruamel.yaml import YAML
@@ -19,7 +19,8 @@ from harness.scenario.rules import FieldError
 from harness.scenario.yaml_limits import MAX_FILE_BYTES, check_limits
 
 MAX_ERROR_LINES = 10  # the first errors, then a count: 20 000 unknown keys stay readable
-_UNION_TAGS = {"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"}
+_UNION_TAGS = frozenset({"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"})
+ModelT = TypeVar("ModelT", bound=BaseModel)
 
 
 def load_scenario(path: str | Path, overrides: Sequence[str] = ()) -> Scenario:
@@ -89,15 +90,38 @@ def load_scenario_text(
     ``overrides`` are ``dotted.path=value`` settings applied before validation, the value
     read as YAML (``link.sensor.pos_sigma_m=10``, ``aircraft.1.initial.airspeed_mps=180``).
     """
+    return load_model_text(Scenario, text, filename, overrides, "scenario")
+
+
+def load_model_text(
+    model: type[ModelT],
+    text: str,
+    filename: str,
+    overrides: Sequence[str] = (),
+    what: str = "scenario",
+    union_tags: frozenset[str] = frozenset(),
+) -> ModelT:
+    """Validate YAML text against a pydantic ``model`` with ``FILE:LINE:COL`` errors (the
+    machinery of scenarios, for any file the harness reads: campaigns too).
+
+    ``what`` names the kind of file in messages; ``union_tags`` are the tags of the model's
+    tagged unions, which pydantic puts in error locations and which are not fields.
+
+    Raises
+    ------
+    ScenarioError
+        With one line per problem, each ``FILE:LINE:COL: field.path: message``.
+    """
     data = _parse_yaml(text, filename)
     if not isinstance(data, CommentedMap):
-        raise ScenarioError(f"{filename}:1:1: expected a mapping of scenario fields at the top")
+        raise ScenarioError(f"{filename}:1:1: expected a mapping of {what} fields at the top")
     for item in overrides:
         _override(data, item, filename)
     try:
-        return Scenario.model_validate(_plain(data))
+        return model.model_validate(_plain(data))
     except ValidationError as exc:
-        lines = _format_errors(exc, data, filename)
+        tags = _UNION_TAGS | union_tags
+        lines = _format_errors(exc, data, filename, model, tags)
         if len(lines) > MAX_ERROR_LINES:
             more = len(lines) - MAX_ERROR_LINES
             lines = [*lines[:MAX_ERROR_LINES], f"{filename}: … and {more} more errors"]
@@ -184,7 +208,9 @@ def _plain(node: Any) -> Any:
     return node
 
 
-def _position(root: CommentedMap, loc: tuple[int | str, ...]) -> tuple[int, int]:
+def _position(
+    root: CommentedMap, loc: tuple[int | str, ...], tags: frozenset[str] = _UNION_TAGS
+) -> tuple[int, int]:
     """Line and column (0-based) of the deepest node of ``loc`` present in the YAML."""
     node: Any = root
     line, col = 0, 0
@@ -198,32 +224,36 @@ def _position(root: CommentedMap, loc: tuple[int | str, ...]) -> tuple[int, int]
             with contextlib.suppress(KeyError, TypeError):
                 line, col = node.lc.item(key)
             node = node[key]
-        elif isinstance(key, str) and key in _UNION_TAGS:
+        elif isinstance(key, str) and key in tags:
             continue
         else:
             break
     return line, col
 
 
-def _path(loc: tuple[int | str, ...], tagged: int | None = None) -> str:
+def _path(
+    loc: tuple[int | str, ...], tagged: int | None = None, tags: frozenset[str] = _UNION_TAGS
+) -> str:
     """``loc`` as a dotted path; union tags among its first ``tagged`` keys (all when None)
     are pydantic's, not fields, and are left out."""
     parts: list[str] = []
     for n, key in enumerate(loc):
         if isinstance(key, int):
             parts.append(f"[{key}]")
-        elif key in _UNION_TAGS and (tagged is None or n < tagged):
+        elif key in tags and (tagged is None or n < tagged):
             continue
         else:
             parts.append(("." if parts else "") + key)
     return "".join(parts) or "<top>"
 
 
-def _allowed_keys(loc: tuple[int | str, ...]) -> list[str]:
+def _allowed_keys(
+    loc: tuple[int | str, ...], root: Any = Scenario, tags: frozenset[str] = _UNION_TAGS
+) -> list[str]:
     """Field names the model at ``loc`` accepts (for 'unknown key' messages)."""
-    model: Any = Scenario
+    model: Any = root
     for key in loc:
-        if isinstance(key, str) and key in _UNION_TAGS:
+        if isinstance(key, str) and key in tags:
             continue
         if isinstance(key, int) or not (isinstance(model, type) and issubclass(model, BaseModel)):
             continue
@@ -246,7 +276,13 @@ def _first_model(annotation: Any) -> Any:
     return None
 
 
-def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> list[str]:
+def _format_errors(
+    exc: ValidationError,
+    root: CommentedMap,
+    filename: str,
+    model: type[BaseModel] = Scenario,
+    tags: frozenset[str] = _UNION_TAGS,
+) -> list[str]:
     lines = []
     for err in exc.errors(include_url=False):
         loc = tuple(err["loc"])
@@ -255,23 +291,23 @@ def _format_errors(exc: ValidationError, root: CommentedMap, filename: str) -> l
         if isinstance(cause, FieldError):
             # A cross-field rule: point at the field it names, below the model that raised it.
             loc = (*loc, *cause.loc)
-        line, col = _position(root, loc)
+        line, col = _position(root, loc, tags)
         kind = err["type"]
         if kind == "extra_forbidden":
-            allowed = _allowed_keys(loc[:-1])
+            allowed = _allowed_keys(loc[:-1], model, tags)
             msg = f"unknown key {loc[-1]!r}"
             if allowed:
                 msg += f"; expected one of: {', '.join(allowed)}"
-            path = _path(loc)
+            path = _path(loc, tags=tags)
         elif kind == "missing":
             msg = "required field is missing"
-            path = _path(loc)
+            path = _path(loc, tags=tags)
         else:
             msg = err["msg"]
             if msg.startswith("Value error, "):
                 msg = msg[len("Value error, ") :]
             if not isinstance(err.get("input"), dict | list):
                 msg += f" (got {err.get('input')!r})"
-            path = _path(loc, tagged)
+            path = _path(loc, tagged, tags)
         lines.append(f"{filename}:{line + 1}:{col + 1}: {path}: {msg}")
     return lines

@@ -239,6 +239,7 @@ def position(text: str, needle: str) -> str:
 
 def test_every_shipped_scenario_validates() -> None:
     files = sorted(str(p.relative_to(REPO)) for p in (REPO / "scenarios").rglob("*.yaml"))
+    # Campaign files among them validate as campaigns.
     assert len(files) >= 18
     proc = harness("validate", *files)
     assert proc.returncode == 0, proc.stderr

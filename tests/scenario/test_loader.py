@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from harness.catalog import scenario_files
 from harness.errors import ScenarioError
 from harness.scenario import load_scenario
 from harness.scenario.model import Role, Scenario
@@ -27,8 +28,7 @@ aircraft:
 
 
 def shipped() -> list[Path]:
-    root = Path(__file__).resolve().parents[2] / "scenarios"
-    return sorted(root.rglob("*.yaml"))
+    return scenario_files(Path(__file__).resolve().parents[2] / "scenarios")
 
 
 @pytest.mark.parametrize("path", shipped(), ids=lambda p: p.stem)

@@ -1,0 +1,215 @@
+"""A campaign's encounters, from its sources, each with a stable id from its parameters.
+
+The id is the first 12 hex digits of the SHA-1 of the source kind and the encounter's
+defining parameters (for files, their name and the SHA-1 of their text), in canonical JSON:
+the same encounter gets the same id in every campaign and on every machine, and a resumed
+campaign recognises its rows.
+"""
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from harness.campaign import daa as daa_files
+from harness.campaign.generator import build_scenario
+from harness.campaign.spec import (
+    CampaignSpec,
+    DaaSource,
+    FolderSource,
+    GeneratorSource,
+    ScenarioSource,
+)
+from harness.campaign.values import expand, flatten
+from harness.errors import ScenarioError
+from harness.geometry import wrap_pi
+from harness.scenario.loader import load_scenario_text, read_scenario_text
+from harness.scenario.model import Role, Scenario
+from harness.scenario.position import EnuPosition
+from harness.world.frames import EnuFrame
+
+MAX_ENCOUNTERS = 1_000_000
+
+
+@dataclass(frozen=True)
+class Encounter:
+    """One encounter of a campaign.
+
+    Attributes
+    ----------
+    id : str
+        Stable id (see the module docstring).
+    source : str
+        ``generator``, ``scenario``, ``daa`` or ``folder``.
+    text : str
+        The scenario YAML.
+    filename : str
+        Names the scenario in errors.
+    overrides : tuple[str, ...]
+        ``dotted.path=value`` settings applied to ``text``.
+    params : dict[str, float | str]
+        The parameters that define it (scalars).
+    geometry : dict[str, float]
+        The straight-line geometry of its start (see :func:`straight_line_geometry`).
+    """
+
+    id: str
+    source: str
+    text: str
+    filename: str
+    overrides: tuple[str, ...] = ()
+    params: dict[str, float | str] = field(default_factory=dict)
+    geometry: dict[str, float] = field(default_factory=dict)
+
+
+def encounter_id(source: str, key: dict[str, Any]) -> str:
+    """The stable id of an encounter of ``source`` defined by ``key``."""
+    blob = json.dumps({"source": source, **key}, sort_keys=True, default=str)
+    return hashlib.sha1(blob.encode("utf-8")).hexdigest()[:12]
+
+
+def _sha(text: str) -> str:
+    return hashlib.sha1(text.encode("utf-8")).hexdigest()
+
+
+def straight_line_geometry(scenario: Scenario) -> dict[str, float]:
+    """The ownship against its nearest-CPA intruder, both flown straight from their start
+    (airspeed as ground speed): relative heading and bearing [deg], time to the horizontal
+    closest approach [s], horizontal and vertical miss there [m]."""
+    frame = EnuFrame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.alt_m)
+
+    def state(a: Any) -> tuple[np.ndarray, np.ndarray, float]:
+        pos = a.initial.position
+        if isinstance(pos, EnuPosition):
+            p = np.array(pos.enu_m, dtype=float)
+        else:
+            p = frame.to_enu(pos.lat_deg, pos.lon_deg, pos.alt_msl_m)
+        h = math.radians(a.initial.heading_deg)
+        v = a.initial.airspeed_mps * np.array([math.sin(h), math.cos(h)])
+        return p, v, h
+
+    own = next(a for a in scenario.aircraft if a.role == Role.OWNSHIP)
+    po, vo, ho = state(own)
+    best: dict[str, float] | None = None
+    for a in scenario.aircraft:
+        if a.role != Role.INTRUDER:
+            continue
+        pi, vi, hi = state(a)
+        rp, rv = (pi - po)[:2], vi - vo
+        vv = float(rv @ rv)
+        t = max(0.0, -float(rp @ rv) / vv) if vv > 0.0 else 0.0
+        g = {
+            "relative_heading_deg": math.degrees(wrap_pi(hi - ho)),
+            "relative_bearing_deg": math.degrees(wrap_pi(math.atan2(rp[0], rp[1]) - ho)),
+            "t_cpa_s": t,
+            "hmd_m": float(np.hypot(*(rp + t * rv))),
+            "vmd_m": float(abs(pi[2] - po[2])),
+            "initial_range_m": float(np.hypot(*rp)),
+        }
+        if best is None or g["hmd_m"] < best["hmd_m"]:
+            best = g
+    return best or {}
+
+
+def _scalars(p: dict[str, Any]) -> dict[str, float | str]:
+    return {k: v for k, v in p.items() if isinstance(v, int | float | str)}
+
+
+def _generated(src: GeneratorSource, campaign: str) -> list[Encounter]:
+    values = flatten({k: v for k, v in dict(src).items() if k not in ("type", "samples", "seed")})
+    out = []
+    for p in expand(values, src.samples, src.seed):
+        key = {"params": _scalars(p), "fixed": {k: v for k, v in p.items() if k not in _scalars(p)}}
+        eid = encounter_id("generator", key)
+        try:
+            text = build_scenario(p, f"{campaign}-{eid}")
+        except ValueError as exc:
+            raise ScenarioError(f"campaign {campaign}: generator: {exc} ({_scalars(p)})") from None
+        out.append(Encounter(eid, "generator", text, f"<encounter {eid}>", (), _scalars(p)))
+    return out
+
+
+def _yaml_value(v: float | str) -> str:
+    return json.dumps(v)
+
+
+def _from_scenario(src: ScenarioSource, base: Path) -> list[Encounter]:
+    path = (base / src.path).resolve()
+    text = read_scenario_text(path)
+    out = []
+    for p in expand(dict(src.overrides), src.samples, src.seed):
+        overrides = tuple(f"{k}={_yaml_value(v)}" for k, v in sorted(p.items()))
+        eid = encounter_id("scenario", {"file": path.name, "sha": _sha(text), "set": p})
+        out.append(Encounter(eid, "scenario", text, str(path), overrides, dict(p)))
+    return out
+
+
+def _from_daa(src: DaaSource, base: Path) -> list[Encounter]:
+    files = sorted({f for pattern in src.files for f in base.glob(pattern)})
+    if not files:
+        raise ScenarioError(f"campaign: daa: no file matches {src.files} in {base}")
+    out = []
+    for f in files:
+        raw = f.read_text(encoding="utf-8")
+        text = daa_files.daa_scenario(
+            daa_files.read_daa(f), src.ownship_model, src.intruder_model, src.after_cpa_s
+        )
+        eid = encounter_id("daa", {"file": f.name, "sha": _sha(raw)})
+        out.append(Encounter(eid, "daa", text, f"{f} (imported)", (), {"file": f.name}))
+    return out
+
+
+def _from_folder(src: FolderSource, base: Path) -> list[Encounter]:
+    folder = (base / src.path).resolve()
+    files = sorted(folder.glob(src.pattern))
+    if not files:
+        raise ScenarioError(f"campaign: folder {folder}: no file matches {src.pattern!r}")
+    out = []
+    for f in files:
+        text = read_scenario_text(f)
+        eid = encounter_id("folder", {"file": f.name, "sha": _sha(text)})
+        out.append(Encounter(eid, "folder", text, str(f), (), {"file": f.name}))
+    return out
+
+
+def build_encounters(spec: CampaignSpec, base_dir: Path) -> list[Encounter]:
+    """Every encounter of the campaign, in source order, each validated as a scenario and
+    with its straight-line geometry.
+
+    Raises
+    ------
+    ScenarioError
+        A source that cannot be read, an encounter that is not a valid scenario (its file,
+        line and field), or two encounters with one id.
+    """
+    out: list[Encounter] = []
+    for src in spec.encounters:
+        if isinstance(src, GeneratorSource):
+            got = _generated(src, spec.name)
+        elif isinstance(src, ScenarioSource):
+            got = _from_scenario(src, base_dir)
+        elif isinstance(src, DaaSource):
+            got = _from_daa(src, base_dir)
+        else:
+            assert isinstance(src, FolderSource)
+            got = _from_folder(src, base_dir)
+        out.extend(got)
+        if len(out) > MAX_ENCOUNTERS:
+            raise ScenarioError(f"campaign {spec.name}: more than {MAX_ENCOUNTERS} encounters")
+    seen: dict[str, Encounter] = {}
+    final = []
+    for e in out:
+        if e.id in seen:
+            continue  # the same encounter named twice is flown once
+        scenario = load_scenario_text(e.text, e.filename, e.overrides)
+        if not any(a.role == Role.OWNSHIP for a in scenario.aircraft):
+            raise ScenarioError(f"{e.filename}: a campaign encounter needs an ownship")
+        e = Encounter(e.id, e.source, e.text, e.filename, e.overrides, e.params,
+                      straight_line_geometry(scenario))  # fmt: skip
+        seen[e.id] = e
+        final.append(e)
+    return final

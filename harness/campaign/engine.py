@@ -1,0 +1,189 @@
+"""Run a campaign on Dask: one task per (encounter, method, seed), rows into Parquet.
+
+By default on a ``dask.distributed`` LocalCluster of one single-threaded worker process per
+core (JSBSim is per process); with ``scheduler`` on an existing cluster
+(``tcp://HOST:PORT``), whose workers must have the harness installed. Rows already in the
+output folder are skipped (resume); results are written as they complete; Ctrl-C cancels
+what is left and leaves every finished row written.
+"""
+
+import json
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from harness.campaign.dataset import ResultWriter, done_keys
+from harness.campaign.encounters import build_encounters
+from harness.campaign.spec import CampaignSpec
+from harness.campaign.task import RunTask, error_row, planner_section, run_task
+from harness.errors import ScenarioError
+
+ProgressFn = Callable[[int, int, int], None]  # (done, failed, total) after each row
+
+
+@dataclass(frozen=True)
+class CampaignOutcome:
+    """What a campaign run did.
+
+    Attributes
+    ----------
+    total : int
+        Runs of the campaign.
+    skipped : int
+        Runs already in the dataset (resumed).
+    done : int
+        Runs finished now.
+    failed : int
+        Of those, runs whose row has an error.
+    wall_s : float
+        Wall time of the runs [s] (after the cluster started).
+    workers : int
+        Workers of the cluster.
+    interrupted : bool
+        Stopped by Ctrl-C.
+    """
+
+    total: int
+    skipped: int
+    done: int
+    failed: int
+    wall_s: float
+    workers: int
+    interrupted: bool = False
+
+    @property
+    def runs_per_minute(self) -> float:
+        """Runs finished per minute of wall time."""
+        return 60.0 * self.done / self.wall_s if self.wall_s > 0 else 0.0
+
+
+def campaign_tasks(spec: CampaignSpec, campaign_path: Path, out_dir: Path) -> list[RunTask]:
+    """Every run of the campaign: encounters × methods × seeds, in that order.
+
+    Raises
+    ------
+    ScenarioError
+        A source or an encounter that does not validate, or a bad planner section.
+    """
+    planners = {}
+    for m in spec.methods:
+        try:
+            planners[m] = planner_section(m, spec.planners)
+        except ValueError as exc:
+            raise ScenarioError(f"{campaign_path}: planners.{m}: {exc}") from None
+    unknown = set(spec.planners) - set(spec.methods)
+    if unknown:
+        raise ScenarioError(
+            f"{campaign_path}: planners: {sorted(unknown)} are not among the methods {spec.methods}"
+        )
+    encounters = build_encounters(spec, campaign_path.parent)
+    log_dir = str(out_dir / "logs") if spec.logs != "none" else None
+    return [
+        RunTask(spec.name, e, m, planners[m], seed, spec.transport, log_dir, spec.logs)
+        for e in encounters
+        for m in spec.methods
+        for seed in spec.seeds
+    ]
+
+
+def _client(scheduler: str | None, workers: int | None) -> Any:
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        return Client(scheduler, timeout="30s")
+    n = max(1, workers or os.cpu_count() or 1)
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=40,  # errors only: a campaign's output is its progress bar
+    )
+    return Client(cluster)
+
+
+def run_campaign(
+    spec: CampaignSpec,
+    campaign_path: Path,
+    out_dir: Path,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    limit: int | None = None,
+    progress: ProgressFn | None = None,
+) -> CampaignOutcome:
+    """Fly every run not yet in ``out_dir`` and write its row.
+
+    Parameters
+    ----------
+    spec : CampaignSpec
+        The campaign.
+    campaign_path : pathlib.Path
+        Its file (sources are relative to its folder).
+    out_dir : pathlib.Path
+        The output folder (``runs/`` Parquet parts, ``campaign.json``, ``logs/``).
+    scheduler : str | None
+        An existing cluster's scheduler address; None starts a LocalCluster.
+    workers : int | None
+        LocalCluster workers (default: the machine's cores).
+    limit : int | None
+        Run at most this many of the remaining runs (a sample).
+    progress : callable, optional
+        Called with (done, failed, total) after each finished run.
+    """
+    from dask.distributed import as_completed
+
+    tasks = campaign_tasks(spec, campaign_path, out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    meta = {"name": spec.name, "file": str(campaign_path), "methods": spec.methods,
+            "seeds": spec.seeds, "runs": len(tasks),
+            "encounters": len({t.encounter.id for t in tasks})}  # fmt: skip
+    (out_dir / "campaign.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")
+    done = done_keys(out_dir)
+    todo = [t for t in tasks if t.key not in done]
+    if limit is not None:
+        todo = todo[: max(0, limit)]
+    writer = ResultWriter(out_dir)
+    finished = failed = 0
+    interrupted = False
+    client = _client(scheduler, workers) if todo else None
+    n_workers = len(client.scheduler_info()["workers"]) if client is not None else 0
+    start = time.perf_counter()
+    try:
+        if client is not None:
+            futures = {
+                client.submit(run_task, t, key=f"run-{t.name}", pure=False, retries=0): t
+                for t in todo
+            }
+            try:
+                for future in as_completed(list(futures)):
+                    try:
+                        row = future.result()
+                    except Exception as exc:  # a worker lost mid-run: the run's row says so
+                        row = error_row(futures[future], f"{type(exc).__name__}: {exc}")
+                    writer.add(row)
+                    finished += 1
+                    failed += row["status"] == "error"
+                    if progress is not None:
+                        progress(finished, failed, len(todo))
+            except KeyboardInterrupt:
+                interrupted = True
+                client.cancel(list(futures))
+    finally:
+        writer.flush()
+        if client is not None:
+            cluster = getattr(client, "cluster", None)
+            client.close()
+            if cluster is not None and scheduler is None:
+                cluster.close()
+    return CampaignOutcome(
+        total=len(tasks),
+        skipped=len(tasks) - len([t for t in tasks if t.key not in done]),
+        done=finished,
+        failed=failed,
+        wall_s=time.perf_counter() - start,
+        workers=n_workers,
+        interrupted=interrupted,
+    )

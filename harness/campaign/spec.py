@@ -1,0 +1,236 @@
+"""The campaign file: encounter sources, methods, seeds, logs — validated like scenarios.
+
+A parameter of an encounter source is a fixed value, a grid (``{grid: [...]}`` or
+``{linspace: [START, STOP, NUM]}``: every combination of the source's grids is an
+encounter) or a seeded distribution (``{uniform: [LO, HI]}``, ``{normal: [MEAN, SD]}``,
+``{choice: [...]}``: each grid combination is drawn ``samples`` times, from the source's
+``seed``).
+"""
+
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, Discriminator, Field, Tag, field_validator
+
+from harness.scenario.base import StrictModel as _Strict
+from harness.scenario.loader import load_model_text, read_scenario_text
+
+Scalar = float | str
+
+
+class Grid(_Strict):
+    """Every value in turn."""
+
+    grid: Annotated[list[Scalar], Field(min_length=1, max_length=10_000)]
+
+
+class Linspace(_Strict):
+    """``NUM`` evenly spaced values from ``START`` to ``STOP`` inclusive."""
+
+    linspace: tuple[float, float, Annotated[int, Field(ge=1, le=10_000)]]
+
+
+class Uniform(_Strict):
+    """Drawn uniformly in [LO, HI]."""
+
+    uniform: tuple[float, float]
+
+
+class Normal(_Strict):
+    """Drawn from a normal distribution (MEAN, SD)."""
+
+    normal: tuple[float, Annotated[float, Field(ge=0.0)]]
+
+
+class Choice(_Strict):
+    """Drawn uniformly among the values."""
+
+    choice: Annotated[list[Scalar], Field(min_length=1)]
+
+
+_VALUE_FORMS = ("grid", "linspace", "uniform", "normal", "choice")
+
+
+def _value_kind(value: object) -> str:
+    """A parameter's form: ``scalar``, or the one key of its mapping (``grid``, …)."""
+    if isinstance(value, dict):
+        keys = [k for k in value if k in _VALUE_FORMS]
+        return str(keys[0]) if len(keys) == 1 else "grid"  # the grid's errors list the keys
+    if isinstance(value, BaseModel):
+        return type(value).__name__.lower()
+    return "scalar"
+
+
+Value = Annotated[
+    Annotated[Scalar, Tag("scalar")]
+    | Annotated[Grid, Tag("grid")]
+    | Annotated[Linspace, Tag("linspace")]
+    | Annotated[Uniform, Tag("uniform")]
+    | Annotated[Normal, Tag("normal")]
+    | Annotated[Choice, Tag("choice")],
+    Discriminator(_value_kind),
+]
+VALUE_TAGS = frozenset({"scalar", *_VALUE_FORMS})
+
+
+class OwnshipGen(_Strict):
+    """The ownship of generated encounters: flown by the sense-and-avoid pilot (``pilot``:
+    the scenario's ``sense_and_avoid`` pilot fields but the planner, which is the method's)."""
+
+    model: Value = "rcam"
+    speed_mps: Value = 150.0
+    altitude_m: Value = 3000.0
+    heading_deg: Value = 0.0
+    pilot: dict[str, Any] = Field(
+        default_factory=lambda: {"max_heading_rate_dps": 2, "controller": "energy"}
+    )
+
+
+class IntruderGen(_Strict):
+    """The intruder of generated encounters: scripted, straight and level, changing its
+    speed by ``speed_change_mps`` when the ownship comes within ``speed_change_range_m``
+    (the thesis's chapter 4 scenarios 2–4 change it when the avoidance starts; a range
+    trigger keeps the change the same whatever the method)."""
+
+    model: Value = "737"
+    speed_mps: Value = 150.0
+    speed_change_mps: Value = 0.0
+    speed_change_range_m: Annotated[float, Field(gt=0.0)] = 14000.0
+    speed_change_accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
+
+
+class GeneratorSource(_Strict):
+    """Encounters built backward from their closest approach (``harness.campaign.generator``).
+
+    ``relative_heading_deg`` is the intruder's heading minus the ownship's (180: head-on,
+    90: crossing from the left); ``horizontal_miss_m`` is signed (positive: the intruder
+    passes on the ownship's right), ``vertical_miss_m`` positive above.
+    """
+
+    type: Literal["generator"]
+    samples: Annotated[int, Field(ge=1, le=1_000_000)] = 1
+    seed: int = 0
+    ownship: OwnshipGen = OwnshipGen()
+    intruder: IntruderGen = IntruderGen()
+    relative_heading_deg: Value = 180.0
+    horizontal_miss_m: Value = 0.0
+    vertical_miss_m: Value = 0.0
+    time_to_cpa_s: Value = 117.0
+    after_cpa_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 60.0
+    detect: dict[str, Any] = Field(
+        default_factory=lambda: {"rate_hz": 10, "d_safe_m": 1852, "p_na": 0.1, "lookahead_s": 120}
+    )
+    link: dict[str, Any] = Field(default_factory=lambda: {"sensor": {"rate_hz": 5}})
+    rates: dict[str, Any] = Field(default_factory=lambda: {"pilot_hz": 60})
+
+
+class ScenarioSource(_Strict):
+    """A base scenario with sampled ``--set``-style overrides (``dotted.path: VALUE``)."""
+
+    type: Literal["scenario"]
+    path: str
+    overrides: dict[str, Value] = Field(default_factory=dict)
+    samples: Annotated[int, Field(ge=1, le=1_000_000)] = 1
+    seed: int = 0
+
+
+class DaaSource(_Strict):
+    """DAIDALUS ``.daa`` encounters (``harness.campaign.daa``); globs relative to the
+    campaign file."""
+
+    type: Literal["daa"]
+    files: Annotated[list[str], Field(min_length=1)]
+    ownship_model: str | None = None
+    intruder_model: str | None = None
+    after_cpa_s: Annotated[float, Field(gt=0.0, le=3600.0)] = 30.0
+
+
+class FolderSource(_Strict):
+    """Every scenario file of a folder (``pattern``), as it is."""
+
+    type: Literal["folder"]
+    path: str
+    pattern: str = "*.yaml"
+
+
+def _source_kind(value: object) -> str:
+    if isinstance(value, dict):
+        return str(value.get("type", ""))
+    return str(getattr(value, "type", ""))
+
+
+Source = Annotated[
+    Annotated[GeneratorSource, Tag("generator")]
+    | Annotated[ScenarioSource, Tag("scenario")]
+    | Annotated[DaaSource, Tag("daa")]
+    | Annotated[FolderSource, Tag("folder")],
+    Discriminator(_source_kind),
+]
+SOURCE_TAGS = frozenset({"generator", "scenario", "daa", "folder"})
+LogPolicy = Literal["none", "all", "failures", "nmac"]
+
+
+class CampaignSpec(_Strict):
+    """A campaign: encounters × methods × seeds.
+
+    Attributes
+    ----------
+    methods : list[str]
+        ``none`` (no avoidance) and planner names (``harness.plan.registry.PLANNERS``).
+    planners : dict[str, dict]
+        Each method's planner section (default ``{type: METHOD}``).
+    seeds : list[int]
+        Noise seeds: every encounter is flown with each, by every method.
+    logs : str
+        MCAP logs kept for ``all`` runs, ``failures`` (errors), ``nmac`` runs, or ``none``.
+    transport : str
+        The runs' link transport (``memory``: no sockets, no waits).
+    """
+
+    schema_version: Literal[1]
+    name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]{1,64}$")]
+    description: str = ""
+    methods: Annotated[list[str], Field(min_length=1)]
+    planners: dict[str, dict[str, Any]] = Field(default_factory=dict)
+    seeds: Annotated[list[int], Field(min_length=1, default_factory=lambda: [1])]
+    logs: LogPolicy = "none"
+    transport: Literal["memory", "udp"] = "memory"
+    encounters: Annotated[list[Source], Field(min_length=1)]
+
+    @field_validator("methods")
+    @classmethod
+    def _known_methods(cls, value: list[str]) -> list[str]:
+        from harness.plan.registry import PLANNERS
+
+        for m in value:
+            if m not in PLANNERS:
+                raise ValueError(f"unknown method {m!r}; expected one of: {', '.join(PLANNERS)}")
+        if len(set(value)) != len(value):
+            raise ValueError("a method is named twice")
+        return value
+
+
+def load_campaign(path: str | Path, overrides: tuple[str, ...] = ()) -> CampaignSpec:
+    """Read and validate a campaign file.
+
+    Raises
+    ------
+    ScenarioError
+        With one line per problem, each ``FILE:LINE:COL: field.path: message``.
+    """
+    p = Path(path)
+    text = read_scenario_text(p)
+    return load_model_text(
+        CampaignSpec, text, str(p), overrides, "campaign", SOURCE_TAGS | VALUE_TAGS
+    )
+
+
+__all__ = [
+    "CampaignSpec",
+    "DaaSource",
+    "FolderSource",
+    "GeneratorSource",
+    "ScenarioSource",
+    "Value",
+    "load_campaign",
+]

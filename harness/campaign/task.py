@@ -1,0 +1,207 @@
+"""One run of a campaign — an (encounter, method, seed) — as a Dask task, and its row.
+
+The task is a plain function of a frozen value, so any worker (a LocalCluster's processes,
+or ``dask worker`` processes on other hosts with the harness installed) can run it; it
+never raises: a failing run becomes a row with its error.
+"""
+
+import json
+import math
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from pydantic import TypeAdapter
+
+from harness.campaign.encounters import Encounter
+from harness.metrics.summary import RunSummary
+from harness.scenario.loader import load_scenario_text
+from harness.scenario.model import Role, Scenario, SenseAvoidSpec, without_avoidance
+from harness.scenario.planners import PlannerSpec
+
+NONE = "none"
+_PLANNER = TypeAdapter(PlannerSpec)
+
+
+@dataclass(frozen=True)
+class RunTask:
+    """What one run needs.
+
+    Attributes
+    ----------
+    campaign : str
+        The campaign's name.
+    encounter : Encounter
+        The encounter.
+    method : str
+        ``none`` or a planner name.
+    planner : dict | None
+        The method's planner section (None for ``none``).
+    seed : int
+        The run's seed (the noise streams).
+    transport : str
+        The link transport.
+    log_dir : str | None
+        Where kept logs go (None: no logs).
+    log_policy : str
+        ``all``, ``failures``, ``nmac`` or ``none``.
+    """
+
+    campaign: str
+    encounter: Encounter
+    method: str
+    planner: dict[str, Any] | None
+    seed: int
+    transport: str = "memory"
+    log_dir: str | None = None
+    log_policy: str = "none"
+
+    @property
+    def key(self) -> tuple[str, str, int]:
+        """The row's key: (encounter id, method, seed)."""
+        return (self.encounter.id, self.method, self.seed)
+
+    @property
+    def name(self) -> str:
+        """A name for the run's task and log."""
+        return f"{self.encounter.id}-{self.method}-s{self.seed}"
+
+
+def planner_section(method: str, planners: dict[str, dict[str, Any]]) -> dict[str, Any] | None:
+    """The validated planner section of a method (None for ``none``).
+
+    Raises
+    ------
+    ValueError
+        A section that is not a valid planner of that type.
+    """
+    if method == NONE:
+        return None
+    section = {"type": method, **planners.get(method, {})}
+    if section["type"] != method:
+        raise ValueError(f"planners.{method}: type must be {method!r}, got {section['type']!r}")
+    return _PLANNER.validate_python(section).model_dump()
+
+
+def flown_scenario(task: RunTask) -> Scenario:
+    """The scenario of the run: the encounter with the run's seed, transport and method.
+
+    Raises
+    ------
+    HarnessError, ValueError
+        An encounter that does not validate, or a method that does not apply (the ownship
+        has no sense-and-avoid pilot).
+    """
+    e = task.encounter
+    s = load_scenario_text(e.text, e.filename, e.overrides)
+    updates: dict[str, Any] = {"seed": task.seed}
+    if s.link is not None:
+        updates["link"] = s.link.model_copy(update={"transport": task.transport})
+    s = s.model_copy(update=updates)
+    if task.method == NONE:
+        return without_avoidance(s)
+    aircraft = []
+    for a in s.aircraft:
+        if a.role == Role.OWNSHIP:
+            if not isinstance(a.pilot, SenseAvoidSpec):
+                raise ValueError(
+                    f"method {task.method!r} does not apply: the ownship {a.id!r} has no "
+                    "sense_and_avoid pilot"
+                )
+            planner = _PLANNER.validate_python(task.planner)
+            a = a.model_copy(update={"pilot": a.pilot.model_copy(update={"planner": planner})})
+        aircraft.append(a)
+    return s.model_copy(update={"aircraft": aircraft})
+
+
+def _min(values: list[float | None]) -> float | None:
+    got = [v for v in values if v is not None and not math.isnan(v)]
+    return min(got) if got else None
+
+
+def metrics(summary: RunSummary) -> dict[str, Any]:
+    """The row's metrics from a run's summary (the ownship against its nearest intruder)."""
+    pairs = summary.pairs
+    row: dict[str, Any] = {
+        "min_3d_m": _min([p.min_3d_m for p in pairs]),
+        "min_horizontal_m": _min([p.min_horizontal_m for p in pairs]),
+        "min_vertical_m": _min([p.min_vertical_m for p in pairs]),
+        "t_cpa_s": min(pairs, key=lambda p: p.min_3d_m).t_min_3d_s if pairs else None,
+        "nmac": any(p.nmac for p in pairs),
+        "lowc": any(p.lowc for p in pairs),
+        "lowc_s": sum(p.time_lowc_s for p in pairs),
+        "t_lowc_s": _min([p.t_lowc_s for p in pairs]),
+        "first_alert_s": _min([d.first_alert_s for d in summary.detection]),
+        "warning_time_s": max(
+            (d.warning_time_s for d in summary.detection if d.warning_time_s is not None),
+            default=None,
+        ),
+        "route_deviation_m": abs(summary.route[0].max_cross_track_m) if summary.route else None,
+        "final_cross_track_m": summary.route[0].final_cross_track_m if summary.route else None,
+        "plans": sum(a.plans for a in summary.avoidance),
+        "first_turn_deg": next(
+            (a.first_turn_deg for a in summary.avoidance if a.first_turn_deg is not None), None
+        ),
+        "stop_reason": str(summary.stop_reason),
+        "sim_s": summary.t_end_s,
+    }
+    return row
+
+
+def _row(task: RunTask) -> dict[str, Any]:
+    e = task.encounter
+    return {
+        "campaign": task.campaign,
+        "encounter_id": e.id,
+        "method": task.method,
+        "seed": task.seed,
+        "source": e.source,
+        "params_json": json.dumps(e.params, sort_keys=True),
+        **{f"g_{k}": v for k, v in e.geometry.items()},
+    }
+
+
+def error_row(task: RunTask, error: str) -> dict[str, Any]:
+    """The row of a run that could not report its own (its worker was lost, say)."""
+    return {**_row(task), "status": "error", "error": error}
+
+
+def run_task(task: RunTask) -> dict[str, Any]:
+    """Fly one run and return its row; never raises (errors are the row's ``error``)."""
+    from harness.run.runner import run_scenario
+
+    row = _row(task)
+    start = time.perf_counter()
+    log: Path | None = None
+    try:
+        scenario = flown_scenario(task)
+        if task.log_dir is not None and task.log_policy != "none":
+            log = Path(task.log_dir) / f"{task.name}.mcap"
+            log.parent.mkdir(parents=True, exist_ok=True)
+        result = run_scenario(scenario, task.encounter.text, log)
+        row.update(metrics(result.summary))
+        timing = list(result.planner_timing.values())
+        plans = sum(t.plans for t in timing)
+        row["planner_calls"] = sum(t.calls for t in timing)
+        row["planner_total_s"] = sum(t.total_s for t in timing)
+        row["plan_compute_mean_s"] = sum(t.plan_total_s for t in timing) / plans if plans else None
+        row["plan_compute_max_s"] = max((t.plan_max_s for t in timing), default=None)
+        row["error"] = result.summary.stop_detail if result.error is not None else None
+    except Exception as exc:  # a failing run is a row, never a stopped campaign
+        last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
+        where = f" ({last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
+        row["error"] = f"{type(exc).__name__}: {exc}{where}"
+    row["status"] = "error" if row.get("error") else "ok"
+    row["wall_s"] = time.perf_counter() - start
+    keep = (
+        task.log_policy == "all"
+        or (task.log_policy == "failures" and row["status"] == "error")
+        or (task.log_policy == "nmac" and bool(row.get("nmac")))
+    )
+    if log is not None and log.exists() and not keep:
+        log.unlink()
+        log = None
+    row["log"] = str(log) if log is not None and log.exists() else None
+    return row

@@ -1,0 +1,155 @@
+"""Campaigns on Dask: rows per (encounter, method, seed), resume, failing runs as rows, and
+the same rows from a real ``dask scheduler`` with two ``dask worker`` processes."""
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from harness.campaign.dataset import read_rows
+from harness.campaign.engine import run_campaign
+from harness.campaign.spec import load_campaign
+
+REPO = Path(__file__).resolve().parents[2]
+CAMPAIGN = """\
+schema_version: 1
+name: small
+methods: [none, dgg]
+planners:
+  dgg: {{detection_range_m: 10000, margin: 1.05}}
+seeds: [3]
+encounters:
+  - type: generator
+    samples: {samples}
+    seed: 2
+    relative_heading_deg: {{uniform: [150, 210]}}
+    horizontal_miss_m: {{uniform: [-1500, 1500]}}
+    time_to_cpa_s: 40
+    after_cpa_s: 5
+{extra}"""
+NO_SA_OWNSHIP = """\
+schema_version: 1
+name: plain
+seed: 7
+duration_s: 10
+origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
+aircraft:
+  - id: own
+    role: ownship
+    model: "737"
+    initial: {position: {enu_m: [0, -3000, 3000]}, heading_deg: 0, airspeed_mps: 150}
+  - id: intr
+    role: intruder
+    model: "737"
+    initial: {position: {enu_m: [200, 3000, 3000]}, heading_deg: 180, airspeed_mps: 150}
+"""
+
+COMPARED = ("encounter_id", "method", "seed", "status", "min_3d_m", "min_horizontal_m",
+            "nmac", "lowc", "lowc_s", "first_alert_s", "route_deviation_m", "plans")  # fmt: skip
+
+
+def write(tmp_path: Path, samples: int, extra: str = "") -> Path:
+    path = tmp_path / "small.yaml"
+    path.write_text(CAMPAIGN.format(samples=samples, extra=extra), encoding="utf-8")
+    return path
+
+
+def rows(out: Path) -> list[tuple]:
+    t = read_rows(out).to_pydict()
+    return sorted(zip(*(t[c] for c in COMPARED), strict=True))
+
+
+def test_rows_resume_and_a_failing_run_is_a_row(tmp_path) -> None:
+    (tmp_path / "plain.yaml").write_text(NO_SA_OWNSHIP, encoding="utf-8")
+    extra = (
+        "  - type: scenario\n    path: plain.yaml\n"
+        "    overrides: {aircraft.1.initial.airspeed_mps: {grid: [140, 160]}}\n"
+    )
+    path = write(tmp_path, 2, extra)
+    spec = load_campaign(path)
+    out = tmp_path / "out"
+    first = run_campaign(spec, path, out, workers=2, limit=5)
+    assert (first.total, first.done, first.skipped) == (8, 5, 0)
+    second = run_campaign(spec, path, out, workers=2)
+    assert (second.done, second.skipped) == (3, 5)  # resumed: only what was left
+    table = read_rows(out).to_pylist()
+    assert len(table) == 8 and len({(r["encounter_id"], r["method"]) for r in table}) == 8
+    by = {(r["source"], r["method"], r["params_json"]): r for r in table}
+    failing = [r for r in table if r["status"] == "error"]
+    # DGG needs a sense-and-avoid ownship: the plain scenario's DGG runs are error rows,
+    # their no-avoidance runs fly.
+    assert len(failing) == 2 and all(r["method"] == "dgg" for r in failing)
+    assert all("does not apply" in r["error"] for r in failing)
+    assert {r["status"] for r in table if r["source"] == "scenario" and r["method"] == "none"} == {
+        "ok"
+    }
+    generated = [r for r in table if r["source"] == "generator"]
+    assert all(r["status"] == "ok" for r in generated), [r["error"] for r in generated]
+    for r in generated:
+        if r["method"] == "dgg" and r["first_alert_s"] is not None:
+            assert r["plans"] >= 1 and r["plan_compute_mean_s"] > 0.0
+    assert by  # every row has its source, method and parameters
+    third = run_campaign(spec, path, out, workers=1)
+    assert third.done == 0 and third.skipped == 8
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def test_a_real_scheduler_and_two_workers_give_the_local_rows(tmp_path) -> None:
+    path = write(tmp_path, 10)
+    spec = load_campaign(path)
+    local = tmp_path / "local"
+    run_campaign(spec, path, local, workers=2)
+    port = _free_port()
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    bindir = Path(sys.executable).parent
+    address = f"tcp://127.0.0.1:{port}"
+    procs = [subprocess.Popen(
+        [str(bindir / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(port),
+         "--no-dashboard"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )]  # fmt: skip
+    try:
+        for _ in range(2):
+            procs.append(subprocess.Popen(
+                [str(bindir / "dask"), "worker", address, "--nthreads", "1", "--nworkers", "1",
+                 "--host", "127.0.0.1", "--no-dashboard"],
+                env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            ))  # fmt: skip
+        from dask.distributed import Client
+
+        with Client(address, timeout="30s") as client:
+            client.wait_for_workers(2, timeout=60)
+        remote = tmp_path / "remote"
+        outcome = run_campaign(spec, path, remote, scheduler=address)
+        assert outcome.workers == 2 and outcome.done == 20 and outcome.failed == 0
+        assert rows(remote) == rows(local)
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        deadline = time.monotonic() + 20
+        for p in procs:
+            try:
+                p.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+@pytest.mark.parametrize("policy", ["nmac"])
+def test_logs_are_kept_only_for_the_runs_asked(tmp_path, policy: str) -> None:
+    path = write(tmp_path, 1, "")
+    text = path.read_text(encoding="utf-8").replace("seeds: [3]", f"seeds: [3]\nlogs: {policy}")
+    text = text.replace("{uniform: [-1500, 1500]}", "0")
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    run_campaign(load_campaign(path), path, out, workers=1)
+    table = {r["method"]: r for r in read_rows(out).to_pylist()}
+    assert table["none"]["nmac"] and Path(table["none"]["log"]).is_file()
+    assert not table["dgg"]["nmac"] and table["dgg"]["log"] is None
