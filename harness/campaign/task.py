@@ -187,7 +187,7 @@ def run_task(task: RunTask) -> dict[str, Any]:
         row["planner_calls"] = sum(t.calls for t in timing)
         row["planner_total_s"] = sum(t.total_s for t in timing)
         row["plan_compute_mean_s"] = sum(t.plan_total_s for t in timing) / plans if plans else None
-        row["plan_compute_max_s"] = max((t.plan_max_s for t in timing), default=None)
+        row["plan_compute_max_s"] = max(t.plan_max_s for t in timing) if plans else None
         row["error"] = result.summary.stop_detail if result.error is not None else None
     except Exception as exc:  # a failing run is a row, never a stopped campaign
         last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []

@@ -1,0 +1,188 @@
+"""``harness campaign report DIR``: a self-contained HTML page (figures embedded as base64
+PNG) and a Markdown summary (figures beside it) of a campaign's dataset."""
+
+import base64
+import html
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from harness.campaign import report_plots as plots
+from harness.campaign.dataset import read_rows
+from harness.campaign.stats import MethodStats, method_stats, paired_runs
+from harness.errors import HarnessError
+from harness.metrics.wellclear import DMOD_M
+
+NMAC_M = 152.4  # [m] 500 ft, the NMAC horizontal radius (harness.metrics.separation)
+
+
+def _f(x: float, digits: int = 3) -> str:
+    return "—" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
+
+
+def _ci(ci: tuple[float, float]) -> str:
+    return f"[{ci[0]:.3f}, {ci[1]:.3f}]"
+
+
+def _ratio(r: tuple[float, float, float]) -> str:
+    if math.isnan(r[0]):
+        return "— (no baseline event)"
+    return f"{r[0]:.3f} [{r[1]:.3f}, {r[2]:.3f}]"
+
+
+def _table(stats: list[MethodStats]) -> list[list[str]]:
+    head = ["method", "runs", "errors", "NMAC", "P(NMAC) [95% CI]", "LoWC", "P(LoWC) [95% CI]",
+            "risk ratio [95% CI]", "LoWC ratio [95% CI]", "induced NMAC / LoWC",
+            "resolved NMAC / LoWC", "mean LoWC time [s]", "median min sep. [m]",
+            "time per plan mean / max [ms]"]  # fmt: skip
+    out = [head]
+    for s in stats:
+        out.append([
+            s.method, str(s.runs), str(s.errors), str(s.nmac),
+            f"{_f(s.nmac_rate)} {_ci(s.nmac_ci)}", str(s.lowc),
+            f"{_f(s.lowc_rate)} {_ci(s.lowc_ci)}",
+            "1 (baseline)" if s.method == "none" else _ratio(s.risk_ratio),
+            "1 (baseline)" if s.method == "none" else _ratio(s.lowc_ratio),
+            "—" if s.method == "none" else f"{s.induced_nmac} / {s.induced_lowc}",
+            "—" if s.method == "none" else f"{s.resolved_nmac} / {s.resolved_lowc}",
+            _f(s.mean_lowc_s, 2), _f(s.median_min_3d_m, 0),
+            f"{_f(1e3 * s.plan_compute_mean_s, 2)} / {_f(1e3 * s.plan_compute_max_s, 2)}",
+        ])  # fmt: skip
+    return out
+
+
+def _induced(rows: list[dict[str, Any]], method: str) -> list[dict[str, Any]]:
+    return [
+        {
+            "encounter": m["encounter_id"],
+            "seed": m["seed"],
+            "none_min_3d_m": b["min_3d_m"],
+            "method_min_3d_m": m["min_3d_m"],
+            "nmac": bool(m["nmac"] and not b["nmac"]),
+            "params": m["params_json"],
+        }
+        for b, m in paired_runs(rows, method)
+        if (m["lowc"] and not b["lowc"]) or (m["nmac"] and not b["nmac"])
+    ]
+
+
+def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
+    """Write ``report.md`` (with its PNGs) and ``report.html`` for the dataset in ``out_dir``.
+
+    Raises
+    ------
+    HarnessError
+        No rows in ``out_dir``.
+    """
+    rows = read_rows(out_dir).to_pylist()
+    if not rows:
+        raise HarnessError(f"{out_dir}: no campaign rows (expected runs/part-*.parquet)")
+    meta_path = out_dir / "campaign.json"
+    meta = json.loads(meta_path.read_text(encoding="utf-8")) if meta_path.is_file() else {}
+    order = meta.get("methods") or sorted({r["method"] for r in rows})
+    methods = [m for m in order if any(r["method"] == m for r in rows)]
+    stats = [method_stats(rows, m) for m in methods]
+    name = meta.get("name", rows[0]["campaign"])
+    figures: dict[str, tuple[str, bytes]] = {
+        "separation_cdf": ("CDF of the minimum separation",
+                           plots.separation_cdf(rows, methods, {"NMAC 500 ft": NMAC_M,
+                                                                "DMOD 4000 ft": DMOD_M})),
+    }  # fmt: skip
+    for m in methods:
+        figures[f"geometry_{m}"] = (f"outcomes by geometry: {m}", plots.losses_by_geometry(rows, m))
+    for m in methods:
+        if m != "none":
+            figures[f"equipped_{m}"] = (f"{m} against no avoidance",
+                                        plots.equipped_vs_unequipped(rows, m))  # fmt: skip
+    if any(r.get("plan_compute_mean_s") is not None for r in rows):
+        figures["compute"] = ("compute time per plan", plots.compute_time(rows, methods))
+    report_dir.mkdir(parents=True, exist_ok=True)
+    fig_dir = report_dir / "report_files"
+    fig_dir.mkdir(exist_ok=True)
+    for key, (_, png) in figures.items():
+        (fig_dir / f"{key}.png").write_bytes(png)
+    table = _table(stats)
+    encounters = len({r["encounter_id"] for r in rows})
+    intro = (
+        f"{len(rows)} runs: {encounters} encounters × {len(methods)} methods"
+        f" ({', '.join(methods)}) × seeds {sorted({r['seed'] for r in rows})}"
+        + (
+            f", of {meta['runs']} in the campaign"
+            if meta.get("runs", len(rows)) != len(rows)
+            else ""
+        )
+        + f". Wall time per run: mean {sum(r['wall_s'] or 0 for r in rows) / len(rows):.1f} s."
+    )
+    definitions = (
+        "NMAC: horizontal < 500 ft and vertical < 100 ft at once. LoWC (DO-365, DAIDALUS "
+        "WCV_TAUMOD): |Δh| ≤ 450 ft and (range ≤ DMOD 4000 ft, or HMD ≤ 4000 ft with 0 ≤ τ_mod "
+        "≤ 35 s). Intervals: Wilson 95 %; ratios against `none` on the same encounters and "
+        "seeds, Katz log 95 % interval. Induced: a loss with the method where `none` had none."
+    )
+    induced = {m: _induced(rows, m) for m in methods if m != "none"}
+    errors = [r for r in rows if r["status"] == "error"]
+    md = [f"# Campaign report: {name}", "", intro, "", definitions, "",
+          "| " + " | ".join(table[0]) + " |", "|" + "---|" * len(table[0])]  # fmt: skip
+    md += ["| " + " | ".join(r) + " |" for r in table[1:]]
+    for m, items in induced.items():
+        md += ["", f"## Induced losses with {m}: {len(items)}", ""]
+        md += [f"- {i['encounter']} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m → "
+               f"{_f(i['method_min_3d_m'], 0)} m{' NMAC' if i['nmac'] else ''}; {i['params']}"
+               for i in items[:50]]  # fmt: skip
+    if errors:
+        md += ["", f"## Runs that failed: {len(errors)}", ""]
+        md += [f"- {r['encounter_id']} {r['method']} seed {r['seed']}: {r['error']}"
+               for r in errors[:50]]  # fmt: skip
+    md += [""]
+    for key, (title, _) in figures.items():
+        md += [f"![{title}](report_files/{key}.png)", ""]
+    md_path = report_dir / "report.md"
+    md_path.write_text("\n".join(md), encoding="utf-8")
+    html_path = report_dir / "report.html"
+    html_path.write_text(_html(name, intro, definitions, table, induced, errors, figures),
+                         encoding="utf-8")  # fmt: skip
+    return md_path, html_path
+
+
+def _html(
+    name: str,
+    intro: str,
+    definitions: str,
+    table: list[list[str]],
+    induced: dict[str, list[dict[str, Any]]],
+    errors: list[dict[str, Any]],
+    figures: dict[str, tuple[str, bytes]],
+) -> str:
+    e = html.escape
+    rows = "".join(
+        "<tr>" + "".join(f"<{'th' if i == 0 else 'td'}>{e(c)}</{'th' if i == 0 else 'td'}>"
+                         for c in r) + "</tr>"
+        for i, r in enumerate(table)
+    )  # fmt: skip
+    parts = [
+        "<!doctype html><html><head><meta charset='utf-8'>",
+        f"<title>Campaign report: {e(name)}</title><style>",
+        "body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}",
+        "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid #bbb;",
+        "padding:3px 6px;text-align:right}tr:first-child th{background:#eee}",
+        ".induced{color:#b00}img{max-width:100%}</style></head><body>",
+        f"<h1>Campaign report: {e(name)}</h1><p>{e(intro)}</p><p>{e(definitions)}</p>",
+        f"<table>{rows}</table>",
+    ]
+    for m, items in induced.items():
+        parts.append(f"<h2 class='induced'>Induced losses with {e(m)}: {len(items)}</h2><ul>")
+        parts += [f"<li>{e(i['encounter'])} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m"
+                  f" → {_f(i['method_min_3d_m'], 0)} m{' NMAC' if i['nmac'] else ''};"
+                  f" {e(i['params'])}</li>" for i in items[:50]]  # fmt: skip
+        parts.append("</ul>")
+    if errors:
+        parts.append(f"<h2>Runs that failed: {len(errors)}</h2><ul>")
+        parts += [f"<li>{e(r['encounter_id'])} {e(r['method'])} seed {r['seed']}: "
+                  f"{e(r['error'] or '')}</li>" for r in errors[:50]]  # fmt: skip
+        parts.append("</ul>")
+    for title, png in figures.values():
+        b64 = base64.b64encode(png).decode("ascii")
+        parts.append(f"<h2>{e(title)}</h2><img alt='{e(title)}' src='data:image/png;base64,{b64}'>")
+    parts.append("</body></html>")
+    return "\n".join(parts)

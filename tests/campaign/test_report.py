@@ -1,0 +1,75 @@
+"""The campaign report: Wilson intervals, risk ratios, induced events, and a self-contained
+HTML page and Markdown summary from a dataset."""
+
+import math
+
+import pytest
+
+from harness.campaign.dataset import ResultWriter, read_rows
+from harness.campaign.report import write_report
+from harness.campaign.stats import method_stats, ratio_interval, wilson
+
+
+def test_wilson_against_hand_computed_values() -> None:
+    # k = 5 of n = 20 (p = 0.25), z = 1.96: centre (0.25 + 0.096)/1.192 = 0.2904, half-width
+    # 1.96·sqrt(0.009375 + 0.0024)/1.192 = 0.1785.
+    lo, hi = wilson(5, 20)
+    assert lo == pytest.approx(0.1119, abs=1e-4) and hi == pytest.approx(0.4687, abs=1e-4)
+    lo0, hi0 = wilson(0, 50)
+    assert lo0 == pytest.approx(0.0, abs=1e-12) and hi0 == pytest.approx(3.8415 / 53.8415, abs=1e-4)  # z²/(n + z²)
+    assert wilson(0, 0) == (0.0, 1.0)
+
+
+def test_risk_ratio_and_its_interval() -> None:
+    rr, lo, hi = ratio_interval(2, 100, 10, 100)
+    assert rr == pytest.approx(0.2)
+    se = math.sqrt(1 / 2 - 1 / 100 + 1 / 10 - 1 / 100)
+    assert lo == pytest.approx(0.2 * math.exp(-1.959964 * se), rel=1e-5)
+    assert hi == pytest.approx(0.2 * math.exp(1.959964 * se), rel=1e-5)
+    assert math.isnan(ratio_interval(1, 10, 0, 10)[0])  # no baseline event, no ratio
+
+
+def row(eid: str, method: str, sep: float, nmac: bool, lowc: bool, **kw) -> dict:
+    return {"campaign": "t", "encounter_id": eid, "method": method, "seed": 1,
+            "source": "generator", "params_json": "{}", "status": "ok", "min_3d_m": sep,
+            "nmac": nmac, "lowc": lowc, "lowc_s": 5.0 if lowc else 0.0, "wall_s": 1.0,
+            "g_relative_bearing_deg": 0.0, "g_hmd_m": 100.0, **kw}  # fmt: skip
+
+
+@pytest.fixture
+def dataset(tmp_path):
+    rows = []
+    for i in range(10):
+        nmac = i < 4
+        rows.append(row(f"e{i}", "none", 50.0 if nmac else 3000.0, nmac, i < 6))
+        # DGG resolves every NMAC and all but one LoWC, and induces one LoWC (e9).
+        rows.append(row(f"e{i}", "dgg", 2000.0, False, i in (0, 9), plan_compute_mean_s=0.002,
+                        plan_compute_max_s=0.004))  # fmt: skip
+    rows.append({**row("e10", "dgg", 0.0, False, False), "status": "error", "error": "boom"})
+    w = ResultWriter(tmp_path)
+    w.extend(rows)
+    w.flush()
+    return tmp_path
+
+
+def test_method_stats_count_induced_and_resolved_events(dataset) -> None:
+    rows = read_rows(dataset).to_pylist()
+    dgg = method_stats(rows, "dgg")
+    assert (dgg.runs, dgg.errors, dgg.paired, dgg.nmac, dgg.lowc) == (10, 1, 10, 0, 2)
+    assert (dgg.induced_lowc, dgg.resolved_lowc, dgg.resolved_nmac) == (1, 5, 4)
+    assert dgg.lowc_ratio[0] == pytest.approx(2 / 6)
+    assert dgg.risk_ratio[0] == 0.0
+
+
+def test_the_report_is_self_contained(dataset, tmp_path) -> None:
+    md, page = write_report(dataset, tmp_path / "report")
+    text = page.read_text(encoding="utf-8")
+    assert text.count("data:image/png;base64,") >= 4
+    assert "src='http" not in text and "<link" not in text  # nothing fetched
+    summary = md.read_text(encoding="utf-8")
+    assert "| dgg | 10 | 1 | 0 |" in summary
+    assert "Induced losses with dgg: 1" in summary and "e9" in summary
+    assert "Runs that failed: 1" in summary and "boom" in summary
+    for line in summary.splitlines():
+        if line.startswith("!["):
+            assert (md.parent / line.split("(")[1].rstrip(")")).is_file()
