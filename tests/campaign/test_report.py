@@ -16,7 +16,8 @@ def test_wilson_against_hand_computed_values() -> None:
     lo, hi = wilson(5, 20)
     assert lo == pytest.approx(0.1119, abs=1e-4) and hi == pytest.approx(0.4687, abs=1e-4)
     lo0, hi0 = wilson(0, 50)
-    assert lo0 == pytest.approx(0.0, abs=1e-12) and hi0 == pytest.approx(3.8415 / 53.8415, abs=1e-4)  # z²/(n + z²)
+    assert lo0 == pytest.approx(0.0, abs=1e-12)
+    assert hi0 == pytest.approx(3.8415 / 53.8415, abs=1e-4)  # z²/(n + z²)
     assert wilson(0, 0) == (0.0, 1.0)
 
 
