@@ -148,11 +148,12 @@ def _parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="time bare JSBSim stepping against the full harness (or: bench bbo)",
+        help="time bare JSBSim stepping against the full harness (or: bench bbo|campaign)",
         description="bench SCENARIO.yaml: bare JSBSim against the full harness; "
-        "bench bbo: chapter 5's BBO plan against DE and the DP optimum",
+        "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
+        "bench campaign: Dask's overhead per task and the dataset's cost per row",
     )
-    bench.add_argument("scenario", type=Path, help="a scenario file, or bbo")
+    bench.add_argument("scenario", type=Path, help="a scenario file, bbo or campaign")
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
 
     sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
@@ -497,6 +498,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.run.bench_bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
+    if str(args.scenario) == "campaign" and not args.scenario.exists():
+        from harness.campaign.bench import bench_campaign
+
+        return bench_campaign(console)
     from harness.catalog import find_scenario
     from harness.run.bench import bench
 
