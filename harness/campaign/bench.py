@@ -22,7 +22,7 @@ def scheduler_overhead_s(tasks: int, workers: int) -> float:
         n_workers=workers,
         threads_per_worker=1,
         processes=True,
-        dashboard_address=None,
+        dashboard_address=":0",
         silence_logs=40,
     )
     with cluster, Client(cluster) as c:

@@ -99,7 +99,7 @@ def _client(scheduler: str | None, workers: int | None) -> Any:
         n_workers=n,
         threads_per_worker=1,
         processes=True,
-        dashboard_address=None,
+        dashboard_address=":0",
         silence_logs=40,  # errors only: a campaign's output is its progress bar
     )
     return Client(cluster)

@@ -2,6 +2,7 @@
 the same rows from a real ``dask scheduler`` with two ``dask worker`` processes."""
 
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -153,3 +154,25 @@ def test_logs_are_kept_only_for_the_runs_asked(tmp_path, policy: str) -> None:
     table = {r["method"]: r for r in read_rows(out).to_pylist()}
     assert table["none"]["nmac"] and Path(table["none"]["log"]).is_file()
     assert not table["dgg"]["nmac"] and table["dgg"]["log"] is None
+
+
+def test_ctrl_c_leaves_a_readable_dataset_and_the_rest_resumes(tmp_path) -> None:
+    path = write(tmp_path, 6)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "harness", "campaign", "run", str(path), "--out", str(out),
+           "--workers", "1"]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    for line in proc.stdout:  # not a terminal: a line every tenth of the runs
+        if "runs," in line and not line.startswith("small: 0/"):
+            break
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+    done = read_rows(out).num_rows
+    assert 1 <= done < 12
+    rest = run_campaign(load_campaign(path), path, out, workers=2)
+    assert rest.skipped == done and rest.done == 12 - done
+    assert read_rows(out).num_rows == 12
