@@ -22,6 +22,7 @@ from harness.campaign.task import RunTask, error_row, planner_section, run_task
 from harness.errors import ScenarioError
 
 ProgressFn = Callable[[int, int, int], None]  # (done, failed, total) after each row
+IN_FLIGHT_PER_WORKER = 4  # tasks submitted ahead per worker
 
 
 @dataclass(frozen=True)
@@ -153,16 +154,31 @@ def run_campaign(
     start = time.perf_counter()
     try:
         if client is not None:
-            futures = {
-                client.submit(run_task, t, key=f"run-{t.name}", pure=False, retries=0): t
-                for t in todo
-            }
+            # A bounded window of tasks in flight: the scheduler holds a few per worker, not
+            # the whole campaign (each task carries its scenario's text).
+            pending = iter(todo)
+            futures: dict[Any, RunTask] = {}
+
+            def submit_next() -> Any:
+                t = next(pending, None)
+                if t is None:
+                    return None
+                f = client.submit(run_task, t, key=f"run-{t.name}", pure=False, retries=0)
+                futures[f] = t
+                return f
+
+            window = max(4, IN_FLIGHT_PER_WORKER * max(n_workers, 1))
+            queue = as_completed([f for f in (submit_next() for _ in range(window)) if f])
             try:
-                for future in as_completed(list(futures)):
+                for future in queue:
+                    task = futures.pop(future)
                     try:
                         row = future.result()
                     except Exception as exc:  # a worker lost mid-run: the run's row says so
-                        row = error_row(futures[future], f"{type(exc).__name__}: {exc}")
+                        row = error_row(task, f"{type(exc).__name__}: {exc}")
+                    following = submit_next()
+                    if following is not None:
+                        queue.add(following)
                     writer.add(row)
                     finished += 1
                     failed += row["status"] == "error"

@@ -27,8 +27,9 @@ def wilson(k: int, n: int, z: float = Z_95) -> tuple[float, float]:
 def ratio_interval(
     k1: int, n1: int, k0: int, n0: int, z: float = Z_95
 ) -> tuple[float, float, float]:
-    """Risk ratio (k1/n1)/(k0/n0) with Katz's log interval; a 0.5 continuity correction
-    when a count is zero. NaN when the baseline has no event (no ratio to speak of)."""
+    """Risk ratio (k1/n1)/(k0/n0) with Katz's log interval; with no event for the method,
+    the ratio is 0 and the upper bound that of a 0.5 continuity correction (the lower is 0).
+    NaN when the baseline has no event (no ratio to speak of)."""
     if n1 == 0 or n0 == 0 or k0 == 0:
         return (math.nan, math.nan, math.nan)
     if k1 == 0:
@@ -40,7 +41,8 @@ def ratio_interval(
         rr = (k1 / n1) / (k0 / n0)
     se = math.sqrt(1 / a - 1 / m1 + 1 / b - 1 / m0)
     point = (a / m1) / (b / m0)
-    return (rr, point * math.exp(-z * se), point * math.exp(z * se))
+    lower = 0.0 if k1 == 0 else point * math.exp(-z * se)
+    return (rr, lower, point * math.exp(z * se))
 
 
 @dataclass(frozen=True)
@@ -104,7 +106,7 @@ def method_stats(rows: list[dict[str, Any]], method: str) -> MethodStats:
     nan3 = (math.nan, math.nan, math.nan)
     seps = sorted(r["min_3d_m"] for r in ok if r["min_3d_m"] is not None)
     compute = [r["plan_compute_mean_s"] for r in ok if r.get("plan_compute_mean_s") is not None]
-    maxes = [r["plan_compute_max_s"] for r in ok if r.get("plan_compute_max_s") is not None]
+    maxes = [r["plan_compute_max_s"] for r in ok if r.get("plan_compute_mean_s") is not None]
     return MethodStats(
         method=method,
         runs=n,
