@@ -19,7 +19,7 @@ from harness.campaign.dataset import ResultWriter, done_keys
 from harness.campaign.encounters import build_encounters
 from harness.campaign.spec import CampaignSpec
 from harness.campaign.task import RunTask, error_row, planner_section, run_task
-from harness.errors import ScenarioError
+from harness.errors import HarnessError, ScenarioError
 
 ProgressFn = Callable[[int, int, int], None]  # (done, failed, total) after each row
 IN_FLIGHT_PER_WORKER = 4  # tasks submitted ahead per worker
@@ -137,11 +137,22 @@ def run_campaign(
     from dask.distributed import as_completed
 
     tasks = campaign_tasks(spec, campaign_path, out_dir)
+    meta_path = out_dir / "campaign.json"
+    if meta_path.is_file():
+        try:
+            earlier = json.loads(meta_path.read_text(encoding="utf-8")).get("name")
+        except (ValueError, AttributeError):
+            earlier = None
+        if earlier is not None and earlier != spec.name:
+            raise HarnessError(
+                f"{out_dir}: holds the rows of campaign {earlier!r}, not {spec.name!r}; "
+                "give another --out (a folder resumes only its own campaign)"
+            )
     out_dir.mkdir(parents=True, exist_ok=True)
     meta = {"name": spec.name, "file": str(campaign_path), "methods": spec.methods,
             "seeds": spec.seeds, "runs": len(tasks),
             "encounters": len({t.encounter.id for t in tasks})}  # fmt: skip
-    (out_dir / "campaign.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")
+    meta_path.write_text(json.dumps(meta, indent=1), encoding="utf-8")
     done = done_keys(out_dir)
     todo = [t for t in tasks if t.key not in done]
     if limit is not None:

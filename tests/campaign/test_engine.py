@@ -176,3 +176,14 @@ def test_ctrl_c_leaves_a_readable_dataset_and_the_rest_resumes(tmp_path) -> None
     rest = run_campaign(load_campaign(path), path, out, workers=2)
     assert rest.skipped == done and rest.done == 12 - done
     assert read_rows(out).num_rows == 12
+
+
+def test_an_output_folder_resumes_only_its_own_campaign(tmp_path) -> None:
+    from harness.errors import HarnessError
+
+    path = write(tmp_path, 1)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "campaign.json").write_text('{"name": "another"}', encoding="utf-8")
+    with pytest.raises(HarnessError, match="holds the rows of campaign 'another'"):
+        run_campaign(load_campaign(path), path, out, workers=1)
