@@ -14,6 +14,8 @@ from pathlib import Path
 
 from rich.console import Console
 
+from harness.campaign.command import add_parsers as add_campaign_parsers
+from harness.campaign.command import cmd_campaign, cmd_import
 from harness.errors import HarnessError, TrimError
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -146,12 +148,15 @@ def _parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="time bare JSBSim stepping against the full harness (or: bench bbo|mdp2d|mdp3d)",
+        help="time JSBSim against the full harness (or: bench bbo|mdp2d|mdp3d|campaign)",
         description="bench SCENARIO.yaml: bare JSBSim against the full harness; "
         "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
-        "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI",
+        "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI; "
+        "bench campaign: Dask's overhead per task and the dataset's cost per row",
     )
-    bench.add_argument("scenario", type=Path, help="a scenario file, or bbo, mdp2d, mdp3d")
+    bench.add_argument(
+        "scenario", type=Path, help="a scenario file, or bbo, mdp2d, mdp3d, campaign"
+    )
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
     bench.add_argument(
         "--repeats", type=int, default=None, help="bench mdp2d/mdp3d: solves (default 20/10)"
@@ -163,6 +168,7 @@ def _parser() -> argparse.ArgumentParser:
 
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
+    add_campaign_parsers(sub)
     return p
 
 
@@ -352,14 +358,20 @@ def _run_with_progress(scenario, text, log_path, console, stop, realtime=None): 
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> int:
     """``harness validate``."""
-    from harness.catalog import find_scenario
+    from harness.campaign.spec import load_campaign
+    from harness.catalog import CAMPAIGNS_FOLDER, find_scenario
     from harness.scenario import load_scenario
     from harness.world.models import resolve_model
 
     failed = 0
     for f in args.files:
         try:
-            s = load_scenario(find_scenario(f))
+            path = find_scenario(f)
+            if CAMPAIGNS_FOLDER in Path(path).parts[:-1]:
+                load_campaign(path)  # a campaign file: its own model
+                console.print(f"{f}: ok")
+                continue
+            s = load_scenario(path)
             for a in s.aircraft:
                 resolve_model(a.model)
         except HarnessError as exc:
@@ -498,6 +510,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         if str(args.scenario) == "mdp2d":
             return bench_mdp2d(console, repeats=args.repeats or 20)
         return bench_mdp3d(console, repeats=args.repeats or 10)
+    if str(args.scenario) == "campaign" and not args.scenario.exists():
+        from harness.campaign.bench import bench_campaign
+
+        return bench_campaign(console)
     from harness.catalog import find_scenario
     from harness.run.bench import bench
 
@@ -557,6 +573,8 @@ _COMMANDS = {
     "scenarios": cmd_scenarios,
     "models": cmd_models,
     "docs": cmd_docs,
+    "campaign": cmd_campaign,
+    "import": cmd_import,
 }
 
 
