@@ -69,13 +69,15 @@ def test_one_planner_message_per_plan_consistent_with_the_summary(flown) -> None
         assert all(b <= a + 1e-3 for a, b in itertools.pairwise(history))
         assert m["cost_m"] == pytest.approx(min(m["restart_costs_m"]))
         assert m["dp_cost_m"] is not None and abs(m["cost_m"] / m["dp_cost_m"] - 1.0) < 0.01
-        # Every zone is a conflict the detector predicted, ahead of the ownship in the plane.
-        assert m["zones"]
+        # Every zone is a conflict the detector predicted, ahead of the ownship in the plane
+        # (a return to the descent profile between two avoidances has none).
         for zone in m["zones"]:
             assert 0.0 < zone["centre_m"][0] < spec.range_m
             assert zone["t_cpa_s"] > m["t_s"]
             assert len(zone["conflict_enu_m"]) == 3
-        # The last plan's figures are the summary's.
+    # One avoidance, with its zone, per intruder.
+    assert sum(1 for m in messages if m["zones"]) == 3
+    # The last plan's figures are the summary's.
     assert messages[-1]["cost_m"] == pytest.approx(avoid.details["best_cost_m"])
 
 
