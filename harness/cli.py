@@ -1,4 +1,5 @@
-"""The ``harness`` command: run, validate, replay, regress, bench and schema.
+"""The harness command line: run, replay, recover, regress, sweep, table41, bench, validate,
+scenarios, models and schema.
 
 Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
 exit code 2; a failed ``--check`` or regression exits 1.
@@ -13,22 +14,48 @@ from pathlib import Path
 
 from rich.console import Console
 
-from harness.errors import HarnessError
+from harness.errors import HarnessError, TrimError
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="harness", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(
+        prog="harness",
+        description="JSBSim flight simulation harness for UAV sense and avoid: fly scenario"
+        " files headless, replay their MCAP logs, run regressions and sweeps.",
+        epilog="A shipped scenario can be named instead of given as a path (harness"
+        " scenarios lists them). Errors in the input exit 2, failed checks exit 1.",
+    )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     run = sub.add_parser("run", help="run a scenario headless and write its MCAP log")
     run.add_argument("scenario", type=Path)
     run.add_argument(
         "--out",
-        type=Path,
         default=None,
         help="folder (or .mcap file name) for the log; default logs/",
+    )
+    run.add_argument("--force", action="store_true", help="overwrite an existing --out FILE.mcap")
+    run.add_argument(
+        "--gcs",
+        default=None,
+        metavar="HOST:PORT",
+        help="where the ground-station telemetry goes (default: the scenario's, usually"
+        " 127.0.0.1:14550); 'off' sends none",
+    )
+    run.add_argument(
+        "--system-id", type=int, default=None, help="the ownship's MAVLink system id (1-254)"
+    )
+    run.add_argument(
+        "--realtime",
+        nargs="?",
+        const=1.0,
+        default=None,
+        type=float,
+        metavar="FACTOR",
+        help="pace the run against the wall clock (FACTOR times real time, default 1), so a"
+        " ground station or Foxglove watches it live",
     )
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     run.add_argument(
@@ -59,8 +86,31 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--plots", type=Path, default=None, help="folder for PNG plots")
     rep.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    lay = sub.add_parser(
+        "layout", help="write a Foxglove layout for a log (map, 3-D scene, range, P(conflict))"
+    )
+    lay.add_argument("log", type=Path)
+    lay.add_argument("--out", type=Path, default=None, help="default: LOG.layout.json")
+
+    cmp = sub.add_parser(
+        "compare", help="two logs' closest approaches side by side (e.g. with and without S&A)"
+    )
+    cmp.add_argument("first", type=Path)
+    cmp.add_argument("second", type=Path)
+
+    rec = sub.add_parser(
+        "recover", help="write a finished log from an unfinished (.part) or damaged one"
+    )
+    rec.add_argument("log", type=Path)
+    rec.add_argument(
+        "--out", type=Path, default=None, help="the finished log (default: LOG without .part)"
+    )
+    rec.add_argument("--force", action="store_true", help="overwrite an existing --out")
+
     reg = sub.add_parser("regress", help="run every scenario with an expect: block, in parallel")
-    reg.add_argument("paths", type=Path, nargs="*", default=[Path("scenarios")])
+    reg.add_argument(
+        "paths", type=Path, nargs="*", help="files or folders (default: the shipped scenarios)"
+    )
     reg.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
     reg.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
     reg.add_argument("--out", type=Path, default=None, help="folder for the runs' logs")
@@ -89,7 +139,9 @@ def _parser() -> argparse.ArgumentParser:
     swp.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
 
     t41 = sub.add_parser("table41", help="the thesis's Table 4.1 beside the measured values")
-    t41.add_argument("--folder", type=Path, default=Path("scenarios/thesis"))
+    t41.add_argument(
+        "--folder", type=Path, default=None, help="with ch4_s1..s4.yaml (default: shipped)"
+    )
     t41.add_argument("--jobs", type=int, default=None)
 
     bench = sub.add_parser(
@@ -105,15 +157,39 @@ def _parser() -> argparse.ArgumentParser:
         "--repeats", type=int, default=None, help="bench mdp2d/mdp3d: solves (default 20/10)"
     )
 
+    sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
+    sub.add_parser("docs", help="where the documentation is, and what each page covers")
+    sub.add_parser("models", help="list the aircraft models and the airspeeds flown with them")
+
     sch = sub.add_parser("schema", help="print the scenario JSON Schema (for editors)")
     sch.add_argument("--out", type=Path, default=None)
     return p
 
 
-def _log_path(out: Path | None, name: str) -> Path:
+def _log_path(raw: str | None, name: str, force: bool = False) -> Path:
+    """Where the run's log goes: ``--out FILE.mcap``, or a new time-stamped file in ``--out
+    DIR`` (default ``logs/``).
+
+    Raises
+    ------
+    HarnessError
+        For an empty ``--out``, a ``.mcap`` path that is a folder, or an existing log without
+        ``--force`` — before anything is simulated.
+    """
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
+    if raw is not None and not raw.strip():
+        raise HarnessError("--out: got an empty path, expected a folder or a FILE.mcap")
+    out = Path(raw) if raw is not None else None
     if out is not None and out.suffix == ".mcap":
+        if out.is_dir():
+            raise HarnessError(f"--out {out}: is a folder, expected a FILE.mcap to write")
+        if out.exists() and not force:
+            raise HarnessError(f"--out {out}: a log is already there; give --force to overwrite it")
         return out
+    if out is not None and out.exists() and not out.is_dir():
+        raise HarnessError(
+            f"--out {out}: is a file that is not a .mcap log, expected a folder or a FILE.mcap"
+        )
     folder = out if out is not None else Path("logs")
     path = folder / f"{name}-{stamp}.mcap"
     n = 1
@@ -151,32 +227,53 @@ def _remove_empty(folders: list[Path]) -> None:
 
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
+    from harness.catalog import find_scenario
     from harness.metrics.expect import check_expectations
     from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
+    from harness.run.signals import stop_on_signals
     from harness.scenario import load_scenario
+    from harness.scenario.loader import locate, read_scenario_text
     from harness.scenario.model import without_avoidance
 
+    args.scenario = find_scenario(args.scenario)
     scenario = load_scenario(args.scenario, args.overrides)
     if args.seed is not None:
-        if args.seed < 0:
-            raise HarnessError(f"--seed: got {args.seed}, expected a non-negative integer")
+        if not 0 <= args.seed < 2**63:
+            raise HarnessError(f"--seed: got {args.seed}, expected an integer from 0 to 2**63 - 1")
         scenario = scenario.model_copy(update={"seed": args.seed})
     if args.no_avoid:
         scenario = without_avoidance(scenario)
-    text = args.scenario.read_text(encoding="utf-8")
-    log_path = None if args.no_log else _log_path(args.out, scenario.name)
+    scenario = _with_ground_station(scenario, args.gcs, args.system_id)
+    if args.realtime is not None and not 0.01 <= args.realtime <= 1000:
+        raise HarnessError(f"--realtime: got {args.realtime}, expected a factor from 0.01 to 1000")
+    text = read_scenario_text(args.scenario)
+    log_path = None if args.no_log else _log_path(args.out, scenario.name, args.force)
     made = _check_writable(log_path) if log_path is not None else []
-    try:
-        result = _run_with_progress(scenario, text, log_path, console)
-    except BaseException:
-        _remove_empty(made)  # it failed before the loop: no log, no folder left behind
-        raise
-    print_summary(console, result.summary)
-    if result.log_path is not None:
-        console.print(f"log: {result.log_path}")
+    with stop_on_signals() as stop:
+        try:
+            result = _run_with_progress(scenario, text, log_path, console, stop, args.realtime)
+        except TrimError as exc:
+            _remove_empty(made)  # it failed before the loop: no log, no folder left behind
+            ids = [a.id for a in scenario.aircraft]
+            if exc.aircraft_id not in ids:
+                raise
+            where = locate(
+                text, str(args.scenario), ("aircraft", ids.index(exc.aircraft_id), "initial")
+            )
+            raise HarnessError(
+                f"{where}: aircraft[{ids.index(exc.aircraft_id)}].initial: {exc}"
+            ) from None
+        except BaseException:
+            _remove_empty(made)
+            raise
+        print_summary(console, result.summary)
+        if result.log_path is not None:
+            console.print(f"log: {result.log_path}")
     status = EXIT_OK
-    if result.summary.stop_reason == StopReason.INTERRUPTED:
+    if stop.requested:
+        status = stop.exit_code  # 130, 143 or 129, even if the run had just ended
+    elif result.summary.stop_reason == StopReason.INTERRUPTED:
         status = EXIT_INTERRUPTED
     elif result.summary.stop_reason == StopReason.ERROR:
         print(
@@ -196,13 +293,44 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     return status
 
 
-def _run_with_progress(scenario, text, log_path, console):  # type: ignore[no-untyped-def]
+def _with_ground_station(scenario, gcs: str | None, system_id: int | None):  # type: ignore[no-untyped-def]
+    """The scenario with ``--gcs`` and ``--system-id`` applied to its link."""
+    from harness.scenario.sense import Endpoint
+
+    if gcs is None and system_id is None:
+        return scenario
+    if scenario.link is None:
+        raise HarnessError("--gcs/--system-id: the scenario has no link: section to apply them to")
+    update: dict[str, object] = {}
+    if gcs is not None:
+        if gcs.lower() in ("off", "none"):
+            update["ground_station"] = None
+        else:
+            host, sep, port = gcs.rpartition(":")
+            if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+                raise HarnessError(
+                    f"--gcs: got {gcs!r}, expected HOST:PORT such as 127.0.0.1:14551"
+                )
+            try:
+                update["ground_station"] = Endpoint(host=host, port=int(port))
+            except ValueError as exc:
+                reason = str(exc).splitlines()[-2].strip() if "\n" in str(exc) else str(exc)
+                raise HarnessError(f"--gcs: {reason}") from None
+    if system_id is not None:
+        if not 1 <= system_id <= 254:
+            raise HarnessError(f"--system-id: got {system_id}, expected 1 to 254")
+        update["system_id"] = system_id
+    return scenario.model_copy(update={"link": scenario.link.model_copy(update=update)})
+
+
+def _run_with_progress(scenario, text, log_path, console, stop, realtime=None):  # type: ignore[no-untyped-def]
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from harness.run.runner import run_scenario
+    from harness.run.runner import run_scenario, wall_clock_pacer
 
+    pace = wall_clock_pacer(realtime) if realtime is not None else None
     if not console.is_terminal:
-        return run_scenario(scenario, text, log_path)
+        return run_scenario(scenario, text, log_path, stop=stop, pace=pace)
     with Progress(
         TextColumn(f"[bold]{scenario.name}"),
         BarColumn(),
@@ -212,18 +340,26 @@ def _run_with_progress(scenario, text, log_path, console):  # type: ignore[no-un
         transient=True,
     ) as bar:
         task = bar.add_task("run", total=scenario.duration_s)
-        return run_scenario(scenario, text, log_path, lambda t: bar.update(task, completed=t))
+        return run_scenario(
+            scenario,
+            text,
+            log_path,
+            lambda t: bar.update(task, completed=t),
+            stop=stop,
+            pace=pace,
+        )
 
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> int:
     """``harness validate``."""
+    from harness.catalog import find_scenario
     from harness.scenario import load_scenario
     from harness.world.models import resolve_model
 
     failed = 0
     for f in args.files:
         try:
-            s = load_scenario(f)
+            s = load_scenario(find_scenario(f))
             for a in s.aircraft:
                 resolve_model(a.model)
         except HarnessError as exc:
@@ -253,22 +389,69 @@ def cmd_replay(args: argparse.Namespace, console: Console) -> int:
     return replay(args.log, args.plots, args.json, console)
 
 
+def cmd_layout(args: argparse.Namespace, console: Console) -> int:
+    """``harness layout``."""
+    from harness.replay.layout import write_layout
+
+    out = args.out if args.out is not None else args.log.with_suffix(".layout.json")
+    try:
+        write_layout(args.log, out)
+    except OSError as exc:
+        raise HarnessError(f"{out}: cannot be written: {exc.strerror or exc}") from None
+    console.print(f"layout: {out} (Foxglove: Layouts → Import, then open {args.log})")
+    return EXIT_OK
+
+
+def cmd_compare(args: argparse.Namespace, console: Console) -> int:
+    """``harness compare``."""
+    from harness.replay.compare import compare
+
+    return compare(args.first, args.second, console)
+
+
+def cmd_recover(args: argparse.Namespace, console: Console) -> int:
+    """``harness recover``."""
+    from harness.replay.salvage import recover
+
+    src: Path = args.log
+    out: Path = args.out
+    if out is None:
+        stem = src.name[: -len(".part")] if src.name.endswith(".part") else src.stem
+        out = src.with_name(stem if stem.endswith(".mcap") else f"{stem}-recovered.mcap")
+    if out.resolve() == src.resolve():
+        raise HarnessError(f"--out {out}: is the log being recovered, expected another file")
+    if out.exists() and not args.force:
+        raise HarnessError(f"{out}: exists; give --force to overwrite it or --out another file")
+    salvage = recover(src, out)
+    console.print(
+        f"recovered {len(salvage.messages)} messages on {len(salvage.channels)} channels "
+        f"into {out}" + (f" (lost: {salvage.lost})" if salvage.lost else " (nothing lost)")
+    )
+    return EXIT_OK
+
+
 def cmd_regress(args: argparse.Namespace, console: Console) -> int:
     """``harness regress``."""
+    from harness.catalog import find_scenario, shipped_scenarios_dir
     from harness.run.regress import regress
 
-    return regress(args.paths, args.junit, args.jobs, args.out, console)
+    paths = [p if p.is_dir() else find_scenario(p) for p in args.paths]
+    if not paths:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give the files or folders to run")
+        paths = [root]
+    return regress(paths, args.junit, args.jobs, args.out, console)
 
 
 def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
     """``harness sweep``."""
+    from harness.catalog import find_scenario
     from harness.run.sweep import sweep
 
     if args.seeds < 1:
         raise HarnessError(f"--seeds: got {args.seeds}, expected at least 1")
-    for p in args.paths:
-        if not p.is_file():
-            raise HarnessError(f"{p}: no such scenario file")
+    args.paths = [find_scenario(p) for p in args.paths]
     overrides = list(args.overrides)
     if args.set_file is not None:
         try:
@@ -291,9 +474,16 @@ def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
 
 def cmd_table41(args: argparse.Namespace, console: Console) -> int:
     """``harness table41``."""
+    from harness.catalog import shipped_scenarios_dir
     from harness.run.table41 import table41
 
-    return table41(args.folder, args.jobs, console)
+    folder = args.folder
+    if folder is None:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give --folder with ch4_s1..s4.yaml")
+        folder = root / "thesis"
+    return table41(folder, args.jobs, console)
 
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
@@ -302,15 +492,57 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.run.bench_bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
+<<<<<<< HEAD
     if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
         from harness.run.bench_mdp import bench_mdp2d, bench_mdp3d
 
         if str(args.scenario) == "mdp2d":
             return bench_mdp2d(console, repeats=args.repeats or 20)
         return bench_mdp3d(console, repeats=args.repeats or 10)
+=======
+    from harness.catalog import find_scenario
+>>>>>>> main
     from harness.run.bench import bench
 
-    return bench(args.scenario, console)
+    return bench(find_scenario(args.scenario), console)
+
+
+def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
+    """``harness scenarios``."""
+    from rich.table import Table
+
+    from harness.catalog import shipped_scenarios, shipped_scenarios_dir
+
+    table = Table(title=f"shipped scenarios ({shipped_scenarios_dir()})", title_justify="left")
+    for column in ("name", "folder", "what it flies"):
+        table.add_column(column, overflow="fold")
+    for s in shipped_scenarios():
+        table.add_row(s.name, s.folder, s.description)
+    console.print(table)
+    console.print("run one by name: harness run NAME (or FOLDER/NAME, or a path)")
+    return EXIT_OK
+
+
+def cmd_docs(args: argparse.Namespace, console: Console) -> int:
+    """``harness docs``."""
+    from harness.catalog import docs_dir
+
+    folder = docs_dir()
+    if folder is None:
+        raise HarnessError("no documentation found beside this installation")
+    console.print(f"documentation: {folder}")
+    for page in sorted(folder.glob("*.md")):
+        lines = page.read_text(encoding="utf-8").splitlines()
+        title = next((x.lstrip("# ").strip() for x in lines if x.startswith("#")), page.stem)
+        console.print(f"  {page.name:28} {title}")
+    return EXIT_OK
+
+
+def cmd_models(args: argparse.Namespace, console: Console) -> int:
+    """``harness models``."""
+    from harness.run.models import print_models
+
+    return print_models(console)
 
 
 _COMMANDS = {
@@ -318,10 +550,16 @@ _COMMANDS = {
     "validate": cmd_validate,
     "schema": cmd_schema,
     "replay": cmd_replay,
+    "recover": cmd_recover,
+    "compare": cmd_compare,
+    "layout": cmd_layout,
     "regress": cmd_regress,
     "bench": cmd_bench,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
+    "scenarios": cmd_scenarios,
+    "models": cmd_models,
+    "docs": cmd_docs,
 }
 
 

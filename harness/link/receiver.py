@@ -20,7 +20,10 @@ Reject reasons (``RejectReason``), checked in this order:
 * MALFORMED — any other header or payload fault pymavlink reports;
 * TRUNCATED — a datagram that ends inside a packet;
 * UNKNOWN_MESSAGE — a message id the ``common`` dialect does not define;
-* NOT_ADSB — a valid MAVLink message other than ``ADSB_VEHICLE`` (ignored, not hostile);
+* NOT_ADSB — a valid MAVLink message other than ``ADSB_VEHICLE`` (ignored, not hostile),
+  unless it is a ground station's: a message from system 255 (the ground stations'
+  convention: QGroundControl, MAVProxy) or a HEARTBEAT of type GCS is counted as
+  ``ground_station`` traffic, not as a reject;
 * OUT_OF_RANGE — ICAO > 0xFFFFFF, |lat| > 90°, |lon| > 180° (with VALID_COORDS set), or
   heading ≥ 360° (with VALID_HEADING set);
 * NO_POSITION — neither VALID_COORDS nor VALID_ALTITUDE set (ArduPilot drops these too);
@@ -48,6 +51,16 @@ from pymavlink.dialects.v20 import common as mavlink
 from harness.link.adsb import ICAO_MAX, AdsbFlags, AdsbReport, decode_adsb
 from harness.link.frames import GeodeticToEnu
 
+_START_MARKERS = (0xFD, 0xFE)  # MAVLink 2 and MAVLink 1
+GCS_SYSTEM_ID = 255  # the system id ground stations use by convention
+
+
+def _from_ground_station(msg: mavlink.MAVLink_message) -> bool:
+    """A ground station's ordinary message (its heartbeat, parameter or stream requests)."""
+    if msg.get_srcSystem() == GCS_SYSTEM_ID:
+        return True
+    return isinstance(msg, mavlink.MAVLink_heartbeat_message) and msg.type == mavlink.MAV_TYPE_GCS
+
 
 class RejectReason(enum.Enum):
     """Why the receiver threw a datagram or packet away."""
@@ -67,9 +80,11 @@ class RejectReason(enum.Enum):
 
 @dataclass(frozen=True, slots=True)
 class RejectCounts:
-    """Running totals of accepted reports and of rejects by reason (one field per reason)."""
+    """Running totals of accepted reports, of ground-station messages (ordinary traffic, not
+    rejects) and of rejects by reason (one field per reason)."""
 
     accepted: int = 0
+    ground_station: int = 0
     flood: int = 0
     garbage: int = 0
     bad_crc: int = 0
@@ -90,7 +105,11 @@ class RejectCounts:
     @property
     def rejected(self) -> int:
         """Total of all rejects."""
-        return sum(getattr(self, f.name) for f in fields(self) if f.name != "accepted")
+        return sum(
+            getattr(self, f.name)
+            for f in fields(self)
+            if f.name not in ("accepted", "ground_station")
+        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,6 +130,10 @@ class ReceiverConfig:
         Largest believable ground speed for the jump check [m/s].
     jump_margin_m : float
         Position slack of the jump check [m] (noise and quantisation).
+    start_marker_first : bool
+        Count a datagram that does not begin with a MAVLink start marker as GARBAGE at once,
+        without scanning it for a packet further in (for senders that never feed the
+        tracker: scanning 1.4 kB of garbage byte by byte costs about a millisecond).
     """
 
     allowed_icaos: frozenset[int] | None = None
@@ -119,6 +142,7 @@ class ReceiverConfig:
     max_packets_per_datagram: int = 16
     max_speed_mps: float = 400.0
     jump_margin_m: float = 500.0
+    start_marker_first: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,6 +174,10 @@ class LinkReceiver:
         """Snapshot of accepted and rejected totals since construction."""
         return RejectCounts(**self._counts)
 
+    def count_flood(self, n: int = 1) -> None:
+        """Count datagrams read off the socket and dropped unparsed as FLOOD."""
+        self._counts[RejectReason.FLOOD.value] += n
+
     def _reject(self, reason: RejectReason, n: int = 1) -> None:
         self._counts[reason.value] += n
 
@@ -180,7 +208,7 @@ class LinkReceiver:
         return reports
 
     def _parse_datagram(self, data: bytes) -> list[mavlink.MAVLink_message]:
-        if not data:
+        if not data or (self.config.start_marker_first and data[0] not in _START_MARKERS):
             self._reject(RejectReason.GARBAGE)
             return []
         mav = mavlink.MAVLink(None)
@@ -210,7 +238,10 @@ class LinkReceiver:
 
     def _check(self, msg: mavlink.MAVLink_message, t_s: float) -> AdsbReport | None:
         if not isinstance(msg, mavlink.MAVLink_adsb_vehicle_message):
-            self._reject(RejectReason.NOT_ADSB)
+            if _from_ground_station(msg):
+                self._counts["ground_station"] += 1
+            else:
+                self._reject(RejectReason.NOT_ADSB)
             return None
         flags = int(msg.flags)
         has_coords = bool(flags & AdsbFlags.VALID_COORDS)

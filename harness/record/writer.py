@@ -45,6 +45,9 @@ def state_message(s: AircraftState) -> dict[str, Any]:
     }
 
 
+CHUNK_BYTES = 256 * 1024  # [B] uncompressed data per MCAP chunk
+
+
 class LogWriter:
     """Writes one run's MCAP log.
 
@@ -56,6 +59,9 @@ class LogWriter:
         Aircraft whose channels to register.
     library : str
         Written into the MCAP header.
+    reference_ids : list[str] | None
+        Aircraft whose pilots log a flight controller's reference (all when None); the
+        others get no ``/aircraft/<id>/reference`` channel, rather than an empty one.
 
     Raises
     ------
@@ -63,7 +69,13 @@ class LogWriter:
         When the file cannot be created.
     """
 
-    def __init__(self, path: Path, aircraft_ids: list[str], library: str) -> None:
+    def __init__(
+        self,
+        path: Path,
+        aircraft_ids: list[str],
+        library: str,
+        reference_ids: list[str] | None = None,
+    ) -> None:
         self.path = path
         self.part = path.with_name(path.name + ".part")
         try:
@@ -71,7 +83,9 @@ class LogWriter:
             self._file: BinaryIO = open(self.part, "wb")  # noqa: SIM115 - closed in close()
         except OSError as exc:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
-        self._w = Writer(self._file, compression=CompressionType.ZSTD)
+        # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
+        # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
+        self._w = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._w.start(profile="", library=library)
         self._seq: dict[int, int] = {}
         self._channels: dict[str, int] = {}
@@ -87,7 +101,8 @@ class LogWriter:
         for a in aircraft_ids:
             self._channel(ch.state_topic(a), json_schemas["state"])
             self._channel(ch.controls_topic(a), json_schemas["controls"])
-            self._channel(ch.reference_topic(a), json_schemas["reference"])
+            if reference_ids is None or a in reference_ids:
+                self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
         scene = fm.SceneUpdate.get_schema()

@@ -3,7 +3,8 @@
 Each FDM step, in this order:
 
 1. at the sense-and-avoid rate: the traffic feed sends the intruders' ADS-B reports, the
-   station tracks them and predicts conflicts, and the ownship's pilot perceives the result;
+   station tracks them and predicts conflicts, and the ownship's pilot perceives the result
+   (the records of any plans its planner made are logged on ``/planner``);
 2. at the pilot rate (and, in a scenario with runways, at the FDM step a contact point first
    touches the ground): read every aircraft's true state; update the separation and tracking
    monitors; check for touchdown, ground contact and divergence; scripted pilots get the true
@@ -17,7 +18,8 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 """
 
 import math
-from collections.abc import Callable, Mapping
+import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,12 +35,13 @@ from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.summary import RunSummary, StopReason
 from harness.metrics.tracking import TrackingMonitor
-from harness.pilots.base import Pilot, TruthFedPilot
+from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
 from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
+from harness.run.signals import StopFlag
 from harness.scenario.model import Role, Scenario
 from harness.sense.loop import SensingLoop
 from harness.world.aircraft import ControlCommand
@@ -73,6 +76,8 @@ def run_scenario(
     scenario_text: str,
     log_path: Path | None,
     progress: ProgressFn | None = None,
+    stop: StopFlag | None = None,
+    pace: ProgressFn | None = None,
 ) -> RunResult:
     """Fly a scenario to its end and write its log.
 
@@ -86,6 +91,12 @@ def run_scenario(
         Where to write the MCAP log; None writes none.
     progress : callable, optional
         Called with the simulation time [s] about once per simulated second.
+    stop : StopFlag, optional
+        Read once a step; when a stop signal has set it the run ends there with
+        ``StopReason.INTERRUPTED`` and a finished log (``harness.run.signals``).
+    pace : callable, optional
+        Called with the simulation time [s] at every log tick, before the step; a pacer
+        (:func:`wall_clock_pacer`) sleeps there to hold the run to the wall clock.
 
     Raises
     ------
@@ -108,7 +119,7 @@ def run_scenario(
     }
     sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
     try:
-        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing)
+        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing, stop, pace)
     finally:
         if sensing is not None:
             sensing.close()
@@ -122,6 +133,8 @@ def _fly(
     world: World,
     pilots: dict[str, Pilot],
     sensing: SensingLoop | None,
+    stop: StopFlag | None,
+    pace: ProgressFn | None,
 ) -> RunResult:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
@@ -136,10 +149,21 @@ def _fly(
     goals = [GoalMonitor(goal.aircraft, goal.position_enu_m, goal.within_m)] if goal else []
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
     landing: LandingRecord | None = None
-    log = LogWriter(log_path, ids, f"harness {harness.__version__}") if log_path else None
+    with_reference = [aid for aid, p in pilots.items() if p.reference() is not None]
+    log = (
+        LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference)
+        if log_path
+        else None
+    )
+    # Pilots whose planners keep a record of each plan, logged on /planner.
+    recorders = [
+        p for p in pilots.values() if isinstance(p, PlanRecordingPilot) and p.records_plans()
+    ]
     try:
         if log is not None:
             _start_log(log, scenario, scenario_text, ids, sensing)
+            if recorders:
+                log.register_json(ch.PLANNER_TOPIC, ch.PLANNER_SCHEMA)
     except BaseException:
         # Nothing was simulated: leave no log behind.
         if log is not None:
@@ -167,6 +191,8 @@ def _fly(
             log_tick = k % log_every == 0
             sense_tick = sensing is not None and k % sense_every == 0
             last = k == n_steps
+            if stop is not None and stop.signum is not None:
+                reason, detail, last = StopReason.INTERRUPTED, f"stopped by {stop.name}", True
             # With runways, a touchdown is judged at the very step it happens.
             touched = touchdown is not None and any(
                 c.gear or c.structure for c in (a.contact() for a in world.aircraft.values())
@@ -180,6 +206,8 @@ def _fly(
                     sensing.record(log, sent, station_tick)
                 own = sensing.ownship
                 pilots[own].perceive(states[own], sensing.perception(station_tick))
+                if log is not None:
+                    _log_plan_records(log, recorders)
             if pilot_tick or last:
                 separation.update(states)
                 for route in routes:
@@ -195,9 +223,9 @@ def _fly(
                     )
                     detail = f"aircraft {landing.aircraft!r}: {landing.detail}"
                     last = True
-                stop = None if touched else _check_flight(world, states)
-                if stop is not None:
-                    reason, detail = stop
+                ended = None if touched else _check_flight(world, states)
+                if ended is not None:
+                    reason, detail = ended
                     last = True
                 if not last:
                     if truth_fed:
@@ -222,6 +250,8 @@ def _fly(
                 break
             if progress is not None and k % progress_every == 0:
                 progress(k * clock.dt_s)
+            if pace is not None and log_tick:
+                pace(k * clock.dt_s)
             world.step()
     except KeyboardInterrupt as exc:
         reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
@@ -279,6 +309,18 @@ def _fly(
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         path = log.close()
     return RunResult(summary, path, error)
+
+
+def wall_clock_pacer(factor: float) -> ProgressFn:
+    """A ``pace`` callback that holds simulated time to ``factor`` × the wall clock."""
+    start = time.monotonic()
+
+    def pace(t_s: float) -> None:
+        delay = start + t_s / factor - time.monotonic()
+        if delay > 0.0:
+            time.sleep(delay)
+
+    return pace
 
 
 def pilot_truth(states: dict[str, AircraftState]) -> Mapping[str, AircraftState]:
@@ -362,6 +404,13 @@ def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
             },
         )
     return len(events)
+
+
+def _log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) -> None:
+    """Log the plan records the planners made since the last call, one message each."""
+    for pilot in recorders:
+        for record in pilot.drain_plan_records():
+            log.json(ch.PLANNER_TOPIC, float(record["t_s"]), record)
 
 
 def _touchdown(

@@ -90,8 +90,12 @@ def test_unknown_model_and_nothing_left_behind(
 
 def test_impossible_initial_condition(write_scenario, short_head_on, tmp_path: Path) -> None:
     text = short_head_on().replace('model: "737"', "model: c172p", 1)
-    proc = harness("run", str(write_scenario(text)), "--out", str(tmp_path / "logs"))
+    path = write_scenario(text)
+    proc = harness("run", str(path), "--out", str(tmp_path / "logs"))
     assert_clean_error(proc, "aircraft 'own'", "cannot be trimmed", "150.0 m/s")
+    where, _, rest = proc.stderr.partition(": aircraft[0].initial:")
+    assert rest and where.startswith(f"harness: {path}:")  # FILE:LINE:COL of its initial:
+    assert where.rsplit(":", 2)[1].isdigit()
     assert not (tmp_path / "logs").exists() or not any((tmp_path / "logs").iterdir())
 
 
@@ -100,6 +104,23 @@ def test_unwritable_log_path(write_scenario, short_head_on, tmp_path: Path) -> N
     blocker.write_text("not a folder")
     proc = harness("run", str(write_scenario(short_head_on())), "--out", str(blocker / "logs"))
     assert_clean_error(proc, "cannot write the log", str(blocker))
+
+
+def test_out_is_checked_before_the_run(write_scenario, short_head_on, tmp_path: Path) -> None:
+    path = str(write_scenario(short_head_on(duration=5)))
+    folder_named_like_a_log = tmp_path / "looks.mcap"
+    folder_named_like_a_log.mkdir()
+    proc = harness("run", path, "--out", str(folder_named_like_a_log))
+    assert_clean_error(proc, "is a folder, expected a FILE.mcap")
+    assert_clean_error(harness("run", path, "--out", ""), "--out: got an empty path")
+    log = tmp_path / "run.mcap"
+    assert harness("run", path, "--out", str(log)).returncode == 0
+    before = log.read_bytes()
+    assert_clean_error(harness("run", path, "--out", str(log), "--seed", "9"), "--force")
+    assert log.read_bytes() == before  # the existing log is untouched
+    assert harness("run", path, "--out", str(log), "--seed", "9", "--force").returncode == 0
+    assert log.read_bytes() != before
+    assert_clean_error(harness("run", path, "--seed", str(2**64)), "--seed", "2**63 - 1")
 
 
 def test_validate_reports_each_bad_file(write_scenario, repo: Path) -> None:
@@ -185,3 +206,11 @@ def test_set_overrides_a_field_and_sweep_reports_the_distribution(
     # The override moved the intruder 400 m east: the closest approach is about 400 m.
     assert 350 < float(cells[3]) <= float(cells[5]) < 450
     assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_compare_puts_two_runs_side_by_side(head_on_flight, tmp_path: Path) -> None:
+    log = str(head_on_flight.result.log_path)
+    proc = harness("compare", log, log)
+    assert proc.returncode == 0, proc.stderr
+    assert "closest approach per pair" in proc.stdout and "+0" in proc.stdout
+    assert_clean_error(harness("compare", log, str(tmp_path / "missing.mcap")), "no such log")
