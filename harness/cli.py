@@ -492,16 +492,13 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.run.bench_bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
-<<<<<<< HEAD
     if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
         from harness.run.bench_mdp import bench_mdp2d, bench_mdp3d
 
         if str(args.scenario) == "mdp2d":
             return bench_mdp2d(console, repeats=args.repeats or 20)
         return bench_mdp3d(console, repeats=args.repeats or 10)
-=======
     from harness.catalog import find_scenario
->>>>>>> main
     from harness.run.bench import bench
 
     return bench(find_scenario(args.scenario), console)

@@ -58,13 +58,10 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
                 paths.append(plot_detection(log, plots / f"{name}-detection.png", d_safe, p_na))
                 if has_avoidance(log):
                     paths.append(plot_avoidance(log, plots / f"{name}-avoidance.png", d_safe))
-<<<<<<< HEAD
             grid = _mdp_grid(log)
             if has_mdp(log) and grid is not None:
                 paths += plot_mdp(log, plots, grid)
-=======
             paths += plot_bbo(log, channels, plots)  # none without a bbo planner's records
->>>>>>> main
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:
