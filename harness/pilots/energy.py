@@ -26,6 +26,7 @@ from harness.pilots.energy_reference import (
     build_reference,
     energy_gains,
     pitch_room,
+    rejoined,
     trim_point,
 )
 from harness.pilots.events import PilotEvent, PilotTargets
@@ -34,9 +35,11 @@ from harness.smooth import (
     AltitudeLimits,
     FlightReference,
     FlightSample,
+    HeadingLimits,
     ScalarReference,
 )
 from harness.smooth.basis import Component, Shape
+from harness.smooth.superpose import truncated
 from harness.world.aircraft import Aircraft, ControlCommand
 from harness.world.limits import load_limits
 from harness.world.runway import Runway
@@ -113,6 +116,9 @@ class EnergyPilot:
         self._own = start
         comps = self.flight.heading.components
         self._heading_last_start_s = comps[-1].t0_s if comps else start.t_s
+        self._schedule = self.flight  # the scenario's references, for a planner's rejoin
+        self._pending: Runway | None = None  # an approach that starts at approach.start_s
+        self._planned = False  # a planner's plan holds the references
 
     def replace_heading(self, heading: ScalarReference) -> None:
         """Fly a new heading reference from now on (a planner's smoothed plan); it must agree
@@ -128,7 +134,7 @@ class EnergyPilot:
         climb rate (a plan's altitude profile turns from that slope; dropping it would step
         the flight-path reference, a pitch-rate spike). False when none was guiding."""
         if self.guidance is None:
-            return False
+            return self._release_schedule(t_s)
         ref = self._sample
         self._released, self.guidance = self.guidance, None
         self.flight = FlightReference(
@@ -138,6 +144,80 @@ class EnergyPilot:
         )
         self._heading_last_start_s = t_s
         return True
+
+    def _release_schedule(self, t_s: float) -> bool:
+        """A plan takes over from a pitch schedule: from now on the heading reference as it
+        is (no later schedule change) and an altitude reference through the present altitude
+        at the present climb rate (a plan's altitude profile turns from that slope). False
+        when no pitch schedule was flown (the plan's components superpose on the present
+        references)."""
+        self._planned = True
+        if self.flight.pitch is None:
+            return False
+        own = self._own
+        self.flight = FlightReference(
+            self.flight.airspeed,
+            truncated(self.flight.heading, t_s),
+            altitude=_continuing(own.alt_msl_m, own.vertical_speed_mps, t_s, "altitude_m"),
+        )
+        return True
+
+    def rejoin(self, t_s: float) -> bool:
+        """Fly the landing references again after a planner's plan: the approach guidance it
+        took over from, the approach if its start time has come, or else the scenario's
+        schedules, joined smoothly from the present references (:func:`rejoined`). False
+        when there is nothing to rejoin."""
+        self._planned = False
+        if self._released is not None:
+            self.guidance, self._released = self._released, None
+            self.guidance.resume_from(self.flight.at(t_s))
+            return True
+        if self._pending is not None and self._approach_due(t_s):
+            return True
+        if self._schedule.pitch is None or self.guidance is not None:
+            return False
+        k = self.spec.limit_fraction
+        lim = self.limits
+        v = max(self._own.airspeed_mps, 1.0)
+        pitch_now = (
+            self._output.pitch.pitch_rad if self._output is not None else self._own.pitch_rad
+        )
+        self.flight = rejoined(
+            self._schedule,
+            t_s,
+            self.flight.heading.at(t_s)[0],
+            pitch_now,
+            HeadingLimits(v, None, k * lim.roll_max_rad, k * lim.roll_rate_max_rps),
+            pitch_room(k, self.trim, self.authority, lim),
+            self.spec.min_settling_s,
+        )
+        self._heading_last_start_s = t_s
+        return True
+
+    def schedule_approach(self, runway: Runway) -> None:
+        """Fly the approach to ``runway`` from ``approach.start_s`` on (the schedules until
+        then; while a plan holds the references, from its rejoin)."""
+        self._pending = runway
+
+    def _approach_due(self, t_s: float) -> bool:
+        """Start the pending approach when its time has come and no plan holds the
+        references; True if it started."""
+        spec = self.spec.approach
+        if self._pending is None or self._planned or spec is None:
+            return False
+        if spec.start_s is not None and t_s + 1e-9 < spec.start_s:
+            return False
+        runway, self._pending = self._pending, None
+        self.fly_approach(runway)
+        return True
+
+    def altitude_reference(self) -> ScalarReference:
+        """The altitude reference MSL [m] a plan builds on: the one flown, or, under a pitch
+        schedule, one through the present altitude at the present climb rate."""
+        if self.flight.altitude is not None:
+            return self.flight.altitude
+        own = self._own
+        return _continuing(own.alt_msl_m, own.vertical_speed_mps, own.t_s, "altitude_m")
 
     def go_around(self, t_s: float, reason: str) -> bool:
         """Go around on the approach being flown, or on the one a planner's plan took over
@@ -244,6 +324,8 @@ class EnergyPilot:
         if own.t_s + 1e-9 < self._next_s:
             return self._command
         self._next_s += self._period_s
+        if self._pending is not None:
+            self._approach_due(own.t_s)
         if self.guidance is not None:
             self._sample = ref = self.guidance.sample(own)
         else:

@@ -2,6 +2,7 @@
 conventions, the pitch and altitude limits, and the schedules as one flight reference."""
 
 import math
+from collections.abc import Callable
 from dataclasses import replace
 
 from harness.control.controller import TrimPoint
@@ -22,6 +23,7 @@ from harness.smooth import (
     pitch_reference,
     waypoint_heading,
 )
+from harness.smooth.basis import Component, Shape
 from harness.world.aircraft import Aircraft
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
@@ -140,3 +142,65 @@ def build_reference(
     alt_limits = altitude_limits(k, v, trim, pitch_limits, limits)
     altitude = altitude_reference(knots, alt_limits, spec.min_settling_s)
     return FlightReference(airspeed, heading, altitude=altitude)
+
+
+def rejoined(
+    schedule: FlightReference,
+    t_s: float,
+    heading_now_rad: float,
+    pitch_now_rad: float,
+    heading_limits: HeadingLimits,
+    pitch_limits: PitchLimits,
+    min_settling_s: float,
+) -> FlightReference:
+    """The scenario's schedules again from ``t_s`` [s], reached smoothly from where a plan
+    left the references (a planner's rejoin after an avoidance).
+
+    The heading and pitch schedules are taken as they are, offset by the present difference
+    ψ* − ψ_s(t) and θ* − θ_s(t), and a step of minus that difference, filtered by eq. (29),
+    starts now: the reference is continuous in value and joins the schedule within the
+    heading (eqs. 75–78) and pitch-rate limits (eqs. 44–51), no faster than
+    ``min_settling_s``.
+
+    Parameters
+    ----------
+    schedule : FlightReference
+        The scenario's reference (heading and pitch schedules).
+    t_s : float
+        Now [s].
+    heading_now_rad, pitch_now_rad : float
+        The reference flown now [rad].
+    heading_limits : HeadingLimits
+        Roll and roll-rate limits of the heading step.
+    pitch_limits : PitchLimits
+        Pitch-rate and elevator limits of the pitch step.
+    min_settling_s : float
+        Floor on both steps' settling time [s].
+
+    Returns
+    -------
+    FlightReference
+    """
+    assert schedule.pitch is not None
+
+    def joined(
+        ref: ScalarReference, now: float, settling: Callable[[float], float]
+    ) -> ScalarReference:
+        gap = now - ref.at(t_s)[0]
+        if ref is schedule.heading:
+            gap = wrap_pi(gap)
+        if abs(gap) < 1e-9:
+            return ref
+        ts = max(settling(-gap), min_settling_s, 1e-3)
+        comps = sorted((*ref.components, Component(Shape.STEP, t_s, -gap, ts)), key=_start)
+        return ScalarReference(ref.initial + gap, tuple(comps), ref.name)
+
+    return FlightReference(
+        schedule.airspeed,
+        joined(schedule.heading, heading_now_rad, heading_limits.step_settling),
+        pitch=joined(schedule.pitch, pitch_now_rad, pitch_limits.step_settling),
+    )
+
+
+def _start(c: Component) -> float:
+    return c.t0_s

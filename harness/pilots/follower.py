@@ -35,6 +35,7 @@ from harness.plan.base import (
     HeadingTarget,
     PathTarget,
     Plan,
+    Rejoin,
 )
 from harness.smooth.basis import Component, Shape
 from harness.smooth.limits import HeadingLimits
@@ -152,6 +153,15 @@ class PlanFollower:
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
             self._path = None  # the approach guidance flies the circuit
             self.errors.stop()
+            return
+        if isinstance(target, Rejoin):
+            self._path = None
+            self.errors.stop()
+            if self.inner.rejoin(own.t_s):
+                heading = self.inner.heading_reference()
+                if heading is not None:
+                    self.heading = heading
+                self.altitude = self.inner.altitude_reference()
             return
         if self.inner.release(own.t_s):
             heading = self.inner.heading_reference()

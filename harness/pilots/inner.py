@@ -68,6 +68,11 @@ class InnerLoop(Protocol):
         from now on (a planner's plan takes over); False when none was guiding."""
         ...
 
+    def rejoin(self, t_s: float) -> bool:
+        """Fly the landing references again after a plan (the approach guidance released, or
+        the scenario's schedules); False when there is nothing to rejoin."""
+        ...
+
     def fly(self, own: AircraftState) -> ControlCommand:
         """The controls for this tick."""
         ...
@@ -138,6 +143,10 @@ class AutopilotLoop:
         """The autopilot flies no approach."""
         return False
 
+    def rejoin(self, t_s: float) -> bool:
+        """The autopilot has no landing references to rejoin."""
+        return False
+
     def fly(self, own: AircraftState) -> ControlCommand:
         """Advance the references and the autopilot."""
         if self._heading is not None:
@@ -187,9 +196,7 @@ class EnergyLoop:
 
     def altitude_reference(self) -> ScalarReference:
         """The controller's altitude reference."""
-        altitude = self.pilot.flight.altitude
-        assert altitude is not None  # a sense-and-avoid energy pilot has no pitch schedule
-        return altitude
+        return self.pilot.altitude_reference()
 
     def altitude_limits(self, own: AircraftState) -> AltitudeLimits:
         """The controller's flight-path, pitch-rate and elevator limits."""
@@ -214,8 +221,12 @@ class EnergyLoop:
         return self.pilot.go_around(t_s, reason)
 
     def release(self, t_s: float) -> bool:
-        """Hold what the approach guidance flies now, as references."""
+        """Hold what the approach guidance (or a pitch schedule) flies now, as references."""
         return self.pilot.release_guidance(t_s)
+
+    def rejoin(self, t_s: float) -> bool:
+        """Fly the landing references again (approach guidance or schedules)."""
+        return self.pilot.rejoin(t_s)
 
     def fly(self, own: AircraftState) -> ControlCommand:
         """The controller's command for this tick."""

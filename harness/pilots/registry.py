@@ -122,7 +122,10 @@ def _fly_approach(aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway
             f"aircraft {aircraft_id!r}: approach runway {name!r} is not one of the scenario's "
             f"runways ({', '.join(by_id) or 'none'})"
         )
-    pilot.fly_approach(by_id[name])
+    if pilot.spec.approach.start_s is not None:
+        pilot.schedule_approach(by_id[name])  # the schedules until approach.start_s
+    else:
+        pilot.fly_approach(by_id[name])
     return by_id[name]
 
 

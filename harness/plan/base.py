@@ -134,7 +134,22 @@ class GoAround:
     reason: str
 
 
-PlanTarget = HeadingTarget | AltitudeProfile | PathTarget | GoAround
+@dataclass(frozen=True)
+class Rejoin:
+    """The avoidance is over: fly the landing references again (the approach guidance a
+    plan took over from, or the scenario's schedules), joined smoothly from the present
+    references.
+
+    Attributes
+    ----------
+    reason : str
+        Why, for the log.
+    """
+
+    reason: str
+
+
+PlanTarget = HeadingTarget | AltitudeProfile | PathTarget | GoAround | Rejoin
 """The kinds of plan a follower flies: three kinds of reference, and the go-around."""
 
 

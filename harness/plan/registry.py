@@ -18,8 +18,9 @@ from harness.errors import ScenarioError
 from harness.plan.base import ManoeuvrePredictor, Planner
 from harness.plan.bbo_planner import BboPlanner
 from harness.plan.dgg import DggConfig, DggPlanner
+from harness.plan.mdp3d_planner import Mdp3dPlanner
 from harness.plan.mdp_planner import MdpPlanner
-from harness.scenario.planners import BboSpec, DggSpec, MdpSpec, PlannerSpec
+from harness.scenario.planners import BboSpec, DggSpec, Mdp3dSpec, MdpSpec, PlannerSpec
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -78,7 +79,18 @@ def _mdp(spec: Any, context: PlannerContext) -> Planner:
     return MdpPlanner(spec)
 
 
-PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo, "mdp": _mdp}
+def _mdp3d(spec: Any, context: PlannerContext) -> Planner:
+    assert isinstance(spec, Mdp3dSpec)
+    return Mdp3dPlanner(spec)
+
+
+PLANNERS: dict[str, PlannerBuilder] = {
+    "none": _none,
+    "dgg": _dgg,
+    "bbo": _bbo,
+    "mdp": _mdp,
+    "mdp3d": _mdp3d,
+}
 
 
 def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:

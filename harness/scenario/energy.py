@@ -111,6 +111,9 @@ class ApproachSpec(_Strict):
     touchdown_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
     intercept_angle_deg: Annotated[float, Field(gt=0.0, le=90.0)] = 30.0
     go_around: GoAroundSpec | None = None
+    # [s] when the guidance takes over; None: from the start. With a time the pilot flies
+    # its schedules until then (chapter 6.2's twelve segments end on the glide path).
+    start_s: Annotated[float, Field(ge=0.0)] | None = None
 
 
 class EnergyPilotSpec(_Strict):
@@ -138,12 +141,19 @@ class EnergyPilotSpec(_Strict):
 
     @model_validator(mode="after")
     def _consistent(self) -> "EnergyPilotSpec":
-        if self.approach is not None and (
-            self.pitch_schedule or self.altitude_schedule or self.heading_changes or self.waypoints
+        if (
+            self.approach is not None
+            and self.approach.start_s is None
+            and (
+                self.pitch_schedule
+                or self.altitude_schedule
+                or self.heading_changes
+                or self.waypoints
+            )
         ):
             raise ValueError(
                 "approach: flies its own references; give no pitch_schedule, altitude_schedule, "
-                "heading_changes or waypoints with it"
+                "heading_changes or waypoints with it, or give approach.start_s"
             )
         if self.pitch_schedule is not None and self.altitude_schedule is not None:
             raise ValueError("give pitch_schedule or altitude_schedule, not both")

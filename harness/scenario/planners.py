@@ -146,6 +146,67 @@ class MdpSpec(_Strict):
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
 
 
+class Mdp3dSpec(_Strict):
+    """The chapter 6.2 3-D grid-MDP planner (``harness.plan.mdp3d_planner``).
+
+    The grid is placed when the first threat is seen: its "north" (the fan's forward axis)
+    is the ownship's course then, the ownship is in the middle of its first row,
+    ``below_m`` above the grid's floor (never below ``floor_m``).
+
+    Attributes
+    ----------
+    cells : tuple[int, int, int]
+        Cells across, along and up (the thesis's 150 × 150 × 100).
+    cell_m : tuple[float, float, float]
+        Cell size across, along and up [m] (the thesis's 100 × 100 × 10).
+    below_m : float
+        Height of the ownship above the grid's floor when it is placed [m].
+    floor_m : float
+        Lowest the floor may be, ENU up [m].
+    goal_ahead_m : float
+        The goal (the rejoin point on the reference line) lies this far along the course
+        beyond the farthest predicted conflict [m].
+    w_cross, w_vertical : float
+        Cost per step per metre off the reference line across and up (the landing
+        references' corridor; not in the thesis) [1/m].
+    w_intruder, w_goal, d_safe_m, sensing_range_m, goal_reward, collision_penalty, gamma :
+        The reward of eqs. (65)–(66) and the discount; None keeps ``REWARD_3D`` and
+        ``GAMMA`` (``d_safe_m``: None takes ``REWARD_3D``'s).
+    replan_hz : float
+        Re-solve rate while a threat is held [Hz]; a change of the conflict set re-solves
+        at once.
+    detection_range_m : float
+        An intruder in conflict is acted on when its track is this close [m].
+    window_s : float
+        Half-width of the window of predicted positions around each conflict time [s].
+    window_points : int
+        Points of that window.
+    rejoin_reach_m : float
+        The rejoin point counts as reached this far before it, along the course [m].
+    """
+
+    type: Literal["mdp3d"]
+    cells: tuple[_Cells, _Cells, _Cells] = (150, 150, 100)
+    cell_m: tuple[float, float, float] = (100.0, 100.0, 10.0)
+    below_m: Annotated[float, Field(ge=0.0)] = 500.0
+    floor_m: float = 0.0
+    goal_ahead_m: Annotated[float, Field(gt=0.0)] = 2000.0
+    w_cross: Annotated[float, Field(ge=0.0)] = 0.002
+    w_vertical: Annotated[float, Field(ge=0.0)] = 0.0005
+    w_intruder: Annotated[float, Field(ge=0.0)] | None = None
+    w_goal: Annotated[float, Field(ge=0.0)] | None = None
+    d_safe_m: Annotated[float, Field(gt=0.0)] | None = None
+    sensing_range_m: Annotated[float, Field(gt=0.0)] | None = None
+    goal_reward: float | None = None
+    collision_penalty: Annotated[float, Field(ge=0.0)] | None = None
+    gamma: Annotated[float, Field(gt=0.0, lt=1.0)] | None = None
+    replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
+    detection_range_m: Annotated[float, Field(gt=0.0)] = 5000.0
+    window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 3.0
+    window_points: Annotated[int, Field(ge=1, le=51)] = 5
+    rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 300.0
+
+
 def _planner_kind(value: object) -> str:
     if isinstance(value, dict):
         return str(value.get("type", ""))
@@ -161,6 +222,7 @@ PlannerSpec = Annotated[
     Annotated[DggSpec, Tag("dgg")]
     | Annotated[BboSpec, Tag("bbo")]
     | Annotated[MdpSpec, Tag("mdp")]
+    | Annotated[Mdp3dSpec, Tag("mdp3d")]
     | Annotated[NoPlannerSpec, Tag("none")],
     Discriminator(_planner_kind),
     BeforeValidator(_bare_name),

@@ -1,0 +1,402 @@
+"""The chapter 6.2 planner in the loop: the 3-D grid MDP along the landing course.
+
+- **The grid** (150 × 150 × 100 cells of 100 × 100 × 10 m, the 9-move forward fan of
+  Fig. 6.8) is placed when the first threat is seen and kept while any threat is held. Its
+  "north", the axis every move advances along, is the ownship's course at that moment (the
+  runway-bound course of the landing references); the ownship is in the middle of its first
+  row, ``below_m`` above its floor (never below ``floor_m``). Grid axes: across (right of the
+  course), along, up.
+- **The reference line** is the ownship's flight path when the grid is placed, extended
+  straight: along the course at its climb angle then. The goal (the rejoin point) is on it
+  ``goal_ahead_m`` beyond the farthest predicted conflict.
+- **Threats and predicted positions** as the 2-D planner's (tracks only, never truth): each
+  threat's track extrapolated at constant velocity to its closest approach to the ownship
+  flying the reference line, and to ``window_points`` times over ± ``window_s`` around it.
+- **The reward** is the core's (eqs. 65–66 with the goal, step cost and collision penalty of
+  ``REWARD_3D``) plus a corridor term not in the thesis: ``−w_cross·|x − x_line| −
+  w_vertical·|z − z_line(y)|`` per step, the cost of leaving the landing references. It
+  decides between a lateral and a vertical detour: a crossing intruder is passed by a short
+  lateral jog, a head-on one at a different level by changing altitude.
+- **Solve**: the fan pass (``gauss_seidel``, exact in one sweep); the most likely path,
+  cut to its corners, goes to the follower as a 3-D :class:`PathTarget` in ENU.
+- **Rejoin**: once every threat is clear, one more solve without intruders leads back to
+  the line; at its end (within ``rejoin_reach_m`` of the rejoin point along the course) a
+  :class:`Rejoin` plan hands the aircraft back to the landing references.
+
+Phases: ``cruise`` (the landing references), ``avoid``, ``rejoin`` (back to the line).
+"""
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from harness.detect.cpa import closest_approach
+from harness.plan.base import PathTarget, Perception, Plan, Rejoin
+from harness.plan.dgg_geometry import clear_of
+from harness.plan.mdp import GridMdp, actions_3d
+from harness.plan.mdp.problems import GAMMA, REWARD_3D
+from harness.scenario.planners import Mdp3dSpec
+from harness.tracks.track import Track
+from harness.world.state import AircraftState
+
+CRUISE = "cruise"
+AVOID = "avoid"
+REJOIN = "rejoin"
+PHASES = (CRUISE, AVOID, REJOIN)
+
+__all__ = ["AVOID", "CRUISE", "PHASES", "REJOIN", "CorridorMdp", "GridFrame", "Mdp3dPlanner"]
+
+
+@dataclass(frozen=True, eq=False)
+class CorridorMdp(GridMdp):
+    """A :class:`GridMdp` whose cells also cost their distance from a reference line.
+
+    Attributes
+    ----------
+    w_cross, w_vertical : float
+        Cost per metre off the line across (axis 0) and up (axis 2) [1/m].
+    line_x_m : float
+        The line's across coordinate [m].
+    line_z0_m, line_slope : float
+        Its height at along = 0 [m] and its climb per metre along [-].
+    """
+
+    w_cross: float = 0.0
+    w_vertical: float = 0.0
+    line_x_m: float = 0.0
+    line_z0_m: float = 0.0
+    line_slope: float = 0.0
+
+    def state_reward(self) -> np.ndarray:
+        """The core's r(s) less the corridor cost (the goal keeps its reward), shape (S,)."""
+        r = super().state_reward()
+        ax, ay, az = self.axes_m()
+        cost = (
+            self.w_cross * np.abs(ax - self.line_x_m)[:, None, None]
+            + self.w_vertical
+            * (np.abs(az[None, :] - (self.line_z0_m + self.line_slope * ay[:, None]))[None, :, :])
+        )
+        goal = self.goal_state
+        keep = r[goal]
+        r = r - cost.ravel()
+        r[goal] = keep
+        return r
+
+
+@dataclass(frozen=True)
+class GridFrame:
+    """Where an episode's grid lies: its local axes (across, along, up) in ENU.
+
+    Attributes
+    ----------
+    origin_enu_m : numpy.ndarray
+        ENU of the local origin (the ownship when the grid was placed, up = 0), (3,) [m].
+    course_rad : float
+        The grid's "north" as a course (clockwise from north) [rad].
+    """
+
+    origin_enu_m: np.ndarray
+    course_rad: float
+
+    def _axes(self) -> tuple[np.ndarray, np.ndarray]:
+        c, s = math.cos(self.course_rad), math.sin(self.course_rad)
+        return np.array([c, -s]), np.array([s, c])  # right, forward (east, north)
+
+    def to_local(self, p_enu_m: np.ndarray) -> np.ndarray:
+        """ENU → (across, along, up) [m], shape (..., 3)."""
+        p = np.asarray(p_enu_m, dtype=float)
+        right, fwd = self._axes()
+        d = p[..., :2] - self.origin_enu_m[:2]
+        return np.stack([d @ right, d @ fwd, p[..., 2]], axis=-1)
+
+    def to_enu(self, q_m: np.ndarray) -> np.ndarray:
+        """(across, along, up) → ENU [m], shape (..., 3)."""
+        q = np.asarray(q_m, dtype=float)
+        right, fwd = self._axes()
+        en = self.origin_enu_m[:2] + q[..., :1] * right + q[..., 1:2] * fwd
+        return np.concatenate([en, q[..., 2:3]], axis=-1)
+
+    def vector_to_local(self, v_enu: np.ndarray) -> np.ndarray:
+        """An ENU vector in local axes, shape (3,)."""
+        right, fwd = self._axes()
+        v = np.asarray(v_enu, dtype=float)
+        return np.array([v[:2] @ right, v[:2] @ fwd, v[2]])
+
+
+@dataclass(frozen=True)
+class Mdp3dPlanRecord:
+    """One solve, for the summary and the ``/planner`` log (see :meth:`message`)."""
+
+    t_s: float
+    phase: str
+    start_cell: tuple[int, ...]
+    intruders_enu_m: np.ndarray  # (n, 3)
+    waypoints_enu_m: np.ndarray  # (W, 3)
+    goal_enu_m: np.ndarray  # (3,)
+    threats: tuple[int, ...]
+    solve_s: float  # wall time of building and solving (not logged)
+    sent: bool
+
+    def message(self) -> dict[str, Any]:
+        """A JSON-able record: everything but the wall time."""
+        return {
+            "t_s": self.t_s,
+            "kind": "path",
+            "phase": self.phase,
+            "start_cell": [int(c) for c in self.start_cell],
+            "intruders_enu_m": np.round(self.intruders_enu_m, 2).tolist(),
+            "waypoints_enu_m": np.round(self.waypoints_enu_m, 2).tolist(),
+            "goal_enu_m": np.round(self.goal_enu_m, 2).tolist(),
+            "threats": [int(t) for t in self.threats],
+            "sent": self.sent,
+        }
+
+
+@dataclass
+class Mdp3dPlanner:
+    """The chapter 6.2 planner (module docstring).
+
+    Parameters
+    ----------
+    spec : Mdp3dSpec
+        Its scenario section.
+    """
+
+    spec: Mdp3dSpec
+    name: str = "mdp3d"
+    phases: tuple[str, ...] = PHASES
+    phase: str = CRUISE
+    records: list[Mdp3dPlanRecord] = field(default_factory=list)
+    solve_times_s: list[float] = field(default_factory=list)
+    _threats: dict[int, Track] = field(default_factory=dict)
+    _t_cpa: dict[int, float] = field(default_factory=dict)
+    _frame: GridFrame | None = None
+    _line: tuple[float, float] = (0.0, 0.0)  # (z at along 0 [m], slope [-])
+    _goal_along_m: float = 0.0
+    _solved_for: frozenset[int] = frozenset()
+    _last_solve_s: float = -math.inf
+    _drained: int = 0
+
+    def update(self, own: AircraftState, perception: Perception) -> Plan | None:
+        """A path when the threats change or at the replanning rate; the rejoin at its end."""
+        self._update_threats(own, perception)
+        key = frozenset(self._threats)
+        if self._frame is None:
+            if not key:
+                return None
+            self._place(own)
+        assert self._frame is not None
+        if not key and self.phase == REJOIN:
+            along = float(self._frame.to_local(own.pos_enu_m)[1])
+            if along >= self._goal_along_m - self.spec.rejoin_reach_m:
+                self._frame = None
+                self._solved_for = frozenset()
+                self.phase = CRUISE
+                return Plan(own.t_s, CRUISE, Rejoin("avoidance over"), note="rejoin the references")
+            return None
+        changed = key != self._solved_for
+        due = own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
+        if not changed and not (due and key):
+            return None
+        return self._plan(own, key, changed)
+
+    def summary(self) -> dict[str, float | None]:
+        """Solves, plans sent and the median and largest solve time [s]."""
+        times = self.solve_times_s
+        out: dict[str, float | None] = {
+            "solves": float(len(self.records)),
+            "plans_sent": float(sum(r.sent for r in self.records)),
+            "solve_median_s": float(np.median(times)) if times else None,
+            "solve_max_s": float(np.max(times)) if times else None,
+        }
+        return out
+
+    def drain_records(self) -> list[dict[str, Any]]:
+        """The records of the solves since the last call (logged on ``/planner``)."""
+        out = [r.message() for r in self.records[self._drained :]]
+        self._drained = len(self.records)
+        return out
+
+    # -- threats ----------------------------------------------------------------------------
+    def _update_threats(self, own: AircraftState, perception: Perception) -> None:
+        tracks = {t.icao: t for t in perception.tracks}
+        for icao in list(self._threats):
+            if icao in tracks:
+                self._threats[icao] = tracks[icao]
+        for c in perception.conflicts:
+            track = tracks.get(c.icao)
+            if track is None:
+                continue
+            if (
+                float(np.linalg.norm(track.pos_enu_m - own.pos_enu_m))
+                <= self.spec.detection_range_m
+            ):
+                self._threats[c.icao] = track
+                self._t_cpa[c.icao] = c.t_cpa_s
+        in_conflict = {c.icao for c in perception.conflicts}
+        for icao in list(self._threats):
+            if icao in in_conflict:
+                continue
+            gone = icao not in tracks and own.t_s > self._t_cpa.get(icao, -math.inf)
+            if gone or (icao in tracks and clear_of(own, tracks[icao], perception.d_safe_m)):
+                del self._threats[icao]
+
+    # -- the grid ---------------------------------------------------------------------------
+    def _place(self, own: AircraftState) -> None:
+        """The episode's grid frame and reference line, from the ownship now."""
+        p = np.asarray(own.pos_enu_m, dtype=float)
+        self._frame = GridFrame(np.array([p[0], p[1], 0.0]), float(own.course_rad))
+        gs = max(own.ground_speed_mps, 1.0)
+        self._line = (float(p[2]), float(own.vel_enu_mps[2]) / gs)
+        self._goal_along_m = 0.0
+
+    def predicted_local_m(self, own: AircraftState) -> np.ndarray:
+        """Every threat's predicted positions in grid axes, shape (n × window_points, 3)."""
+        frame = self._frame
+        assert frame is not None
+        z0, slope = self._line
+        q = frame.to_local(own.pos_enu_m)
+        gs = max(own.ground_speed_mps, 1.0)
+        v_line = np.array([0.0, gs, gs * slope])
+        p_line = np.array([0.0, q[1], z0 + slope * q[1]])
+        n = self.spec.window_points if self.spec.window_s > 0.0 else 1
+        offsets = np.linspace(-self.spec.window_s, self.spec.window_s, n) if n > 1 else [0.0]
+        out = []
+        for icao in sorted(self._threats):
+            tr = self._threats[icao]
+            v = frame.vector_to_local(tr.vel_enu_mps)
+            p = frame.to_local(tr.pos_enu_m + tr.vel_enu_mps * (own.t_s - tr.t_s))
+            cpa = closest_approach(p_line, v_line, p, v)
+            tau = max(float(np.asarray(cpa.tau_s).reshape(-1)[0]), 0.0)
+            for dt in offsets:
+                out.append(p + v * max(tau + dt, 0.0))
+        return np.array(out, dtype=float).reshape(-1, 3)
+
+    def problem(self, own: AircraftState, intruders_local_m: np.ndarray) -> CorridorMdp:
+        """The MDP now: the episode's grid, the predicted positions (grid axes) and the
+        rejoin point on the reference line."""
+        spec = self.spec
+        frame = self._frame
+        assert frame is not None
+        nx, ny, nz = spec.cells
+        cx, cy, cz = spec.cell_m
+        z0, slope = self._line
+        k_own = min(int(spec.below_m // cz), max(int((z0 - spec.floor_m) // cz), 0))
+        origin = np.array([-(nx // 2) * cx, 0.0, z0 - k_own * cz])
+        if intruders_local_m.size:
+            far = float(np.max(intruders_local_m[:, 1])) + spec.goal_ahead_m
+            self._goal_along_m = max(self._goal_along_m, far)
+        along = float(frame.to_local(own.pos_enu_m)[1])
+        self._goal_along_m = float(
+            np.clip(self._goal_along_m, along + spec.goal_ahead_m, (ny - 2) * cy)
+        )
+        goal = np.array([0.0, self._goal_along_m, z0 + slope * self._goal_along_m])
+        reward = replace(
+            REWARD_3D,
+            **{
+                k: v
+                for k, v in {
+                    "w_intruder": spec.w_intruder,
+                    "w_goal": spec.w_goal,
+                    "d_safe_m": spec.d_safe_m,
+                    "sensing_range_m": spec.sensing_range_m,
+                    "goal_reward": spec.goal_reward,
+                    "collision_penalty": spec.collision_penalty,
+                }.items()
+                if v is not None
+            },
+        )
+        probe = CorridorMdp(
+            (nx, ny, nz),
+            (cx, cy, cz),
+            origin,
+            actions_3d(),
+            (0, 0, 0),
+            intruders_local_m,
+            reward,
+            GAMMA if spec.gamma is None else spec.gamma,
+            spec.w_cross,
+            spec.w_vertical,
+            0.0,
+            z0,
+            slope,
+        )
+        return replace(probe, goal=probe.cell_of(goal))
+
+    def _plan(self, own: AircraftState, key: frozenset[int], changed: bool) -> Plan | None:
+        frame = self._frame
+        assert frame is not None
+        t0 = time.perf_counter()
+        intr = self.predicted_local_m(own) if key else np.zeros((0, 3))
+        mdp = self.problem(own, intr)
+        solution = mdp.solve("gauss_seidel")
+        start = mdp.cell_of(frame.to_local(own.pos_enu_m))
+        cells = np.asarray(mdp.most_likely_path(solution.policy, start), dtype=int)
+        solve_s = time.perf_counter() - t0
+        self.solve_times_s.append(solve_s)
+        pts = mdp.centre_m(cells)
+        wp = _corners_3d(pts, np.asarray(mdp.cell_m))
+        along = float(frame.to_local(own.pos_enu_m)[1])
+        while len(wp) > 1 and wp[0, 1] - along < mdp.cell_m[1]:
+            wp = wp[1:]  # corners not a cell ahead: flying to them means turning back
+        wp[-1] = mdp.centre_m(mdp.goal)
+        waypoints = frame.to_enu(wp)
+        phase = AVOID if key else REJOIN
+        sent = changed or phase != self.phase
+        self.records.append(
+            Mdp3dPlanRecord(
+                own.t_s,
+                phase,
+                tuple(int(c) for c in start),
+                frame.to_enu(intr),
+                waypoints,
+                frame.to_enu(mdp.centre_m(mdp.goal)),
+                tuple(sorted(key)),
+                solve_s,
+                sent,
+            )
+        )
+        self._solved_for = key
+        self._last_solve_s = own.t_s
+        if not sent:
+            return None
+        self.phase = phase
+        via = " ".join(f"({x:.0f}, {y:.0f}, {z:.0f})" for x, y, z in waypoints)
+        note = (
+            f"MDP 3-D path from cell {start} around {len(key)} threat(s), "
+            f"{solve_s * 1e3:.0f} ms; waypoints {via}"
+        )
+        return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
+
+
+def _corners_3d(points_m: np.ndarray, cell_m: np.ndarray) -> np.ndarray:
+    """The corners of a path of cell centres (K, 3) [m]: Ramer–Douglas–Peucker with each
+    axis measured in cells and a tolerance of half a cell, first and last kept."""
+    p = np.asarray(points_m, dtype=float)
+    if len(p) <= 2:
+        return p.copy()
+    u = p / cell_m
+    keep = np.zeros(len(p), dtype=bool)
+    keep[0] = keep[-1] = True
+    stack = [(0, len(p) - 1)]
+    while stack:
+        i, j = stack.pop()
+        if j <= i + 1:
+            continue
+        a, b = u[i], u[j]
+        ab = b - a
+        inner = u[i + 1 : j] - a
+        length = float(np.linalg.norm(ab))
+        if length < 1e-9:
+            d = np.linalg.norm(inner, axis=1)
+        else:
+            d = np.linalg.norm(np.cross(inner, ab / length), axis=1)
+        k = int(np.argmax(d))
+        if d[k] > 0.5:
+            m = i + 1 + k
+            keep[m] = True
+            stack.extend([(i, m), (m, j)])
+    return p[keep]
