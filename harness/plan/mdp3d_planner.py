@@ -204,15 +204,12 @@ class Mdp3dPlanner:
         return self._plan(own, key, changed)
 
     def summary(self) -> dict[str, float | None]:
-        """Solves, plans sent and the median and largest solve time [s]."""
-        times = self.solve_times_s
-        out: dict[str, float | None] = {
+        """Solves and plans sent (the solve times, ``solve_times_s``, vary run to run and
+        stay out of the summary: the log is the same for the same seed)."""
+        return {
             "solves": float(len(self.records)),
             "plans_sent": float(sum(r.sent for r in self.records)),
-            "solve_median_s": float(np.median(times)) if times else None,
-            "solve_max_s": float(np.max(times)) if times else None,
         }
-        return out
 
     def drain_records(self) -> list[dict[str, Any]]:
         """The records of the solves since the last call (logged on ``/planner``)."""
@@ -334,7 +331,7 @@ class Mdp3dPlanner:
         mdp = self.problem(own, intr)
         solution = mdp.solve("gauss_seidel")
         start = mdp.cell_of(frame.to_local(own.pos_enu_m))
-        cells = np.asarray(mdp.most_likely_path(solution.policy, start), dtype=int)
+        cells = np.asarray(mdp.most_likely_path(solution.policy, start, mdp.shape[1]), dtype=int)
         solve_s = time.perf_counter() - t0
         self.solve_times_s.append(solve_s)
         pts = mdp.centre_m(cells)

@@ -212,10 +212,12 @@ class SenseAvoidSpec(_Strict):
         if e is not None:
             if self.controller != "energy":
                 raise ValueError("energy: settings need controller: energy")
-            if e.pitch_schedule or e.altitude_schedule or e.heading_changes or e.waypoints:
+            # Schedules are the landing references: a plan takes over from them and a
+            # planner's rejoin (harness.plan.base.Rejoin) returns to them.
+            if e.altitude_schedule or e.waypoints:
                 raise ValueError(
-                    "energy: the planner makes the references; give gains, noise, control_hz "
-                    "and an approach: only, no schedules"
+                    "energy: a planner flies from a pitch_schedule and heading_changes only; "
+                    "give no altitude_schedule or waypoints"
                 )
         return self
 
