@@ -335,6 +335,7 @@ class Mdp3dPlanner:
         solve_s = time.perf_counter() - t0
         self.solve_times_s.append(solve_s)
         pts = mdp.centre_m(cells)
+        pts[:, 0] = widened(pts[:, 1], pts[:, 0], math.tan(math.radians(self.spec.max_cross_deg)))
         wp = _corners_3d(pts, np.asarray(mdp.cell_m))
         along = float(frame.to_local(own.pos_enu_m)[1])
         while len(wp) > 1 and wp[0, 1] - along < mdp.cell_m[1]:
@@ -367,6 +368,37 @@ class Mdp3dPlanner:
             f"{solve_s * 1e3:.0f} ms; waypoints {via}"
         )
         return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
+
+
+def widened(along_m: np.ndarray, cross_m: np.ndarray, slope: float) -> np.ndarray:
+    """The lateral offsets of a path, widened so that they change by at most ``slope``
+    metres per metre along: each side's offset is the largest of the path's offsets on that
+    side less ``slope`` times the distance along to them (a dilation). Every point keeps at
+    least the offset the MDP chose, so the detour still clears the safety zones, but it
+    begins earlier and ends later, within the heading change the aircraft can fly in time.
+
+    Parameters
+    ----------
+    along_m, cross_m : numpy.ndarray
+        Along and across coordinates of the path's points, shape (K,) [m].
+    slope : float
+        Largest change of offset per metre along [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The widened offsets, shape (K,) [m]; the first and last points keep theirs.
+    """
+    y = np.asarray(along_m, dtype=float)
+    x = np.asarray(cross_m, dtype=float)
+    if len(x) <= 2:
+        return x.copy()
+    gap = np.abs(y[:, None] - y[None, :]) * slope
+    right = np.max(np.maximum(x, 0.0)[None, :] - gap, axis=1)
+    left = np.max(np.maximum(-x, 0.0)[None, :] - gap, axis=1)
+    out = np.maximum(right, 0.0) - np.maximum(left, 0.0)
+    out[0], out[-1] = x[0], x[-1]
+    return out
 
 
 def _corners_3d(points_m: np.ndarray, cell_m: np.ndarray) -> np.ndarray:

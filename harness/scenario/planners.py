@@ -183,6 +183,10 @@ class Mdp3dSpec(_Strict):
         Points of that window.
     rejoin_reach_m : float
         The rejoin point counts as reached this far before it, along the course [m].
+    max_cross_deg : float
+        The path's lateral offsets are widened so that its legs leave the course by at most
+        this angle (the MDP's diagonal moves are 45°, more than the aircraft turns in time
+        at its roll-rate limit) [deg].
     """
 
     type: Literal["mdp3d"]
@@ -204,7 +208,8 @@ class Mdp3dSpec(_Strict):
     detection_range_m: Annotated[float, Field(gt=0.0)] = 5000.0
     window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 3.0
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
-    rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 300.0
+    rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 50.0
+    max_cross_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 15.0
 
 
 def _planner_kind(value: object) -> str:

@@ -3,27 +3,27 @@ name: ch6_mdp3d_landing
 description: >
   Thesis chapter 6.2 end to end: the RCAM from Table 6.2's initial state (x = y = 0, 920 m,
   80 m/s, level, heading north) flies the twelve segments of L1573-L1586 with the
-  energy-based controller and the thesis's measurement noise: level for 100 s; a coordinated
+  energy-based controller and the thesis's measurement noise: level for 120 s; a coordinated
   left turn through 85° onto the runway heading (275°), then level; the pitch segments 3-12
   (pitch relative to the trimmed level pitch, rates -0.125, +0.125, -0.125, -0.15, +0.1 °/s to
   -5°, +5°, 0°, -6°, -3°; holds of 24 s at -5°, 8 s at +5°, 60 s level at about 870 m, 30 s at
   -6°); segment 12 ends on the 3° glide path of runway 27, where the approach guidance takes
-  over at 655 s and lands. Three Cessna 172s at 60 m/s, level, autopilot, no avoidance, seen
+  over at 675 s and lands. Three Cessna 172s at 60 m/s, level, autopilot, no avoidance, seen
   only through ADS-B: the first crosses from the right during the cruise north (conflict at
-  60 s), the second comes head-on along the runway course 200 m below the UAV (240 s), the
-  third crosses from the left during the descent (625 s). The 3-D grid-MDP planner
+  60 s), the second comes head-on along the runway course 200 m below the UAV (260 s), the
+  third crosses from the left during the descent, 2 s behind the UAV (625 s). The 3-D grid-MDP planner
   (150 × 150 × 100 cells of 100 × 100 × 10 m, the 9-move forward fan) is placed along the
-  course when a threat is first seen, re-solved from the tracks at 1 Hz and when the conflict
+  course when a threat is first seen, re-solved from the tracks every 5 s and when the conflict
   set changes; its path goes to the plan follower, and after each avoidance the UAV rejoins
   the landing references.
 seed: 7
-duration_s: 800
-rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 10}
+duration_s: 820
+rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 5}
 origin: {lat_deg: 45.5, lon_deg: -73.6, alt_m: 0}
 runways:
   - id: "27"
-    # ENU (-47480, 15662): the aim point 5.56 km beyond where segment 12 reaches 655 s
-    threshold: {lat_deg: 45.6392982, lon_deg: -74.2090089, alt_msl_m: 0}
+    # ENU (-47490, 17263): the aim point 5.57 km beyond where segment 12 is at 675 s
+    threshold: {lat_deg: 45.6537014, lon_deg: -74.2092884, alt_msl_m: 0}
     heading_deg: 275
     elevation_m: 0
     length_m: 3000
@@ -40,14 +40,14 @@ aircraft:
       controller: energy
       planner:
         type: mdp3d
-        d_safe_m: 350
+        d_safe_m: 400
         detection_range_m: 6000
-        goal_ahead_m: 2000
+        goal_ahead_m: 3000
         w_cross: 0.02
         w_vertical: 0.01
         window_s: 3
         window_points: 5
-        replan_hz: 1
+        replan_hz: 0.2
         floor_m: -200
       energy:
         control_hz: 60
@@ -55,23 +55,23 @@ aircraft:
         pitch_relative_to_trim: true
         noise: {enabled: true, angle_sigma_rad: 0.01, velocity_sigma_mps: 1.5, filter_tau_s: 1.0}
         heading_changes:
-          - {at_s: 100, change_deg: -85}          # segment 2: the coordinated left turn
+          - {at_s: 120, change_deg: -85}          # segment 2: the coordinated left turn
         pitch_schedule:
           - {t_s: 0, pitch_deg: 0}                # segments 1-2: level
-          - {t_s: 290, pitch_deg: 0}
-          - {t_s: 330, pitch_deg: -5}             # 3: -0.125 °/s
-          - {t_s: 354, pitch_deg: -5}             # 4: hold
-          - {t_s: 434, pitch_deg: 5}              # 5: +0.125 °/s
-          - {t_s: 442, pitch_deg: 5}              # 6: climb
-          - {t_s: 482, pitch_deg: 0}              # 7: -0.125 °/s
-          - {t_s: 542, pitch_deg: 0}              # 8: level at about 870 m
-          - {t_s: 582, pitch_deg: -6}             # 9: -0.15 °/s
-          - {t_s: 612, pitch_deg: -6}             # 10: hold
-          - {t_s: 642, pitch_deg: -3}             # 11: +0.1 °/s
-          - {t_s: 800, pitch_deg: -3}             # 12: the approach
+          - {t_s: 310, pitch_deg: 0}
+          - {t_s: 350, pitch_deg: -5}             # 3: -0.125 °/s
+          - {t_s: 374, pitch_deg: -5}             # 4: hold
+          - {t_s: 454, pitch_deg: 5}              # 5: +0.125 °/s
+          - {t_s: 462, pitch_deg: 5}              # 6: climb
+          - {t_s: 502, pitch_deg: 0}              # 7: -0.125 °/s
+          - {t_s: 562, pitch_deg: 0}              # 8: level at about 870 m
+          - {t_s: 602, pitch_deg: -6}             # 9: -0.15 °/s
+          - {t_s: 632, pitch_deg: -6}             # 10: hold
+          - {t_s: 662, pitch_deg: -3}             # 11: +0.1 °/s
+          - {t_s: 820, pitch_deg: -3}             # 12: the approach
         approach:
           runway: "27"
-          start_s: 655
+          start_s: 675
           glide_slope_deg: 3
           flare_height_m: 12
           touchdown_sink_rate_mps: 0.5
@@ -87,22 +87,22 @@ aircraft:
     role: intruder
     model: c172p
     icao: 0xC17212
-    initial: {position: {lat_deg: 45.6203090, lon_deg: -73.9023183, alt_msl_m: 712.2}, heading_deg: 94.97, airspeed_mps: 60}
+    initial: {position: {lat_deg: 45.6356643, lon_deg: -73.9177202, alt_msl_m: 711.9}, heading_deg: 94.97, airspeed_mps: 60}
     pilot: {type: autopilot}
   - id: cessna3
     role: intruder
     model: c172p
     icao: 0xC17213
-    initial: {position: {lat_deg: 45.2971869, lon_deg: -74.1533569, alt_msl_m: 441.3}, heading_deg: 5.03, airspeed_mps: 60}
+    initial: {position: {lat_deg: 45.3092571, lon_deg: -74.1332460, alt_msl_m: 596.7}, heading_deg: 5.03, airspeed_mps: 60}
     pilot: {type: autopilot}
 link:
   sensor: {rate_hz: 5}
-detect: {rate_hz: 10, d_safe_m: 250, p_na: 0.1, lookahead_s: 120}
+detect: {rate_hz: 10, d_safe_m: 300, p_na: 0.1, lookahead_s: 120}
 expect:
   completes: true
   landed: true
   no_nmac: true
-  min_separation_3d_m: 250
+  min_separation_3d_m: 300
   control:
     rcam:
       min_pitch_deg: -25
