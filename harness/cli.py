@@ -269,6 +269,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
             raise
         print_summary(console, result.summary)
         if result.log_path is not None:
+            _thesis_tracking(scenario.name, result.log_path, console)
             console.print(f"log: {result.log_path}")
     status = EXIT_OK
     if stop.requested:
@@ -484,6 +485,21 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
             raise HarnessError("no shipped scenarios found; give --folder with ch4_s1..s4.yaml")
         folder = root / "thesis"
     return table41(folder, args.jobs, console)
+
+
+def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:
+    """For a scenario that reproduces a reported e_tra, the tracking table beside it."""
+    from harness.replay.control_metrics import (
+        THESIS_E_TRA_DEG,
+        control_metrics,
+        print_control_metrics,
+        read_control_channels,
+    )
+
+    if name in THESIS_E_TRA_DEG:
+        channels = read_control_channels(log_path)
+        metrics = [control_metrics(c) for c in channels.values()]
+        print_control_metrics(console, metrics, THESIS_E_TRA_DEG[name])
 
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:

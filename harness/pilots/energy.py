@@ -194,6 +194,15 @@ class EnergyPilot:
         self._heading_last_start_s = t_s
         return True
 
+    def scheduled_climb_mps(self, t_s: float) -> float:
+        """The climb rate the scenario's schedules fly at ``t_s`` [s] [m/s]: V sin(θ_s − α)
+        with the trim's α under a pitch schedule, the altitude schedule's rate otherwise."""
+        ref = self._schedule
+        if ref.pitch is not None:
+            v = ref.airspeed.at(t_s)[0]
+            return float(v * math.sin(ref.pitch.at(t_s)[0] - self.trim.alpha_rad))
+        return float(ref.altitude.at(t_s)[1]) if ref.altitude is not None else 0.0
+
     def schedule_approach(self, runway: Runway) -> None:
         """Fly the approach to ``runway`` from ``approach.start_s`` on (the schedules until
         then; while a plan holds the references, from its rejoin)."""

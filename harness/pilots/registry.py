@@ -58,10 +58,12 @@ def _sense_and_avoid(
     inner: InnerLoop
     energy = pilot.energy or EnergyPilotSpec(type="energy")
     approach = None
+    climb = None
     if pilot.controller == "energy":
         energy_pilot = EnergyPilot(spec.id, energy, aircraft, start, rng)
         approach = _fly_approach(spec.id, energy_pilot, runways)
         inner = EnergyLoop(energy_pilot)
+        climb = energy_pilot.scheduled_climb_mps
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
@@ -92,6 +94,7 @@ def _sense_and_avoid(
         # The planner's stream: spawned from the pilot's, so independent of its noise draws
         # and, like every stream of the run, fixed by the scenario seed and the aircraft id.
         rng=rng.spawn(1)[0],
+        reference_climb=climb,
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)

@@ -6,8 +6,10 @@
   runway-bound course of the landing references); the ownship is in the middle of its first
   row, ``below_m`` above its floor (never below ``floor_m``). Grid axes: across (right of the
   course), along, up.
-- **The reference line** is the ownship's flight path when the grid is placed, extended
-  straight: along the course at its climb angle then. The goal (the rejoin point) is on it
+- **The reference line** is the landing references ahead, from where the grid is placed:
+  straight along the course, at the height the pilot's schedules would fly (their climb rate,
+  ``reference_climb``, integrated at the present ground speed; without schedules, the
+  present climb rate). The goal (the rejoin point) is on it
   ``goal_ahead_m`` beyond the farthest predicted conflict.
 - **Threats and predicted positions** as the 2-D planner's (tracks only, never truth): each
   threat's track extrapolated at constant velocity to its closest approach to the ownship
@@ -28,6 +30,7 @@ Phases: ``cruise`` (the landing references), ``avoid``, ``rejoin`` (back to the 
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -60,25 +63,22 @@ class CorridorMdp(GridMdp):
         Cost per metre off the line across (axis 0) and up (axis 2) [1/m].
     line_x_m : float
         The line's across coordinate [m].
-    line_z0_m, line_slope : float
-        Its height at along = 0 [m] and its climb per metre along [-].
+    line_z_m : numpy.ndarray | None
+        Its height in each row along, shape (ny,) [m]; None: no vertical term.
     """
 
     w_cross: float = 0.0
     w_vertical: float = 0.0
     line_x_m: float = 0.0
-    line_z0_m: float = 0.0
-    line_slope: float = 0.0
+    line_z_m: np.ndarray | None = None
 
     def state_reward(self) -> np.ndarray:
         """The core's r(s) less the corridor cost (the goal keeps its reward), shape (S,)."""
         r = super().state_reward()
-        ax, ay, az = self.axes_m()
-        cost = (
-            self.w_cross * np.abs(ax - self.line_x_m)[:, None, None]
-            + self.w_vertical
-            * (np.abs(az[None, :] - (self.line_z0_m + self.line_slope * ay[:, None]))[None, :, :])
-        )
+        ax, _, az = self.axes_m()
+        cost = self.w_cross * np.abs(ax - self.line_x_m)[:, None, None] + np.zeros(self.shape)
+        if self.line_z_m is not None:
+            cost += self.w_vertical * np.abs(az[None, :] - self.line_z_m[:, None])[None, :, :]
         goal = self.goal_state
         keep = r[goal]
         r = r - cost.ravel()
@@ -166,6 +166,7 @@ class Mdp3dPlanner:
     """
 
     spec: Mdp3dSpec
+    reference_climb: Callable[[float], float] | None = None
     name: str = "mdp3d"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
@@ -174,7 +175,7 @@ class Mdp3dPlanner:
     _threats: dict[int, Track] = field(default_factory=dict)
     _t_cpa: dict[int, float] = field(default_factory=dict)
     _frame: GridFrame | None = None
-    _line: tuple[float, float] = (0.0, 0.0)  # (z at along 0 [m], slope [-])
+    _line_z: np.ndarray = field(default_factory=lambda: np.zeros(1))  # (ny,) [m]
     _goal_along_m: float = 0.0
     _solved_for: frozenset[int] = frozenset()
     _last_solve_s: float = -math.inf
@@ -247,18 +248,33 @@ class Mdp3dPlanner:
         p = np.asarray(own.pos_enu_m, dtype=float)
         self._frame = GridFrame(np.array([p[0], p[1], 0.0]), float(own.course_rad))
         gs = max(own.ground_speed_mps, 1.0)
-        self._line = (float(p[2]), float(own.vel_enu_mps[2]) / gs)
+        along = np.arange(self.spec.cells[1]) * self.spec.cell_m[1]
+        t = own.t_s + along / gs
+        if self.reference_climb is None:
+            climb = np.full(along.shape, float(own.vel_enu_mps[2]))
+        else:
+            climb = np.array([self.reference_climb(float(x)) for x in t])
+        dz = np.concatenate([[0.0], np.cumsum(0.5 * (climb[1:] + climb[:-1]) * np.diff(t))])
+        self._line_z = float(p[2]) + dz
         self._goal_along_m = 0.0
+
+    def _line_at(self, along_m: float) -> tuple[float, float]:
+        """The reference line's height [m] and slope [-] at a distance along [m]."""
+        cy = self.spec.cell_m[1]
+        k = int(np.clip(along_m // cy, 0, len(self._line_z) - 2))
+        z = self._line_z
+        slope = float(z[k + 1] - z[k]) / cy
+        return float(z[k] + slope * (along_m - k * cy)), slope
 
     def predicted_local_m(self, own: AircraftState) -> np.ndarray:
         """Every threat's predicted positions in grid axes, shape (n × window_points, 3)."""
         frame = self._frame
         assert frame is not None
-        z0, slope = self._line
         q = frame.to_local(own.pos_enu_m)
+        z, slope = self._line_at(float(q[1]))
         gs = max(own.ground_speed_mps, 1.0)
         v_line = np.array([0.0, gs, gs * slope])
-        p_line = np.array([0.0, q[1], z0 + slope * q[1]])
+        p_line = np.array([0.0, q[1], z])
         n = self.spec.window_points if self.spec.window_s > 0.0 else 1
         offsets = np.linspace(-self.spec.window_s, self.spec.window_s, n) if n > 1 else [0.0]
         out = []
@@ -280,8 +296,11 @@ class Mdp3dPlanner:
         assert frame is not None
         nx, ny, nz = spec.cells
         cx, cy, cz = spec.cell_m
-        z0, slope = self._line
-        k_own = min(int(spec.below_m // cz), max(int((z0 - spec.floor_m) // cz), 0))
+        z0 = float(self._line_z[0])
+        # The floor: below_m under the ownship, lower if the line descends below that (with
+        # ten cells to spare), never below floor_m.
+        floor = max(spec.floor_m, min(z0 - spec.below_m, float(np.min(self._line_z)) - 10 * cz))
+        k_own = max(int((z0 - floor) // cz), 0)
         origin = np.array([-(nx // 2) * cx, 0.0, z0 - k_own * cz])
         if intruders_local_m.size:
             far = float(np.max(intruders_local_m[:, 1])) + spec.goal_ahead_m
@@ -290,7 +309,7 @@ class Mdp3dPlanner:
         self._goal_along_m = float(
             np.clip(self._goal_along_m, along + spec.goal_ahead_m, (ny - 2) * cy)
         )
-        goal = np.array([0.0, self._goal_along_m, z0 + slope * self._goal_along_m])
+        goal = np.array([0.0, self._goal_along_m, self._line_at(self._goal_along_m)[0]])
         reward = replace(
             REWARD_3D,
             **{
@@ -318,8 +337,7 @@ class Mdp3dPlanner:
             spec.w_cross,
             spec.w_vertical,
             0.0,
-            z0,
-            slope,
+            self._line_z,
         )
         return replace(probe, goal=probe.cell_of(goal))
 

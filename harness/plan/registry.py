@@ -44,6 +44,9 @@ class PlannerContext:
     rng : numpy.random.Generator | None
         The planner's own random stream, derived from the run's seed (None: a planner that
         needs one draws from a fresh unseeded generator).
+    reference_climb : Callable[[float], float] | None
+        The climb rate [m/s] the pilot's landing references fly at a time [s] (its
+        schedules), None when it has none.
     """
 
     aircraft_id: str
@@ -52,6 +55,7 @@ class PlannerContext:
     predictor: ManoeuvrePredictor
     approach: Runway | None = None
     rng: np.random.Generator | None = None
+    reference_climb: Callable[[float], float] | None = None
 
 
 PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
@@ -81,7 +85,7 @@ def _mdp(spec: Any, context: PlannerContext) -> Planner:
 
 def _mdp3d(spec: Any, context: PlannerContext) -> Planner:
     assert isinstance(spec, Mdp3dSpec)
-    return Mdp3dPlanner(spec)
+    return Mdp3dPlanner(spec, context.reference_climb)
 
 
 PLANNERS: dict[str, PlannerBuilder] = {

@@ -11,12 +11,14 @@ from harness.errors import HarnessError, LogError
 from harness.replay.avoidance_plots import has_avoidance, plot_avoidance
 from harness.replay.bbo_plots import plot_bbo
 from harness.replay.control_metrics import (
+    THESIS_E_TRA_DEG,
     control_metrics,
     print_control_metrics,
     read_control_channels,
 )
 from harness.replay.control_plots import plot_control
 from harness.replay.detection_plots import has_detections, plot_detection
+from harness.replay.mdp3d_plots import has_mdp3d, plot_mdp3d
 from harness.replay.mdp_plots import has_mdp, plot_mdp
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
@@ -47,7 +49,8 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         print_summary(console, log.summary)
     channels = read_control_channels(log_path)  # flight controllers' reference channels
     if channels and not as_json:
-        print_control_metrics(console, [control_metrics(c) for c in channels.values()])
+        thesis = THESIS_E_TRA_DEG.get(log.scenario.get("name", ""))
+        print_control_metrics(console, [control_metrics(c) for c in channels.values()], thesis)
     if plots is not None:
         try:
             paths = plot_run(log, plots, _detect_thresholds(log)[0])
@@ -62,6 +65,8 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
             if has_mdp(log) and grid is not None:
                 paths += plot_mdp(log, plots, grid)
             paths += plot_bbo(log, channels, plots)  # none without a bbo planner's records
+            if has_mdp3d(log):
+                paths += plot_mdp3d(log, channels, plots)
         except OSError as exc:
             raise LogError(f"cannot write plots into {plots}: {exc.strerror or exc}") from None
         if not as_json:

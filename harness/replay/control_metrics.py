@@ -31,6 +31,15 @@ BANDS: dict[str, tuple[float, ...]] = {
 }
 """Half-widths of the error bands reported per axis (degrees, or metres for altitude)."""
 
+THESIS_E_TRA_DEG: dict[str, dict[str, float]] = {
+    # L1604 (Fig. 6.16): "17.71°, 32.41°, and 6.29°" for pitch, roll and yaw. Eq. (84) divides
+    # a sum over samples by the duration, so these are √(f_s) × the RMS error at an unstated
+    # sample rate f_s (at 100 Hz, RMS errors of 1.77°, 3.24° and 0.63°); they are printed as
+    # the thesis's, beside our time-RMS, not as comparable values.
+    "ch6_mdp3d_landing": {"pitch": 17.71, "roll": 32.41, "heading": 6.29},
+}
+"""The thesis's e_tra per axis [deg] for the scenarios that reproduce a reported one."""
+
 
 @dataclass(frozen=True)
 class ControlChannels:
@@ -220,15 +229,25 @@ def control_metrics(ch: ControlChannels) -> ControlMetrics:
     )
 
 
-def print_control_metrics(console: Console, metrics: list[ControlMetrics]) -> None:
-    """The e_tra and band table of every controlled aircraft."""
+def print_control_metrics(
+    console: Console, metrics: list[ControlMetrics], thesis: dict[str, float] | None = None
+) -> None:
+    """The e_tra and band table of every controlled aircraft; with ``thesis``, the thesis's
+    e_tra per axis [deg] beside ours (:data:`THESIS_E_TRA_DEG`)."""
     table = Table(title="flight control tracking (eq. 84 e_tra = time-RMS error; time in bands)")
-    for col in ("aircraft", "axis", "e_tra", "max |e|", "time within bands"):
+    cols = ["aircraft", "axis", "e_tra", "max |e|", "time within bands"]
+    if thesis:
+        cols.append("thesis e_tra (Σ/(t₂−t₁), rate unstated)")
+    for col in cols:
         table.add_column(col)
     for m in metrics:
         for a in m.axes:
             u = "°" if a.unit == "deg" else " m"
             bands = ", ".join(f"±{w:g}{u}: {100 * f:.1f} %" for w, f in a.bands)
-            table.add_row(m.aircraft, a.axis, f"{a.e_tra:.3f}{u}", f"{a.max_abs:.3f}{u}", bands)
-        table.add_row(m.aircraft, "θ+φ+ψ", f"{m.e_tra_deg:.3f}°", "", f"over {m.duration_s:.1f} s")
+            row = [m.aircraft, a.axis, f"{a.e_tra:.3f}{u}", f"{a.max_abs:.3f}{u}", bands]
+            if thesis:
+                row.append(f"{thesis[a.axis]:.2f}°" if a.axis in thesis else "")
+            table.add_row(*row)
+        row = [m.aircraft, "θ+φ+ψ", f"{m.e_tra_deg:.3f}°", "", f"over {m.duration_s:.1f} s"]
+        table.add_row(*row, *([""] if thesis else []))
     console.print(table)

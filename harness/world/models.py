@@ -26,6 +26,7 @@ __all__ = [
     "stock_root_dir",
 ]
 
+
 def new_fdm(location: ModelLocation, dt_s: float) -> "jsbsim.FGFDMExec":
     """A silent ``FGFDMExec`` with the model loaded and the time step set.
 
