@@ -203,8 +203,15 @@ def errors(ch: ControlChannels) -> dict[str, Array]:
 
 
 def _mean_over_time(t: Array, y: Array) -> float:
-    """∫y dt / (t₂ − t₁) by the trapezoid rule."""
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)) / (t[-1] - t[0]))
+    """∫y dt / ∫dt by the trapezoid rule, over the intervals where y is defined at both ends
+    (an altitude reference exists only while an altitude is flown, not under a pitch
+    schedule); NaN when it is defined nowhere."""
+    mid = 0.5 * (y[1:] + y[:-1])
+    dt = np.diff(t)
+    ok = np.isfinite(mid)
+    if not np.any(ok):
+        return math.nan
+    return float(np.sum(mid[ok] * dt[ok]) / np.sum(dt[ok]))
 
 
 def control_metrics(ch: ControlChannels) -> ControlMetrics:
@@ -213,13 +220,16 @@ def control_metrics(ch: ControlChannels) -> ControlMetrics:
     axes = []
     errs = errors(ch)
     for axis, e in errs.items():
-        bands = tuple((w, _mean_over_time(t, (np.abs(e) <= w).astype(float))) for w in BANDS[axis])
+        inside = [
+            np.where(np.isfinite(e), (np.abs(e) <= w).astype(float), np.nan) for w in BANDS[axis]
+        ]
+        bands = tuple((w, _mean_over_time(t, f)) for w, f in zip(BANDS[axis], inside, strict=True))
         axes.append(
             AxisMetrics(
                 axis=axis,
                 unit="m" if axis == "altitude" else "deg",
                 e_tra=math.sqrt(_mean_over_time(t, e * e)),
-                max_abs=float(np.max(np.abs(e))),
+                max_abs=float(np.nanmax(np.abs(e))) if np.any(np.isfinite(e)) else math.nan,
                 bands=bands,
             )
         )
