@@ -214,7 +214,10 @@ class Mdp3dPlanner:
 
     def drain_records(self) -> list[dict[str, Any]]:
         """The records of the solves since the last call (logged on ``/planner``)."""
-        out = [r.message() for r in self.records[self._drained :]]
+        out = [
+            {**r.message(), "index": self._drained + i}
+            for i, r in enumerate(self.records[self._drained :])
+        ]
         self._drained = len(self.records)
         return out
 
