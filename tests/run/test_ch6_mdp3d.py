@@ -91,11 +91,12 @@ def test_the_three_avoidances_happen_as_narrated(flown) -> None:
     assert abs(lat1) >= 300.0 and up1 < 30.0  # a lateral adjustment at the cruise altitude
     assert up2 >= 100.0 and wide2 < 150.0  # the altitude reference is changed, not the track
     assert lat3 >= 300.0  # a right turn (right of the course is +x in the grid's axes)
-    # ... and the UAV descends back after the climb: level at the cruise altitude again
-    # before the descent of segment 3 begins
-    rejoin2 = float(episodes[1]["records"][-1]["t_s"])
-    k = int(np.searchsorted(own.t_s, rejoin2 + 20.0))
-    assert abs(own.alt_msl_m[k] - own.alt_msl_m[0]) < 40.0
+    # ... and the UAV descends back after the climb: at the cruise altitude again when it
+    # rejoins its references, before the descent of segment 3 begins (310 s)
+    rejoined = [t for p, t in avoid.phases if p == "cruise"][1]
+    k = int(np.searchsorted(own.t_s, rejoined))
+    assert rejoined < 310.0
+    assert abs(own.alt_msl_m[k] - own.alt_msl_m[0]) < 20.0
 
 
 def _course(own, k: int) -> float:
