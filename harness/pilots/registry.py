@@ -95,6 +95,7 @@ def _sense_and_avoid(
         # and, like every stream of the run, fixed by the scenario seed and the aircraft id.
         rng=rng.spawn(1)[0],
         reference_climb=climb,
+        frame=frame,
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)

@@ -21,6 +21,7 @@ from harness.plan.dgg import DggConfig, DggPlanner
 from harness.plan.mdp3d_planner import Mdp3dPlanner
 from harness.plan.mdp_planner import MdpPlanner
 from harness.scenario.planners import BboSpec, DggSpec, Mdp3dSpec, MdpSpec, PlannerSpec
+from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -47,6 +48,9 @@ class PlannerContext:
     reference_climb : Callable[[float], float] | None
         The climb rate [m/s] the pilot's landing references fly at a time [s] (its
         schedules), None when it has none.
+    frame : EnuFrame | None
+        The scenario's ENU frame, for a planner that plans in altitude (None: ENU heights
+        are taken for altitudes).
     """
 
     aircraft_id: str
@@ -56,6 +60,7 @@ class PlannerContext:
     approach: Runway | None = None
     rng: np.random.Generator | None = None
     reference_climb: Callable[[float], float] | None = None
+    frame: EnuFrame | None = None
 
 
 PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
@@ -75,7 +80,7 @@ def _dgg(spec: Any, context: PlannerContext) -> Planner:
 def _bbo(spec: Any, context: PlannerContext) -> Planner:
     assert isinstance(spec, BboSpec)
     rng = context.rng if context.rng is not None else np.random.default_rng()
-    return BboPlanner(spec, rng, context.approach)
+    return BboPlanner(spec, rng, context.approach, context.frame)
 
 
 def _mdp(spec: Any, context: PlannerContext) -> Planner:
