@@ -195,13 +195,13 @@ BROKEN = [
     (
         "a_path_as_model",
         scenario().replace("model: rcam", "model: ../../etc/passwd"),
-        "../../etc",
+        "model: ../../etc",
         "aircraft[0].model",
     ),
     (
         "an_unknown_model",
         scenario().replace("model: rcam", "model: rcam2"),
-        "rcam2",
+        "model: rcam2",
         "aircraft[0].model",
     ),
     (
@@ -239,6 +239,7 @@ def position(text: str, needle: str) -> str:
 
 def test_every_shipped_scenario_validates() -> None:
     files = sorted(str(p.relative_to(REPO)) for p in (REPO / "scenarios").rglob("*.yaml"))
+    # Campaign files among them validate as campaigns.
     assert len(files) >= 18
     proc = harness("validate", *files)
     assert proc.returncode == 0, proc.stderr
