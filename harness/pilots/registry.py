@@ -58,10 +58,12 @@ def _sense_and_avoid(
     inner: InnerLoop
     energy = pilot.energy or EnergyPilotSpec(type="energy")
     approach = None
+    climb = None
     if pilot.controller == "energy":
         energy_pilot = EnergyPilot(spec.id, energy, aircraft, start, rng)
         approach = _fly_approach(spec.id, energy_pilot, runways)
         inner = EnergyLoop(energy_pilot)
+        climb = energy_pilot.scheduled_climb_mps
     else:
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
@@ -92,6 +94,7 @@ def _sense_and_avoid(
         # The planner's stream: spawned from the pilot's, so independent of its noise draws
         # and, like every stream of the run, fixed by the scenario seed and the aircraft id.
         rng=rng.spawn(1)[0],
+        reference_climb=climb,
         frame=frame,
     )
     planner = build_planner(pilot.planner, context)
@@ -123,7 +126,10 @@ def _fly_approach(aircraft_id: str, pilot: EnergyPilot, runways: Sequence[Runway
             f"aircraft {aircraft_id!r}: approach runway {name!r} is not one of the scenario's "
             f"runways ({', '.join(by_id) or 'none'})"
         )
-    pilot.fly_approach(by_id[name])
+    if pilot.spec.approach.start_s is not None:
+        pilot.schedule_approach(by_id[name])  # the schedules until approach.start_s
+    else:
+        pilot.fly_approach(by_id[name])
     return by_id[name]
 
 

@@ -18,8 +18,9 @@ from harness.errors import ScenarioError
 from harness.plan.base import ManoeuvrePredictor, Planner
 from harness.plan.bbo_planner import BboPlanner
 from harness.plan.dgg import DggConfig, DggPlanner
+from harness.plan.mdp3d_planner import Mdp3dPlanner
 from harness.plan.mdp_planner import MdpPlanner
-from harness.scenario.planners import BboSpec, DggSpec, MdpSpec, PlannerSpec
+from harness.scenario.planners import BboSpec, DggSpec, Mdp3dSpec, MdpSpec, PlannerSpec
 from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
@@ -44,6 +45,9 @@ class PlannerContext:
     rng : numpy.random.Generator | None
         The planner's own random stream, derived from the run's seed (None: a planner that
         needs one draws from a fresh unseeded generator).
+    reference_climb : Callable[[float], float] | None
+        The climb rate [m/s] the pilot's landing references fly at a time [s] (its
+        schedules), None when it has none.
     frame : EnuFrame | None
         The scenario's ENU frame, for a planner that plans in altitude (None: ENU heights
         are taken for altitudes).
@@ -55,6 +59,7 @@ class PlannerContext:
     predictor: ManoeuvrePredictor
     approach: Runway | None = None
     rng: np.random.Generator | None = None
+    reference_climb: Callable[[float], float] | None = None
     frame: EnuFrame | None = None
 
 
@@ -83,7 +88,18 @@ def _mdp(spec: Any, context: PlannerContext) -> Planner:
     return MdpPlanner(spec)
 
 
-PLANNERS: dict[str, PlannerBuilder] = {"none": _none, "dgg": _dgg, "bbo": _bbo, "mdp": _mdp}
+def _mdp3d(spec: Any, context: PlannerContext) -> Planner:
+    assert isinstance(spec, Mdp3dSpec)
+    return Mdp3dPlanner(spec, context.reference_climb)
+
+
+PLANNERS: dict[str, PlannerBuilder] = {
+    "none": _none,
+    "dgg": _dgg,
+    "bbo": _bbo,
+    "mdp": _mdp,
+    "mdp3d": _mdp3d,
+}
 
 
 def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:
