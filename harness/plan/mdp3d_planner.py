@@ -38,9 +38,9 @@ import numpy as np
 
 from harness.detect.cpa import closest_approach
 from harness.plan.base import PathTarget, Perception, Plan, Rejoin
-from harness.plan.dgg_geometry import clear_of
 from harness.plan.mdp import GridMdp, actions_3d
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
+from harness.plan.threats import update_threats
 from harness.scenario.planners import Mdp3dSpec
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
@@ -223,27 +223,14 @@ class Mdp3dPlanner:
 
     # -- threats ----------------------------------------------------------------------------
     def _update_threats(self, own: AircraftState, perception: Perception) -> None:
-        tracks = {t.icao: t for t in perception.tracks}
-        for icao in list(self._threats):
-            if icao in tracks:
-                self._threats[icao] = tracks[icao]
-        for c in perception.conflicts:
-            track = tracks.get(c.icao)
-            if track is None:
-                continue
-            if (
-                float(np.linalg.norm(track.pos_enu_m - own.pos_enu_m))
-                <= self.spec.detection_range_m
-            ):
-                self._threats[c.icao] = track
-                self._t_cpa[c.icao] = c.t_cpa_s
-        in_conflict = {c.icao for c in perception.conflicts}
-        for icao in list(self._threats):
-            if icao in in_conflict:
-                continue
-            gone = icao not in tracks and own.t_s > self._t_cpa.get(icao, -math.inf)
-            if gone or (icao in tracks and clear_of(own, tracks[icao], perception.d_safe_m)):
-                del self._threats[icao]
+        update_threats(
+            self._threats,
+            self._t_cpa,
+            own,
+            perception,
+            self.spec.detection_range_m,
+            horizontal=False,
+        )
 
     # -- the grid ---------------------------------------------------------------------------
     def _place(self, own: AircraftState) -> None:
