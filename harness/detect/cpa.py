@@ -30,21 +30,28 @@ past). ``D_m`` is evaluated at that τ; the detector keeps only ``τ > 0``.
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from harness.detect.cpa_kernel import conflict_pairs_kernel, upper_triangle_kernel
 from harness.geometry import REL_SPEED_EPS_M2PS2, tau_from_products_s
 
 __all__ = [
     "REL_SPEED_EPS_M2PS2",
+    "AllPairsApproach",
     "ClosestApproach",
+    "PairConflicts",
     "closest_approach",
     "closest_approach_all_pairs",
+    "closest_approach_all_pairs_reference",
+    "conflicting_pairs",
     "cpa_from_relative",
 ]
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 
 @dataclass(frozen=True, slots=True)
@@ -172,8 +179,11 @@ def closest_approach(
     return _cpa_components((pi - po).T, (vi - vo).T)
 
 
-def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> ClosestApproach:
-    """Closest approach of every ordered pair of N aircraft, vectorised.
+def closest_approach_all_pairs_reference(pos: ArrayLike, vel: ArrayLike) -> ClosestApproach:
+    """Closest approach of every ordered pair of N aircraft in plain numpy (the reference).
+
+    Every field for every ordered pair, eight N × N arrays (about 45 ms at N = 1000); the
+    compiled :func:`closest_approach_all_pairs` is checked against it.
 
     Element ``[i, j]`` treats aircraft ``i`` as the ownship and ``j`` as the intruder, so
     ``rel_pos_m[i, j] = pos[j] − pos[i]``; the result is antisymmetric in the vectors and
@@ -192,10 +202,213 @@ def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> ClosestApproac
     ClosestApproach
         Arrays of shape (N, N) and (N, N, 3).
     """
+    p, v = _pos_vel(pos, vel)
+    pt, vt = np.ascontiguousarray(p.T), np.ascontiguousarray(v.T)
+    # [k, i, j] = component k of aircraft j minus aircraft i.
+    return _cpa_components(pt[:, None, :] - pt[:, :, None], vt[:, None, :] - vt[:, :, None])
+
+
+def _pos_vel(pos: ArrayLike, vel: ArrayLike) -> tuple[FloatArray, FloatArray]:
     p = np.asarray(pos, dtype=np.float64)
     v = np.asarray(vel, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3 or p.shape != v.shape:
         raise ValueError(f"pos and vel must both have shape (N, 3); got {p.shape}, {v.shape}")
-    pt, vt = np.ascontiguousarray(p.T), np.ascontiguousarray(v.T)
-    # [k, i, j] = component k of aircraft j minus aircraft i.
-    return _cpa_components(pt[:, None, :] - pt[:, :, None], vt[:, None, :] - vt[:, :, None])
+    return p, v
+
+
+def _components(a: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    t = np.ascontiguousarray(a.T)
+    return t[0], t[1], t[2]
+
+
+@dataclass(frozen=True, slots=True)
+class PairConflicts:
+    """The pairs in conflict among N aircraft: the compact all-pairs result.
+
+    A pair ``(i, j)``, ``i < j``, is in conflict when its CPA lies ahead within the horizon,
+    ``0 < τ ≤ horizon_s``, and closer than the safety distance, ``|D_m| < d_safe_m``
+    (eqs. 14, 16). Pairs are in condensed order (``i`` ascending, then ``j``).
+
+    Attributes
+    ----------
+    i, j : numpy.ndarray
+        Aircraft indices, ``i < j``, int64, shape (M,).
+    tau_s : numpy.ndarray
+        Time to CPA [s], shape (M,).
+    miss_distance_m : numpy.ndarray
+        |D_m| [m], shape (M,).
+    """
+
+    i: IntArray
+    j: IntArray
+    tau_s: FloatArray
+    miss_distance_m: FloatArray
+
+    def __len__(self) -> int:
+        return int(self.i.shape[0])
+
+
+class AllPairsApproach:
+    """τ and miss distance of every pair of N aircraft, with every other field on request.
+
+    The compiled kernel fills τ and |D_m| once per unordered pair (``tau_pairs_s``,
+    ``miss_pairs_m``, condensed upper-triangle order: pair ``k`` is
+    ``numpy.triu_indices(n, 1)[:, k]``). The N × N fields of :class:`ClosestApproach` are
+    attributes of the same names, built on first access: ``tau_s`` and ``miss_distance_m``
+    mirrored from the pairs (the diagonal 0), the vector fields and the other distances from
+    :func:`closest_approach_all_pairs_reference` (:meth:`full`). All values are identical
+    to the reference's.
+
+    Attributes
+    ----------
+    n : int
+        Number of aircraft.
+    tau_pairs_s : numpy.ndarray
+        τ of pair ``(i, j)``, ``i < j`` [s], shape (N (N − 1) / 2,).
+    miss_pairs_m : numpy.ndarray
+        |D_m| of pair ``(i, j)`` [m], shape (N (N − 1) / 2,).
+    """
+
+    def __init__(
+        self, pos: FloatArray, vel: FloatArray, tau_pairs_s: FloatArray, miss_pairs_m: FloatArray
+    ) -> None:
+        self._pos, self._vel = pos, vel
+        self.n = int(pos.shape[0])
+        self.tau_pairs_s = tau_pairs_s
+        self.miss_pairs_m = miss_pairs_m
+
+    def pair_index(self) -> tuple[IntArray, IntArray]:
+        """``(i, j)`` of each condensed pair, int64 arrays of shape (N (N − 1) / 2,)."""
+        i, j = np.triu_indices(self.n, 1)
+        return i.astype(np.int64, copy=False), j.astype(np.int64, copy=False)
+
+    def conflicts(self, d_safe_m: float, horizon_s: float) -> PairConflicts:
+        """The pairs in conflict (see :class:`PairConflicts`) among these results.
+
+        Parameters
+        ----------
+        d_safe_m : float
+            Safety distance [m].
+        horizon_s : float
+            Look-ahead horizon [s].
+        """
+        t, m = self.tau_pairs_s, self.miss_pairs_m
+        (k,) = np.nonzero((t > 0.0) & (t <= horizon_s) & (m < d_safe_m))
+        i, j = self.pair_index()
+        return PairConflicts(i[k], j[k], t[k], m[k])
+
+    def _square(self, condensed: FloatArray) -> FloatArray:
+        out = np.zeros((self.n, self.n))
+        iu = np.triu_indices(self.n, 1)
+        out[iu] = condensed
+        out.T[iu] = condensed
+        return out
+
+    @cached_property
+    def tau_s(self) -> FloatArray:
+        """τ [s], shape (N, N), symmetric, 0 on the diagonal."""
+        return self._square(self.tau_pairs_s)
+
+    @cached_property
+    def miss_distance_m(self) -> FloatArray:
+        """|D_m| [m], shape (N, N), symmetric, 0 on the diagonal."""
+        return self._square(self.miss_pairs_m)
+
+    @cached_property
+    def _full(self) -> ClosestApproach:
+        return closest_approach_all_pairs_reference(self._pos, self._vel)
+
+    def full(self) -> ClosestApproach:
+        """Every field for every ordered pair, from the numpy reference (cached)."""
+        return self._full
+
+    @property
+    def rel_pos_m(self) -> FloatArray:
+        """D = pos[j] − pos[i] [m], shape (N, N, 3)."""
+        return self._full.rel_pos_m
+
+    @property
+    def rel_vel_mps(self) -> FloatArray:
+        """V_r = vel[j] − vel[i] [m/s], shape (N, N, 3)."""
+        return self._full.rel_vel_mps
+
+    @property
+    def range_m(self) -> FloatArray:
+        """|D| [m], shape (N, N)."""
+        return self._full.range_m
+
+    @property
+    def miss_vector_m(self) -> FloatArray:
+        """D_m, eq. (14) [m], shape (N, N, 3)."""
+        return self._full.miss_vector_m
+
+    @property
+    def horizontal_miss_m(self) -> FloatArray:
+        """East–north norm of D_m [m], shape (N, N)."""
+        return self._full.horizontal_miss_m
+
+    @property
+    def vertical_miss_m(self) -> FloatArray:
+        """|up component of D_m| [m], shape (N, N)."""
+        return self._full.vertical_miss_m
+
+
+def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> AllPairsApproach:
+    """Closest approach of every pair of N aircraft, compiled over the upper triangle.
+
+    τ (eq. 16) and the miss distance |D_m| (eq. 14) of each unordered pair are computed
+    here, once; the N × N fields of :class:`ClosestApproach` (``tau_s``, ``rel_pos_m``,
+    ``miss_vector_m``, ...) are attributes of the result built when first read, with the
+    reference's conventions: element ``[i, j]`` treats aircraft ``i`` as the ownship and
+    ``j`` as the intruder, the vectors are antisymmetric, τ and the distances symmetric, the
+    diagonal 0. For large N, :func:`conflicting_pairs` returns only the pairs in conflict.
+
+    Parameters
+    ----------
+    pos : array_like
+        ENU positions [m], shape (N, 3).
+    vel : array_like
+        ENU velocities [m/s], shape (N, 3).
+
+    Returns
+    -------
+    AllPairsApproach
+        Condensed τ and miss distance of shape (N (N − 1) / 2,), N × N fields on request.
+    """
+    p, v = _pos_vel(pos, vel)
+    n = p.shape[0]
+    m = n * (n - 1) // 2
+    tau, miss = np.empty(m), np.empty(m)
+    upper_triangle_kernel(*_components(p), *_components(v), tau, miss)
+    return AllPairsApproach(p, v, tau, miss)
+
+
+def conflicting_pairs(
+    pos: ArrayLike, vel: ArrayLike, d_safe_m: float, horizon_s: float
+) -> PairConflicts:
+    """The pairs of N aircraft in conflict, without any N × N array (for large N).
+
+    Parameters
+    ----------
+    pos : array_like
+        ENU positions [m], shape (N, 3).
+    vel : array_like
+        ENU velocities [m/s], shape (N, 3).
+    d_safe_m : float
+        Safety distance [m], > 0.
+    horizon_s : float
+        Look-ahead horizon [s], > 0.
+
+    Returns
+    -------
+    PairConflicts
+        The pairs with ``0 < τ ≤ horizon_s`` and ``|D_m| < d_safe_m``, the same as
+        ``closest_approach_all_pairs(pos, vel).conflicts(d_safe_m, horizon_s)``.
+    """
+    if not (d_safe_m > 0.0 and horizon_s > 0.0):
+        raise ValueError(f"need d_safe_m > 0 and horizon_s > 0; got {d_safe_m!r}, {horizon_s!r}")
+    p, v = _pos_vel(pos, vel)
+    i, j, t, m = conflict_pairs_kernel(
+        *_components(p), *_components(v), float(d_safe_m), float(horizon_s)
+    )
+    return PairConflicts(i, j, t, m)
