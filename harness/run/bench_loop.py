@@ -1,0 +1,207 @@
+"""What ``harness bench`` measures of a run: bare JSBSim, the harness's loop, per-run start-up.
+
+The bare baseline is fair to JSBSim: it steps the same aircraft, trimmed the same way, for
+the same number of FDM steps, and interleaves the same property traffic as the harness's
+loop (:mod:`harness.run.runner`) — every state property :class:`~harness.world.aircraft.Aircraft`
+reads, at every pilot, log and sense tick; the ground-contact reads of each pilot tick (and
+of every step near a runway); the four control writes of each pilot tick — so JSBSim's
+property tree and caches are exercised as in a real run. What remains between the two is the
+harness's own work: pilots, sensing, metrics, the log.
+
+The harness's loop time is a run's wall time less that of the same run with zero duration
+(model load, trim, pilots, sensing and the log opened and closed, no steps), so start-up is
+reported on its own and not folded into the real-time factor.
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.run.runner import run_scenario
+from harness.scenario.model import Scenario
+from harness.world.aircraft import _STATE_PROPS, ControlCommand
+from harness.world.models import new_fdm, resolve_model
+from harness.world.world import World
+
+# What a campaign worker imports before its first run (harness.campaign.task's imports and
+# the runner it calls); paid once per worker process.
+RUN_IMPORTS = "import harness.campaign.task, harness.run.runner"
+
+
+@dataclass(frozen=True)
+class LoopTiming:
+    """Wall time of a loop over a scenario.
+
+    Attributes
+    ----------
+    wall_s : float
+        Wall time of the stepping loop [s] (start-up excluded).
+    sim_s : float
+        Simulated time [s].
+    aircraft_steps : int
+        FDM steps times aircraft.
+    """
+
+    wall_s: float
+    sim_s: float
+    aircraft_steps: int
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall-clock second."""
+        return self.sim_s / self.wall_s
+
+    @property
+    def us_per_aircraft_step(self) -> float:
+        """Wall time per FDM step of one aircraft [µs]."""
+        return 1e6 * self.wall_s / max(1, self.aircraft_steps)
+
+
+@dataclass(frozen=True)
+class StartupTiming:
+    """Per-run start-up costs [s].
+
+    Attributes
+    ----------
+    imports_s : float
+        Importing the run's modules in a fresh interpreter (once per process: a campaign
+        worker pays it once, not per encounter).
+    interpreter_s : float
+        Starting the fresh interpreter itself, before any harness import.
+    model_load_s : float
+        Loading every aircraft's JSBSim model (all aircraft of the scenario).
+    trim_s : float
+        Trimming every aircraft at its initial condition, with the property lookups.
+    run_setup_s : float
+        A zero-duration run: the world (load and trim), pilots, sensing, the log closed.
+    parse_s : float
+        Validating the scenario text (a campaign task parses its encounter each run).
+    """
+
+    imports_s: float
+    interpreter_s: float
+    model_load_s: float
+    trim_s: float
+    run_setup_s: float
+    parse_s: float
+
+    @property
+    def campaign_task_s(self) -> float:
+        """What a campaign task pays before its first step: parse and run set-up [s]."""
+        return self.parse_s + self.run_setup_s
+
+
+def bare_stepping(scenario: Scenario) -> LoopTiming:
+    """JSBSim stepping with the harness's property traffic and nothing else.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario; its aircraft are trimmed as for a run and fly fixed trimmed controls.
+    """
+    world = World(scenario)
+    clock = world.clock
+    n_steps = round(scenario.duration_s * clock.fdm_hz)
+    pilot_every = clock.every(scenario.rates.pilot_hz)
+    log_every = clock.every(scenario.rates.log_hz)
+    sense_every = clock.every(scenario.detect.rate_hz) if scenario.link else 0
+    aircraft = list(world.aircraft.values())
+    getters = []
+    for a in aircraft:
+        manager = a.fdm.get_property_manager()
+        paths = [*_STATE_PROPS, *(f"fcs/throttle-pos-norm[{i}]" for i in range(a.n_engines))]
+        getters.extend(manager.get_node(p, False).get_double_value for p in paths)
+    trimmed = [ControlCommand(0.0, 0.0, 0.0, a.trim.throttle_norm) for a in aircraft]
+    pairs = list(zip(aircraft, trimmed, strict=True))
+    fdms = [a.fdm for a in aircraft]
+    runways = bool(scenario.runways)
+    sink = 0.0
+    t0 = time.perf_counter()
+    for k in range(n_steps):
+        pilot_tick = k % pilot_every == 0
+        if runways:
+            for a in aircraft:
+                a.contact()
+        if pilot_tick or k % log_every == 0 or (sense_every and k % sense_every == 0):
+            for get in getters:
+                sink += get()
+        if pilot_tick:
+            for a, cmd in pairs:
+                a.on_ground()
+                a.command(cmd)
+        for fdm in fdms:
+            fdm.run()
+    wall = time.perf_counter() - t0
+    if sink != sink:  # a NaN state: the values were read, and JSBSim diverged
+        raise RuntimeError("bare stepping diverged")
+    return LoopTiming(wall, scenario.duration_s, n_steps * len(aircraft))
+
+
+def _zero_duration(scenario: Scenario) -> Scenario:
+    return scenario.model_copy(update={"duration_s": 0.0})
+
+
+def harness_loop(scenario: Scenario, text: str, with_log: bool) -> LoopTiming:
+    """The harness's loop over the scenario, with or without its MCAP log.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    text : str
+        Its file's text (recorded in the log).
+    with_log : bool
+        Write the MCAP log (into a temporary folder) or none.
+    """
+    clock_hz = scenario.rates.fdm_hz
+    n_steps = round(scenario.duration_s * clock_hz)
+    with tempfile.TemporaryDirectory() as tmp:
+        log = Path(tmp) / "bench.mcap" if with_log else None
+        zero = Path(tmp) / "zero.mcap" if with_log else None
+        t0 = time.perf_counter()
+        run_scenario(_zero_duration(scenario), text, zero)
+        setup = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        run_scenario(scenario, text, log)
+        total = time.perf_counter() - t0
+    return LoopTiming(
+        max(total - setup, 1e-9), scenario.duration_s, n_steps * len(scenario.aircraft)
+    )
+
+
+def _fresh_interpreter_s(code: str) -> float:
+    """Wall time of ``python -c code`` in a fresh interpreter with this one's path [s]."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True, env=env, capture_output=True)
+    return time.perf_counter() - t0
+
+
+def startup(scenario: Scenario, text: str) -> StartupTiming:
+    """Per-run start-up costs of a scenario (see :class:`StartupTiming`)."""
+    from harness.scenario.loader import load_scenario_text
+
+    bare = min(_fresh_interpreter_s("pass") for _ in range(2))
+    imports = min(_fresh_interpreter_s(RUN_IMPORTS) for _ in range(2)) - bare
+    World(scenario)  # warm the file cache; the timings below are of warm starts
+    t0 = time.perf_counter()
+    world = World(scenario)
+    world_s = time.perf_counter() - t0
+    load = 0.0
+    for spec in scenario.aircraft:
+        location = resolve_model(spec.model)
+        t0 = time.perf_counter()
+        new_fdm(location, world.clock.dt_s)
+        load += time.perf_counter() - t0
+    trim = max(0.0, world_s - load)  # World() loads every model, then trims each aircraft
+    t0 = time.perf_counter()
+    run_scenario(_zero_duration(scenario), text, None)
+    setup = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    load_scenario_text(text, "bench.yaml", [])
+    parse = time.perf_counter() - t0
+    return StartupTiming(imports, bare, load, trim, setup, parse)
