@@ -148,14 +148,30 @@ def _parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="time JSBSim against the full harness (or: bench bbo|mdp2d|mdp3d|campaign)",
-        description="bench SCENARIO.yaml: bare JSBSim against the full harness; "
+        help="the speed targets in one table (or: bench SCENARIO|bbo|mdp2d|mdp3d|campaign)",
+        description="bench: every speed target in one table (--json for JSON); "
+        "bench SCENARIO.yaml: bare JSBSim against the full harness; "
         "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
         "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI; "
         "bench campaign: Dask's overhead per task and the dataset's cost per row",
     )
     bench.add_argument(
-        "scenario", type=Path, help="a scenario file, or bbo, mdp2d, mdp3d, campaign"
+        "scenario",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="a scenario file, or bbo, mdp2d, mdp3d, campaign (none: the table of targets)",
+    )
+    bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
+    bench.add_argument(
+        "--ch4", default="thesis/ch4_s1", help="bench: the chapter 4 scenario of the table"
+    )
+    bench.add_argument(
+        "--head-on", default="encounters/head_on", help="bench: the head-on pair of the table"
+    )
+    bench.add_argument("--cpa-n", type=int, default=1000, help="bench: all-pairs CPA size")
+    bench.add_argument(
+        "--cpa-large-n", type=int, default=10_000, help="bench: the large all-pairs size"
     )
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
     bench.add_argument(
@@ -516,6 +532,21 @@ def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     """``harness bench``."""
+    if args.scenario is None:
+        from harness.catalog import find_scenario
+        from harness.run.bench import bench_targets
+
+        for n in (args.cpa_n, args.cpa_large_n):
+            if n < 2:
+                raise HarnessError(f"--cpa-n and --cpa-large-n must be at least 2; got {n}")
+        return bench_targets(
+            console,
+            find_scenario(args.ch4),
+            find_scenario(args.head_on),
+            args.cpa_n,
+            args.cpa_large_n,
+            args.json,
+        )
     if str(args.scenario) == "bbo" and not args.scenario.exists():
         from harness.run.bench_bbo import bench_bbo
 

@@ -18,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -110,11 +111,15 @@ def bare_stepping(scenario: Scenario) -> LoopTiming:
     log_every = clock.every(scenario.rates.log_hz)
     sense_every = clock.every(scenario.detect.rate_hz) if scenario.link else 0
     aircraft = list(world.aircraft.values())
-    getters = []
+    getters: list[Callable[[], float]] = []
     for a in aircraft:
         manager = a.fdm.get_property_manager()
         paths = [*_STATE_PROPS, *(f"fcs/throttle-pos-norm[{i}]" for i in range(a.n_engines))]
-        getters.extend(manager.get_node(p, False).get_double_value for p in paths)
+        for p in paths:
+            node = manager.get_node(p, False)
+            if node is None:  # Aircraft() has already refused a model without it
+                raise RuntimeError(f"no property {p!r}")
+            getters.append(node.get_double_value)
     trimmed = [ControlCommand(0.0, 0.0, 0.0, a.trim.throttle_norm) for a in aircraft]
     pairs = list(zip(aircraft, trimmed, strict=True))
     fdms = [a.fdm for a in aircraft]

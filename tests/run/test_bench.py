@@ -1,0 +1,72 @@
+"""``harness bench``: one table of the speed targets, and the same rows as JSON."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from harness.run.bench_table import BenchRow, table_rows
+
+EXPECTED_KEYS = {
+    "ch4_log_rtf",
+    "ch4_nolog_rtf",
+    "ch4_bare_rtf",
+    "ch4_bare_us",
+    "ch4_ratio",
+    "head_on_bare_rtf",
+    "head_on_bare_us",
+    "head_on_ratio",
+    "cpa_kernel_ms",
+    "cpa_compact_ms",
+    "cpa_reference_ms",
+    "cpa_large_kernel_ms",
+    "cpa_large_compact_ms",
+    "startup_imports_s",
+    "startup_model_load_s",
+    "startup_trim_s",
+    "startup_run_setup_s",
+    "campaign_task_s",
+}
+
+
+def test_bench_json_has_every_target_with_its_ratio_and_verdict(
+    write_scenario, short_head_on, tmp_path: Path
+) -> None:
+    tiny = str(write_scenario(short_head_on(duration=3)))
+    proc = subprocess.run(
+        [sys.executable, "-m", "harness", "bench", "--json", "--ch4", tiny, "--head-on", tiny,
+         "--cpa-n", "40", "--cpa-large-n", "60"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads(proc.stdout)
+    assert report["machine"]["cpus"] >= 1 and len(report["machine"]["load_average_1_5_15"]) == 3
+    rows = {r["key"]: r for r in report["rows"]}
+    assert set(rows) == EXPECTED_KEYS
+    for row in rows.values():
+        assert row["measured"] > 0.0, row
+        if row["target"] is None:
+            assert row["ratio"] is None and row["passed"] is None
+        else:
+            assert row["ratio"] == row["measured"] / row["target"]
+            assert isinstance(row["passed"], bool)
+    assert rows["ch4_log_rtf"]["target"] == 150.0 and rows["ch4_log_rtf"]["at_least"]
+    assert rows["ch4_nolog_rtf"]["target"] == 200.0
+    assert rows["ch4_ratio"]["target"] == 4.0 and not rows["ch4_ratio"]["at_least"]
+    assert rows["head_on_ratio"]["target"] == 1.5
+    assert rows["cpa_kernel_ms"]["target"] == 5.0
+    # A scenario other than the shipped ones has no recorded baseline to stand beside.
+    assert rows["ch4_log_rtf"]["baseline"] == "" and rows["head_on_ratio"]["baseline"] == ""
+
+
+def test_table_cells_say_aim_baseline_ratio_and_verdict() -> None:
+    rows = [
+        BenchRow("a", "loop with log", "x real time", 120.0, 150.0, True, "40×"),
+        BenchRow("b", "all-pairs", "ms", 2.5, 5.0, False, "45–50 ms"),
+        BenchRow("c", "imports", "s", 1.25),
+    ]
+    assert table_rows(rows) == [
+        ("loop with log", "≥ 150×", "40×", "120×", "0.80", "FAIL"),
+        ("all-pairs", "≤ 5.00 ms", "45–50 ms", "2.50 ms", "0.50", "pass"),
+        ("imports", "reported", "", "1.250 s", "", ""),
+    ]
