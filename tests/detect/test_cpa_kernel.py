@@ -73,9 +73,8 @@ def test_compact_form_grows_past_its_first_buffer() -> None:
     n = 30
     bearing = rng.uniform(0.0, 2.0 * np.pi, n)
     speed = rng.uniform(40.0, 80.0, n)
-    pos = np.stack([np.cos(bearing), np.sin(bearing), np.zeros(n)], axis=1) * (speed * 100.0)[
-        :, None
-    ]
+    unit = np.stack([np.cos(bearing), np.sin(bearing), np.zeros(n)], axis=1)
+    pos = unit * (speed * 100.0)[:, None]
     vel = -pos / 100.0
     got = conflicting_pairs(pos, vel, 500.0, 200.0)
     assert len(got) == n * (n - 1) // 2
