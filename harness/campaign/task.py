@@ -3,8 +3,14 @@
 The task is a plain function of a frozen value, so any worker (a LocalCluster's processes,
 or ``dask worker`` processes on other hosts with the harness installed) can run it; it
 never raises: a failing run becomes a row with its error.
+
+Start-up: a worker process imports this module and the runner once, with its first task
+(about a second), and never the command line's modules; each task then pays only its own
+set-up — the encounter's scenario (validated once per worker and encounter, then reused by
+its other methods and seeds), model load and trim. ``harness bench campaign`` measures it.
 """
 
+import functools
 import json
 import math
 import time
@@ -85,6 +91,13 @@ def planner_section(method: str, planners: dict[str, dict[str, Any]]) -> dict[st
     return _PLANNER.validate_python(section).model_dump()
 
 
+@functools.lru_cache(maxsize=64)
+def _encounter_scenario(text: str, filename: str, overrides: tuple[str, ...]) -> Scenario:
+    """An encounter's validated scenario, parsed once per worker process (it is frozen, so
+    the methods and seeds of one encounter can share it)."""
+    return load_scenario_text(text, filename, overrides)
+
+
 def flown_scenario(task: RunTask) -> Scenario:
     """The scenario of the run: the encounter with the run's seed, transport and method.
 
@@ -95,7 +108,7 @@ def flown_scenario(task: RunTask) -> Scenario:
         has no sense-and-avoid pilot).
     """
     e = task.encounter
-    s = load_scenario_text(e.text, e.filename, e.overrides)
+    s = _encounter_scenario(e.text, e.filename, tuple(e.overrides))
     updates: dict[str, Any] = {"seed": task.seed}
     if s.link is not None:
         updates["link"] = s.link.model_copy(update={"transport": task.transport})
