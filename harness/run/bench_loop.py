@@ -20,6 +20,7 @@ import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 from harness.run.runner import run_scenario
@@ -31,6 +32,7 @@ from harness.world.world import World
 # What a campaign worker imports before its first run (harness.campaign.task's imports and
 # the runner it calls); paid once per worker process.
 RUN_IMPORTS = "import harness.campaign.task, harness.run.runner"
+STARTUP_REPEATS = 5  # best of this many warm starts
 
 
 @dataclass(frozen=True)
@@ -178,6 +180,12 @@ def harness_loop(scenario: Scenario, text: str, with_log: bool) -> LoopTiming:
     )
 
 
+def _wall_s(fn: Callable[[], object]) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
 def _fresh_interpreter_s(code: str) -> float:
     """Wall time of ``python -c code`` in a fresh interpreter with this one's path [s]."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
@@ -192,21 +200,19 @@ def startup(scenario: Scenario, text: str) -> StartupTiming:
 
     bare = min(_fresh_interpreter_s("pass") for _ in range(2))
     imports = min(_fresh_interpreter_s(RUN_IMPORTS) for _ in range(2)) - bare
-    World(scenario)  # warm the file cache; the timings below are of warm starts
-    t0 = time.perf_counter()
-    world = World(scenario)
-    world_s = time.perf_counter() - t0
+    # Best of a few warm starts: one start is a few tens of milliseconds, within the noise of
+    # a shared machine.
+    World(scenario)
+    world_s = min(_wall_s(lambda: World(scenario)) for _ in range(STARTUP_REPEATS))
+    dt_s = 1.0 / scenario.rates.fdm_hz
     load = 0.0
     for spec in scenario.aircraft:
         location = resolve_model(spec.model)
-        t0 = time.perf_counter()
-        new_fdm(location, world.clock.dt_s)
-        load += time.perf_counter() - t0
+        load += min(_wall_s(partial(new_fdm, location, dt_s)) for _ in range(STARTUP_REPEATS))
     trim = max(0.0, world_s - load)  # World() loads every model, then trims each aircraft
-    t0 = time.perf_counter()
-    run_scenario(_zero_duration(scenario), text, None)
-    setup = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    load_scenario_text(text, "bench.yaml", [])
-    parse = time.perf_counter() - t0
+    zero = _zero_duration(scenario)
+    setup = min(_wall_s(lambda: run_scenario(zero, text, None)) for _ in range(STARTUP_REPEATS))
+    parse = min(
+        _wall_s(lambda: load_scenario_text(text, "bench.yaml")) for _ in range(STARTUP_REPEATS)
+    )
     return StartupTiming(imports, bare, load, trim, setup, parse)
