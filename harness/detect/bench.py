@@ -72,7 +72,7 @@ def _time_per_call(fn: Callable[[], object], budget_s: float) -> float:
     t0 = time.perf_counter()
     fn()
     first = time.perf_counter() - t0
-    reps = max(1, min(200, int(budget_s / max(first, 1e-9))))
+    reps = max(1, min(2000, int(budget_s / max(first, 1e-9))))
     best = math.inf
     for _ in range(reps):
         t0 = time.perf_counter()

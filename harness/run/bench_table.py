@@ -128,7 +128,7 @@ def _cpa_rows(n: int, large_n: int, progress: ProgressFn) -> list[BenchRow]:
     from harness.detect.bench import time_all_pairs_s
 
     progress(f"all-pairs CPA, N = {n}")
-    small = time_all_pairs_s(n)
+    small = time_all_pairs_s(n, budget_s=2.0)  # best of many: a shared machine is noisy
     kernel_ms = 1e3 * small["kernel_s"]
     rows = [
         BenchRow("cpa_kernel_ms", f"all-pairs CPA N = {n}", "ms", kernel_ms, 5.0, False,
