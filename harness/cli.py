@@ -164,14 +164,14 @@ def _parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
     bench.add_argument(
-        "--ch4", default="thesis/ch4_s1", help="bench: the chapter 4 scenario of the table"
+        "--ch4", default=None, help="bench: the table's chapter 4 scenario (thesis/ch4_s1)"
     )
     bench.add_argument(
-        "--head-on", default="encounters/head_on", help="bench: the head-on pair of the table"
+        "--head-on", default=None, help="bench: the table's head-on pair (encounters/head_on)"
     )
-    bench.add_argument("--cpa-n", type=int, default=1000, help="bench: all-pairs CPA size")
+    bench.add_argument("--cpa-n", type=int, default=None, help="bench: all-pairs size (1000)")
     bench.add_argument(
-        "--cpa-large-n", type=int, default=10_000, help="bench: the large all-pairs size"
+        "--cpa-large-n", type=int, default=None, help="bench: the large all-pairs size (10000)"
     )
     bench.add_argument("--seeds", type=int, default=20, help="bench bbo: seeds (default 20)")
     bench.add_argument(
@@ -532,20 +532,36 @@ def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:
 
 def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     """``harness bench``."""
+    table_options = {
+        "--json": args.json or None,
+        "--ch4": args.ch4,
+        "--head-on": args.head_on,
+        "--cpa-n": args.cpa_n,
+        "--cpa-large-n": args.cpa_large_n,
+    }
     if args.scenario is None:
         from harness.catalog import find_scenario
         from harness.run.bench import bench_targets
+        from harness.run.bench_table import CH4_SCENARIO, CPA_LARGE_N, CPA_N, HEAD_ON_SCENARIO
 
-        for n in (args.cpa_n, args.cpa_large_n):
+        cpa_n = CPA_N if args.cpa_n is None else args.cpa_n
+        cpa_large_n = CPA_LARGE_N if args.cpa_large_n is None else args.cpa_large_n
+        for name, n in (("--cpa-n", cpa_n), ("--cpa-large-n", cpa_large_n)):
             if n < 2:
-                raise HarnessError(f"--cpa-n and --cpa-large-n must be at least 2; got {n}")
+                raise HarnessError(f"{name}: expected at least 2 aircraft, got {n}")
         return bench_targets(
             console,
-            find_scenario(args.ch4),
-            find_scenario(args.head_on),
-            args.cpa_n,
-            args.cpa_large_n,
+            find_scenario(args.ch4 or CH4_SCENARIO),
+            find_scenario(args.head_on or HEAD_ON_SCENARIO),
+            cpa_n,
+            cpa_large_n,
             args.json,
+        )
+    given = [name for name, value in table_options.items() if value is not None]
+    if given:
+        raise HarnessError(
+            f"{', '.join(given)}: options of the table (harness bench with no scenario), "
+            f"not of harness bench {args.scenario}"
         )
     if str(args.scenario) == "bbo" and not args.scenario.exists():
         from harness.run.bench_bbo import bench_bbo

@@ -70,3 +70,17 @@ def test_table_cells_say_aim_baseline_ratio_and_verdict() -> None:
         ("all-pairs", "≤ 5.00 ms", "45–50 ms", "2.50 ms", "0.50", "pass"),
         ("imports", "reported", "", "1.250 s", "", ""),
     ]
+
+
+def test_table_options_with_a_scenario_are_a_clean_error(write_scenario, short_head_on) -> None:
+    tiny = str(write_scenario(short_head_on(duration=3)))
+    for args, needle in (
+        (["bench", tiny, "--json"], "--json: options of the table"),
+        (["bench", "--cpa-n", "1"], "--cpa-n: expected at least 2 aircraft, got 1"),
+    ):
+        proc = subprocess.run(
+            [sys.executable, "-m", "harness", *args], capture_output=True, text=True, timeout=120
+        )
+        assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and needle in lines[0], proc.stderr
