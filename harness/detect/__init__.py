@@ -13,19 +13,29 @@ from harness.detect.conflicts import (
     DetectorConfig,
     ThreatLevel,
 )
-from harness.detect.cpa import ClosestApproach, closest_approach, closest_approach_all_pairs
+from harness.detect.cpa import (
+    AllPairsApproach,
+    ClosestApproach,
+    PairConflicts,
+    closest_approach,
+    closest_approach_all_pairs,
+    conflicting_pairs,
+)
 from harness.detect.probability import conflict_probability, miss_sigma_m
 
 __all__ = [
+    "AllPairsApproach",
     "Assessment",
     "ClosestApproach",
     "Conflict",
     "ConflictSet",
     "Detector",
     "DetectorConfig",
+    "PairConflicts",
     "ThreatLevel",
     "closest_approach",
     "closest_approach_all_pairs",
     "conflict_probability",
+    "conflicting_pairs",
     "miss_sigma_m",
 ]
