@@ -94,7 +94,8 @@ class StartupTiming:
 
     @property
     def campaign_task_s(self) -> float:
-        """What a campaign task pays before its first step: parse and run set-up [s]."""
+        """What a campaign task pays before its first step: parse and run set-up [s] (the
+        parse only for the first method and seed of an encounter on a worker)."""
         return self.parse_s + self.run_setup_s
 
 

@@ -167,7 +167,7 @@ def _startup_rows(path: Path, progress: ProgressFn) -> list[BenchRow]:
         BenchRow("startup_trim_s", "start-up: trim (all aircraft)", "s", s.trim_s),
         BenchRow("startup_run_setup_s", "start-up: run set-up (world, pilots, link)", "s",
                  s.run_setup_s),
-        BenchRow("campaign_task_s", "campaign task before its first step", "s",
+        BenchRow("campaign_task_s", "campaign task set-up (with its parse)", "s",
                  s.campaign_task_s),
     ]  # fmt: skip
 
