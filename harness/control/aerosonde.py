@@ -13,6 +13,8 @@ import numpy as np
 from harness.control.model import (
     AircraftModel,
     FlightCondition,
+    LateralTerms,
+    PitchTerms,
     Surfaces,
     Vec3,
     stability_to_body,
@@ -101,6 +103,25 @@ class AerosondeModel(AircraftModel):
         f = stability_to_body(a, cd * qs, cy * qs, cl * qs)
         force = (f[0] + self.thrust_n(u.throttle, c), f[1], f[2])
         return force, (qs * B_M * c_roll, qs * C_M * c_pitch, qs * B_M * c_yaw)
+
+    def moment_terms(self, c: FlightCondition) -> tuple[PitchTerms, LateralTerms]:
+        """The affine terms of :meth:`forces_moments` in closed form: the moments are
+        ½ρV²S b C_l, ½ρV²S c C_m, ½ρV²S b C_n with no transfer and no thrust moment, so each
+        control power is a coefficient times ½ρV²S b (or c). Equal to
+        :meth:`~harness.control.model.AircraftModel.moment_terms_reference` to rounding."""
+        a, b, v = c.alpha_rad, c.beta_rad, c.airspeed_mps
+        p, q, r = c.rates_radps
+        qs = 0.5 * c.density_kgm3 * v * v * S_M2
+        qsb, qsc = qs * B_M, qs * C_M
+        k = B_M / (2.0 * v)
+        roll0 = qsb * (CL_BETA * b + k * (CL_P * p + CL_R * r))
+        pitch0 = qsc * (CM0 + CM_ALPHA * a + CM_Q * C_M / (2.0 * v) * q)
+        yaw0 = qsb * (CN_BETA * b + k * (CN_P * p + CN_R * r))
+        pitch = PitchTerms(pitch0, qsc * CM_DE, 0.0, -qsc * CM_Q * C_M / (2.0 * v))
+        lateral = LateralTerms(
+            (roll0, yaw0), ((qsb * CL_DA, qsb * CL_DR), (qsb * CN_DA, qsb * CN_DR))
+        )
+        return pitch, lateral
 
     @staticmethod
     def _cd(c: FlightCondition, elevator_rad: float) -> float:

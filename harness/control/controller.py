@@ -24,6 +24,12 @@ from harness.world.aircraft import ControlCommand
 from harness.world.limits import AircraftLimits
 
 
+def _clip(x: float, lo: float, hi: float) -> float:
+    """``min(hi, max(lo, x))`` (NaN gives ``lo`` too), without the builtins' cost."""
+    x = x if x > lo else lo
+    return x if x < hi else hi
+
+
 @dataclass(frozen=True)
 class TrimPoint:
     """The straight-and-level trim the aircraft started from.
@@ -155,15 +161,15 @@ class EnergyController:
             dt_s,
         )
         lo, hi = self.throttle_range
-        throttle = min(hi, max(lo, lon.throttle))
+        throttle = _clip(lon.throttle, lo, hi)
         elevator = self.loops.elevator(
             m, pitch, altitude, throttle, lat.yaw_accel_radps2, pitch_terms, dt_s
         )
         demand = Surfaces(elevator, lat.aileron_rad, lat.rudder_rad, lon.throttle)
         surfaces = Surfaces(
-            min(lim.elevator_max_rad, max(lim.elevator_min_rad, elevator)),
-            min(lim.aileron_max_rad, max(-lim.aileron_max_rad, lat.aileron_rad)),
-            min(lim.rudder_max_rad, max(-lim.rudder_max_rad, lat.rudder_rad)),
+            _clip(elevator, lim.elevator_min_rad, lim.elevator_max_rad),
+            _clip(lat.aileron_rad, -lim.aileron_max_rad, lim.aileron_max_rad),
+            _clip(lat.rudder_rad, -lim.rudder_max_rad, lim.rudder_max_rad),
             throttle,
         )
         self.last = surfaces

@@ -23,8 +23,6 @@ C_d = R_l K_d it gives λ_l = 0 of eq. (79) as ë + K_d ė + K_p e = 0 on each a
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, LateralTerms
@@ -77,33 +75,37 @@ def lateral_law(
     """
     phi, theta = m.roll_rad, m.pitch_rad
     phi_d, theta_d, psi_d = m.euler_rates()
-    p, q, r = (float(x) for x in m.rates_radps)
-    e = np.array([phi - ref.roll_rad, wrap_pi(m.heading_rad - ref.heading_rad)])
-    e_rate = np.array([phi_d - ref.roll_rate_radps, psi_d - ref.heading_rate_radps])
-    accel = np.array(
-        [
-            ref.roll_accel_radps2 - gains.roll_kp_ps2 * e[0] - gains.roll_kd_ps * e_rate[0],
-            ref.heading_accel_radps2
-            - gains.heading_kp_ps2 * e[1]
-            - gains.heading_kd_ps * e_rate[1],
-        ]
+    p, q, r = m.body_rates()
+    e_roll = phi - ref.roll_rad
+    e_heading = wrap_pi(m.heading_rad - ref.heading_rad)
+    accel_roll = (
+        ref.roll_accel_radps2
+        - gains.roll_kp_ps2 * e_roll
+        - gains.roll_kd_ps * (phi_d - ref.roll_rate_radps)
+    )
+    accel_heading = (
+        ref.heading_accel_radps2
+        - gains.heading_kp_ps2 * e_heading
+        - gains.heading_kd_ps * (psi_d - ref.heading_rate_radps)
     )
     sp, cp = math.sin(phi), math.cos(phi)
     st, ct = math.sin(theta), math.cos(theta)
-    jac = np.array([[1.0, -st], [0.0, cp * ct]])
-    b = np.array(
-        [
-            -psi_d * theta_d * ct,
-            -pitch_accel_ref_radps2 * sp
-            - theta_d * phi_d * cp
-            - psi_d * phi_d * sp * ct
-            - psi_d * theta_d * cp * st,
-        ]
+    # [ṗ, ṙ] = J q̈_l + b, J = [[1, −sin θ], [0, cos φ cos θ]]
+    roll_accel = accel_roll - st * accel_heading - psi_d * theta_d * ct
+    yaw_accel = (
+        cp * ct * accel_heading
+        - pitch_accel_ref_radps2 * sp
+        - theta_d * phi_d * cp
+        - psi_d * phi_d * sp * ct
+        - psi_d * theta_d * cp * st
     )
-    body_accel = jac @ accel + b
-    inertia = model.inertia_kgm2
-    ix, iy, iz, ixz = inertia[0, 0], inertia[1, 1], inertia[2, 2], -inertia[0, 2]
-    i2 = np.array([[ix, -ixz], [-ixz, iz]])
-    gyro = np.array([(iz - iy) * q * r - ixz * p * q, (iy - ix) * p * q + ixz * q * r])
-    u = np.linalg.solve(terms.control_nm_per_rad, i2 @ body_accel + gyro - terms.moment0_nm)
-    return LateralOutput(float(u[0]), float(u[1]), float(body_accel[0]), float(body_accel[1]))
+    ix, iy, iz, ixz = model.inertia_axes_kgm2
+    # I₂[ṗ, ṙ] + g(ω) − [L₀, N₀] = B u_l, solved for u_l by Cramer's rule (B is 2 × 2)
+    l0, n0 = terms.moment0_nm
+    (l_a, l_r), (n_a, n_r) = terms.control_nm_per_rad
+    rhs_roll = ix * roll_accel - ixz * yaw_accel + (iz - iy) * q * r - ixz * p * q - l0
+    rhs_yaw = iz * yaw_accel - ixz * roll_accel + (iy - ix) * p * q + ixz * q * r - n0
+    det = l_a * n_r - l_r * n_a
+    aileron = (rhs_roll * n_r - l_r * rhs_yaw) / det
+    rudder = (l_a * rhs_yaw - n_a * rhs_roll) / det
+    return LateralOutput(aileron, rudder, roll_accel, yaw_accel)

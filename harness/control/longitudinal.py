@@ -160,7 +160,7 @@ class LongitudinalLoops:
         g, model = self.gains, self.model
         cond = m.condition()
         roll_rate, pitch_rate, _ = m.euler_rates()
-        p, q, r = (float(x) for x in m.rates_radps)
+        p, q, r = m.body_rates()
         kd, zeta = g.pitch_kd_ps, g.pitch_zeta_ps
         e, e_rate = m.pitch_rad - pitch.pitch_rad, pitch_rate - pitch.pitch_rate_radps
         theta_acc = pitch.pitch_accel_radps2 - (zeta + kd) * e_rate - kd * zeta * e  # eq. (53)
@@ -168,8 +168,7 @@ class LongitudinalLoops:
         q_dot = (
             theta_acc + yaw_accel_radps2 * sp + (q * sp + r * math.cos(m.roll_rad)) * roll_rate
         ) / cp
-        inertia = model.inertia_kgm2
-        ix, iy, iz, ixz = inertia[0, 0], inertia[1, 1], inertia[2, 2], -inertia[0, 2]
+        ix, iy, iz, ixz = model.inertia_axes_kgm2
         moment = iy * q_dot + (ix - iz) * p * r + ixz * (p * p - r * r)
         thrust_moment = terms.thrust_arm_m * model.thrust_n(throttle, cond)
         elevator = (moment - terms.moment0_nm - thrust_moment) / terms.elevator_nm_per_rad

@@ -2,8 +2,9 @@
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
-from harness.control.model import FlightCondition, Vec
+from harness.control.model import FlightCondition, Vec, Vec3
 
 
 @dataclass(frozen=True)
@@ -20,7 +21,7 @@ class Measurement:
         Angle of attack and sideslip [rad].
     roll_rad, pitch_rad, heading_rad : float
         Euler angles φ, θ, ψ [rad].
-    rates_radps : numpy.ndarray
+    rates_radps : numpy.ndarray or tuple[float, float, float]
         Body rates [p, q, r] [rad/s], shape (3,).
     altitude_m : float
         Altitude above mean sea level [m].
@@ -37,14 +38,19 @@ class Measurement:
     roll_rad: float
     pitch_rad: float
     heading_rad: float
-    rates_radps: Vec
+    rates_radps: Vec | Vec3
     altitude_m: float
     climb_rate_mps: float
     density_kgm3: float
 
-    def euler_rates(self) -> tuple[float, float, float]:
-        """φ̇, θ̇, ψ̇ from the body rates [rad/s] (the kinematics behind eqs. 3–4)."""
-        p, q, r = (float(x) for x in self.rates_radps)
+    @cached_property
+    def _body_rates(self) -> Vec3:
+        p, q, r = self.rates_radps
+        return float(p), float(q), float(r)
+
+    @cached_property
+    def _euler_rates(self) -> Vec3:
+        p, q, r = self._body_rates
         sp, cp = math.sin(self.roll_rad), math.cos(self.roll_rad)
         ct = max(math.cos(self.pitch_rad), 1e-3)
         tt = math.tan(self.pitch_rad)
@@ -53,14 +59,26 @@ class Measurement:
         heading_rate = (q * sp + r * cp) / ct
         return roll_rate, pitch_rate, heading_rate
 
+    @cached_property
+    def _condition(self) -> FlightCondition:
+        return FlightCondition(
+            self.airspeed_mps, self.alpha_rad, self.beta_rad, self._body_rates, self.density_kgm3
+        )
+
+    def body_rates(self) -> Vec3:
+        """p, q, r as plain floats [rad/s] (computed once per measurement)."""
+        return self._body_rates
+
+    def euler_rates(self) -> Vec3:
+        """φ̇, θ̇, ψ̇ from the body rates [rad/s] (the kinematics behind eqs. 3–4; computed
+        once per measurement)."""
+        return self._euler_rates
+
     @property
     def gamma_rad(self) -> float:
         """Flight-path angle γ = asin(ż/V) [rad]."""
         return math.asin(max(-1.0, min(1.0, self.climb_rate_mps / self.airspeed_mps)))
 
     def condition(self) -> FlightCondition:
-        """The aerodynamic state for the model terms."""
-        p, q, r = (float(x) for x in self.rates_radps)
-        return FlightCondition(
-            self.airspeed_mps, self.alpha_rad, self.beta_rad, (p, q, r), self.density_kgm3
-        )
+        """The aerodynamic state for the model terms (built once per measurement)."""
+        return self._condition

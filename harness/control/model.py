@@ -11,6 +11,7 @@ powers are exact differences of the model at δ = 1 rad and δ = 0.
 import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -116,16 +117,18 @@ class PitchTerms:
 class LateralTerms:
     """Roll and yaw moments about the CG at one condition: [L, N] = [L₀, N₀] + B [δa, δr].
 
+    Plain floats, not arrays: the controller reads them every tick.
+
     Attributes
     ----------
-    moment0_nm : numpy.ndarray
-        [L₀, N₀] at zero aileron and rudder [N·m], shape (2,).
-    control_nm_per_rad : numpy.ndarray
-        B = [[L_δa, L_δr], [N_δa, N_δr]] [N·m/rad], shape (2, 2).
+    moment0_nm : tuple[float, float]
+        [L₀, N₀] at zero aileron and rudder [N·m].
+    control_nm_per_rad : tuple[tuple[float, float], tuple[float, float]]
+        B = ((L_δa, L_δr), (N_δa, N_δr)) [N·m/rad].
     """
 
-    moment0_nm: Vec
-    control_nm_per_rad: Vec
+    moment0_nm: tuple[float, float]
+    control_nm_per_rad: tuple[tuple[float, float], tuple[float, float]]
 
 
 class AircraftModel(ABC):
@@ -150,6 +153,12 @@ class AircraftModel(ABC):
     inertia_kgm2: Vec
     wing_area_m2: float
     aileron_sign: float
+
+    @cached_property
+    def inertia_axes_kgm2(self) -> tuple[float, float, float, float]:
+        """(I_x, I_y, I_z, I_xz) as plain floats [kg·m²], with I_xz = −I[0, 2]."""
+        i = self.inertia_kgm2
+        return float(i[0, 0]), float(i[1, 1]), float(i[2, 2]), float(-i[0, 2])
 
     @abstractmethod
     def forces_moments(self, c: FlightCondition, u: Surfaces) -> tuple[Vec3, Vec3]:
@@ -186,9 +195,18 @@ class AircraftModel(ABC):
     def moment_terms(self, c: FlightCondition) -> tuple[PitchTerms, LateralTerms]:
         """The pitch, roll and yaw axes' affine terms at a condition.
 
-        Exact differences of :meth:`forces_moments`: the moments are affine in each surface
-        and in the thrust. The lateral terms are taken at zero elevator (neither model's
-        rolling or yawing moment depends on it).
+        A model overrides this with its closed form (one evaluation per control tick); the
+        default is :meth:`moment_terms_reference`, which the closed forms are tested against.
+        """
+        return self.moment_terms_reference(c)
+
+    def moment_terms_reference(self, c: FlightCondition) -> tuple[PitchTerms, LateralTerms]:
+        """:meth:`moment_terms` as exact differences of :meth:`forces_moments` (the reference).
+
+        The moments are affine in each surface, in the thrust and in q, so differences of
+        the model at δ = 1 rad and δ = 0 (and at q + 10⁻³ rad/s) are the control powers and
+        the damping. The lateral terms are taken at zero elevator (neither model's rolling
+        or yawing moment depends on it). Six evaluations of the model: too slow per tick.
         """
         t0 = self.throttle_for_thrust(0.0, c)
         m0 = self.forces_moments(c, Surfaces(0.0, 0.0, 0.0, t0))[1]
@@ -211,8 +229,8 @@ class AircraftModel(ABC):
             damping_nms_per_rad=-(mq[1] - m0[1]) / dq,
         )
         lateral = LateralTerms(
-            np.array([m0[0], m0[2]]),
-            np.array([[ma[0] - m0[0], mr[0] - m0[0]], [ma[2] - m0[2], mr[2] - m0[2]]]),
+            (m0[0], m0[2]),
+            ((ma[0] - m0[0], mr[0] - m0[0]), (ma[2] - m0[2], mr[2] - m0[2])),
         )
         return pitch, lateral
 

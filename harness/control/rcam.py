@@ -24,6 +24,8 @@ import numpy as np
 from harness.control.model import (
     AircraftModel,
     FlightCondition,
+    LateralTerms,
+    PitchTerms,
     Surfaces,
     Vec,
     Vec3,
@@ -64,6 +66,8 @@ _TAIL_VOLUME = ST_M2 * LT_M / (S_M2 * CBAR_M)  # S_t l_t / (S c̄) [-]
 _CMQ = -4.03 * ST_M2 * LT_M**2 / (S_M2 * CBAR_M**2)  # ∂C_m/∂(q c̄/V) [-]
 _CG_FROM_AC: Vec3 = tuple(float(x) for x in R_CG_M - R_AC_M)  # type: ignore[assignment]
 _ENGINES_FROM_CG = tuple(tuple(float(x) for x in r - R_CG_M) for r in R_ENGINES_M)
+_TAIL_LIFT = 3.1 * ST_M2 / S_M2  # ∂C_L/∂α_t [1/rad]
+_THRUST_ARM_M = sum(d[2] for d in _ENGINES_FROM_CG) / N_ENGINES  # pitching moment per N [m]
 
 
 def wing_body_lift(alpha_rad: float) -> float:
@@ -128,6 +132,44 @@ class RcamModel(AircraftModel):
             cm[2] * qsc + transfer[2] + m_eng[2],
         )
         return (f[0] + N_ENGINES * thrust, f[1], f[2]), moment
+
+    def moment_terms(self, c: FlightCondition) -> tuple[PitchTerms, LateralTerms]:
+        """The affine terms of :meth:`forces_moments` in closed form (one evaluation).
+
+        With d = r_cg − r_ac and F_s → F_b the stability-to-body rotation, each term is the
+        surface's (or q's) coefficient slope times ½ρV²S c̄ plus the transfer of its force:
+        M_θ,δe = −3.1 V_t q̄Sc̄ + (ΔF_b × d)_y with ΔF_b from ΔC_L = 3.1 S_t/S; the rudder's
+        side force 0.24 q̄S adds (ΔF_b × d) to L and N; the aileron moves only C_l; the
+        engines' arm is Σ z_e / 2 (no thrust at δ_th = 0). Equal to
+        :meth:`~harness.control.model.AircraftModel.moment_terms_reference` to rounding.
+        """
+        a, v = c.alpha_rad, c.airspeed_mps
+        dx, dy, dz = _CG_FROM_AC
+        ca, sa = math.cos(a), math.sin(a)
+        cl, cd, cy, (c_roll, c_pitch, c_yaw) = self.coefficients(c, Surfaces(0.0, 0.0, 0.0, 0.0))
+        qs = 0.5 * c.density_kgm3 * v * v * S_M2
+        qsc = qs * CBAR_M
+        drag, side, lift = cd * qs, cy * qs, cl * qs
+        fx, fy, fz = -drag * ca + lift * sa, side, -drag * sa - lift * ca  # stability_to_body
+        # M_cg = M_ac + F_b × d at zero surfaces and thrust
+        roll0 = c_roll * qsc + fy * dz - fz * dy
+        pitch0 = c_pitch * qsc + fz * dx - fx * dz
+        yaw0 = c_yaw * qsc + fx * dy - fy * dx
+
+        def lift_pitch(dcl: float) -> float:
+            """(ΔF_b × d)_y of a lift change ΔC_L [N·m]."""
+            dl = dcl * qs
+            return -dl * ca * dx - dl * sa * dz
+
+        elevator = -3.1 * _TAIL_VOLUME * qsc + lift_pitch(_TAIL_LIFT)
+        damping = -(CBAR_M / v * _CMQ * qsc + lift_pitch(_TAIL_LIFT * 1.3 * LT_M / v))
+        dside = 0.24 * qs  # side force per rad of rudder [N/rad]
+        pitch = PitchTerms(pitch0, elevator, _THRUST_ARM_M, damping)
+        lateral = LateralTerms(
+            (roll0, yaw0),
+            ((-0.6 * qsc, 0.22 * qsc + dside * dz), (0.0, -0.63 * qsc - dside * dx)),
+        )
+        return pitch, lateral
 
     def thrust_n(self, throttle: float, c: FlightCondition) -> float:
         """Two engines at δ_th each: 2 δ_th m k_T [N]."""

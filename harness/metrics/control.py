@@ -110,34 +110,46 @@ class ControlSummary:
 
 
 class _Stat:
-    """Running min, max, max |x| and mean square of one quantity."""
+    """Running min, max, max |x| and mean square of one quantity (NaN samples skipped).
+
+    Plain comparisons, no builtins: the monitor adds fifteen samples per control tick.
+    """
+
+    __slots__ = ("amax", "hi", "lo", "n", "sq")
 
     def __init__(self) -> None:
         self.n = 0
         self.lo = math.inf
         self.hi = -math.inf
-        self.abs_max = math.nan
+        self.amax = 0.0
         self.sq = 0.0
 
     def add(self, x: float) -> None:
-        x = float(x)  # numpy scalars from the state would not serialise
-        if math.isnan(x):
+        if x != x:  # NaN
             return
         self.n += 1
-        self.lo = min(self.lo, x)
-        self.hi = max(self.hi, x)
-        self.abs_max = abs(x) if math.isnan(self.abs_max) else max(self.abs_max, abs(x))
+        if x < self.lo:
+            self.lo = x
+        if x > self.hi:
+            self.hi = x
+        a = -x if x < 0.0 else x
+        if a > self.amax:
+            self.amax = a
         self.sq += x * x
+
+    @property
+    def abs_max(self) -> float:
+        return float(self.amax) if self.n else math.nan
 
     @property
     def rms(self) -> float:
         return math.sqrt(self.sq / self.n) if self.n else math.nan
 
     def low(self) -> float:
-        return self.lo if self.n else math.nan
+        return float(self.lo) if self.n else math.nan
 
     def high(self) -> float:
-        return self.hi if self.n else math.nan
+        return float(self.hi) if self.n else math.nan
 
 
 @dataclass(frozen=True)
@@ -213,24 +225,22 @@ class ControlMonitor:
         """Add one control tick."""
         s = self._s
         self._n += 1
-        self._saturated += int(x.saturated)
-        for key, value in (
-            ("elevator", x.elevator_rad * _DEG),
-            ("throttle", x.throttle_rad * _DEG),
-            ("throttle_norm", x.throttle_norm),
-            ("aileron", x.aileron_rad * _DEG),
-            ("rudder", x.rudder_rad * _DEG),
-            ("pitch", x.pitch_rad * _DEG),
-            ("pitch_rate", x.pitch_rate_radps * _DEG),
-            ("airspeed", x.airspeed_mps),
-            ("roll", x.roll_rad * _DEG),
-            ("roll_rate", x.roll_rate_radps * _DEG),
-            ("e_pitch", (x.pitch_rad - x.pitch_ref_rad) * _DEG),
-            ("e_alt", x.altitude_m - x.altitude_ref_m),
-            ("e_heading", wrap_pi(x.heading_rad - x.heading_ref_rad) * _DEG),
-            ("e_roll", (x.roll_rad - x.roll_ref_rad) * _DEG),
-        ):
-            s[key].add(value)
+        if x.saturated:
+            self._saturated += 1
+        s["elevator"].add(x.elevator_rad * _DEG)
+        s["throttle"].add(x.throttle_rad * _DEG)
+        s["throttle_norm"].add(x.throttle_norm)
+        s["aileron"].add(x.aileron_rad * _DEG)
+        s["rudder"].add(x.rudder_rad * _DEG)
+        s["pitch"].add(x.pitch_rad * _DEG)
+        s["pitch_rate"].add(x.pitch_rate_radps * _DEG)
+        s["airspeed"].add(x.airspeed_mps)
+        s["roll"].add(x.roll_rad * _DEG)
+        s["roll_rate"].add(x.roll_rate_radps * _DEG)
+        s["e_pitch"].add((x.pitch_rad - x.pitch_ref_rad) * _DEG)
+        s["e_alt"].add(x.altitude_m - x.altitude_ref_m)
+        s["e_heading"].add(wrap_pi(x.heading_rad - x.heading_ref_rad) * _DEG)
+        s["e_roll"].add((x.roll_rad - x.roll_ref_rad) * _DEG)
         if x.heading_settled:
             s["settled"].add(wrap_pi(x.heading_rad - x.heading_target_rad) * _DEG)
 

@@ -86,8 +86,19 @@ class _Integrator:
     limit: float = 1.0
 
     def add(self, x: float) -> float:
-        self.value = max(-self.limit, min(self.limit, self.value + x))
+        self.value = _clip(self.value + x, self.limit)
         return self.value
+
+
+def _clip(x: float, limit: float) -> float:
+    """``max(-limit, min(limit, x))`` (NaN gives ``limit`` too), without the builtins' cost."""
+    x = x if x < limit else limit
+    return x if x > -limit else -limit
+
+
+def _asin_clipped(x: float) -> float:
+    """asin of ``x`` clipped to [−1, 1] [rad]."""
+    return math.asin(_clip(x, 1.0))
 
 
 @dataclass
@@ -190,7 +201,7 @@ class Autopilot:
         dt = 0.0 if self._last_t is None else s.t_s - self._last_t
         self._last_t = s.t_s
         g = self.gains
-        v = max(s.airspeed_mps, 1.0)
+        v = 1.0 if s.airspeed_mps < 1.0 else s.airspeed_mps  # max(V, 1)
         if dt > 0.0:
             if not self._external_heading:
                 self.heading.accel_max = self._heading_accel(s)
@@ -198,15 +209,17 @@ class Autopilot:
             if not self._external_altitude:
                 self.altitude.advance(dt)
             self.airspeed.advance(dt)
-        qbar_scale = self._qbar_trim / max(1.0, 0.5 * v * v)
+        qbar = 0.5 * v * v
+        qbar_scale = self._qbar_trim / (qbar if qbar > 1.0 else 1.0)
 
         # Lateral: coordinated-turn feed-forward on the reference turn rate.
         heading_err = wrap_pi(self.heading.value - s.heading_rad)
         i_heading = self._i_heading.add(g.heading_integral_ps2 * heading_err * dt)
         turn_rate = self.heading.rate + g.heading_rate_gain_ps * heading_err + i_heading
         bank_cmd = math.atan(v * turn_rate / G_MPS2)
-        bank_cmd = max(-g.bank_max_rad, min(g.bank_max_rad, bank_cmd))
-        p, q, r = (float(x) for x in s.rates_radps)
+        bank_cmd = _clip(bank_cmd, g.bank_max_rad)
+        p, q, r = s.rates_radps
+        p, q, r = float(p), float(q), float(r)
         bank_err = bank_cmd - s.roll_rad
         i_bank = self._i_bank.add(g.bank_integral_per_rad_s * bank_err * dt)
         aileron = qbar_scale * (g.bank_gain_per_rad * bank_err - g.roll_rate_gain_per_radps * p)
@@ -222,11 +235,10 @@ class Autopilot:
         alt_err = self.altitude.value - s.alt_msl_m
         i_alt = self._i_alt.add(g.altitude_integral_ps2 * alt_err * dt)
         vz_cmd = self.altitude.rate + g.altitude_gain_ps * alt_err + i_alt
-        gamma_cmd = math.asin(max(-1.0, min(1.0, vz_cmd / v)))
-        gamma_cmd = max(-g.gamma_max_rad, min(g.gamma_max_rad, gamma_cmd))
+        gamma_cmd = _clip(_asin_clipped(vz_cmd / v), g.gamma_max_rad)
         # Flight-path-angle hold: the pitch loop closes on γ, so a turn's extra lift
         # demand (a falling γ) is met without a load-factor model of the aircraft.
-        gamma = math.asin(max(-1.0, min(1.0, s.vertical_speed_mps / v)))
+        gamma = _asin_clipped(s.vertical_speed_mps / v)
         gamma_err = gamma_cmd - gamma
         i_pitch = self._i_pitch.add(g.pitch_integral_per_rad_s * gamma_err * dt)
         # JSBSim: positive elevator command is trailing edge down, i.e. nose down.

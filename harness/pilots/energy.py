@@ -287,16 +287,29 @@ class EnergyPilot:
 
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
-        ang = n.angle_sigma_rad if n.enabled else 0.0
-        vel = n.velocity_sigma_mps if n.enabled else 0.0
-        draw = self._rng.normal(0.0, 1.0, 7) if n.enabled else np.zeros(7)
+        if not n.enabled:
+            return Measurement(
+                t_s=s.t_s,
+                airspeed_mps=s.airspeed_mps,
+                alpha_rad=s.alpha_rad,
+                beta_rad=s.beta_rad,
+                roll_rad=s.roll_rad,
+                pitch_rad=s.pitch_rad,
+                heading_rad=s.heading_rad,
+                rates_radps=s.rates_radps,
+                altitude_m=s.alt_msl_m,
+                climb_rate_mps=s.vertical_speed_mps,
+                density_kgm3=isa_density(s.alt_msl_m),
+            )
+        ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
+        draw = self._rng.normal(0.0, 1.0, 7).tolist()
         air = (
             s.airspeed_mps + vel * draw[5],
             s.vertical_speed_mps + vel * draw[6],
             s.alpha_rad + ang * draw[0],
             s.beta_rad + ang * draw[1],
         )
-        if n.enabled and n.filter_tau_s > 0.0:
+        if n.filter_tau_s > 0.0:
             # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
             # attitude the inner loops feed back stays unfiltered.
             prev = self._filtered or air

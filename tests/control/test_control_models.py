@@ -84,7 +84,7 @@ def test_rcam_terms_reproduce_the_thesis_constants_where_they_are_right() -> Non
     assert pitch.elevator_nm_per_rad / v**2 == pytest.approx(-2925.47, rel=1e-5)  # M_θ,δe
     assert pitch.damping_nms_per_rad / v == pytest.approx(94317.23, rel=1e-5)  # eq. (9)
     assert m.drag_n(c, 0.0) / v**2 == pytest.approx(25.47, rel=1e-3)  # D_r of eq. (57)
-    b = lateral.control_nm_per_rad / v**2
+    b = np.array(lateral.control_nm_per_rad) / v**2
     assert b[0, 0] == pytest.approx(-630.63, rel=1e-5)  # M_φ,δa at θ = ψ = 0
     assert b[1, 1] == pytest.approx(-634.41378, rel=1e-5)  # M_ψ,δr's yaw part
     # The engines' pitching moment per newton, from the reference implementation's engines.
