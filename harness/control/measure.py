@@ -1,8 +1,9 @@
 """What the controller sees of its aircraft: a measurement, and the Euler rates it implies."""
 
 import math
-from dataclasses import dataclass
-from functools import cached_property
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from harness.control.model import FlightCondition, Vec, Vec3
 
@@ -42,28 +43,31 @@ class Measurement:
     altitude_m: float
     climb_rate_mps: float
     density_kgm3: float
+    _body_rates: Vec3 = field(init=False, repr=False, compare=False)
+    _euler_rates: Vec3 = field(init=False, repr=False, compare=False)
+    _condition: FlightCondition = field(init=False, repr=False, compare=False)
 
-    @cached_property
-    def _body_rates(self) -> Vec3:
-        p, q, r = self.rates_radps
-        return float(p), float(q), float(r)
-
-    @cached_property
-    def _euler_rates(self) -> Vec3:
-        p, q, r = self._body_rates
+    def __post_init__(self) -> None:
+        # Every control tick needs the rates, the Euler rates and the condition, several
+        # times: computed once here (frozen, hence object.__setattr__).
+        rates_in = self.rates_radps
+        if isinstance(rates_in, np.ndarray):
+            p, q, r = rates_in.tolist()
+        else:
+            p, q, r = (float(x) for x in rates_in)
         sp, cp = math.sin(self.roll_rad), math.cos(self.roll_rad)
         ct = max(math.cos(self.pitch_rad), 1e-3)
         tt = math.tan(self.pitch_rad)
         roll_rate = p + (q * sp + r * cp) * tt
         pitch_rate = q * cp - r * sp
         heading_rate = (q * sp + r * cp) / ct
-        return roll_rate, pitch_rate, heading_rate
-
-    @cached_property
-    def _condition(self) -> FlightCondition:
-        return FlightCondition(
-            self.airspeed_mps, self.alpha_rad, self.beta_rad, self._body_rates, self.density_kgm3
+        rates = (p, q, r)
+        cond = FlightCondition(
+            self.airspeed_mps, self.alpha_rad, self.beta_rad, rates, self.density_kgm3
         )
+        object.__setattr__(self, "_body_rates", rates)
+        object.__setattr__(self, "_euler_rates", (roll_rate, pitch_rate, heading_rate))
+        object.__setattr__(self, "_condition", cond)
 
     def body_rates(self) -> Vec3:
         """p, q, r as plain floats [rad/s] (computed once per measurement)."""

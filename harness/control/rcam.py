@@ -66,6 +66,7 @@ _TAIL_VOLUME = ST_M2 * LT_M / (S_M2 * CBAR_M)  # S_t l_t / (S c̄) [-]
 _CMQ = -4.03 * ST_M2 * LT_M**2 / (S_M2 * CBAR_M**2)  # ∂C_m/∂(q c̄/V) [-]
 _CG_FROM_AC: Vec3 = tuple(float(x) for x in R_CG_M - R_AC_M)  # type: ignore[assignment]
 _ENGINES_FROM_CG = tuple(tuple(float(x) for x in r - R_CG_M) for r in R_ENGINES_M)
+_NO_CONTROLS = Surfaces(0.0, 0.0, 0.0, 0.0)
 _TAIL_LIFT = 3.1 * ST_M2 / S_M2  # ∂C_L/∂α_t [1/rad]
 _THRUST_ARM_M = sum(d[2] for d in _ENGINES_FROM_CG) / N_ENGINES  # pitching moment per N [m]
 
@@ -146,7 +147,7 @@ class RcamModel(AircraftModel):
         a, v = c.alpha_rad, c.airspeed_mps
         dx, dy, dz = _CG_FROM_AC
         ca, sa = math.cos(a), math.sin(a)
-        cl, cd, cy, (c_roll, c_pitch, c_yaw) = self.coefficients(c, Surfaces(0.0, 0.0, 0.0, 0.0))
+        cl, cd, cy, (c_roll, c_pitch, c_yaw) = self.coefficients(c, _NO_CONTROLS)
         qs = 0.5 * c.density_kgm3 * v * v * S_M2
         qsc = qs * CBAR_M
         drag, side, lift = cd * qs, cy * qs, cl * qs

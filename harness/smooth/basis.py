@@ -18,6 +18,7 @@ eq. (36) is the rate at t = t_s/5.83, not at t_s.
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from enum import StrEnum
 
 import numpy as np
@@ -77,9 +78,9 @@ class Component:
     size: float
     settling_s: float
 
-    @property
+    @cached_property
     def omega_rps(self) -> float:
-        """ω_n = 5.83 / t_s [rad/s]."""
+        """ω_n = 5.83 / t_s [rad/s] (computed once: references evaluate it every tick)."""
         return natural_frequency(self.settling_s)
 
     @property

@@ -2,6 +2,7 @@
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -81,9 +82,10 @@ class ScalarReference:
         """The schedule's slope after the last slope change [unit/s]."""
         return sum(c.size for c in self.components if c.shape is Shape.SLOPE)
 
-    @property
+    @cached_property
     def target(self) -> float:
-        """Where the schedule r(t) ends when its final slope is zero [unit]: the last target."""
+        """Where the schedule r(t) ends when its final slope is zero [unit]: the last target
+        (computed once per reference: the energy pilot reads it every tick)."""
         value = self.initial
         slope = 0.0
         t_prev = self.components[0].t0_s if self.components else 0.0
