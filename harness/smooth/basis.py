@@ -18,8 +18,8 @@ eq. (36) is the rate at t = t_s/5.83, not at t_s.
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 from enum import StrEnum
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
