@@ -4,7 +4,7 @@ Built from the scenario's ``link:`` and ``detect:`` sections; the runner calls :
 at the detection rate, before the pilots, and hands the result to :meth:`record`.
 """
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 from harness.errors import HarnessError
@@ -241,7 +241,8 @@ class SensingLoop:
         tracks, detections = tick_messages(tick)
         log.json(TRACKS_TOPIC, tick.t_s, tracks)
         log.json(DETECTIONS_TOPIC, tick.t_s, detections)
-        counts = asdict(self.station.counts)
+        now = self.station.counts
+        counts = {f.name: getattr(now, f.name) for f in fields(now)}  # shallow: integers
         if counts != self._last_counts:
             # Cumulative receiver outcomes, whenever they change (a reject shows at once).
             log.json(STATS_TOPIC, tick.t_s, {"t_s": tick.t_s, "counts": counts})

@@ -16,7 +16,7 @@ being parsed or kept, so a flood costs a ``recvfrom`` a datagram and no memory.
 
 import select
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 from harness.detect.conflicts import Assessment, ConflictSet, Detector, DetectorConfig
 from harness.link.adsb import AdsbReport
@@ -173,8 +173,10 @@ class SenseStation:
     @property
     def counts(self) -> RejectCounts:
         """Datagram and report counts by outcome, since the start (foreign senders included)."""
-        own = asdict(self._receiver.counts)
-        foreign = asdict(self._foreign.counts)
+        # A shallow dict of the integer counts (asdict deep-copies: a cost every sense tick)
+        mine, theirs = self._receiver.counts, self._foreign.counts
+        own = {f.name: getattr(mine, f.name) for f in fields(RejectCounts)}
+        foreign = {f.name: getattr(theirs, f.name) for f in fields(RejectCounts)}
         merged = {k: own[k] + foreign[k] for k in own}
         merged["accepted"] = own["accepted"]
         merged["spoofed"] += foreign["accepted"]
