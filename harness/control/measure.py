@@ -8,6 +8,15 @@ import numpy as np
 from harness.control.model import FlightCondition, Vec, Vec3
 
 
+def plain_rates(rates_radps: Vec | Vec3) -> Vec3:
+    """Body rates [p, q, r] [rad/s] as plain floats (``tolist`` for an array: faster than a
+    ``float`` per element, and float arithmetic is faster than numpy scalars')."""
+    if isinstance(rates_radps, np.ndarray):
+        p, q, r = rates_radps.tolist()
+        return p, q, r
+    return float(rates_radps[0]), float(rates_radps[1]), float(rates_radps[2])
+
+
 @dataclass(frozen=True)
 class Measurement:
     """The controller's (possibly noisy) view of the aircraft (SI, body rates).
@@ -50,11 +59,7 @@ class Measurement:
     def __post_init__(self) -> None:
         # Every control tick needs the rates, the Euler rates and the condition, several
         # times: computed once here (frozen, hence object.__setattr__).
-        rates_in = self.rates_radps
-        if isinstance(rates_in, np.ndarray):
-            p, q, r = rates_in.tolist()
-        else:
-            p, q, r = (float(x) for x in rates_in)
+        p, q, r = plain_rates(self.rates_radps)
         sp, cp = math.sin(self.roll_rad), math.cos(self.roll_rad)
         ct = max(math.cos(self.pitch_rad), 1e-3)
         tt = math.tan(self.pitch_rad)

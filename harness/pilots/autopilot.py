@@ -10,6 +10,7 @@ Speed: airspeed reference → throttle (PI around the trimmed throttle).
 import math
 from dataclasses import dataclass, field
 
+from harness.control.measure import plain_rates
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.pilots.events import PilotTargets
 from harness.pilots.reference import RampedReference
@@ -218,8 +219,7 @@ class Autopilot:
         turn_rate = self.heading.rate + g.heading_rate_gain_ps * heading_err + i_heading
         bank_cmd = math.atan(v * turn_rate / G_MPS2)
         bank_cmd = _clip(bank_cmd, g.bank_max_rad)
-        p, q, r = s.rates_radps
-        p, q, r = float(p), float(q), float(r)
+        p, q, r = plain_rates(s.rates_radps)
         bank_err = bank_cmd - s.roll_rad
         i_bank = self._i_bank.add(g.bank_integral_per_rad_s * bank_err * dt)
         aileron = qbar_scale * (g.bank_gain_per_rad * bank_err - g.roll_rate_gain_per_radps * p)

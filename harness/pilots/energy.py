@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
-from harness.control.measure import Measurement
+from harness.control.measure import Measurement, plain_rates
 from harness.control.model import FlightCondition, isa_density
 from harness.control.models import model_for
 from harness.errors import ScenarioError
@@ -359,7 +359,7 @@ class EnergyPilot:
         return self._command
 
     def _record(self, s: AircraftState, ref: FlightSample, out: ControlOutput) -> None:
-        p, q, r = (float(x) for x in s.rates_radps)
+        p, q, r = plain_rates(s.rates_radps)
         sp, cp = math.sin(s.roll_rad), math.cos(s.roll_rad)
         roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
         d, u = out.demand, out.surfaces

@@ -224,3 +224,19 @@ def test_control_statistics_are_numpys_over_the_whole_run() -> None:
     assert s.settled_heading_error_deg == pytest.approx(np.max(np.abs(e_head[n // 2 :])), rel=1e-9)
     assert math.isnan(s.throttle_min_deg) and math.isnan(s.throttle_max_deg)
     assert all(isinstance(v, float) for v in (s.elevator_min_deg, s.pitch_error_rms_deg))
+
+
+def test_the_clamps_are_the_builtins_min_max_even_at_nan_inf_and_signed_zero() -> None:
+    """The controller's and the autopilot's clamps written as comparisons return exactly what
+    ``min(hi, max(lo, x))`` and ``max(-limit, min(limit, x))`` return."""
+    from harness.control.controller import _clip as clip_range
+    from harness.pilots.autopilot import _clip as clip_limit
+
+    values = [math.nan, math.inf, -math.inf, 0.0, -0.0, 0.3, -0.3, 0.5, -0.5, 2.0, -2.0]
+    for x in values:
+        for lo, hi in ((-0.5, 0.5), (-0.4363, 0.1745), (0.0, 1.0)):
+            got, want = clip_range(x, lo, hi), min(hi, max(lo, x))
+            assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
+        for limit in (0.3, 0.5, 1.0):
+            got, want = clip_limit(x, limit), max(-limit, min(limit, x))
+            assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
