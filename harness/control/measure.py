@@ -1,9 +1,20 @@
 """What the controller sees of its aircraft: a measurement, and the Euler rates it implies."""
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from harness.control.model import FlightCondition, Vec
+import numpy as np
+
+from harness.control.model import FlightCondition, Vec, Vec3
+
+
+def plain_rates(rates_radps: Vec | Vec3) -> Vec3:
+    """Body rates [p, q, r] [rad/s] as plain floats (``tolist`` for an array: faster than a
+    ``float`` per element, and float arithmetic is faster than numpy scalars')."""
+    if isinstance(rates_radps, np.ndarray):
+        p, q, r = rates_radps.tolist()
+        return p, q, r
+    return float(rates_radps[0]), float(rates_radps[1]), float(rates_radps[2])
 
 
 @dataclass(frozen=True)
@@ -20,7 +31,7 @@ class Measurement:
         Angle of attack and sideslip [rad].
     roll_rad, pitch_rad, heading_rad : float
         Euler angles φ, θ, ψ [rad].
-    rates_radps : numpy.ndarray
+    rates_radps : numpy.ndarray or tuple[float, float, float]
         Body rates [p, q, r] [rad/s], shape (3,).
     altitude_m : float
         Altitude above mean sea level [m].
@@ -37,21 +48,40 @@ class Measurement:
     roll_rad: float
     pitch_rad: float
     heading_rad: float
-    rates_radps: Vec
+    rates_radps: Vec | Vec3
     altitude_m: float
     climb_rate_mps: float
     density_kgm3: float
+    _body_rates: Vec3 = field(init=False, repr=False, compare=False)
+    _euler_rates: Vec3 = field(init=False, repr=False, compare=False)
+    _condition: FlightCondition = field(init=False, repr=False, compare=False)
 
-    def euler_rates(self) -> tuple[float, float, float]:
-        """φ̇, θ̇, ψ̇ from the body rates [rad/s] (the kinematics behind eqs. 3–4)."""
-        p, q, r = (float(x) for x in self.rates_radps)
+    def __post_init__(self) -> None:
+        # Every control tick needs the rates, the Euler rates and the condition, several
+        # times: computed once here (frozen, hence object.__setattr__).
+        p, q, r = plain_rates(self.rates_radps)
         sp, cp = math.sin(self.roll_rad), math.cos(self.roll_rad)
         ct = max(math.cos(self.pitch_rad), 1e-3)
         tt = math.tan(self.pitch_rad)
         roll_rate = p + (q * sp + r * cp) * tt
         pitch_rate = q * cp - r * sp
         heading_rate = (q * sp + r * cp) / ct
-        return roll_rate, pitch_rate, heading_rate
+        rates = (p, q, r)
+        cond = FlightCondition(
+            self.airspeed_mps, self.alpha_rad, self.beta_rad, rates, self.density_kgm3
+        )
+        object.__setattr__(self, "_body_rates", rates)
+        object.__setattr__(self, "_euler_rates", (roll_rate, pitch_rate, heading_rate))
+        object.__setattr__(self, "_condition", cond)
+
+    def body_rates(self) -> Vec3:
+        """p, q, r as plain floats [rad/s] (computed once per measurement)."""
+        return self._body_rates
+
+    def euler_rates(self) -> Vec3:
+        """φ̇, θ̇, ψ̇ from the body rates [rad/s] (the kinematics behind eqs. 3–4; computed
+        once per measurement)."""
+        return self._euler_rates
 
     @property
     def gamma_rad(self) -> float:
@@ -59,8 +89,5 @@ class Measurement:
         return math.asin(max(-1.0, min(1.0, self.climb_rate_mps / self.airspeed_mps)))
 
     def condition(self) -> FlightCondition:
-        """The aerodynamic state for the model terms."""
-        p, q, r = (float(x) for x in self.rates_radps)
-        return FlightCondition(
-            self.airspeed_mps, self.alpha_rad, self.beta_rad, (p, q, r), self.density_kgm3
-        )
+        """The aerodynamic state for the model terms (built once per measurement)."""
+        return self._condition

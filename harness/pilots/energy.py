@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
-from harness.control.measure import Measurement
+from harness.control.measure import Measurement, plain_rates
 from harness.control.model import FlightCondition, isa_density
 from harness.control.models import model_for
 from harness.errors import ScenarioError
@@ -287,16 +287,29 @@ class EnergyPilot:
 
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
-        ang = n.angle_sigma_rad if n.enabled else 0.0
-        vel = n.velocity_sigma_mps if n.enabled else 0.0
-        draw = self._rng.normal(0.0, 1.0, 7) if n.enabled else np.zeros(7)
+        if not n.enabled:
+            return Measurement(
+                t_s=s.t_s,
+                airspeed_mps=s.airspeed_mps,
+                alpha_rad=s.alpha_rad,
+                beta_rad=s.beta_rad,
+                roll_rad=s.roll_rad,
+                pitch_rad=s.pitch_rad,
+                heading_rad=s.heading_rad,
+                rates_radps=s.rates_radps,
+                altitude_m=s.alt_msl_m,
+                climb_rate_mps=s.vertical_speed_mps,
+                density_kgm3=isa_density(s.alt_msl_m),
+            )
+        ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
+        draw = self._rng.normal(0.0, 1.0, 7).tolist()
         air = (
             s.airspeed_mps + vel * draw[5],
             s.vertical_speed_mps + vel * draw[6],
             s.alpha_rad + ang * draw[0],
             s.beta_rad + ang * draw[1],
         )
-        if n.enabled and n.filter_tau_s > 0.0:
+        if n.filter_tau_s > 0.0:
             # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
             # attitude the inner loops feed back stays unfiltered.
             prev = self._filtered or air
@@ -346,7 +359,7 @@ class EnergyPilot:
         return self._command
 
     def _record(self, s: AircraftState, ref: FlightSample, out: ControlOutput) -> None:
-        p, q, r = (float(x) for x in s.rates_radps)
+        p, q, r = plain_rates(s.rates_radps)
         sp, cp = math.sin(s.roll_rad), math.cos(s.roll_rad)
         roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
         d, u = out.demand, out.surfaces
