@@ -274,6 +274,9 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
             _remove_empty(made)
             raise
         print_summary(console, result.summary)
+        for aid, timing in result.planner_timing.items():
+            if (line := timing.solves_line()) is not None:
+                console.print(f"planner of {aid}: {line} (measured, not logged)")
         if result.log_path is not None:
             _thesis_tracking(scenario.name, result.log_path, console)
             console.print(f"log: {result.log_path}")

@@ -4,6 +4,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
+import numpy as np
+
 
 @dataclass(frozen=True)
 class AvoidanceSummary:
@@ -77,6 +79,9 @@ class PlannerTiming:
         Wall time of the updates that made a plan [s].
     plan_max_s : float
         The longest of those [s].
+    solve_wall_s, solve_cpu_s : list of float
+        Wall and CPU time of each of the planner's own solves, for a planner that times them
+        (a solve that makes no plan included) [s]; empty otherwise.
     """
 
     calls: int = 0
@@ -84,6 +89,19 @@ class PlannerTiming:
     total_s: float = 0.0
     plan_total_s: float = 0.0
     plan_max_s: float = 0.0
+    solve_wall_s: list[float] = field(default_factory=list)
+    solve_cpu_s: list[float] = field(default_factory=list)
+
+    def solves_line(self) -> str | None:
+        """The solves' count, median and largest CPU and wall time, one line; None without."""
+        if not self.solve_wall_s:
+            return None
+        cpu, wall = np.asarray(self.solve_cpu_s), np.asarray(self.solve_wall_s)
+        return (
+            f"{wall.size} solves: CPU median {np.median(cpu) * 1e3:.0f} ms, max "
+            f"{cpu.max() * 1e3:.0f} ms; wall median {np.median(wall) * 1e3:.0f} ms, max "
+            f"{wall.max() * 1e3:.0f} ms"
+        )
 
     def add(self, wall_s: float, planned: bool) -> None:
         """Count one update that took ``wall_s`` [s]."""

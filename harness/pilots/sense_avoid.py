@@ -69,6 +69,11 @@ class SenseAvoidPilot:
         self.events: list[PilotEvent] = inner.events
         self.plans: list[Plan] = []
         self.planner_timing = PlannerTiming()
+        # A planner that times its own solves appends to these lists (the same objects).
+        for name in ("solve_wall_s", "solve_cpu_s"):
+            times = getattr(planner, name, None)
+            if isinstance(times, list):
+                setattr(self.planner_timing, name, times)
         # Decided once: a protocol isinstance check is too slow for every tick.
         self._recorder = planner if isinstance(planner, RecordingPlanner) else None
 

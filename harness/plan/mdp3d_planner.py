@@ -38,8 +38,10 @@ import numpy as np
 
 from harness.detect.cpa import closest_approach
 from harness.plan.base import PathTarget, Perception, Plan, Rejoin
-from harness.plan.mdp import GridMdp, actions_3d
+from harness.plan.mdp import actions_3d
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
+from harness.plan.mdp.solve import FanWorkspace
+from harness.plan.mdp3d_grid import CorridorMdp, GridFrame
 from harness.plan.threats import update_threats
 from harness.scenario.planners import Mdp3dSpec
 from harness.tracks.track import Track
@@ -53,79 +55,6 @@ PHASES = (CRUISE, AVOID, REJOIN)
 __all__ = ["AVOID", "CRUISE", "PHASES", "REJOIN", "CorridorMdp", "GridFrame", "Mdp3dPlanner"]
 
 
-@dataclass(frozen=True, eq=False)
-class CorridorMdp(GridMdp):
-    """A :class:`GridMdp` whose cells also cost their distance from a reference line.
-
-    Attributes
-    ----------
-    w_cross, w_vertical : float
-        Cost per metre off the line across (axis 0) and up (axis 2) [1/m].
-    line_x_m : float
-        The line's across coordinate [m].
-    line_z_m : numpy.ndarray | None
-        Its height in each row along, shape (ny,) [m]; None: no vertical term.
-    """
-
-    w_cross: float = 0.0
-    w_vertical: float = 0.0
-    line_x_m: float = 0.0
-    line_z_m: np.ndarray | None = None
-
-    def state_reward(self) -> np.ndarray:
-        """The core's r(s) less the corridor cost (the goal keeps its reward), shape (S,)."""
-        r = super().state_reward()
-        ax, _, az = self.axes_m()
-        cost = self.w_cross * np.abs(ax - self.line_x_m)[:, None, None] + np.zeros(self.shape)
-        if self.line_z_m is not None:
-            cost += self.w_vertical * np.abs(az[None, :] - self.line_z_m[:, None])[None, :, :]
-        goal = self.goal_state
-        keep = r[goal]
-        r = r - cost.ravel()
-        r[goal] = keep
-        return r
-
-
-@dataclass(frozen=True)
-class GridFrame:
-    """Where an episode's grid lies: its local axes (across, along, up) in ENU.
-
-    Attributes
-    ----------
-    origin_enu_m : numpy.ndarray
-        ENU of the local origin (the ownship when the grid was placed, up = 0), (3,) [m].
-    course_rad : float
-        The grid's "north" as a course (clockwise from north) [rad].
-    """
-
-    origin_enu_m: np.ndarray
-    course_rad: float
-
-    def _axes(self) -> tuple[np.ndarray, np.ndarray]:
-        c, s = math.cos(self.course_rad), math.sin(self.course_rad)
-        return np.array([c, -s]), np.array([s, c])  # right, forward (east, north)
-
-    def to_local(self, p_enu_m: np.ndarray) -> np.ndarray:
-        """ENU → (across, along, up) [m], shape (..., 3)."""
-        p = np.asarray(p_enu_m, dtype=float)
-        right, fwd = self._axes()
-        d = p[..., :2] - self.origin_enu_m[:2]
-        return np.stack([d @ right, d @ fwd, p[..., 2]], axis=-1)
-
-    def to_enu(self, q_m: np.ndarray) -> np.ndarray:
-        """(across, along, up) → ENU [m], shape (..., 3)."""
-        q = np.asarray(q_m, dtype=float)
-        right, fwd = self._axes()
-        en = self.origin_enu_m[:2] + q[..., :1] * right + q[..., 1:2] * fwd
-        return np.concatenate([en, q[..., 2:3]], axis=-1)
-
-    def vector_to_local(self, v_enu: np.ndarray) -> np.ndarray:
-        """An ENU vector in local axes, shape (3,)."""
-        right, fwd = self._axes()
-        v = np.asarray(v_enu, dtype=float)
-        return np.array([v[:2] @ right, v[:2] @ fwd, v[2]])
-
-
 @dataclass(frozen=True)
 class Mdp3dPlanRecord:
     """One solve, for the summary and the ``/planner`` log (see :meth:`message`)."""
@@ -137,7 +66,9 @@ class Mdp3dPlanRecord:
     waypoints_enu_m: np.ndarray  # (W, 3)
     goal_enu_m: np.ndarray  # (3,)
     threats: tuple[int, ...]
+    cells_solved: int  # the forward cone of the start cell
     solve_s: float  # wall time of building and solving (not logged)
+    solve_cpu_s: float  # its CPU time, this thread's (not logged)
     sent: bool
 
     def message(self) -> dict[str, Any]:
@@ -151,6 +82,7 @@ class Mdp3dPlanRecord:
             "waypoints_enu_m": np.round(self.waypoints_enu_m, 2).tolist(),
             "goal_enu_m": np.round(self.goal_enu_m, 2).tolist(),
             "threats": [int(t) for t in self.threats],
+            "cells_solved": int(self.cells_solved),
             "sent": self.sent,
         }
 
@@ -171,7 +103,8 @@ class Mdp3dPlanner:
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
     records: list[Mdp3dPlanRecord] = field(default_factory=list)
-    solve_times_s: list[float] = field(default_factory=list)
+    solve_wall_s: list[float] = field(default_factory=list)
+    solve_cpu_s: list[float] = field(default_factory=list)
     _threats: dict[int, Track] = field(default_factory=dict)
     _t_cpa: dict[int, float] = field(default_factory=dict)
     _frame: GridFrame | None = None
@@ -180,6 +113,7 @@ class Mdp3dPlanner:
     _solved_for: frozenset[int] = frozenset()
     _last_solve_s: float = -math.inf
     _drained: int = 0
+    _work: FanWorkspace | None = None
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A path when the threats change or at the replanning rate; the rejoin at its end."""
@@ -205,10 +139,13 @@ class Mdp3dPlanner:
         return self._plan(own, key, changed)
 
     def summary(self) -> dict[str, float | None]:
-        """Solves and plans sent (the solve times, ``solve_times_s``, vary run to run and
-        stay out of the summary: the log is the same for the same seed)."""
+        """Solves, plans sent and the cells solved per solve (the solve times,
+        ``solve_wall_s`` and ``solve_cpu_s``, vary run to run and stay out of the summary and
+        the log, which are the same for the same seed: ``harness run`` prints them)."""
+        cells = [r.cells_solved for r in self.records]
         return {
             "solves": float(len(self.records)),
+            "cells_solved_median": float(np.median(cells)) if cells else None,
             "plans_sent": float(sum(r.sent for r in self.records)),
         }
 
@@ -334,14 +271,22 @@ class Mdp3dPlanner:
     def _plan(self, own: AircraftState, key: frozenset[int], changed: bool) -> Plan | None:
         frame = self._frame
         assert frame is not None
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         intr = self.predicted_local_m(own) if key else np.zeros((0, 3))
         mdp = self.problem(own, intr)
-        solution = mdp.solve("gauss_seidel")
+        if self._work is None:
+            self._work = FanWorkspace.for_states(mdp.n_states)
         start = mdp.cell_of(frame.to_local(own.pos_enu_m))
+        # Only the cells a path from the ownship's cell can reach (the fan goes forward):
+        # the same values and policy there as the whole grid's solve.
+        solution = mdp.solve_from(start, self._work)
         cells = np.asarray(mdp.most_likely_path(solution.policy, start, mdp.shape[1]), dtype=int)
-        solve_s = time.perf_counter() - t0
-        self.solve_times_s.append(solve_s)
+        solve_s, solve_cpu_s = time.perf_counter() - t0, time.thread_time() - c0
+        self.solve_wall_s.append(solve_s)
+        self.solve_cpu_s.append(solve_cpu_s)
+        assert solution.region is not None
+        region = solution.region
+        n_cells = int(np.sum((region[:, 1] - region[:, 0]) * (region[:, 3] - region[:, 2])))
         pts = mdp.centre_m(cells)
         pts[:, 0] = widened(pts[:, 1], pts[:, 0], math.tan(math.radians(self.spec.max_cross_deg)))
         wp = _corners_3d(pts, np.asarray(mdp.cell_m))
@@ -361,7 +306,9 @@ class Mdp3dPlanner:
                 waypoints,
                 frame.to_enu(mdp.centre_m(mdp.goal)),
                 tuple(sorted(key)),
+                n_cells,
                 solve_s,
+                solve_cpu_s,
                 sent,
             )
         )
@@ -373,7 +320,7 @@ class Mdp3dPlanner:
         via = " ".join(f"({x:.0f}, {y:.0f}, {z:.0f})" for x, y, z in waypoints)
         note = (
             f"MDP 3-D path from cell {start} around {len(key)} threat(s), "
-            f"{solve_s * 1e3:.0f} ms; waypoints {via}"
+            f"{n_cells} cells solved; waypoints {via}"
         )
         return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
 

@@ -37,7 +37,7 @@ import scipy.sparse.csgraph
 from harness.errors import HarnessError
 from harness.plan.mdp.actions import ActionSet
 from harness.plan.mdp.reward import RewardSpec, cell_rewards
-from harness.plan.mdp.solve import MdpSolution, Stencil, solve_stencil
+from harness.plan.mdp.solve import FanWorkspace, MdpSolution, Stencil, fan_from, solve_stencil
 from harness.plan.mdp.solve_numba import step_many
 
 __all__ = ["GridMdp", "MdpError"]
@@ -151,14 +151,22 @@ class GridMdp:
             self.gamma,
         )
 
-    def state_reward(self) -> np.ndarray:
-        """r(s), the reward of arriving in each cell (eqs. (65)–(66) and more), shape (S,)."""
+    def state_reward(
+        self, region: np.ndarray | None = None, out: np.ndarray | None = None
+    ) -> np.ndarray:
+        """r(s), the reward of arriving in each cell (eqs. (65)–(66) and more), shape (S,).
+
+        ``region`` (per row ``(x_lo, x_hi, z_lo, z_hi)``, shape (ny, 4)) limits it to those
+        cells, written into ``out`` (S,) if given (see :func:`cell_rewards`).
+        """
         return cell_rewards(
             self.axes_m(),
             self.centre_m(self.goal),
             self.goal_state,
             np.asarray(self.intruders_m, dtype=float).reshape(-1, self.ndim),
             self.reward_spec,
+            region=region,
+            out=out,
         )
 
     def outcome_targets(self) -> np.ndarray:
@@ -247,6 +255,23 @@ class GridMdp:
                 dtype=dtype,
                 sweeps_per_eval=sweeps_per_eval,
             )
+        except ValueError as exc:
+            raise MdpError(str(exc)) from None
+
+    def solve_from(
+        self, start: tuple[int, ...], work: FanWorkspace | None = None
+    ) -> MdpSolution:
+        """The exact solution on the cells a path from ``start`` can reach (a 3-D fan only).
+
+        The planner's solve (:func:`harness.plan.mdp.solve.fan_from`): the reward and the
+        fan pass over the forward cone of ``start`` alone, into ``work``'s arrays if given.
+        Values and policy are the whole grid's ``solve("gauss_seidel")`` on the cone, and
+        meaningless outside it (``solution.region``).
+        """
+        if self.ndim != 3:
+            raise MdpError(f"solve_from: a 3-D forward fan only, got a {self.ndim}-D grid")
+        try:
+            return fan_from(self.stencil(), (start[0], start[1], start[2]), self.state_reward, work)
         except ValueError as exc:
             raise MdpError(str(exc)) from None
 

@@ -31,6 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from harness.plan.mdp.fan_numba import full_region
+
 __all__ = ["RewardSpec", "cell_rewards"]
 
 
@@ -90,25 +92,49 @@ def _rewards_kernel(
     d_safe: float,
     penalty: float,
     step: float,
+    region: np.ndarray,
     out: np.ndarray,
 ) -> None:  # pragma: no cover - compiled; covered through cell_rewards
-    """r(s) of every cell but the goal into ``out`` (S,), C order over (x, y, z)."""
-    nx, ny, nz = ax.size, ay.size, az.size
+    """r(s) of the region's cells (``region`` (ny, 4): x_lo, x_hi, z_lo, z_hi per row) into
+    ``out`` (S,), C order over (x, y, z), the goal's included (overwritten by the caller).
+
+    An intruder farther than D_max adds nothing (eq. (65)'s distance saturates there, and
+    D_max > d_safe), so each row and each column keeps only the intruders within D_max of it
+    along y and x.
+    """
+    ny, nz = ay.size, az.size
     n = intr_m.shape[0]
     d_safe2 = d_safe * d_safe
-    for ix in range(nx):
-        for iy in range(ny):
-            for iz in range(nz):
-                x, y, z = ax[ix], ay[iy], az[iz]
+    row_near = np.empty(n, dtype=np.int64)
+    col_near = np.empty(n, dtype=np.int64)
+    for iy in range(ny):
+        y = ay[iy]
+        n_row = 0
+        for i in range(n):
+            if abs(y - intr_m[i, 1]) < d_max:
+                row_near[n_row] = i
+                n_row += 1
+        for ix in range(region[iy, 0], region[iy, 1]):
+            x = ax[ix]
+            n_col = 0
+            for j in range(n_row):
+                i = row_near[j]
+                if abs(x - intr_m[i, 0]) < d_max:
+                    col_near[n_col] = i
+                    n_col += 1
+            base = (ix * ny + iy) * nz
+            for iz in range(region[iy, 2], region[iy, 3]):
+                z = az[iz]
                 d_goal = np.sqrt((x - goal_m[0]) ** 2 + (y - goal_m[1]) ** 2 + (z - goal_m[2]) ** 2)
                 v = -w2 * d_goal - step  # eq. (66) minus its maximum w_2 D_max
-                for i in range(n):
+                for j in range(n_col):
+                    i = col_near[j]
                     d2 = (x - intr_m[i, 0]) ** 2 + (y - intr_m[i, 1]) ** 2 + (z - intr_m[i, 2]) ** 2
                     # eq. (65), saturated at D_max, minus its maximum w_1 (D_max − d_safe)
                     v += w1 * (min(np.sqrt(d2), d_max) - d_max)
                     if d2 < d_safe2:
                         v -= penalty
-                out[(ix * ny + iy) * nz + iz] = v
+                out[base + iz] = v
 
 
 def cell_rewards(
@@ -117,8 +143,11 @@ def cell_rewards(
     goal_index: int,
     intruders_m: np.ndarray,
     spec: RewardSpec,
+    *,
+    region: np.ndarray | None = None,
+    out: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Per-cell reward r(s) of every cell of a grid, C-order raveled.
+    """Per-cell reward r(s) of every cell of a grid (or of a region of it), C-order raveled.
 
     Parameters
     ----------
@@ -132,6 +161,13 @@ def cell_rewards(
         Predicted conflict positions [m], shape (n, ndim).
     spec : RewardSpec
         Weights and distances.
+    region : numpy.ndarray, optional
+        Per row along y, ``(x_lo, x_hi, z_lo, z_hi)``, shape (ny, 4), int64
+        (:func:`harness.plan.mdp.fan_numba.forward_cone`): only these cells are computed;
+        default every cell.
+    out : numpy.ndarray, optional
+        Written in place and returned, shape (S,), float64; cells outside ``region`` are left
+        as they were. Default a new array.
 
     Returns
     -------
@@ -145,7 +181,11 @@ def cell_rewards(
     intr_in = np.asarray(intruders_m, dtype=float).reshape(-1, ndim)
     intr = np.zeros((intr_in.shape[0], 3))
     intr[:, :ndim] = intr_in
-    out = np.empty(int(np.prod([a.size for a in axes])))
+    n_states = int(np.prod([a.size for a in axes]))
+    if out is None:
+        out = np.empty(n_states)
+    if region is None:
+        region = full_region(np.array([a.size for a in axes], dtype=np.int64))
     _rewards_kernel(
         axes[0],
         axes[1],
@@ -158,6 +198,7 @@ def cell_rewards(
         spec.d_safe_m,
         spec.collision_penalty,
         spec.step_cost,
+        np.ascontiguousarray(region, dtype=np.int64),
         out,
     )
     out[goal_index] = spec.goal_reward

@@ -1,11 +1,13 @@
 """§6.2's 3-D grid: the compiled Gauss-Seidel solution against checks built from the sparse
-transition matrices and the reward matrix, and the fan pass against the generic sweeps."""
+transition matrices and the reward matrix, the fan pass against the generic sweeps, and the
+planner's solve over a forward cone against the whole grid's."""
 
 import numpy as np
 from mdp_layouts import random_layout_3d
 
 from harness.plan.mdp import GridMdp, thesis_3d_problem
-from harness.plan.mdp.solve import gauss_seidel, policy_iteration
+from harness.plan.mdp.solve import FanWorkspace, gauss_seidel, policy_iteration
+from harness.plan.mdp3d_grid import CorridorMdp
 
 
 def sparse_q(mdp: GridMdp, V: np.ndarray) -> np.ndarray:
@@ -48,3 +50,39 @@ def test_fan_pass_matches_generic_sweeps_and_policy_iteration() -> None:
         np.testing.assert_allclose(fan.values, pi.values, atol=1e-8)
         np.testing.assert_array_equal(fan.policy, sweeps.policy)
         np.testing.assert_array_equal(fan.policy, pi.policy)
+
+
+def _cone_mask(region: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    mask = np.zeros(shape, dtype=bool)
+    for iy, (x0, x1, z0, z1) in enumerate(region):
+        mask[x0:x1, iy, z0:z1] = True
+    return mask.ravel()
+
+
+def test_solve_from_a_cell_is_the_whole_solution_on_its_forward_cone() -> None:
+    """The planner's solve (reward and pass over the cells a path from the start can reach,
+    into reused arrays) gives the whole grid's values, policy and path on those cells."""
+    base = thesis_3d_problem()
+    line_z = np.linspace(base.origin_m[2] + 600.0, base.origin_m[2] + 300.0, base.shape[1])
+    corridor = CorridorMdp(
+        base.shape, base.cell_m, base.origin_m, base.actions, base.goal,
+        np.repeat(base.intruders_m, 3, axis=0), base.reward_spec, base.gamma,
+        0.02, 0.01, 0.0, line_z,
+    )  # fmt: skip
+    work = FanWorkspace.for_states(corridor.n_states)
+    for mdp in [random_layout_3d(seed) for seed in range(3)] + [corridor]:
+        full = mdp.solve("gauss_seidel")
+        nx, ny, nz = mdp.shape
+        ws = work if mdp is corridor else FanWorkspace.for_states(mdp.n_states)
+        for start in [(nx // 2, 0, nz // 2), (1, ny // 5, nz - 2), (nx - 1, ny // 3, 0)]:
+            sol = mdp.solve_from(start, ws)
+            assert sol.region is not None
+            inside = _cone_mask(sol.region, mdp.shape)
+            assert inside[np.ravel_multi_index(start, mdp.shape)]
+            assert 0 < inside.sum() < mdp.n_states
+            np.testing.assert_allclose(sol.values[inside], full.values[inside], rtol=0, atol=1e-9)
+            np.testing.assert_array_equal(sol.policy[inside], full.policy[inside])
+            np.testing.assert_array_equal(
+                mdp.most_likely_path(sol.policy, start, ny),
+                mdp.most_likely_path(full.policy, start, ny),
+            )
