@@ -183,22 +183,32 @@ class GridMdp:
         Row ``s`` of ``P^a`` holds ``kernel[a, b]`` at the outcome cell of move b (``s``
         itself off the grid, summed); the goal's row is a self-loop.
         """
+        targets = self._goal_looped_targets()
+        return [self._transition(row, targets) for row in self.actions.kernel]
+
+    def transition_matrix(self, action: int) -> scipy.sparse.csr_matrix:
+        """P^a of one action (see :meth:`transition_matrices`), without holding the others."""
+        if not 0 <= action < self.actions.n_actions:
+            raise MdpError(f"action: expected 0 … {self.actions.n_actions - 1}, got {action}")
+        return self._transition(self.actions.kernel[action], self._goal_looped_targets())
+
+    def _goal_looped_targets(self) -> np.ndarray:
         targets = self.outcome_targets()
+        targets[:, self.goal_state] = self.goal_state
+        return targets
+
+    def _transition(self, row: np.ndarray, targets: np.ndarray) -> scipy.sparse.csr_matrix:
         g = self.goal_state
-        targets[:, g] = g
         s_all = self.n_states
         idx_type = np.int32 if s_all < 2**31 else np.int64
-        mats = []
-        for row in self.actions.kernel:
-            cols = np.flatnonzero(row > 0.0)
-            data = np.tile(row[cols], s_all)
-            data[g * cols.size : (g + 1) * cols.size] = 1.0 / cols.size
-            ind = np.ascontiguousarray(targets[cols].T, dtype=idx_type).ravel()
-            ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=idx_type)
-            m = scipy.sparse.csr_matrix((data, ind, ptr), shape=(s_all, s_all))
-            m.sum_duplicates()
-            mats.append(m)
-        return mats
+        cols = np.flatnonzero(row > 0.0)
+        data = np.tile(row[cols], s_all)
+        data[g * cols.size : (g + 1) * cols.size] = 1.0 / cols.size
+        ind = np.ascontiguousarray(targets[cols].T, dtype=idx_type).ravel()
+        ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=idx_type)
+        m = scipy.sparse.csr_matrix((data, ind, ptr), shape=(s_all, s_all))
+        m.sum_duplicates()
+        return m
 
     def reward_matrix(self) -> np.ndarray:
         """R(s, a) = Σ_s' P^a_ss' r(s'), the expected immediate reward, shape (S, A).

@@ -11,10 +11,11 @@ from harness.plan.mdp3d_grid import CorridorMdp
 
 
 def sparse_q(mdp: GridMdp, V: np.ndarray) -> np.ndarray:
-    """Q(s, a) = R(s, a) + γ (P^a V)(s), shape (S, A), from the public sparse matrices only."""
+    """Q(s, a) = R(s, a) + γ (P^a V)(s), shape (S, A), from the public sparse matrices only
+    (one P^a at a time: all nine of the 3-D grid hold about a gigabyte)."""
     R = mdp.reward_matrix()
-    for a, P in enumerate(mdp.transition_matrices()):
-        R[:, a] += mdp.gamma * (P @ V)
+    for a in range(mdp.actions.n_actions):
+        R[:, a] += mdp.gamma * (mdp.transition_matrix(a) @ V)
     return R
 
 
