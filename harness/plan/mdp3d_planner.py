@@ -19,8 +19,16 @@
   w_vertical·|z − z_line(y)|`` per step, the cost of leaving the landing references. It
   decides between a lateral and a vertical detour: a crossing intruder is passed by a short
   lateral jog, a head-on one at a different level by changing altitude.
-- **Solve**: the fan pass (``gauss_seidel``, exact in one sweep); the most likely path,
-  cut to its corners, goes to the follower as a 3-D :class:`PathTarget` in ENU.
+- **Solve**: the fan pass over the forward cone of the ownship's cell only (the cells a path
+  from it can reach; ``GridMdp.solve_from``, the whole grid's solution there), into arrays
+  kept from one solve to the next. The most likely path, its lateral offsets widened to
+  ``max_cross_deg`` off the course and held ``hold_m`` past where they are needed
+  (:func:`~harness.plan.mdp3d_path.widened`), cut to its horizontal and vertical corners
+  (:func:`~harness.plan.mdp3d_path.corners_3d`), goes to the follower as a 3-D
+  :class:`PathTarget` in ENU.
+- **When**: a solve when the threat set changes; at ``replan_hz`` while a threat is held, a
+  check of the path flown against the threats' predicted positions now, and a new solve
+  only when it no longer keeps the clearance it was planned with (less half a cell).
 - **Rejoin**: once every threat is clear, one more solve without intruders leads back to
   the line; at its end (within ``rejoin_reach_m`` of the rejoin point along the course) a
   :class:`Rejoin` plan hands the aircraft back to the landing references.
@@ -42,6 +50,7 @@ from harness.plan.mdp import actions_3d
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
 from harness.plan.mdp.solve import FanWorkspace
 from harness.plan.mdp3d_grid import CorridorMdp, GridFrame
+from harness.plan.mdp3d_path import corners_3d, densified, widened
 from harness.plan.threats import update_threats
 from harness.scenario.planners import Mdp3dSpec
 from harness.tracks.track import Track
@@ -52,7 +61,16 @@ AVOID = "avoid"
 REJOIN = "rejoin"
 PHASES = (CRUISE, AVOID, REJOIN)
 
-__all__ = ["AVOID", "CRUISE", "PHASES", "REJOIN", "CorridorMdp", "GridFrame", "Mdp3dPlanner"]
+__all__ = [
+    "AVOID",
+    "CRUISE",
+    "PHASES",
+    "REJOIN",
+    "CorridorMdp",
+    "GridFrame",
+    "Mdp3dPlanner",
+    "widened",
+]
 
 
 @dataclass(frozen=True)
@@ -114,6 +132,9 @@ class Mdp3dPlanner:
     _last_solve_s: float = -math.inf
     _drained: int = 0
     _work: FanWorkspace | None = None
+    _flown_local_m: np.ndarray | None = None  # the path sent, from where it was sent (K, 3)
+    _planned_clearance_m: float = math.inf  # its clearance from the positions it was solved for
+    checks: int = 0
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A path when the threats change or at the replanning rate; the rejoin at its end."""
@@ -129,14 +150,44 @@ class Mdp3dPlanner:
             if along >= self._goal_along_m - self.spec.rejoin_reach_m:
                 self._frame = None
                 self._solved_for = frozenset()
+                self._flown_local_m = None
                 self.phase = CRUISE
                 return Plan(own.t_s, CRUISE, Rejoin("avoidance over"), note="rejoin the references")
             return None
         changed = key != self._solved_for
+        if changed:
+            return self._plan(own, key)
         due = own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
-        if not changed and not (due and key):
+        if not (due and key):
             return None
-        return self._plan(own, key, changed)
+        # The periodic check: the path flown against the threats' predictions now. A new
+        # solve only when it no longer keeps the clearance it was planned with.
+        self._last_solve_s = own.t_s
+        self.checks += 1
+        intr = self.predicted_local_m(own)
+        assert self._frame is not None
+        if self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr) >= min(
+            self._planned_clearance_m, self._d_safe_m()
+        ) - 0.5 * self.spec.cell_m[0]:
+            return None
+        return self._plan(own, key, intr)
+
+    def _d_safe_m(self) -> float:
+        """The reward's d_safe (the planner's zone radius) [m]."""
+        return REWARD_3D.d_safe_m if self.spec.d_safe_m is None else self.spec.d_safe_m
+
+    def _path_clearance_m(self, own_local_m: np.ndarray, intruders_local_m: np.ndarray) -> float:
+        """The least distance from the rest of the path sent (ahead of the ownship, points
+        at most 10 m apart) to the predicted positions [m]; inf without either."""
+        path = self._flown_local_m
+        if path is None or not intruders_local_m.size:
+            return math.inf
+        dense = densified(path, 10.0)
+        ahead = dense[dense[:, 1] >= own_local_m[1]]
+        if not ahead.size:
+            return math.inf
+        d = np.linalg.norm(ahead[:, None, :] - intruders_local_m[None, :, :], axis=2)
+        return float(d.min())
 
     def summary(self) -> dict[str, float | None]:
         """Solves, plans sent and the cells solved per solve (the solve times,
@@ -145,6 +196,7 @@ class Mdp3dPlanner:
         cells = [r.cells_solved for r in self.records]
         return {
             "solves": float(len(self.records)),
+            "checks": float(self.checks),
             "cells_solved_median": float(np.median(cells)) if cells else None,
             "plans_sent": float(sum(r.sent for r in self.records)),
         }
@@ -268,11 +320,19 @@ class Mdp3dPlanner:
         )
         return replace(probe, goal=probe.cell_of(goal))
 
-    def _plan(self, own: AircraftState, key: frozenset[int], changed: bool) -> Plan | None:
+    def _plan(
+        self,
+        own: AircraftState,
+        key: frozenset[int],
+        predicted: np.ndarray | None = None,
+    ) -> Plan:
         frame = self._frame
         assert frame is not None
         t0, c0 = time.perf_counter(), time.thread_time()
-        intr = self.predicted_local_m(own) if key else np.zeros((0, 3))
+        if predicted is not None:
+            intr = predicted
+        else:
+            intr = self.predicted_local_m(own) if key else np.zeros((0, 3))
         mdp = self.problem(own, intr)
         if self._work is None:
             self._work = FanWorkspace.for_states(mdp.n_states)
@@ -288,15 +348,15 @@ class Mdp3dPlanner:
         region = solution.region
         n_cells = int(np.sum((region[:, 1] - region[:, 0]) * (region[:, 3] - region[:, 2])))
         pts = mdp.centre_m(cells)
-        pts[:, 0] = widened(pts[:, 1], pts[:, 0], math.tan(math.radians(self.spec.max_cross_deg)))
-        wp = _corners_3d(pts, np.asarray(mdp.cell_m))
+        slope = math.tan(math.radians(self.spec.max_cross_deg))
+        pts[:, 0] = widened(pts[:, 1], pts[:, 0], slope, self.spec.hold_m)
+        wp = corners_3d(pts, np.asarray(mdp.cell_m))
         along = float(frame.to_local(own.pos_enu_m)[1])
         while len(wp) > 1 and wp[0, 1] - along < mdp.cell_m[1]:
             wp = wp[1:]  # corners not a cell ahead: flying to them means turning back
         wp[-1] = mdp.centre_m(mdp.goal)
         waypoints = frame.to_enu(wp)
         phase = AVOID if key else REJOIN
-        sent = changed or phase != self.phase
         self.records.append(
             Mdp3dPlanRecord(
                 own.t_s,
@@ -309,78 +369,18 @@ class Mdp3dPlanner:
                 n_cells,
                 solve_s,
                 solve_cpu_s,
-                sent,
+                True,  # every solve is sent (the periodic check solves only when needed)
             )
         )
         self._solved_for = key
         self._last_solve_s = own.t_s
-        if not sent:
-            return None
         self.phase = phase
+        own_local = frame.to_local(own.pos_enu_m)
+        self._flown_local_m = np.vstack([own_local, wp])
+        self._planned_clearance_m = self._path_clearance_m(own_local, intr)
         via = " ".join(f"({x:.0f}, {y:.0f}, {z:.0f})" for x, y, z in waypoints)
         note = (
             f"MDP 3-D path from cell {start} around {len(key)} threat(s), "
             f"{n_cells} cells solved; waypoints {via}"
         )
         return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
-
-
-def widened(along_m: np.ndarray, cross_m: np.ndarray, slope: float) -> np.ndarray:
-    """The lateral offsets of a path, widened so that they change by at most ``slope``
-    metres per metre along: each side's offset is the largest of the path's offsets on that
-    side less ``slope`` times the distance along to them (a dilation). Every point keeps at
-    least the offset the MDP chose, so the detour still clears the safety zones, but it
-    begins earlier and ends later, within the heading change the aircraft can fly in time.
-
-    Parameters
-    ----------
-    along_m, cross_m : numpy.ndarray
-        Along and across coordinates of the path's points, shape (K,) [m].
-    slope : float
-        Largest change of offset per metre along [-].
-
-    Returns
-    -------
-    numpy.ndarray
-        The widened offsets, shape (K,) [m]; the first and last points keep theirs.
-    """
-    y = np.asarray(along_m, dtype=float)
-    x = np.asarray(cross_m, dtype=float)
-    if len(x) <= 2:
-        return x.copy()
-    gap = np.abs(y[:, None] - y[None, :]) * slope
-    right = np.max(np.maximum(x, 0.0)[None, :] - gap, axis=1)
-    left = np.max(np.maximum(-x, 0.0)[None, :] - gap, axis=1)
-    out = np.maximum(right, 0.0) - np.maximum(left, 0.0)
-    out[0], out[-1] = x[0], x[-1]
-    return out
-
-
-def _corners_3d(points_m: np.ndarray, cell_m: np.ndarray) -> np.ndarray:
-    """The corners of a path of cell centres (K, 3) [m]: Ramer–Douglas–Peucker with each
-    axis measured in cells and a tolerance of half a cell, first and last kept."""
-    p = np.asarray(points_m, dtype=float)
-    if len(p) <= 2:
-        return p.copy()
-    u = p / cell_m
-    keep = np.zeros(len(p), dtype=bool)
-    keep[0] = keep[-1] = True
-    stack = [(0, len(p) - 1)]
-    while stack:
-        i, j = stack.pop()
-        if j <= i + 1:
-            continue
-        a, b = u[i], u[j]
-        ab = b - a
-        inner = u[i + 1 : j] - a
-        length = float(np.linalg.norm(ab))
-        if length < 1e-9:
-            d = np.linalg.norm(inner, axis=1)
-        else:
-            d = np.linalg.norm(np.cross(inner, ab / length), axis=1)
-        k = int(np.argmax(d))
-        if d[k] > 0.5:
-            m = i + 1 + k
-            keep[m] = True
-            stack.extend([(i, m), (m, j)])
-    return p[keep]

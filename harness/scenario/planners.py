@@ -173,8 +173,10 @@ class Mdp3dSpec(_Strict):
         The reward of eqs. (65)–(66) and the discount; None keeps ``REWARD_3D`` and
         ``GAMMA`` (``d_safe_m``: None takes ``REWARD_3D``'s).
     replan_hz : float
-        Re-solve rate while a threat is held [Hz]; a change of the conflict set re-solves
-        at once.
+        Rate of the check of the path flown while a threat is held [Hz]: it is re-solved
+        when it no longer keeps the clearance it was planned with from the threats'
+        predicted positions (less half a cell); a change of the conflict set re-solves at
+        once.
     detection_range_m : float
         An intruder in conflict is acted on when its track is this close [m].
     window_s : float
@@ -187,6 +189,11 @@ class Mdp3dSpec(_Strict):
         The path's lateral offsets are widened so that its legs leave the course by at most
         this angle (the MDP's diagonal moves are 45°, more than the aircraft turns in time
         at its roll-rate limit) [deg].
+    hold_m : float
+        Each lateral offset is held this far along before and after the cells that need it
+        before it may shrink [m]: the follower's fly-by turns start a lead distance before
+        a corner (about 1 km for 15° at 80 m/s with the RCAM's 3°/s roll rate) and would
+        otherwise cut the widest part of a detour, where the conflict is.
     """
 
     type: Literal["mdp3d"]
@@ -210,6 +217,7 @@ class Mdp3dSpec(_Strict):
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
     rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 50.0
     max_cross_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 15.0
+    hold_m: Annotated[float, Field(ge=0.0)] = 1000.0
 
 
 def _planner_kind(value: object) -> str:

@@ -48,6 +48,7 @@ aircraft:
         window_s: 3
         window_points: 5
         replan_hz: 0.2
+        hold_m: 1000       # a detour's widest offset held 1 km past the cells needing it
         floor_m: -200
       energy:
         control_hz: 60
