@@ -136,6 +136,15 @@ class Mdp3dPlanner:
     _planned_clearance_m: float = math.inf  # its clearance from the positions it was solved for
     checks: int = 0
 
+    def __post_init__(self) -> None:
+        """Load the compiled kernels now, on a 3 × 3 × 3 grid, so that the first solve in the
+        loop does not pay for it (about 0.25 s of CPU measured)."""
+        tiny = CorridorMdp(
+            (3, 3, 3), (1.0, 1.0, 1.0), np.zeros(3), actions_3d(), (1, 2, 1),
+            np.ones((1, 3)), REWARD_3D, GAMMA, 0.01, 0.01, 0.0, np.zeros(3),
+        )  # fmt: skip
+        tiny.most_likely_path(tiny.solve_from((1, 0, 1)).policy, (1, 0, 1), 3)
+
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A path when the threats change or at the replanning rate; the rejoin at its end."""
         self._update_threats(own, perception)

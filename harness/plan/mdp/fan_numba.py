@@ -70,33 +70,34 @@ def _column(
             V_out[s] = v
             policy[s] = 0
         return res
+    m = z_hi - z_lo
     for b in range(n_act):  # outcome values, x and z clipped to the grid
         jx = min(max(ix + off[b, 0], 0), nx - 1)
         dz = off[b, 2]
         tb = (jx * ny + iy + 1) * nz
-        for iz in range(z_lo, z_hi):
-            jz = min(max(iz + dz, 0), nz - 1)
-            w[b, iz] = r[tb + jz] + gamma * V_in[tb + jz]
+        for j in range(m):
+            jz = min(max(z_lo + j + dz, 0), nz - 1)
+            w[b, j] = r[tb + jz] + gamma * V_in[tb + jz]
     for a in range(n_act):  # Σ_b K[a, b] w[b, z], vectorised along z
-        for iz in range(z_lo, z_hi):
-            q[a, iz] = 0.0
+        for j in range(m):
+            q[a, j] = 0.0
         for b in range(n_act):
             k = K[a, b]
             if k != 0.0:
-                for iz in range(z_lo, z_hi):
-                    q[a, iz] += k * w[b, iz]
-    for iz in range(z_lo, z_hi):
-        best_q[iz] = q[0, iz]
+                for j in range(m):
+                    q[a, j] += k * w[b, j]
+    for j in range(m):
+        best_q[j] = q[0, j]
     for a in range(1, n_act):
-        for iz in range(z_lo, z_hi):
-            best_q[iz] = max(best_q[iz], q[a, iz])
-    for iz in range(z_lo, z_hi):
-        s = base + iz
-        bq = best_q[iz]
+        for j in range(m):
+            best_q[j] = max(best_q[j], q[a, j])
+    for j in range(m):
+        s = base + z_lo + j
+        bq = best_q[j]
         tol = tie * max(1.0, abs(bq))
         best = 0
         for a in range(n_act):
-            if q[a, iz] >= bq - tol:
+            if q[a, j] >= bq - tol:
                 best = a
                 break
         if s == goal:
