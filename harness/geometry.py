@@ -1,5 +1,7 @@
-"""Plane and space geometry used across the harness: angle wrapping and eq. (16)'s CPA time."""
+"""Plane and space geometry used across the harness: angle wrapping, eq. (16)'s CPA time and
+polylines."""
 
+import itertools
 import math
 
 import numpy as np
@@ -107,3 +109,26 @@ def time_of_closest_approach_s(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> 
         vv = vv + v[..., k] * v[..., k]
     tau = tau_from_products_s(rv, vv)
     return float(tau) if r.ndim == 1 else tau
+
+
+def densified(points_m: ArrayLike, step_m: float) -> FloatArray:
+    """A polyline with points at most ``step_m`` apart along each segment.
+
+    Parameters
+    ----------
+    points_m : array_like
+        Vertices, shape (K, d) [m], d = 2 or 3.
+    step_m : float
+        Largest spacing [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The vertices and points evenly between them, shape (M, d) [m], the first vertex first.
+    """
+    p = np.asarray(points_m, dtype=float)
+    parts = [p[:1]]
+    for a, b in itertools.pairwise(p):
+        n = max(1, int(np.ceil(float(np.linalg.norm(b - a)) / step_m)))
+        parts.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.vstack(parts)

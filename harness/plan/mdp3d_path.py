@@ -9,14 +9,11 @@
   asks for no turn. (Found in 3-D at once, a one-cell step in height kept corners whose
   horizontal legs zig-zagged by a few tens of metres over 100 m: turns of ±15° each, whose
   fly-by leads skipped the apex of a lateral detour and cut it by 400 m.)
-- :func:`densified`: a polyline with points at most a given step apart.
 """
-
-import itertools
 
 import numpy as np
 
-__all__ = ["corners_3d", "densified", "widened"]
+__all__ = ["corners_3d", "widened"]
 
 
 def widened(
@@ -56,15 +53,6 @@ def widened(
     out = np.maximum(right, 0.0) - np.maximum(left, 0.0)
     out[0], out[-1] = x[0], x[-1]
     return out
-
-
-def densified(points_m: np.ndarray, step_m: float) -> np.ndarray:
-    """A polyline (K, 3) [m] with points at most ``step_m`` apart, shape (M, 3)."""
-    parts = [points_m[:1]]
-    for a, b in itertools.pairwise(points_m):
-        n = max(1, int(np.ceil(float(np.linalg.norm(b - a)) / step_m)))
-        parts.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    return np.vstack(parts)
 
 
 def _rdp(u: np.ndarray, tolerance: float) -> np.ndarray:

@@ -38,7 +38,6 @@ path around the threats) and ``goal`` (the goal reached). When the last threat i
 planner plans once more, with no intruder: the straight path to the goal (``cruise``).
 """
 
-import itertools
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -47,6 +46,7 @@ from typing import Any
 import numpy as np
 
 from harness.detect.cpa import closest_approach
+from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception, Plan
 from harness.plan.mdp import GridMdp, RewardSpec, actions_2d
 from harness.plan.mdp.problems import GAMMA, REWARD_2D
@@ -286,7 +286,7 @@ class MdpPlanner:
     def _flown_dense(self) -> np.ndarray:
         """The path being flown from where it began, points about 5 m apart, (M, 2) [m]."""
         assert self._flown is not None and self._start is not None
-        return _densify(np.vstack([self._start, self._flown]), 5.0)
+        return densified(np.vstack([self._start, self._flown]), 5.0)
 
     def _near_flown(self, own: AircraftState) -> bool:
         """The ownship is within two cells of the path being flown (not off it, a waypoint
@@ -314,15 +314,6 @@ class MdpPlanner:
             return False
         tail = flown[len(flown) - len(waypoints) :]
         return bool(np.all(np.hypot(*(tail - waypoints).T) < _SAME_WAYPOINT_M))
-
-
-def _densify(points_m: np.ndarray, step_m: float) -> np.ndarray:
-    """A polyline (K, 2) [m] with points at most about ``step_m`` apart, shape (M, 2)."""
-    parts = [points_m[:1]]
-    for a, b in itertools.pairwise(points_m):
-        n = max(1, int(np.ceil(float(np.hypot(*(b - a))) / step_m)))
-        parts.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    return np.vstack(parts)
 
 
 def _xy0(v: np.ndarray) -> np.ndarray:
