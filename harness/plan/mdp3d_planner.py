@@ -139,7 +139,7 @@ class Mdp3dPlanner:
 
     def __post_init__(self) -> None:
         """Load the compiled kernels now, on a 3 × 3 × 3 grid, so that the first solve in the
-        loop does not pay for it (about 0.25 s of CPU measured)."""
+        loop does not pay for it (about 0.3 s of CPU measured)."""
         tiny = CorridorMdp(
             (3, 3, 3), (1.0, 1.0, 1.0), np.zeros(3), actions_3d(), (1, 2, 1),
             np.ones((1, 3)), REWARD_3D, GAMMA, 0.01, 0.01, 0.0, np.zeros(3),
