@@ -48,8 +48,8 @@ from harness.detect.cpa import closest_approach
 from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception, Plan, Rejoin
 from harness.plan.mdp import actions_3d
+from harness.plan.mdp.fan_solve import FanWorkspace
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
-from harness.plan.mdp.solve import FanWorkspace
 from harness.plan.mdp3d_grid import CorridorMdp, GridFrame
 from harness.plan.mdp3d_path import corners_3d, widened
 from harness.plan.threats import update_threats

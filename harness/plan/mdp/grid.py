@@ -36,8 +36,9 @@ import scipy.sparse.csgraph
 
 from harness.errors import HarnessError
 from harness.plan.mdp.actions import ActionSet
+from harness.plan.mdp.fan_solve import FanWorkspace, fan_from
 from harness.plan.mdp.reward import RewardSpec, cell_rewards
-from harness.plan.mdp.solve import FanWorkspace, MdpSolution, Stencil, fan_from, solve_stencil
+from harness.plan.mdp.solve import MdpSolution, Stencil, solve_stencil
 from harness.plan.mdp.solve_numba import step_many
 
 __all__ = ["GridMdp", "MdpError"]

@@ -25,20 +25,20 @@ in Python: they call the compiled kernels of :mod:`harness.plan.mdp.pi_numba`,
   therefore solved exactly in one sweep (:mod:`harness.plan.mdp.fan_numba`), and a Jacobi
   pass gives its residual. The other axes alternate direction from sweep to sweep (2^d
   orderings, as in fast sweeping). float32 is allowed.
-* ``fan_from`` (:func:`fan_from`, ``GridMdp.solve_from``) — the planner's solve: the one exact
-  pass of a fan over the forward cone of the ownship's cell only (the cells a path from it can
-  reach), into reused arrays, with no residual pass. Its values and policy are those of the
-  whole grid's solution on the cone (a test checks them cell for cell).
+* ``fan_from`` (:mod:`harness.plan.mdp.fan_solve`, ``GridMdp.solve_from``) — the planner's
+  solve, not one of :data:`METHODS`: the one exact pass of a fan over the forward cone of the
+  ownship's cell only (the cells a path from it can reach), into reused arrays, with no
+  residual pass. Its values and policy are those of the whole grid's solution on the cone (a
+  test checks them cell for cell).
 * ``value_iteration`` — plain numpy (Jacobi) value iteration, the benchmarks' baseline.
 """
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import product
 
 import numpy as np
 
-from harness.plan.mdp.fan_numba import fan_pass, forward_cone, full_region
+from harness.plan.mdp.fan_numba import fan_pass, full_region
 from harness.plan.mdp.pi_numba import (
     fill_targets,
     modified_policy_iteration_kernel,
@@ -47,7 +47,7 @@ from harness.plan.mdp.pi_numba import (
 )
 from harness.plan.mdp.solve_numba import bellman_greedy, gauss_seidel_sweep
 
-__all__ = ["METHODS", "FanWorkspace", "MdpSolution", "Stencil", "fan_from", "solve_stencil"]
+__all__ = ["METHODS", "MdpSolution", "Stencil", "solve_stencil"]
 
 METHODS = ("policy_iteration", "modified_policy_iteration", "gauss_seidel", "value_iteration")
 TIE_RTOL = 1e-9  # relative tolerance under which two actions' values tie
@@ -322,69 +322,6 @@ def gauss_seidel(
     sweeps = _sweeps(st, V, rr, policy, False, tol, max_iter)
     policy, _, res = _greedy(st, V, rr)
     return MdpSolution(V, policy, sweeps, res, "gauss_seidel")
-
-
-@dataclass(frozen=True, eq=False)
-class FanWorkspace:
-    """Arrays a fan solve writes into, kept from one solve to the next (no new pages each
-    time): rewards, values and policy, shapes (S,).
-
-    Attributes
-    ----------
-    reward, values : numpy.ndarray
-        float64, shape (S,).
-    policy : numpy.ndarray
-        int64, shape (S,).
-    """
-
-    reward: np.ndarray
-    values: np.ndarray
-    policy: np.ndarray
-
-    @classmethod
-    def for_states(cls, n_states: int) -> "FanWorkspace":
-        """Zeroed arrays for ``n_states`` states."""
-        return cls(
-            np.zeros(n_states), np.zeros(n_states), np.zeros(n_states, dtype=np.int64)
-        )
-
-
-def fan_from(
-    st: Stencil,
-    start: tuple[int, int, int],
-    reward: Callable[[np.ndarray, np.ndarray], np.ndarray],
-    work: FanWorkspace | None = None,
-) -> MdpSolution:
-    """The exact solution of a forward fan on the forward cone of ``start`` only.
-
-    Parameters
-    ----------
-    st : Stencil
-        A fan (``st.is_fan``).
-    start : tuple of int
-        The cell (ix, iy, iz) paths start from.
-    reward : callable
-        ``reward(region, out)`` writes r(s) of the region's cells into ``out`` (S,) and
-        returns it (``GridMdp.state_reward``).
-    work : FanWorkspace, optional
-        Arrays to reuse (sized for ``st.n_states``); default new ones.
-
-    Returns
-    -------
-    MdpSolution
-        One pass, ``residual`` NaN (not measured: the pass is exact), ``region`` the cone.
-        The arrays are the workspace's: the next solve into it overwrites them.
-    """
-    if not st.is_fan:
-        raise ValueError("fan_from: every move must advance one cell along y (a forward fan)")
-    ws = FanWorkspace.for_states(st.n_states) if work is None else work
-    if ws.values.size != st.n_states:
-        raise ValueError(f"fan_from: workspace of {ws.values.size} states for {st.n_states}")
-    region = forward_cone(st.dims, st.off, start)
-    r = reward(region, ws.reward)
-    args = (st.goal, st.dims, st.off, st.kernel, st.gamma, TIE_RTOL)
-    fan_pass(ws.values, ws.values, r, ws.policy, *args, True, region)
-    return MdpSolution(ws.values, ws.policy, 1, float("nan"), "gauss_seidel", region)
 
 
 def value_iteration(

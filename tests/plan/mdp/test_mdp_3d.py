@@ -6,7 +6,8 @@ import numpy as np
 from mdp_layouts import random_layout_3d
 
 from harness.plan.mdp import GridMdp, thesis_3d_problem
-from harness.plan.mdp.solve import FanWorkspace, gauss_seidel, policy_iteration
+from harness.plan.mdp.fan_solve import FanWorkspace
+from harness.plan.mdp.solve import gauss_seidel, policy_iteration
 from harness.plan.mdp3d_grid import CorridorMdp
 
 
