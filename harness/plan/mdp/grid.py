@@ -36,6 +36,7 @@ import scipy.sparse.csgraph
 
 from harness.errors import HarnessError
 from harness.plan.mdp.actions import ActionSet
+from harness.plan.mdp.fan_solve import FanWorkspace, fan_from
 from harness.plan.mdp.reward import RewardSpec, cell_rewards
 from harness.plan.mdp.solve import MdpSolution, Stencil, solve_stencil
 from harness.plan.mdp.solve_numba import step_many
@@ -151,14 +152,22 @@ class GridMdp:
             self.gamma,
         )
 
-    def state_reward(self) -> np.ndarray:
-        """r(s), the reward of arriving in each cell (eqs. (65)–(66) and more), shape (S,)."""
+    def state_reward(
+        self, region: np.ndarray | None = None, out: np.ndarray | None = None
+    ) -> np.ndarray:
+        """r(s), the reward of arriving in each cell (eqs. (65)–(66) and more), shape (S,).
+
+        ``region`` (per row ``(x_lo, x_hi, z_lo, z_hi)``, shape (ny, 4)) limits it to those
+        cells, written into ``out`` (S,) if given (see :func:`cell_rewards`).
+        """
         return cell_rewards(
             self.axes_m(),
             self.centre_m(self.goal),
             self.goal_state,
             np.asarray(self.intruders_m, dtype=float).reshape(-1, self.ndim),
             self.reward_spec,
+            region=region,
+            out=out,
         )
 
     def outcome_targets(self) -> np.ndarray:
@@ -175,22 +184,32 @@ class GridMdp:
         Row ``s`` of ``P^a`` holds ``kernel[a, b]`` at the outcome cell of move b (``s``
         itself off the grid, summed); the goal's row is a self-loop.
         """
+        targets = self._goal_looped_targets()
+        return [self._transition(row, targets) for row in self.actions.kernel]
+
+    def transition_matrix(self, action: int) -> scipy.sparse.csr_matrix:
+        """P^a of one action (see :meth:`transition_matrices`), without holding the others."""
+        if not 0 <= action < self.actions.n_actions:
+            raise MdpError(f"action: expected 0 … {self.actions.n_actions - 1}, got {action}")
+        return self._transition(self.actions.kernel[action], self._goal_looped_targets())
+
+    def _goal_looped_targets(self) -> np.ndarray:
         targets = self.outcome_targets()
+        targets[:, self.goal_state] = self.goal_state
+        return targets
+
+    def _transition(self, row: np.ndarray, targets: np.ndarray) -> scipy.sparse.csr_matrix:
         g = self.goal_state
-        targets[:, g] = g
         s_all = self.n_states
         idx_type = np.int32 if s_all < 2**31 else np.int64
-        mats = []
-        for row in self.actions.kernel:
-            cols = np.flatnonzero(row > 0.0)
-            data = np.tile(row[cols], s_all)
-            data[g * cols.size : (g + 1) * cols.size] = 1.0 / cols.size
-            ind = np.ascontiguousarray(targets[cols].T, dtype=idx_type).ravel()
-            ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=idx_type)
-            m = scipy.sparse.csr_matrix((data, ind, ptr), shape=(s_all, s_all))
-            m.sum_duplicates()
-            mats.append(m)
-        return mats
+        cols = np.flatnonzero(row > 0.0)
+        data = np.tile(row[cols], s_all)
+        data[g * cols.size : (g + 1) * cols.size] = 1.0 / cols.size
+        ind = np.ascontiguousarray(targets[cols].T, dtype=idx_type).ravel()
+        ptr = np.arange(0, s_all * cols.size + 1, cols.size, dtype=idx_type)
+        m = scipy.sparse.csr_matrix((data, ind, ptr), shape=(s_all, s_all))
+        m.sum_duplicates()
+        return m
 
     def reward_matrix(self) -> np.ndarray:
         """R(s, a) = Σ_s' P^a_ss' r(s'), the expected immediate reward, shape (S, A).
@@ -247,6 +266,23 @@ class GridMdp:
                 dtype=dtype,
                 sweeps_per_eval=sweeps_per_eval,
             )
+        except ValueError as exc:
+            raise MdpError(str(exc)) from None
+
+    def solve_from(
+        self, start: tuple[int, ...], work: FanWorkspace | None = None
+    ) -> MdpSolution:
+        """The exact solution on the cells a path from ``start`` can reach (a 3-D fan only).
+
+        The planner's solve (:func:`harness.plan.mdp.solve.fan_from`): the reward and the
+        fan pass over the forward cone of ``start`` alone, into ``work``'s arrays if given.
+        Values and policy are the whole grid's ``solve("gauss_seidel")`` on the cone, and
+        meaningless outside it (``solution.region``).
+        """
+        if self.ndim != 3:
+            raise MdpError(f"solve_from: a 3-D forward fan only, got a {self.ndim}-D grid")
+        try:
+            return fan_from(self.stencil(), (start[0], start[1], start[2]), self.state_reward, work)
         except ValueError as exc:
             raise MdpError(str(exc)) from None
 

@@ -25,6 +25,11 @@ in Python: they call the compiled kernels of :mod:`harness.plan.mdp.pi_numba`,
   therefore solved exactly in one sweep (:mod:`harness.plan.mdp.fan_numba`), and a Jacobi
   pass gives its residual. The other axes alternate direction from sweep to sweep (2^d
   orderings, as in fast sweeping). float32 is allowed.
+* ``fan_from`` (:mod:`harness.plan.mdp.fan_solve`, ``GridMdp.solve_from``) — the planner's
+  solve, not one of :data:`METHODS`: the one exact pass of a fan over the forward cone of the
+  ownship's cell only (the cells a path from it can reach), into reused arrays, with no
+  residual pass. Its values and policy are those of the whole grid's solution on the cone (a
+  test checks them cell for cell).
 * ``value_iteration`` — plain numpy (Jacobi) value iteration, the benchmarks' baseline.
 """
 
@@ -33,7 +38,7 @@ from itertools import product
 
 import numpy as np
 
-from harness.plan.mdp.fan_numba import fan_pass
+from harness.plan.mdp.fan_numba import fan_pass, full_region
 from harness.plan.mdp.pi_numba import (
     fill_targets,
     modified_policy_iteration_kernel,
@@ -65,6 +70,10 @@ class MdpSolution:
         Final Bellman residual ``max_s |(T V)(s) − V(s)|``.
     method : str
         The solver's name.
+    region : numpy.ndarray or None
+        The cells solved, per row ``(x_lo, x_hi, z_lo, z_hi)``, shape (ny, 4) (a fan's forward
+        cone, :func:`fan_from`): values and policy outside it are not of this problem. None:
+        every cell.
     """
 
     values: np.ndarray
@@ -72,6 +81,7 @@ class MdpSolution:
     iterations: int
     residual: float
     method: str
+    region: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -304,9 +314,10 @@ def gauss_seidel(
     if st.is_fan if fan is None else fan:
         K: np.ndarray = st.kernel.astype(dtype)
         args = (st.goal, st.dims, st.off, K, st.gamma, TIE_RTOL)
-        fan_pass(V, V, rr, policy, *args, True)
+        region = full_region(st.dims)
+        fan_pass(V, V, rr, policy, *args, True, region)
         V_new = np.empty_like(V)
-        res = fan_pass(V, V_new, rr, policy, *args, False)
+        res = fan_pass(V, V_new, rr, policy, *args, False, region)
         return MdpSolution(V, policy, 1, float(res), "gauss_seidel")
     sweeps = _sweeps(st, V, rr, policy, False, tol, max_iter)
     policy, _, res = _greedy(st, V, rr)
