@@ -23,16 +23,25 @@ with ``own`` the ownship's own navigation state and ``tracks`` the perceived int
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from harness.detect.cpa import closest_approach
-from harness.detect.probability import conflict_probability, miss_sigma_m
+from harness.detect.probability import (
+    conflict_probability,
+    conflict_probability_one,
+    miss_sigma_m,
+    miss_sigma_one,
+)
+from harness.geometry import REL_SPEED_EPS_M2PS2
 from harness.tracks.track import Track, frozen_array
 from harness.tracks.tracker import transition
 from harness.world.state import AircraftState
+
+FEW_TRACKS = 4  # up to this many tracks, assess() works in plain floats, track by track
 
 
 class ThreatLevel(enum.IntEnum):
@@ -244,6 +253,21 @@ class Detector:
         t = float(own.t_s)
         c = self.config
         n = len(tracks)
+        if 0 < n <= FEW_TRACKS and own_cov is None:
+            return _assess_few(t, own, tracks, c)
+        return self.assess_vectorised(own, tracks, own_cov)
+
+    def assess_vectorised(
+        self,
+        own: AircraftState,
+        tracks: Sequence[Track],
+        own_cov: np.ndarray | None = None,
+    ) -> Assessment:
+        """:meth:`assess` over numpy arrays for any number of tracks: the reference the
+        few-track path of :meth:`assess` is tested against."""
+        t = float(own.t_s)
+        c = self.config
+        n = len(tracks)
         if n == 0:
             empty = np.zeros(0)
             e3 = np.zeros((0, 3))
@@ -329,6 +353,63 @@ class Assessment:
     in_conflict: np.ndarray
     own_cpa_enu_m: np.ndarray
     intruder_cpa_enu_m: np.ndarray
+
+
+def _assess_few(
+    t: float, own: AircraftState, tracks: Sequence[Track], c: DetectorConfig
+) -> Assessment:
+    """:meth:`Detector.assess` track by track in plain floats, for a handful of tracks where
+    numpy's per-call cost would dominate; the same equations in the same order."""
+    ox, oy, oz = own.pos_enu_m.tolist()
+    ux, uy, uz = own.vel_enu_mps.tolist()
+    rows = []
+    for tr in tracks:
+        dt = t - tr.t_s
+        vx, vy, vz = tr.vel_enu_mps.tolist()
+        px, py, pz = tr.pos_enu_m.tolist()
+        px, py, pz = px + dt * vx, py + dt * vy, pz + dt * vz
+        cov = tr.cov.tolist() if dt == 0.0 else _moved_cov(tr.cov, dt).tolist()
+        dx, dy, dz = px - ox, py - oy, pz - oz
+        wx, wy, wz = vx - ux, vy - uy, vz - uz
+        vv = wx * wx + wy * wy + wz * wz
+        dv = dx * wx + dy * wy + dz * wz
+        tau = -dv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0  # eq. (16)
+        mx, my, mz = wx * tau + dx, wy * tau + dy, wz * tau + dz  # eq. (14)
+        h2 = mx * mx + my * my
+        miss = math.sqrt(h2 + mz * mz)
+        sigma = miss_sigma_one(cov, tau, (mx, my, mz), (wx, wy, wz))
+        prob = conflict_probability_one(miss, sigma, c.d_safe_m)  # eq. (17)
+        rows.append(
+            (
+                tau,
+                (mx, my, mz),
+                miss,
+                math.sqrt(h2),
+                abs(mz),
+                math.sqrt(dx * dx + dy * dy + dz * dz),
+                sigma,
+                prob,
+                0.0 < tau <= c.lookahead_s and prob > c.p_na,
+                (ox + ux * tau, oy + uy * tau, oz + uz * tau),
+                (px + vx * tau, py + vy * tau, pz + vz * tau),
+            )
+        )
+    cols = list(zip(*rows, strict=True))
+    return Assessment(
+        t_s=t,
+        icaos=tuple(tr.icao for tr in tracks),
+        tau_s=np.array(cols[0]),
+        miss_vector_m=np.array(cols[1]),
+        miss_distance_m=np.array(cols[2]),
+        horizontal_miss_m=np.array(cols[3]),
+        vertical_miss_m=np.array(cols[4]),
+        range_m=np.array(cols[5]),
+        sigma_m=np.array(cols[6]),
+        probability=np.array(cols[7]),
+        in_conflict=np.array(cols[8], dtype=bool),
+        own_cpa_enu_m=np.array(cols[9]),
+        intruder_cpa_enu_m=np.array(cols[10]),
+    )
 
 
 def _moved_cov(cov: np.ndarray, dt_s: float) -> np.ndarray:

@@ -23,6 +23,8 @@ undefined; σ_r² is then the mean variance over the plane perpendicular to V_r,
 ``tr(P⊥ Σ_D P⊥)/2`` with ``P⊥ = I − v̂ v̂ᵀ``, or ``tr(Σ_D)/3`` when V_r is zero too.
 """
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.special import ndtr
@@ -133,3 +135,84 @@ def miss_sigma_m(
     var = np.where(has_dir, var_along, var_fallback)
     out: FloatArray = np.sqrt(np.clip(var, 0.0, None))
     return out
+
+
+_SQRT_HALF = math.sqrt(0.5)
+
+
+def conflict_probability_one(miss_distance_m: float, sigma_m: float, d_safe_m: float) -> float:
+    """:func:`conflict_probability` for one intruder, in plain floats (Φ from ``math.erfc``).
+
+    Parameters
+    ----------
+    miss_distance_m : float
+        Mean miss distance D̄_m [m].
+    sigma_m : float
+        σ_r ≥ 0 [m]; 0 gives the indicator ``D̄_m ≤ D_safe``.
+    d_safe_m : float
+        D_safe > 0 [m].
+
+    Returns
+    -------
+    float
+        P(conflict) in [0, 1], eq. (17).
+    """
+    if sigma_m < 0.0 or d_safe_m <= 0.0:
+        raise ValueError(f"need sigma_m >= 0 and d_safe_m > 0; got {sigma_m!r}, {d_safe_m!r}")
+    mean = abs(miss_distance_m)
+    if sigma_m <= 0.0:
+        return 1.0 if mean <= d_safe_m else 0.0
+    # Φ(x) = erfc(−x/√2)/2; Φ(a) − Φ(−|b|) as in conflict_probability.
+    hi = 0.5 * math.erfc(-(d_safe_m - mean) / sigma_m * _SQRT_HALF)
+    lo = 0.5 * math.erfc((d_safe_m + mean) / sigma_m * _SQRT_HALF)
+    return min(1.0, max(0.0, hi - lo))
+
+
+def miss_sigma_one(
+    cov_pv: list[list[float]],
+    tau_s: float,
+    miss_vector_m: tuple[float, float, float],
+    rel_vel_mps: tuple[float, float, float],
+) -> float:
+    """:func:`miss_sigma_m` for one intruder, in plain floats.
+
+    Parameters
+    ----------
+    cov_pv : list of list of float
+        Covariance of the relative state ``[D, V_r]``, 6 rows of 6 [m², m²/s, m²/s²].
+    tau_s : float
+        Time to CPA τ [s].
+    miss_vector_m : tuple of float
+        Nominal miss vector D̄_m [m].
+    rel_vel_mps : tuple of float
+        Nominal relative velocity V_r [m/s], used only when D̄_m = 0.
+
+    Returns
+    -------
+    float
+        σ_r [m].
+    """
+    t, t2 = tau_s, tau_s * tau_s
+    c = cov_pv
+    # Σ_D(τ) = Σ_p + τ (Σ_pv + Σ_pvᵀ) + τ² Σ_v, the 3 × 3 of separation_covariance.
+    s = [
+        [c[i][j] + t * (c[i][j + 3] + c[j][i + 3]) + t2 * c[i + 3][j + 3] for j in range(3)]
+        for i in range(3)
+    ]
+
+    def quad(u: tuple[float, float, float]) -> float:
+        return sum(u[i] * sum(s[i][j] * u[j] for j in range(3)) for i in range(3))
+
+    mx, my, mz = miss_vector_m
+    norm = math.sqrt(mx * mx + my * my + mz * mz)
+    if norm > MISS_DIRECTION_EPS_M:
+        var = quad((mx / norm, my / norm, mz / norm))
+    else:
+        vx, vy, vz = rel_vel_mps
+        trace = s[0][0] + s[1][1] + s[2][2]
+        speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+        if speed > _REL_SPEED_EPS_MPS:
+            var = (trace - quad((vx / speed, vy / speed, vz / speed))) / 2.0
+        else:
+            var = trace / 3.0
+    return math.sqrt(max(var, 0.0))

@@ -7,7 +7,8 @@ scenario's ``harness.world.frames.EnuFrame``.
 from typing import Protocol
 
 import numpy as np
-import pymap3d
+
+from harness.geodesy import offset_geodetic_deg
 
 
 class GeodeticToEnu(Protocol):
@@ -37,9 +38,9 @@ def offset_geodetic(
     Returns
     -------
     tuple of float
-        The moved point (lat [deg], lon [deg], alt [m]).
+        The moved point (lat [deg], lon [deg], alt [m]); a zero offset returns the point
+        itself, exactly (pymap3d's ``enu2geodetic`` in plain floats,
+        :func:`harness.geodesy.offset_geodetic_deg`).
     """
-    lat, lon, alt = pymap3d.enu2geodetic(
-        float(d_enu_m[0]), float(d_enu_m[1]), float(d_enu_m[2]), lat_deg, lon_deg, alt_m
-    )
-    return float(lat), float(lon), float(alt)
+    e, n, u = (float(x) for x in d_enu_m)
+    return offset_geodetic_deg(float(lat_deg), float(lon_deg), float(alt_m), e, n, u)

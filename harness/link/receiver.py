@@ -97,6 +97,11 @@ class RejectCounts:
     unknown_icao: int = 0
     spoofed: int = 0
 
+    def as_dict(self) -> dict[str, int]:
+        """The counts by field name, in field order (``dataclasses.asdict`` without its
+        recursive copy)."""
+        return {name: getattr(self, name) for name in COUNT_NAMES}
+
     def __getitem__(self, reason: RejectReason) -> int:
         """Count for one reason."""
         value: int = getattr(self, reason.value)
@@ -110,6 +115,10 @@ class RejectCounts:
             for f in fields(self)
             if f.name not in ("accepted", "ground_station")
         )
+
+
+COUNT_NAMES: tuple[str, ...] = tuple(f.name for f in fields(RejectCounts))
+"""The fields of :class:`RejectCounts`, in order."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -173,6 +182,10 @@ class LinkReceiver:
     def counts(self) -> RejectCounts:
         """Snapshot of accepted and rejected totals since construction."""
         return RejectCounts(**self._counts)
+
+    def count(self, name: str) -> int:
+        """One running total by :class:`RejectCounts` field name (0 if none yet)."""
+        return self._counts[name]
 
     def count_flood(self, n: int = 1) -> None:
         """Count datagrams read off the socket and dropped unparsed as FLOOD."""

@@ -123,12 +123,16 @@ class AdsbSensor:
         self._seq = 0
 
     def corrupt(self, truth: AircraftState) -> AircraftState:
-        """Return a copy of a truth state with the configured Gaussian noise added."""
+        """Return a copy of a truth state with the configured Gaussian noise added (the
+        truth itself when every noise is zero: nothing to add, nothing to convert)."""
         c = self.config
+        if c.pos_sigma_m == 0.0 and c.vel_sigma_mps == 0.0 and c.att_sigma_rad == 0.0:
+            return truth
         d_pos = self._rng.normal(0.0, c.pos_sigma_m, 3) if c.pos_sigma_m > 0 else np.zeros(3)
         d_vel = self._rng.normal(0.0, c.vel_sigma_mps, 3) if c.vel_sigma_mps > 0 else np.zeros(3)
         d_att = self._rng.normal(0.0, c.att_sigma_rad, 3) if c.att_sigma_rad > 0 else np.zeros(3)
         lat, lon, alt = offset_geodetic(truth.lat_deg, truth.lon_deg, truth.alt_msl_m, d_pos)
+        roll, pitch, heading = d_att.tolist()
         return replace(
             truth,
             pos_enu_m=np.asarray(truth.pos_enu_m, dtype=np.float64) + d_pos,
@@ -136,9 +140,9 @@ class AdsbSensor:
             lat_deg=lat,
             lon_deg=lon,
             alt_msl_m=alt,
-            roll_rad=truth.roll_rad + float(d_att[0]),
-            pitch_rad=truth.pitch_rad + float(d_att[1]),
-            heading_rad=wrap_2pi(truth.heading_rad + float(d_att[2])),
+            roll_rad=truth.roll_rad + roll,
+            pitch_rad=truth.pitch_rad + pitch,
+            heading_rad=wrap_2pi(truth.heading_rad + heading),
         )
 
     def step(self, t_s: float, truths: Mapping[int, AircraftState]) -> list[SensedState]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.geometry import time_of_closest_approach_s
+from harness.geometry import REL_SPEED_EPS_M2PS2, time_of_closest_approach_s
 from harness.metrics.wellclear import loss_of_well_clear
 from harness.world.state import AircraftState
 
@@ -80,7 +80,10 @@ class _Sample:
     dz: float
 
 
-class _PairTracker:
+class ReferencePairTracker:
+    """One pair's minima with numpy 3-vectors: the plain reference :class:`_PairTracker` is
+    checked against (tests/metrics/test_separation.py); not used in runs."""
+
     def __init__(self, a: str, b: str, loss_threshold_m: float) -> None:
         self.a, self.b = a, b
         self.loss_threshold_m = loss_threshold_m
@@ -147,25 +150,141 @@ class _PairTracker:
             self.time_lowc_s += dt
 
     def summary(self) -> PairSummary:
-        return PairSummary(
-            a=self.a,
-            b=self.b,
-            min_horizontal_m=float(self.h[0]),
-            t_min_horizontal_s=float(self.h[1]),
-            min_vertical_m=float(self.v[0]),
-            t_min_vertical_s=float(self.v[1]),
-            min_3d_m=float(self.d3[0]),
-            t_min_3d_s=float(self.d3[1]),
-            cpa_a_enu_m=self.d3[2],
-            cpa_b_enu_m=self.d3[3],
-            nmac=self.t_nmac is not None,
-            t_nmac_s=self.t_nmac,
-            loss_threshold_m=self.loss_threshold_m,
-            time_lost_s=self.time_lost_s,
-            lowc=self.t_lowc is not None,
-            t_lowc_s=self.t_lowc,
-            time_lowc_s=self.time_lowc_s,
+        return _summary(self)
+
+
+class _PairTracker:
+    """One pair's minima in plain floats (the per-tick path; same arithmetic as
+    :class:`ReferencePairTracker` without numpy temporaries)."""
+
+    def __init__(self, a: str, b: str, loss_threshold_m: float) -> None:
+        self.a, self.b = a, b
+        self.loss_threshold_m = loss_threshold_m
+        self.time_lost_s = 0.0
+        # (t, pa, pb, dz) of the previous sample, positions as float triples.
+        self.prev: tuple[float, tuple[float, ...], tuple[float, ...], float] | None = None
+        self.h = (math.inf, 0.0)
+        self.v = (math.inf, 0.0)
+        self.d3: tuple[float, float, tuple[float, float, float], tuple[float, float, float]] = (
+            math.inf,
+            0.0,
+            (0.0, 0.0, 0.0),
+            (0.0, 0.0, 0.0),
         )
+        self.t_nmac: float | None = None
+        self.t_lowc: float | None = None
+        self.time_lowc_s = 0.0
+
+    def update(self, sa: AircraftState, sb: AircraftState) -> None:
+        pa1, pb1 = tuple(sa.pos_enu_m.tolist()), tuple(sb.pos_enu_m.tolist())
+        t1, dz1 = sa.t_s, sb.alt_msl_m - sa.alt_msl_m
+        prev = self.prev if self.prev is not None else (t1, pa1, pb1, dz1)
+        self.prev = (t1, pa1, pb1, dz1)
+        t0, pa0, pb0, z0 = prev
+        dt = t1 - t0
+        x0, y0, w0 = pb0[0] - pa0[0], pb0[1] - pa0[1], pb0[2] - pa0[2]
+        x1, y1, w1 = pb1[0] - pa1[0], pb1[1] - pa1[1], pb1[2] - pa1[2]
+        dx, dy, dw = x1 - x0, y1 - y0, w1 - w0
+        # Every point of the step is within |dr|/2 of an end: a lower bound of the distance
+        # on it (see ReferencePairTracker.update).
+        half = 0.5 * math.sqrt(dx * dx + dy * dy + dw * dw)
+        near3 = min(math.hypot(x0, y0, w0), math.hypot(x1, y1, w1)) - half
+        nearh = min(math.hypot(x0, y0), math.hypot(x1, y1)) - half
+        if near3 <= max(self.d3[0], self.loss_threshold_m):
+            s3 = _clip01(_tau3(x0, y0, w0, dx, dy, dw))
+            ex, ey, ew = x0 + s3 * dx, y0 + s3 * dy, w0 + s3 * dw
+            d3 = math.sqrt(ex * ex + ey * ey + ew * ew)
+            self.time_lost_s += dt * _fraction_within_xyz(
+                (x0, y0, w0), (dx, dy, dw), self.loss_threshold_m
+            )
+            if d3 < self.d3[0]:
+                pa = tuple(u + s3 * (v - u) for u, v in zip(pa0, pa1, strict=True))
+                pb = tuple(u + s3 * (v - u) for u, v in zip(pb0, pb1, strict=True))
+                self.d3 = (d3, t0 + s3 * dt, (pa[0], pa[1], pa[2]), (pb[0], pb[1], pb[2]))
+        dh = math.inf
+        if nearh <= max(self.h[0], NMAC_HORIZONTAL_M):
+            rv, vv = x0 * dx + y0 * dy, dx * dx + dy * dy
+            sh = _clip01(-rv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0)  # eq. (16)
+            ex, ey = x0 + sh * dx, y0 + sh * dy
+            dh = math.sqrt(ex * ex + ey * ey)
+            if dh < self.h[0]:
+                self.h = (dh, t0 + sh * dt)
+        # Vertical: minimum |dz| on the segment, zero if it changes sign.
+        z1 = dz1
+        if z0 * z1 <= 0.0 and z0 != z1:
+            sv = z0 / (z0 - z1)
+            dv = 0.0
+        else:
+            sv, dv = (0.0, abs(z0)) if abs(z0) <= abs(z1) else (1.0, abs(z1))
+        if dv < self.v[0]:
+            self.v = (dv, t0 + sv * dt)
+        if (
+            self.t_nmac is None
+            and dh < NMAC_HORIZONTAL_M
+            and min(abs(z0), abs(z1)) < NMAC_VERTICAL_M
+        ):
+            self.t_nmac = t1
+        va, vb = sa.vel_enu_mps.tolist(), sb.vel_enu_mps.tolist()
+        rel_v = (vb[0] - va[0], vb[1] - va[1], vb[2] - va[2])
+        if loss_of_well_clear((x1, y1, dz1), rel_v):
+            if self.t_lowc is None:
+                self.t_lowc = t1
+            self.time_lowc_s += dt
+
+    def summary(self) -> PairSummary:
+        return _summary(self)
+
+
+def _tau3(x: float, y: float, z: float, vx: float, vy: float, vz: float) -> float:
+    """Eq. (16) for one 3-D pair in floats, summed in the order of
+    :func:`harness.geometry.time_of_closest_approach_s`."""
+    rv = x * vx + y * vy + z * vz
+    vv = vx * vx + vy * vy + vz * vz
+    return -rv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0
+
+
+def _clip01(s: float) -> float:
+    return min(1.0, max(0.0, s))
+
+
+def _fraction_within_xyz(
+    r0: tuple[float, float, float], dr: tuple[float, float, float], radius_m: float
+) -> float:
+    """:func:`_fraction_within` for float triples."""
+    (x, y, z), (u, v, w) = r0, dr
+    a = u * u + v * v + w * w
+    b = 2.0 * (x * u + y * v + z * w)
+    c = (x * x + y * y + z * z) - radius_m * radius_m
+    if a <= 0.0:
+        return 1.0 if c < 0.0 else 0.0
+    disc = b * b - 4.0 * a * c
+    if disc <= 0.0:
+        return 0.0
+    root = math.sqrt(disc)
+    lo, hi = (-b - root) / (2.0 * a), (-b + root) / (2.0 * a)
+    return max(0.0, min(1.0, hi) - max(0.0, lo))
+
+
+def _summary(p: "ReferencePairTracker | _PairTracker") -> PairSummary:
+    return PairSummary(
+        a=p.a,
+        b=p.b,
+        min_horizontal_m=float(p.h[0]),
+        t_min_horizontal_s=float(p.h[1]),
+        min_vertical_m=float(p.v[0]),
+        t_min_vertical_s=float(p.v[1]),
+        min_3d_m=float(p.d3[0]),
+        t_min_3d_s=float(p.d3[1]),
+        cpa_a_enu_m=p.d3[2],
+        cpa_b_enu_m=p.d3[3],
+        nmac=p.t_nmac is not None,
+        t_nmac_s=p.t_nmac,
+        loss_threshold_m=p.loss_threshold_m,
+        time_lost_s=p.time_lost_s,
+        lowc=p.t_lowc is not None,
+        t_lowc_s=p.t_lowc,
+        time_lowc_s=p.time_lowc_s,
+    )
 
 
 def _fraction_within(r0: np.ndarray, dr: np.ndarray, radius_m: float) -> float:

@@ -7,10 +7,12 @@ with the final name is always a complete, readable MCAP.
 import json
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, BinaryIO
 
 import foxglove.messages as fm
+import numpy as np
 import orjson
 from mcap.writer import CompressionType, Writer
 
@@ -19,29 +21,36 @@ from harness.record import channels as ch
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
+_JSON_OPTIONS = orjson.OPT_SERIALIZE_NUMPY
+
 
 def _json_bytes(obj: dict[str, Any]) -> bytes:
     # orjson writes the shortest round-trip repr of each float (so the same run gives the
-    # same bytes) and writes NaN as null.
-    return orjson.dumps(obj)
+    # same bytes) and writes NaN as null. numpy float64 scalars and arrays are written as
+    # the Python floats they equal, digit for digit, so no value needs a float() first.
+    return orjson.dumps(obj, option=_JSON_OPTIONS)
+
+
+def _vec(v: "np.ndarray | Sequence[float]") -> list[float]:
+    return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
 
 
 def state_message(s: AircraftState) -> dict[str, Any]:
     """The JSON object logged on ``/aircraft/<id>/state``."""
     return {
         "t_s": float(s.t_s),
-        "pos_enu_m": [float(x) for x in s.pos_enu_m],
-        "vel_enu_mps": [float(x) for x in s.vel_enu_mps],
-        "lat_deg": float(s.lat_deg),
-        "lon_deg": float(s.lon_deg),
-        "alt_msl_m": float(s.alt_msl_m),
-        "roll_rad": float(s.roll_rad),
-        "pitch_rad": float(s.pitch_rad),
-        "heading_rad": float(s.heading_rad),
-        "rates_radps": [float(x) for x in s.rates_radps],
-        "airspeed_mps": float(s.airspeed_mps),
-        "alpha_rad": float(s.alpha_rad),
-        "beta_rad": float(s.beta_rad),
+        "pos_enu_m": _vec(s.pos_enu_m),
+        "vel_enu_mps": _vec(s.vel_enu_mps),
+        "lat_deg": s.lat_deg,
+        "lon_deg": s.lon_deg,
+        "alt_msl_m": s.alt_msl_m,
+        "roll_rad": s.roll_rad,
+        "pitch_rad": s.pitch_rad,
+        "heading_rad": s.heading_rad,
+        "rates_radps": _vec(s.rates_radps),
+        "airspeed_mps": s.airspeed_mps,
+        "alpha_rad": s.alpha_rad,
+        "beta_rad": s.beta_rad,
     }
 
 
@@ -152,18 +161,16 @@ class LogWriter:
         c = s.controls
         controls: dict[str, Any] = {
             "t_s": float(s.t_s),
-            "aileron_rad": float(c.aileron_rad),
-            "elevator_rad": float(c.elevator_rad),
-            "rudder_rad": float(c.rudder_rad),
-            "throttle_norm": [float(x) for x in c.throttle_norm],
+            "aileron_rad": c.aileron_rad,
+            "elevator_rad": c.elevator_rad,
+            "rudder_rad": c.rudder_rad,
+            "throttle_norm": c.throttle_norm,
         }
         if cmd is not None:
-            controls.update(
-                cmd_aileron_norm=float(cmd.aileron_norm),
-                cmd_elevator_norm=float(cmd.elevator_norm),
-                cmd_rudder_norm=float(cmd.rudder_norm),
-                cmd_throttle_norm=float(cmd.throttle_norm),
-            )
+            controls["cmd_aileron_norm"] = cmd.aileron_norm
+            controls["cmd_elevator_norm"] = cmd.elevator_norm
+            controls["cmd_rudder_norm"] = cmd.rudder_norm
+            controls["cmd_throttle_norm"] = cmd.throttle_norm
         if pilot is not None:
             controls["pilot"] = pilot
         self._add(ch.controls_topic(aircraft_id), s.t_s, _json_bytes(controls))

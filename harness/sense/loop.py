@@ -4,7 +4,7 @@ Built from the scenario's ``link:`` and ``detect:`` sections; the runner calls :
 at the detection rate, before the pilots, and hands the result to :meth:`record`.
 """
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Any
 
 from harness.errors import HarnessError
@@ -66,10 +66,10 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
             {
                 "icao": tr.icao,
                 "callsign": tr.callsign,
-                "pos_enu_m": [float(x) for x in tr.pos_enu_m],
-                "vel_enu_mps": [float(x) for x in tr.vel_enu_mps],
-                "pos_sigma_m": [float(x) for x in tr.pos_sigma_m],
-                "vel_sigma_mps": [float(x) for x in tr.vel_sigma_mps],
+                "pos_enu_m": tr.pos_enu_m.tolist(),
+                "vel_enu_mps": tr.vel_enu_mps.tolist(),
+                "pos_sigma_m": tr.pos_sigma_m.tolist(),
+                "vel_sigma_mps": tr.vel_sigma_mps.tolist(),
                 "last_update_s": tr.last_update_s,
                 "n_updates": tr.n_updates,
             }
@@ -77,21 +77,34 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
         ],
     }
     a = tick.assessment
+    # Each array once to Python floats (and bools), then row by row.
+    rows = zip(
+        a.icaos,
+        a.tau_s.tolist(),
+        a.range_m.tolist(),
+        a.miss_distance_m.tolist(),
+        a.horizontal_miss_m.tolist(),
+        a.vertical_miss_m.tolist(),
+        a.sigma_m.tolist(),
+        a.probability.tolist(),
+        a.in_conflict.tolist(),
+        strict=True,
+    )
     detections = {
         "t_s": tick.t_s,
         "assessments": [
             {
                 "icao": icao,
-                "tau_s": float(a.tau_s[i]),
-                "range_m": float(a.range_m[i]),
-                "miss_distance_m": float(a.miss_distance_m[i]),
-                "horizontal_miss_m": float(a.horizontal_miss_m[i]),
-                "vertical_miss_m": float(a.vertical_miss_m[i]),
-                "sigma_m": float(a.sigma_m[i]),
-                "probability": float(a.probability[i]),
-                "conflict": bool(a.in_conflict[i]),
+                "tau_s": tau,
+                "range_m": rng,
+                "miss_distance_m": miss,
+                "horizontal_miss_m": hmiss,
+                "vertical_miss_m": vmiss,
+                "sigma_m": sigma,
+                "probability": prob,
+                "conflict": hit,
             }
-            for i, icao in enumerate(a.icaos)
+            for icao, tau, rng, miss, hmiss, vmiss, sigma, prob, hit in rows
         ],
         "conflicts": [
             {
@@ -103,8 +116,8 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
                 "horizontal_miss_m": c.horizontal_miss_m,
                 "vertical_miss_m": c.vertical_miss_m,
                 "probability": c.probability,
-                "own_cpa_enu_m": [float(x) for x in c.own_cpa_enu_m],
-                "intruder_cpa_enu_m": [float(x) for x in c.intruder_cpa_enu_m],
+                "own_cpa_enu_m": c.own_cpa_enu_m.tolist(),
+                "intruder_cpa_enu_m": c.intruder_cpa_enu_m.tolist(),
             }
             for c in tick.conflicts
         ],
@@ -241,7 +254,7 @@ class SensingLoop:
         tracks, detections = tick_messages(tick)
         log.json(TRACKS_TOPIC, tick.t_s, tracks)
         log.json(DETECTIONS_TOPIC, tick.t_s, detections)
-        counts = asdict(self.station.counts)
+        counts = self.station.counts.as_dict()
         if counts != self._last_counts:
             # Cumulative receiver outcomes, whenever they change (a reject shows at once).
             log.json(STATS_TOPIC, tick.t_s, {"t_s": tick.t_s, "counts": counts})

@@ -16,12 +16,12 @@ being parsed or kept, so a flood costs a ``recvfrom`` a datagram and no memory.
 
 import select
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, replace
 
 from harness.detect.conflicts import Assessment, ConflictSet, Detector, DetectorConfig
 from harness.link.adsb import AdsbReport
 from harness.link.ownship import CollisionAction, OwnshipEncoder
-from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectCounts
+from harness.link.receiver import COUNT_NAMES, LinkReceiver, ReceiverConfig, RejectCounts
 from harness.link.sensor import SensorConfig
 from harness.link.transport import Endpoint, EndpointFactory
 from harness.link.udp import UdpEndpoint
@@ -173,11 +173,10 @@ class SenseStation:
     @property
     def counts(self) -> RejectCounts:
         """Datagram and report counts by outcome, since the start (foreign senders included)."""
-        own = asdict(self._receiver.counts)
-        foreign = asdict(self._foreign.counts)
-        merged = {k: own[k] + foreign[k] for k in own}
-        merged["accepted"] = own["accepted"]
-        merged["spoofed"] += foreign["accepted"]
+        own, foreign = self._receiver.count, self._foreign.count
+        merged = {k: own(k) + foreign(k) for k in COUNT_NAMES}
+        merged["accepted"] = own("accepted")
+        merged["spoofed"] += foreign("accepted")
         return RejectCounts(**merged)
 
     def collect(self, t_s: float, feed: tuple[str, int]) -> list[Received]:

@@ -89,21 +89,32 @@ class TrackerConfig:
         return replace(base, **overrides)
 
 
+_VEL_INDEX = (np.arange(3), np.arange(3) + 3)  # the position-velocity block of F
+# Q's nonzero entries in the order process_noise fills them: per axis (p,p), (p,v), (v,p), (v,v).
+_Q_ROWS = np.array([[a, a, a + 3, a + 3] for a in range(3)]).ravel()
+_Q_COLS = np.array([[a, a + 3, a, a + 3] for a in range(3)]).ravel()
+
+
 def transition(dt_s: float) -> np.ndarray:
     """Constant-velocity transition matrix F over Δt [s], shape (6, 6)."""
     f = np.eye(6)
-    f[:3, 3:] = dt_s * np.eye(3)
+    f[_VEL_INDEX] = dt_s
     return f
 
 
 def process_noise(dt_s: float, psd_h: float, psd_v: float) -> np.ndarray:
     """White-acceleration process noise Q over Δt [s], shape (6, 6)."""
+    values: list[float] = []
+    for psd in (psd_h, psd_h, psd_v):
+        cross = psd * dt_s**2 / 2.0
+        values += (psd * dt_s**3 / 3.0, cross, cross, psd * dt_s)
     q = np.zeros((6, 6))
-    for axis, psd in enumerate((psd_h, psd_h, psd_v)):
-        q[axis, axis] = psd * dt_s**3 / 3.0
-        q[axis, axis + 3] = q[axis + 3, axis] = psd * dt_s**2 / 2.0
-        q[axis + 3, axis + 3] = psd * dt_s
+    q[_Q_ROWS, _Q_COLS] = values
     return q
+
+
+_EYE6 = np.eye(6)
+_EYE6.flags.writeable = False
 
 
 class _Filter:
@@ -134,6 +145,7 @@ class Tracker:
         self.config = config if config is not None else TrackerConfig()
         c = self.config
         self._r_diag = np.array([c.pos_sigma_m**2] * 3 + [c.vel_sigma_mps**2] * 3)
+        self._r_full = np.diag(self._r_diag)
         self._filters: dict[int, _Filter] = {}
         self.n_ignored_old = 0  # reports older than their track, skipped
 
@@ -168,12 +180,20 @@ class Tracker:
                 self.n_ignored_old += 1
                 continue
             x, cov = self._predict(f, report.t_s)
-            h = np.eye(6)[rows]
-            r = np.diag(self._r_diag[rows])
-            innov = z[rows] - h @ x
-            s = h @ cov @ h.T + r
-            gain = np.linalg.solve(s, h @ cov).T  # K = P Hᵀ S⁻¹ (S symmetric)
-            i_kh = np.eye(6) - gain @ h
+            if rows.size == 6:
+                # Every component measured: H = I, and the products with it are dropped (they
+                # are exact, so the result is the same to the bit).
+                r = self._r_full
+                innov = z - x
+                gain = np.linalg.solve(cov + r, cov).T  # K = P S⁻¹ (S symmetric)
+                i_kh = _EYE6 - gain
+            else:
+                h = _EYE6[rows]
+                r = np.diag(self._r_diag[rows])
+                innov = z[rows] - h @ x
+                s = h @ cov @ h.T + r
+                gain = np.linalg.solve(s, h @ cov).T  # K = P Hᵀ S⁻¹ (S symmetric)
+                i_kh = _EYE6 - gain @ h
             f.x = x + gain @ innov
             f.cov = i_kh @ cov @ i_kh.T + gain @ r @ gain.T  # Joseph form
             f.cov = 0.5 * (f.cov + f.cov.T)

@@ -173,6 +173,7 @@ class Aircraft:
         self._throttle_nodes = [
             _node(manager, f"fcs/throttle-pos-norm[{i}]") for i in range(self.n_engines)
         ]
+        self._throttle_getters = [n.get_double_value for n in self._throttle_nodes]
         self._cmd_nodes = [
             _node(manager, p)
             for p in (
@@ -259,21 +260,21 @@ class Aircraft:
             rud,
             _agl,
         ) = [get() for get in self._getters]
+        frame = self.frame
         alt = h_ft * FT_TO_M
-        pos = self.frame.to_enu(lat, lon, alt)
-        v_local_enu = np.array([ve, vn, -vd]) * FT_TO_M
-        vel = self.frame.local_to_enu(v_local_enu, lat, lon)
+        pos = frame.enu_xyz(lat, lon, alt)
+        vel = frame.local_xyz(ve * FT_TO_M, vn * FT_TO_M, -vd * FT_TO_M, lat, lon)
         return AircraftState(
             t_s=t,
-            pos_enu_m=pos,
-            vel_enu_mps=vel,
+            pos_enu_m=np.array(pos),
+            vel_enu_mps=np.array(vel),
             lat_deg=lat,
             lon_deg=lon,
             alt_msl_m=alt,
             roll_rad=phi,
             pitch_rad=theta,
             heading_rad=wrap_2pi(psi),
-            rates_radps=np.array([p, q, r]),
+            rates_radps=np.array((p, q, r)),
             airspeed_mps=vt * FT_TO_M,
             alpha_rad=alpha,
             beta_rad=beta,
@@ -281,7 +282,7 @@ class Aircraft:
                 aileron_rad=ail,
                 elevator_rad=elev,
                 rudder_rad=rud,
-                throttle_norm=tuple(n.get_double_value() for n in self._throttle_nodes),
+                throttle_norm=tuple([get() for get in self._throttle_getters]),
             ),
             climb_mps=-vd * FT_TO_M,
         )

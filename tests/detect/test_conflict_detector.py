@@ -101,3 +101,75 @@ def test_no_tracks_and_bad_config():
     assert not cs and cs.most_serious() is None and cs.t_s == 10.0
     with pytest.raises(ValueError, match="p_na"):
         DetectorConfig(p_na=1.5)
+
+
+def _random_tracks(rng, n, t_s):
+    out = []
+    for k in range(n):
+        a = rng.normal(0.0, 1.0, (6, 6))
+        cov = a @ a.T * rng.uniform(1.0, 400.0) + np.eye(6)
+        out.append(
+            Track(
+                icao=0x100 + k,
+                callsign="",
+                t_s=t_s - rng.choice([0.0, 0.1, 0.35]),
+                pos_enu_m=rng.normal(0.0, 5000.0, 3),
+                vel_enu_mps=rng.normal(0.0, 100.0, 3),
+                cov=cov,
+                last_update_s=t_s - 0.5,
+                n_updates=5,
+            )
+        )
+    return out
+
+
+FIELDS = (
+    "tau_s",
+    "miss_vector_m",
+    "miss_distance_m",
+    "horizontal_miss_m",
+    "vertical_miss_m",
+    "range_m",
+    "sigma_m",
+    "probability",
+    "own_cpa_enu_m",
+    "intruder_cpa_enu_m",
+)
+
+
+def _same_assessment(fast, ref) -> None:
+    assert fast.t_s == ref.t_s and fast.icaos == ref.icaos
+    for name in FIELDS:
+        got, want = getattr(fast, name), getattr(ref, name)
+        assert got.shape == want.shape, name
+        # 1e-9 relative, with a floor for values that are zero up to rounding.
+        scale = max(1.0, float(np.max(np.abs(want)))) if want.size else 1.0
+        np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * scale, err_msg=name)
+    np.testing.assert_array_equal(fast.in_conflict, ref.in_conflict)
+
+
+def test_the_few_track_path_matches_the_vectorised_reference():
+    rng = np.random.default_rng(7)
+    det = Detector(DetectorConfig(d_safe_m=1852.0, p_na=0.1, lookahead_s=120.0))
+    n_conflicts = 0
+    for _ in range(300):
+        own = own_state(10.0, rng.normal(0.0, 3000.0, 3), rng.normal(0.0, 100.0, 3))
+        tracks = _random_tracks(rng, int(rng.integers(1, 5)), 10.0)
+        fast, ref = det.assess(own, tracks), det.assess_vectorised(own, tracks)
+        _same_assessment(fast, ref)
+        n_conflicts += int(ref.in_conflict.sum())
+    assert n_conflicts > 10  # the comparison covered conflicts, not only misses
+
+
+def test_the_few_track_path_matches_on_the_degenerate_geometries():
+    det = Detector()
+    own = own_state(10.0, [0, 0, 1000], [0, 50, 0])
+    cases = [
+        track(1, 10.0, [0, 3000, 1000], [0, -50, 0]),  # a direct hit: no miss direction
+        track(2, 10.0, [500, 0, 1000], [0, 50, 0]),  # co-moving: no relative velocity
+        track(3, 10.0, [0, 0, 1000], [0, 50, 0]),  # co-located and co-moving
+        track(4, 10.0, [300, 3000, 1000], [0, -50, 0], sig_p=0.0, sig_v=0.0),  # exact
+    ]
+    for tr in cases:
+        _same_assessment(det.assess(own, [tr]), det.assess_vectorised(own, [tr]))
+    _same_assessment(det.assess(own, cases), det.assess_vectorised(own, cases))

@@ -82,3 +82,30 @@ def test_config_validation():
         SensorConfig(drop_prob=1.5)
     with pytest.raises(ValueError, match="rate_hz"):
         SensorConfig(rate_hz=0.0)
+
+
+def test_zero_noise_delivers_the_truth_itself():
+    """Nothing to add, nothing to convert: the geodetic position is the truth's, exactly."""
+    cfg = SensorConfig(pos_sigma_m=0.0, vel_sigma_mps=0.0, att_sigma_rad=0.0)
+    sensor = AdsbSensor(cfg, np.random.default_rng(1))
+    t = truth(3.0)
+    (sample,) = sensor.step(3.0, {100: t})
+    s = sample.state
+    assert (s.lat_deg, s.lon_deg, s.alt_msl_m) == (t.lat_deg, t.lon_deg, t.alt_msl_m)
+    np.testing.assert_array_equal(s.pos_enu_m, t.pos_enu_m)
+    np.testing.assert_array_equal(s.vel_enu_mps, t.vel_enu_mps)
+
+
+def test_noisy_geodetic_position_moves_with_the_enu_noise():
+    """The noisy lat/lon/alt is the truth moved by the ENU noise (pymap3d reference, 1 mm)."""
+    import pymap3d
+
+    sensor = AdsbSensor(SensorConfig(), np.random.default_rng(2))
+    for k in range(20):
+        t = truth(0.2 * k)
+        (sample,) = sensor.step(0.2 * k, {100: t})
+        d = sample.state.pos_enu_m - t.pos_enu_m
+        ref = pymap3d.enu2geodetic(*d, t.lat_deg, t.lon_deg, t.alt_msl_m)
+        got = (sample.state.lat_deg, sample.state.lon_deg, sample.state.alt_msl_m)
+        gap = np.subtract(pymap3d.geodetic2ecef(*got), pymap3d.geodetic2ecef(*ref))
+        assert np.linalg.norm(gap) < 1e-3

@@ -65,3 +65,38 @@ def test_time_inside_the_threshold_is_measured_between_samples() -> None:
     (p,) = m.summaries()
     assert p.time_lost_s == pytest.approx(800.0 / 300.0, rel=1e-6)
     assert p.loss_threshold_m == 500.0
+
+
+def test_the_float_pair_tracker_matches_the_numpy_reference() -> None:
+    """Curved, noisy encounters through both pair trackers: the same minima, times, CPA
+    positions, NMAC, loss and well-clear figures, to 1e-9 relative."""
+    from dataclasses import asdict
+
+    from harness.metrics.separation import ReferencePairTracker, _PairTracker
+
+    rng = np.random.default_rng(11)
+    lost = 0
+    for _ in range(20):
+        fast, ref = _PairTracker("a", "b", 1852.0), ReferencePairTracker("a", "b", 1852.0)
+        p_a, p_b = rng.normal(0, 300, 3), rng.normal(0, 300, 3) + np.array([0.0, 6000.0, 0.0])
+        v_a, v_b = rng.normal([0, 100, 0], 20), rng.normal([0, -100, 0], 20)
+        turn = rng.normal(0.0, 0.02)
+        for k in range(400):
+            t = k / 10.0
+            c, s = math.cos(turn * t), math.sin(turn * t)
+            va = np.array([c * v_a[0] - s * v_a[1], s * v_a[0] + c * v_a[1], v_a[2]])
+            pa = p_a + va * t + rng.normal(0.0, 0.5, 3)
+            pb = p_b + v_b * t
+            sa = kinematic_state(t, pa, va, alt_msl_m=float(pa[2]) + 0.3)
+            sb = kinematic_state(t, pb, v_b, alt_msl_m=float(pb[2]))
+            fast.update(sa, sb)
+            ref.update(sa, sb)
+        got, want = asdict(fast.summary()), asdict(ref.summary())
+        assert got.keys() == want.keys()
+        for key, value in want.items():
+            if isinstance(value, float | tuple):
+                assert got[key] == pytest.approx(value, rel=1e-9, abs=1e-9), key
+            else:
+                assert got[key] == value, key
+        lost += want["time_lost_s"] > 0.0
+    assert lost >= 5  # the comparison covered losses of separation too

@@ -261,3 +261,49 @@ def _panels(node: object) -> list[dict]:
     if isinstance(node, list):
         return [p for v in node for p in _panels(v)]
     return []
+
+
+def test_state_and_controls_json_is_the_per_value_float_conversion_byte_for_byte(
+    tmp_path: Path,
+) -> None:
+    """The log writes numpy values without converting each: the bytes are those of the
+    plain reference, every value through float() into a list."""
+    import orjson
+
+    from harness.record.writer import LogWriter, state_message
+    from harness.world.aircraft import ControlCommand
+    from harness.world.state import kinematic_state
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        pos, vel = rng.normal(0, 1e4, 3), rng.normal(0, 100, 3)
+        s = kinematic_state(
+            float(rng.uniform(0, 300)),
+            pos,
+            vel,
+            lat_deg=float(rng.uniform(-80, 80)),
+            lon_deg=float(rng.uniform(-180, 180)),
+            rates_radps=rng.normal(0, 0.1, 3),
+            roll_rad=np.float64(rng.normal(0, 0.3)),
+        )
+        reference = {
+            "t_s": float(s.t_s),
+            "pos_enu_m": [float(x) for x in s.pos_enu_m],
+            "vel_enu_mps": [float(x) for x in s.vel_enu_mps],
+            **{k: float(getattr(s, k)) for k in ("lat_deg", "lon_deg", "alt_msl_m")},
+            **{k: float(getattr(s, k)) for k in ("roll_rad", "pitch_rad", "heading_rad")},
+            "rates_radps": [float(x) for x in s.rates_radps],
+            **{k: float(getattr(s, k)) for k in ("airspeed_mps", "alpha_rad", "beta_rad")},
+        }
+        written = orjson.dumps(state_message(s), option=orjson.OPT_SERIALIZE_NUMPY)
+        assert written == orjson.dumps(reference)
+    # And through the writer, with a command of numpy floats from a controller.
+    log = LogWriter(tmp_path / "x.mcap", ["a"], "test")
+    cmd = ControlCommand(*(np.float64(v) for v in rng.uniform(-1, 1, 3)), 0.5)
+    log.aircraft("a", s, cmd, {"heading_steady": True, "altitude_ref_m": np.float64(3.25)})
+    log.close()
+    ((_, _, data),) = messages(tmp_path / "x.mcap", "/aircraft/a/controls")
+    c = json.loads(data)
+    assert c["cmd_aileron_norm"] == float(cmd.aileron_norm)
+    assert c["pilot"] == {"heading_steady": True, "altitude_ref_m": 3.25}
+    assert c["throttle_norm"] == [0.0]

@@ -103,3 +103,62 @@ def test_old_reports_ignored_and_same_seed_same_tracks():
     tracker.update(old)
     assert tracker.n_ignored_old == 1
     np.testing.assert_array_equal(tracker.tracks_at(15.0)[0].pos_enu_m, a.pos_enu_m)
+
+
+def _textbook_update(x, cov, z, r_diag, psd_h, psd_v, dt):
+    """One predict-update of the CV filter written out with H, the reference for the
+    tracker's full-measurement path (where H = I is dropped)."""
+    from harness.tracks.tracker import process_noise, transition
+
+    f = transition(dt)
+    x, cov = f @ x, f @ cov @ f.T + process_noise(abs(dt), psd_h, psd_v)
+    h, r = np.eye(6), np.diag(r_diag)
+    s = h @ cov @ h.T + r
+    gain = np.linalg.solve(s, h @ cov).T
+    i_kh = np.eye(6) - gain @ h
+    cov = i_kh @ cov @ i_kh.T + gain @ r @ gain.T
+    return x + gain @ (z - h @ x), 0.5 * (cov + cov.T)
+
+
+def test_the_full_measurement_update_matches_the_textbook_filter():
+    sensor = AdsbSensor(SENSOR, np.random.default_rng(4))
+    receiver = LinkReceiver(FRAME)
+    encoder = AdsbEncoder()
+    tracker = Tracker(TrackerConfig.from_sensor(SENSOR))
+    ident = AdsbIdentity(ICAO, "TURN")
+    x = cov = None
+    c = tracker.config
+    r_diag = [c.pos_sigma_m**2] * 3 + [c.vel_sigma_mps**2] * 3
+    t_last = 0.0
+    for k in range(round(40.0 / DT_S)):
+        t = k * DT_S
+        for sample in sensor.step(t, {ICAO: turning(t)}):
+            for report in receiver.receive([encoder.encode(sample.state, ident)], t):
+                z = np.concatenate([report.pos_enu_m, report.vel_enu_mps])
+                tracker.update([report])
+                if x is None:
+                    x, cov = z, np.diag(r_diag)
+                else:
+                    x, cov = _textbook_update(
+                        x, cov, z, r_diag, c.accel_psd_h_m2ps3, c.accel_psd_v_m2ps3, t - t_last
+                    )
+                t_last = t
+    (track,) = tracker.tracks_at(t_last)
+    np.testing.assert_allclose(track.pos_enu_m, x[:3], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(track.vel_enu_mps, x[3:], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(track.cov, cov, rtol=1e-12, atol=1e-12)
+
+
+def test_transition_and_process_noise_are_the_written_out_matrices():
+    from harness.tracks.tracker import process_noise, transition
+
+    dt, qh, qv = 0.35, 1.0, 0.1
+    f = np.eye(6)
+    f[:3, 3:] = dt * np.eye(3)
+    q = np.zeros((6, 6))
+    for axis, psd in enumerate((qh, qh, qv)):
+        q[axis, axis] = psd * dt**3 / 3.0
+        q[axis, axis + 3] = q[axis + 3, axis] = psd * dt**2 / 2.0
+        q[axis + 3, axis + 3] = psd * dt
+    np.testing.assert_array_equal(transition(dt), f)
+    np.testing.assert_array_equal(process_noise(dt, qh, qv), q)

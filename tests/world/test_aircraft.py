@@ -87,3 +87,40 @@ def test_positions_of_two_aircraft_share_one_frame() -> None:
     a = make()
     b = make(hdg_deg=270.0)
     assert np.allclose(a.state().pos_enu_m, b.state().pos_enu_m, atol=0.5)
+
+
+def test_state_read_matches_the_pymap3d_reference_within_a_millimetre() -> None:
+    """The plain-float state read against pymap3d on the same JSBSim properties."""
+    import pymap3d
+
+    from harness.units import FT_TO_M
+
+    a = make(hdg_deg=30.0)
+    a.command(ControlCommand(0.3, -0.05, 0.0, 0.9))  # a climbing right turn
+    o = (FRAME.lat0_deg, FRAME.lon0_deg, FRAME.alt0_m)
+    for _ in range(5):
+        for _ in range(240):
+            a.step()
+        s = a.state()
+        fdm = a.fdm
+        lat, lon = fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"]
+        alt = fdm["position/h-sl-ft"] * FT_TO_M
+        ref_pos = np.array(pymap3d.geodetic2enu(lat, lon, alt, *o))
+        v_local = (
+            np.array(
+                [
+                    fdm["velocities/v-east-fps"],
+                    fdm["velocities/v-north-fps"],
+                    -fdm["velocities/v-down-fps"],
+                ]
+            )
+            * FT_TO_M
+        )
+        ref_vel = np.array(pymap3d.uvw2enu(*pymap3d.enu2uvw(*v_local, lat, lon), o[0], o[1]))
+        assert np.linalg.norm(s.pos_enu_m - ref_pos) < 1e-3
+        assert np.allclose(s.vel_enu_mps, ref_vel, rtol=0.0, atol=1e-9)
+        assert (s.lat_deg, s.lon_deg, s.alt_msl_m) == (lat, lon, alt)
+        assert s.rates_radps.shape == (3,) and s.controls.throttle_norm == (
+            fdm["fcs/throttle-pos-norm[0]"],
+            fdm["fcs/throttle-pos-norm[1]"],
+        )
