@@ -93,6 +93,16 @@ FULL_FLAGS = (
     | AdsbFlags.VERTICAL_VELOCITY_VALID
     | AdsbFlags.SIMULATED
 )
+# The bits as plain ints: IntFlag arithmetic costs microseconds an operation, per report.
+_ALL_FLAGS = sum(int(f) for f in AdsbFlags)
+_COORDS = int(AdsbFlags.VALID_COORDS)
+_ALTITUDE = int(AdsbFlags.VALID_ALTITUDE)
+_HEADING = int(AdsbFlags.VALID_HEADING)
+_VELOCITY = int(AdsbFlags.VALID_VELOCITY)
+_VERTICAL = int(AdsbFlags.VERTICAL_VELOCITY_VALID)
+_CALLSIGN = int(AdsbFlags.VALID_CALLSIGN)
+_SQUAWK = int(AdsbFlags.VALID_SQUAWK)
+_EMITTERS = {int(e): e for e in EmitterType}
 
 
 @dataclass(frozen=True, slots=True)
@@ -193,10 +203,6 @@ def _round_clip(x: float, lo: int, hi: int) -> int:
     return int(min(max(round(x), lo), hi))
 
 
-def _course_rad(vel_enu_mps: np.ndarray) -> float:
-    return wrap_2pi(math.atan2(float(vel_enu_mps[0]), float(vel_enu_mps[1])))
-
-
 class AdsbEncoder:
     """Packs ``ADSB_VEHICLE`` datagrams as one MAVLink 2 sender (system, component).
 
@@ -230,13 +236,14 @@ class AdsbEncoder:
         -------
         pymavlink.dialects.v20.common.MAVLink_adsb_vehicle_message
         """
-        vel = np.asarray(state.vel_enu_mps, dtype=np.float64)
-        flags = FULL_FLAGS
+        ve, vn, vu = (float(v) for v in state.vel_enu_mps)
+        flags = int(FULL_FLAGS)
         if identity.callsign:
-            flags |= AdsbFlags.VALID_CALLSIGN
+            flags |= _CALLSIGN
         if identity.squawk is not None:
-            flags |= AdsbFlags.VALID_SQUAWK
-        heading_cdeg = round(math.degrees(_course_rad(vel)) * CDEG_PER_DEG) % 36000
+            flags |= _SQUAWK
+        course = wrap_2pi(math.atan2(ve, vn))
+        heading_cdeg = round(math.degrees(course) * CDEG_PER_DEG) % 36000
         return mavlink.MAVLink_adsb_vehicle_message(
             ICAO_address=identity.icao,
             lat=_round_clip(state.lat_deg * DEGE7_PER_DEG, -900_000_000, 900_000_000),
@@ -244,12 +251,12 @@ class AdsbEncoder:
             altitude_type=mavlink.ADSB_ALTITUDE_TYPE_GEOMETRIC,
             altitude=_round_clip(state.alt_msl_m * MM_PER_M, _INT32_MIN, _INT32_MAX),
             heading=heading_cdeg,
-            hor_velocity=_round_clip(math.hypot(vel[0], vel[1]) * CM_PER_M, 0, _UINT16_MAX),
-            ver_velocity=_round_clip(vel[2] * CM_PER_M, _INT16_MIN, _INT16_MAX),
+            hor_velocity=_round_clip(math.hypot(ve, vn) * CM_PER_M, 0, _UINT16_MAX),
+            ver_velocity=_round_clip(vu * CM_PER_M, _INT16_MIN, _INT16_MAX),
             callsign=identity.callsign.upper().encode("ascii"),
             emitter_type=int(identity.emitter_type),
             tslc=_round_clip(tslc_s, 0, _UINT8_MAX),
-            flags=int(flags),
+            flags=flags,
             squawk=identity.squawk if identity.squawk is not None else 0,
         )
 
@@ -286,10 +293,10 @@ def decode_adsb(
     -------
     AdsbReport
     """
-    flags = AdsbFlags(int(msg.flags) & sum(int(f) for f in AdsbFlags))
+    bits = int(msg.flags) & _ALL_FLAGS
     nan = math.nan
-    has_coords = bool(flags & AdsbFlags.VALID_COORDS)
-    has_alt = bool(flags & AdsbFlags.VALID_ALTITUDE)
+    has_coords = bool(bits & _COORDS)
+    has_alt = bool(bits & _ALTITUDE)
     lat = msg.lat / DEGE7_PER_DEG if has_coords else nan
     lon = msg.lon / DEGE7_PER_DEG if has_coords else nan
     alt = msg.altitude / MM_PER_M if has_alt else nan
@@ -301,26 +308,22 @@ def decode_adsb(
         # Without coordinates there is no ENU point, not even its up component.
         pos = np.array([nan, nan, nan])
 
-    course = math.radians(msg.heading / CDEG_PER_DEG) if flags & AdsbFlags.VALID_HEADING else nan
-    speed = msg.hor_velocity / CM_PER_M if flags & AdsbFlags.VALID_VELOCITY else nan
-    climb = msg.ver_velocity / CM_PER_M if flags & AdsbFlags.VERTICAL_VELOCITY_VALID else nan
+    course = math.radians(msg.heading / CDEG_PER_DEG) if bits & _HEADING else nan
+    speed = msg.hor_velocity / CM_PER_M if bits & _VELOCITY else nan
+    climb = msg.ver_velocity / CM_PER_M if bits & _VERTICAL else nan
     vel = np.array([speed * math.sin(course), speed * math.cos(course), climb])
 
     raw_call = msg.callsign
     callsign = (
         raw_call.decode("ascii", errors="replace") if isinstance(raw_call, bytes) else raw_call
     )
-    try:
-        emitter = EmitterType(int(msg.emitter_type))
-    except ValueError:
-        emitter = EmitterType.NO_INFO
     return AdsbReport(
         t_s=float(t_s),
         icao=int(msg.ICAO_address),
-        callsign=callsign.strip() if flags & AdsbFlags.VALID_CALLSIGN else "",
-        emitter_type=emitter,
-        squawk=int(msg.squawk) if flags & AdsbFlags.VALID_SQUAWK else None,
-        flags=flags,
+        callsign=callsign.strip() if bits & _CALLSIGN else "",
+        emitter_type=_EMITTERS.get(int(msg.emitter_type), EmitterType.NO_INFO),
+        squawk=int(msg.squawk) if bits & _SQUAWK else None,
+        flags=AdsbFlags(bits),
         tslc_s=float(msg.tslc),
         lat_deg=lat,
         lon_deg=lon,

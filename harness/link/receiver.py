@@ -51,6 +51,8 @@ from pymavlink.dialects.v20 import common as mavlink
 from harness.link.adsb import ICAO_MAX, AdsbFlags, AdsbReport, decode_adsb
 from harness.link.frames import GeodeticToEnu
 
+_COORDS, _ALTITUDE = int(AdsbFlags.VALID_COORDS), int(AdsbFlags.VALID_ALTITUDE)
+_HEADING = int(AdsbFlags.VALID_HEADING)
 _START_MARKERS = (0xFD, 0xFE)  # MAVLink 2 and MAVLink 1
 GCS_SYSTEM_ID = 255  # the system id ground stations use by convention
 
@@ -257,15 +259,15 @@ class LinkReceiver:
                 self._reject(RejectReason.NOT_ADSB)
             return None
         flags = int(msg.flags)
-        has_coords = bool(flags & AdsbFlags.VALID_COORDS)
+        has_coords = bool(flags & _COORDS)
         if (
             msg.ICAO_address > ICAO_MAX
             or (has_coords and (abs(msg.lat) > 900_000_000 or abs(msg.lon) > 1_800_000_000))
-            or (flags & AdsbFlags.VALID_HEADING and msg.heading >= 36000)
+            or (flags & _HEADING and msg.heading >= 36000)
         ):
             self._reject(RejectReason.OUT_OF_RANGE)
             return None
-        if not flags & (AdsbFlags.VALID_COORDS | AdsbFlags.VALID_ALTITUDE):
+        if not flags & (_COORDS | _ALTITUDE):
             self._reject(RejectReason.NO_POSITION)
             return None
         icao = int(msg.ICAO_address)
@@ -294,13 +296,23 @@ class LinkReceiver:
         if last is None:
             return False
         dt = max(report.t_s - last.t_s, 0.0)
-        vel = np.where(np.isfinite(last.vel_enu_mps), last.vel_enu_mps, 0.0)
-        diff = report.pos_enu_m - (last.pos_enu_m + vel * dt)
-        diff = diff[np.isfinite(diff)]
-        if diff.size == 0:
+        # Components the report or the last fix lack (NaN) are left out; a NaN velocity
+        # extrapolates nothing.
+        sq, n = 0.0, 0
+        for p, p0, v0 in zip(
+            report.pos_enu_m.tolist(),
+            last.pos_enu_m.tolist(),
+            last.vel_enu_mps.tolist(),
+            strict=True,
+        ):
+            d = p - (p0 + (v0 if math.isfinite(v0) else 0.0) * dt)
+            if math.isfinite(d):
+                sq += d * d
+                n += 1
+        if n == 0:
             return False
         allowance = self.config.jump_margin_m + self.config.max_speed_mps * dt
-        return bool(math.sqrt(float(diff @ diff)) > allowance)
+        return math.sqrt(sq) > allowance
 
 
 def _bad_data_reason(reason: str) -> RejectReason:

@@ -14,10 +14,11 @@ from typing import Any, BinaryIO
 import foxglove.messages as fm
 import numpy as np
 import orjson
-from mcap.writer import CompressionType, Writer
+from mcap.writer import CompressionType
 
 from harness.errors import LogError
 from harness.record import channels as ch
+from harness.record.mcap_fast import FastWriter
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
@@ -94,7 +95,7 @@ class LogWriter:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
         # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
         # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
-        self._w = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
+        self._w = FastWriter(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._w.start(profile="", library=library)
         self._seq: dict[int, int] = {}
         self._channels: dict[str, int] = {}

@@ -221,9 +221,7 @@ def _fly(
                     _log_plan_records(log, recorders)
             if pilot_tick or last:
                 if touchdown is not None:
-                    near_ground = [
-                        a for a in world.aircraft.values() if a.height_agl_m() < watch_m
-                    ]
+                    near_ground = [a for a in world.aircraft.values() if a.height_agl_m() < watch_m]
                 separation.update(states)
                 for route in routes:
                     route.update(states[route.aircraft])
@@ -444,8 +442,10 @@ def _touchdown(
 def _check_flight(world: World, states: dict[str, AircraftState]) -> tuple[StopReason, str] | None:
     """Ground contact or divergence of any aircraft, else None."""
     for aid, s in states.items():
-        values = (s.alt_msl_m, s.airspeed_mps, s.roll_rad, s.pitch_rad, *s.pos_enu_m)
-        if not all(math.isfinite(v) for v in values):
+        # One sum: NaN or ±inf in any term makes it non-finite (and finite terms cannot
+        # overflow it: they are altitudes, speeds, angles and positions of an aircraft).
+        e, n, u = s.pos_enu_m.tolist()
+        if not math.isfinite(s.alt_msl_m + s.airspeed_mps + s.roll_rad + s.pitch_rad + e + n + u):
             return StopReason.DIVERGED, f"aircraft {aid!r}: state is not finite"
         if world.aircraft[aid].on_ground():
             return StopReason.GROUND_CONTACT, f"aircraft {aid!r} hit the ground"
