@@ -1,5 +1,6 @@
 """Whether an aircraft reached a goal point: its closest horizontal approach to it (truth)."""
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -51,6 +52,7 @@ class GoalMonitor:
     def __init__(self, aircraft: str, goal_enu_m: tuple[float, float], within_m: float) -> None:
         self.aircraft = aircraft
         self.goal = np.asarray(goal_enu_m, dtype=float)
+        self._goal_e, self._goal_n = float(self.goal[0]), float(self.goal[1])
         self.within_m = within_m
         self._min = float("inf")
         self._t_min = float("nan")
@@ -58,7 +60,7 @@ class GoalMonitor:
 
     def update(self, s: AircraftState) -> None:
         """Add one sample."""
-        d = float(np.hypot(*(np.asarray(s.pos_enu_m[:2]) - self.goal)))
+        d = math.hypot(float(s.pos_enu_m[0]) - self._goal_e, float(s.pos_enu_m[1]) - self._goal_n)
         if d < self._min:
             self._min, self._t_min = d, s.t_s
         if self._reached is None and d <= self.within_m:

@@ -47,6 +47,9 @@ class RouteMonitor:
         self._origin = np.array(start.pos_enu_m[:2], dtype=float)
         course = start.course_rad
         self._right = np.array([math.cos(course), -math.sin(course)])
+        # The same as floats, for the per-tick update.
+        self._origin_xy = (float(self._origin[0]), float(self._origin[1]))
+        self._right_xy = (float(self._right[0]), float(self._right[1]))
         self._heading0 = start.heading_rad
         self._max = 0.0
         self._last = 0.0
@@ -54,7 +57,10 @@ class RouteMonitor:
 
     def update(self, s: AircraftState) -> None:
         """Add one sample."""
-        ct = float((np.asarray(s.pos_enu_m[:2]) - self._origin) @ self._right)
+        e, n = float(s.pos_enu_m[0]), float(s.pos_enu_m[1])
+        ct = (e - self._origin_xy[0]) * self._right_xy[0] + (
+            n - self._origin_xy[1]
+        ) * self._right_xy[1]
         self._last = ct
         if abs(ct) > abs(self._max):
             self._max = ct
