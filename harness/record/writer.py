@@ -115,6 +115,15 @@ class LogWriter:
                 self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
+        # Each aircraft's state, controls and location channel ids, looked up once.
+        self._aircraft_channels = {
+            a: (
+                self._channels[ch.state_topic(a)],
+                self._channels[ch.controls_topic(a)],
+                self._channels[ch.location_topic(a)],
+            )
+            for a in aircraft_ids
+        }
         scene = fm.SceneUpdate.get_schema()
         self._channel(
             ch.SCENE_TOPIC,
@@ -136,11 +145,12 @@ class LogWriter:
         self._channels[topic] = self._w.register_channel(topic, encoding, schema_id)
 
     def _add(self, topic: str, t_s: float, data: bytes) -> None:
-        cid = self._channels[topic]
+        self._add_at(self._channels[topic], ch.LOG_EPOCH_NS + round(t_s * 1e9), data)
+
+    def _add_at(self, cid: int, t_ns: int, data: bytes) -> None:
         seq = self._seq.get(cid, 0)
         self._seq[cid] = seq + 1
-        t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
-        self._w.add_message(cid, log_time=t_ns, data=data, publish_time=t_ns, sequence=seq)
+        self._w.add_message(cid, t_ns, data, t_ns, seq)
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         """Add a metadata record."""
@@ -158,7 +168,9 @@ class LogWriter:
         pilot: dict[str, float | bool] | None = None,
     ) -> None:
         """Log one aircraft's state, controls (with its pilot's targets) and location fix."""
-        self._add(ch.state_topic(aircraft_id), s.t_s, _json_bytes(state_message(s)))
+        state_id, controls_id, location_id = self._aircraft_channels[aircraft_id]
+        t_ns = ch.LOG_EPOCH_NS + round(s.t_s * 1e9)
+        self._add_at(state_id, t_ns, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
             "t_s": float(s.t_s),
@@ -174,7 +186,7 @@ class LogWriter:
             controls["cmd_throttle_norm"] = cmd.throttle_norm
         if pilot is not None:
             controls["pilot"] = pilot
-        self._add(ch.controls_topic(aircraft_id), s.t_s, _json_bytes(controls))
+        self._add_at(controls_id, t_ns, _json_bytes(controls))
         stamp = _timestamp(s.t_s)
         fix = fm.LocationFix(
             timestamp=stamp,
@@ -183,7 +195,7 @@ class LogWriter:
             longitude=s.lon_deg,
             altitude=s.alt_msl_m,
         )
-        self._add(ch.location_topic(aircraft_id), s.t_s, fix.encode())
+        self._add_at(location_id, t_ns, fix.encode())
 
     def transforms(self, t_s: float, states: dict[str, AircraftState]) -> None:
         """Log ENU → aircraft frame transforms (aircraft frames are x forward, y left, z up)."""

@@ -154,6 +154,12 @@ class SensingLoop:
     d_safe_m: float
     _last_counts: dict[str, int] = field(default_factory=dict)
     _foreign_logged: dict[int, int] = field(default_factory=dict)  # second -> datagrams
+    _feed_address: tuple[str, int] = field(init=False, default=("", 0))
+
+    def __post_init__(self) -> None:
+        # The feed's socket is bound once and never connected: its address is fixed (asking
+        # the kernel every tick costs a system call).
+        self._feed_address = self.feed.endpoint.address
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
@@ -195,7 +201,7 @@ class SensingLoop:
         self, t_s: float, states: dict[str, AircraftState]
     ) -> tuple[list[SentDatagram], StationTick]:
         """Publish what is due and run one station tick at ``t_s`` [s]."""
-        feed = self.feed.endpoint.address
+        feed = self._feed_address
         due = self.feed.prepare(t_s, states)  # encoded first: the send follows the drain at once
         backlog = self.station.collect(t_s, feed)
         sent = self.feed.send(due)
@@ -231,7 +237,7 @@ class SensingLoop:
         the sockets' ports, so naming them keeps logs of one seed identical); any other
         sender is logged with its address.
         """
-        feed = self.feed.endpoint.address
+        feed = self._feed_address
         for d in sent:
             log.json(DATAGRAMS_TOPIC, d.t_s, _datagram(d.t_s, "feed_to_station", "feed", d.data))
         for r in tick.received:
