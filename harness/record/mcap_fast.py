@@ -4,14 +4,16 @@ A run logs tens of thousands of small messages; the stock ``add_message`` builds
 ``Message`` record object and writes it field by field (seven ``struct.pack`` calls and
 a seek back to patch the length). :class:`FastWriter` packs the record header in one call
 straight into the open chunk and keeps the writer's statistics and message index exactly as
-the stock method does. It relies on the writer's private state (mcap 1.x); when that is not
-there it uses the stock method unchanged. ``tests/record/test_mcap_fast.py`` checks that a
-file written through it is byte-for-byte the stock writer's.
+the stock method does; each chunk's message index is packed in one call too. It relies on
+the writer's private state (mcap 1.x); when that is not there it uses the stock method
+unchanged. ``tests/record/test_mcap_fast.py`` checks that a file written through it is
+byte-for-byte the stock writer's.
 """
 
 import struct
 from typing import Any
 
+from mcap.data_stream import RecordBuilder
 from mcap.opcode import Opcode
 from mcap.records import MessageIndex
 from mcap.writer import Writer
@@ -19,6 +21,24 @@ from mcap.writer import Writer
 # Opcode, record length, then the MESSAGE fields: channel id, sequence, log and publish time.
 _MESSAGE_HEADER = struct.Struct("<BQHIQQ")
 _MESSAGE_FIXED_BYTES = 2 + 4 + 8 + 8  # [B] the record's fields before the data
+
+
+class _MessageIndex(MessageIndex):
+    """``MessageIndex`` whose record is packed in one call (the stock one packs each of its
+    two numbers per message separately when a chunk closes)."""
+
+    def write(self, stream: RecordBuilder) -> None:
+        n = len(self.records)
+        stream.write(
+            struct.pack(
+                f"<BQHI{2 * n}Q",
+                Opcode.MESSAGE_INDEX,
+                2 + 4 + 16 * n,
+                self.channel_id,
+                16 * n,
+                *(v for record in self.records for v in record),
+            )
+        )
 
 
 class FastWriter(Writer):
@@ -67,7 +87,7 @@ class FastWriter(Writer):
             chunk.message_end_time = log_time
         index = chunk.message_indices.get(channel_id)
         if index is None:
-            index = chunk.message_indices[channel_id] = MessageIndex(
+            index = chunk.message_indices[channel_id] = _MessageIndex(
                 channel_id=channel_id, records=[]
             )
         buffer = chunk.record_writer._buffer
