@@ -19,6 +19,10 @@ A new ICAO starts a track at its first report (unmeasured components get
 are ignored. A track with no report for ``stale_after_s`` (default 5 s, as ArduPilot
 drops ADS-B vehicles) is dropped.
 
+The filter never couples two axes, so :class:`Tracker` runs it as three 2 × 2 filters in
+plain floats (``harness.tracks.axis_filter``); :class:`ReferenceTracker` is the same filter
+with 6 × 6 numpy matrices, kept as the reference the tests hold it to.
+
 Interface
 ---------
 ``Tracker(config).step(t_s, reports) -> list[Track]`` updates with this tick's reports,
@@ -26,6 +30,7 @@ drops stale tracks and returns every track predicted to ``t_s`` (sorted by ICAO)
 ``update``, ``prune`` and ``tracks_at`` are the three parts separately.
 """
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
@@ -33,6 +38,13 @@ import numpy as np
 
 from harness.link.adsb import AdsbReport
 from harness.link.sensor import SensorConfig
+from harness.tracks.axis_filter import (
+    AXIS_COLS,
+    AXIS_ROWS,
+    AxisFilter,
+    axis_update,
+    predict_axes,
+)
 from harness.tracks.track import Track, frozen_array
 
 
@@ -132,8 +144,9 @@ class _Filter:
         self.n_updates = 1
 
 
-class Tracker:
-    """Keeps one constant-velocity Kalman track per ICAO address.
+class ReferenceTracker:
+    """The constant-velocity Kalman filter written with 6 × 6 numpy matrices: the plain
+    reference :class:`Tracker` is tested against (tests/tracks/test_tracker.py).
 
     Parameters
     ----------
@@ -248,3 +261,91 @@ class Tracker:
         self.update(reports)
         self.prune(t_s)
         return self.tracks_at(t_s)
+
+
+class Tracker(ReferenceTracker):
+    """Keeps one constant-velocity Kalman track per ICAO address.
+
+    The filter of :class:`ReferenceTracker`, run axis by axis in plain floats (the
+    per-tick cost of numpy's 6 × 6 products and solve is most of a sense tick's tracking).
+
+    Parameters
+    ----------
+    config : TrackerConfig | None
+        Tuning; defaults to ``TrackerConfig()``.
+    """
+
+    def __init__(self, config: TrackerConfig | None = None) -> None:
+        super().__init__(config)
+        c = self.config
+        self._psd = (c.accel_psd_h_m2ps3, c.accel_psd_h_m2ps3, c.accel_psd_v_m2ps3)
+        self._r_p, self._r_v = c.pos_sigma_m**2, c.vel_sigma_mps**2
+        self._axis_filters: dict[int, AxisFilter] = {}
+        self._filters = self._axis_filters  # type: ignore[assignment]  # prune, len, icaos
+
+    def update(self, reports: Iterable[AdsbReport]) -> None:
+        """Fold reports into their tracks in time order (new ICAOs start tracks)."""
+        for report in sorted(reports, key=lambda r: r.t_s):
+            z = report.pos_enu_m.tolist() + report.vel_enu_mps.tolist()
+            seen = [math.isfinite(v) for v in z]
+            if not any(seen):
+                continue
+            f = self._axis_filters.get(report.icao)
+            if f is None:
+                self._start_axes(report, z, seen)
+                continue
+            if report.t_s < f.t_s:
+                self.n_ignored_old += 1
+                continue
+            x, blocks = predict_axes(f, report.t_s, self._psd)
+            new_x = list(x)
+            new_blocks = []
+            for k in range(3):
+                p, v, block = x[k], x[k + 3], blocks[k]
+                zp = z[k] if seen[k] else None
+                zv = z[k + 3] if seen[k + 3] else None
+                p, v, block = axis_update(p, v, block, zp, zv, self._r_p, self._r_v)
+                new_x[k], new_x[k + 3] = p, v
+                new_blocks.append(block)
+            f.x, f.blocks = new_x, new_blocks
+            f.t_s = report.t_s
+            f.last_update_s = report.t_s
+            f.n_updates += 1
+            if report.callsign:
+                f.callsign = report.callsign
+
+    def _start_axes(self, report: AdsbReport, z: list[float], seen: list[bool]) -> None:
+        c = self.config
+        x = [v if ok else 0.0 for v, ok in zip(z, seen, strict=True)]
+        var_p = [self._r_p if seen[k] else c.init_pos_sigma_m**2 for k in range(3)]
+        var_v = [self._r_v if seen[k + 3] else c.init_vel_sigma_mps**2 for k in range(3)]
+        blocks = [(var_p[k], 0.0, var_v[k]) for k in range(3)]
+        self._axis_filters[report.icao] = AxisFilter(
+            report.icao, report.callsign, report.t_s, x, blocks
+        )
+
+    def tracks_at(self, t_s: float) -> list[Track]:
+        """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
+        out = []
+        for icao in sorted(self._axis_filters):
+            f = self._axis_filters[icao]
+            x, blocks = predict_axes(f, t_s, self._psd)
+            (a0, b0, c0), (a1, b1, c1), (a2, b2, c2) = blocks
+            cov = np.zeros((6, 6))
+            cov[AXIS_ROWS, AXIS_COLS] = (a0, a1, a2, b0, b1, b2, b0, b1, b2, c0, c1, c2)
+            pos, vel = np.array(x[:3]), np.array(x[3:])
+            for arr in (pos, vel, cov):
+                arr.flags.writeable = False
+            out.append(
+                Track(
+                    icao=icao,
+                    callsign=f.callsign,
+                    t_s=float(t_s),
+                    pos_enu_m=pos,
+                    vel_enu_mps=vel,
+                    cov=cov,
+                    last_update_s=f.last_update_s,
+                    n_updates=f.n_updates,
+                )
+            )
+        return out

@@ -162,3 +162,70 @@ def test_transition_and_process_noise_are_the_written_out_matrices():
         q[axis + 3, axis + 3] = psd * dt
     np.testing.assert_array_equal(transition(dt), f)
     np.testing.assert_array_equal(process_noise(dt, qh, qv), q)
+
+
+def _report(icao, t_s, pos, vel):
+    from harness.link.adsb import AdsbFlags, AdsbReport, EmitterType
+
+    nan = float("nan")
+    return AdsbReport(
+        t_s=t_s,
+        icao=icao,
+        callsign="",
+        emitter_type=EmitterType.LIGHT,
+        squawk=None,
+        flags=AdsbFlags(0),
+        tslc_s=0.0,
+        lat_deg=nan,
+        lon_deg=nan,
+        alt_m=nan,
+        pos_enu_m=np.asarray(pos, dtype=float),
+        vel_enu_mps=np.asarray(vel, dtype=float),
+        course_rad=nan,
+        ground_speed_mps=nan,
+        vertical_speed_mps=nan,
+    )
+
+
+def test_the_per_axis_filter_matches_the_6x6_reference():
+    """Two intruders, irregular report times, reports without altitude or without velocity,
+    an out-of-date report and a gap that drops a track: the float filter gives the 6 × 6
+    numpy reference's tracks to 1e-9 relative."""
+    from harness.tracks.tracker import ReferenceTracker
+
+    rng = np.random.default_rng(9)
+    config = TrackerConfig(pos_sigma_m=8.0, vel_sigma_mps=1.2, stale_after_s=3.0)
+    fast, ref = Tracker(config), ReferenceTracker(config)
+    nan = float("nan")
+    t = 0.0
+    compared = 0
+    for k in range(600):
+        t += float(rng.choice([0.1, 0.2, 0.05]))
+        reports = []
+        for icao, v in ((0x10, [60.0, 10.0, 1.0]), (0x20, [-40.0, 30.0, -2.0])):
+            if icao == 0x20 and 200 <= k < 260:
+                continue  # a gap: the track goes stale and starts again
+            if rng.random() < 0.3:
+                continue
+            pos = np.array(v) * t + rng.normal(0.0, 8.0, 3)
+            vel = np.array(v) + rng.normal(0.0, 1.2, 3)
+            kind = rng.random()
+            if kind < 0.1:
+                pos[2] = nan  # no altitude
+            elif kind < 0.2:
+                vel[:] = nan  # no velocity
+            elif kind < 0.25:
+                vel[2] = nan  # no vertical speed
+            t_report = t - 0.5 if rng.random() < 0.03 else t  # now and then an old one
+            reports.append(_report(icao, t_report, pos, vel))
+        got, want = fast.step(t, reports), ref.step(t, reports)
+        assert [g.icao for g in got] == [w.icao for w in want]
+        for g, w in zip(got, want, strict=True):
+            for name in ("pos_enu_m", "vel_enu_mps", "cov"):
+                a, b = getattr(g, name), getattr(w, name)
+                np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9 * np.abs(b).max())
+            assert (g.t_s, g.last_update_s, g.n_updates) == (w.t_s, w.last_update_s, w.n_updates)
+            assert not g.pos_enu_m.flags.writeable and not g.cov.flags.writeable
+            compared += 1
+    assert fast.n_ignored_old == ref.n_ignored_old > 0
+    assert compared > 800
