@@ -73,6 +73,27 @@ def tau_from_products_s(r_dot_v_m2ps: ArrayLike, v_dot_v_m2ps2: ArrayLike) -> Fl
     return tau
 
 
+def tau_from_products_one_s(r_dot_v_m2ps: float, v_dot_v_m2ps2: float) -> float:
+    """:func:`tau_from_products_s` for one pair, in plain floats (for per-tick callers,
+    where numpy's per-call cost would dominate): eq. (16) with the same co-moving rule.
+
+    Parameters
+    ----------
+    r_dot_v_m2ps : float
+        r·v [m²/s].
+    v_dot_v_m2ps2 : float
+        v·v [m²/s²].
+
+    Returns
+    -------
+    float
+        τ [s].
+    """
+    if not v_dot_v_m2ps2 >= REL_SPEED_EPS_M2PS2:  # co-moving (or NaN): 0, as the array form
+        return 0.0
+    return -r_dot_v_m2ps / v_dot_v_m2ps2  # eq. (16)
+
+
 def time_of_closest_approach_s(rel_pos_m: ArrayLike, rel_vel_mps: ArrayLike) -> float | FloatArray:
     """Time from now to the closest approach of two bodies at constant velocity, eq. (16) [s].
 

@@ -85,3 +85,14 @@ def test_shapes_that_are_not_vectors_are_refused() -> None:
         time_of_closest_approach_s(np.zeros((2, 2, 3)), np.zeros((2, 2, 3)))
     with pytest.raises(ValueError, match="shape"):
         time_of_closest_approach_s(np.zeros((2, 3)), np.zeros((3, 3)))
+
+
+def test_the_one_pair_tau_is_the_array_tau() -> None:
+    from harness.geometry import tau_from_products_one_s, tau_from_products_s
+
+    rng = np.random.default_rng(5)
+    rv = [*rng.normal(0.0, 1e5, 200).tolist(), 3.0, 3.0, -2.0, math.nan]
+    vv = [*rng.uniform(0.0, 1e4, 200).tolist(), 0.0, 1e-13, math.nan, 4.0]
+    want = tau_from_products_s(np.array(rv), np.array(vv))
+    got = [tau_from_products_one_s(a, b) for a, b in zip(rv, vv, strict=True)]
+    np.testing.assert_array_equal(got, want)

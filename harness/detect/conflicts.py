@@ -36,7 +36,7 @@ from harness.detect.probability import (
     miss_sigma_m,
     miss_sigma_one,
 )
-from harness.geometry import REL_SPEED_EPS_M2PS2
+from harness.geometry import tau_from_products_one_s
 from harness.tracks.track import Track, frozen_array
 from harness.tracks.tracker import transition
 from harness.world.state import AircraftState
@@ -373,7 +373,7 @@ def _assess_few(
         wx, wy, wz = vx - ux, vy - uy, vz - uz
         vv = wx * wx + wy * wy + wz * wz
         dv = dx * wx + dy * wy + dz * wz
-        tau = -dv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0  # eq. (16)
+        tau = tau_from_products_one_s(dv, vv)  # eq. (16)
         mx, my, mz = wx * tau + dx, wy * tau + dy, wz * tau + dz  # eq. (14)
         h2 = mx * mx + my * my
         miss = math.sqrt(h2 + mz * mz)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.geometry import REL_SPEED_EPS_M2PS2, time_of_closest_approach_s
+from harness.geometry import tau_from_products_one_s, time_of_closest_approach_s
 from harness.metrics.wellclear import loss_of_well_clear
 from harness.world.state import AircraftState
 
@@ -203,8 +203,7 @@ class _PairTracker:
                 self.d3 = (d3, t0 + s3 * dt, (pa[0], pa[1], pa[2]), (pb[0], pb[1], pb[2]))
         dh = math.inf
         if nearh <= max(self.h[0], NMAC_HORIZONTAL_M):
-            rv, vv = x0 * dx + y0 * dy, dx * dx + dy * dy
-            sh = _clip01(-rv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0)  # eq. (16)
+            sh = _clip01(tau_from_products_one_s(x0 * dx + y0 * dy, dx * dx + dy * dy))
             ex, ey = x0 + sh * dx, y0 + sh * dy
             dh = math.sqrt(ex * ex + ey * ey)
             if dh < self.h[0]:
@@ -238,9 +237,7 @@ class _PairTracker:
 def _tau3(x: float, y: float, z: float, vx: float, vy: float, vz: float) -> float:
     """Eq. (16) for one 3-D pair in floats, summed in the order of
     :func:`harness.geometry.time_of_closest_approach_s`."""
-    rv = x * vx + y * vy + z * vz
-    vv = vx * vx + vy * vy + vz * vz
-    return -rv / vv if vv >= REL_SPEED_EPS_M2PS2 else 0.0
+    return tau_from_products_one_s(x * vx + y * vy + z * vz, vx * vx + vy * vy + vz * vz)
 
 
 def _clip01(s: float) -> float:
