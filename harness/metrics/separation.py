@@ -198,9 +198,17 @@ class _PairTracker:
                 (x0, y0, w0), (dx, dy, dw), self.loss_threshold_m
             )
             if d3 < self.d3[0]:
-                pa = tuple(u + s3 * (v - u) for u, v in zip(pa0, pa1, strict=True))
-                pb = tuple(u + s3 * (v - u) for u, v in zip(pb0, pb1, strict=True))
-                self.d3 = (d3, t0 + s3 * dt, (pa[0], pa[1], pa[2]), (pb[0], pb[1], pb[2]))
+                pa = (
+                    pa0[0] + s3 * (pa1[0] - pa0[0]),
+                    pa0[1] + s3 * (pa1[1] - pa0[1]),
+                    pa0[2] + s3 * (pa1[2] - pa0[2]),
+                )
+                pb = (
+                    pb0[0] + s3 * (pb1[0] - pb0[0]),
+                    pb0[1] + s3 * (pb1[1] - pb0[1]),
+                    pb0[2] + s3 * (pb1[2] - pb0[2]),
+                )
+                self.d3 = (d3, t0 + s3 * dt, pa, pb)
         dh = math.inf
         if nearh <= max(self.h[0], NMAC_HORIZONTAL_M):
             sh = _clip01(tau_from_products_one_s(x0 * dx + y0 * dy, dx * dx + dy * dy))

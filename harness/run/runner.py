@@ -397,8 +397,10 @@ class _EventBus:
     def broadcast(self) -> None:
         fresh = []
         for aid, pilot in self._pilots.items():
-            fresh.extend(pilot.events[self._seen[aid] :])
-            self._seen[aid] = len(pilot.events)
+            n = len(pilot.events)
+            if n != self._seen[aid]:
+                fresh.extend(pilot.events[self._seen[aid] :])
+                self._seen[aid] = n
         if fresh:
             for pilot in self._pilots.values():
                 pilot.observe(fresh)
