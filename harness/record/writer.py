@@ -7,41 +7,51 @@ with the final name is always a complete, readable MCAP.
 import json
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, BinaryIO
 
 import foxglove.messages as fm
+import numpy as np
 import orjson
-from mcap.writer import CompressionType, Writer
+from mcap.writer import CompressionType
 
 from harness.errors import LogError
 from harness.record import channels as ch
+from harness.record.mcap_fast import FastWriter
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
+
+_JSON_OPTIONS = orjson.OPT_SERIALIZE_NUMPY
 
 
 def _json_bytes(obj: dict[str, Any]) -> bytes:
     # orjson writes the shortest round-trip repr of each float (so the same run gives the
-    # same bytes) and writes NaN as null.
-    return orjson.dumps(obj)
+    # same bytes) and writes NaN as null. numpy float64 scalars and arrays are written as
+    # the Python floats they equal, digit for digit, so no value needs a float() first.
+    return orjson.dumps(obj, option=_JSON_OPTIONS)
+
+
+def _vec(v: "np.ndarray | Sequence[float]") -> list[float]:
+    return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
 
 
 def state_message(s: AircraftState) -> dict[str, Any]:
     """The JSON object logged on ``/aircraft/<id>/state``."""
     return {
         "t_s": float(s.t_s),
-        "pos_enu_m": [float(x) for x in s.pos_enu_m],
-        "vel_enu_mps": [float(x) for x in s.vel_enu_mps],
-        "lat_deg": float(s.lat_deg),
-        "lon_deg": float(s.lon_deg),
-        "alt_msl_m": float(s.alt_msl_m),
-        "roll_rad": float(s.roll_rad),
-        "pitch_rad": float(s.pitch_rad),
-        "heading_rad": float(s.heading_rad),
-        "rates_radps": [float(x) for x in s.rates_radps],
-        "airspeed_mps": float(s.airspeed_mps),
-        "alpha_rad": float(s.alpha_rad),
-        "beta_rad": float(s.beta_rad),
+        "pos_enu_m": _vec(s.pos_enu_m),
+        "vel_enu_mps": _vec(s.vel_enu_mps),
+        "lat_deg": s.lat_deg,
+        "lon_deg": s.lon_deg,
+        "alt_msl_m": s.alt_msl_m,
+        "roll_rad": s.roll_rad,
+        "pitch_rad": s.pitch_rad,
+        "heading_rad": s.heading_rad,
+        "rates_radps": _vec(s.rates_radps),
+        "airspeed_mps": s.airspeed_mps,
+        "alpha_rad": s.alpha_rad,
+        "beta_rad": s.beta_rad,
     }
 
 
@@ -85,7 +95,7 @@ class LogWriter:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
         # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
         # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
-        self._w = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
+        self._w = FastWriter(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._w.start(profile="", library=library)
         self._seq: dict[int, int] = {}
         self._channels: dict[str, int] = {}
@@ -105,6 +115,15 @@ class LogWriter:
                 self._channel(ch.reference_topic(a), json_schemas["reference"])
             self._channel(ch.location_topic(a), loc_id, "protobuf")
         self._channel(ch.TF_TOPIC, tf_id, "protobuf")
+        # Each aircraft's state, controls and location channel ids, looked up once.
+        self._aircraft_channels = {
+            a: (
+                self._channels[ch.state_topic(a)],
+                self._channels[ch.controls_topic(a)],
+                self._channels[ch.location_topic(a)],
+            )
+            for a in aircraft_ids
+        }
         scene = fm.SceneUpdate.get_schema()
         self._channel(
             ch.SCENE_TOPIC,
@@ -126,11 +145,12 @@ class LogWriter:
         self._channels[topic] = self._w.register_channel(topic, encoding, schema_id)
 
     def _add(self, topic: str, t_s: float, data: bytes) -> None:
-        cid = self._channels[topic]
+        self._add_at(self._channels[topic], ch.LOG_EPOCH_NS + round(t_s * 1e9), data)
+
+    def _add_at(self, cid: int, t_ns: int, data: bytes) -> None:
         seq = self._seq.get(cid, 0)
         self._seq[cid] = seq + 1
-        t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
-        self._w.add_message(cid, log_time=t_ns, data=data, publish_time=t_ns, sequence=seq)
+        self._w.add_message(cid, t_ns, data, t_ns, seq)
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         """Add a metadata record."""
@@ -148,25 +168,25 @@ class LogWriter:
         pilot: dict[str, float | bool] | None = None,
     ) -> None:
         """Log one aircraft's state, controls (with its pilot's targets) and location fix."""
-        self._add(ch.state_topic(aircraft_id), s.t_s, _json_bytes(state_message(s)))
+        state_id, controls_id, location_id = self._aircraft_channels[aircraft_id]
+        t_ns = ch.LOG_EPOCH_NS + round(s.t_s * 1e9)
+        self._add_at(state_id, t_ns, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
             "t_s": float(s.t_s),
-            "aileron_rad": float(c.aileron_rad),
-            "elevator_rad": float(c.elevator_rad),
-            "rudder_rad": float(c.rudder_rad),
-            "throttle_norm": [float(x) for x in c.throttle_norm],
+            "aileron_rad": c.aileron_rad,
+            "elevator_rad": c.elevator_rad,
+            "rudder_rad": c.rudder_rad,
+            "throttle_norm": c.throttle_norm,
         }
         if cmd is not None:
-            controls.update(
-                cmd_aileron_norm=float(cmd.aileron_norm),
-                cmd_elevator_norm=float(cmd.elevator_norm),
-                cmd_rudder_norm=float(cmd.rudder_norm),
-                cmd_throttle_norm=float(cmd.throttle_norm),
-            )
+            controls["cmd_aileron_norm"] = cmd.aileron_norm
+            controls["cmd_elevator_norm"] = cmd.elevator_norm
+            controls["cmd_rudder_norm"] = cmd.rudder_norm
+            controls["cmd_throttle_norm"] = cmd.throttle_norm
         if pilot is not None:
             controls["pilot"] = pilot
-        self._add(ch.controls_topic(aircraft_id), s.t_s, _json_bytes(controls))
+        self._add_at(controls_id, t_ns, _json_bytes(controls))
         stamp = _timestamp(s.t_s)
         fix = fm.LocationFix(
             timestamp=stamp,
@@ -175,7 +195,7 @@ class LogWriter:
             longitude=s.lon_deg,
             altitude=s.alt_msl_m,
         )
-        self._add(ch.location_topic(aircraft_id), s.t_s, fix.encode())
+        self._add_at(location_id, t_ns, fix.encode())
 
     def transforms(self, t_s: float, states: dict[str, AircraftState]) -> None:
         """Log ENU → aircraft frame transforms (aircraft frames are x forward, y left, z up)."""

@@ -4,7 +4,7 @@ Built from the scenario's ``link:`` and ``detect:`` sections; the runner calls :
 at the detection rate, before the pilots, and hands the result to :meth:`record`.
 """
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 from harness.errors import HarnessError
@@ -66,10 +66,10 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
             {
                 "icao": tr.icao,
                 "callsign": tr.callsign,
-                "pos_enu_m": [float(x) for x in tr.pos_enu_m],
-                "vel_enu_mps": [float(x) for x in tr.vel_enu_mps],
-                "pos_sigma_m": [float(x) for x in tr.pos_sigma_m],
-                "vel_sigma_mps": [float(x) for x in tr.vel_sigma_mps],
+                "pos_enu_m": tr.pos_enu_m.tolist(),
+                "vel_enu_mps": tr.vel_enu_mps.tolist(),
+                "pos_sigma_m": tr.pos_sigma_m.tolist(),
+                "vel_sigma_mps": tr.vel_sigma_mps.tolist(),
                 "last_update_s": tr.last_update_s,
                 "n_updates": tr.n_updates,
             }
@@ -77,21 +77,34 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
         ],
     }
     a = tick.assessment
+    # Each array once to Python floats (and bools), then row by row.
+    rows = zip(
+        a.icaos,
+        a.tau_s.tolist(),
+        a.range_m.tolist(),
+        a.miss_distance_m.tolist(),
+        a.horizontal_miss_m.tolist(),
+        a.vertical_miss_m.tolist(),
+        a.sigma_m.tolist(),
+        a.probability.tolist(),
+        a.in_conflict.tolist(),
+        strict=True,
+    )
     detections = {
         "t_s": tick.t_s,
         "assessments": [
             {
                 "icao": icao,
-                "tau_s": float(a.tau_s[i]),
-                "range_m": float(a.range_m[i]),
-                "miss_distance_m": float(a.miss_distance_m[i]),
-                "horizontal_miss_m": float(a.horizontal_miss_m[i]),
-                "vertical_miss_m": float(a.vertical_miss_m[i]),
-                "sigma_m": float(a.sigma_m[i]),
-                "probability": float(a.probability[i]),
-                "conflict": bool(a.in_conflict[i]),
+                "tau_s": tau,
+                "range_m": rng,
+                "miss_distance_m": miss,
+                "horizontal_miss_m": hmiss,
+                "vertical_miss_m": vmiss,
+                "sigma_m": sigma,
+                "probability": prob,
+                "conflict": hit,
             }
-            for i, icao in enumerate(a.icaos)
+            for icao, tau, rng, miss, hmiss, vmiss, sigma, prob, hit in rows
         ],
         "conflicts": [
             {
@@ -103,8 +116,8 @@ def tick_messages(tick: StationTick) -> tuple[dict[str, Any], dict[str, Any]]:
                 "horizontal_miss_m": c.horizontal_miss_m,
                 "vertical_miss_m": c.vertical_miss_m,
                 "probability": c.probability,
-                "own_cpa_enu_m": [float(x) for x in c.own_cpa_enu_m],
-                "intruder_cpa_enu_m": [float(x) for x in c.intruder_cpa_enu_m],
+                "own_cpa_enu_m": c.own_cpa_enu_m.tolist(),
+                "intruder_cpa_enu_m": c.intruder_cpa_enu_m.tolist(),
             }
             for c in tick.conflicts
         ],
@@ -141,6 +154,12 @@ class SensingLoop:
     d_safe_m: float
     _last_counts: dict[str, int] = field(default_factory=dict)
     _foreign_logged: dict[int, int] = field(default_factory=dict)  # second -> datagrams
+    _feed_address: tuple[str, int] = field(init=False, default=("", 0))
+
+    def __post_init__(self) -> None:
+        # The feed's socket is bound once and never connected: its address is fixed (asking
+        # the kernel every tick costs a system call).
+        self._feed_address = self.feed.endpoint.address
 
     @classmethod
     def build(cls, scenario: Scenario, frame: EnuFrame, streams: RandomStreams) -> "SensingLoop":
@@ -182,7 +201,7 @@ class SensingLoop:
         self, t_s: float, states: dict[str, AircraftState]
     ) -> tuple[list[SentDatagram], StationTick]:
         """Publish what is due and run one station tick at ``t_s`` [s]."""
-        feed = self.feed.endpoint.address
+        feed = self._feed_address
         due = self.feed.prepare(t_s, states)  # encoded first: the send follows the drain at once
         backlog = self.station.collect(t_s, feed)
         sent = self.feed.send(due)
@@ -218,7 +237,7 @@ class SensingLoop:
         the sockets' ports, so naming them keeps logs of one seed identical); any other
         sender is logged with its address.
         """
-        feed = self.feed.endpoint.address
+        feed = self._feed_address
         for d in sent:
             log.json(DATAGRAMS_TOPIC, d.t_s, _datagram(d.t_s, "feed_to_station", "feed", d.data))
         for r in tick.received:
@@ -241,8 +260,7 @@ class SensingLoop:
         tracks, detections = tick_messages(tick)
         log.json(TRACKS_TOPIC, tick.t_s, tracks)
         log.json(DETECTIONS_TOPIC, tick.t_s, detections)
-        now = self.station.counts
-        counts = {f.name: getattr(now, f.name) for f in fields(now)}  # shallow: integers
+        counts = self.station.counts.as_dict()
         if counts != self._last_counts:
             # Cumulative receiver outcomes, whenever they change (a reject shows at once).
             log.json(STATS_TOPIC, tick.t_s, {"t_s": tick.t_s, "counts": counts})

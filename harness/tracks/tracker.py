@@ -19,6 +19,10 @@ A new ICAO starts a track at its first report (unmeasured components get
 are ignored. A track with no report for ``stale_after_s`` (default 5 s, as ArduPilot
 drops ADS-B vehicles) is dropped.
 
+The filter never couples two axes, so :class:`Tracker` runs it as three 2 × 2 filters in
+plain floats (``harness.tracks.axis_filter``); :class:`ReferenceTracker` is the same filter
+with 6 × 6 numpy matrices, kept as the reference the tests hold it to.
+
 Interface
 ---------
 ``Tracker(config).step(t_s, reports) -> list[Track]`` updates with this tick's reports,
@@ -26,6 +30,7 @@ drops stale tracks and returns every track predicted to ``t_s`` (sorted by ICAO)
 ``update``, ``prune`` and ``tracks_at`` are the three parts separately.
 """
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
@@ -33,6 +38,13 @@ import numpy as np
 
 from harness.link.adsb import AdsbReport
 from harness.link.sensor import SensorConfig
+from harness.tracks.axis_filter import (
+    AXIS_COLS,
+    AXIS_ROWS,
+    AxisFilter,
+    axis_update,
+    predict_axes,
+)
 from harness.tracks.track import Track, frozen_array
 
 
@@ -89,21 +101,32 @@ class TrackerConfig:
         return replace(base, **overrides)
 
 
+_VEL_INDEX = (np.arange(3), np.arange(3) + 3)  # the position-velocity block of F
+# Q's nonzero entries in the order process_noise fills them: per axis (p,p), (p,v), (v,p), (v,v).
+_Q_ROWS = np.array([[a, a, a + 3, a + 3] for a in range(3)]).ravel()
+_Q_COLS = np.array([[a, a + 3, a, a + 3] for a in range(3)]).ravel()
+
+
 def transition(dt_s: float) -> np.ndarray:
     """Constant-velocity transition matrix F over Δt [s], shape (6, 6)."""
     f = np.eye(6)
-    f[:3, 3:] = dt_s * np.eye(3)
+    f[_VEL_INDEX] = dt_s
     return f
 
 
 def process_noise(dt_s: float, psd_h: float, psd_v: float) -> np.ndarray:
     """White-acceleration process noise Q over Δt [s], shape (6, 6)."""
+    values: list[float] = []
+    for psd in (psd_h, psd_h, psd_v):
+        cross = psd * dt_s**2 / 2.0
+        values += (psd * dt_s**3 / 3.0, cross, cross, psd * dt_s)
     q = np.zeros((6, 6))
-    for axis, psd in enumerate((psd_h, psd_h, psd_v)):
-        q[axis, axis] = psd * dt_s**3 / 3.0
-        q[axis, axis + 3] = q[axis + 3, axis] = psd * dt_s**2 / 2.0
-        q[axis + 3, axis + 3] = psd * dt_s
+    q[_Q_ROWS, _Q_COLS] = values
     return q
+
+
+_EYE6 = np.eye(6)
+_EYE6.flags.writeable = False
 
 
 class _Filter:
@@ -121,8 +144,9 @@ class _Filter:
         self.n_updates = 1
 
 
-class Tracker:
-    """Keeps one constant-velocity Kalman track per ICAO address.
+class ReferenceTracker:
+    """The constant-velocity Kalman filter written with 6 × 6 numpy matrices: the plain
+    reference :class:`Tracker` is tested against (tests/tracks/test_tracker.py).
 
     Parameters
     ----------
@@ -134,6 +158,7 @@ class Tracker:
         self.config = config if config is not None else TrackerConfig()
         c = self.config
         self._r_diag = np.array([c.pos_sigma_m**2] * 3 + [c.vel_sigma_mps**2] * 3)
+        self._r_full = np.diag(self._r_diag)
         self._filters: dict[int, _Filter] = {}
         self.n_ignored_old = 0  # reports older than their track, skipped
 
@@ -168,12 +193,20 @@ class Tracker:
                 self.n_ignored_old += 1
                 continue
             x, cov = self._predict(f, report.t_s)
-            h = np.eye(6)[rows]
-            r = np.diag(self._r_diag[rows])
-            innov = z[rows] - h @ x
-            s = h @ cov @ h.T + r
-            gain = np.linalg.solve(s, h @ cov).T  # K = P Hᵀ S⁻¹ (S symmetric)
-            i_kh = np.eye(6) - gain @ h
+            if rows.size == 6:
+                # Every component measured: H = I, and the products with it are dropped (they
+                # are exact, so the result is the same to the bit).
+                r = self._r_full
+                innov = z - x
+                gain = np.linalg.solve(cov + r, cov).T  # K = P S⁻¹ (S symmetric)
+                i_kh = _EYE6 - gain
+            else:
+                h = _EYE6[rows]
+                r = np.diag(self._r_diag[rows])
+                innov = z[rows] - h @ x
+                s = h @ cov @ h.T + r
+                gain = np.linalg.solve(s, h @ cov).T  # K = P Hᵀ S⁻¹ (S symmetric)
+                i_kh = _EYE6 - gain @ h
             f.x = x + gain @ innov
             f.cov = i_kh @ cov @ i_kh.T + gain @ r @ gain.T  # Joseph form
             f.cov = 0.5 * (f.cov + f.cov.T)
@@ -228,3 +261,91 @@ class Tracker:
         self.update(reports)
         self.prune(t_s)
         return self.tracks_at(t_s)
+
+
+class Tracker(ReferenceTracker):
+    """Keeps one constant-velocity Kalman track per ICAO address.
+
+    The filter of :class:`ReferenceTracker`, run axis by axis in plain floats (the
+    per-tick cost of numpy's 6 × 6 products and solve is most of a sense tick's tracking).
+
+    Parameters
+    ----------
+    config : TrackerConfig | None
+        Tuning; defaults to ``TrackerConfig()``.
+    """
+
+    def __init__(self, config: TrackerConfig | None = None) -> None:
+        super().__init__(config)
+        c = self.config
+        self._psd = (c.accel_psd_h_m2ps3, c.accel_psd_h_m2ps3, c.accel_psd_v_m2ps3)
+        self._r_p, self._r_v = c.pos_sigma_m**2, c.vel_sigma_mps**2
+        self._axis_filters: dict[int, AxisFilter] = {}
+        self._filters = self._axis_filters  # type: ignore[assignment]  # prune, len, icaos
+
+    def update(self, reports: Iterable[AdsbReport]) -> None:
+        """Fold reports into their tracks in time order (new ICAOs start tracks)."""
+        for report in sorted(reports, key=lambda r: r.t_s):
+            z = report.pos_enu_m.tolist() + report.vel_enu_mps.tolist()
+            seen = [math.isfinite(v) for v in z]
+            if not any(seen):
+                continue
+            f = self._axis_filters.get(report.icao)
+            if f is None:
+                self._start_axes(report, z, seen)
+                continue
+            if report.t_s < f.t_s:
+                self.n_ignored_old += 1
+                continue
+            x, blocks = predict_axes(f, report.t_s, self._psd)
+            new_x = list(x)
+            new_blocks = []
+            for k in range(3):
+                p, v, block = x[k], x[k + 3], blocks[k]
+                zp = z[k] if seen[k] else None
+                zv = z[k + 3] if seen[k + 3] else None
+                p, v, block = axis_update(p, v, block, zp, zv, self._r_p, self._r_v)
+                new_x[k], new_x[k + 3] = p, v
+                new_blocks.append(block)
+            f.x, f.blocks = new_x, new_blocks
+            f.t_s = report.t_s
+            f.last_update_s = report.t_s
+            f.n_updates += 1
+            if report.callsign:
+                f.callsign = report.callsign
+
+    def _start_axes(self, report: AdsbReport, z: list[float], seen: list[bool]) -> None:
+        c = self.config
+        x = [v if ok else 0.0 for v, ok in zip(z, seen, strict=True)]
+        var_p = [self._r_p if seen[k] else c.init_pos_sigma_m**2 for k in range(3)]
+        var_v = [self._r_v if seen[k + 3] else c.init_vel_sigma_mps**2 for k in range(3)]
+        blocks = [(var_p[k], 0.0, var_v[k]) for k in range(3)]
+        self._axis_filters[report.icao] = AxisFilter(
+            report.icao, report.callsign, report.t_s, x, blocks
+        )
+
+    def tracks_at(self, t_s: float) -> list[Track]:
+        """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
+        out = []
+        for icao in sorted(self._axis_filters):
+            f = self._axis_filters[icao]
+            x, blocks = predict_axes(f, t_s, self._psd)
+            (a0, b0, c0), (a1, b1, c1), (a2, b2, c2) = blocks
+            cov = np.zeros((6, 6))
+            cov[AXIS_ROWS, AXIS_COLS] = (a0, a1, a2, b0, b1, b2, b0, b1, b2, c0, c1, c2)
+            pos, vel = np.array(x[:3]), np.array(x[3:])
+            for arr in (pos, vel, cov):
+                arr.flags.writeable = False
+            out.append(
+                Track(
+                    icao=icao,
+                    callsign=f.callsign,
+                    t_s=float(t_s),
+                    pos_enu_m=pos,
+                    vel_enu_mps=vel,
+                    cov=cov,
+                    last_update_s=f.last_update_s,
+                    n_updates=f.n_updates,
+                )
+            )
+        return out
