@@ -177,6 +177,16 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--repeats", type=int, default=None, help="bench mdp2d/mdp3d: solves (default 20/10)"
     )
+    bench.add_argument(
+        "--record-problem",
+        type=Path,
+        nargs="?",
+        const=True,
+        default=None,
+        metavar="JSON",
+        help="bench mdp3d: instead of timing, fly the shipped §6.2 scenario to its first replan "
+        "and write that MDP's record (default: the package's, which thesis_3d_problem() reads)",
+    )
 
     sub.add_parser("scenarios", help="list the shipped scenarios (run them by name)")
     sub.add_parser("docs", help="where the documentation is, and what each page covers")
@@ -575,6 +585,18 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
 
         if str(args.scenario) == "mdp2d":
             return bench_mdp2d(console, repeats=args.repeats or 20)
+        if args.record_problem is not None:
+            from harness.plan.mdp.problems import FIRST_REPLAN_3D
+            from harness.run.first_replan import write_first_replan
+
+            out = FIRST_REPLAN_3D if args.record_problem is True else args.record_problem
+            data = write_first_replan(out)
+            rec = data["record"]
+            console.print(
+                f"{data['scenario']} (seed {data['seed']}): first replan at t = {rec['t_s']:g} s, "
+                f"{len(rec['problem']['intruders_m'])} predicted positions → {out}"
+            )
+            return 0
         return bench_mdp3d(console, repeats=args.repeats or 10)
     if str(args.scenario) == "campaign" and not args.scenario.exists():
         from harness.campaign.bench import bench_campaign

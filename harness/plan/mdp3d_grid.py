@@ -1,85 +1,14 @@
-"""The 3-D planner's grid: its frame along the course and the MDP with the corridor cost."""
+"""The 3-D planner's grid: its frame along the course, and the MDP with the corridor cost
+(:class:`~harness.plan.mdp.corridor.CorridorMdp`, here for the planner's users)."""
 
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
-from harness.plan.mdp import GridMdp
-from harness.plan.mdp.fan_numba import full_region
+from harness.plan.mdp.corridor import CorridorMdp
 
 __all__ = ["CorridorMdp", "GridFrame"]
-
-
-@njit(cache=True, nogil=True, fastmath=True)
-def _subtract_corridor(
-    ax: np.ndarray,
-    az: np.ndarray,
-    w_cross: float,
-    w_vertical: float,
-    line_x: float,
-    line_z: np.ndarray,
-    region: np.ndarray,
-    out: np.ndarray,
-) -> None:  # pragma: no cover - compiled; covered through CorridorMdp.state_reward
-    """``out[s] -= w_cross·|x − line_x| + w_vertical·|z − line_z[iy]|`` over the region's
-    cells (``region`` (ny, 4), ``line_z`` (ny,); ``w_vertical`` 0 leaves the height out)."""
-    ny, nz = line_z.size, az.size
-    for iy in range(ny):
-        for ix in range(region[iy, 0], region[iy, 1]):
-            c = w_cross * abs(ax[ix] - line_x)
-            base = (ix * ny + iy) * nz
-            for iz in range(region[iy, 2], region[iy, 3]):
-                out[base + iz] -= c + w_vertical * abs(az[iz] - line_z[iy])
-
-
-@dataclass(frozen=True, eq=False)
-class CorridorMdp(GridMdp):
-    """A :class:`GridMdp` whose cells also cost their distance from a reference line.
-
-    Attributes
-    ----------
-    w_cross, w_vertical : float
-        Cost per metre off the line across (axis 0) and up (axis 2) [1/m].
-    line_x_m : float
-        The line's across coordinate [m].
-    line_z_m : numpy.ndarray | None
-        Its height in each row along, shape (ny,) [m]; None: no vertical term.
-    """
-
-    w_cross: float = 0.0
-    w_vertical: float = 0.0
-    line_x_m: float = 0.0
-    line_z_m: np.ndarray | None = None
-
-    def state_reward(
-        self, region: np.ndarray | None = None, out: np.ndarray | None = None
-    ) -> np.ndarray:
-        """The core's r(s) less the corridor cost (the goal keeps its reward), shape (S,);
-        ``region`` and ``out`` as the core's."""
-        r = super().state_reward(region, out)
-        ax, _, az = self.axes_m()
-        if region is None:
-            region = full_region(np.asarray(self.shape, dtype=np.int64))
-        line_z = self.line_z_m
-        w_vertical = self.w_vertical
-        if line_z is None:
-            line_z, w_vertical = np.zeros(self.shape[1]), 0.0
-        goal = self.goal_state
-        keep = r[goal]
-        _subtract_corridor(
-            ax,
-            az,
-            self.w_cross,
-            w_vertical,
-            self.line_x_m,
-            np.ascontiguousarray(line_z, dtype=np.float64),
-            np.ascontiguousarray(region, dtype=np.int64),
-            r,
-        )
-        r[goal] = keep
-        return r
 
 
 @dataclass(frozen=True)

@@ -52,6 +52,7 @@ from harness.plan.mdp.fan_solve import FanWorkspace
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
 from harness.plan.mdp3d_grid import CorridorMdp, GridFrame
 from harness.plan.mdp3d_path import corners_3d, widened
+from harness.plan.mdp3d_record import Mdp3dPlanRecord
 from harness.plan.threats import update_threats
 from harness.scenario.planners import Mdp3dSpec
 from harness.tracks.track import Track
@@ -69,41 +70,10 @@ __all__ = [
     "REJOIN",
     "CorridorMdp",
     "GridFrame",
+    "Mdp3dPlanRecord",
     "Mdp3dPlanner",
     "widened",
 ]
-
-
-@dataclass(frozen=True)
-class Mdp3dPlanRecord:
-    """One solve, for the summary and the ``/planner`` log (see :meth:`message`)."""
-
-    t_s: float
-    phase: str
-    start_cell: tuple[int, ...]
-    intruders_enu_m: np.ndarray  # (n, 3)
-    waypoints_enu_m: np.ndarray  # (W, 3)
-    goal_enu_m: np.ndarray  # (3,)
-    threats: tuple[int, ...]
-    cells_solved: int  # the forward cone of the start cell
-    solve_s: float  # wall time of building and solving (not logged)
-    solve_cpu_s: float  # its CPU time, this thread's (not logged)
-    sent: bool
-
-    def message(self) -> dict[str, Any]:
-        """A JSON-able record: everything but the wall time."""
-        return {
-            "t_s": self.t_s,
-            "kind": "path",
-            "phase": self.phase,
-            "start_cell": [int(c) for c in self.start_cell],
-            "intruders_enu_m": np.round(self.intruders_enu_m, 2).tolist(),
-            "waypoints_enu_m": np.round(self.waypoints_enu_m, 2).tolist(),
-            "goal_enu_m": np.round(self.goal_enu_m, 2).tolist(),
-            "threats": [int(t) for t in self.threats],
-            "cells_solved": int(self.cells_solved),
-            "sent": self.sent,
-        }
 
 
 @dataclass
@@ -380,6 +350,8 @@ class Mdp3dPlanner:
                 solve_s,
                 solve_cpu_s,
                 True,  # every solve is sent (the periodic check solves only when needed)
+                mdp.to_record(),
+                frame,
             )
         )
         self._solved_for = key

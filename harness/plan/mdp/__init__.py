@@ -1,6 +1,7 @@
 """Chapter 6's grid Markov decision process (2-D and 3-D): model, solvers and problems."""
 
 from harness.plan.mdp.actions import ActionSet, actions_2d, actions_3d
+from harness.plan.mdp.corridor import CorridorMdp
 from harness.plan.mdp.grid import GridMdp, MdpError
 from harness.plan.mdp.problems import (
     LAYOUT_2D,
@@ -8,6 +9,7 @@ from harness.plan.mdp.problems import (
     Layout,
     chapter6_2d,
     chapter6_3d,
+    layout_3d_problem,
     thesis_2d_problem,
     thesis_3d_problem,
 )
@@ -19,6 +21,7 @@ __all__ = [
     "LAYOUT_3D",
     "METHODS",
     "ActionSet",
+    "CorridorMdp",
     "GridMdp",
     "Layout",
     "MdpError",
@@ -28,6 +31,7 @@ __all__ = [
     "actions_3d",
     "chapter6_2d",
     "chapter6_3d",
+    "layout_3d_problem",
     "thesis_2d_problem",
     "thesis_3d_problem",
 ]

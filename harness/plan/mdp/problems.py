@@ -12,17 +12,31 @@ from the line, so the detour side is not a tie).
 3-D (§6.2, L1469, Table 6.2)
 ----------------------------
 15 000 m × 15 000 m × 1000 m in 100 m × 100 m × 10 m cells: 150 × 150 × 100 = 2.25 M states,
-the 9-move forward fan. The UAV starts at Table 6.2's (0 m, 0 m, 920 m) heading north, in the
+the 9-move forward fan.
+
+:func:`thesis_3d_problem` is the shipped scenario's (``scenarios/thesis/ch6_mdp3d_landing.yaml``,
+at its seed) MDP at its first replan, as the 3-D planner built it in flight: its ``/planner``
+record's ``problem``, kept in ``data/ch6_mdp3d_first_replan.json`` (written by ``harness bench
+mdp3d --record-problem``; a test flies the scenario and checks that its first record rebuilds
+the same MDP). It is a :class:`~harness.plan.mdp.corridor.CorridorMdp` in the planner's grid
+axes (across, along, up), with the corridor cost of the landing references.
+
+:func:`layout_3d_problem` is a fixed layout of the same grid, :data:`LAYOUT_3D`, without the
+corridor: the UAV starts at Table 6.2's (0 m, 0 m, 920 m) heading north, in the
 middle of the south edge; the goal is the approach gate 14 km north at 100 m; the three
 conflict points follow the narrative of L1591/L1603: one from the right and one head-on during
 the cruise at 920 m, one from the left during the descent. Their positions are not given.
 """
 
+import json
 from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
 from harness.plan.mdp.actions import ActionSet, actions_2d, actions_3d
+from harness.plan.mdp.corridor import CorridorMdp
 from harness.plan.mdp.grid import GridMdp, MdpError
 from harness.plan.mdp.reward import RewardSpec
 
@@ -31,6 +45,7 @@ __all__ = [
     "CELLS_3D",
     "CELL_2D_M",
     "CELL_3D_M",
+    "FIRST_REPLAN_3D",
     "GAMMA",
     "LAYOUT_2D",
     "LAYOUT_3D",
@@ -39,6 +54,8 @@ __all__ = [
     "Layout",
     "chapter6_2d",
     "chapter6_3d",
+    "first_replan_record",
+    "layout_3d_problem",
     "thesis_2d_problem",
     "thesis_3d_problem",
 ]
@@ -47,6 +64,7 @@ CELLS_2D = (40, 40)  # L1258: 800 m / 20 m
 CELL_2D_M = (20.0, 20.0)  # [m]
 CELLS_3D = (150, 150, 100)  # L1469: 15 000 m / 100 m, 1000 m / 10 m
 CELL_3D_M = (100.0, 100.0, 10.0)  # [m]
+FIRST_REPLAN_3D = Path(__file__).resolve().parent / "data" / "ch6_mdp3d_first_replan.json"
 GAMMA = 0.999  # not given (reference §2); see the module docstring
 
 REWARD_2D = RewardSpec()  # the defaults are chosen for §6.1's grid
@@ -218,7 +236,38 @@ def thesis_2d_problem() -> GridMdp:
     return chapter6_2d(lay.start_m, lay.goal_m, lay.intruders_m, origin_m=lay.origin_m)
 
 
-def thesis_3d_problem() -> GridMdp:
-    """§6.2's problem with :data:`LAYOUT_3D`."""
+def layout_3d_problem() -> GridMdp:
+    """§6.2's grid with :data:`LAYOUT_3D` (no corridor term)."""
     lay = LAYOUT_3D
     return chapter6_3d(lay.goal_m, lay.intruders_m, origin_m=lay.origin_m)
+
+
+@cache
+def _first_replan_text() -> str:
+    try:
+        return FIRST_REPLAN_3D.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise MdpError(
+            f"{FIRST_REPLAN_3D}: cannot read the first replan's record ({exc.strerror}); "
+            "write it with 'harness bench mdp3d --record-problem'"
+        ) from None
+
+
+def first_replan_record() -> dict:
+    """The shipped §6.2 scenario's first ``/planner`` record, as stored (module docstring):
+    ``scenario``, ``seed`` and ``record`` (the record, its ``problem`` the MDP solved)."""
+    data = json.loads(_first_replan_text())
+    if not isinstance(data, dict) or "record" not in data or "problem" not in data["record"]:
+        raise MdpError(f"{FIRST_REPLAN_3D}: expected a 'record' with a 'problem'")
+    return data
+
+
+def thesis_3d_problem() -> GridMdp:
+    """§6.2's problem: the shipped scenario's MDP at its first replan (module docstring).
+
+    Returns
+    -------
+    CorridorMdp
+        150 × 150 × 100 cells, the 9-move fan, in the planner's grid axes [m].
+    """
+    return CorridorMdp.from_record(first_replan_record()["record"]["problem"])
