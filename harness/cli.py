@@ -552,6 +552,11 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         "--cpa-n": args.cpa_n,
         "--cpa-large-n": args.cpa_large_n,
     }
+    if args.record_problem is not None and str(args.scenario) != "mdp3d":
+        raise HarnessError(
+            f"--record-problem: an option of harness bench mdp3d, not of harness bench "
+            f"{args.scenario or '(the table)'}"
+        )
     if args.scenario is None:
         from harness.catalog import find_scenario
         from harness.run.bench import bench_targets

@@ -14,16 +14,18 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from mcap.reader import make_reader
+
 from harness.catalog import find_scenario
 from harness.errors import HarnessError
-from harness.replay.reader import read_log
+from harness.record.channels import PLANNER_TOPIC
 from harness.run.runner import run_scenario
 from harness.scenario import load_scenario
 
 __all__ = ["SCENARIO_3D", "first_replan_record", "write_first_replan"]
 
 SCENARIO_3D = "thesis/ch6_mdp3d_landing"
-PROBE_S = 60.0  # [s] flown: the first intruder is seen well before its conflict at 60 s
+PROBE_S = 10.0  # [s] flown: the first intruder is tracked within the first second
 
 
 def first_replan_record(scenario: str = SCENARIO_3D, probe_s: float = PROBE_S) -> dict[str, Any]:
@@ -44,7 +46,9 @@ def first_replan_record(scenario: str = SCENARIO_3D, probe_s: float = PROBE_S) -
     with tempfile.TemporaryDirectory() as tmp:
         log_path = Path(tmp) / "first_replan.mcap"
         run_scenario(sc, path.read_text(encoding="utf-8"), log_path)
-        records = read_log(log_path).topics.get("/planner", [])
+        with log_path.open("rb") as f:
+            messages = make_reader(f).iter_messages(topics=[PLANNER_TOPIC])
+            records = [json.loads(m.data) for _, _, m in messages]
     if not records or "problem" not in records[0]:
         raise HarnessError(
             f"{scenario}: no 3-D planner solve with its problem in the first {probe_s:g} s "

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from harness.plan.mdp.problems import FIRST_REPLAN_3D
 from harness.run.bench_table import BenchRow, table_rows
 
 EXPECTED_KEYS = {
@@ -77,6 +78,7 @@ def test_table_options_with_a_scenario_are_a_clean_error(write_scenario, short_h
     for args, needle in (
         (["bench", tiny, "--json"], "--json: options of the table"),
         (["bench", "--cpa-n", "1"], "--cpa-n: expected at least 2 aircraft, got 1"),
+        (["bench", "mdp2d", "--record-problem"], "--record-problem: an option of harness bench"),
     ):
         proc = subprocess.run(
             [sys.executable, "-m", "harness", *args], capture_output=True, text=True, timeout=120
@@ -84,3 +86,18 @@ def test_table_options_with_a_scenario_are_a_clean_error(write_scenario, short_h
         assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr
         lines = proc.stderr.strip().splitlines()
         assert len(lines) == 1 and needle in lines[0], proc.stderr
+
+
+def test_record_problem_writes_the_shipped_first_replan(tmp_path) -> None:
+    """``harness bench mdp3d --record-problem OUT`` flies the §6.2 scenario to its first
+    replan and writes the record ``thesis_3d_problem()`` reads: the same, byte for byte."""
+    out = tmp_path / "first.json"
+    proc = subprocess.run(
+        [sys.executable, "-m", "harness", "bench", "mdp3d", "--record-problem", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "first replan at t = " in proc.stdout
+    assert out.read_text(encoding="utf-8") == FIRST_REPLAN_3D.read_text(encoding="utf-8")

@@ -12,6 +12,8 @@ import pytest
 from rich.console import Console
 
 from harness.metrics.expect import check_expectations
+from harness.plan.mdp import CorridorMdp, thesis_3d_problem
+from harness.plan.mdp.problems import first_replan_record
 from harness.plan.mdp3d_planner import GridFrame, widened
 from harness.replay.command import replay
 from harness.replay.reader import read_log
@@ -135,3 +137,29 @@ def test_widening_keeps_every_offset_and_limits_the_angle() -> None:
     slope = np.abs(np.diff(out[1:-1])) / 100.0
     assert np.max(slope) <= math.tan(math.radians(15.0)) + 1e-9
     assert out[0] == 0.0 and out[-1] == 0.0
+
+
+def test_thesis_3d_problem_is_the_scenarios_mdp_at_its_first_replan(flown) -> None:
+    """``thesis_3d_problem()`` is the MDP the planner solved first in the shipped flight: the
+    full flight's first ``/planner`` record rebuilds an equal MDP (the shipped data file was
+    written from a flight cut short; this one flies to the end)."""
+    _, _, log_path = flown
+    first = read_log(log_path).topics["/planner"][0]
+    flown_mdp = CorridorMdp.from_record(first["problem"])
+    shipped = thesis_3d_problem()
+    assert isinstance(shipped, CorridorMdp)
+    assert flown_mdp.shape == shipped.shape == (150, 150, 100)
+    assert flown_mdp.cell_m == shipped.cell_m == (100.0, 100.0, 10.0)
+    # On a failure here, after a change to the scenario or the planner: re-record the file
+    # with `harness bench mdp3d --record-problem`.
+    assert flown_mdp.goal == shipped.goal
+    assert flown_mdp.reward_spec == shipped.reward_spec and flown_mdp.gamma == shipped.gamma
+    assert len(shipped.intruders_m) == 5  # one threat at the window's five times
+    np.testing.assert_allclose(flown_mdp.origin_m, shipped.origin_m, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(flown_mdp.intruders_m, shipped.intruders_m, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(flown_mdp.actions.kernel, shipped.actions.kernel)
+    np.testing.assert_allclose(
+        flown_mdp.state_reward(), shipped.state_reward(), rtol=0, atol=1e-12
+    )
+    stored = first_replan_record()["record"]
+    assert stored["t_s"] == first["t_s"] and stored["waypoints_enu_m"] == first["waypoints_enu_m"]

@@ -5,7 +5,7 @@ planner's solve over a forward cone against the whole grid's."""
 import numpy as np
 from mdp_layouts import random_layout_3d
 
-from harness.plan.mdp import GridMdp, thesis_3d_problem
+from harness.plan.mdp import GridMdp, layout_3d_problem, thesis_3d_problem
 from harness.plan.mdp.fan_solve import FanWorkspace
 from harness.plan.mdp.solve import gauss_seidel, policy_iteration
 from harness.plan.mdp3d_grid import CorridorMdp
@@ -64,7 +64,7 @@ def _cone_mask(region: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
 def test_solve_from_a_cell_is_the_whole_solution_on_its_forward_cone() -> None:
     """The planner's solve (reward and pass over the cells a path from the start can reach,
     into reused arrays) gives the whole grid's values, policy and path on those cells."""
-    base = thesis_3d_problem()
+    base = layout_3d_problem()
     line_z = np.linspace(base.origin_m[2] + 600.0, base.origin_m[2] + 300.0, base.shape[1])
     corridor = CorridorMdp(
         base.shape, base.cell_m, base.origin_m, base.actions, base.goal,

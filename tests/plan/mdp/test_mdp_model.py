@@ -11,7 +11,9 @@ from harness.plan.mdp import (
     RewardSpec,
     actions_2d,
     actions_3d,
+    CorridorMdp,
     chapter6_2d,
+    layout_3d_problem,
     thesis_2d_problem,
     thesis_3d_problem,
 )
@@ -169,8 +171,34 @@ def test_thesis_problems_are_built_from_their_layouts() -> None:
     assert two.goal == two.cell_of(LAYOUT_2D.goal_m)
     np.testing.assert_array_equal(two.intruders_m, LAYOUT_2D.intruders_m)
     assert two.contains(LAYOUT_2D.start_m)
-    three = thesis_3d_problem()
+    three = layout_3d_problem()
     assert three.shape == (150, 150, 100) and three.cell_m == (100.0, 100.0, 10.0)  # L1469
     assert three.goal == three.cell_of(LAYOUT_3D.goal_m)
     np.testing.assert_array_equal(three.intruders_m, LAYOUT_3D.intruders_m)
     np.testing.assert_allclose(three.centre_m(three.cell_of(LAYOUT_3D.start_m)), [0, 0, 920])
+
+
+def test_thesis_3d_problem_is_the_planners_grid_at_the_first_replan() -> None:
+    """The stored first replan of the shipped scenario: §6.2's grid along the course, the
+    ownship's cell in the middle of the first row at 920 m, the goal ahead on the line."""
+    mdp = thesis_3d_problem()
+    assert isinstance(mdp, CorridorMdp)
+    assert mdp.shape == (150, 150, 100) and mdp.cell_m == (100.0, 100.0, 10.0)  # L1469
+    np.testing.assert_allclose(mdp.centre_m((75, 0, 50)), [0.0, 0.0, 920.0], atol=0.01)
+    assert mdp.line_z_m is not None and mdp.line_z_m.shape == (150,)
+    assert mdp.goal[1] > 0 and abs(mdp.centre_m(mdp.goal)[2] - mdp.line_z_m[mdp.goal[1]]) <= 5
+    assert mdp.intruders_m.shape[1] == 3 and len(mdp.intruders_m) > 0
+
+
+def test_corridor_mdp_record_rebuilds_the_same_mdp_and_names_missing_fields() -> None:
+    base = thesis_3d_problem()
+    assert isinstance(base, CorridorMdp)
+    again = CorridorMdp.from_record(base.to_record())
+    np.testing.assert_array_equal(again.state_reward(), base.state_reward())
+    assert again.goal == base.goal and again.reward_spec == base.reward_spec
+    record = base.to_record()
+    del record["line_z_m"], record["gamma"]
+    with pytest.raises(MdpError, match="missing field.*gamma.*line_z_m"):
+        CorridorMdp.from_record(record)
+    with pytest.raises(MdpError, match="goal"):
+        CorridorMdp.from_record({**base.to_record(), "goal": [75, 150, 0]})
