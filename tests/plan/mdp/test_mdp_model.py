@@ -6,12 +6,12 @@ import pytest
 from harness.plan.mdp import (
     LAYOUT_2D,
     LAYOUT_3D,
+    CorridorMdp,
     GridMdp,
     MdpError,
     RewardSpec,
     actions_2d,
     actions_3d,
-    CorridorMdp,
     chapter6_2d,
     layout_3d_problem,
     thesis_2d_problem,
@@ -198,7 +198,7 @@ def test_corridor_mdp_record_rebuilds_the_same_mdp_and_names_missing_fields() ->
     assert again.goal == base.goal and again.reward_spec == base.reward_spec
     record = base.to_record()
     del record["line_z_m"], record["gamma"]
-    with pytest.raises(MdpError, match="missing field.*gamma.*line_z_m"):
+    with pytest.raises(MdpError, match=r"missing field.*gamma.*line_z_m"):
         CorridorMdp.from_record(record)
     with pytest.raises(MdpError, match="goal"):
         CorridorMdp.from_record({**base.to_record(), "goal": [75, 150, 0]})
