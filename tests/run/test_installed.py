@@ -53,6 +53,16 @@ def test_the_installed_package_runs_shipped_scenarios_by_name(
     assert "head_on" in listing.stdout and "ch4_s1" in listing.stdout
     assert "_scenarios" in listing.stdout.replace("\n", "")
 
+    code = "from harness.plan.mdp import thesis_3d_problem as p; print(p().goal)"
+    problem = subprocess.run(  # the §6.2 problem's data file is in the wheel
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        env={"PYTHONPATH": str(installed)},
+        capture_output=True,
+        text=True,
+    )
+    assert problem.returncode == 0 and problem.stdout.strip() == "(75, 78, 50)", problem.stderr
+
     models = harness(installed, tmp_path, "models")
     assert models.returncode == 0, models.stderr
     assert "rcam" in models.stdout and "aerosonde" in models.stdout
