@@ -49,6 +49,11 @@ class UdpEndpoint:
             self._sock.close()
             raise
         self.peer = peer
+        # One receive buffer for every datagram: ``recvfrom(65535)`` allocates 64 KiB per call
+        # and shrinks it, which leaves the heap growing by about 64 KiB for each datagram held
+        # until the drain returns (tens of MB in a flood).
+        self._buffer = bytearray(MAX_DATAGRAM_BYTES)
+        self._view = memoryview(self._buffer)
 
     @property
     def address(self) -> tuple[str, int]:
@@ -86,15 +91,16 @@ class UdpEndpoint:
     def drain_with_source(self, max_datagrams: int | None = None) -> list[tuple[bytes, tuple]]:
         """Every pending datagram with its source address, oldest first, without blocking."""
         out: list[tuple[bytes, tuple]] = []
+        view = self._view
         while max_datagrams is None or len(out) < max_datagrams:
             try:
-                data, src = self._sock.recvfrom(MAX_DATAGRAM_BYTES)
+                n, src = self._sock.recvfrom_into(self._buffer)
             except BlockingIOError:
                 break
             except ConnectionRefusedError:
                 # An ICMP port-unreachable from an earlier send; not a datagram, keep reading.
                 continue
-            out.append((data, src))
+            out.append((bytes(view[:n]), src))
         return out
 
     def drain(self, max_datagrams: int | None = None) -> list[bytes]:

@@ -33,6 +33,10 @@ from harness.world.state import AircraftState
 
 DETECT_SPEC_ONLY = frozenset({"rate_hz"})  # read by the run loop, not the detector
 MAX_FOREIGN_PER_TICK = 64  # datagrams from other senders parsed (and kept) per tick
+MAX_READ_PER_DRAIN = 4096
+"""Datagrams read from the listening socket in one drain. A sender faster than the reader
+would otherwise keep one drain going (and its list growing) for as long as it sends; what is
+left waits in the kernel's buffer, which drops the excess."""
 
 
 def detector_config(spec: DetectSpec) -> DetectorConfig:
@@ -199,7 +203,7 @@ class SenseStation:
             for data in self._feed_endpoint.drain():
                 got.append(Received(t_s, feed, data))
                 from_feed += 1
-        for data, src in self.endpoint.drain_with_source():
+        for data, src in self.endpoint.drain_with_source(MAX_READ_PER_DRAIN):
             source = (str(src[0]), int(src[1]))
             if source == feed:  # before connect_feed
                 from_feed += 1
