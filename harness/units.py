@@ -15,6 +15,7 @@ KT_TO_MPS = 1852.0 / 3600.0  # [m/s per knot], exact by definition
 MPS_TO_KT = 1.0 / KT_TO_MPS
 LBF_TO_N = 4.4482216152605  # [N/lbf], exact by definition
 SLUG_TO_KG = 14.59390293720636  # [kg/slug]
+SLUG_FT3_TO_KG_M3 = SLUG_TO_KG / FT_TO_M**3  # [kg/m³ per slug/ft³]
 NMI_TO_M = 1852.0  # [m/nmi]
 DEG_TO_RAD = math.pi / 180.0
 RAD_TO_DEG = 180.0 / math.pi

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from harness.smooth.limits import PitchAuthority
 from harness.world.limits import AircraftLimits
+from harness.world.state import AircraftState
 
 Vec = NDArray[np.float64]
 Vec3 = tuple[float, float, float]
@@ -37,6 +38,14 @@ def isa_density(alt_msl_m: float) -> float:
     """
     h = min(max(alt_msl_m, -500.0), 11000.0)
     return ISA_RHO0_KGM3 * (1.0 - ISA_LAPSE_KPM * h / ISA_T0_K) ** ISA_EXPONENT
+
+
+def air_density_kgm3(state: "AircraftState") -> float:
+    """The air density the controller uses [kg/m³]: JSBSim's, from the aircraft's air data;
+    the ISA troposphere's at its altitude only for a hand-made state without air data."""
+    if state.density_kgm3 is not None:
+        return state.density_kgm3
+    return isa_density(state.alt_msl_m)
 
 
 @dataclass(frozen=True)

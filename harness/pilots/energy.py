@@ -15,7 +15,7 @@ import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
 from harness.control.measure import Measurement
-from harness.control.model import FlightCondition, isa_density
+from harness.control.model import FlightCondition, air_density_kgm3
 from harness.control.models import model_for
 from harness.errors import ScenarioError
 from harness.geometry import wrap_2pi, wrap_pi
@@ -315,7 +315,7 @@ class EnergyPilot:
             rates_radps=s.rates_radps,
             altitude_m=s.alt_msl_m,
             climb_rate_mps=climb,
-            density_kgm3=isa_density(s.alt_msl_m),
+            density_kgm3=air_density_kgm3(s),
         )
 
     def update(self, own: AircraftState) -> ControlCommand:

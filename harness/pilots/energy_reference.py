@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from harness.control.controller import TrimPoint
 from harness.control.gains import EnergyGains
-from harness.control.model import AircraftModel, Surfaces, isa_density
+from harness.control.model import AircraftModel, Surfaces, air_density_kgm3
 from harness.geometry import wrap_pi
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.model import TurnDirection
@@ -42,7 +42,7 @@ def trim_point(aircraft: Aircraft, model: AircraftModel, start: AircraftState) -
     aileron = -model.aileron_sign * c.aileron_rad
     return TrimPoint(
         airspeed_mps=start.airspeed_mps,
-        density_kgm3=isa_density(start.alt_msl_m),
+        density_kgm3=air_density_kgm3(start),
         alpha_rad=start.alpha_rad,
         pitch_rad=start.pitch_rad,
         surfaces=Surfaces(

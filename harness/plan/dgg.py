@@ -70,6 +70,7 @@ from harness.plan.dgg_geometry import (
     LEFT,
     RIGHT,
     HeadingProfileFn,
+    air_speed_h_mps,
     choose_turn,
     clear_of,
     dgg_heading_change,
@@ -77,6 +78,7 @@ from harness.plan.dgg_geometry import (
     predicted_miss_m,
     rate_limited_course,
     tau_s,
+    wind_correction_rad,
 )
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
@@ -307,7 +309,7 @@ class DggPlanner:
             verb = "no turn opens the miss: hold the heading"
         else:
             verb = "turn right to ψ_i + ψ*" if offset >= 0.0 else "turn left to ψ_i − ψ*"
-        return self._turn_to(own.t_s, offset, f"{note}: {verb}")
+        return self._turn_to(own, offset, f"{note}: {verb}")
 
     def _widen(
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
@@ -321,7 +323,7 @@ class DggPlanner:
         wanted = self._chosen_turn(own, wanted, perception.d_safe_m, horizon, self._sides())
         if abs(wanted) - abs(self._offset_rad) < math.radians(0.5):
             return None
-        return self._turn_to(own.t_s, wanted, f"{note}: widen the turn")
+        return self._turn_to(own, wanted, f"{note}: widen the turn")
 
     def _sides(self) -> tuple[float, ...]:
         """The sides a wider turn may take: its own once the turn has one."""
@@ -350,7 +352,7 @@ class DggPlanner:
         profile = self.heading_profile or rate_limited_course
 
         def miss(offset: float) -> float:
-            course = profile(own, offset - self._offset_rad, rate)
+            course = profile(own, self._heading_change(own, offset), rate)
             return min(predicted_miss_m(own, tr, course, horizon) for tr in tracks)
 
         if self.heading_profile is None:
@@ -382,7 +384,7 @@ class DggPlanner:
         if abs(wider) - abs(self._offset_rad) < math.radians(0.5):
             return None
         return self._turn_to(
-            own.t_s,
+            own,
             wider,
             f"a threat's track changed: widen the turn to ψ* = {math.degrees(wider):.2f}°",
         )
@@ -393,7 +395,7 @@ class DggPlanner:
         self.psi_star_rad = psi_star = self._offset_rad
         self._side = RIGHT if psi_star >= 0.0 else LEFT
         return self._turn_to(
-            own.t_s,
+            own,
             -psi_star,
             f"out of every threat's safety bound: turn by {-2 * math.degrees(psi_star):.2f}°"
             f" (−2ψ*)",
@@ -408,7 +410,7 @@ class DggPlanner:
         if away > self._rejoin_lead_m(own) + self.config.rejoin_tolerance_m:
             return None
         self.phase = RESUME
-        return self._turn_to(own.t_s, 0.0, "back on the original track: turn back to ψ_i")
+        return self._turn_to(own, 0.0, "back on the original track: turn back to ψ_i")
 
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
@@ -420,9 +422,14 @@ class DggPlanner:
             return (v / self.config.max_heading_rate_radps) * (1.0 - math.cos(change))
         step = 0.25
         t = own.t_s + np.arange(0.0, 600.0, step)
-        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i.
-        course = self.heading_profile(own, -self._offset_rad, self.config.max_heading_rate_radps)
-        across = v * np.sin(psi_i - course(t)) * step  # towards the track from the right
+        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i; the profile is
+        # the track through the air, and the wind adds its own drift across the track.
+        rate = self.config.max_heading_rate_radps
+        course = self.heading_profile(own, self._heading_change(own, 0.0), rate)(t)
+        v_air, w = air_speed_h_mps(own), own.wind_mps
+        right = np.array([math.cos(psi_i), -math.sin(psi_i)])
+        vel = np.stack([v_air * np.sin(course) + w[0], v_air * np.cos(course) + w[1]], axis=1)
+        across = -(vel @ right) * step  # towards the track from the right
         return self._side * float(np.sum(across))
 
     def cross_track_m(self, own: AircraftState) -> float:
@@ -440,8 +447,20 @@ class DggPlanner:
         """ψ_i, the heading before the first avoidance [rad] (0 before it)."""
         return self._psi_i if self._psi_i is not None else 0.0
 
-    def _turn_to(self, t_s: float, offset_rad: float, note: str) -> Plan:
-        """A plan to the heading ψ_i + ``offset_rad`` (positive right)."""
+    def _heading_target_rad(self, own: AircraftState, offset_rad: float) -> float:
+        """The heading [rad] that flies the course ψ_i + ``offset_rad`` in the ownship's
+        wind (ψ_i and the offsets are courses over ground; the pilot flies headings)."""
+        course = self.original_heading_rad + offset_rad
+        return course + wind_correction_rad(course, own)
+
+    def _heading_change(self, own: AircraftState, offset_rad: float) -> float:
+        """The heading change [rad] from the present target to the course offset."""
+        now = self._heading_target_rad(own, self._offset_rad)
+        return wrap_pi(self._heading_target_rad(own, offset_rad) - now)
+
+    def _turn_to(self, own: AircraftState, offset_rad: float, note: str) -> Plan:
+        """A plan to the course ψ_i + ``offset_rad`` (positive right), as a heading."""
+        t_s = own.t_s
         self._offset_rad = offset_rad
         if self.phase == AVOID:
             self.psi_star_rad = offset_rad
@@ -450,7 +469,7 @@ class DggPlanner:
             t_s=t_s,
             phase=self.phase,
             target=HeadingTarget(
-                wrap_2pi(self.original_heading_rad + offset_rad),
+                wrap_2pi(self._heading_target_rad(own, offset_rad)),
                 self.config.max_heading_rate_radps,
             ),
             note=note,

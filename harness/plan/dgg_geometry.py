@@ -44,13 +44,39 @@ def predicted_miss_m(
     extrapolated at constant velocity, over ``horizon_s`` [s] from ``own.t_s``."""
     t = own.t_s + np.arange(0.0, horizon_s + step_s, step_s)
     psi = heading(t)
-    v = own.ground_speed_mps
+    # The profile is the track through the air; the wind carries the air mass along.
+    v, w = air_speed_h_mps(own), own.wind_mps
     own_xy = np.asarray(own.pos_enu_m[:2]) + np.cumsum(
-        np.stack([v * np.sin(psi), v * np.cos(psi)], axis=1) * step_s, axis=0
+        np.stack([v * np.sin(psi) + w[0], v * np.cos(psi) + w[1]], axis=1) * step_s, axis=0
     )
     dt = (t - track.t_s)[:, None]
     intr_xy = np.asarray(track.pos_enu_m[:2]) + dt * np.asarray(track.vel_enu_mps[:2])
     return float(np.min(np.linalg.norm(intr_xy - own_xy, axis=1)))
+
+
+def air_speed_h_mps(own: AircraftState) -> float:
+    """Horizontal speed through the air [m/s]: the ground speed in calm air."""
+    a = own.air_velocity_enu_mps
+    return float(np.hypot(a[0], a[1]))
+
+
+def air_course_rad(own: AircraftState) -> float:
+    """Direction of the horizontal velocity through the air [rad] (the course in calm air)."""
+    a = own.air_velocity_enu_mps
+    return float(np.arctan2(a[0], a[1])) % (2.0 * math.pi)
+
+
+def wind_correction_rad(course_rad: float, own: AircraftState) -> float:
+    """The heading minus the course [rad] that holds the course ``course_rad`` over ground
+    in the ownship's wind (the crab angle, positive when the nose points right of the
+    track): the air velocity cancels the wind's part across the track, V sin(ψ − χ) = −w_r.
+    Zero in calm air."""
+    w = own.wind_mps
+    if not (w[0] or w[1]):
+        return 0.0
+    w_right = float(w[0] * math.cos(course_rad) - w[1] * math.sin(course_rad))
+    v = max(air_speed_h_mps(own), 1.0)
+    return -math.asin(max(-1.0, min(1.0, w_right / v)))
 
 
 def tau_s(own: AircraftState, track: Track) -> float:
@@ -70,10 +96,10 @@ def clear_of(own: AircraftState, track: Track, d_safe_m: float) -> bool:
 def rate_limited_course(
     own: AircraftState, change_rad: float, rate_radps: float
 ) -> Callable[[np.ndarray], np.ndarray]:
-    """The course [rad] of a turn by ``change_rad`` begun now at the constant rate
-    ``rate_radps`` [rad/s] (vectorised over times [s]): the predictor of eq. (26) as
-    printed, when no smoother is given."""
-    t0, psi0 = own.t_s, own.course_rad
+    """The track through the air [rad] of a turn by ``change_rad`` begun now at the
+    constant rate ``rate_radps`` [rad/s] (vectorised over times [s]): the predictor of
+    eq. (26) as printed, when no smoother is given (the course over ground in calm air)."""
+    t0, psi0 = own.t_s, air_course_rad(own)
     limit = abs(change_rad)
     sign = 1.0 if change_rad >= 0.0 else -1.0
 

@@ -17,10 +17,12 @@ from pydantic import (
 
 from harness.catalog import resolve_model
 from harness.errors import ModelError
+from harness.scenario.atmosphere import AtmosphereSpec
 from harness.scenario.base import StrictModel as _Strict
 from harness.scenario.base import TurnDirection
 from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyPilotSpec
+from harness.scenario.mismatch import MismatchSpec
 from harness.scenario.planners import DggSpec, PlannerSpec
 from harness.scenario.position import Position
 from harness.scenario.rules import (
@@ -247,6 +249,7 @@ class AircraftSpec(_Strict):
     initial: InitialState
     pilot: PilotSpec = AutopilotSpec()
     icao: Annotated[int, Field(ge=0, le=0xFFFFFF)] | None = None
+    mismatch: MismatchSpec | None = None
 
     @field_validator("model", mode="before")
     @classmethod
@@ -333,6 +336,7 @@ class Scenario(_Strict):
     link: LinkSpec | None = None
     detect: DetectSpec = DetectSpec()
     runways: list[RunwaySpec] = Field(default=[])
+    atmosphere: AtmosphereSpec = AtmosphereSpec()
     expect: Expect | None = None
 
     @model_validator(mode="after")

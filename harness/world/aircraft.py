@@ -12,7 +12,7 @@ import numpy as np
 
 from harness.errors import ModelError, TrimError
 from harness.geometry import wrap_2pi
-from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT
+from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT, SLUG_FT3_TO_KG_M3
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
@@ -127,6 +127,10 @@ _STATE_PROPS = (
     "fcs/right-aileron-pos-rad",
     "fcs/elevator-pos-rad",
     "fcs/rudder-pos-rad",
+    "atmosphere/rho-slugs_ft3",
+    "atmosphere/total-wind-north-fps",
+    "atmosphere/total-wind-east-fps",
+    "atmosphere/total-wind-down-fps",
     "position/h-agl-ft",
 )
 
@@ -257,6 +261,10 @@ class Aircraft:
             ail,
             elev,
             rud,
+            rho,
+            wn,
+            we,
+            wd,
             _agl,
         ) = [get() for get in self._getters]
         alt = h_ft * FT_TO_M
@@ -284,6 +292,8 @@ class Aircraft:
                 throttle_norm=tuple(n.get_double_value() for n in self._throttle_nodes),
             ),
             climb_mps=-vd * FT_TO_M,
+            density_kgm3=rho * SLUG_FT3_TO_KG_M3,
+            wind_enu_mps=self.frame.local_to_enu(np.array([we, wn, -wd]) * FT_TO_M, lat, lon),
         )
 
     def height_agl_m(self) -> float:

@@ -63,6 +63,12 @@ class AircraftState:
         hand-made states, whose ENU up velocity stands in. Far from the scenario origin the
         ENU up axis leans away from the local vertical (0.15° at 17 km), so the ENU up
         velocity of a level aircraft is not zero: use :attr:`vertical_speed_mps` for climb.
+    density_kgm3 : float | None
+        Air density at the aircraft, as JSBSim's atmosphere computes it [kg/m³]; None for
+        hand-made states.
+    wind_enu_mps : numpy.ndarray | None
+        Velocity of the air mass at the aircraft in ENU (steady wind, gusts and turbulence)
+        [m/s], shape (3,); None for hand-made states (calm air).
     """
 
     t_s: float
@@ -80,11 +86,23 @@ class AircraftState:
     beta_rad: float
     controls: Controls
     climb_mps: float | None = None
+    density_kgm3: float | None = None
+    wind_enu_mps: np.ndarray | None = None
 
     @property
     def vertical_speed_mps(self) -> float:
         """Rate of climb along the local vertical [m/s] (the ENU up velocity if unknown)."""
         return float(self.vel_enu_mps[2]) if self.climb_mps is None else self.climb_mps
+
+    @property
+    def wind_mps(self) -> np.ndarray:
+        """The air mass's velocity in ENU [m/s], shape (3,) (zero when unknown)."""
+        return np.zeros(3) if self.wind_enu_mps is None else self.wind_enu_mps
+
+    @property
+    def air_velocity_enu_mps(self) -> np.ndarray:
+        """Velocity relative to the air mass in ENU [m/s], shape (3,): ground minus wind."""
+        return np.asarray(self.vel_enu_mps) - self.wind_mps
 
     @property
     def ground_speed_mps(self) -> float:

@@ -1,4 +1,5 @@
-"""The world: every aircraft of a scenario, one FDM each, stepped in lock step."""
+"""The world: every aircraft of a scenario, one FDM each, in the scenario's weather, stepped
+in lock step."""
 
 import math
 from dataclasses import dataclass
@@ -6,7 +7,9 @@ from dataclasses import dataclass
 from harness.scenario.model import Scenario
 from harness.scenario.position import EnuPosition
 from harness.world.aircraft import Aircraft, InitialCondition
+from harness.world.atmosphere import Weather
 from harness.world.frames import EnuFrame
+from harness.world.mismatch import flown_model
 from harness.world.models import resolve_model
 from harness.world.runway import Runway, runways_of, terrain_elevation_m
 from harness.world.state import AircraftState
@@ -75,11 +78,22 @@ class World:
                 flight_path_rad=math.radians(spec.initial.flight_path_deg),
                 terrain_elevation_m=terrain_m,
             )
-            location = resolve_model(spec.model)
-            self.aircraft[spec.id] = Aircraft(spec.id, location, self.clock.dt_s, self.frame, ic)
+            # With a mismatch: section JSBSim flies a perturbed copy of the model.
+            with flown_model(resolve_model(spec.model), spec.mismatch) as location:
+                self.aircraft[spec.id] = Aircraft(
+                    spec.id, location, self.clock.dt_s, self.frame, ic
+                )
+        # Trimmed in calm air, then put into the scenario's weather.
+        self.weather = (
+            None
+            if scenario.atmosphere.calm
+            else Weather(scenario.atmosphere, self.aircraft, scenario.seed)
+        )
 
     def step(self) -> None:
-        """Advance every aircraft by one FDM step."""
+        """Advance every aircraft by one FDM step (in the weather of that step)."""
+        if self.weather is not None:
+            self.weather.step()
         for a in self.aircraft.values():
             a.fdm.run()
 
