@@ -5,6 +5,7 @@ Directions follow the weather report: a wind ``from_deg`` 270 blows from the wes
 east. Speeds are in m/s; the JSBSim edge (``harness.world.atmosphere``) converts them.
 """
 
+import itertools
 from enum import IntEnum, StrEnum
 from typing import Annotated
 
@@ -38,7 +39,7 @@ class WindSpec(_Strict):
         if steady and (self.from_deg is None or self.speed_mps is None):
             raise ValueError("give both from_deg and speed_mps")
         heights = [layer.altitude_m for layer in self.profile]
-        if any(b <= a for a, b in zip(heights, heights[1:], strict=False)):
+        if any(b <= a for a, b in itertools.pairwise(heights)):
             raise ValueError(
                 f"profile altitudes must increase, got {', '.join(f'{h:g}' for h in heights)}"
             )
