@@ -14,11 +14,14 @@ the scenario's WGS-84 ENU frame), not read from its velocity
 columns: DAIDALUS places positions on a sphere on which a nautical mile is an arc minute
 (radius 6 366 707 m), so at 40° of latitude its stated ground speeds and the WGS-84 distance
 between its positions differ by about 0.4 % — the positions are what the encounter is. A
-file's wind (a header comment) is not imported: the ground tracks are flown in still air,
-which keeps the encounter's geometry.
+file's wind (the DAA generator's header comment ``## Wind (TO direction): (350.0 [deg],
+40.0 [kn], 0.0 [fpm])``) becomes the scenario's ``atmosphere.wind``; each aircraft then
+starts with the heading and airspeed of its ground velocity minus the wind, so the ground
+tracks — the encounter's geometry — are the file's.
 """
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -77,11 +80,43 @@ class DaaTrack:
 
 @dataclass(frozen=True)
 class DaaFile:
-    """A parsed ``.daa`` file: its tracks, the ownship's name first."""
+    """A parsed ``.daa`` file: its tracks, the ownship's name first, and its wind.
+
+    Attributes
+    ----------
+    wind_enu_mps : numpy.ndarray | None
+        The header comment's horizontal wind (the velocity of the air, east-north) [m/s],
+        shape (2,); None without one.
+    """
 
     path: Path
     ownship: str
     tracks: dict[str, DaaTrack]
+    wind_enu_mps: np.ndarray | None = None
+
+
+_WIND = re.compile(
+    r"wind\s*\(to direction\)\s*:\s*\(\s*([-+0-9.eE]+)\s*\[(\w+)\]\s*,"
+    r"\s*([-+0-9.eE]+)\s*\[([\w/]+)\]",
+    re.IGNORECASE,
+)
+
+
+def _wind(p: Path, lines: list[str]) -> np.ndarray | None:
+    """The wind of a header comment ``## Wind (TO direction): (DIR [deg], SPEED [unit], …)``."""
+    for n, line in enumerate(lines):
+        if not line.lstrip().startswith("#"):
+            continue
+        m = _WIND.search(line)
+        if m is None:
+            continue
+        to_deg, angle_unit, speed, speed_unit = m.groups()
+        if angle_unit.lower() != "deg" or speed_unit.lower() not in _UNITS:
+            raise ScenarioError(f"{p}:{n + 1}: the wind's units [{angle_unit}], [{speed_unit}]")
+        v = float(speed) * _UNITS[speed_unit.lower()]
+        to = math.radians(float(to_deg))
+        return np.array([v * math.sin(to), v * math.cos(to)])
+    return None
 
 
 def _split(line: str) -> list[str]:
@@ -168,7 +203,7 @@ def read_daa(path: str | Path) -> DaaFile:
         )
     if len(tracks) < 2:
         raise ScenarioError(f"{p}: expected an ownship and at least one intruder")
-    return DaaFile(p, order[0], tracks)
+    return DaaFile(p, order[0], tracks, _wind(p, lines))
 
 
 def start_time_s(daa: DaaFile) -> float:
@@ -203,12 +238,14 @@ def fitted_velocity(track: DaaTrack, t0_s: float, frame: Any) -> np.ndarray:
 
 
 def _model_for(speed_mps: float, ownship: bool) -> str:
-    """A model that trims at the files' speeds and altitudes (15 000–17 000 ft): the RCAM
-    from 80 m/s for the ownship (its energy controller), the DHC-6 below; the F-16 for
-    intruders from 90 m/s (the 737 does not trim at H1's 600 kt, nor at 180 kt at
-    15 000 ft), the DHC-6 below."""
+    """A model that trims at the files' airspeeds and altitudes (15 000–17 000 ft): the RCAM
+    from 80 m/s for the ownship (its energy controller), the DHC-6 from 50 m/s, the
+    Cessna 172 below (``C1_0_120_W.daa``'s ownship flies 120 kt over ground into a 40 kt
+    wind, 81 kt through the air, where the DHC-6 does not trim); the F-16 for intruders
+    from 90 m/s (the 737 does not trim at H1's 600 kt, nor at 180 kt at 15 000 ft), the
+    DHC-6 below."""
     if ownship:
-        return "rcam" if speed_mps >= 80.0 else "DHC6"
+        return "rcam" if speed_mps >= 80.0 else "DHC6" if speed_mps >= 50.0 else "c172x"
     return "f16" if speed_mps >= 90.0 else "DHC6"
 
 
@@ -235,11 +272,14 @@ def daa_scenario(
     aircraft = []
     t_end = max(float(t.t_s[-1]) for t in daa.tracks.values()) - t0
     own_pos = own_vel = None
+    wind = np.zeros(2) if daa.wind_enu_mps is None else daa.wind_enu_mps
     for k, (name, track) in enumerate(daa.tracks.items()):
         lat, lon, alt, _ = state_at(track, t0)
         vel = fitted_velocity(track, t0, frame)
-        speed = float(np.hypot(vel[0], vel[1]))
-        heading = math.degrees(math.atan2(vel[0], vel[1])) % 360.0
+        # Heading and airspeed from the velocity through the air: ground velocity − wind.
+        air = vel[:2] - wind
+        speed = float(np.hypot(air[0], air[1]))
+        heading = math.degrees(math.atan2(air[0], air[1])) % 360.0
         is_own = name == daa.ownship
         model = (ownship_model if is_own else intruder_model) or _model_for(speed, is_own)
         spec: dict[str, Any] = {
@@ -281,4 +321,12 @@ def daa_scenario(
         "link": {"sensor": {"rate_hz": 5}},
         "detect": {"rate_hz": 10, "d_safe_m": 1852, "p_na": 0.1, "lookahead_s": 120},
     }
+    if daa.wind_enu_mps is not None:
+        from_deg = math.degrees(math.atan2(-wind[0], -wind[1])) % 360.0
+        scenario["atmosphere"] = {
+            "wind": {
+                "from_deg": round(from_deg, 9) % 360.0,
+                "speed_mps": round(float(np.hypot(*wind)), 6),
+            }
+        }
     return scenario_text(scenario)

@@ -41,7 +41,8 @@ def test_import_reproduces_the_tracks(tmp_path, path: Path) -> None:
         lat, lon, alt, _ = state_at(track, t0)
         assert np.linalg.norm(p0 - frame.to_enu(lat, lon, alt)) < 1e-6
         h = np.radians(spec.initial.heading_deg)
-        v0 = spec.initial.airspeed_mps * np.array([np.sin(h), np.cos(h)])
+        # Flown through the air, carried by the wind: the file's ground track.
+        v0 = spec.initial.airspeed_mps * np.array([np.sin(h), np.cos(h)]) + _wind_en(scenario)
         for k in range(len(track.t_s)):
             t = float(track.t_s[k])
             if t < t0 or t > t0 + 60.0:
@@ -65,3 +66,27 @@ def test_a_broken_file_names_its_line(tmp_path) -> None:
     with pytest.raises(Exception, match=r"bad.daa:3: 7 values for 8 columns"):
         read_daa(path)
     assert load_scenario_text  # imported for the package's scenario API
+
+
+def _wind_en(scenario) -> np.ndarray:  # type: ignore[no-untyped-def]
+    w = scenario.atmosphere.wind
+    if w is None:
+        return np.zeros(2)
+    to = np.radians(w.from_deg) + np.pi
+    return w.speed_mps * np.array([np.sin(to), np.cos(to)])
+
+
+def test_the_windy_file_imports_with_its_wind(tmp_path) -> None:
+    # C1_0_120_W.daa: "Wind (TO direction): (350.0 [deg], 40.0 [kn], 0.0 [fpm])"; its
+    # ownship flies 120 kt over ground on track 0°, heading 4.92° at 80.9 kt through the air.
+    path = REPO / "scenarios" / "daa" / "C1_0_120_W.daa"
+    from harness.campaign.daa import daa_scenario
+
+    scenario = load_scenario_text(daa_scenario(read_daa(path)), "c1w.yaml")
+    wind = scenario.atmosphere.wind
+    assert wind is not None
+    assert wind.from_deg == pytest.approx(170.0)
+    assert wind.speed_mps == pytest.approx(40.0 * 1852.0 / 3600.0)
+    own = scenario.aircraft[0].initial
+    assert own.heading_deg == pytest.approx(4.925, abs=0.01)
+    assert own.airspeed_mps == pytest.approx(80.906 * 1852.0 / 3600.0, rel=1e-3)
