@@ -146,6 +146,15 @@ def _parser() -> argparse.ArgumentParser:
     )
     t41.add_argument("--jobs", type=int, default=None)
 
+    wt = sub.add_parser(
+        "weather-table",
+        help="chapters 4 and 5 in wind, turbulence and plant mismatch (docs/weather.md)",
+    )
+    wt.add_argument("--folder", type=Path, default=None, help="the thesis scenarios' folder")
+    wt.add_argument("--seeds", type=int, default=10, help="seeds of each turbulence case")
+    wt.add_argument("--out", type=Path, default=None, help="markdown file to write it into")
+    wt.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+
     bench = sub.add_parser(
         "bench",
         help="time JSBSim against the full harness (or: bench bbo|mdp2d|mdp3d|campaign)",
@@ -499,6 +508,22 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
     return table41(folder, args.jobs, console)
 
 
+def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
+    """``harness weather-table``."""
+    from harness.catalog import shipped_scenarios_dir
+    from harness.run.weather_table import weather_table
+
+    folder = args.folder
+    if folder is None:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give --folder")
+        folder = root / "thesis"
+    if args.seeds < 1:
+        raise HarnessError(f"--seeds {args.seeds}: expected at least 1")
+    return weather_table(folder, args.seeds, args.jobs, args.out, console)
+
+
 def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:
     """For a scenario that reproduces a reported e_tra, the tracking table beside it."""
     from harness.replay.control_metrics import (
@@ -586,6 +611,7 @@ _COMMANDS = {
     "bench": cmd_bench,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
+    "weather-table": cmd_weather_table,
     "scenarios": cmd_scenarios,
     "models": cmd_models,
     "docs": cmd_docs,
