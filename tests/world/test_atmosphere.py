@@ -105,7 +105,7 @@ def test_a_vertical_gust_shows_in_the_air_data() -> None:
         )
     )
     up, alpha = {}, {}
-    for k in range(round(5.0 * world.clock.fdm_hz)):
+    for _ in range(round(5.0 * world.clock.fdm_hz)):
         s = world.states()["uav"]
         up[round(s.t_s, 3)], alpha[round(s.t_s, 3)] = s.wind_mps[2], s.alpha_rad
         world.step()
