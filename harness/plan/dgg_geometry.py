@@ -7,7 +7,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from harness.geometry import time_of_closest_approach_s
+from harness.geometry import time_of_closest_approach_s, wrap_2pi
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 
@@ -63,7 +63,7 @@ def air_speed_h_mps(own: AircraftState) -> float:
 def air_course_rad(own: AircraftState) -> float:
     """Direction of the horizontal velocity through the air [rad] (the course in calm air)."""
     a = own.air_velocity_enu_mps
-    return float(np.arctan2(a[0], a[1])) % (2.0 * math.pi)
+    return wrap_2pi(float(np.arctan2(a[0], a[1])))
 
 
 def wind_correction_rad(course_rad: float, own: AircraftState) -> float:
