@@ -154,6 +154,11 @@ def _parser() -> argparse.ArgumentParser:
     wt.add_argument("--seeds", type=int, default=10, help="seeds of each turbulence case")
     wt.add_argument("--out", type=Path, default=None, help="markdown file to write it into")
     wt.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+    wt.add_argument(
+        "--scenarios",
+        default=None,
+        help="comma-separated subset of ch4_s1..s4, ch5_pitch_tracking, ch5_altitude_tracking",
+    )
 
     bench = sub.add_parser(
         "bench",
@@ -511,7 +516,7 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
 def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
     """``harness weather-table``."""
     from harness.catalog import shipped_scenarios_dir
-    from harness.run.weather_table import weather_table
+    from harness.run.weather_table import SCENARIOS, weather_table
 
     folder = args.folder
     if folder is None:
@@ -521,7 +526,15 @@ def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
         folder = root / "thesis"
     if args.seeds < 1:
         raise HarnessError(f"--seeds {args.seeds}: expected at least 1")
-    return weather_table(folder, args.seeds, args.jobs, args.out, console)
+    names = SCENARIOS
+    if args.scenarios is not None:
+        names = tuple(n.strip() for n in args.scenarios.split(",") if n.strip())
+        unknown = [n for n in names if n not in SCENARIOS]
+        if unknown or not names:
+            raise HarnessError(
+                f"--scenarios {args.scenarios!r}: expected some of {', '.join(SCENARIOS)}"
+            )
+    return weather_table(folder, args.seeds, args.jobs, args.out, console, names)
 
 
 def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:

@@ -48,6 +48,27 @@ def wrap_pi_array(angle_rad: ArrayLike) -> FloatArray:
     return np.asarray((np.asarray(angle_rad, dtype=np.float64) + np.pi) % TWO_PI - np.pi)
 
 
+def crab_angle_rad(course_rad: float, wind_en_mps: ArrayLike, air_speed_mps: float) -> float:
+    """Heading minus course [rad] that holds a course over ground in a wind (the wind
+    correction angle, positive with the nose right of the track).
+
+    The air velocity must cancel the wind's part across the track: V sin(ψ − χ) = −w_r,
+    with w_r the wind's component to the right of the course χ.
+
+    Parameters
+    ----------
+    course_rad : float
+        The course to hold, clockwise from north [rad].
+    wind_en_mps : array_like
+        The wind's horizontal velocity (east, north) [m/s], shape (2,) or longer.
+    air_speed_mps : float
+        Horizontal speed through the air [m/s] (floored at 1 m/s).
+    """
+    w = np.asarray(wind_en_mps, dtype=float)
+    w_right = float(w[0] * math.cos(course_rad) - w[1] * math.sin(course_rad))
+    return -math.asin(max(-1.0, min(1.0, w_right / max(air_speed_mps, 1.0))))
+
+
 def tau_from_products_s(r_dot_v_m2ps: ArrayLike, v_dot_v_m2ps2: ArrayLike) -> FloatArray:
     """Eq. (16) τ = −(r·v)/(v·v) from its two dot products, elementwise [s].
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.geometry import wrap_pi
+from harness.geometry import crab_angle_rad, wrap_pi
 from harness.metrics.path_tracking import PathErrorLog
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
@@ -67,6 +67,16 @@ def heading_limits(
 
 
 _bearing = bearing_rad
+
+
+def _heading_for(own: AircraftState, course_rad: float) -> float:
+    """The heading [rad] that holds ``course_rad`` over ground in the aircraft's wind (the
+    course itself in calm air or without air data)."""
+    w = own.wind_enu_mps
+    if w is None or not (w[0] or w[1]):
+        return course_rad
+    air = np.asarray(own.vel_enu_mps[:2]) - w[:2]
+    return course_rad + crab_angle_rad(course_rad, w[:2], float(np.hypot(air[0], air[1])))
 
 
 @dataclass
@@ -235,7 +245,7 @@ class PlanFollower:
             return
         carrot = self._carrot(own, pos, path)
         target = self._heading_target(own.t_s)
-        off = wrap_pi(_bearing(pos, carrot) - target)
+        off = wrap_pi(_heading_for(own, _bearing(pos, carrot)) - target)
         settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.settle_tolerance_rad
         if settled and abs(off) > self.aim_tolerance_rad:
             self._steer(own, _bearing(pos, carrot))
@@ -352,7 +362,8 @@ class PlanFollower:
         bearing = _bearing(pos, path.waypoints_enu_m[path.leg, :2])
         if course_rad is not None:
             bearing = course_rad
-        change = wrap_pi(bearing - self._heading_target(own.t_s))
+        # The path is over ground: in a wind the nose points off the bearing by the crab angle.
+        change = wrap_pi(_heading_for(own, bearing) - self._heading_target(own.t_s))
         if abs(change) > 1e-6:
             self._set_heading(self._with_step(own, change, path.rate_radps))
 

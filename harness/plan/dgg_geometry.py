@@ -7,7 +7,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from harness.geometry import time_of_closest_approach_s, wrap_2pi
+from harness.geometry import crab_angle_rad, time_of_closest_approach_s, wrap_2pi
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 
@@ -74,9 +74,7 @@ def wind_correction_rad(course_rad: float, own: AircraftState) -> float:
     w = own.wind_mps
     if not (w[0] or w[1]):
         return 0.0
-    w_right = float(w[0] * math.cos(course_rad) - w[1] * math.sin(course_rad))
-    v = max(air_speed_h_mps(own), 1.0)
-    return -math.asin(max(-1.0, min(1.0, w_right / v)))
+    return crab_angle_rad(course_rad, w[:2], air_speed_h_mps(own))
 
 
 def tau_s(own: AircraftState, track: Track) -> float:

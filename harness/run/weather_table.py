@@ -59,10 +59,10 @@ def overrides(condition: Condition, heading_deg: float, ownship: int) -> tuple[s
     return ()
 
 
-def jobs_for(folder: Path, seeds: int) -> list[Job]:
-    """Every run of the table."""
+def jobs_for(folder: Path, seeds: int, names: tuple[str, ...] = SCENARIOS) -> list[Job]:
+    """Every run of the table, for the scenarios ``names``."""
     out = []
-    for name in SCENARIOS:
+    for name in names:
         path = folder / f"{name}.yaml"
         scenario = load_scenario(path)
         own = next((j for j, a in enumerate(scenario.aircraft) if a.role == Role.OWNSHIP), 0)
@@ -79,13 +79,13 @@ def _cell(values: list[float], fmt: str) -> str:
     return format(max(good), fmt) if good else "—"
 
 
-def table_rows(results: list[JobResult], seeds: int) -> list[str]:
+def table_rows(results: list[JobResult], names: tuple[str, ...] = SCENARIOS) -> list[str]:
     """The markdown rows, one per scenario and condition."""
     by_case: dict[tuple[str, tuple[str, ...]], list[JobResult]] = {}
     for r in results:
         by_case.setdefault((Path(r.job.path).stem, r.job.overrides), []).append(r)
     rows = []
-    for name in SCENARIOS:
+    for name in names:
         for c in CONDITIONS:
             runs = [
                 r for (n, sets), rs in by_case.items() if n == name for r in rs
@@ -139,23 +139,43 @@ HEADER = (
 
 
 def weather_table(
-    folder: Path, seeds: int, jobs: int | None, out: Path | None, console: Any
+    folder: Path,
+    seeds: int,
+    jobs: int | None,
+    out: Path | None,
+    console: Any,
+    names: tuple[str, ...] = SCENARIOS,
 ) -> int:
     """Run the table and print it (and write it between the markers of ``out``).
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The thesis scenarios' folder.
+    seeds : int
+        Seeds of each turbulence case (1 … ``seeds``).
+    jobs : int | None
+        Parallel runs (None: the machine's cores).
+    out : pathlib.Path | None
+        A markdown file whose table (between the markers) is replaced, or appended to.
+    console : rich.console.Console
+        Where the table is printed.
+    names : tuple[str, ...]
+        The scenarios (of :data:`SCENARIOS`) to run.
 
     Returns
     -------
     int
         0 when every run passed its scenario's ``expect:`` block, 1 otherwise.
     """
-    todo = jobs_for(folder, seeds)
+    todo = jobs_for(folder, seeds, names)
     bar, done = progress_runner(console, len(todo), "weather table")
     with bar:
         results = run_jobs(todo, jobs, done)
     for r in results:
         if r.error is not None or r.summary is None:
             console.print(f"{Path(r.job.path).stem} {r.job.overrides} seed {r.job.seed}: {r.error}")
-    text = "\n".join([HEADER, *table_rows(results, seeds)])
+    text = "\n".join([HEADER, *table_rows(results, names)])
     console.print(text, markup=False, highlight=False)
     if out is not None:
         block = f"{START}\n{text}\n{END}"
