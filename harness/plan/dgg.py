@@ -80,6 +80,7 @@ from harness.plan.dgg_geometry import (
     tau_s,
     wind_correction_rad,
 )
+from harness.plan.wind import WindEstimator
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
 from harness.world.runway import Runway
@@ -182,9 +183,12 @@ class DggPlanner:
     _track_origin: np.ndarray | None = None
     _threats: dict[int, _Threat] = field(default_factory=dict)
     _next_check_s: float = 0.0
+    _estimate: WindEstimator = field(default_factory=WindEstimator)
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """Advance the manoeuvre's state machine; a new plan when the phase or turn changes."""
+        # The steady wind, not the gust of the instant, sets the plans' crab and drift.
+        own = self._estimate.update(own)
         tracks = {t.icao: t for t in perception.tracks}
         for icao, threat in self._threats.items():
             if icao in tracks:
@@ -294,7 +298,8 @@ class DggPlanner:
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
     ) -> Plan:
         if self._psi_i is None:
-            self._psi_i = own.course_rad
+            # The course flown until now (low-passed: turbulence moves the instant's).
+            self._psi_i = self._estimate.course_rad
             self._track_origin = np.array(own.pos_enu_m[:2], dtype=float)
         for track, tau in new:
             self._threats[track.icao] = _Threat(track, own.t_s + tau)
@@ -429,7 +434,10 @@ class DggPlanner:
         v_air, w = air_speed_h_mps(own), own.wind_mps
         right = np.array([math.cos(psi_i), -math.sin(psi_i)])
         vel = np.stack([v_air * np.sin(course) + w[0], v_air * np.cos(course) + w[1]], axis=1)
-        across = -(vel @ right) * step  # towards the track from the right
+        # Only the turn's own drift: relative to the velocity it ends on (along the track in
+        # calm air or a steady wind), so a wind estimate off by a little does not add its
+        # error times the whole horizon.
+        across = -((vel - vel[-1]) @ right) * step  # towards the track from the right
         return self._side * float(np.sum(across))
 
     def cross_track_m(self, own: AircraftState) -> float:
