@@ -20,6 +20,12 @@ class EnergyGains:
         ζ of e_i = θ̇ − θ̇_d + ζ(θ − θ_d), eq. (52) [1/s].
     pitch_kd_ps : float
         K_d / I_y of eq. (52): e_i decays as e^{−(K_d/I_y) t} [1/s].
+    pitch_ki_ps3 : float
+        Integral of the pitch error subtracted from eq. (53)'s θ̈ (not in the thesis): the
+        robustness term that removes the steady pitch error a plant differing from the
+        model leaves (docs/weather.md). The error dynamics become
+        s³ + (ζ + K_d) s² + K_d ζ s + K_i, stable for K_i < (ζ + K_d) K_d ζ (12 by default)
+        [1/s³]; 0 is the thesis's loop.
     throttle_pitch_mps2_per_rad : float
         K5 of eq. (54), as a specific force per radian of pitch error [m/s²/rad].
     throttle_pitch_rate_mps2_per_radps : float
@@ -47,6 +53,7 @@ class EnergyGains:
 
     pitch_zeta_ps: float = 1.0
     pitch_kd_ps: float = 3.0
+    pitch_ki_ps3: float = 0.5
     throttle_pitch_mps2_per_rad: float = 0.0
     throttle_pitch_rate_mps2_per_radps: float = 0.0
     speed_kds_ps: float = 0.3

@@ -29,6 +29,7 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
 from harness.units import G_MPS2
 
+_PITCH_INTEGRAL_MAX_RADPS2 = 0.05  # [rad/s²] the pitch integral's largest pitch acceleration
 _TANH_ARG_MAX = 3.0  # |0.1∫e| is held below this (tanh(3) = 0.995): anti-windup
 
 
@@ -110,6 +111,7 @@ class LongitudinalLoops:
         self.throttle_range = throttle_range
         self.speed_integral_m = 0.0
         self.altitude_integral_m_s = 0.0
+        self.pitch_integral_rad_s = 0.0
 
     def throttle(
         self,
@@ -164,6 +166,13 @@ class LongitudinalLoops:
         kd, zeta = g.pitch_kd_ps, g.pitch_zeta_ps
         e, e_rate = m.pitch_rad - pitch.pitch_rad, pitch_rate - pitch.pitch_rate_radps
         theta_acc = pitch.pitch_accel_radps2 - (zeta + kd) * e_rate - kd * zeta * e  # eq. (53)
+        if g.pitch_ki_ps3 > 0.0:
+            # The robustness term: the model's error integrated out, bounded so that a long
+            # saturation cannot wind it up.
+            self.pitch_integral_rad_s += e * dt_s
+            bound = _PITCH_INTEGRAL_MAX_RADPS2 / g.pitch_ki_ps3
+            self.pitch_integral_rad_s = max(-bound, min(bound, self.pitch_integral_rad_s))
+            theta_acc -= g.pitch_ki_ps3 * self.pitch_integral_rad_s
         sp, cp = math.sin(m.roll_rad), max(math.cos(m.roll_rad), 0.2)
         q_dot = (
             theta_acc + yaw_accel_radps2 * sp + (q * sp + r * math.cos(m.roll_rad)) * roll_rate

@@ -67,6 +67,7 @@ class EnergyGainsSpec(_Strict):
 
     pitch_zeta_ps: Annotated[float, Field(gt=0.0)] | None = None
     pitch_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
+    pitch_ki_ps3: Annotated[float, Field(ge=0.0)] | None = None
     throttle_pitch_mps2_per_rad: float | None = None
     throttle_pitch_rate_mps2_per_radps: float | None = None
     speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
