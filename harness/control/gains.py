@@ -34,6 +34,10 @@ class EnergyGains:
         K_ds of eqs. (57)–(58): the speed error decays as e^{−K_ds t} [1/s].
     speed_ki_ps2 : float
         Integral of the speed error added to eq. (57) (with anti-windup) [1/s²].
+    thrust_filter_tau_s : float
+        Time constant of a first-order low-pass on the specific-force demand of eqs. (54),
+        (57), (62) before it becomes thrust (not in the thesis: gust rejection, see
+        docs/weather.md) [s]; 0 is the thesis's loop.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -58,6 +62,7 @@ class EnergyGains:
     throttle_pitch_rate_mps2_per_radps: float = 0.0
     speed_kds_ps: float = 0.3
     speed_ki_ps2: float = 0.01
+    thrust_filter_tau_s: float = 2.0
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1

@@ -112,6 +112,7 @@ class LongitudinalLoops:
         self.speed_integral_m = 0.0
         self.altitude_integral_m_s = 0.0
         self.pitch_integral_rad_s = 0.0
+        self.accel_filtered_mps2: float | None = None
 
     def throttle(
         self,
@@ -140,6 +141,13 @@ class LongitudinalLoops:
         )  # eq. (54)
         if altitude is not None:
             accel += g.altitude_k4_mps2_per_m * (m.altitude_m - altitude.altitude_m)  # eq. (62)
+        if g.thrust_filter_tau_s > 0.0:
+            # The robustness term against gusts: the engines cannot follow the drag and
+            # airspeed of each gust (turbulence moves them within seconds), so the thrust
+            # demand is low-passed; the mean energy balance is untouched.
+            prev = accel if self.accel_filtered_mps2 is None else self.accel_filtered_mps2
+            accel = prev + dt_s / (g.thrust_filter_tau_s + dt_s) * (accel - prev)
+            self.accel_filtered_mps2 = accel
         thrust = model.mass_kg * accel / max(math.cos(m.alpha_rad), 0.2)
         throttle = model.throttle_for_thrust(thrust, cond)
         lo, hi = self.throttle_range

@@ -72,6 +72,7 @@ class EnergyGainsSpec(_Strict):
     throttle_pitch_rate_mps2_per_radps: float | None = None
     speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
     speed_ki_ps2: Annotated[float, Field(ge=0.0)] | None = None
+    thrust_filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] | None = None
     altitude_k1_rad_per_m: float | None = None
     altitude_k2_rad: float | None = None
     altitude_integral_scale_per_m_s: Annotated[float, Field(ge=0.0)] | None = None
