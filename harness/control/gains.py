@@ -37,7 +37,9 @@ class EnergyGains:
     thrust_filter_tau_s : float
         Time constant of a first-order low-pass on the specific-force demand of eqs. (54),
         (57), (62) before it becomes thrust (not in the thesis: gust rejection, see
-        docs/weather.md) [s]; 0 is the thesis's loop.
+        docs/weather.md) [s]; 0, the default, is the thesis's loop. Off by default: at 2 s
+        it cut the throttle saturation of ch4_s1 in light turbulence from 9.7 % to 6.8 % of
+        the ticks, but its lag lets ch5_altitude_tracking_noise's airspeed dip below 78 m/s.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -62,7 +64,7 @@ class EnergyGains:
     throttle_pitch_rate_mps2_per_radps: float = 0.0
     speed_kds_ps: float = 0.3
     speed_ki_ps2: float = 0.01
-    thrust_filter_tau_s: float = 2.0
+    thrust_filter_tau_s: float = 0.0
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1
