@@ -85,3 +85,19 @@ def test_shapes_that_are_not_vectors_are_refused() -> None:
         time_of_closest_approach_s(np.zeros((2, 2, 3)), np.zeros((2, 2, 3)))
     with pytest.raises(ValueError, match="shape"):
         time_of_closest_approach_s(np.zeros((2, 3)), np.zeros((3, 3)))
+
+
+@pytest.mark.parametrize("course_deg", [0.0, 37.0, 161.0, 250.0, 359.0])
+@pytest.mark.parametrize("wind_en", [(10.0, 0.0), (-4.0, 7.0), (0.0, -15.0)])
+def test_the_crab_angle_holds_the_course_over_ground(
+    course_deg: float, wind_en: tuple[float, float]
+) -> None:
+    # Flying the heading course + crab at 150 m/s through the air, the ground velocity
+    # (air velocity + wind) points along the course.
+    from harness.geometry import crab_angle_rad
+
+    chi = math.radians(course_deg)
+    psi = chi + crab_angle_rad(chi, wind_en, 150.0)
+    ground = 150.0 * np.array([math.sin(psi), math.cos(psi)]) + np.array(wind_en)
+    assert wrap_pi(math.atan2(ground[0], ground[1]) - chi) == pytest.approx(0.0, abs=1e-12)
+    assert float(ground @ np.array([math.sin(chi), math.cos(chi)])) > 0.0
