@@ -155,3 +155,20 @@ def test_turbulence_moves_the_air_and_each_aircraft_draws_its_own() -> None:
     other = np.array([b for _, b in seen])
     assert np.std(uav, axis=0).max() > 0.3  # moderate turbulence: metres per second
     assert not np.allclose(uav, other)
+
+
+def test_a_campaign_sweeps_the_wind_and_the_turbulence() -> None:
+    from harness.campaign.encounters import build_encounters
+    from harness.campaign.spec import load_campaign
+
+    path = Path(__file__).resolve().parents[2] / "scenarios" / "campaigns" / "ch4_weather.yaml"
+    encounters = build_encounters(load_campaign(path), path.parent)
+    atmospheres = [
+        load_scenario_text(e.text, e.filename, e.overrides).atmosphere for e in encounters
+    ]
+    winds = [a.wind for a in atmospheres if a.wind is not None]
+    assert len(winds) == len(encounters) == 20
+    assert len({round(w.from_deg) for w in winds}) > 10
+    assert all(0.0 <= w.speed_mps <= 15.0 for w in winds)
+    severities = {a.turbulence.severity for a in atmospheres if a.turbulence is not None}
+    assert severities == {"light", "moderate"}
