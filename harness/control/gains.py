@@ -23,7 +23,8 @@ class EnergyGains:
     pitch_ki_ps3 : float
         Integral of the pitch error subtracted from eq. (53)'s θ̈ (not in the thesis): the
         robustness term that removes the steady pitch error a plant differing from the
-        model leaves (docs/weather.md). The error dynamics become
+        model leaves (docs/weather.md), when pitch is tracked without the altitude loop
+        (whose eq. 61 integral does that job). The error dynamics become
         s³ + (ζ + K_d) s² + K_d ζ s + K_i, stable for K_i < (ζ + K_d) K_d ζ (12 by default)
         [1/s³]; 0 is the thesis's loop.
     throttle_pitch_mps2_per_rad : float

@@ -174,9 +174,11 @@ class LongitudinalLoops:
         kd, zeta = g.pitch_kd_ps, g.pitch_zeta_ps
         e, e_rate = m.pitch_rad - pitch.pitch_rad, pitch_rate - pitch.pitch_rate_radps
         theta_acc = pitch.pitch_accel_radps2 - (zeta + kd) * e_rate - kd * zeta * e  # eq. (53)
-        if g.pitch_ki_ps3 > 0.0:
+        if g.pitch_ki_ps3 > 0.0 and altitude is None:
             # The robustness term: the model's error integrated out, bounded so that a long
-            # saturation cannot wind it up.
+            # saturation cannot wind it up. With an altitude loop, its own integral (eq. 61)
+            # takes the steady error out, and a second one in series cost the altitude hold
+            # ten times its calm error (0.1 → 1 m RMS in ch4 and ch5_altitude_tracking).
             self.pitch_integral_rad_s += e * dt_s
             bound = _PITCH_INTEGRAL_MAX_RADPS2 / g.pitch_ki_ps3
             self.pitch_integral_rad_s = max(-bound, min(bound, self.pitch_integral_rad_s))
