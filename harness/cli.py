@@ -146,6 +146,20 @@ def _parser() -> argparse.ArgumentParser:
     )
     t41.add_argument("--jobs", type=int, default=None)
 
+    wt = sub.add_parser(
+        "weather-table",
+        help="chapters 4 and 5 in wind, turbulence and plant mismatch (docs/weather.md)",
+    )
+    wt.add_argument("--folder", type=Path, default=None, help="the thesis scenarios' folder")
+    wt.add_argument("--seeds", type=int, default=10, help="seeds of each turbulence case")
+    wt.add_argument("--out", type=Path, default=None, help="markdown file to write it into")
+    wt.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+    wt.add_argument(
+        "--scenarios",
+        default=None,
+        help="comma-separated subset of ch4_s1..s4, ch5_pitch_tracking, ch5_altitude_tracking",
+    )
+
     bench = sub.add_parser(
         "bench",
         help="the speed targets in one table (or: bench SCENARIO|bbo|mdp2d|mdp3d|campaign)",
@@ -528,6 +542,30 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
     return table41(folder, args.jobs, console)
 
 
+def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
+    """``harness weather-table``."""
+    from harness.catalog import shipped_scenarios_dir
+    from harness.run.weather_table import SCENARIOS, weather_table
+
+    folder = args.folder
+    if folder is None:
+        root = shipped_scenarios_dir()
+        if root is None:
+            raise HarnessError("no shipped scenarios found; give --folder")
+        folder = root / "thesis"
+    if args.seeds < 1:
+        raise HarnessError(f"--seeds {args.seeds}: expected at least 1")
+    names = SCENARIOS
+    if args.scenarios is not None:
+        names = tuple(n.strip() for n in args.scenarios.split(",") if n.strip())
+        unknown = [n for n in names if n not in SCENARIOS]
+        if unknown or not names:
+            raise HarnessError(
+                f"--scenarios {args.scenarios!r}: expected some of {', '.join(SCENARIOS)}"
+            )
+    return weather_table(folder, args.seeds, args.jobs, args.out, console, names)
+
+
 def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:
     """For a scenario that reproduces a reported e_tra, the tracking table beside it."""
     from harness.replay.control_metrics import (
@@ -663,6 +701,7 @@ _COMMANDS = {
     "bench": cmd_bench,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
+    "weather-table": cmd_weather_table,
     "scenarios": cmd_scenarios,
     "models": cmd_models,
     "docs": cmd_docs,

@@ -20,6 +20,13 @@ class EnergyGains:
         ζ of e_i = θ̇ − θ̇_d + ζ(θ − θ_d), eq. (52) [1/s].
     pitch_kd_ps : float
         K_d / I_y of eq. (52): e_i decays as e^{−(K_d/I_y) t} [1/s].
+    pitch_ki_ps3 : float
+        Integral of the pitch error subtracted from eq. (53)'s θ̈ (not in the thesis): the
+        robustness term that removes the steady pitch error a plant differing from the
+        model leaves (docs/weather.md), when pitch is tracked without the altitude loop
+        (whose eq. 61 integral does that job). The error dynamics become
+        s³ + (ζ + K_d) s² + K_d ζ s + K_i, stable for K_i < (ζ + K_d) K_d ζ (12 by default)
+        [1/s³]; 0 is the thesis's loop.
     throttle_pitch_mps2_per_rad : float
         K5 of eq. (54), as a specific force per radian of pitch error [m/s²/rad].
     throttle_pitch_rate_mps2_per_radps : float
@@ -28,6 +35,12 @@ class EnergyGains:
         K_ds of eqs. (57)–(58): the speed error decays as e^{−K_ds t} [1/s].
     speed_ki_ps2 : float
         Integral of the speed error added to eq. (57) (with anti-windup) [1/s²].
+    thrust_filter_tau_s : float
+        Time constant of a first-order low-pass on the specific-force demand of eqs. (54),
+        (57), (62) before it becomes thrust (not in the thesis: gust rejection, see
+        docs/weather.md) [s]; 0, the default, is the thesis's loop. Off by default: at 2 s
+        it cut the throttle saturation of ch4_s1 in light turbulence from 9.7 % to 6.8 % of
+        the ticks, but its lag lets ch5_altitude_tracking_noise's airspeed dip below 78 m/s.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -47,10 +60,12 @@ class EnergyGains:
 
     pitch_zeta_ps: float = 1.0
     pitch_kd_ps: float = 3.0
+    pitch_ki_ps3: float = 0.5
     throttle_pitch_mps2_per_rad: float = 0.0
     throttle_pitch_rate_mps2_per_radps: float = 0.0
     speed_kds_ps: float = 0.3
     speed_ki_ps2: float = 0.01
+    thrust_filter_tau_s: float = 0.0
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1

@@ -29,6 +29,7 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
 from harness.units import G_MPS2
 
+_PITCH_INTEGRAL_MAX_RADPS2 = 0.05  # [rad/s²] the pitch integral's largest pitch acceleration
 _TANH_ARG_MAX = 3.0  # |0.1∫e| is held below this (tanh(3) = 0.995): anti-windup
 
 
@@ -110,6 +111,8 @@ class LongitudinalLoops:
         self.throttle_range = throttle_range
         self.speed_integral_m = 0.0
         self.altitude_integral_m_s = 0.0
+        self.pitch_integral_rad_s = 0.0
+        self.accel_filtered_mps2: float | None = None
 
     def throttle(
         self,
@@ -138,6 +141,13 @@ class LongitudinalLoops:
         )  # eq. (54)
         if altitude is not None:
             accel += g.altitude_k4_mps2_per_m * (m.altitude_m - altitude.altitude_m)  # eq. (62)
+        if g.thrust_filter_tau_s > 0.0:
+            # The robustness term against gusts: the engines cannot follow the drag and
+            # airspeed of each gust (turbulence moves them within seconds), so the thrust
+            # demand is low-passed; the mean energy balance is untouched.
+            prev = accel if self.accel_filtered_mps2 is None else self.accel_filtered_mps2
+            accel = prev + dt_s / (g.thrust_filter_tau_s + dt_s) * (accel - prev)
+            self.accel_filtered_mps2 = accel
         thrust = model.mass_kg * accel / max(math.cos(m.alpha_rad), 0.2)
         throttle = model.throttle_for_thrust(thrust, cond)
         lo, hi = self.throttle_range
@@ -164,6 +174,15 @@ class LongitudinalLoops:
         kd, zeta = g.pitch_kd_ps, g.pitch_zeta_ps
         e, e_rate = m.pitch_rad - pitch.pitch_rad, pitch_rate - pitch.pitch_rate_radps
         theta_acc = pitch.pitch_accel_radps2 - (zeta + kd) * e_rate - kd * zeta * e  # eq. (53)
+        if g.pitch_ki_ps3 > 0.0 and altitude is None:
+            # The robustness term: the model's error integrated out, bounded so that a long
+            # saturation cannot wind it up. With an altitude loop, its own integral (eq. 61)
+            # takes the steady error out, and a second one in series cost the altitude hold
+            # ten times its calm error (0.1 → 1 m RMS in ch4 and ch5_altitude_tracking).
+            self.pitch_integral_rad_s += e * dt_s
+            bound = _PITCH_INTEGRAL_MAX_RADPS2 / g.pitch_ki_ps3
+            self.pitch_integral_rad_s = max(-bound, min(bound, self.pitch_integral_rad_s))
+            theta_acc -= g.pitch_ki_ps3 * self.pitch_integral_rad_s
         sp, cp = math.sin(m.roll_rad), max(math.cos(m.roll_rad), 0.2)
         q_dot = (
             theta_acc + yaw_accel_radps2 * sp + (q * sp + r * math.cos(m.roll_rad)) * roll_rate

@@ -15,7 +15,7 @@ import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
 from harness.control.measure import Measurement, plain_rates
-from harness.control.model import FlightCondition, isa_density
+from harness.control.model import FlightCondition, air_density_kgm3
 from harness.control.models import model_for
 from harness.errors import ScenarioError
 from harness.geometry import wrap_2pi, wrap_pi
@@ -299,7 +299,7 @@ class EnergyPilot:
                 rates_radps=s.rates_radps,
                 altitude_m=s.alt_msl_m,
                 climb_rate_mps=s.vertical_speed_mps,
-                density_kgm3=isa_density(s.alt_msl_m),
+                density_kgm3=air_density_kgm3(s),
             )
         ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
         draw = self._rng.normal(0.0, 1.0, 7).tolist()
@@ -328,7 +328,7 @@ class EnergyPilot:
             rates_radps=s.rates_radps,
             altitude_m=s.alt_msl_m,
             climb_rate_mps=climb,
-            density_kgm3=isa_density(s.alt_msl_m),
+            density_kgm3=air_density_kgm3(s),
         )
 
     def update(self, own: AircraftState) -> ControlCommand:
