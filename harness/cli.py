@@ -159,6 +159,11 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         help="comma-separated subset of ch4_s1..s4, ch5_pitch_tracking, ch5_altitude_tracking",
     )
+    wt.add_argument(
+        "--conditions",
+        default=None,
+        help="comma-separated subset of calm, crosswind, light, moderate, mismatch+10, mismatch-10",
+    )
 
     bench = sub.add_parser(
         "bench",
@@ -545,7 +550,7 @@ def cmd_table41(args: argparse.Namespace, console: Console) -> int:
 def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
     """``harness weather-table``."""
     from harness.catalog import shipped_scenarios_dir
-    from harness.run.weather_table import SCENARIOS, weather_table
+    from harness.run.weather_table import CONDITION_KEYS, SCENARIOS, weather_table
 
     folder = args.folder
     if folder is None:
@@ -563,7 +568,15 @@ def cmd_weather_table(args: argparse.Namespace, console: Console) -> int:
             raise HarnessError(
                 f"--scenarios {args.scenarios!r}: expected some of {', '.join(SCENARIOS)}"
             )
-    return weather_table(folder, args.seeds, args.jobs, args.out, console, names)
+    conditions = CONDITION_KEYS
+    if args.conditions is not None:
+        conditions = tuple(n.strip() for n in args.conditions.split(",") if n.strip())
+        unknown = [n for n in conditions if n not in CONDITION_KEYS]
+        if unknown or not conditions:
+            raise HarnessError(
+                f"--conditions {args.conditions!r}: expected some of {', '.join(CONDITION_KEYS)}"
+            )
+    return weather_table(folder, args.seeds, args.jobs, args.out, console, names, conditions)
 
 
 def _thesis_tracking(name: str, log_path: Path, console: Console) -> None:

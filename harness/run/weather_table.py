@@ -26,20 +26,23 @@ START, END = "<!-- weather-table: start -->", "<!-- weather-table: end -->"
 
 @dataclass(frozen=True)
 class Condition:
-    """One weather or plant condition: its name and whether its runs depend on the seed."""
+    """One weather or plant condition: its name, its key on the command line
+    (``--conditions``) and whether its runs depend on the seed."""
 
     name: str
+    key: str
     random: bool
 
 
 CONDITIONS = (
-    Condition("calm", False),
-    Condition("crosswind 10 m/s", False),
-    Condition("light turbulence", True),
-    Condition("moderate turbulence", True),
-    Condition("mismatch +10 %", False),
-    Condition("mismatch −10 %", False),
+    Condition("calm", "calm", False),
+    Condition("crosswind 10 m/s", "crosswind", False),
+    Condition("light turbulence", "light", True),
+    Condition("moderate turbulence", "moderate", True),
+    Condition("mismatch +10 %", "mismatch+10", False),
+    Condition("mismatch −10 %", "mismatch-10", False),
 )
+CONDITION_KEYS = tuple(c.key for c in CONDITIONS)
 
 
 def overrides(condition: Condition, heading_deg: float, ownship: int) -> tuple[str, ...]:
@@ -59,15 +62,21 @@ def overrides(condition: Condition, heading_deg: float, ownship: int) -> tuple[s
     return ()
 
 
-def jobs_for(folder: Path, seeds: int, names: tuple[str, ...] = SCENARIOS) -> list[Job]:
-    """Every run of the table, for the scenarios ``names``."""
+def jobs_for(
+    folder: Path,
+    seeds: int,
+    names: tuple[str, ...] = SCENARIOS,
+    conditions: tuple[str, ...] = CONDITION_KEYS,
+) -> list[Job]:
+    """Every run of the table, for the scenarios ``names`` and the conditions whose keys are
+    ``conditions``."""
     out = []
     for name in names:
         path = folder / f"{name}.yaml"
         scenario = load_scenario(path)
         own = next((j for j, a in enumerate(scenario.aircraft) if a.role == Role.OWNSHIP), 0)
         heading = scenario.aircraft[own].initial.heading_deg
-        for c in CONDITIONS:
+        for c in (c for c in CONDITIONS if c.key in conditions):
             sets = overrides(c, heading, own)
             for seed in range(1, seeds + 1) if c.random else (None,):
                 out.append(Job(str(path), seed, sets))
@@ -145,6 +154,7 @@ def weather_table(
     out: Path | None,
     console: Any,
     names: tuple[str, ...] = SCENARIOS,
+    conditions: tuple[str, ...] = CONDITION_KEYS,
 ) -> int:
     """Run the table and print it (and write it between the markers of ``out``).
 
@@ -162,13 +172,15 @@ def weather_table(
         Where the table is printed.
     names : tuple[str, ...]
         The scenarios (of :data:`SCENARIOS`) to run.
+    conditions : tuple[str, ...]
+        The conditions (keys of :data:`CONDITIONS`) to run.
 
     Returns
     -------
     int
         0 when every run passed its scenario's ``expect:`` block, 1 otherwise.
     """
-    todo = jobs_for(folder, seeds, names)
+    todo = jobs_for(folder, seeds, names, conditions)
     bar, done = progress_runner(console, len(todo), "weather table")
     with bar:
         results = run_jobs(todo, jobs, done)

@@ -1,0 +1,30 @@
+"""``harness weather-table``: which runs a choice of scenarios and conditions makes, and the
+error for a condition it does not know."""
+
+import pytest
+
+from harness.catalog import shipped_scenarios_dir
+from harness.cli import main
+from harness.run.weather_table import CONDITION_KEYS, jobs_for
+
+
+def test_the_conditions_chosen_are_the_runs_made() -> None:
+    root = shipped_scenarios_dir()
+    assert root is not None
+    folder = root / "thesis"
+    every = jobs_for(folder, 3, ("ch4_s1",))
+    # Four seedless conditions fly once, the two turbulence ones once a seed.
+    assert len(every) == 4 + 2 * 3
+    calm_wind = jobs_for(folder, 3, ("ch4_s1", "ch4_s2"), ("calm", "crosswind"))
+    assert len(calm_wind) == 4
+    windy = [j for j in calm_wind if j.overrides]
+    assert len(windy) == 2
+    assert all("atmosphere.wind.speed_mps=10" in j.overrides for j in windy)
+    assert set(CONDITION_KEYS) >= {"calm", "crosswind", "light", "moderate"}
+
+
+def test_an_unknown_condition_is_a_one_line_error(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["weather-table", "--conditions", "calm,hail"]) == 2
+    err = capsys.readouterr().err
+    assert "--conditions 'calm,hail'" in err and "mismatch-10" in err
+    assert "Traceback" not in err
