@@ -100,7 +100,8 @@ def table_rows(results: list[JobResult], names: tuple[str, ...] = SCENARIOS) -> 
                 r for (n, sets), rs in by_case.items() if n == name for r in rs
                 if _condition_of(sets) == c.name
             ]  # fmt: skip
-            rows.append(_row(name, c, runs))
+            if runs:  # (a condition not chosen has no row)
+                rows.append(_row(name, c, runs))
     return rows
 
 
