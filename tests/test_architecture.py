@@ -126,7 +126,7 @@ def test_the_cycle_finder_finds_a_cycle_and_passes_a_chain() -> None:
 def test_the_graph_sees_imports_inside_functions() -> None:
     # The command line imports its commands' modules lazily; they must appear as edges.
     graph = module_graph()
-    assert "harness.run.runner" in graph["harness.cli"]
+    assert "harness.run.runner" in graph["harness.commands.run"]
     assert "harness.scenario" in package_graph()["harness.run"]
 
 
