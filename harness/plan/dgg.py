@@ -95,6 +95,13 @@ PHASES = (CRUISE, AVOID, RETURN, RESUME, GO_AROUND)
 _FINAL_CROSS_M = 1000.0  # [m] on final: this close to the extended centreline
 _MAX_TURN_DEG = 80.0  # the largest lag-corrected turn tried [deg]
 _RIGHT_OF_WAY_DEG = 5.0  # the right turn is taken if no wider than the left by this [deg]
+_ON_ROUTE_DEG = 3.0  # within this of its first course, the ownship is on its route [deg]
+_ON_ROUTE_M = 1000.0  # [m] within this of its first line, the ownship is on its route
+_HOLD_LOOKAHEAD_S = 30.0  # [s] the track hold aims this far ahead along the original track
+_HOLD_MAX_DEG = 10.0  # the track hold's largest course correction [deg]
+_HOLD_SETTLED_DEG = 2.0  # the hold starts once the course is this close to its target [deg]
+_HOLD_DEADBAND_DEG = 0.25  # a smaller change of the correction is not flown [deg]
+_HOLD_PERIOD_S = 2.0  # [s] the track hold re-checks the cross-track error this often
 
 
 @dataclass(frozen=True)
@@ -181,6 +188,7 @@ class DggPlanner:
     _largest_rad: float = 0.0
     _psi_i: float | None = None
     _track_origin: np.ndarray | None = None
+    _route: tuple[np.ndarray, float] | None = None  # start position [m] and course [rad]
     _threats: dict[int, _Threat] = field(default_factory=dict)
     _next_check_s: float = 0.0
     _estimate: WindEstimator = field(default_factory=WindEstimator)
@@ -189,6 +197,8 @@ class DggPlanner:
         """Advance the manoeuvre's state machine; a new plan when the phase or turn changes."""
         # The steady wind, not the gust of the instant, sets the plans' crab and drift.
         own = self._estimate.update(own)
+        if self._route is None:
+            self._route = (np.array(own.pos_enu_m[:2], dtype=float), own.course_rad)
         tracks = {t.icao: t for t in perception.tracks}
         for icao, threat in self._threats.items():
             if icao in tracks:
@@ -298,9 +308,7 @@ class DggPlanner:
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
     ) -> Plan:
         if self._psi_i is None:
-            # The course flown until now (low-passed: turbulence moves the instant's).
-            self._psi_i = self._estimate.course_rad
-            self._track_origin = np.array(own.pos_enu_m[:2], dtype=float)
+            self._psi_i, self._track_origin = self._original_track(own)
         for track, tau in new:
             self._threats[track.icao] = _Threat(track, own.t_s + tau)
         psi_star, note = self._geometric_turn(own, perception, new)
@@ -407,6 +415,8 @@ class DggPlanner:
         )
 
     def _maybe_rejoin(self, own: AircraftState) -> Plan | None:
+        if self.phase == RESUME:
+            return self._hold_track(own)
         if self.phase != RETURN:
             return None
         # Lead the last turn by the cross-track distance the turn itself covers, so that it
@@ -415,7 +425,36 @@ class DggPlanner:
         if away > self._rejoin_lead_m(own) + self.config.rejoin_tolerance_m:
             return None
         self.phase = RESUME
+        self._next_check_s = own.t_s + _HOLD_PERIOD_S
         return self._turn_to(own, 0.0, "back on the original track: turn back to ψ_i")
+
+    def _hold_track(self, own: AircraftState) -> Plan | None:
+        """Back on the track, keep it: the course ψ_i − atan(x / L), with x the cross-track
+        error and L the distance ``_HOLD_LOOKAHEAD_S`` of flight ahead (the bearing of a
+        point that far ahead on the original track, as carrot chasing), bounded by
+        ``_HOLD_MAX_DEG``. Without it the heading ψ_i alone leaves every drift a gust or
+        turbulence puts across the track in place."""
+        if own.t_s + 1e-9 < self._next_check_s:
+            return None
+        self._next_check_s = own.t_s + _HOLD_PERIOD_S
+        # Wait until the last turn has settled onto its course: the lead of the rejoin
+        # already counts on the turn to take the remaining cross-track distance out.
+        target = self.original_heading_rad + self._offset_rad
+        course_error = wrap_pi(self._estimate.course_rad - target)
+        if abs(course_error) > math.radians(_HOLD_SETTLED_DEG):
+            return None
+        x = self.cross_track_m(own)
+        lookahead_m = _HOLD_LOOKAHEAD_S * max(own.ground_speed_mps, 1.0)
+        bound = math.radians(_HOLD_MAX_DEG)
+        offset = min(max(-math.atan2(x, lookahead_m), -bound), bound)
+        if abs(offset - self._offset_rad) < math.radians(_HOLD_DEADBAND_DEG):
+            return None
+        return self._turn_to(
+            own,
+            offset,
+            f"{x:.0f} m right of the original track: hold it with ψ_i "
+            f"{'+' if offset >= 0.0 else '−'} {abs(math.degrees(offset)):.2f}°",
+        )
 
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
@@ -439,6 +478,26 @@ class DggPlanner:
         # error times the whole horizon.
         across = -((vel - vel[-1]) @ right) * step  # towards the track from the right
         return self._side * float(np.sum(across))
+
+    def _original_track(self, own: AircraftState) -> tuple[float, np.ndarray]:
+        """ψ_i [rad] and a point of the original track [m], when the first avoidance starts.
+
+        The route the ownship started on (its first position and course), while it is
+        still on it — within ``_ON_ROUTE_DEG`` of its course and ``_ON_ROUTE_M`` of its
+        line: the drift gusts and turbulence add before the conflict is then taken out
+        too, and the rejoin ends on the route rather than on a line beside it. Otherwise
+        (the ownship has turned since) the course flown until now, low-passed, from here.
+        """
+        low_passed = self._estimate.course_rad
+        here = np.array(own.pos_enu_m[:2], dtype=float)
+        if self._route is not None:
+            start, course = self._route
+            right = np.array([math.cos(course), -math.sin(course)])
+            off_m = float((here - start) @ right)
+            off_rad = wrap_pi(low_passed - course)
+            if abs(off_rad) <= math.radians(_ON_ROUTE_DEG) and abs(off_m) <= _ON_ROUTE_M:
+                return course, start
+        return low_passed, here
 
     def cross_track_m(self, own: AircraftState) -> float:
         """Signed distance right of the original track [m] (0 before any avoidance)."""
