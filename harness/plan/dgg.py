@@ -40,6 +40,15 @@ planner predicts the closest approach of the smoothed turn against the intruder'
 takes, on each side, the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted
 miss distance reaches D_safe·margin, or the best one when none does.
 
+**Holding the track.** The original track is the route the ownship started on (its first
+position and course) when it is still on it at the first avoidance — within 3° of that
+course and 1 km of that line — else the low-passed course flown then, from where it is.
+Back on it, the heading ψ_i alone leaves every drift a gust or turbulence puts across the
+track in place (in light and moderate turbulence chapter 4 scenario 1 ended 246–388 m off
+it); so once the last turn has settled the planner re-checks the cross-track error x every
+2 s and flies the course ψ_i − atan(x / L), L the distance of 30 s of flight (the bearing
+of a point that far ahead on the track, as carrot chasing), at most 10° off ψ_i.
+
 **More than one conflict, more than once.** Every intruder in conflict within R becomes a
 threat of the manoeuvre. The turn ψ' is the smallest whose predicted miss reaches
 D_safe·margin against every threat at once (the minimum over their tracks); a conflict that
