@@ -9,6 +9,7 @@ then every command clipped to the aircraft's limits.
 import math
 from dataclasses import dataclass
 
+from harness.control.disturbance import AccelerationObserver
 from harness.control.gains import EnergyGains
 from harness.control.lateral import lateral_law
 from harness.control.longitudinal import (
@@ -103,6 +104,7 @@ class EnergyController:
             model, gains, (limits.elevator_min_rad, limits.elevator_max_rad), self.throttle_range
         )
         self.last = trim.surfaces
+        self.observer = AccelerationObserver(gains.lateral_observer_tau_s)
         qs = 0.5 * trim.density_kgm3 * trim.airspeed_mps**2 * model.wing_area_m2
         self._cl_trim = model.mass_kg * G_MPS2 / qs
 
@@ -150,7 +152,11 @@ class EnergyController:
         if not math.isnan(ref.altitude_m):
             altitude = AltitudeReference(ref.altitude_m, ref.altitude_rate_mps)
         pitch_terms, lateral_terms = self.model.moment_terms(m.condition())
-        lat = lateral_law(self.model, m, ref, pitch.pitch_accel_radps2, self.gains, lateral_terms)
+        p, _, r = m.body_rates()
+        disturbance = self.observer.observe(p, r, dt_s)
+        lat = lateral_law(
+            self.model, m, ref, pitch.pitch_accel_radps2, self.gains, lateral_terms, disturbance
+        )
         lon = self.loops.throttle(
             m,
             pitch,
@@ -171,6 +177,14 @@ class EnergyController:
             _clip(lat.aileron_rad, -lim.aileron_max_rad, lim.aileron_max_rad),
             _clip(lat.rudder_rad, -lim.rudder_max_rad, lim.rudder_max_rad),
             throttle,
+        )
+        self.observer.asked(
+            p,
+            r,
+            lat.roll_accel_radps2 - disturbance[0],
+            lat.yaw_accel_radps2 - disturbance[1],
+            saturated=surfaces.aileron_rad != lat.aileron_rad
+            or surfaces.rudder_rad != lat.rudder_rad,
         )
         self.last = surfaces
         return ControlOutput(surfaces, demand, pitch)

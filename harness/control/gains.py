@@ -41,6 +41,14 @@ class EnergyGains:
         docs/weather.md) [s]; 0, the default, is the thesis's loop. Off by default: at 2 s
         it cut the throttle saturation of ch4_s1 in light turbulence from 9.7 % to 6.8 % of
         the ticks, but its lag lets ch5_altitude_tracking_noise's airspeed dip below 78 m/s.
+    speed_gust_tau_s : float
+        Time constant of the low-pass that separates the steady wind from the gusts in the
+        speed loop (not in the thesis: gust rejection, docs/weather.md). The speed error of
+        eq. (57) is taken against the airspeed the aircraft would have in the low-passed
+        air mass, V − (|v − w| − |v − w̄|), with v the ground velocity, w the air mass's
+        velocity and w̄ its low-pass: the engines then answer the wind's slow changes and the
+        aircraft's own speed, not each gust's. In calm air or a steady wind w̄ = w and the
+        loop is the thesis's exactly; 0 turns it off [s].
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -56,6 +64,10 @@ class EnergyGains:
         C_p and C_d of eqs. (79)–(80) for φ, divided by the roll inertia [1/s², 1/s].
     heading_kp_ps2, heading_kd_ps : float
         The same for ψ [1/s², 1/s].
+    lateral_observer_tau_s : float
+        Time constant of the disturbance observer on the lateral law's body accelerations
+        (not in the thesis: the turbulence's rolling moments and a mismatched plant,
+        ``harness.control.disturbance``, docs/weather.md) [s]; 0 is the thesis's law.
     """
 
     pitch_zeta_ps: float = 1.0
@@ -66,6 +78,7 @@ class EnergyGains:
     speed_kds_ps: float = 0.3
     speed_ki_ps2: float = 0.01
     thrust_filter_tau_s: float = 0.0
+    speed_gust_tau_s: float = 10.0
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1
@@ -75,3 +88,4 @@ class EnergyGains:
     roll_kd_ps: float = 2.0
     heading_kp_ps2: float = 0.5
     heading_kd_ps: float = 1.5
+    lateral_observer_tau_s: float = 0.02

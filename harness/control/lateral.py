@@ -55,6 +55,7 @@ def lateral_law(
     pitch_accel_ref_radps2: float,
     gains: EnergyGains,
     terms: LateralTerms,
+    disturbance_radps2: tuple[float, float] = (0.0, 0.0),
 ) -> LateralOutput:
     """Eq. (80): aileron and rudder for the roll and heading references.
 
@@ -72,6 +73,10 @@ def lateral_law(
         K_p, K_d per axis.
     terms : LateralTerms
         The model's roll and yaw terms at the measured condition.
+    disturbance_radps2 : tuple[float, float]
+        The disturbance observer's estimate of the body ṗ and ṙ the model misses
+        (``harness.control.disturbance``), taken off what the surfaces are solved for
+        [rad/s²]; the returned accelerations are those the aircraft should then fly.
     """
     phi, theta = m.roll_rad, m.pitch_rad
     phi_d, theta_d, psi_d = m.euler_rates()
@@ -103,8 +108,10 @@ def lateral_law(
     # I₂[ṗ, ṙ] + g(ω) − [L₀, N₀] = B u_l, solved for u_l by Cramer's rule (B is 2 × 2)
     l0, n0 = terms.moment0_nm
     (l_a, l_r), (n_a, n_r) = terms.control_nm_per_rad
-    rhs_roll = ix * roll_accel - ixz * yaw_accel + (iz - iy) * q * r - ixz * p * q - l0
-    rhs_yaw = iz * yaw_accel - ixz * roll_accel + (iy - ix) * p * q + ixz * q * r - n0
+    ask_roll = roll_accel - disturbance_radps2[0]
+    ask_yaw = yaw_accel - disturbance_radps2[1]
+    rhs_roll = ix * ask_roll - ixz * ask_yaw + (iz - iy) * q * r - ixz * p * q - l0
+    rhs_yaw = iz * ask_yaw - ixz * ask_roll + (iy - ix) * p * q + ixz * q * r - n0
     det = l_a * n_r - l_r * n_a
     aileron = (rhs_roll * n_r - l_r * rhs_yaw) / det
     rudder = (l_a * rhs_yaw - n_a * rhs_roll) / det

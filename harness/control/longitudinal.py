@@ -15,6 +15,10 @@ The energy loop, eq. (57), is the thrust that makes V̇ = V̇_d − K_ds(V − V
 path: T cos α = D_r + m g sin γ + m(V̇_d − K_ds (V − V_d)); the thesis's 1/(19.62 cos α)
 is the RCAM's 1/(2g cos α) with δth per engine, here the aircraft's own thrust model.
 
+In gusts both the speed error and the drag of eq. (57) are taken at the airspeed the
+aircraft would have in the low-passed air mass (``harness.control.gust``): the same loop in
+calm air or a steady wind, and one that leaves each gust's airspeed and drag to pass.
+
 The outer loop, eq. (61), adds to the elevator K1(z − z_d) + K2 tanh(0.1∫(z − z_d)) +
 K3(ż − ż_d) with K_j = −(K_d ζ / M_θ,δe)·k_j: the steady pitch change it makes is then
 −k_j × (error) whatever the aircraft, so k_j are pitch per metre. Eq. (62)'s K4(z − z_d) is a
@@ -22,7 +26,7 @@ specific force k4(z − z_d) added to the energy loop's.
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
@@ -127,10 +131,21 @@ class LongitudinalLoops:
         """Eqs. (54), (57), (62): the thrust and throttle (elevator filled in later)."""
         g, model = self.gains, self.model
         cond = m.condition()
-        e_v = m.airspeed_mps - airspeed_mps
+        # The speed error against the airspeed in the low-passed air mass (gust rejection,
+        # EnergyGains.speed_gust_tau_s); the thesis's V − V_d in calm air or a steady wind.
+        e_v = m.airspeed_mps - m.gust_airspeed_mps - airspeed_mps
         _, pitch_rate, _ = m.euler_rates()
+        # ... and the drag it would have there: the gust's drag passes within seconds, and
+        # the engines answering it only took the throttle to its stop.
+        steady = cond
+        if m.gust_airspeed_mps != 0.0 or m.gust_alpha_rad != 0.0:
+            steady = replace(
+                cond,
+                airspeed_mps=m.airspeed_mps - m.gust_airspeed_mps,
+                alpha_rad=m.alpha_rad - m.gust_alpha_rad,
+            )
         accel = (
-            model.drag_n(cond, elevator_rad) / model.mass_kg
+            model.drag_n(steady, elevator_rad) / model.mass_kg
             + G_MPS2 * math.sin(m.gamma_rad)
             + airspeed_rate_mps2
             - g.speed_kds_ps * e_v

@@ -39,6 +39,10 @@ class Measurement:
         Vertical speed, up positive (ż of eqs. 61–62) [m/s].
     density_kgm3 : float
         Air density [kg/m³].
+    gust_airspeed_mps, gust_alpha_rad : float
+        The part of the airspeed and of α the gusts make (``harness.control.gust``,
+        ``speed_gust_tau_s`` of :class:`~harness.control.gains.EnergyGains`); 0 in calm air
+        or a steady wind [m/s, rad].
     """
 
     t_s: float
@@ -52,6 +56,8 @@ class Measurement:
     altitude_m: float
     climb_rate_mps: float
     density_kgm3: float
+    gust_airspeed_mps: float = 0.0
+    gust_alpha_rad: float = 0.0
     _body_rates: Vec3 = field(init=False, repr=False, compare=False)
     _euler_rates: Vec3 = field(init=False, repr=False, compare=False)
     _condition: FlightCondition = field(init=False, repr=False, compare=False)

@@ -14,6 +14,8 @@ from dataclasses import replace
 import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
+from harness.control.disturbance import RollRateMargin
+from harness.control.gust import GustEstimator
 from harness.control.measure import Measurement, plain_rates
 from harness.control.model import FlightCondition, air_density_kgm3
 from harness.control.models import model_for
@@ -104,6 +106,8 @@ class EnergyPilot:
         except ValueError as exc:
             raise ScenarioError(f"aircraft {aircraft_id!r}: energy pilot: {exc}") from None
         self.controller = EnergyController(self.model, self.limits, energy_gains(spec), self.trim)
+        self._gusts = GustEstimator(self.controller.gains.speed_gust_tau_s)
+        self._roll_margin = RollRateMargin()
         self.monitor = ControlMonitor(aircraft_id, aircraft.model, spec.control_hz)
         self._rng = rng
         self._period_s = 1.0 / spec.control_hz
@@ -287,6 +291,9 @@ class EnergyPilot:
 
     def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
         n = self.spec.noise
+        gust = self._gusts.update(
+            s.vel_enu_mps, s.wind_enu_mps, (s.roll_rad, s.pitch_rad, s.heading_rad), dt_s
+        )
         if not n.enabled:
             return Measurement(
                 t_s=s.t_s,
@@ -300,6 +307,8 @@ class EnergyPilot:
                 altitude_m=s.alt_msl_m,
                 climb_rate_mps=s.vertical_speed_mps,
                 density_kgm3=air_density_kgm3(s),
+                gust_airspeed_mps=gust.airspeed_mps,
+                gust_alpha_rad=gust.alpha_rad,
             )
         ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
         draw = self._rng.normal(0.0, 1.0, 7).tolist()
@@ -329,6 +338,8 @@ class EnergyPilot:
             altitude_m=s.alt_msl_m,
             climb_rate_mps=climb,
             density_kgm3=air_density_kgm3(s),
+            gust_airspeed_mps=gust.airspeed_mps,
+            gust_alpha_rad=gust.alpha_rad,
         )
 
     def update(self, own: AircraftState) -> ControlCommand:
@@ -362,6 +373,9 @@ class EnergyPilot:
         p, q, r = plain_rates(s.rates_radps)
         sp, cp = math.sin(s.roll_rad), math.cos(s.roll_rad)
         roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
+        self._roll_margin.update(
+            s.t_s, roll_rate - ref.roll_rate_radps, ref.roll_rate_radps, self._period_s
+        )
         d, u = out.demand, out.surfaces
         thr_rad = d.throttle if self.limits.throttle_min_rad is not None else math.nan
         guided = self.guidance is not None
@@ -460,6 +474,11 @@ class EnergyPilot:
     def control_summary(self) -> ControlSummary:
         """The controller's statistics so far (true state against the reference)."""
         return self.monitor.summary()
+
+    def roll_rate_margin_rps(self) -> float:
+        """The roll rate a turn must leave for the disturbances measured so far
+        (:class:`~harness.control.disturbance.RollRateMargin`) [rad/s]."""
+        return self._roll_margin.margin_rps
 
 
 __all__ = [

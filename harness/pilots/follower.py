@@ -21,7 +21,7 @@ and rate however far the previous one had got.
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -212,7 +212,7 @@ class PlanFollower:
         step = v * TURN_DT_S * np.column_stack([np.sin(psi), np.cos(psi)])
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         first = pos + np.vstack([np.zeros((1, 2)), np.cumsum(step[:-1], axis=0)])
-        limits = heading_limits(self.limits, own.airspeed_mps, None)
+        limits = heading_limits(self._limits_now(), own.airspeed_mps, None)
         self.errors.start(
             smoothed_path_m(pos, float(psi[-1]), waypoints_en_m, limits, v, self.reach_m, first)
         )
@@ -287,7 +287,7 @@ class PlanFollower:
     ) -> float:
         """How far before a waypoint the turn from one leg's course onto the next must start
         for the smoothed turn to end on the next leg [m] (:func:`corner_lead_m`)."""
-        limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
+        limits = heading_limits(self._limits_now(), own.airspeed_mps, rate_radps)
         return corner_lead_m(from_rad, to_rad, limits, max(own.ground_speed_mps, 1.0), self.reach_m)
 
     def predict_course(
@@ -314,6 +314,17 @@ class PlanFollower:
         return course
 
     # -- references -----------------------------------------------------------------------
+    def _limits_now(self) -> AircraftLimits:
+        """The limits turns are smoothed to now: the roll-rate limit less the margin the
+        inner loop measures for the air's own roll rates (at most half of it;
+        :class:`~harness.control.disturbance.RollRateMargin`). In calm air the margin is the
+        tracking's numerics, micro-degrees per second."""
+        margin = self.inner.roll_rate_margin_rps()
+        if margin <= 0.0:
+            return self.limits
+        rate = self.limits.roll_rate_max_rps
+        return replace(self.limits, roll_rate_max_rps=max(0.5 * rate, rate - margin))
+
     def _heading_target(self, t_s: float) -> float:
         return truncated(self.heading, t_s).target
 
@@ -329,7 +340,7 @@ class PlanFollower:
         self, own: AircraftState, change_rad: float, rate_radps: float | None
     ) -> ScalarReference:
         """The heading reference under way plus a step of ``change_rad`` starting now."""
-        limits = heading_limits(self.limits, own.airspeed_mps, rate_radps)
+        limits = heading_limits(self._limits_now(), own.airspeed_mps, rate_radps)
         base = truncated(self.heading, own.t_s)
         ts = max(limits.step_settling(change_rad), 1e-3)
         step = Component(Shape.STEP, own.t_s, change_rad, ts)

@@ -89,6 +89,11 @@ class InnerLoop(Protocol):
         """Flight-control statistics, if the loop keeps them."""
         ...
 
+    def roll_rate_margin_rps(self) -> float:
+        """The roll rate a turn must leave below the limit for the disturbances the loop
+        has measured [rad/s] (0: none measured)."""
+        ...
+
 
 class AutopilotLoop:
     """The cascaded autopilot tracking the reference's ψ* and ψ̇* (coordinated-turn
@@ -166,6 +171,10 @@ class AutopilotLoop:
         """The autopilot keeps no flight-control statistics."""
         return None
 
+    def roll_rate_margin_rps(self) -> float:
+        """The autopilot measures no disturbance: no margin."""
+        return 0.0
+
     def reference(self) -> dict[str, float]:
         """ψ* and ψ̇*."""
         ap = self.autopilot
@@ -239,6 +248,10 @@ class EnergyLoop:
     def control_summary(self) -> ControlSummary:
         """The energy controller's statistics (actuators, envelope, tracking)."""
         return self.pilot.control_summary()
+
+    def roll_rate_margin_rps(self) -> float:
+        """The roll rate the measured disturbances take from a turn [rad/s]."""
+        return self.pilot.roll_rate_margin_rps()
 
     def reference(self) -> dict[str, float]:
         """The controller's full reference."""

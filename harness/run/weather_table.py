@@ -4,7 +4,10 @@ calm air, a 10 m/s crosswind, light and moderate turbulence and ±10 % coefficie
 Each case runs in parallel (``harness.run.batch``); the table gives, over its seeds, the
 smallest separation, the largest final cross-track error, and the largest RMS and peak
 pitch and altitude tracking errors, roll, roll rate and saturated fraction of the ownship's
-controller. Cases without random inputs (calm, crosswind, mismatch, with noise-free
+controller, and how many runs keep the ownship's limits (``harness.metrics.envelope``) and, in
+chapter 4, D_safe — the issue's verdict, on which the command's exit code rests; the
+scenarios' own ``expect:`` blocks (tighter, calm-air tracking bounds) are counted beside it.
+Cases without random inputs (calm, crosswind, mismatch, with noise-free
 sensors) fly the same run for every seed, so they run once; turbulence runs ``seeds`` seeds.
 """
 
@@ -13,9 +16,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from harness.metrics.envelope import envelope_breaches
 from harness.run.batch import Job, JobResult, progress_runner, run_jobs
 from harness.scenario import load_scenario
 from harness.scenario.model import Role
+from harness.world.limits import load_limits
 
 SCENARIOS = ("ch4_s1", "ch4_s2", "ch4_s3", "ch4_s4", "ch5_pitch_tracking", "ch5_altitude_tracking")
 _COEFFICIENTS = (
@@ -83,6 +88,21 @@ def jobs_for(
     return out
 
 
+def breaches(r: JobResult) -> tuple[str, ...]:
+    """Why a run fails the table's verdict: it did not run, lost D_safe (it is in the
+    summary's separation pairs) or passed a limit of its ownship (empty: it kept them)."""
+    if r.error is not None or r.summary is None:
+        return (f"did not run: {r.error}",)
+    s = r.summary
+    out = []
+    for p in s["pairs"][:1]:
+        if p["min_3d_m"] < p["loss_threshold_m"]:
+            out.append(f"separation {p['min_3d_m']:.0f} m (D_safe {p['loss_threshold_m']:g} m)")
+    for c in (s.get("control") or [])[:1]:
+        out.extend(envelope_breaches(c, load_limits(c["model"])))
+    return tuple(out)
+
+
 def _cell(values: list[float], fmt: str) -> str:
     good = [v for v in values if v is not None and math.isfinite(v)]
     return format(max(good), fmt) if good else "—"
@@ -134,7 +154,9 @@ def _row(name: str, c: Condition, runs: list[JobResult]) -> str:
         _cell([x["altitude_error_max_m"] for x in ctl], ".2f"),
         _cell([x["roll_max_deg"] for x in ctl], ".1f"),
         _cell([x["roll_rate_max_dps"] for x in ctl], ".2f"),
+        _cell([x["pitch_rate_max_dps"] for x in ctl], ".2f"),
         _cell([x["saturated_fraction"] for x in ctl], ".4f"),
+        f"{sum(not breaches(r) for r in runs)}/{len(runs)}",
         f"{len(runs) - failed}/{len(runs)}",
     ]
     return "| " + " | ".join(cells) + " |"
@@ -143,8 +165,9 @@ def _row(name: str, c: Condition, runs: list[JobResult]) -> str:
 HEADER = (
     "| scenario | condition | runs | min separation [m] | final cross-track [m] "
     "| pitch RMS [°] | pitch peak [°] | altitude RMS [m] | altitude peak [m] | roll max [°] "
-    "| roll rate max [°/s] | saturated | expect passed |\n"
-    "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|"
+    "| roll rate max [°/s] | pitch rate max [°/s] | saturated | limits and D_safe kept "
+    "| expect passed |\n"
+    "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|"
 )
 
 
@@ -179,15 +202,17 @@ def weather_table(
     Returns
     -------
     int
-        0 when every run passed its scenario's ``expect:`` block, 1 otherwise.
+        0 when every run kept its ownship's limits and (chapter 4) D_safe, 1 otherwise.
     """
     todo = jobs_for(folder, seeds, names, conditions)
     bar, done = progress_runner(console, len(todo), "weather table")
     with bar:
         results = run_jobs(todo, jobs, done)
     for r in results:
-        if r.error is not None or r.summary is None:
-            console.print(f"{Path(r.job.path).stem} {r.job.overrides} seed {r.job.seed}: {r.error}")
+        why = breaches(r)
+        if why:
+            case = f"{Path(r.job.path).stem} ({_condition_of(r.job.overrides)}, seed {r.job.seed})"
+            console.print(f"{case}: " + "; ".join(why), markup=False, highlight=False)
     text = "\n".join([HEADER, *table_rows(results, names)])
     console.print(text, markup=False, highlight=False)
     if out is not None:
@@ -199,4 +224,4 @@ def weather_table(
         else:
             new = old + ("\n" if old else "") + block + "\n"
         out.write_text(new, encoding="utf-8")
-    return 0 if all(r.passed for r in results) else 1
+    return 0 if not any(breaches(r) for r in results) else 1

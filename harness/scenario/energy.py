@@ -73,6 +73,7 @@ class EnergyGainsSpec(_Strict):
     speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
     speed_ki_ps2: Annotated[float, Field(ge=0.0)] | None = None
     thrust_filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] | None = None
+    speed_gust_tau_s: Annotated[float, Field(ge=0.0, le=600.0)] | None = None
     altitude_k1_rad_per_m: float | None = None
     altitude_k2_rad: float | None = None
     altitude_integral_scale_per_m_s: Annotated[float, Field(ge=0.0)] | None = None
@@ -82,6 +83,7 @@ class EnergyGainsSpec(_Strict):
     roll_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
     heading_kp_ps2: Annotated[float, Field(gt=0.0)] | None = None
     heading_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
+    lateral_observer_tau_s: Annotated[float, Field(ge=0.0, le=10.0)] | None = None
 
 
 class GoAroundSpec(_Strict):
