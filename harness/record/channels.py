@@ -5,23 +5,37 @@ from typing import Any
 _NUM = {"type": "number"}
 _VEC3 = {"type": "array", "items": _NUM, "minItems": 3, "maxItems": 3}
 
+
+def _described(schema: dict[str, Any], description: str) -> dict[str, Any]:
+    return {**schema, "description": description}
+
+
 STATE_SCHEMA: dict[str, Any] = {
     "title": "harness.AircraftState",
     "type": "object",
     "properties": {
-        "t_s": _NUM,
-        "pos_enu_m": _VEC3,
-        "vel_enu_mps": _VEC3,
-        "lat_deg": _NUM,
-        "lon_deg": _NUM,
-        "alt_msl_m": _NUM,
-        "roll_rad": _NUM,
-        "pitch_rad": _NUM,
-        "heading_rad": _NUM,
-        "rates_radps": _VEC3,
-        "airspeed_mps": _NUM,
-        "alpha_rad": _NUM,
-        "beta_rad": _NUM,
+        "t_s": _described(_NUM, "simulation time [s]"),
+        "pos_enu_m": _described(_VEC3, "position [east, north, up], the scenario's ENU frame [m]"),
+        "vel_enu_mps": _described(_VEC3, "inertial velocity [east, north, up], ENU [m/s]"),
+        "lat_deg": _described(_NUM, "geodetic latitude, WGS-84 [deg]"),
+        "lon_deg": _described(_NUM, "geodetic longitude, WGS-84 [deg]"),
+        "alt_msl_m": _described(_NUM, "altitude above mean sea level [m]"),
+        "roll_rad": _described(_NUM, "Euler roll angle [rad]"),
+        "pitch_rad": _described(_NUM, "Euler pitch angle [rad]"),
+        "heading_rad": _described(_NUM, "true heading, clockwise from north, in [0, 2pi) [rad]"),
+        "rates_radps": _described(_VEC3, "body rates [p, q, r] [rad/s]"),
+        "airspeed_mps": _described(_NUM, "true airspeed [m/s]"),
+        "alpha_rad": _described(_NUM, "angle of attack [rad]"),
+        "beta_rad": _described(_NUM, "sideslip angle [rad]"),
+        "wind_enu_mps": _described(
+            _VEC3,
+            "velocity of the air mass at the aircraft (steady wind, gusts and turbulence, the"
+            " direction it blows to) [east, north, up] in the scenario's ENU frame [m/s];"
+            " absent when the state had no air data",
+        ),
+        "density_kgm3": _described(
+            _NUM, "air density at the aircraft [kg/m^3]; absent when the state had no air data"
+        ),
     },
     "required": [
         "t_s",

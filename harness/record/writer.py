@@ -37,8 +37,10 @@ def _vec(v: "np.ndarray | Sequence[float]") -> list[float]:
 
 
 def state_message(s: AircraftState) -> dict[str, Any]:
-    """The JSON object logged on ``/aircraft/<id>/state``."""
-    return {
+    """The JSON object logged on ``/aircraft/<id>/state``: the fields of
+    ``channels.STATE_SCHEMA``; the air mass's ``wind_enu_mps`` and the ``density_kgm3`` only
+    when the state carries air data (every JSBSim state does; hand-made ones do not)."""
+    msg: dict[str, Any] = {
         "t_s": float(s.t_s),
         "pos_enu_m": _vec(s.pos_enu_m),
         "vel_enu_mps": _vec(s.vel_enu_mps),
@@ -53,6 +55,11 @@ def state_message(s: AircraftState) -> dict[str, Any]:
         "alpha_rad": s.alpha_rad,
         "beta_rad": s.beta_rad,
     }
+    if s.wind_enu_mps is not None:
+        msg["wind_enu_mps"] = _vec(s.wind_enu_mps)
+    if s.density_kgm3 is not None:
+        msg["density_kgm3"] = s.density_kgm3
+    return msg
 
 
 CHUNK_BYTES = 256 * 1024  # [B] uncompressed data per MCAP chunk

@@ -22,6 +22,7 @@ from harness.replay.mdp3d_plots import has_mdp3d, plot_mdp3d
 from harness.replay.mdp_plots import has_mdp, plot_mdp
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
+from harness.replay.wind import print_wind
 from harness.run.report import print_summary
 from harness.scenario import load_scenario_text
 from harness.scenario.planners import MdpSpec
@@ -47,6 +48,8 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         print(json.dumps(log.summary.to_json(), indent=2))
     else:
         print_summary(console, log.summary)
+    if not as_json:
+        print_wind(console, log)  # only when some aircraft flew in moving air
     channels = read_control_channels(log_path)  # flight controllers' reference channels
     if channels and not as_json:
         thesis = THESIS_E_TRA_DEG.get(log.scenario.get("name", ""))

@@ -25,6 +25,14 @@ class AircraftTrack:
         Positions [m] and velocities [m/s], shape (K, 3).
     alt_msl_m, airspeed_mps, heading_rad, roll_rad, pitch_rad : numpy.ndarray
         Shape (K,).
+    lat_deg, lon_deg : numpy.ndarray | None
+        Geodetic latitude and longitude [deg], shape (K,).
+    wind_enu_mps : numpy.ndarray | None
+        The air mass's velocity at the aircraft (steady wind, gusts, turbulence; the
+        direction it blows to) in the scenario's ENU frame [m/s], shape (K, 3); None when the
+        log has no air data (logs written before it was recorded).
+    density_kgm3 : numpy.ndarray | None
+        Air density at the aircraft [kg/m³], shape (K,); None without air data.
     """
 
     t_s: np.ndarray
@@ -35,6 +43,10 @@ class AircraftTrack:
     heading_rad: np.ndarray
     roll_rad: np.ndarray
     pitch_rad: np.ndarray
+    lat_deg: np.ndarray | None = None
+    lon_deg: np.ndarray | None = None
+    wind_enu_mps: np.ndarray | None = None
+    density_kgm3: np.ndarray | None = None
 
 
 @dataclass
@@ -121,6 +133,11 @@ def _track(rows: list[dict[str, Any]]) -> AircraftTrack:
     def col(key: str) -> np.ndarray:
         return np.array([r[key] for r in rows], dtype=float)
 
+    def air(key: str) -> np.ndarray | None:
+        # Air data is all or nothing within one aircraft's states (all JSBSim's, or none).
+        return col(key) if all(key in r for r in rows) else None
+
+    wind = air("wind_enu_mps")
     return AircraftTrack(
         t_s=col("t_s"),
         pos_enu_m=col("pos_enu_m").reshape(-1, 3),
@@ -130,4 +147,8 @@ def _track(rows: list[dict[str, Any]]) -> AircraftTrack:
         heading_rad=col("heading_rad"),
         roll_rad=col("roll_rad"),
         pitch_rad=col("pitch_rad"),
+        lat_deg=col("lat_deg"),
+        lon_deg=col("lon_deg"),
+        wind_enu_mps=None if wind is None else wind.reshape(-1, 3),
+        density_kgm3=air("density_kgm3"),
     )

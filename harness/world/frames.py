@@ -81,6 +81,31 @@ class EnuFrame:
         e, n, u = (float(x) for x in v_local_enu)
         return np.array(self.local_xyz(e, n, u, lat_deg, lon_deg))
 
+    def enu_to_local(
+        self, v_enu: np.ndarray, lat_deg: np.ndarray, lon_deg: np.ndarray
+    ) -> np.ndarray:
+        """Rotate vectors given in this frame into the local ENU frame at each (lat, lon),
+        the inverse of :meth:`local_to_enu` (whose north is true north there).
+
+        Parameters
+        ----------
+        v_enu : numpy.ndarray
+            Vectors in this frame, shape (K, 3) (any unit).
+        lat_deg, lon_deg : numpy.ndarray
+            Where each local frame is [deg], shape (K,).
+
+        Returns
+        -------
+        numpy.ndarray
+            The vectors' local east, north, up components, shape (K, 3) (same unit).
+        """
+        ecef = np.asarray(v_enu, dtype=float).reshape(-1, 3) @ self._ecef_to_enu  # R^T v
+        lat, lon = np.radians(np.asarray(lat_deg)), np.radians(np.asarray(lon_deg))
+        slat, clat, slon, clon = np.sin(lat), np.cos(lat), np.sin(lon), np.cos(lon)
+        x, y, z = ecef[:, 0], ecef[:, 1], ecef[:, 2]
+        t = clon * x + slon * y
+        return np.column_stack((-slon * x + clon * y, -slat * t + clat * z, clat * t + slat * z))
+
     def __call__(self, lat_deg: float, lon_deg: float, alt_m: float) -> np.ndarray:
         """Geodetic position to ENU [m] (the link's ``GeodeticToEnu`` protocol)."""
         return self.to_enu(lat_deg, lon_deg, alt_m)

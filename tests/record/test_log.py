@@ -30,6 +30,8 @@ STATE_FIELDS = (
     "airspeed_mps",
     "alpha_rad",
     "beta_rad",
+    "wind_enu_mps",
+    "density_kgm3",
 )
 
 
@@ -275,8 +277,11 @@ def test_state_and_controls_json_is_the_per_value_float_conversion_byte_for_byte
     from harness.world.state import kinematic_state
 
     rng = np.random.default_rng(3)
-    for _ in range(50):
+    for k in range(50):
         pos, vel = rng.normal(0, 1e4, 3), rng.normal(0, 100, 3)
+        # Half with air data, as JSBSim's states have it (numpy wind, numpy density).
+        wind, rho = rng.normal(0, 5, 3), np.float64(1.1)
+        air = {"wind_enu_mps": wind, "density_kgm3": rho} if k % 2 else {}
         s = kinematic_state(
             float(rng.uniform(0, 300)),
             pos,
@@ -285,6 +290,7 @@ def test_state_and_controls_json_is_the_per_value_float_conversion_byte_for_byte
             lon_deg=float(rng.uniform(-180, 180)),
             rates_radps=rng.normal(0, 0.1, 3),
             roll_rad=np.float64(rng.normal(0, 0.3)),
+            **air,
         )
         reference = {
             "t_s": float(s.t_s),
@@ -295,6 +301,9 @@ def test_state_and_controls_json_is_the_per_value_float_conversion_byte_for_byte
             "rates_radps": [float(x) for x in s.rates_radps],
             **{k: float(getattr(s, k)) for k in ("airspeed_mps", "alpha_rad", "beta_rad")},
         }
+        if air:
+            reference["wind_enu_mps"] = [float(x) for x in air["wind_enu_mps"]]
+            reference["density_kgm3"] = float(air["density_kgm3"])
         written = orjson.dumps(state_message(s), option=orjson.OPT_SERIALIZE_NUMPY)
         assert written == orjson.dumps(reference)
     # And through the writer, with a command of numpy floats from a controller.
