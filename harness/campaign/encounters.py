@@ -121,6 +121,9 @@ def _scalars(p: dict[str, Any]) -> dict[str, float | str]:
 
 def _generated(src: GeneratorSource, campaign: str) -> list[Encounter]:
     values = flatten({k: v for k, v in dict(src).items() if k not in ("type", "samples", "seed")})
+    # Optional parts not given (``atmosphere``, its fields) are no parameters: an encounter
+    # without them keeps the id and the parameters it had before they existed.
+    values = {k: v for k, v in values.items() if v is not None}
     out = []
     for p in expand(values, src.samples, src.seed):
         key = {"params": _scalars(p), "fixed": {k: v for k, v in p.items() if k not in _scalars(p)}}

@@ -7,8 +7,16 @@ the ownship is at the CPA at the origin at T, the intruder at m·n, where n is t
 unit vector normal to the relative velocity v_r = v_i − v_o on the ownship's right
 (n·right ≥ 0; ahead when v_r is along the ownship's lateral axis). Since m·n ⊥ v_r, that
 is the closest approach of the straight-line encounter, and the start is each position
-less its velocity times T. Both fly straight and level at constant speed (no wind), so the
-geometry holds until the ownship avoids or the intruder changes its speed.
+less its velocity times T. Both fly straight and level at constant speed, so the geometry
+holds until the ownship avoids or the intruder changes its speed.
+
+The speeds and headings are over ground (ground speed and course). In a steady wind w (the
+``atmosphere`` part, blowing from ``wind_from_deg``), a heading-holding aircraft's ground
+velocity is its velocity through the air plus w, so each starts with the heading and true
+airspeed of its ground velocity less w — as ``harness import daa`` does — and the ground
+tracks are the designed ones: the ownship at the origin at T, the intruder at m·n. (The wind
+cancels in the relative velocity, so flying the designed speeds through the air would keep
+the miss too, but move the CPA by w·T and turn the tracks by the drift angle.)
 """
 
 import math
@@ -31,8 +39,37 @@ def _unit(heading_deg: float) -> np.ndarray:
     return np.array([math.sin(h), math.cos(h)])
 
 
+def wind_en_mps(p: Params) -> np.ndarray:
+    """The steady wind of ``p`` (``atmosphere.wind_from_deg``, ``atmosphere.wind_speed_mps``)
+    as a velocity, the direction the air moves to, (east, north) [m/s], shape (2,); zero
+    without one.
+
+    Raises
+    ------
+    ValueError
+        A negative speed (a draw of a distribution below zero).
+    """
+    speed = p.get("atmosphere.wind_speed_mps")
+    if speed is None:
+        return np.zeros(2)
+    if float(speed) < 0.0:
+        raise ValueError(f"a wind speed below zero: {float(speed):g} m/s")
+    return -float(speed) * _unit(float(p["atmosphere.wind_from_deg"]))
+
+
+def _air_data(ground_en_mps: np.ndarray, wind: np.ndarray) -> tuple[float, float]:
+    """Heading [deg, 0…360) and true airspeed [m/s] of a ground velocity in a wind."""
+    air = ground_en_mps - wind
+    speed = float(np.hypot(air[0], air[1]))
+    if speed < 1.0:
+        raise ValueError(f"a ground velocity within 1 m/s of the wind ({speed:.3g} m/s of air)")
+    return math.degrees(math.atan2(air[0], air[1])) % 360.0, speed
+
+
 def encounter_geometry(p: Params) -> dict[str, Any]:
-    """Start positions [m] (ENU), headings [deg] and the derived geometry of ``p``.
+    """Start positions [m] (ENU), courses and headings [deg], airspeeds [m/s] and the derived
+    geometry of ``p`` (headings and airspeeds are the air data that fly the ground tracks in
+    ``p``'s steady wind; without one, the courses and ground speeds themselves).
 
     Raises
     ------
@@ -59,11 +96,20 @@ def encounter_geometry(p: Params) -> dict[str, Any]:
     intr0 = miss * n - vi * t_cpa
     rel0 = intr0 - own0
     bearing = math.degrees(wrap_pi(math.atan2(rel0[0], rel0[1]) - math.radians(psi_o)))
+    wind = wind_en_mps(p)
+    if wind.any():
+        (own_heading, own_air), (intr_heading, intr_air) = _air_data(vo, wind), _air_data(vi, wind)
+    else:  # calm: exactly the parameters (the scenarios written before winds existed)
+        (own_heading, own_air), (intr_heading, intr_air) = (psi_o, v_o), (psi_i, v_i)
     return {
         "own_start_m": own0,
         "intruder_start_m": intr0,
-        "own_heading_deg": psi_o,
-        "intruder_heading_deg": psi_i,
+        "own_course_deg": psi_o,
+        "intruder_course_deg": psi_i,
+        "own_heading_deg": own_heading,
+        "intruder_heading_deg": intr_heading,
+        "own_airspeed_mps": own_air,
+        "intruder_airspeed_mps": intr_air,
         "relative_bearing_deg": bearing,
         "initial_range_m": float(np.hypot(*rel0)),
         "closing_speed_mps": speed_r,
@@ -85,7 +131,7 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
     g = encounter_geometry(p)
     alt = float(p["ownship.altitude_m"])
     t_cpa = float(p["time_to_cpa_s"])
-    v_i = float(p["intruder.speed_mps"])
+    v_i = float(g["intruder_airspeed_mps"])  # through the air
     pilot = {
         "type": "sense_and_avoid",
         **dict(p.get("ownship.pilot", {})),
@@ -100,7 +146,7 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
             "position": {
                 "enu_m": [*map(float, g["intruder_start_m"]), alt + float(p["vertical_miss_m"])]
             },
-            "heading_deg": round(g["intruder_heading_deg"], 9),
+            "heading_deg": round(g["intruder_heading_deg"], 9) % 360.0,
             "airspeed_mps": v_i,
         },
     }
@@ -135,8 +181,8 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
                 "icao": OWN_ICAO,
                 "initial": {
                     "position": {"enu_m": [*map(float, g["own_start_m"]), alt]},
-                    "heading_deg": round(g["own_heading_deg"], 9),
-                    "airspeed_mps": float(p["ownship.speed_mps"]),
+                    "heading_deg": round(g["own_heading_deg"], 9) % 360.0,
+                    "airspeed_mps": float(g["own_airspeed_mps"]),
                 },
                 "pilot": pilot,
             },
@@ -145,4 +191,21 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
         "link": p.get("link", {}),
         "detect": p.get("detect", {}),
     }
+    atmosphere = _atmosphere(p)
+    if atmosphere:
+        scenario["atmosphere"] = atmosphere
     return scenario_text(scenario)
+
+
+def _atmosphere(p: Params) -> dict[str, Any]:
+    """The scenario's ``atmosphere:`` section from ``p``'s ``atmosphere.*`` (empty: calm)."""
+    out: dict[str, Any] = {}
+    if "atmosphere.wind_speed_mps" in p:
+        out["wind"] = {
+            "from_deg": round(float(p["atmosphere.wind_from_deg"]) % 360.0, 9) % 360.0,
+            "speed_mps": float(p["atmosphere.wind_speed_mps"]),
+        }
+    severity = p.get("atmosphere.turbulence")
+    if severity is not None and severity != "none":
+        out["turbulence"] = {"model": "milspec", "severity": str(severity)}
+    return out

@@ -10,8 +10,9 @@ encounter) or a seeded distribution (``{uniform: [LO, HI]}``, ``{normal: [MEAN, 
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, Discriminator, Field, Tag, field_validator
+from pydantic import BaseModel, Discriminator, Field, Tag, field_validator, model_validator
 
+from harness.scenario.atmosphere import Severity
 from harness.scenario.base import StrictModel as _Strict
 from harness.scenario.loader import load_model_text, read_scenario_text
 
@@ -99,12 +100,90 @@ class IntruderGen(_Strict):
     speed_change_accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
 
 
+TURBULENCE_NONE = "none"
+TURBULENCE_NAMES = (TURBULENCE_NONE, *(s.value for s in Severity))
+MAX_WIND_MPS = 100.0  # [m/s] the scenario's own bound on a wind speed
+
+
+def _listed(value: Any) -> list[Any] | None:
+    """The values a parameter can take, when it lists them (fixed, grid, choice)."""
+    if isinstance(value, Grid):
+        return list(value.grid)
+    if isinstance(value, Choice):
+        return list(value.choice)
+    if isinstance(value, Linspace | Uniform | Normal):
+        return None
+    return [value]
+
+
+class AtmosphereGen(_Strict):
+    """The air of generated encounters: a steady wind and JSBSim's Dryden turbulence, each
+    parameter a value, grid or distribution; written into each scenario's ``atmosphere:``.
+
+    ``wind_from_deg`` is the direction the wind blows from, clockwise from true north [deg]
+    (wrapped into [0, 360)); ``wind_speed_mps`` its speed [m/s]; ``turbulence`` one of
+    ``none``, ``light``, ``moderate``, ``severe`` (MIL-F-8785C, ``harness.scenario.atmosphere``)
+    as a fixed value, a grid or a choice. Only the parameters given enter the encounters' ids.
+    """
+
+    wind_from_deg: Value | None = None
+    wind_speed_mps: Value | None = None
+    turbulence: Value | None = None
+
+    @field_validator("wind_from_deg", "wind_speed_mps")
+    @classmethod
+    def _numeric(cls, value: Any) -> Any:
+        for v in _listed(value) or []:
+            if isinstance(v, str):
+                raise ValueError("expected a number [deg or m/s]")
+        return value
+
+    @field_validator("wind_speed_mps")
+    @classmethod
+    def _speed_in_range(cls, value: Any) -> Any:
+        bounds: list[Any] = _listed(value) or []
+        if isinstance(value, Uniform):
+            bounds = list(value.uniform)
+        elif isinstance(value, Linspace):
+            bounds = [value.linspace[0], value.linspace[1]]
+        for v in bounds:
+            if not isinstance(v, str) and not 0.0 <= float(v) <= MAX_WIND_MPS:
+                raise ValueError(f"a wind speed is 0…{MAX_WIND_MPS:g} m/s, got {v:g}")
+        return value
+
+    @field_validator("turbulence")
+    @classmethod
+    def _severity_names(cls, value: Any) -> Any:
+        listed = _listed(value)
+        if listed is None:
+            raise ValueError(
+                "turbulence is a name: give it fixed, as a {grid: [...]} or a {choice: [...]}"
+            )
+        for v in listed:
+            if v not in TURBULENCE_NAMES:
+                raise ValueError(
+                    f"unknown turbulence {v!r}; expected one of: {', '.join(TURBULENCE_NAMES)}"
+                )
+        return value
+
+    @model_validator(mode="after")
+    def _wind_whole(self) -> "AtmosphereGen":
+        if (self.wind_from_deg is None) != (self.wind_speed_mps is None):
+            raise ValueError("give both wind_from_deg and wind_speed_mps, or neither")
+        if self.wind_from_deg is None and self.turbulence is None:
+            raise ValueError("give wind_from_deg and wind_speed_mps, or turbulence")
+        return self
+
+
 class GeneratorSource(_Strict):
     """Encounters built backward from their closest approach (``harness.campaign.generator``).
 
     ``relative_heading_deg`` is the intruder's heading minus the ownship's (180: head-on,
     90: crossing from the left); ``horizontal_miss_m`` is signed (positive: the intruder
-    passes on the ownship's right), ``vertical_miss_m`` positive above.
+    passes on the ownship's right), ``vertical_miss_m`` positive above. The aircraft's
+    ``speed_mps`` and ``heading_deg`` are over ground (ground speed and course): with an
+    ``atmosphere`` wind each starts with the heading and true airspeed of its ground
+    velocity less the wind, so the ground tracks meet at the designed closest approach.
     """
 
     type: Literal["generator"]
@@ -122,6 +201,7 @@ class GeneratorSource(_Strict):
     )
     link: dict[str, Any] = Field(default_factory=lambda: {"sensor": {"rate_hz": 5}})
     rates: dict[str, Any] = Field(default_factory=lambda: {"pilot_hz": 60})
+    atmosphere: AtmosphereGen | None = None
 
 
 class ScenarioSource(_Strict):
@@ -226,6 +306,7 @@ def load_campaign(path: str | Path, overrides: tuple[str, ...] = ()) -> Campaign
 
 
 __all__ = [
+    "AtmosphereGen",
     "CampaignSpec",
     "DaaSource",
     "FolderSource",
