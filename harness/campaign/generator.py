@@ -14,9 +14,11 @@ The speeds and headings are over ground (ground speed and course). In a steady w
 ``atmosphere`` part, blowing from ``wind_from_deg``), a heading-holding aircraft's ground
 velocity is its velocity through the air plus w, so each starts with the heading and true
 airspeed of its ground velocity less w — as ``harness import daa`` does — and the ground
-tracks are the designed ones: the ownship at the origin at T, the intruder at m·n. (The wind
-cancels in the relative velocity, so flying the designed speeds through the air would keep
-the miss too, but move the CPA by w·T and turn the tracks by the drift angle.)
+tracks are the designed ones: the ownship at the origin at T, the intruder at m·n. With
+``atmosphere.velocities: air`` the speeds and headings are through the air instead (the
+flight condition stays the one asked for, whatever the wind); the wind cancels in the
+relative velocity, so n and the miss are the same, and each start is its CPA position less
+its ground velocity (air + w) times T: the closest approach is again at the origin at T.
 """
 
 import math
@@ -66,10 +68,16 @@ def _air_data(ground_en_mps: np.ndarray, wind: np.ndarray) -> tuple[float, float
     return math.degrees(math.atan2(air[0], air[1])) % 360.0, speed
 
 
+def _course_deg(v_en: np.ndarray) -> float:
+    return math.degrees(math.atan2(v_en[0], v_en[1])) % 360.0
+
+
 def encounter_geometry(p: Params) -> dict[str, Any]:
-    """Start positions [m] (ENU), courses and headings [deg], airspeeds [m/s] and the derived
-    geometry of ``p`` (headings and airspeeds are the air data that fly the ground tracks in
-    ``p``'s steady wind; without one, the courses and ground speeds themselves).
+    """Start positions [m] (ENU), courses and headings [deg], ground and air speeds [m/s] and
+    the derived geometry of ``p``. In ``p``'s steady wind the speeds and headings of ``p`` are
+    over ground (the default: the headings and airspeeds written are the air data that fly
+    those ground tracks) or, with ``atmosphere.velocities: air``, through the air (the starts
+    move upwind by w·T so that the closest approach stays at the origin at T).
 
     Raises
     ------
@@ -92,20 +100,26 @@ def encounter_geometry(p: Params) -> dict[str, Any]:
     n = n if side >= 0.0 else -n
     t_cpa = float(p["time_to_cpa_s"])
     miss = float(p["horizontal_miss_m"])
-    own0 = -vo * t_cpa
-    intr0 = miss * n - vi * t_cpa
+    wind = wind_en_mps(p)
+    over_air = p.get("atmosphere.velocities") == "air" and bool(wind.any())
+    # Ground velocities: the parameters' (over ground), or the parameters' through the air
+    # plus the wind; the wind cancels in v_r, so n and the miss are the same either way.
+    go, gi = (vo + wind, vi + wind) if over_air else (vo, vi)
+    own0 = -go * t_cpa
+    intr0 = miss * n - gi * t_cpa
     rel0 = intr0 - own0
     bearing = math.degrees(wrap_pi(math.atan2(rel0[0], rel0[1]) - math.radians(psi_o)))
-    wind = wind_en_mps(p)
-    if wind.any():
+    if wind.any() and not over_air:
         (own_heading, own_air), (intr_heading, intr_air) = _air_data(vo, wind), _air_data(vi, wind)
-    else:  # calm: exactly the parameters (the scenarios written before winds existed)
+    else:  # calm or over the air: exactly the parameters (calm: the scenarios of before)
         (own_heading, own_air), (intr_heading, intr_air) = (psi_o, v_o), (psi_i, v_i)
     return {
         "own_start_m": own0,
         "intruder_start_m": intr0,
-        "own_course_deg": psi_o,
-        "intruder_course_deg": psi_i,
+        "own_course_deg": _course_deg(go) if over_air else psi_o,
+        "intruder_course_deg": _course_deg(gi) if over_air else psi_i,
+        "own_ground_speed_mps": float(np.hypot(*go)),
+        "intruder_ground_speed_mps": float(np.hypot(*gi)),
         "own_heading_deg": own_heading,
         "intruder_heading_deg": intr_heading,
         "own_airspeed_mps": own_air,

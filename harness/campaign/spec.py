@@ -123,12 +123,15 @@ class AtmosphereGen(_Strict):
     ``wind_from_deg`` is the direction the wind blows from, clockwise from true north [deg]
     (wrapped into [0, 360)); ``wind_speed_mps`` its speed [m/s]; ``turbulence`` one of
     ``none``, ``light``, ``moderate``, ``severe`` (MIL-F-8785C, ``harness.scenario.atmosphere``)
-    as a fixed value, a grid or a choice. Only the parameters given enter the encounters' ids.
+    as a fixed value, a grid or a choice. ``velocities`` says what the aircraft's speeds and
+    headings are in a wind: ``ground`` (ground speed and course, the default) or ``air``
+    (true airspeed and heading). Only the parameters given enter the encounters' ids.
     """
 
     wind_from_deg: Value | None = None
     wind_speed_mps: Value | None = None
     turbulence: Value | None = None
+    velocities: Literal["ground", "air"] | None = None
 
     @field_validator("wind_from_deg", "wind_speed_mps")
     @classmethod

@@ -30,6 +30,7 @@ encounters:
     after_cpa_s: 5
 {atmosphere}"""
 WIND = "    atmosphere: {wind_from_deg: 60, wind_speed_mps: 15}\n"
+AIR = "    atmosphere: {wind_from_deg: 0, wind_speed_mps: 15, velocities: air}\n"
 
 
 def _encounters(tmp_path: Path, atmosphere: str = "", rel: str = "180") -> list:
@@ -86,6 +87,13 @@ def test_the_atmosphere_reaches_the_scenario_the_id_and_the_parameters(tmp_path:
     air = 150.0 * _unit(0.0) - wind
     assert own.airspeed_mps == pytest.approx(math.hypot(*air), abs=1e-9)
     assert own.heading_deg == pytest.approx(math.degrees(math.atan2(*air)), abs=1e-6)
+    # Through the air: the parameters are the heading and airspeed, the starts move upwind.
+    (over_air,) = _encounters(tmp_path, AIR)
+    assert over_air.params["atmosphere.velocities"] == "air"
+    own_air = load_scenario_text(over_air.text, "a.yaml").aircraft[0].initial
+    assert (own_air.heading_deg, own_air.airspeed_mps) == (0.0, 150.0)
+    start = np.asarray(own_air.position.enu_m[:2])  # type: ignore[union-attr]
+    assert start == pytest.approx(-40.0 * (150.0 - 15.0) * _unit(0.0))  # a 15 m/s head wind
 
 
 def _unit(deg: float) -> np.ndarray:
@@ -104,7 +112,7 @@ def _fly(tmp_path: Path, rel: str, wind: str) -> tuple[dict, np.ndarray, np.ndar
     """The row of a run without avoidance, and the ownship's and the intruder's ENU
     positions [m] at the designed closest approach (t = 40 s)."""
     (e,) = _encounters(tmp_path, wind, rel)
-    logs = tmp_path / ("windy" if wind else "calm")
+    logs = tmp_path / f"logs{len(list(tmp_path.glob('logs*')))}"
     row = run_task(RunTask("windy", e, "none", None, 1, log_dir=str(logs), log_policy="all"))
     assert row["status"] == "ok", row["error"]
     log = read_log(Path(row["log"]))
@@ -120,20 +128,26 @@ def test_flown_without_avoidance_the_ground_tracks_meet_as_designed(
     tmp_path: Path, rel: str
 ) -> None:
     calm, own_calm, intr_calm = _fly(tmp_path, rel, "")
-    windy, own, intr = _fly(tmp_path, rel, WIND)
-    assert json.loads(windy["params_json"])["atmosphere.wind_speed_mps"] == 15.0
     assert "atmosphere.wind_speed_mps" not in json.loads(calm["params_json"])
     # Without avoidance both fly straight: the calm run misses by the designed 1000 m to a
-    # few metres (the trim's small transients), and the windy one as the calm one does.
+    # few metres (the trim's small transients).
     assert calm["min_horizontal_m"] == pytest.approx(1000.0, abs=10.0)
-    assert windy["min_horizontal_m"] == pytest.approx(calm["min_horizontal_m"], abs=1.0)
-    # And where it was designed: the ownship at the origin, the intruder at m·n, at T. Had the
-    # headings and airspeeds not been corrected for the wind, both would be w·T = 600 m off.
-    (e,) = _encounters(tmp_path, WIND, rel)
-    g = encounter_geometry(e.params)
-    intr_cpa = g["intruder_start_m"] + 40.0 * 150.0 * _unit(g["intruder_course_deg"])
-    for own_at, intr_at in ((own_calm, intr_calm), (own, intr)):
-        assert float(np.hypot(*own_at[:2])) < 5.0
-        assert float(np.hypot(*(intr_at[:2] - intr_cpa))) < 5.0
-    assert float(np.hypot(*(own - own_calm)[:2])) < 1.0
-    assert float(np.hypot(*(intr - intr_calm)[:2])) < 1.0
+    # 15 m/s from 60° with ground speeds and courses (the default), and a 15 m/s head wind
+    # on the ownship with airspeeds and headings (over ground the RCAM would need 165 m/s).
+    for wind in (WIND, AIR):
+        windy, own, intr = _fly(tmp_path, rel, wind)
+        assert json.loads(windy["params_json"])["atmosphere.wind_speed_mps"] == 15.0
+        assert windy["min_horizontal_m"] == pytest.approx(calm["min_horizontal_m"], abs=1.0)
+        # Where it was designed: the ownship at the origin, the intruder at m·n, at T. Had
+        # the starts or the air data not been corrected for the wind, both would be w·T =
+        # 600 m off.
+        (e,) = _encounters(tmp_path, wind, rel)
+        g = encounter_geometry(e.params)
+        intr_cpa = g["intruder_start_m"] + 40.0 * g["intruder_ground_speed_mps"] * _unit(
+            g["intruder_course_deg"]
+        )
+        for own_at, intr_at in ((own_calm, intr_calm), (own, intr)):
+            assert float(np.hypot(*own_at[:2])) < 5.0
+            assert float(np.hypot(*(intr_at[:2] - intr_cpa))) < 5.0
+        assert float(np.hypot(*(own - own_calm)[:2])) < 1.0, wind
+        assert float(np.hypot(*(intr - intr_calm)[:2])) < 1.0, wind
