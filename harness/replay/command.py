@@ -23,6 +23,7 @@ from harness.replay.mdp_plots import has_mdp, plot_mdp
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
 from harness.replay.wind import print_wind
+from harness.replay.wind_plots import plot_wind
 from harness.run.report import print_summary
 from harness.scenario import load_scenario_text
 from harness.scenario.planners import MdpSpec
@@ -58,6 +59,7 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         try:
             paths = plot_run(log, plots, _detect_thresholds(log)[0])
             paths += plot_control(channels, plots, log.scenario.get("name", log_path.stem))
+            paths += plot_wind(log, plots)  # none in calm air
             if has_detections(log) and log.summary is not None:
                 name = log.scenario.get("name", log_path.stem)
                 d_safe, p_na = _detect_thresholds(log)

@@ -47,6 +47,9 @@ def test_a_steady_wind_is_logged_and_replayed_as_it_was_set(
     assert main(["replay", str(log.path)]) == 0
     out = capsys.readouterr().out
     assert "wind (the air mass at each aircraft)" in out and "251.0" in out and "10.00" in out
+    plots = tmp_path / "plots"
+    assert main(["replay", str(log.path), "--plots", str(plots)]) == 0
+    assert (plots / "short_head_on-wind.png").stat().st_size > 0
 
 
 def test_a_calm_run_logs_zero_wind_and_replay_shows_no_wind(
@@ -59,7 +62,9 @@ def test_a_calm_run_logs_zero_wind_and_replay_shows_no_wind(
     assert wind_summaries(log) == []
     capsys.readouterr()
     assert main(["replay", str(log.path)]) == 0
-    assert "wind" not in capsys.readouterr().out
+    assert "wind (the air mass" not in capsys.readouterr().out
+    assert main(["replay", str(log.path), "--plots", str(tmp_path / "plots")]) == 0
+    assert not list((tmp_path / "plots").glob("*-wind.png"))
 
 
 def test_a_windy_log_is_byte_identical_when_flown_again(short_head_on, tmp_path: Path) -> None:
