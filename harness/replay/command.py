@@ -22,6 +22,8 @@ from harness.replay.mdp3d_plots import has_mdp3d, plot_mdp3d
 from harness.replay.mdp_plots import has_mdp, plot_mdp
 from harness.replay.plots import plot_run
 from harness.replay.reader import RunLog, read_log
+from harness.replay.wind import print_wind
+from harness.replay.wind_plots import plot_wind
 from harness.run.report import print_summary
 from harness.scenario import load_scenario_text
 from harness.scenario.planners import MdpSpec
@@ -47,6 +49,8 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         print(json.dumps(log.summary.to_json(), indent=2))
     else:
         print_summary(console, log.summary)
+    if not as_json:
+        print_wind(console, log)  # only when some aircraft flew in moving air
     channels = read_control_channels(log_path)  # flight controllers' reference channels
     if channels and not as_json:
         thesis = THESIS_E_TRA_DEG.get(log.scenario.get("name", ""))
@@ -55,6 +59,7 @@ def replay(log_path: Path, plots: Path | None, as_json: bool, console: Console) 
         try:
             paths = plot_run(log, plots, _detect_thresholds(log)[0])
             paths += plot_control(channels, plots, log.scenario.get("name", log_path.stem))
+            paths += plot_wind(log, plots)  # none in calm air
             if has_detections(log) and log.summary is not None:
                 name = log.scenario.get("name", log_path.stem)
                 d_safe, p_na = _detect_thresholds(log)
