@@ -202,7 +202,8 @@ def weather_table(
     Returns
     -------
     int
-        0 when every run kept its ownship's limits and (chapter 4) D_safe, 1 otherwise.
+        0 when every run kept its ownship's limits and (chapter 4) D_safe; 1 when some run
+        flew but did not; 3 when some run could not fly at all (an error).
     """
     todo = jobs_for(folder, seeds, names, conditions)
     bar, done = progress_runner(console, len(todo), "weather table")
@@ -224,4 +225,6 @@ def weather_table(
         else:
             new = old + ("\n" if old else "") + block + "\n"
         out.write_text(new, encoding="utf-8")
+    if any(r.error is not None or r.summary is None for r in results):
+        return 3
     return 0 if not any(breaches(r) for r in results) else 1

@@ -28,3 +28,24 @@ def test_an_unknown_condition_is_a_one_line_error(capsys: pytest.CaptureFixture[
     err = capsys.readouterr().err
     assert "--conditions 'calm,hail'" in err and "mismatch-10" in err
     assert "Traceback" not in err
+
+
+def test_the_verdict_names_a_lost_separation_and_a_limit_passed() -> None:
+    from harness.run.batch import Job, JobResult
+    from harness.run.weather_table import breaches
+
+    control = {"model": "rcam", "saturated_fraction": 0.0, "roll_rate_max_dps": 3.2}
+    pair = {"min_3d_m": 1800.0, "loss_threshold_m": 1852.0}
+    bad = JobResult(Job("ch4_s1.yaml", 1), "ch4_s1", {"pairs": [pair], "control": [control]},
+                    [], None, 1.0)  # fmt: skip
+    assert breaches(bad) == (
+        "separation 1800 m (D_safe 1852 m)",
+        "roll rate 3.2°/s (limit 3°/s)",
+    )
+    good = {
+        "pairs": [{**pair, "min_3d_m": 1900.0}],
+        "control": [{**control, "roll_rate_max_dps": 2.9}],
+    }
+    assert breaches(JobResult(Job("ch4_s1.yaml", 1), "ch4_s1", good, [], None, 1.0)) == ()
+    failed = JobResult(Job("ch4_s1.yaml", 1), "ch4_s1", None, [], "trim failed", 1.0)
+    assert breaches(failed) == ("did not run: trim failed",)
