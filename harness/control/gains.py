@@ -49,6 +49,12 @@ class EnergyGains:
         velocity and w̄ its low-pass: the engines then answer the wind's slow changes and the
         aircraft's own speed, not each gust's. In calm air or a steady wind w̄ = w and the
         loop is the thesis's exactly; 0 turns it off [s].
+    gust_thrust_filter_tau_s : float
+        Time constant of a first-order low-pass on eq. (57)'s drag and weight terms
+        (D/m + g sin γ), applied only while the air mass moves against its low-pass (gusts,
+        turbulence; ``speed_gust_tau_s``): what the gust split leaves of each gust's drag
+        and climb passes within seconds, and at 150 m/s and 3000 m the RCAM has 15 % of its
+        thrust to spare. Calm air and a steady wind never apply it [s]; 0 turns it off.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -79,6 +85,7 @@ class EnergyGains:
     speed_ki_ps2: float = 0.01
     thrust_filter_tau_s: float = 0.0
     speed_gust_tau_s: float = 10.0
+    gust_thrust_filter_tau_s: float = 2.0
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1

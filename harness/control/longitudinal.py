@@ -117,6 +117,7 @@ class LongitudinalLoops:
         self.altitude_integral_m_s = 0.0
         self.pitch_integral_rad_s = 0.0
         self.accel_filtered_mps2: float | None = None
+        self.load_filtered_mps2: float | None = None
 
     def throttle(
         self,
@@ -144,9 +145,20 @@ class LongitudinalLoops:
                 airspeed_mps=m.airspeed_mps - m.gust_airspeed_mps,
                 alpha_rad=m.alpha_rad - m.gust_alpha_rad,
             )
+        # The disturbance terms of eq. (57), drag and weight along the path ...
+        load = model.drag_n(steady, elevator_rad) / model.mass_kg + G_MPS2 * math.sin(m.gamma_rad)
+        if g.gust_thrust_filter_tau_s > 0.0 and (
+            m.gust_airspeed_mps != 0.0 or m.gust_alpha_rad != 0.0
+        ):
+            # ... low-passed in moving air (EnergyGains.gust_thrust_filter_tau_s): what the
+            # gust split leaves of each gust's drag and climb passes within seconds. Only
+            # these feed-forward terms: a lag in the feedback terms below cost the
+            # chapter 5 descents more time at the idle stop.
+            prev = load if self.load_filtered_mps2 is None else self.load_filtered_mps2
+            load = prev + dt_s / (g.gust_thrust_filter_tau_s + dt_s) * (load - prev)
+            self.load_filtered_mps2 = load
         accel = (
-            model.drag_n(steady, elevator_rad) / model.mass_kg
-            + G_MPS2 * math.sin(m.gamma_rad)
+            load
             + airspeed_rate_mps2
             - g.speed_kds_ps * e_v
             - g.speed_ki_ps2 * self.speed_integral_m

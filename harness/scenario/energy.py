@@ -74,6 +74,7 @@ class EnergyGainsSpec(_Strict):
     speed_ki_ps2: Annotated[float, Field(ge=0.0)] | None = None
     thrust_filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] | None = None
     speed_gust_tau_s: Annotated[float, Field(ge=0.0, le=600.0)] | None = None
+    gust_thrust_filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] | None = None
     altitude_k1_rad_per_m: float | None = None
     altitude_k2_rad: float | None = None
     altitude_integral_scale_per_m_s: Annotated[float, Field(ge=0.0)] | None = None
