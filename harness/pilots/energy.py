@@ -15,14 +15,14 @@ import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
 from harness.control.disturbance import RollRateMargin
-from harness.control.gust import GustEstimator
-from harness.control.measure import Measurement, plain_rates
-from harness.control.model import FlightCondition, air_density_kgm3
+from harness.control.measure import plain_rates
+from harness.control.model import FlightCondition
 from harness.control.models import model_for
 from harness.errors import ScenarioError
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.metrics.control import ControlMonitor, ControlSample, ControlSummary
 from harness.pilots.approach import ApproachGuidance, GuidanceLimits
+from harness.pilots.energy_measure import ControllerSensors
 from harness.pilots.energy_reference import (
     altitude_limits,
     build_reference,
@@ -106,14 +106,12 @@ class EnergyPilot:
         except ValueError as exc:
             raise ScenarioError(f"aircraft {aircraft_id!r}: energy pilot: {exc}") from None
         self.controller = EnergyController(self.model, self.limits, energy_gains(spec), self.trim)
-        self._gusts = GustEstimator(self.controller.gains.speed_gust_tau_s)
+        self._sensors = ControllerSensors(spec.noise, rng, self.controller.gains.speed_gust_tau_s)
         self._roll_margin = RollRateMargin()
         self.monitor = ControlMonitor(aircraft_id, aircraft.model, spec.control_hz)
-        self._rng = rng
         self._period_s = 1.0 / spec.control_hz
         self._next_s = start.t_s
         self._last_tick_s: float | None = None
-        self._filtered: tuple[float, float, float, float] | None = None
         self._command = self.controller.command(self.trim.surfaces)
         self._sample: FlightSample = self.flight.at(start.t_s)
         self._output: ControlOutput | None = None
@@ -289,59 +287,6 @@ class EnergyPilot:
         )
         return self.guidance
 
-    def _measure(self, s: AircraftState, dt_s: float) -> Measurement:
-        n = self.spec.noise
-        gust = self._gusts.update(
-            s.vel_enu_mps, s.wind_enu_mps, (s.roll_rad, s.pitch_rad, s.heading_rad), dt_s
-        )
-        if not n.enabled:
-            return Measurement(
-                t_s=s.t_s,
-                airspeed_mps=s.airspeed_mps,
-                alpha_rad=s.alpha_rad,
-                beta_rad=s.beta_rad,
-                roll_rad=s.roll_rad,
-                pitch_rad=s.pitch_rad,
-                heading_rad=s.heading_rad,
-                rates_radps=s.rates_radps,
-                altitude_m=s.alt_msl_m,
-                climb_rate_mps=s.vertical_speed_mps,
-                density_kgm3=air_density_kgm3(s),
-                gust_airspeed_mps=gust.airspeed_mps,
-                gust_alpha_rad=gust.alpha_rad,
-            )
-        ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
-        draw = self._rng.normal(0.0, 1.0, 7).tolist()
-        air = (
-            s.airspeed_mps + vel * draw[5],
-            s.vertical_speed_mps + vel * draw[6],
-            s.alpha_rad + ang * draw[0],
-            s.beta_rad + ang * draw[1],
-        )
-        if n.filter_tau_s > 0.0:
-            # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
-            # attitude the inner loops feed back stays unfiltered.
-            prev = self._filtered or air
-            a = dt_s / (n.filter_tau_s + dt_s)
-            air = tuple(f + a * (x - f) for f, x in zip(prev, air, strict=True))
-            self._filtered = air
-        airspeed, climb, alpha, beta = air
-        return Measurement(
-            t_s=s.t_s,
-            airspeed_mps=airspeed,
-            alpha_rad=alpha,
-            beta_rad=beta,
-            roll_rad=s.roll_rad + ang * draw[2],
-            pitch_rad=s.pitch_rad + ang * draw[3],
-            heading_rad=s.heading_rad + ang * draw[4],
-            rates_radps=s.rates_radps,
-            altitude_m=s.alt_msl_m,
-            climb_rate_mps=climb,
-            density_kgm3=air_density_kgm3(s),
-            gust_airspeed_mps=gust.airspeed_mps,
-            gust_alpha_rad=gust.alpha_rad,
-        )
-
     def update(self, own: AircraftState) -> ControlCommand:
         """A new command at each control tick; the held one in between."""
         self._own = own
@@ -363,7 +308,8 @@ class EnergyPilot:
             self._sample = ref = self.guidance.sample(own)
         else:
             self._sample = ref = self.flight.at(own.t_s)
-        out = self.controller.update(self._measure(own, self._period_s), ref, self._period_s)
+        measured = self._sensors.measure(own, self._period_s)
+        out = self.controller.update(measured, ref, self._period_s)
         self._output = out
         self._command = self.controller.command(out.surfaces)
         self._record(own, ref, out)

@@ -1,0 +1,86 @@
+"""What the energy controller measures: the true state, with optional white noise on the
+angles and velocities (chapter 5: 0.01 rad, 1.5 m/s) from the pilot's own random stream, an
+optional low-pass on the air data, and the gusts' part of the air data
+(:mod:`harness.control.gust`)."""
+
+import numpy as np
+
+from harness.control.gust import GustEstimator
+from harness.control.measure import Measurement
+from harness.control.model import air_density_kgm3
+from harness.scenario.energy import NoiseSpec
+from harness.world.state import AircraftState
+
+
+class ControllerSensors:
+    """Builds each control tick's :class:`~harness.control.measure.Measurement`.
+
+    Parameters
+    ----------
+    noise : NoiseSpec
+        The scenario's measurement noise.
+    rng : numpy.random.Generator
+        The pilot's random stream (the noise draws).
+    gust_tau_s : float
+        The gust split's time constant (``EnergyGains.speed_gust_tau_s``) [s].
+    """
+
+    def __init__(self, noise: NoiseSpec, rng: np.random.Generator, gust_tau_s: float) -> None:
+        self.noise = noise
+        self._rng = rng
+        self._gusts = GustEstimator(gust_tau_s)
+        self._filtered: tuple[float, float, float, float] | None = None
+
+    def measure(self, s: AircraftState, dt_s: float) -> Measurement:
+        """What the controller sees of ``s`` this control tick (``dt_s`` [s] since the last)."""
+        n = self.noise
+        gust = self._gusts.update(
+            s.vel_enu_mps, s.wind_enu_mps, (s.roll_rad, s.pitch_rad, s.heading_rad), dt_s
+        )
+        if not n.enabled:
+            return Measurement(
+                t_s=s.t_s,
+                airspeed_mps=s.airspeed_mps,
+                alpha_rad=s.alpha_rad,
+                beta_rad=s.beta_rad,
+                roll_rad=s.roll_rad,
+                pitch_rad=s.pitch_rad,
+                heading_rad=s.heading_rad,
+                rates_radps=s.rates_radps,
+                altitude_m=s.alt_msl_m,
+                climb_rate_mps=s.vertical_speed_mps,
+                density_kgm3=air_density_kgm3(s),
+                gust_airspeed_mps=gust.airspeed_mps,
+                gust_alpha_rad=gust.alpha_rad,
+            )
+        ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
+        draw = self._rng.normal(0.0, 1.0, 7).tolist()
+        air = (
+            s.airspeed_mps + vel * draw[5],
+            s.vertical_speed_mps + vel * draw[6],
+            s.alpha_rad + ang * draw[0],
+            s.beta_rad + ang * draw[1],
+        )
+        if n.filter_tau_s > 0.0:
+            # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
+            # attitude the inner loops feed back stays unfiltered.
+            prev = self._filtered or air
+            a = dt_s / (n.filter_tau_s + dt_s)
+            air = tuple(f + a * (x - f) for f, x in zip(prev, air, strict=True))
+            self._filtered = air
+        airspeed, climb, alpha, beta = air
+        return Measurement(
+            t_s=s.t_s,
+            airspeed_mps=airspeed,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            roll_rad=s.roll_rad + ang * draw[2],
+            pitch_rad=s.pitch_rad + ang * draw[3],
+            heading_rad=s.heading_rad + ang * draw[4],
+            rates_radps=s.rates_radps,
+            altitude_m=s.alt_msl_m,
+            climb_rate_mps=climb,
+            density_kgm3=air_density_kgm3(s),
+            gust_airspeed_mps=gust.airspeed_mps,
+            gust_alpha_rad=gust.alpha_rad,
+        )
