@@ -60,14 +60,14 @@ class AccelerationObserver:
 
 
 class RollRateMargin:
-    """The roll rate the air takes from a turn: 3σ of the roll-rate tracking error, measured
+    """The roll rate the air takes from a turn: 3.5σ of the roll-rate tracking error, measured
     while the roll reference is steady.
 
     A turn smoothed to the roll-rate limit (eqs. 75–78) has no room for what turbulence adds
     to the aircraft's roll rate. Where the reference has held still for ``settle_s`` (straight
     flight, a steady bank), the tracking error is the disturbance's alone; its mean square,
     low-passed over ``window_s``, gives σ, and the planner smooths its next turns to the
-    limit less 3σ. In calm air σ is the tracking's numerics (micro-degrees per second).
+    limit less 3.5σ. In calm air σ is the tracking's numerics (micro-degrees per second).
 
     Parameters
     ----------
@@ -101,5 +101,6 @@ class RollRateMargin:
 
     @property
     def margin_rps(self) -> float:
-        """3σ of the steady-reference roll-rate error [rad/s]."""
-        return 3.0 * math.sqrt(self._mean_square)
+        """3.5σ of the steady-reference roll-rate error [rad/s]: the largest of the few
+        hundred independent samples a turn of a minute takes is about 3.5σ."""
+        return 3.5 * math.sqrt(self._mean_square)

@@ -74,6 +74,9 @@ class EnergyGains:
         Time constant of the disturbance observer on the lateral law's body accelerations
         (not in the thesis: the turbulence's rolling moments and a mismatched plant,
         ``harness.control.disturbance``, docs/weather.md) [s]; 0 is the thesis's law.
+    pitch_observer_tau_s : float
+        The same observer on the pitch inner loop's body q̇ (eq. 53's moment inversion),
+        the outer loop's elevator (eq. 61) counted as asked for [s]; 0 is the thesis's loop.
     """
 
     pitch_zeta_ps: float = 1.0
@@ -96,3 +99,4 @@ class EnergyGains:
     heading_kp_ps2: float = 0.5
     heading_kd_ps: float = 1.5
     lateral_observer_tau_s: float = 0.02
+    pitch_observer_tau_s: float = 0.02

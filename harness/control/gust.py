@@ -8,8 +8,11 @@ into the steady wind w̄, and the airspeed the aircraft would have in that stead
 |v − w̄|, replaces the measured one in the speed error: the measured airspeed less the gust
 part |v − w| − |v − w̄|; the drag of eq. (57) is taken at that airspeed and at the angle of
 attack the steady air would give (the measured α less the gust's part, the difference of
-the two air velocities' α in body axes). In calm air or a steady wind w̄ = w exactly and both
-parts are 0.
+the two air velocities' α in body axes). In calm air or a steady wind both parts are 0: the
+air counts as moving only while the mean square of |w − w̄| (low-passed with the same time
+constant) exceeds (5 cm/s)², far above what a steady wind's ENU components drift by as the
+aircraft's local vertical turns away from the origin's (10⁻⁶ m/s a tick) and far below any
+gust.
 """
 
 import math
@@ -35,6 +38,7 @@ class GustPart:
 
 
 CALM = GustPart(0.0, 0.0)
+_MOVING_MS = 0.05**2  # [m²/s²] the mean square of |w − w̄| above which the air is moving
 
 
 def _body_alpha(n: float, e: float, d: float, roll: float, pitch: float, yaw: float) -> float:
@@ -60,6 +64,7 @@ class GustEstimator:
     def __init__(self, tau_s: float) -> None:
         self.tau_s = tau_s
         self._steady: tuple[float, float, float] | None = None
+        self._mean_square = 0.0
 
     def update(
         self,

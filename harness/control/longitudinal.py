@@ -28,6 +28,7 @@ specific force k4(z − z_d) added to the energy loop's.
 import math
 from dataclasses import dataclass, replace
 
+from harness.control.disturbance import AccelerationObserver
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
@@ -117,6 +118,7 @@ class LongitudinalLoops:
         self.altitude_integral_m_s = 0.0
         self.pitch_integral_rad_s = 0.0
         self.accel_filtered_mps2: float | None = None
+        self.pitch_observer = AccelerationObserver(gains.pitch_observer_tau_s)
         self.load_filtered_mps2: float | None = None
 
     def throttle(
@@ -183,6 +185,10 @@ class LongitudinalLoops:
             self.speed_integral_m += e_v * dt_s
         return LongitudinalOutput(math.nan, throttle, thrust)
 
+    def _asked_pitch(self, q: float, q_dot: float, elevator: float) -> None:
+        lo, hi = self.elevator_range
+        self.pitch_observer.asked(q, 0.0, q_dot, 0.0, saturated=not lo < elevator < hi)
+
     def elevator(
         self,
         m: Measurement,
@@ -215,10 +221,13 @@ class LongitudinalLoops:
             theta_acc + yaw_accel_radps2 * sp + (q * sp + r * math.cos(m.roll_rad)) * roll_rate
         ) / cp
         ix, iy, iz, ixz = model.inertia_axes_kgm2
+        d_q = self.pitch_observer.observe(q, 0.0, dt_s)[0]
+        q_dot -= d_q  # the pitch observer (harness.control.disturbance)
         moment = iy * q_dot + (ix - iz) * p * r + ixz * (p * p - r * r)
         thrust_moment = terms.thrust_arm_m * model.thrust_n(throttle, cond)
         elevator = (moment - terms.moment0_nm - thrust_moment) / terms.elevator_nm_per_rad
         if altitude is None:
+            self._asked_pitch(q, q_dot, elevator)
             return elevator
         e_z = m.altitude_m - altitude.altitude_m
         e_zdot = m.climb_rate_mps - altitude.climb_rate_mps
@@ -230,6 +239,7 @@ class LongitudinalLoops:
         )
         scale = -iy * kd * zeta / terms.elevator_nm_per_rad  # K_j = scale · k_j, eq. (61)
         elevator += scale * pitch_cmd
+        self._asked_pitch(q, q_dot + scale * pitch_cmd * terms.elevator_nm_per_rad / iy, elevator)
         lo, hi = self.elevator_range
         # Anti-windup: integrate only while the elevator can act on it, and keep tanh unsaturated.
         pushes_up = scale * e_z > 0.0

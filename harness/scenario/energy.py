@@ -85,6 +85,7 @@ class EnergyGainsSpec(_Strict):
     heading_kp_ps2: Annotated[float, Field(gt=0.0)] | None = None
     heading_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
     lateral_observer_tau_s: Annotated[float, Field(ge=0.0, le=10.0)] | None = None
+    pitch_observer_tau_s: Annotated[float, Field(ge=0.0, le=10.0)] | None = None
 
 
 class GoAroundSpec(_Strict):

@@ -58,7 +58,7 @@ def test_the_observer_learns_a_constant_disturbance_and_cancels_it() -> None:
     assert abs(p - p_before) < 1e-9  # the rate no longer drifts
 
 
-def test_the_margin_is_three_sigma_of_the_steady_error_and_ignores_the_turns() -> None:
+def test_the_margin_is_three_and_a_half_sigma_of_the_steady_error_and_ignores_the_turns() -> None:
     rng = np.random.default_rng(1)
     m, dt, sigma = RollRateMargin(window_s=30.0, settle_s=5.0), 1.0 / 60.0, 0.004
     t = 0.0
@@ -67,4 +67,4 @@ def test_the_margin_is_three_sigma_of_the_steady_error_and_ignores_the_turns() -
         error = 0.05 if turning or 110.0 <= t < 115.0 else sigma * rng.normal()
         m.update(t, error, 0.05 if turning else 0.0, dt)
         t += dt
-    assert m.margin_rps == pytest.approx(3.0 * sigma, rel=0.15)
+    assert m.margin_rps == pytest.approx(3.5 * sigma, rel=0.15)
