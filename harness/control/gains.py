@@ -33,6 +33,11 @@ class EnergyGains:
         K6 of eq. (54), per rad/s of pitch-rate error [m/s²/(rad/s)].
     speed_kds_ps : float
         K_ds of eqs. (57)–(58): the speed error decays as e^{−K_ds t} [1/s].
+    gust_speed_kds_ps : float
+        K_ds while the air moves against its low-pass (gusts, turbulence;
+        ``speed_gust_tau_s``): what the gust split leaves in the speed error is the speed
+        each gust's drag gives and takes, which the aircraft's own drag restores; half the
+        calm gain keeps the throttle off its stops (docs/weather.md) [1/s].
     speed_ki_ps2 : float
         Integral of the speed error added to eq. (57) (with anti-windup) [1/s²].
     thrust_filter_tau_s : float
@@ -85,6 +90,7 @@ class EnergyGains:
     throttle_pitch_mps2_per_rad: float = 0.0
     throttle_pitch_rate_mps2_per_radps: float = 0.0
     speed_kds_ps: float = 0.3
+    gust_speed_kds_ps: float = 0.15
     speed_ki_ps2: float = 0.01
     thrust_filter_tau_s: float = 0.0
     speed_gust_tau_s: float = 10.0

@@ -31,13 +31,16 @@ class GustPart:
         |v − w| − |v − w̄| [m/s].
     alpha_rad : float
         α(v − w) − α(v − w̄), both in the body axes of the measured attitude [rad].
+    moving : bool
+        True while the air moves against its low-pass (the split is in force).
     """
 
     airspeed_mps: float
     alpha_rad: float
+    moving: bool = True
 
 
-CALM = GustPart(0.0, 0.0)
+CALM = GustPart(0.0, 0.0, False)
 _MOVING_MS = 0.05**2  # [m²/s²] the mean square of |w − w̄| above which the air is moving
 
 

@@ -141,7 +141,7 @@ class LongitudinalLoops:
         # ... and the drag it would have there: the gust's drag passes within seconds, and
         # the engines answering it only took the throttle to its stop.
         steady = cond
-        if m.gust_airspeed_mps != 0.0 or m.gust_alpha_rad != 0.0:
+        if m.air_moving:
             steady = replace(
                 cond,
                 airspeed_mps=m.airspeed_mps - m.gust_airspeed_mps,
@@ -149,9 +149,7 @@ class LongitudinalLoops:
             )
         # The disturbance terms of eq. (57), drag and weight along the path ...
         load = model.drag_n(steady, elevator_rad) / model.mass_kg + G_MPS2 * math.sin(m.gamma_rad)
-        if g.gust_thrust_filter_tau_s > 0.0 and (
-            m.gust_airspeed_mps != 0.0 or m.gust_alpha_rad != 0.0
-        ):
+        if g.gust_thrust_filter_tau_s > 0.0 and m.air_moving:
             # ... low-passed in moving air (EnergyGains.gust_thrust_filter_tau_s): what the
             # gust split leaves of each gust's drag and climb passes within seconds. Only
             # these feed-forward terms: a lag in the feedback terms below cost the
@@ -162,7 +160,7 @@ class LongitudinalLoops:
         accel = (
             load
             + airspeed_rate_mps2
-            - g.speed_kds_ps * e_v
+            - (g.gust_speed_kds_ps if m.air_moving else g.speed_kds_ps) * e_v
             - g.speed_ki_ps2 * self.speed_integral_m
         )  # eq. (57)
         accel += -g.throttle_pitch_mps2_per_rad * (m.pitch_rad - pitch.pitch_rad) - (

@@ -43,6 +43,8 @@ class Measurement:
         The part of the airspeed and of α the gusts make (``harness.control.gust``,
         ``speed_gust_tau_s`` of :class:`~harness.control.gains.EnergyGains`); 0 in calm air
         or a steady wind [m/s, rad].
+    air_moving : bool
+        True while the gust split is in force (the air moves against its low-pass).
     """
 
     t_s: float
@@ -58,6 +60,7 @@ class Measurement:
     density_kgm3: float
     gust_airspeed_mps: float = 0.0
     gust_alpha_rad: float = 0.0
+    air_moving: bool = False
     _body_rates: Vec3 = field(init=False, repr=False, compare=False)
     _euler_rates: Vec3 = field(init=False, repr=False, compare=False)
     _condition: FlightCondition = field(init=False, repr=False, compare=False)

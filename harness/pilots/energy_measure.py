@@ -52,6 +52,7 @@ class ControllerSensors:
                 density_kgm3=air_density_kgm3(s),
                 gust_airspeed_mps=gust.airspeed_mps,
                 gust_alpha_rad=gust.alpha_rad,
+                air_moving=gust.moving,
             )
         ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
         draw = self._rng.normal(0.0, 1.0, 7).tolist()
@@ -83,4 +84,5 @@ class ControllerSensors:
             density_kgm3=air_density_kgm3(s),
             gust_airspeed_mps=gust.airspeed_mps,
             gust_alpha_rad=gust.alpha_rad,
+            air_moving=gust.moving,
         )

@@ -71,6 +71,7 @@ class EnergyGainsSpec(_Strict):
     throttle_pitch_mps2_per_rad: float | None = None
     throttle_pitch_rate_mps2_per_radps: float | None = None
     speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
+    gust_speed_kds_ps: Annotated[float, Field(gt=0.0)] | None = None
     speed_ki_ps2: Annotated[float, Field(ge=0.0)] | None = None
     thrust_filter_tau_s: Annotated[float, Field(ge=0.0, le=60.0)] | None = None
     speed_gust_tau_s: Annotated[float, Field(ge=0.0, le=600.0)] | None = None
