@@ -99,9 +99,11 @@ class GustEstimator:
         se, sn, su = self._steady
         se, sn, su = se + a * (we - se), sn + a * (wn - sn), su + a * (wu - su)
         self._steady = (se, sn, su)
-        ve, vn, vu = vel_enu_mps.tolist()
-        if (se, sn, su) == (we, wn, wu):
+        d2 = (we - se) ** 2 + (wn - sn) ** 2 + (wu - su) ** 2
+        self._mean_square += a * (d2 - self._mean_square)
+        if self._mean_square <= _MOVING_MS:
             return CALM
+        ve, vn, vu = vel_enu_mps.tolist()
         gusty = math.sqrt((ve - we) ** 2 + (vn - wn) ** 2 + (vu - wu) ** 2)
         steady = math.sqrt((ve - se) ** 2 + (vn - sn) ** 2 + (vu - su) ** 2)
         roll, pitch, yaw = attitude_rad

@@ -21,6 +21,14 @@ def test_calm_air_and_a_steady_wind_have_no_gust_part() -> None:
         assert est.update(v + wind, wind, _LEVEL, 0.01) == CALM
 
 
+def test_round_off_in_the_wind_is_not_a_gust() -> None:
+    est = GustEstimator(10.0)
+    v = np.array([0.0, 80.0, -5.0])
+    rng = np.random.default_rng(3)
+    parts = [est.update(v, 1e-13 * rng.normal(size=3), _LEVEL, 0.01) for _ in range(3000)]
+    assert all(p == CALM and not p.moving for p in parts)
+
+
 def test_a_head_gust_is_the_gust_part_of_the_airspeed_then_becomes_the_wind() -> None:
     est = GustEstimator(10.0)
     v = np.array([0.0, 150.0, 0.0])  # flying north at 150 m/s over ground
