@@ -81,7 +81,10 @@ class EnergyGains:
         ``harness.control.disturbance``, docs/weather.md) [s]; 0 is the thesis's law.
     pitch_observer_tau_s : float
         The same observer on the pitch inner loop's body q̇ (eq. 53's moment inversion),
-        the outer loop's elevator (eq. 61) counted as asked for [s]; 0 is the thesis's loop.
+        the outer loop's elevator (eq. 61) counted as asked for [s]; 0, the default, is the
+        thesis's loop. At 0.02 s it took ch5_pitch_tracking in moderate turbulence from
+        0.38° to 0.014° RMS, but put ch6_mdp3d_landing's throttle (seed 10, with the
+        measurement noise) 0.013° under its idle stop (docs/weather.md).
     """
 
     pitch_zeta_ps: float = 1.0
@@ -105,4 +108,4 @@ class EnergyGains:
     heading_kp_ps2: float = 0.5
     heading_kd_ps: float = 1.5
     lateral_observer_tau_s: float = 0.02
-    pitch_observer_tau_s: float = 0.02
+    pitch_observer_tau_s: float = 0.0
