@@ -37,47 +37,36 @@ class ControllerSensors:
         gust = self._gusts.update(
             s.vel_enu_mps, s.wind_enu_mps, (s.roll_rad, s.pitch_rad, s.heading_rad), dt_s
         )
-        if not n.enabled:
-            return Measurement(
-                t_s=s.t_s,
-                airspeed_mps=s.airspeed_mps,
-                alpha_rad=s.alpha_rad,
-                beta_rad=s.beta_rad,
-                roll_rad=s.roll_rad,
-                pitch_rad=s.pitch_rad,
-                heading_rad=s.heading_rad,
-                rates_radps=s.rates_radps,
-                altitude_m=s.alt_msl_m,
-                climb_rate_mps=s.vertical_speed_mps,
-                density_kgm3=air_density_kgm3(s),
-                gust_airspeed_mps=gust.airspeed_mps,
-                gust_alpha_rad=gust.alpha_rad,
-                air_moving=gust.moving,
+        airspeed, climb, alpha, beta = (
+            s.airspeed_mps, s.vertical_speed_mps, s.alpha_rad, s.beta_rad
+        )  # fmt: skip
+        roll, pitch, heading = s.roll_rad, s.pitch_rad, s.heading_rad
+        if n.enabled:
+            ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
+            draw = self._rng.normal(0.0, 1.0, 7).tolist()
+            air = (airspeed + vel * draw[5], climb + vel * draw[6],
+                   alpha + ang * draw[0], beta + ang * draw[1])  # fmt: skip
+            if n.filter_tau_s > 0.0:
+                # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
+                # attitude the inner loops feed back stays unfiltered.
+                prev = self._filtered or air
+                a = dt_s / (n.filter_tau_s + dt_s)
+                air = tuple(f + a * (x - f) for f, x in zip(prev, air, strict=True))
+                self._filtered = air
+            airspeed, climb, alpha, beta = air
+            roll, pitch, heading = (
+                roll + ang * draw[2],
+                pitch + ang * draw[3],
+                heading + ang * draw[4],
             )
-        ang, vel = n.angle_sigma_rad, n.velocity_sigma_mps
-        draw = self._rng.normal(0.0, 1.0, 7).tolist()
-        air = (
-            s.airspeed_mps + vel * draw[5],
-            s.vertical_speed_mps + vel * draw[6],
-            s.alpha_rad + ang * draw[0],
-            s.beta_rad + ang * draw[1],
-        )
-        if n.filter_tau_s > 0.0:
-            # First-order low-pass on the air data (airspeed, climb rate, α, β) only; the
-            # attitude the inner loops feed back stays unfiltered.
-            prev = self._filtered or air
-            a = dt_s / (n.filter_tau_s + dt_s)
-            air = tuple(f + a * (x - f) for f, x in zip(prev, air, strict=True))
-            self._filtered = air
-        airspeed, climb, alpha, beta = air
         return Measurement(
             t_s=s.t_s,
             airspeed_mps=airspeed,
             alpha_rad=alpha,
             beta_rad=beta,
-            roll_rad=s.roll_rad + ang * draw[2],
-            pitch_rad=s.pitch_rad + ang * draw[3],
-            heading_rad=s.heading_rad + ang * draw[4],
+            roll_rad=roll,
+            pitch_rad=pitch,
+            heading_rad=heading,
             rates_radps=s.rates_radps,
             altitude_m=s.alt_msl_m,
             climb_rate_mps=climb,

@@ -17,6 +17,7 @@ from rich.table import Table
 
 from harness.errors import HarnessError
 from harness.replay.reader import AircraftTrack, RunLog
+from harness.run.report import add_unit_columns
 from harness.scenario import load_scenario_text
 from harness.world.frames import EnuFrame
 
@@ -113,15 +114,17 @@ def wind_summaries(log: RunLog) -> list[WindSummary]:
 def wind_table(summaries: list[WindSummary]) -> Table:
     """The summaries as a terminal table."""
     table = Table(title="wind (the air mass at each aircraft)", title_justify="left")
-    for col in (
-        "aircraft",
-        "mean from [°]",
-        "mean speed [m/s]",
-        "max speed [m/s]",
-        "vertical RMS [m/s]",
-        "density [kg/m³]",
-    ):
-        table.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
+    add_unit_columns(
+        table,
+        (
+            "aircraft",
+            "mean from [°]",
+            "mean speed [m/s]",
+            "max speed [m/s]",
+            "vertical RMS [m/s]",
+            "density [kg/m³]",
+        ),
+    )
     for s in summaries:
         table.add_row(
             escape(s.aircraft),

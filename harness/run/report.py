@@ -10,6 +10,13 @@ from harness.metrics.check import Check
 from harness.metrics.summary import RunSummary
 
 
+def add_unit_columns(table: Table, columns: tuple[str, ...]) -> None:
+    """Add columns to a rich table: a header with a unit ("… [m]") is numeric and right-
+    aligned, the others left-aligned; headers are escaped (rich reads "[m]" as markup)."""
+    for col in columns:
+        table.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
+
+
 def summary_tables(summary: RunSummary) -> list[Table]:
     """Tables of separations per pair and pilot tracking per aircraft."""
     title = (
@@ -17,17 +24,19 @@ def summary_tables(summary: RunSummary) -> list[Table]:
         f"{summary.stop_detail}; simulated {summary.t_end_s:.1f} of {summary.duration_s:g} s"
     )
     sep = Table(title=escape(title), title_justify="left")
-    for col in (
-        "pair",
-        "min horiz [m]",
-        "at [s]",
-        "min vert [m]",
-        "at [s]",
-        "min 3-D [m]",
-        "CPA at [s]",
-        "NMAC",
-    ):
-        sep.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
+    add_unit_columns(
+        sep,
+        (
+            "pair",
+            "min horiz [m]",
+            "at [s]",
+            "min vert [m]",
+            "at [s]",
+            "min 3-D [m]",
+            "CPA at [s]",
+            "NMAC",
+        ),
+    )
     for p in summary.pairs:
         sep.add_row(
             escape(f"{p.a} – {p.b}"),
@@ -40,8 +49,7 @@ def summary_tables(summary: RunSummary) -> list[Table]:
             f"yes at {p.t_nmac_s:.1f} s" if p.nmac and p.t_nmac_s is not None else "no",
         )
     trk = Table(title="pilot hold errors (while a target is steady)", title_justify="left")
-    for col in ("aircraft", "heading [°]", "altitude [m]", "airspeed [m/s]"):
-        trk.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
+    add_unit_columns(trk, ("aircraft", "heading [°]", "altitude [m]", "airspeed [m/s]"))
     for t in summary.tracking:
         trk.add_row(
             escape(t.aircraft),
@@ -97,18 +105,20 @@ def _landing_table(summary: RunSummary) -> Table:
     rec = summary.landing
     assert rec is not None
     table = Table(title=escape(f"touchdown: {rec.outcome} — {rec.detail}"), title_justify="left")
-    for col in (
-        "aircraft",
-        "runway",
-        "at [s]",
-        "sink rate [m/s]",
-        "from aim point [m]",
-        "centreline offset [m]",
-        "bank [°]",
-        "pitch [°]",
-        "ground speed [m/s]",
-    ):
-        table.add_column(escape(col), justify="right" if "[" in col else "left", overflow="fold")
+    add_unit_columns(
+        table,
+        (
+            "aircraft",
+            "runway",
+            "at [s]",
+            "sink rate [m/s]",
+            "from aim point [m]",
+            "centreline offset [m]",
+            "bank [°]",
+            "pitch [°]",
+            "ground speed [m/s]",
+        ),
+    )
     table.add_row(
         escape(rec.aircraft),
         escape(rec.runway or "none"),
