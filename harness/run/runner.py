@@ -17,13 +17,10 @@ ground or diverges still finishes its log, with a summary saying why and when it
 With runways, the first touchdown ends the run as landed or crashed (``TouchdownMonitor``).
 """
 
-import math
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-
-import jsbsim
 
 import harness
 from harness.metrics.avoidance import PlannerTiming, avoidance_summaries
@@ -41,6 +38,8 @@ from harness.pilots.registry import build_pilot
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
+from harness.run.flight_watch import check_flight, touchdown_record
+from harness.run.loop_log import log_events, log_plan_records, log_targets, start_log
 from harness.run.signals import StopFlag
 from harness.scenario.model import Role, Scenario
 from harness.sense.loop import SensingLoop
@@ -53,7 +52,6 @@ ProgressFn = Callable[[float], None]
 # could lose between two pilot ticks at this sink rate, and at least this floor.
 CONTACT_WATCH_SINK_MPS = 150.0  # [m/s] faster than anything here sinks
 CONTACT_WATCH_M = 50.0  # [m]
-_MAX_ATTITUDE_RAD = math.radians(120.0)  # |roll| or |pitch| past this: the aircraft departed
 
 
 @dataclass(frozen=True)
@@ -169,7 +167,7 @@ def _fly(
     ]
     try:
         if log is not None:
-            _start_log(log, scenario, scenario_text, ids, sensing)
+            start_log(log, scenario, scenario_text, ids, sensing)
             if recorders:
                 log.register_json(ch.PLANNER_TOPIC, ch.PLANNER_SCHEMA)
     except BaseException:
@@ -218,7 +216,7 @@ def _fly(
                 own = sensing.ownship
                 pilots[own].perceive(states[own], sensing.perception(station_tick))
                 if log is not None:
-                    _log_plan_records(log, recorders)
+                    log_plan_records(log, recorders)
             if pilot_tick or last:
                 if touchdown is not None:
                     near_ground = [a for a in world.aircraft.values() if a.height_agl_m() < watch_m]
@@ -228,7 +226,7 @@ def _fly(
                 for g in goals:
                     g.update(states[g.aircraft])
                 if touched and touchdown is not None:
-                    landing = _touchdown(world, states, touchdown)
+                    landing = touchdown_record(world, states, touchdown)
                     reason = (
                         StopReason.LANDED
                         if landing.outcome == Outcome.LANDED
@@ -236,7 +234,7 @@ def _fly(
                     )
                     detail = f"aircraft {landing.aircraft!r}: {landing.detail}"
                     last = True
-                ended = None if touched else _check_flight(world, states)
+                ended = None if touched else check_flight(world, states)
                 if ended is not None:
                     reason, detail = ended
                     last = True
@@ -253,12 +251,12 @@ def _fly(
             if log is not None and (log_tick or last):
                 t = states[ids[0]].t_s
                 for aid in ids:
-                    log.aircraft(aid, states[aid], commands.get(aid), _targets(pilots[aid]))
+                    log.aircraft(aid, states[aid], commands.get(aid), log_targets(pilots[aid]))
                     reference = pilots[aid].reference()
                     if reference is not None:
                         log.json(ch.reference_topic(aid), t, {"t_s": t, **reference})
                 log.transforms(t, states)
-                n_events = _log_events(log, pilots, n_events)
+                n_events = log_events(log, pilots, n_events)
             if last:
                 break
             if progress is not None and k % progress_every == 0:
@@ -295,7 +293,7 @@ def _fly(
     )
     path = None
     if log is not None:
-        _log_events(log, pilots, n_events)
+        log_events(log, pilots, n_events)
         if landing is not None:
             log.json(
                 ch.EVENTS_TOPIC,
@@ -347,46 +345,6 @@ def pilot_truth(states: dict[str, AircraftState]) -> Mapping[str, AircraftState]
     return states
 
 
-def _start_log(
-    log: LogWriter,
-    scenario: Scenario,
-    scenario_text: str,
-    ids: list[str],
-    sensing: SensingLoop | None,
-) -> None:
-    """The log's channels, scene and metadata, written before the first step."""
-    if sensing is not None:
-        sensing.register(log)
-    # Safety bounds of D_safe/2 each touch when the pair is D_safe apart.
-    log.scene(0.0, ids, 0.5 * scenario.detect.d_safe_m)
-    log.metadata(
-        "scenario",
-        {
-            "name": scenario.name,
-            "seed": str(scenario.seed),
-            "text": scenario_text,
-            "harness_version": harness.__version__,
-            "jsbsim_version": jsbsim.__version__,
-            "schema_version": str(scenario.schema_version),
-        },
-    )
-
-
-def _targets(pilot: Pilot) -> dict[str, float | bool]:
-    t = pilot.targets()
-    return {
-        "heading_target_rad": t.heading_target_rad,
-        "heading_ref_rad": t.heading_ref_rad,
-        "altitude_target_m": t.altitude_target_m,
-        "altitude_ref_m": t.altitude_ref_m,
-        "airspeed_target_mps": t.airspeed_target_mps,
-        "airspeed_ref_mps": t.airspeed_ref_mps,
-        "heading_steady": t.heading_steady,
-        "altitude_steady": t.altitude_steady,
-        "airspeed_steady": t.airspeed_steady,
-    }
-
-
 class _EventBus:
     """Hands every pilot the events the others reported since the last tick."""
 
@@ -404,53 +362,3 @@ class _EventBus:
         if fresh:
             for pilot in self._pilots.values():
                 pilot.observe(fresh)
-
-
-def _log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
-    """Log pilot events not yet logged; returns the new count."""
-    events = sorted(
-        (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
-    )
-    for e in events[already:]:
-        log.json(
-            ch.EVENTS_TOPIC,
-            e.t_s,
-            {
-                "t_s": round(e.t_s, 9),
-                "aircraft": e.aircraft,
-                "kind": e.kind,
-                "index": e.index,
-                "detail": e.detail,
-            },
-        )
-    return len(events)
-
-
-def _log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) -> None:
-    """Log the plan records the planners made since the last call, one message each."""
-    for pilot in recorders:
-        for record in pilot.drain_plan_records():
-            log.json(ch.PLANNER_TOPIC, float(record["t_s"]), record)
-
-
-def _touchdown(
-    world: World, states: dict[str, AircraftState], monitor: TouchdownMonitor
-) -> LandingRecord:
-    """The record of the first aircraft (in scenario order) touching the ground now."""
-    aid = next(i for i, a in world.aircraft.items() if a.contact().gear or a.contact().structure)
-    return monitor.judge(aid, states[aid], world.aircraft[aid].contact())
-
-
-def _check_flight(world: World, states: dict[str, AircraftState]) -> tuple[StopReason, str] | None:
-    """Ground contact or divergence of any aircraft, else None."""
-    for aid, s in states.items():
-        # One sum: NaN or ±inf in any term makes it non-finite (and finite terms cannot
-        # overflow it: they are altitudes, speeds, angles and positions of an aircraft).
-        e, n, u = s.pos_enu_m.tolist()
-        if not math.isfinite(s.alt_msl_m + s.airspeed_mps + s.roll_rad + s.pitch_rad + e + n + u):
-            return StopReason.DIVERGED, f"aircraft {aid!r}: state is not finite"
-        if world.aircraft[aid].on_ground():
-            return StopReason.GROUND_CONTACT, f"aircraft {aid!r} hit the ground"
-        if abs(s.roll_rad) > _MAX_ATTITUDE_RAD or abs(s.pitch_rad) > _MAX_ATTITUDE_RAD:
-            return StopReason.DIVERGED, f"aircraft {aid!r} departed controlled flight"
-    return None

@@ -1,0 +1,80 @@
+"""What the run loop writes to its log besides the states: the channels, scene and metadata
+before the first step, each pilot's targets, the pilots' events and the planners' records."""
+
+from collections.abc import Sequence
+
+import jsbsim
+
+import harness
+from harness.pilots.base import Pilot, PlanRecordingPilot
+from harness.record import channels as ch
+from harness.record.writer import LogWriter
+from harness.scenario.model import Scenario
+from harness.sense.loop import SensingLoop
+
+
+def start_log(
+    log: LogWriter,
+    scenario: Scenario,
+    scenario_text: str,
+    ids: list[str],
+    sensing: SensingLoop | None,
+) -> None:
+    """The log's channels, scene and metadata, written before the first step."""
+    if sensing is not None:
+        sensing.register(log)
+    # Safety bounds of D_safe/2 each touch when the pair is D_safe apart.
+    log.scene(0.0, ids, 0.5 * scenario.detect.d_safe_m)
+    log.metadata(
+        "scenario",
+        {
+            "name": scenario.name,
+            "seed": str(scenario.seed),
+            "text": scenario_text,
+            "harness_version": harness.__version__,
+            "jsbsim_version": jsbsim.__version__,
+            "schema_version": str(scenario.schema_version),
+        },
+    )
+
+
+def log_targets(pilot: Pilot) -> dict[str, float | bool]:
+    t = pilot.targets()
+    return {
+        "heading_target_rad": t.heading_target_rad,
+        "heading_ref_rad": t.heading_ref_rad,
+        "altitude_target_m": t.altitude_target_m,
+        "altitude_ref_m": t.altitude_ref_m,
+        "airspeed_target_mps": t.airspeed_target_mps,
+        "airspeed_ref_mps": t.airspeed_ref_mps,
+        "heading_steady": t.heading_steady,
+        "altitude_steady": t.altitude_steady,
+        "airspeed_steady": t.airspeed_steady,
+    }
+
+
+def log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
+    """Log pilot events not yet logged; returns the new count."""
+    events = sorted(
+        (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
+    )
+    for e in events[already:]:
+        log.json(
+            ch.EVENTS_TOPIC,
+            e.t_s,
+            {
+                "t_s": round(e.t_s, 9),
+                "aircraft": e.aircraft,
+                "kind": e.kind,
+                "index": e.index,
+                "detail": e.detail,
+            },
+        )
+    return len(events)
+
+
+def log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) -> None:
+    """Log the plan records the planners made since the last call, one message each."""
+    for pilot in recorders:
+        for record in pilot.drain_plan_records():
+            log.json(ch.PLANNER_TOPIC, float(record["t_s"]), record)
