@@ -101,7 +101,11 @@ class EnergyController:
         self.trim = trim
         self.throttle_range = model.throttle_range(limits)
         self.loops = LongitudinalLoops(
-            model, gains, (limits.elevator_min_rad, limits.elevator_max_rad), self.throttle_range
+            model,
+            gains,
+            (limits.elevator_min_rad, limits.elevator_max_rad),
+            self.throttle_range,
+            limits.pitch_rate_max_rps,
         )
         self.last = trim.surfaces
         self.observer = AccelerationObserver(gains.lateral_observer_tau_s)

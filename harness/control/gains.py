@@ -60,6 +60,23 @@ class EnergyGains:
         turbulence; ``speed_gust_tau_s``): what the gust split leaves of each gust's drag
         and climb passes within seconds, and at 150 m/s and 3000 m the RCAM has 15 % of its
         thrust to spare. Calm air and a steady wind never apply it [s]; 0 turns it off.
+    idle_reserve_fraction : float
+        The throttle's reserve above idle, as a fraction of its range, inside which the
+        altitude loop's elevator takes the energy the engines will not shed (not in the
+        thesis: total-energy control's answer to a thrust limit, ``harness.control.reserve``,
+        docs/weather.md); 0 is the thesis's loop. The RCAM's 10 % (0.95° above its 0.5° idle)
+        is below the 1.6° of chapter 5's steepest calm descent.
+    full_reserve_fraction : float
+        The same below full throttle, where the elevator gives up height for the energy the
+        engines will not add; 0, the default, is the thesis's loop (chapter 4's turns fly
+        within 10 % of the RCAM's stop in calm air).
+    reserve_pitch_gain : float
+        k of the reserve's trade: the path is raised by k s / g for a surplus s [m/s²] the
+        engines will not shed [-].
+    outer_pitch_rate_margin_radps : float
+        The outer loop's pitch command (eq. 61) moves at most at the aircraft's pitch-rate
+        limit less the reference's rate and this margin (not in the thesis:
+        ``harness.control.reserve``) [rad/s]; negative turns the limit off.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -98,6 +115,10 @@ class EnergyGains:
     thrust_filter_tau_s: float = 0.0
     speed_gust_tau_s: float = 10.0
     gust_thrust_filter_tau_s: float = 2.0
+    idle_reserve_fraction: float = 0.1
+    full_reserve_fraction: float = 0.0
+    reserve_pitch_gain: float = 7.0
+    outer_pitch_rate_margin_radps: float = 0.017453292519943295  # 1°/s
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1

@@ -8,7 +8,8 @@ into the steady wind w̄, and the airspeed the aircraft would have in that stead
 |v − w̄|, replaces the measured one in the speed error: the measured airspeed less the gust
 part |v − w| − |v − w̄|; the drag of eq. (57) is taken at that airspeed and at the angle of
 attack the steady air would give (the measured α less the gust's part, the difference of
-the two air velocities' α in body axes). In calm air or a steady wind both parts are 0: the
+the two air velocities' α in body axes), and the flight path of eq. (57)'s weight term is the
+path through that air, sin γ = (ż − w̄_up)/V. In calm air or a steady wind both parts are 0: the
 air counts as moving only while the mean square of |w − w̄| (low-passed with the same time
 constant) exceeds (5 cm/s)², far above what a steady wind's ENU components drift by as the
 aircraft's local vertical turns away from the origin's (10⁻⁶ m/s a tick) and far below any
@@ -33,11 +34,14 @@ class GustPart:
         α(v − w) − α(v − w̄), both in the body axes of the measured attitude [rad].
     moving : bool
         True while the air moves against its low-pass (the split is in force).
+    steady_up_mps : float
+        The low-passed air mass's vertical velocity w̄_up, up positive [m/s].
     """
 
     airspeed_mps: float
     alpha_rad: float
     moving: bool = True
+    steady_up_mps: float = 0.0
 
 
 CALM = GustPart(0.0, 0.0, False)
@@ -110,4 +114,4 @@ class GustEstimator:
         alpha = _body_alpha(vn - wn, ve - we, wu - vu, roll, pitch, yaw) - _body_alpha(
             vn - sn, ve - se, su - vu, roll, pitch, yaw
         )
-        return GustPart(gusty - steady, alpha)
+        return GustPart(gusty - steady, alpha, True, su)

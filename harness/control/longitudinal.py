@@ -19,6 +19,9 @@ In gusts both the speed error and the drag of eq. (57) are taken at the airspeed
 aircraft would have in the low-passed air mass (``harness.control.gust``): the same loop in
 calm air or a steady wind, and one that leaves each gust's airspeed and drag to pass.
 
+Near the throttle's stops the elevator takes what the engines cannot (a thrust reserve), and
+the outer loop's pitch command moves within the pitch-rate limit (``harness.control.reserve``).
+
 The outer loop, eq. (61), adds to the elevator K1(z − z_d) + K2 tanh(0.1∫(z − z_d)) +
 K3(ż − ż_d) with K_j = −(K_d ζ / M_θ,δe)·k_j: the steady pitch change it makes is then
 −k_j × (error) whatever the aircraft, so k_j are pitch per metre. Eq. (62)'s K4(z − z_d) is a
@@ -32,6 +35,7 @@ from harness.control.disturbance import AccelerationObserver
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
+from harness.control.reserve import PitchCommandRoom, reserve_surplus_mps2
 from harness.units import G_MPS2
 
 _PITCH_INTEGRAL_MAX_RADPS2 = 0.05  # [rad/s²] the pitch integral's largest pitch acceleration
@@ -101,6 +105,9 @@ class LongitudinalLoops:
         Elevator limits [rad].
     throttle_range : tuple[float, float]
         Throttle limits, model unit.
+    pitch_rate_max_radps : float
+        The aircraft's pitch-rate limit, for the outer loop's pitch-rate room
+        (``harness.control.reserve``) [rad/s]; ``math.inf`` gives no room limit.
     """
 
     def __init__(
@@ -109,6 +116,7 @@ class LongitudinalLoops:
         gains: EnergyGains,
         elevator_range_rad: tuple[float, float],
         throttle_range: tuple[float, float],
+        pitch_rate_max_radps: float = math.inf,
     ) -> None:
         self.model = model
         self.gains = gains
@@ -120,6 +128,11 @@ class LongitudinalLoops:
         self.accel_filtered_mps2: float | None = None
         self.pitch_observer = AccelerationObserver(gains.pitch_observer_tau_s)
         self.load_filtered_mps2: float | None = None
+        self.reserve_surplus_mps2 = 0.0
+        self.pitch_room = PitchCommandRoom(
+            pitch_rate_max_radps if gains.outer_pitch_rate_margin_radps >= 0.0 else math.inf,
+            max(gains.outer_pitch_rate_margin_radps, 0.0),
+        )
 
     def throttle(
         self,
@@ -148,7 +161,8 @@ class LongitudinalLoops:
                 alpha_rad=m.alpha_rad - m.gust_alpha_rad,
             )
         # The disturbance terms of eq. (57), drag and weight along the path ...
-        load = model.drag_n(steady, elevator_rad) / model.mass_kg + G_MPS2 * math.sin(m.gamma_rad)
+        # (the path's angle through that air too: sin γ = (ż − w̄_up)/V in moving air)
+        load = model.drag_n(steady, elevator_rad) / model.mass_kg + G_MPS2 * m.steady_air_sin_gamma
         if g.gust_thrust_filter_tau_s > 0.0 and m.air_moving:
             # ... low-passed in moving air (EnergyGains.gust_thrust_filter_tau_s): what the
             # gust split leaves of each gust's drag and climb passes within seconds. Only
@@ -175,10 +189,28 @@ class LongitudinalLoops:
             prev = accel if self.accel_filtered_mps2 is None else self.accel_filtered_mps2
             accel = prev + dt_s / (g.thrust_filter_tau_s + dt_s) * (accel - prev)
             self.accel_filtered_mps2 = accel
-        thrust = model.mass_kg * accel / max(math.cos(m.alpha_rad), 0.2)
+        cos_alpha = max(math.cos(m.alpha_rad), 0.2)
+        thrust = model.mass_kg * accel / cos_alpha
         throttle = model.throttle_for_thrust(thrust, cond)
         lo, hi = self.throttle_range
-        # Anti-windup: the speed integral only moves when the throttle can follow it.
+        self.reserve_surplus_mps2 = 0.0
+        idle_band = full_band = 0.0
+        fractions = (g.idle_reserve_fraction, g.full_reserve_fraction)
+        if altitude is not None and max(fractions) > 0.0:
+            # The thrust reserve (harness.control.reserve): what the engines will not shed or
+            # add near a stop, for the elevator to trade (eq. 61's pitch command).
+            k = cos_alpha / model.mass_kg
+            self.reserve_surplus_mps2 = reserve_surplus_mps2(
+                throttle,
+                accel,
+                self.throttle_range,
+                fractions,
+                lambda th: model.thrust_n(th, cond) * k,
+            )
+            idle_band, full_band = (f * (hi - lo) for f in fractions)
+        # Anti-windup: the speed integral only moves when the throttle can follow it (inside
+        # the reserve, when the elevator trades the energy).
+        lo, hi = lo + idle_band, hi - full_band
         if (lo < throttle < hi) or (throttle >= hi and e_v > 0) or (throttle <= lo and e_v < 0):
             self.speed_integral_m += e_v * dt_s
         return LongitudinalOutput(math.nan, throttle, thrust)
@@ -235,6 +267,10 @@ class LongitudinalLoops:
             + g.altitude_k2_rad * math.tanh(s * self.altitude_integral_m_s)
             + g.altitude_k3_rad_per_mps * e_zdot
         )
+        # The pitch-rate room and the thrust reserve's trade (harness.control.reserve): the
+        # steady pitch change is −pitch_cmd, so the surplus s raises the path by k s / g.
+        pitch_cmd = self.pitch_room.limit(pitch_cmd, pitch.pitch_rate_radps, dt_s)
+        pitch_cmd -= g.reserve_pitch_gain * self.reserve_surplus_mps2 / G_MPS2
         scale = -iy * kd * zeta / terms.elevator_nm_per_rad  # K_j = scale · k_j, eq. (61)
         elevator += scale * pitch_cmd
         self._asked_pitch(q, q_dot + scale * pitch_cmd * terms.elevator_nm_per_rad / iy, elevator)

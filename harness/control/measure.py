@@ -45,6 +45,9 @@ class Measurement:
         or a steady wind [m/s, rad].
     air_moving : bool
         True while the gust split is in force (the air moves against its low-pass).
+    steady_up_mps : float
+        The low-passed air mass's vertical velocity while the split is in force, up
+        positive; 0 otherwise [m/s].
     """
 
     t_s: float
@@ -61,6 +64,7 @@ class Measurement:
     gust_airspeed_mps: float = 0.0
     gust_alpha_rad: float = 0.0
     air_moving: bool = False
+    steady_up_mps: float = 0.0
     _body_rates: Vec3 = field(init=False, repr=False, compare=False)
     _euler_rates: Vec3 = field(init=False, repr=False, compare=False)
     _condition: FlightCondition = field(init=False, repr=False, compare=False)
@@ -96,6 +100,14 @@ class Measurement:
     def gamma_rad(self) -> float:
         """Flight-path angle γ = asin(ż/V) [rad]."""
         return math.asin(max(-1.0, min(1.0, self.climb_rate_mps / self.airspeed_mps)))
+
+    @property
+    def steady_air_sin_gamma(self) -> float:
+        """sin γ of the path through the low-passed air mass, (ż − w̄_up)/V; sin γ in calm
+        air or a steady wind (where w̄_up is 0 and the thesis's γ = asin(ż/V) is kept)."""
+        if not self.air_moving:
+            return math.sin(self.gamma_rad)
+        return max(-1.0, min(1.0, (self.climb_rate_mps - self.steady_up_mps) / self.airspeed_mps))
 
     def condition(self) -> FlightCondition:
         """The aerodynamic state for the model terms (built once per measurement)."""

@@ -74,4 +74,5 @@ class ControllerSensors:
             gust_airspeed_mps=gust.airspeed_mps,
             gust_alpha_rad=gust.alpha_rad,
             air_moving=gust.moving,
+            steady_up_mps=gust.steady_up_mps,
         )

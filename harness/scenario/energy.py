@@ -87,6 +87,10 @@ class EnergyGainsSpec(_Strict):
     heading_kd_ps: Annotated[float, Field(gt=0.0)] | None = None
     lateral_observer_tau_s: Annotated[float, Field(ge=0.0, le=10.0)] | None = None
     pitch_observer_tau_s: Annotated[float, Field(ge=0.0, le=10.0)] | None = None
+    idle_reserve_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] | None = None
+    full_reserve_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] | None = None
+    reserve_pitch_gain: Annotated[float, Field(ge=0.0, le=50.0)] | None = None
+    outer_pitch_rate_margin_radps: Annotated[float, Field(le=1.0)] | None = None
 
 
 class GoAroundSpec(_Strict):
