@@ -269,7 +269,7 @@ class LongitudinalLoops:
         )
         # The pitch-rate room and the thrust reserve's trade (harness.control.reserve): the
         # steady pitch change is −pitch_cmd, so the surplus s raises the path by k s / g.
-        pitch_cmd = self.pitch_room.limit(pitch_cmd, pitch.pitch_rate_radps, dt_s)
+        pitch_cmd = self.pitch_room.limit(pitch_cmd, pitch.pitch_rate_radps, pitch_rate, dt_s)
         pitch_cmd -= g.reserve_pitch_gain * self.reserve_surplus_mps2 / G_MPS2
         scale = -iy * kd * zeta / terms.elevator_nm_per_rad  # K_j = scale · k_j, eq. (61)
         elevator += scale * pitch_cmd

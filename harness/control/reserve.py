@@ -21,9 +21,11 @@ inside the reserve (anti-windup at its edge instead of at the stop).
 
 **Pitch-rate room.** The altitude loop's answers to a vertical gust change its pitch command at
 up to 3°/s while the reference itself pitches at 3–4°/s through a schedule's transitions; the
-two add past the RCAM's 5°/s. The outer loop's command moves at most at the limit less the
-reference's own rate and a margin (``outer_pitch_rate_margin_radps``), and never slower than
-a fifth of the limit.
+two add past the RCAM's 5°/s. While the aircraft pitches faster than the limit less twice a
+margin m (``outer_pitch_rate_margin_radps``, 1.25°/s: above 2.5°/s on the RCAM), the outer
+loop's command moves at most at the limit less the reference's own rate and m, and never slower
+than a fifth of the limit. Below that the command is free: a room kept at all times lagged
+chapter 4's altitude hold in turbulence (peak altitude error 9.5 → 11.6 m).
 """
 
 import math
@@ -69,14 +71,15 @@ def reserve_surplus_mps2(
 
 
 class PitchCommandRoom:
-    """Rate limit on the outer loop's pitch command (eq. 61) [rad].
+    """Rate limit on the outer loop's pitch command (eq. 61) near the pitch-rate limit [rad].
 
     Parameters
     ----------
     pitch_rate_max_radps : float
-        The aircraft's pitch-rate limit [rad/s]; ``math.inf`` turns the limit off.
+        The aircraft's pitch-rate limit [rad/s]; ``math.inf`` turns the room off.
     margin_radps : float
-        Kept free for what the air adds [rad/s].
+        m: the room acts while |θ̇| exceeds the limit less 2m, and keeps m free for what the
+        air adds [rad/s].
     """
 
     def __init__(self, pitch_rate_max_radps: float, margin_radps: float) -> None:
@@ -84,14 +87,36 @@ class PitchCommandRoom:
         self.margin = margin_radps
         self._last: float | None = None
 
-    def limit(self, command_rad: float, reference_rate_radps: float, dt_s: float) -> float:
-        """The command moved at most by the room this tick [rad]."""
-        if math.isinf(self.rate_max) or self._last is None:
+    def limit(
+        self,
+        command_rad: float,
+        reference_rate_radps: float,
+        pitch_rate_radps: float,
+        dt_s: float,
+    ) -> float:
+        """This tick's command [rad]: ``command_rad`` moved from the last one at most by the room.
+
+        Parameters
+        ----------
+        command_rad : float
+            The outer loop's pitch command [rad].
+        reference_rate_radps : float
+            θ̇_d, the reference's own pitch rate [rad/s].
+        pitch_rate_radps : float
+            θ̇, the aircraft's pitch rate [rad/s].
+        dt_s : float
+            Time since the last tick [s].
+        """
+        last = self._last
+        if (
+            last is None
+            or math.isinf(self.rate_max)
+            or abs(pitch_rate_radps) < self.rate_max - 2.0 * self.margin
+        ):
             self._last = command_rad
             return command_rad
         room = max(0.2 * self.rate_max, self.rate_max - abs(reference_rate_radps) - self.margin)
         step = room * dt_s
-        last = self._last
         command_rad = last - step if command_rad < last - step else command_rad
         command_rad = last + step if command_rad > last + step else command_rad
         self._last = command_rad

@@ -48,3 +48,16 @@ def test_a_breach_is_named_with_its_value_and_limit() -> None:
         "a command at its stop in 20 % of the ticks (limit 0)",
         "roll rate 4.7°/s (limit 3°/s)",
     )
+
+
+def test_pitch_tracking_in_moderate_turbulence_keeps_the_throttle_off_its_stops() -> None:
+    # Eq. (57)'s weight term along the path through the low-passed air mass: with γ over
+    # ground, a long downdraft asked for less than idle (seed 10: 0.22 % of the ticks).
+    root = shipped_scenarios_dir()
+    assert root is not None
+    path = root / "thesis" / "ch5_pitch_tracking.yaml"
+    scenario = load_scenario(path, ("atmosphere.turbulence.severity=moderate", "seed=10"))
+    result = run_scenario(scenario, path.read_text(encoding="utf-8"), None)
+    (control,) = result.summary.to_json()["control"]
+    assert envelope_breaches(control, load_limits("rcam")) == ()
+    assert control["saturated_fraction"] == 0.0
