@@ -73,11 +73,11 @@ class EnergyGains:
     reserve_pitch_gain : float
         k of the reserve's trade: the path is raised by k s / g for a surplus s [m/s²] the
         engines will not shed [-].
-    outer_pitch_rate_margin_radps : float
-        m of the outer loop's pitch-rate room (not in the thesis: ``harness.control.reserve``):
-        while the aircraft pitches faster than its limit less 2m, the pitch command of eq. (61)
-        moves at most at the limit less the reference's own rate and m [rad/s]; negative
-        turns the room off.
+    pitch_rate_margin_radps : float
+        The inner loop's pitch-rate protection (not in the thesis:
+        ``harness.control.reserve``): the pitch rate eq. (53) steers to, θ̇_d − ζ(θ − θ_d)
+        (with the outer loop's command counted in the error), is held within the aircraft's
+        pitch-rate limit less this margin [rad/s]; negative turns it off.
     altitude_k1_rad_per_m : float
         K1 of eq. (61) as pitch per metre of altitude error [rad/m].
     altitude_k2_rad : float
@@ -119,7 +119,7 @@ class EnergyGains:
     idle_reserve_fraction: float = 0.1
     full_reserve_fraction: float = 0.0
     reserve_pitch_gain: float = 7.0
-    outer_pitch_rate_margin_radps: float = 0.021816615649929118  # 1.25°/s
+    pitch_rate_margin_radps: float = 0.013089969389957471  # 0.75°/s
     altitude_k1_rad_per_m: float = 0.004
     altitude_k2_rad: float = 0.01
     altitude_integral_scale_per_m_s: float = 0.1

@@ -35,7 +35,7 @@ from harness.control.disturbance import AccelerationObserver
 from harness.control.gains import EnergyGains
 from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
-from harness.control.reserve import PitchCommandRoom, reserve_surplus_mps2
+from harness.control.reserve import protected_rate_radps, reserve_surplus_mps2
 from harness.units import G_MPS2
 
 _PITCH_INTEGRAL_MAX_RADPS2 = 0.05  # [rad/s²] the pitch integral's largest pitch acceleration
@@ -106,8 +106,8 @@ class LongitudinalLoops:
     throttle_range : tuple[float, float]
         Throttle limits, model unit.
     pitch_rate_max_radps : float
-        The aircraft's pitch-rate limit, for the outer loop's pitch-rate room
-        (``harness.control.reserve``) [rad/s]; ``math.inf`` gives no room limit.
+        The aircraft's pitch-rate limit, for the pitch-rate protection
+        (``harness.control.reserve``) [rad/s]; ``math.inf`` gives none.
     """
 
     def __init__(
@@ -129,10 +129,7 @@ class LongitudinalLoops:
         self.pitch_observer = AccelerationObserver(gains.pitch_observer_tau_s)
         self.load_filtered_mps2: float | None = None
         self.reserve_surplus_mps2 = 0.0
-        self.pitch_room = PitchCommandRoom(
-            pitch_rate_max_radps if gains.outer_pitch_rate_margin_radps >= 0.0 else math.inf,
-            max(gains.outer_pitch_rate_margin_radps, 0.0),
-        )
+        self.pitch_rate_max_radps = pitch_rate_max_radps
 
     def throttle(
         self,
@@ -180,8 +177,10 @@ class LongitudinalLoops:
         accel += -g.throttle_pitch_mps2_per_rad * (m.pitch_rad - pitch.pitch_rad) - (
             g.throttle_pitch_rate_mps2_per_radps * (pitch_rate - pitch.pitch_rate_radps)
         )  # eq. (54)
+        alt_term = 0.0
         if altitude is not None:
-            accel += g.altitude_k4_mps2_per_m * (m.altitude_m - altitude.altitude_m)  # eq. (62)
+            alt_term = g.altitude_k4_mps2_per_m * (m.altitude_m - altitude.altitude_m)
+            accel += alt_term  # eq. (62)
         if g.thrust_filter_tau_s > 0.0:
             # The robustness term against gusts: the engines cannot follow the drag and
             # airspeed of each gust (turbulence moves them within seconds), so the thrust
@@ -200,6 +199,19 @@ class LongitudinalLoops:
             # The thrust reserve (harness.control.reserve): what the engines will not shed or
             # add near a stop, for the elevator to trade (eq. 61's pitch command).
             k = cos_alpha / model.mass_kg
+            idle_band, full_band = (f * (hi - lo) for f in fractions)
+            # Eq. (62)'s altitude term moves the thrust only up to the reserve's edge.
+            base = accel - alt_term
+            if idle_band > 0.0 and alt_term < 0.0:
+                edge = model.thrust_n(lo + idle_band, cond) * k
+                if accel < edge:
+                    accel = base + min(0.0, max(alt_term, edge - base))
+            if full_band > 0.0 and alt_term > 0.0:
+                edge = model.thrust_n(hi - full_band, cond) * k
+                if accel > edge:
+                    accel = base + max(0.0, min(alt_term, edge - base))
+            thrust = model.mass_kg * accel / cos_alpha
+            throttle = model.throttle_for_thrust(thrust, cond)
             self.reserve_surplus_mps2 = reserve_surplus_mps2(
                 throttle,
                 accel,
@@ -207,13 +219,25 @@ class LongitudinalLoops:
                 fractions,
                 lambda th: model.thrust_n(th, cond) * k,
             )
-            idle_band, full_band = (f * (hi - lo) for f in fractions)
         # Anti-windup: the speed integral only moves when the throttle can follow it (inside
         # the reserve, when the elevator trades the energy).
         lo, hi = lo + idle_band, hi - full_band
         if (lo < throttle < hi) or (throttle >= hi and e_v > 0) or (throttle <= lo and e_v < 0):
             self.speed_integral_m += e_v * dt_s
         return LongitudinalOutput(math.nan, throttle, thrust)
+
+    def _protect(
+        self, pitch: PitchReference, e: float, c: float, cp: float, iy: float, terms: PitchTerms
+    ) -> float:
+        """The elevator [rad] that holds eq. (53)'s pitch-rate target within the limit less
+        ``pitch_rate_margin_radps`` (``harness.control.reserve``), with the outer loop's
+        command ``c`` [rad] counted in the pitch error ``e`` [rad]; 0 inside it."""
+        g = self.gains
+        target = pitch.pitch_rate_radps - g.pitch_zeta_ps * (e + c)
+        held = protected_rate_radps(target, self.pitch_rate_max_radps, g.pitch_rate_margin_radps)
+        if held == target:
+            return 0.0
+        return iy * g.pitch_kd_ps * (held - target) / cp / terms.elevator_nm_per_rad
 
     def _asked_pitch(self, q: float, q_dot: float, elevator: float) -> None:
         lo, hi = self.elevator_range
@@ -257,6 +281,7 @@ class LongitudinalLoops:
         thrust_moment = terms.thrust_arm_m * model.thrust_n(throttle, cond)
         elevator = (moment - terms.moment0_nm - thrust_moment) / terms.elevator_nm_per_rad
         if altitude is None:
+            elevator += self._protect(pitch, e, 0.0, cp, iy, terms)
             self._asked_pitch(q, q_dot, elevator)
             return elevator
         e_z = m.altitude_m - altitude.altitude_m
@@ -267,12 +292,12 @@ class LongitudinalLoops:
             + g.altitude_k2_rad * math.tanh(s * self.altitude_integral_m_s)
             + g.altitude_k3_rad_per_mps * e_zdot
         )
-        # The pitch-rate room and the thrust reserve's trade (harness.control.reserve): the
-        # steady pitch change is −pitch_cmd, so the surplus s raises the path by k s / g.
-        pitch_cmd = self.pitch_room.limit(pitch_cmd, pitch.pitch_rate_radps, pitch_rate, dt_s)
+        # The thrust reserve's trade (harness.control.reserve): the steady pitch change is
+        # −pitch_cmd, so the surplus s raises the path by k s / g.
         pitch_cmd -= g.reserve_pitch_gain * self.reserve_surplus_mps2 / G_MPS2
         scale = -iy * kd * zeta / terms.elevator_nm_per_rad  # K_j = scale · k_j, eq. (61)
         elevator += scale * pitch_cmd
+        elevator += self._protect(pitch, e, pitch_cmd, cp, iy, terms)
         self._asked_pitch(q, q_dot + scale * pitch_cmd * terms.elevator_nm_per_rad / iy, elevator)
         lo, hi = self.elevator_range
         # Anti-windup: integrate only while the elevator can act on it, and keep tanh unsaturated.

@@ -1,5 +1,5 @@
-"""Margins of the altitude loop: a thrust reserve traded through the elevator, and a pitch-rate
-room for the outer loop's pitch command.
+"""Margins of the longitudinal loops: a thrust reserve traded through the elevator, and a
+protection of the pitch rate.
 
 **Thrust reserve.** Eq. (57) holds the airspeed with thrust and eq. (61) the altitude with the
 elevator. Where the thrust the two ask for leaves the throttle's range, the energy they want
@@ -19,13 +19,19 @@ default: chapter 4's RCAM at 150 m/s and 3000 m flies its turns within 10 % of t
 calm air, and trading there would take height in every turn. The speed integral holds still
 inside the reserve (anti-windup at its edge instead of at the stop).
 
-**Pitch-rate room.** The altitude loop's answers to a vertical gust change its pitch command at
-up to 3°/s while the reference itself pitches at 3–4°/s through a schedule's transitions; the
-two add past the RCAM's 5°/s. While the aircraft pitches faster than the limit less twice a
-margin m (``outer_pitch_rate_margin_radps``, 1.25°/s: above 2.5°/s on the RCAM), the outer
-loop's command moves at most at the limit less the reference's own rate and m, and never slower
-than a fifth of the limit. Below that the command is free: a room kept at all times lagged
-chapter 4's altitude hold in turbulence (peak altitude error 9.5 → 11.6 m).
+**The altitude term at the reserve.** Eq. (62)'s K4(z − z_d) asks for less thrust when the
+aircraft is high. At the reserve's edge that wish cannot be met, and traded through the
+elevator it would raise the path further when high: a loop whose gain, k K4 / g, exceeds the
+outer loop's own K1 (0.007 against 0.004 rad/m) and which took the altitude error of chapter 5
+in moderate turbulence past 50 m and back to the idle stop. So the altitude term lowers the
+thrust only down to the reserve's edge, and only what the speed and load terms ask for below it
+is traded.
+
+**Pitch-rate protection.** Eq. (53) steers the pitch rate to θ̇_d − ζ(θ − θ_d) (the outer
+loop's command counted as pitch error). Through a schedule's transitions the reference itself
+pitches at 3–4°/s; a pitch error of a degree or two that the gusts or the reserve's trade left
+adds to it past the RCAM's 5°/s. That rate is held within the limit less a margin
+(``pitch_rate_margin_radps``, 0.75°/s): beyond it the inner loop tracks the bound instead.
 """
 
 import math
@@ -70,54 +76,20 @@ def reserve_surplus_mps2(
     return 0.0
 
 
-class PitchCommandRoom:
-    """Rate limit on the outer loop's pitch command (eq. 61) near the pitch-rate limit [rad].
+def protected_rate_radps(target_radps: float, rate_max_radps: float, margin_radps: float) -> float:
+    """The pitch rate the inner loop steers to, held within the limit less the margin [rad/s].
 
     Parameters
     ----------
-    pitch_rate_max_radps : float
-        The aircraft's pitch-rate limit [rad/s]; ``math.inf`` turns the room off.
+    target_radps : float
+        θ̇_d − ζ(θ − θ_d + c), eq. (53)'s pitch-rate target with the outer loop's command c
+        [rad/s].
+    rate_max_radps : float
+        The aircraft's pitch-rate limit [rad/s].
     margin_radps : float
-        m: the room acts while |θ̇| exceeds the limit less 2m, and keeps m free for what the
-        air adds [rad/s].
+        Kept free for what the air adds; negative turns the protection off [rad/s].
     """
-
-    def __init__(self, pitch_rate_max_radps: float, margin_radps: float) -> None:
-        self.rate_max = pitch_rate_max_radps
-        self.margin = margin_radps
-        self._last: float | None = None
-
-    def limit(
-        self,
-        command_rad: float,
-        reference_rate_radps: float,
-        pitch_rate_radps: float,
-        dt_s: float,
-    ) -> float:
-        """This tick's command [rad]: ``command_rad`` moved from the last one at most by the room.
-
-        Parameters
-        ----------
-        command_rad : float
-            The outer loop's pitch command [rad].
-        reference_rate_radps : float
-            θ̇_d, the reference's own pitch rate [rad/s].
-        pitch_rate_radps : float
-            θ̇, the aircraft's pitch rate [rad/s].
-        dt_s : float
-            Time since the last tick [s].
-        """
-        last = self._last
-        if (
-            last is None
-            or math.isinf(self.rate_max)
-            or abs(pitch_rate_radps) < self.rate_max - 2.0 * self.margin
-        ):
-            self._last = command_rad
-            return command_rad
-        room = max(0.2 * self.rate_max, self.rate_max - abs(reference_rate_radps) - self.margin)
-        step = room * dt_s
-        command_rad = last - step if command_rad < last - step else command_rad
-        command_rad = last + step if command_rad > last + step else command_rad
-        self._last = command_rad
-        return command_rad
+    if margin_radps < 0.0 or math.isinf(rate_max_radps):
+        return target_radps
+    bound = max(rate_max_radps - margin_radps, 0.0)
+    return max(-bound, min(bound, target_radps))

@@ -90,7 +90,7 @@ class EnergyGainsSpec(_Strict):
     idle_reserve_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] | None = None
     full_reserve_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] | None = None
     reserve_pitch_gain: Annotated[float, Field(ge=0.0, le=50.0)] | None = None
-    outer_pitch_rate_margin_radps: Annotated[float, Field(le=1.0)] | None = None
+    pitch_rate_margin_radps: Annotated[float, Field(le=1.0)] | None = None
 
 
 class GoAroundSpec(_Strict):
