@@ -12,52 +12,20 @@ is out of the intruder's safety bound — the closest approach is behind it and 
 opening beyond D_safe — it turns by ∓2ψ* (to ψ_i ∓ ψ*), which brings it back to its original
 track along the mirror image of its first leg; on reaching the track it turns back to ψ_i.
 
-**Turn direction.** The thesis always turns right: its encounters are head-on, where the
-right turn opens the miss as well as the left. An intruder that would pass a little to the
-ownship's right (chapter 4 scenario 1 with the intruder's heading turned by −6°: unavoided
-miss 1808 m, just inside D_safe) is the counter-example: turning right crosses its path, and
-the 80° right turn flown as printed ended at 1393 m, closer than with no avoidance. So the
-planner predicts both turns (with the smoother below, or a turn at the heading-rate bound
-without one) and takes the right one if it reaches D_safe·margin with a turn at most
-``_RIGHT_OF_WAY_DEG`` wider than the left's, else the left one; when neither reaches it,
-the side with the larger predicted miss, and no turn at all when even that predicts less
-than holding the present heading. A turn widened later stays on its side.
+**Turn direction, influence factor, turn lag.** The right turn unless the left is the one
+that opens the miss; ρ = |V_r| / (2 |V_own|); and, with the pilot's smoother, the smallest
+turn whose predicted miss reaches D_safe·margin (``harness.plan.dgg_geometry``).
 
-**Influence factor.** The thesis names ρ but gives no formula. Here ρ = |V_r| / (2 |V_own|):
-eq. (25) is the geometry of two aircraft of equal speed meeting head-on, for which the
-closing speed is twice the ownship's and ρ = 1; the lateral offset a heading change ψ builds
-before the CPA is V_own sin ψ · R / |V_r|, so keeping that offset for another closing speed
-asks for sin ψ* ≈ (|V_r| / 2V_own) sin ψ, i.e. ψ* ≈ ρψ to first order. A faster intruder
-(thesis scenarios 2 and 3) gives ρ > 1 and a larger turn, a slower one (scenario 4) ρ < 1.
-ρ is evaluated once, when the avoidance starts, from the track of the intruder.
-
-**Turn lag.** Eq. (25) gives the tangent heading for a turn made at once. The flatness
-reference (eqs. 30–37) reaches a heading step only gradually — at 150 m/s the RCAM's roll
-limits (±25°, ±3°/s) hold it below about 1.7°/s — and the lateral offset the geometry counts
-on is not built in time: flown as printed, the chapter 4 turn misses the 1852 m circle by
-several hundred metres. With ``heading_profile`` given (the smoother the pilot will fly), the
-planner predicts the closest approach of the smoothed turn against the intruder's track and
-takes, on each side, the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted
-miss distance reaches D_safe·margin, or the best one when none does.
-
-**Holding the track.** The original track is the route the ownship started on (its first
-position and course) when it is still on it at the first avoidance — within 3° of that
-course and 1 km of that line — else the low-passed course flown then, from where it is.
-Back on it, the heading ψ_i alone leaves every drift a gust or turbulence puts across the
-track in place (in light and moderate turbulence chapter 4 scenario 1 ended 246–388 m off
-it); so once the last turn has settled the planner re-checks the cross-track error x every
-2 s and flies the course ψ_i − atan(x / L), L the distance of 30 s of flight (the bearing
-of a point that far ahead on the track, as carrot chasing), at most 10° off ψ_i.
+**Holding the track.** The original track ψ_i and the hold that keeps the ownship on it
+once back are ``harness.plan.dgg_track``'s.
 
 **More than one conflict, more than once.** Every intruder in conflict within R becomes a
 threat of the manoeuvre. The turn ψ' is the smallest whose predicted miss reaches
 D_safe·margin against every threat at once (the minimum over their tracks); a conflict that
 appears during the manoeuvre joins the threats and widens the turn, and one that appears
 while returning or after the rejoin starts a new avoidance from the heading flown then,
-always relative to the original track ψ_i. The turn back waits until every threat is clear;
-a threat whose track has dropped out counts as clear only once its last predicted closest
-approach is ``lost_track_margin_s`` behind and its track, extrapolated, is beyond D_safe and
-opening — losing a track never ends an avoidance by itself.
+always relative to the original track ψ_i. The turn back waits until every threat is clear
+(``harness.plan.dgg_threats``: a lost track never ends an avoidance by itself).
 
 **On final approach, go around.** An ownship that flies an approach (the pilot hands the
 planner its runway) and is on final — within ``final_approach_m`` before the threshold (or
@@ -79,9 +47,7 @@ from harness.plan.dgg_geometry import (
     LEFT,
     RIGHT,
     HeadingProfileFn,
-    air_speed_h_mps,
     choose_turn,
-    clear_of,
     dgg_heading_change,
     influence_factor,
     predicted_miss_m,
@@ -89,6 +55,8 @@ from harness.plan.dgg_geometry import (
     tau_s,
     wind_correction_rad,
 )
+from harness.plan.dgg_threats import Threats
+from harness.plan.dgg_track import OriginalTrack, hold_offset_rad, turn_drift_m
 from harness.plan.wind import WindEstimator
 from harness.scenario.planners import DggSpec
 from harness.tracks.track import Track
@@ -104,10 +72,6 @@ PHASES = (CRUISE, AVOID, RETURN, RESUME, GO_AROUND)
 _FINAL_CROSS_M = 1000.0  # [m] on final: this close to the extended centreline
 _MAX_TURN_DEG = 80.0  # the largest lag-corrected turn tried [deg]
 _RIGHT_OF_WAY_DEG = 5.0  # the right turn is taken if no wider than the left by this [deg]
-_ON_ROUTE_DEG = 3.0  # within this of its first course, the ownship is on its route [deg]
-_ON_ROUTE_M = 1000.0  # [m] within this of its first line, the ownship is on its route
-_HOLD_LOOKAHEAD_S = 30.0  # [s] the track hold aims this far ahead along the original track
-_HOLD_MAX_DEG = 10.0  # the track hold's largest course correction [deg]
 _HOLD_SETTLED_DEG = 2.0  # the hold starts once the course is this close to its target [deg]
 _HOLD_DEADBAND_DEG = 0.25  # a smaller change of the correction is not flown [deg]
 _HOLD_PERIOD_S = 2.0  # [s] the track hold re-checks the cross-track error this often
@@ -160,14 +124,6 @@ DGG_SPEC_ONLY = ("type", "lag_correction")
 
 
 @dataclass
-class _Threat:
-    """An intruder the manoeuvre avoids: its last track and predicted closest approach."""
-
-    track: Track
-    t_cpa_s: float
-
-
-@dataclass
 class DggPlanner:
     """The chapter 4 planner: a turn around every threat, then back to the track.
 
@@ -195,32 +151,26 @@ class DggPlanner:
     _offset_rad: float = 0.0
     _side: float = RIGHT
     _largest_rad: float = 0.0
-    _psi_i: float | None = None
-    _track_origin: np.ndarray | None = None
-    _route: tuple[np.ndarray, float] | None = None  # start position [m] and course [rad]
-    _threats: dict[int, _Threat] = field(default_factory=dict)
+    _track: OriginalTrack = field(default_factory=OriginalTrack)
+    _threats: Threats = field(init=False)
     _next_check_s: float = 0.0
     _estimate: WindEstimator = field(default_factory=WindEstimator)
+
+    def __post_init__(self) -> None:
+        self._threats = Threats(self.config.lost_track_margin_s)
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """Advance the manoeuvre's state machine; a new plan when the phase or turn changes."""
         # The steady wind, not the gust of the instant, sets the plans' crab and drift.
         own = self._estimate.update(own)
-        if self._route is None:
-            self._route = (np.array(own.pos_enu_m[:2], dtype=float), own.course_rad)
+        self._track.note_start(own)
         tracks = {t.icao: t for t in perception.tracks}
-        for icao, threat in self._threats.items():
-            if icao in tracks:
-                threat.track = tracks[icao]
-                tau = tau_s(own, tracks[icao])
-                if tau > 0.0:
-                    threat.t_cpa_s = own.t_s + tau
-        new = self._new_threats(own, perception, tracks)
+        self._threats.refresh(own, tracks)
+        new = self._threats.new_in_conflict(own, perception, tracks, self.config.detection_range_m)
         d_safe = perception.d_safe_m
         if self.phase == GO_AROUND:
-            for track, tau in new:
-                self._threats[track.icao] = _Threat(track, own.t_s + tau)
-            if all(self._threatclear_of(own, icao, tracks, d_safe) for icao in self._threats):
+            self._threats.add(own, new)
+            if self._threats.all_clear(own, tracks, d_safe):
                 self._threats.clear()
                 self.phase = CRUISE
             return None
@@ -230,7 +180,7 @@ class DggPlanner:
             return self._start(own, perception, new) if new else self._maybe_rejoin(own)
         if new:
             return self._widen(own, perception, new)
-        if all(self._threatclear_of(own, icao, tracks, d_safe) for icao in self._threats):
+        if self._threats.all_clear(own, tracks, d_safe):
             return self._turn_back(own)
         return self._maybe_widen(own, perception)
 
@@ -246,8 +196,7 @@ class DggPlanner:
         )
 
     def _go_around(self, own: AircraftState, new: list[tuple[Track, float]]) -> Plan:
-        for track, tau in new:
-            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        self._threats.add(own, new)
         self.phase = GO_AROUND
         self.go_arounds += 1
         names = ", ".join(f"{t.icao:06X} (τ = {tau:.1f} s)" for t, tau in new)
@@ -266,35 +215,6 @@ class DggPlanner:
             "avoidances": float(self.avoidances),
             "go_arounds": go_arounds,
         }
-
-    def _new_threats(
-        self, own: AircraftState, perception: Perception, tracks: dict[int, Track]
-    ) -> list[tuple[Track, float]]:
-        """Intruders newly in conflict within R, with their time to the CPA [s]."""
-        out = []
-        for c in perception.conflicts:
-            track = tracks.get(c.icao)
-            if track is None or c.icao in self._threats:
-                continue
-            rng = float(np.linalg.norm(track.pos_enu_m[:2] - own.pos_enu_m[:2]))
-            if rng <= self.config.detection_range_m:
-                out.append((track, c.tau_s))
-        return out
-
-    def _threatclear_of(
-        self, own: AircraftState, icao: int, tracks: dict[int, Track], d_safe_m: float
-    ) -> bool:
-        threat = self._threats[icao]
-        if icao in tracks:
-            return clear_of(own, tracks[icao], d_safe_m)
-        # A lost track: keep avoiding until its predicted CPA is well behind.
-        if own.t_s < threat.t_cpa_s + self.config.lost_track_margin_s:
-            return False
-        t = threat.track
-        extrapolated = t.pos_enu_m + t.vel_enu_mps * (own.t_s - t.t_s)
-        ghost = Track(t.icao, t.callsign, own.t_s, extrapolated, t.vel_enu_mps, t.cov,
-                      t.last_update_s, t.n_updates)  # fmt: skip
-        return clear_of(own, ghost, d_safe_m)
 
     def _geometric_turn(
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
@@ -316,10 +236,8 @@ class DggPlanner:
     def _start(
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
     ) -> Plan:
-        if self._psi_i is None:
-            self._psi_i, self._track_origin = self._original_track(own)
-        for track, tau in new:
-            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        self._track.fix(own, self._estimate.course_rad)
+        self._threats.add(own, new)
         psi_star, note = self._geometric_turn(own, perception, new)
         horizon = max(tau for _, tau in new)
         offset = self._chosen_turn(own, max(psi_star, 0.0), perception.d_safe_m, horizon,
@@ -337,8 +255,7 @@ class DggPlanner:
         self, own: AircraftState, perception: Perception, new: list[tuple[Track, float]]
     ) -> Plan | None:
         """A further intruder came into conflict mid-manoeuvre: turn wider if it needs it."""
-        for track, tau in new:
-            self._threats[track.icao] = _Threat(track, own.t_s + tau)
+        self._threats.add(own, new)
         psi_star, note = self._geometric_turn(own, perception, new)
         wanted = max(psi_star, abs(self._offset_rad))
         horizon = max(tau for _, tau in new)
@@ -369,7 +286,7 @@ class DggPlanner:
         rule of the module docstring; the present offset when no turn beats holding it."""
         horizon = 1.5 * max(tau_s, 1.0)
         need = d_safe_m * self.config.margin
-        tracks = [t.track for t in self._threats.values()]
+        tracks = self._threats.tracks()
         rate = self.config.max_heading_rate_radps
         profile = self.heading_profile or rate_limited_course
 
@@ -395,8 +312,7 @@ class DggPlanner:
         if self.heading_profile is None or own.t_s + 1e-9 < self._next_check_s:
             return None
         self._next_check_s = own.t_s + 1.0
-        visible = {t.icao for t in perception.tracks}
-        taus = [tau_s(own, th.track) for i, th in self._threats.items() if i in visible]
+        taus = [tau_s(own, tr) for tr in self._threats.visible_tracks(perception)]
         taus = [t for t in taus if t > 0.0]
         if not taus:
             return None
@@ -438,11 +354,8 @@ class DggPlanner:
         return self._turn_to(own, 0.0, "back on the original track: turn back to ψ_i")
 
     def _hold_track(self, own: AircraftState) -> Plan | None:
-        """Back on the track, keep it: the course ψ_i − atan(x / L), with x the cross-track
-        error and L the distance ``_HOLD_LOOKAHEAD_S`` of flight ahead (the bearing of a
-        point that far ahead on the original track, as carrot chasing), bounded by
-        ``_HOLD_MAX_DEG``. Without it the heading ψ_i alone leaves every drift a gust or
-        turbulence puts across the track in place."""
+        """Back on the track, keep it: every ``_HOLD_PERIOD_S``, once the last turn has
+        settled, the course ψ_i + ``harness.plan.dgg_track.hold_offset_rad``."""
         if own.t_s + 1e-9 < self._next_check_s:
             return None
         self._next_check_s = own.t_s + _HOLD_PERIOD_S
@@ -453,9 +366,7 @@ class DggPlanner:
         if abs(course_error) > math.radians(_HOLD_SETTLED_DEG):
             return None
         x = self.cross_track_m(own)
-        lookahead_m = _HOLD_LOOKAHEAD_S * max(own.ground_speed_mps, 1.0)
-        bound = math.radians(_HOLD_MAX_DEG)
-        offset = min(max(-math.atan2(x, lookahead_m), -bound), bound)
+        offset = hold_offset_rad(x, own.ground_speed_mps)
         if abs(offset - self._offset_rad) < math.radians(_HOLD_DEADBAND_DEG):
             return None
         return self._turn_to(
@@ -468,60 +379,24 @@ class DggPlanner:
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
         psi_i = self.original_heading_rad
-        change = wrap_pi(psi_i - own.course_rad)
-        v = own.ground_speed_mps
         if self.heading_profile is None:
             # A turn at the maximum heading rate: (V/ω)(1 − cos Δψ).
+            change = wrap_pi(psi_i - own.course_rad)
+            v = own.ground_speed_mps
             return (v / self.config.max_heading_rate_radps) * (1.0 - math.cos(change))
-        step = 0.25
-        t = own.t_s + np.arange(0.0, 600.0, step)
-        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i; the profile is
-        # the track through the air, and the wind adds its own drift across the track.
+        # The final turn goes from the return heading ψ_i − ψ* back to ψ_i.
         rate = self.config.max_heading_rate_radps
-        course = self.heading_profile(own, self._heading_change(own, 0.0), rate)(t)
-        v_air, w = air_speed_h_mps(own), own.wind_mps
-        right = np.array([math.cos(psi_i), -math.sin(psi_i)])
-        vel = np.stack([v_air * np.sin(course) + w[0], v_air * np.cos(course) + w[1]], axis=1)
-        # Only the turn's own drift: relative to the velocity it ends on (along the track in
-        # calm air or a steady wind), so a wind estimate off by a little does not add its
-        # error times the whole horizon.
-        across = -((vel - vel[-1]) @ right) * step  # towards the track from the right
-        return self._side * float(np.sum(across))
-
-    def _original_track(self, own: AircraftState) -> tuple[float, np.ndarray]:
-        """ψ_i [rad] and a point of the original track [m], when the first avoidance starts.
-
-        The route the ownship started on (its first position and course), while it is
-        still on it — within ``_ON_ROUTE_DEG`` of its course and ``_ON_ROUTE_M`` of its
-        line: the drift gusts and turbulence add before the conflict is then taken out
-        too, and the rejoin ends on the route rather than on a line beside it. Otherwise
-        (the ownship has turned since) the course flown until now, low-passed, from here.
-        """
-        low_passed = self._estimate.course_rad
-        here = np.array(own.pos_enu_m[:2], dtype=float)
-        if self._route is not None:
-            start, course = self._route
-            right = np.array([math.cos(course), -math.sin(course)])
-            off_m = float((here - start) @ right)
-            off_rad = wrap_pi(low_passed - course)
-            if abs(off_rad) <= math.radians(_ON_ROUTE_DEG) and abs(off_m) <= _ON_ROUTE_M:
-                return course, start
-        return low_passed, here
+        profile = self.heading_profile(own, self._heading_change(own, 0.0), rate)
+        return self._side * turn_drift_m(own, psi_i, profile)
 
     def cross_track_m(self, own: AircraftState) -> float:
         """Signed distance right of the original track [m] (0 before any avoidance)."""
-        if self._track_origin is None:
-            return 0.0
-        psi_i = self.original_heading_rad
-        d = np.asarray(own.pos_enu_m[:2]) - self._track_origin
-        along = np.array([math.sin(psi_i), math.cos(psi_i)])
-        right = np.array([along[1], -along[0]])
-        return float(d @ right)
+        return self._track.cross_track_m(own)
 
     @property
     def original_heading_rad(self) -> float:
         """ψ_i, the heading before the first avoidance [rad] (0 before it)."""
-        return self._psi_i if self._psi_i is not None else 0.0
+        return self._track.heading_rad
 
     def _heading_target_rad(self, own: AircraftState, offset_rad: float) -> float:
         """The heading [rad] that flies the course ψ_i + ``offset_rad`` in the ownship's

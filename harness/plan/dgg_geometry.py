@@ -1,6 +1,35 @@
 """The geometry of differential geometric guidance: eqs. (25)–(26), the influence factor,
 the predicted miss of a smoothed turn, the choice of its side, the time to the closest
-approach and the clear test."""
+approach and the clear test (the planner: ``harness.plan.dgg``).
+
+**Turn direction.** The thesis always turns right: its encounters are head-on, where the
+right turn opens the miss as well as the left. An intruder that would pass a little to the
+ownship's right (chapter 4 scenario 1 with the intruder's heading turned by −6°: unavoided
+miss 1808 m, just inside D_safe) is the counter-example: turning right crosses its path, and
+the 80° right turn flown as printed ended at 1393 m, closer than with no avoidance. So the
+planner predicts both turns (with the smoother below, or a turn at the heading-rate bound
+without one) and takes the right one if it reaches D_safe·margin with a turn at most
+``_RIGHT_OF_WAY_DEG`` wider than the left's, else the left one; when neither reaches it,
+the side with the larger predicted miss, and no turn at all when even that predicts less
+than holding the present heading. A turn widened later stays on its side.
+
+**Influence factor.** The thesis names ρ but gives no formula. Here ρ = |V_r| / (2 |V_own|):
+eq. (25) is the geometry of two aircraft of equal speed meeting head-on, for which the
+closing speed is twice the ownship's and ρ = 1; the lateral offset a heading change ψ builds
+before the CPA is V_own sin ψ · R / |V_r|, so keeping that offset for another closing speed
+asks for sin ψ* ≈ (|V_r| / 2V_own) sin ψ, i.e. ψ* ≈ ρψ to first order. A faster intruder
+(thesis scenarios 2 and 3) gives ρ > 1 and a larger turn, a slower one (scenario 4) ρ < 1.
+ρ is evaluated once, when the avoidance starts, from the track of the intruder.
+
+**Turn lag.** Eq. (25) gives the tangent heading for a turn made at once. The flatness
+reference (eqs. 30–37) reaches a heading step only gradually — at 150 m/s the RCAM's roll
+limits (±25°, ±3°/s) hold it below about 1.7°/s — and the lateral offset the geometry counts
+on is not built in time: flown as printed, the chapter 4 turn misses the 1852 m circle by
+several hundred metres. With ``heading_profile`` given (the smoother the pilot will fly), the
+planner predicts the closest approach of the smoothed turn against the intruder's track and
+takes, on each side, the smallest ψ' ≥ ρψ (in whole degrees, at most 80°) whose predicted
+miss distance reaches D_safe·margin, or the best one when none does.
+"""
 
 import math
 from collections.abc import Callable, Sequence
