@@ -28,6 +28,7 @@ SCHEMA = pa.schema(
         ("nmac", _B), ("lowc", _B), ("lowc_s", _F), ("t_lowc_s", _F),
         ("first_alert_s", _F), ("warning_time_s", _F),
         ("route_deviation_m", _F), ("final_cross_track_m", _F),
+        ("planner", _S), ("planner_entry", _S),
         ("plans", _I), ("first_turn_deg", _F), ("planner_calls", _I), ("planner_total_s", _F),
         ("plan_compute_mean_s", _F), ("plan_compute_max_s", _F),
         ("sim_s", _F), ("wall_s", _F), ("log", _S),

@@ -19,7 +19,7 @@ from harness.campaign.dataset import ResultWriter, done_keys
 from harness.campaign.encounters import build_encounters
 from harness.campaign.spec import CampaignSpec
 from harness.campaign.task import RunTask, error_row, planner_section, run_task
-from harness.errors import HarnessError, ScenarioError
+from harness.errors import HarnessError
 
 ProgressFn = Callable[[int, int, int], None]  # (done, failed, total) after each row
 IN_FLIGHT_PER_WORKER = 4  # tasks submitted ahead per worker
@@ -69,17 +69,7 @@ def campaign_tasks(spec: CampaignSpec, campaign_path: Path, out_dir: Path) -> li
     ScenarioError
         A source or an encounter that does not validate, or a bad planner section.
     """
-    planners = {}
-    for m in spec.methods:
-        try:
-            planners[m] = planner_section(m, spec.planners)
-        except ValueError as exc:
-            raise ScenarioError(f"{campaign_path}: planners.{m}: {exc}") from None
-    unknown = set(spec.planners) - set(spec.methods)
-    if unknown:
-        raise ScenarioError(
-            f"{campaign_path}: planners: {sorted(unknown)} are not among the methods {spec.methods}"
-        )
+    planners = {m: planner_section(m, spec.planners) for m in spec.methods}
     encounters = build_encounters(spec, campaign_path.parent)
     log_dir = str(out_dir / "logs") if spec.logs != "none" else None
     return [

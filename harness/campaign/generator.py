@@ -29,7 +29,7 @@ import numpy as np
 from harness.campaign.text import scenario_text
 from harness.campaign.values import Params
 from harness.geometry import wrap_pi
-from harness.scenario.planners import DggSpec
+from harness.plan.dgg import DggSpec
 
 OWN_ID, INTRUDER_ID = "ownship", "intruder"
 OWN_ICAO, INTRUDER_ICAO = 0xC0FFEE, 0xA0000A

@@ -10,11 +10,28 @@ encounter) or a seeded distribution (``{uniform: [LO, HI]}``, ``{normal: [MEAN, 
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, Discriminator, Field, Tag, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    Discriminator,
+    Field,
+    Tag,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from harness.scenario.atmosphere import Severity
 from harness.scenario.base import StrictModel as _Strict
 from harness.scenario.loader import load_model_text, read_scenario_text
+from harness.scenario.planners import (
+    NONE,
+    PLUGIN,
+    PlannerSpec,
+    describe_errors,
+    planner_names,
+    validate_planner,
+)
+from harness.scenario.rules import FieldError
 
 Scalar = float | str
 
@@ -251,6 +268,7 @@ Source = Annotated[
 ]
 SOURCE_TAGS = frozenset({"generator", "scenario", "daa", "folder"})
 LogPolicy = Literal["none", "all", "failures", "nmac"]
+_METHOD = r"^[A-Za-z][A-Za-z0-9_.-]{0,63}$"  # a method's name: a row's, a log's
 
 
 class CampaignSpec(_Strict):
@@ -259,9 +277,15 @@ class CampaignSpec(_Strict):
     Attributes
     ----------
     methods : list[str]
-        ``none`` (no avoidance) and planner names (``harness.plan.registry.PLANNERS``).
-    planners : dict[str, dict]
-        Each method's planner section (default ``{type: METHOD}``).
+        ``none`` (no avoidance), planner names (``harness.scenario.planners``: the built-ins
+        and the installed ``harness.planners`` entry points) and the names of ``planners:``
+        sections.
+    planners : dict[str, planner section]
+        A method's planner section, validated by its planner's own model (default
+        ``{type: METHOD}``; a section without ``type`` takes its method's name as its type).
+        ``NAME: {type: plugin, entry: …, params: …}`` makes NAME a method beside the
+        built-in ones, named NAME in logs and rows; ``NAME: {type: dgg, margin: 1.5}`` a
+        variant of a built-in.
     seeds : list[int]
         Noise seeds: every encounter is flown with each, by every method.
     logs : str
@@ -274,23 +298,59 @@ class CampaignSpec(_Strict):
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]{1,64}$")]
     description: str = ""
     methods: Annotated[list[str], Field(min_length=1)]
-    planners: dict[str, dict[str, Any]] = Field(default_factory=dict)
+    planners: dict[Annotated[str, Field(pattern=_METHOD)], PlannerSpec] = Field(
+        default_factory=dict
+    )
     seeds: Annotated[list[int], Field(min_length=1, default_factory=lambda: [1])]
     logs: LogPolicy = "none"
     transport: Literal["memory", "udp"] = "memory"
     encounters: Annotated[list[Source], Field(min_length=1)]
 
-    @field_validator("methods")
+    @field_validator("planners", mode="before")
     @classmethod
-    def _known_methods(cls, value: list[str]) -> list[str]:
-        from harness.plan.registry import PLANNERS
+    def _typed_sections(cls, value: object) -> object:
+        # A section without a type is its method's planner: `planners: {bbo: {restarts: 4}}`.
+        if not isinstance(value, dict):
+            return value
+        out: dict[object, object] = {}
+        for name, section in value.items():
+            if section is None:
+                section = {}
+            if isinstance(section, dict) and "type" not in section:
+                section = {"type": name, **section}
+            if isinstance(section, dict) and section.get("type") == PLUGIN:
+                section = {"name": name, **section}
+            out[name] = section
+        return out
 
-        for m in value:
-            if m not in PLANNERS:
-                raise ValueError(f"unknown method {m!r}; expected one of: {', '.join(PLANNERS)}")
-        if len(set(value)) != len(value):
-            raise ValueError("a method is named twice")
-        return value
+    @model_validator(mode="after")
+    def _known_methods(self) -> "CampaignSpec":
+        known = set(planner_names()) - {PLUGIN}
+        for n, m in enumerate(self.methods):
+            if m not in known and m not in self.planners:
+                raise FieldError(
+                    ("methods", n),
+                    f"unknown method {m!r}; expected one of: "
+                    f"{', '.join(sorted(known | set(self.planners)))}",
+                )
+            if m != NONE and m not in self.planners:
+                try:
+                    validate_planner(m)
+                except ValidationError as exc:
+                    raise FieldError(
+                        ("methods", n),
+                        f"the {m} planner with its defaults does not apply: "
+                        f"{describe_errors(exc)}; give its section in planners.{m}",
+                    ) from None
+        if len(set(self.methods)) != len(self.methods):
+            raise FieldError(("methods",), "a method is named twice")
+        unused = sorted(set(self.planners) - set(self.methods))
+        if unused:
+            raise FieldError(
+                ("planners", unused[0]),
+                f"is not among the methods ({', '.join(self.methods)}); add it to methods",
+            )
+        return self
 
 
 def load_campaign(path: str | Path, overrides: tuple[str, ...] = ()) -> CampaignSpec:

@@ -19,16 +19,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pydantic import TypeAdapter
+from pydantic import BaseModel
 
 from harness.campaign.encounters import Encounter
 from harness.metrics.summary import RunSummary
 from harness.scenario.loader import load_scenario_text
 from harness.scenario.model import Role, Scenario, SenseAvoidSpec, without_avoidance
-from harness.scenario.planners import PlannerSpec
+from harness.scenario.planners import PluginSpec, validate_planner
 
 NONE = "none"
-_PLANNER = TypeAdapter(PlannerSpec)
 
 
 @dataclass(frozen=True)
@@ -75,20 +74,25 @@ class RunTask:
         return f"{self.encounter.id}-{self.method}-s{self.seed}"
 
 
-def planner_section(method: str, planners: dict[str, dict[str, Any]]) -> dict[str, Any] | None:
-    """The validated planner section of a method (None for ``none``).
+def planner_section(method: str, planners: dict[str, BaseModel]) -> dict[str, Any] | None:
+    """The planner section of a method as a plain mapping (None for ``none``): its
+    validated ``planners:`` section, or the built-in planner of that name with its
+    defaults; a plug-in's section carries its method's name.
 
     Raises
     ------
     ValueError
-        A section that is not a valid planner of that type.
+        A method that names no planner (a pydantic ``ValidationError``, located within the
+        section).
     """
     if method == NONE:
         return None
-    section = {"type": method, **planners.get(method, {})}
-    if section["type"] != method:
-        raise ValueError(f"planners.{method}: type must be {method!r}, got {section['type']!r}")
-    return _PLANNER.validate_python(section).model_dump()
+    spec = planners.get(method)
+    if spec is None:
+        spec = validate_planner(method)
+    if isinstance(spec, PluginSpec) and spec.name is None:
+        spec = spec.model_copy(update={"name": method})
+    return spec.model_dump()
 
 
 @functools.lru_cache(maxsize=64)
@@ -123,7 +127,7 @@ def flown_scenario(task: RunTask) -> Scenario:
                     f"method {task.method!r} does not apply: the ownship {a.id!r} has no "
                     "sense_and_avoid pilot"
                 )
-            planner = _PLANNER.validate_python(task.planner)
+            planner = validate_planner(task.planner)
             a = a.model_copy(update={"pilot": a.pilot.model_copy(update={"planner": planner})})
         aircraft.append(a)
     return s.model_copy(update={"aircraft": aircraft})
@@ -153,6 +157,8 @@ def metrics(summary: RunSummary) -> dict[str, Any]:
         ),
         "route_deviation_m": abs(summary.route[0].max_cross_track_m) if summary.route else None,
         "final_cross_track_m": summary.route[0].final_cross_track_m if summary.route else None,
+        "planner": next((a.planner for a in summary.avoidance), None),
+        "planner_entry": next((a.planner_entry for a in summary.avoidance), None),
         "plans": sum(a.plans for a in summary.avoidance),
         "first_turn_deg": next(
             (a.first_turn_deg for a in summary.avoidance if a.first_turn_deg is not None), None

@@ -16,7 +16,8 @@ class AvoidanceSummary:
     aircraft : str
         The ownship.
     planner : str
-        Planner name (its registry type, ``none`` without one).
+        The method as built: a built-in planner's type, a plug-in's name, ``none`` without
+        one.
     plans : int
         Plans issued.
     phases : list[tuple[str, float]]
@@ -27,6 +28,8 @@ class AvoidanceSummary:
     details : dict[str, float | None]
         The planner's own figures (DGG: ``psi_star_deg``, the largest turn; ``rho``, the
         influence factor of eq. 26; ``avoidances``).
+    planner_entry : str | None
+        The ``module:attr`` of the builder the planner was built with (None without one).
     """
 
     aircraft: str
@@ -35,6 +38,7 @@ class AvoidanceSummary:
     phases: list[tuple[str, float]] = field(default_factory=list)
     first_turn_deg: float | None = None
     details: dict[str, float | None] = field(default_factory=dict)
+    planner_entry: str | None = None
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AvoidanceSummary":
@@ -46,6 +50,7 @@ class AvoidanceSummary:
             phases=[(str(p), float(t)) for p, t in d.get("phases", [])],
             first_turn_deg=d.get("first_turn_deg"),
             details=dict(d.get("details", {})),
+            planner_entry=d.get("planner_entry"),
         )
 
     def phase_start_s(self, phase: str) -> float | None:

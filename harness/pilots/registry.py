@@ -14,9 +14,11 @@ from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import AutopilotLoop, EnergyLoop, InnerLoop
 from harness.pilots.scripted import ScriptedPilot, autopilot_gains
 from harness.pilots.sense_avoid import SenseAvoidPilot
-from harness.plan.registry import PlannerContext, build_planner
+from harness.plan.base import PlannerContext
+from harness.plan.registry import build_planner
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.model import AircraftSpec, AutopilotSpec, SenseAvoidSpec
+from harness.scenario.planners import method_entry, method_name
 from harness.world.aircraft import Aircraft
 from harness.world.frames import EnuFrame
 from harness.world.limits import load_limits
@@ -68,13 +70,14 @@ def _sense_and_avoid(
         autopilot = Autopilot(aircraft.trim, start, autopilot_gains(pilot.gains))
         inner = AutopilotLoop(autopilot, limits)
     k = pilot.path_limit_fraction
+    path_limits = replace(
+        limits,
+        roll_max_rad=k * limits.roll_max_rad,
+        roll_rate_max_rps=k * limits.roll_rate_max_rps,
+    )
     follower = PlanFollower(
         inner,
-        replace(
-            limits,
-            roll_max_rad=k * limits.roll_max_rad,
-            roll_rate_max_rps=k * limits.roll_rate_max_rps,
-        ),
+        path_limits,
         start,
         frame,
         reach_m=pilot.path_reach_m,
@@ -96,9 +99,19 @@ def _sense_and_avoid(
         rng=rng.spawn(1)[0],
         reference_climb=climb,
         frame=frame,
+        limits=path_limits,
     )
     planner = build_planner(pilot.planner, context)
-    return SenseAvoidPilot(spec.id, planner, follower, inner, start, pilot.avoid)
+    return SenseAvoidPilot(
+        spec.id,
+        planner,
+        follower,
+        inner,
+        start,
+        pilot.avoid,
+        method=method_name(pilot.planner),
+        entry=method_entry(pilot.planner),
+    )
 
 
 def _energy(

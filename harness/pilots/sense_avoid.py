@@ -48,6 +48,11 @@ class SenseAvoidPilot:
         The ownship's state at the start.
     avoid : bool
         False flies the original plan whatever is perceived (the baseline run).
+    method : str | None
+        The method's name as built from the scenario section (a built-in's type, a
+        plug-in's name), for the log and the summary; None: the planner's own ``name``.
+    entry : str | None
+        The ``module:attr`` of the builder it was built with.
     """
 
     def __init__(
@@ -58,9 +63,13 @@ class SenseAvoidPilot:
         inner: InnerLoop,
         initial: AircraftState,
         avoid: bool = True,
+        method: str | None = None,
+        entry: str | None = None,
     ) -> None:
         self.id = aircraft_id
         self.planner = planner
+        self.method = method or (planner.name if planner is not None else "none")
+        self.entry = entry
         self.follower = follower
         self.inner = inner
         self.initial = initial
@@ -100,7 +109,7 @@ class SenseAvoidPilot:
         ``planner`` added."""
         if self._recorder is None or self.planner is None:
             return []
-        name = self.planner.name
+        name = self.method
         return [
             {"t_s": r["t_s"], "aircraft": self.id, "planner": name, **r}
             for r in self._recorder.drain_records()
@@ -117,11 +126,12 @@ class SenseAvoidPilot:
         planner = self.planner
         return AvoidanceSummary(
             aircraft=self.id,
-            planner=planner.name if planner is not None else "none",
+            planner=self.method,
             plans=len(self.plans),
             phases=[(p.phase, p.t_s) for p in self.plans],
             first_turn_deg=first,
             details=planner.summary() if planner is not None else {},
+            planner_entry=self.entry,
         )
 
     def path_tracking_summary(self) -> PathTrackingSummary | None:

@@ -16,6 +16,9 @@ import numpy as np
 
 from harness.detect.conflicts import ConflictSet
 from harness.tracks.track import Track
+from harness.world.frames import EnuFrame
+from harness.world.limits import AircraftLimits
+from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
 
@@ -257,3 +260,46 @@ class RecordingPlanner(Protocol):
         ``t_s`` [s]; the planner's fields must be JSON-able (numbers, strings, lists,
         dicts, None), never arrays."""
         ...
+
+
+@dataclass(frozen=True)
+class PlannerContext:
+    """What a planner is built with, besides its own section.
+
+    Attributes
+    ----------
+    aircraft_id : str
+        The ownship.
+    start : AircraftState
+        The ownship's state at the start.
+    max_heading_rate_radps : float
+        Largest heading rate of its manoeuvres [rad/s].
+    predictor : ManoeuvrePredictor
+        The pilot's prediction of the course it would fly.
+    approach : Runway | None
+        The runway the pilot flies an approach to, None without one.
+    rng : numpy.random.Generator | None
+        The planner's own random stream, derived from the run's seed (None: a planner that
+        needs one draws from a fresh unseeded generator).
+    reference_climb : Callable[[float], float] | None
+        The climb rate [m/s] the pilot's landing references fly at a time [s] (its
+        schedules), None when it has none.
+    frame : EnuFrame | None
+        The scenario's ENU frame, for a planner that plans in altitude (None: ENU heights
+        are taken for altitudes).
+    limits : AircraftLimits | None
+        The envelope the plan follower flies within (``aircraft/<model>/limits.yaml``, its
+        roll and roll-rate limits scaled by the pilot's ``path_limit_fraction``): the bank
+        limit sets the turn radius at a speed, the pitch limits the steepest climb and
+        descent. None: a planner falls back on its own defaults.
+    """
+
+    aircraft_id: str
+    start: AircraftState
+    max_heading_rate_radps: float
+    predictor: ManoeuvrePredictor
+    approach: Runway | None = None
+    rng: np.random.Generator | None = None
+    reference_climb: Callable[[float], float] | None = None
+    frame: EnuFrame | None = None
+    limits: AircraftLimits | None = None

@@ -1,120 +1,96 @@
-"""Planners by name: a scenario's ``planner: {type: NAME}`` picks the builder.
+"""Planners by name: a scenario's ``planner:`` section built into a planner.
 
-A builder gets the planner's scenario section and a :class:`PlannerContext` — the ownship's
-id, its start state, the heading-rate bound of its manoeuvres, the pilot's
-:class:`~harness.plan.base.ManoeuvrePredictor`, the approach runway and the planner's own
-random stream — and returns the planner, or None for
-``type: none``. A new planner adds its section to ``harness/scenario/planners.py`` and its
-builder to :data:`PLANNERS`.
+The section was validated by its planner's own ``Params`` model when the scenario was loaded
+(``harness.scenario.planners``: names, entries and entry points); here its builder —
+``build(params, context)`` of the entry the section names, imported only now — gets the
+validated parameters and a :class:`~harness.plan.base.PlannerContext` and returns the
+planner, which is checked to be one (``name``, ``phases``, ``phase``, ``update``,
+``summary``). The built-in planners go through this door exactly as a user's does.
 """
 
-from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Any
-
-import numpy as np
+from pydantic import BaseModel
 
 from harness.errors import ScenarioError
-from harness.plan.base import ManoeuvrePredictor, Planner
-from harness.plan.bbo_planner import BboPlanner
-from harness.plan.dgg import DggConfig, DggPlanner
-from harness.plan.mdp3d_planner import Mdp3dPlanner
-from harness.plan.mdp_planner import MdpPlanner
-from harness.scenario.planners import BboSpec, DggSpec, Mdp3dSpec, MdpSpec, PlannerSpec
-from harness.world.frames import EnuFrame
-from harness.world.runway import Runway
-from harness.world.state import AircraftState
+from harness.plan.base import Planner, PlannerContext
+from harness.scenario.planners import (
+    BUILTIN_PLANNERS,
+    NoPlannerSpec,
+    PlannerEntryError,
+    PluginSpec,
+    load_builder,
+    method_entry,
+    method_name,
+)
+
+PLANNERS: dict[str, str] = {"none": "", **BUILTIN_PLANNERS}
+"""The built-in methods: name → ``module:build`` entry (``none`` builds no planner)."""
+
+_REQUIRED = ("name", "phases", "phase", "update", "summary")
 
 
-@dataclass(frozen=True)
-class PlannerContext:
-    """What a planner is built with, besides its own section.
-
-    Attributes
-    ----------
-    aircraft_id : str
-        The ownship.
-    start : AircraftState
-        The ownship's state at the start.
-    max_heading_rate_radps : float
-        Largest heading rate of its manoeuvres [rad/s].
-    predictor : ManoeuvrePredictor
-        The pilot's prediction of the course it would fly.
-    approach : Runway | None
-        The runway the pilot flies an approach to, None without one.
-    rng : numpy.random.Generator | None
-        The planner's own random stream, derived from the run's seed (None: a planner that
-        needs one draws from a fresh unseeded generator).
-    reference_climb : Callable[[float], float] | None
-        The climb rate [m/s] the pilot's landing references fly at a time [s] (its
-        schedules), None when it has none.
-    frame : EnuFrame | None
-        The scenario's ENU frame, for a planner that plans in altitude (None: ENU heights
-        are taken for altitudes).
-    """
-
-    aircraft_id: str
-    start: AircraftState
-    max_heading_rate_radps: float
-    predictor: ManoeuvrePredictor
-    approach: Runway | None = None
-    rng: np.random.Generator | None = None
-    reference_climb: Callable[[float], float] | None = None
-    frame: EnuFrame | None = None
+class PlannerBuildError(ScenarioError):
+    """A planner's builder failed or returned something that is not a planner."""
 
 
-PlannerBuilder = Callable[[Any, PlannerContext], Planner | None]
-
-
-def _none(spec: Any, context: PlannerContext) -> None:
-    return None
-
-
-def _dgg(spec: Any, context: PlannerContext) -> Planner:
-    assert isinstance(spec, DggSpec)
-    config = DggConfig.from_spec(spec, context.max_heading_rate_radps)
-    profile = context.predictor.predict_course if spec.lag_correction else None
-    return DggPlanner(config, profile, context.approach)
-
-
-def _bbo(spec: Any, context: PlannerContext) -> Planner:
-    assert isinstance(spec, BboSpec)
-    rng = context.rng if context.rng is not None else np.random.default_rng()
-    return BboPlanner(spec, rng, context.approach, context.frame)
-
-
-def _mdp(spec: Any, context: PlannerContext) -> Planner:
-    assert isinstance(spec, MdpSpec)
-    return MdpPlanner(spec)
-
-
-def _mdp3d(spec: Any, context: PlannerContext) -> Planner:
-    assert isinstance(spec, Mdp3dSpec)
-    return Mdp3dPlanner(spec, context.reference_climb)
-
-
-PLANNERS: dict[str, PlannerBuilder] = {
-    "none": _none,
-    "dgg": _dgg,
-    "bbo": _bbo,
-    "mdp": _mdp,
-    "mdp3d": _mdp3d,
-}
-
-
-def build_planner(spec: PlannerSpec, context: PlannerContext) -> Planner | None:
-    """The planner a scenario section asks for.
+def build_planner(spec: BaseModel, context: PlannerContext) -> Planner | None:
+    """The planner a validated section asks for (None for ``type: none``).
 
     Raises
     ------
-    ScenarioError
-        For a planner type with no builder; the message lists the known ones.
+    PlannerBuildError
+        A builder that cannot be loaded, raises, or returns no planner; the message names
+        the aircraft, the method and its entry.
     """
+    if isinstance(spec, NoPlannerSpec):
+        return None
+    method = method_name(spec)
+    entry = method_entry(spec)
+    where = f"aircraft {context.aircraft_id!r}: planner {method!r}"
+    if entry is None:
+        raise PlannerBuildError(f"{where}: no entry for this planner type")
     try:
-        builder = PLANNERS[spec.type]
-    except KeyError:
-        raise ScenarioError(
-            f"aircraft {context.aircraft_id!r}: unknown planner type {spec.type!r}, expected "
-            f"one of {', '.join(sorted(PLANNERS))}"
-        ) from None
-    return builder(spec, context)
+        builder = load_builder(entry)
+    except PlannerEntryError as exc:
+        raise PlannerBuildError(f"{where}: {exc}") from None
+    params = spec.params if isinstance(spec, PluginSpec) else spec
+    try:
+        planner = builder(params, context)
+    except ScenarioError:
+        raise
+    except Exception as exc:
+        raise PlannerBuildError(
+            f"{where}: {entry}(params, context) failed: {type(exc).__name__}: {exc}"
+        ) from exc
+    check_planner(planner, f"{where}: {entry}")
+    return planner
+
+
+def check_planner(planner: object, where: str) -> None:
+    """That a builder's result is a planner: the attributes and methods of
+    :class:`~harness.plan.base.Planner`, its phase one of its phases.
+
+    Raises
+    ------
+    PlannerBuildError
+        Naming what is missing.
+    """
+    if planner is None:
+        raise PlannerBuildError(f"{where} returned None, expected a planner")
+    missing = [a for a in _REQUIRED if not hasattr(planner, a)]
+    if missing:
+        raise PlannerBuildError(
+            f"{where} returned {type(planner).__name__}, which has no {', '.join(missing)} "
+            f"(a planner needs {', '.join(_REQUIRED)})"
+        )
+    phases = getattr(planner, "phases", ())
+    if not isinstance(phases, tuple) or not phases or not all(isinstance(p, str) for p in phases):
+        raise PlannerBuildError(
+            f"{where}: phases must be a non-empty tuple of names, got {phases!r}"
+        )
+    if getattr(planner, "phase", None) not in phases:
+        raise PlannerBuildError(
+            f"{where}: phase {getattr(planner, 'phase', None)!r} is not one of its phases {phases}"
+        )
+    for method in ("update", "summary"):
+        if not callable(getattr(planner, method)):
+            raise PlannerBuildError(f"{where}: {method} is not a method")

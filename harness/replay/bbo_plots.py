@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Ellipse
 
-from harness.plan.bbo_planner import PHASES
+from harness.plan.bbo.planner import PHASES
 from harness.record import channels as ch
 from harness.replay.control_metrics import ControlChannels
 from harness.replay.control_plots import actuator_panels, aircraft_limits

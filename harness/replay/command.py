@@ -8,6 +8,7 @@ from typing import Any
 from rich.console import Console
 
 from harness.errors import HarnessError, LogError
+from harness.plan.mdp.spec import MdpSpec
 from harness.replay.avoidance_plots import has_avoidance, plot_avoidance
 from harness.replay.bbo_plots import plot_bbo
 from harness.replay.control_metrics import (
@@ -26,7 +27,6 @@ from harness.replay.wind import print_wind
 from harness.replay.wind_plots import plot_wind
 from harness.run.report import print_summary
 from harness.scenario import load_scenario_text
-from harness.scenario.planners import MdpSpec
 
 D_SAFE_M = 1852.0  # [m] the thesis's avoidance separation (chapter 4), drawn on plots
 

@@ -2,7 +2,7 @@
 
 One plan of chapter 5's size (30 habitats, 500 generations, 15 030 evaluations, the thesis's
 m_max = 0.005) on the three-conflict path problem
-(:func:`harness.plan.bbo_path.chapter5_problem`), once per seed, with and without Simon's
+(:func:`harness.plan.bbo.path.chapter5_problem`), once per seed, with and without Simon's
 duplicate clearing. Beside it: scipy's ``differential_evolution`` on the same cost and budget
 (30 individuals, 500 generations, vectorised, no polishing, no early stop), mealpy's
 ``OriginalBBO`` when mealpy is importable (the ``bench`` extra), and the DP optimum on a 1 m
@@ -17,8 +17,8 @@ import numpy as np
 import scipy.optimize
 from rich.console import Console
 
-from harness.plan.bbo import minimize
-from harness.plan.bbo_path import chapter5_problem, dp_optimum, path_cost_function
+from harness.plan.bbo.optimiser import minimize
+from harness.plan.bbo.path import chapter5_problem, dp_optimum, path_cost_function
 
 POPULATION = 30  # the thesis's n
 GENERATIONS = 500  # the thesis's T_max

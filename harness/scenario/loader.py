@@ -15,6 +15,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
 from harness.errors import ScenarioError
 from harness.scenario.model import Scenario
+from harness.scenario.planners import section_model
 from harness.scenario.rules import FieldError
 from harness.scenario.yaml_limits import MAX_FILE_BYTES, check_limits
 
@@ -248,22 +249,47 @@ def _path(
 
 
 def _allowed_keys(
-    loc: tuple[int | str, ...], root: Any = Scenario, tags: frozenset[str] = _UNION_TAGS
+    loc: tuple[int | str, ...],
+    root: Any = Scenario,
+    tags: frozenset[str] = _UNION_TAGS,
+    data: Any = None,
 ) -> list[str]:
-    """Field names the model at ``loc`` accepts (for 'unknown key' messages)."""
+    """Field names the model at ``loc`` accepts (for 'unknown key' messages); ``data``, the
+    file's content, resolves a planner section to its planner's own model."""
     model: Any = root
-    for key in loc:
+    node: Any = data
+    for n, key in enumerate(loc):
         if isinstance(key, str) and key in tags:
             continue
+        if isinstance(node, dict | list):
+            try:
+                node = node[key]  # type: ignore[index]
+            except (KeyError, IndexError, TypeError):
+                node = None
         if isinstance(key, int) or not (isinstance(model, type) and issubclass(model, BaseModel)):
             continue
         field = model.model_fields.get(key)
         if field is None:
             return []
-        model = _first_model(field.annotation)
+        tag = loc[n + 1] if n + 1 < len(loc) and loc[n + 1] in tags else None
+        model = _tagged_model(field.annotation, str(tag)) if tag else None
+        model = model or _first_model(field.annotation)
+        if model is BaseModel:  # a planner section: its model is its planner's
+            model = section_model(_plain(node))
     if isinstance(model, type) and issubclass(model, BaseModel):
         return list(model.model_fields)
     return []
+
+
+def _tagged_model(annotation: Any, tag: str) -> Any:
+    """The member of a tagged union that carries ``tag``, None when there is none."""
+    for arg in get_args(annotation):
+        if get_args(arg) and any(getattr(m, "tag", None) == tag for m in get_args(arg)[1:]):
+            return _first_model(arg)
+        found = _tagged_model(arg, tag)
+        if found is not None:
+            return found
+    return None
 
 
 def _first_model(annotation: Any) -> Any:
@@ -297,7 +323,7 @@ def _format_errors(
         line, col = _position(root, loc, tags)
         kind = err["type"]
         if kind == "extra_forbidden":
-            allowed = _allowed_keys(loc[:-1], model, tags)
+            allowed = _allowed_keys(loc[:-1], model, tags, root)
             msg = f"unknown key {loc[-1]!r}"
             if allowed:
                 msg += f"; expected one of: {', '.join(allowed)}"

@@ -23,7 +23,7 @@ from harness.scenario.base import TurnDirection
 from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyPilotSpec
 from harness.scenario.mismatch import MismatchSpec
-from harness.scenario.planners import DggSpec, PlannerSpec
+from harness.scenario.planners import PlannerSpec, validate_planner
 from harness.scenario.position import Position
 from harness.scenario.rules import (
     FieldError,
@@ -181,7 +181,7 @@ class SenseAvoidSpec(_Strict):
     """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
 
     type: Literal["sense_and_avoid"]
-    planner: PlannerSpec = DggSpec(type="dgg")
+    planner: PlannerSpec = Field(default_factory=lambda: validate_planner("dgg"))
     max_heading_rate_dps: Annotated[float, Field(gt=0.0, le=20.0)] = 2.0
     avoid: bool = True
     controller: Literal["autopilot", "energy"] = "autopilot"

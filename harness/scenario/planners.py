@@ -1,14 +1,69 @@
 """The planner section of a sense-and-avoid ownship: ``planner: {type: NAME, ...}``.
 
-One tagged section per planner; ``type`` picks it, and ``harness.plan.registry`` builds the
-planner from it. A bare name (``planner: dgg``) stands for that planner with its defaults.
+Every planner, built in or a user's, goes through one door: an *entry*, a ``"module:attr"``
+string naming its builder ``build(params, context) -> Planner``, or the name of an entry
+point of the group :data:`ENTRY_POINT_GROUP` (``harness.planners``) of an installed
+package. When the builder has an attribute ``Params`` (a pydantic model), the section's
+fields are validated with it here, with the same located errors as every other field, and
+the builder is handed the validated model; its module is imported only when a scenario
+names it.
+
+- ``type: NAME`` with NAME one of the built-in planners (:data:`BUILTIN_PLANNERS`, the
+  project's own entry points) or an entry point of the group: the section's other fields
+  are the planner's parameters (``planner: {type: bbo, restarts: 4}``). A bare name
+  (``planner: dgg``) stands for that planner with its defaults.
+- ``type: plugin``: ``entry`` names the builder, ``params`` its parameters, ``name`` the
+  method's name in logs, summaries and campaign rows (default: the entry).
+- ``type: none``: no planner; the ownship flies its original plan.
 """
 
-from typing import Annotated, Literal
+import functools
+import importlib
+import importlib.metadata
+import re
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, Literal
 
-from pydantic import BeforeValidator, Discriminator, Field, Tag
+from pydantic import (
+    BaseModel,
+    Field,
+    GetJsonSchemaHandler,
+    SerializeAsAny,
+    TypeAdapter,
+    ValidationError,
+    ValidatorFunctionWrapHandler,
+    WrapValidator,
+    create_model,
+)
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import core_schema
 
 from harness.scenario.base import StrictModel as _Strict
+
+ENTRY_POINT_GROUP = "harness.planners"
+"""The entry-point group through which packages offer planners, ours included."""
+
+NONE = "none"
+PLUGIN = "plugin"
+
+BUILTIN_PLANNERS: dict[str, str] = {
+    "dgg": "harness.plan.dgg:build",
+    "bbo": "harness.plan.bbo:build",
+    "mdp": "harness.plan.mdp.planner2d:build",
+    "mdp3d": "harness.plan.mdp.planner3d:build",
+    "bands": "harness.plan.bands:build",
+}
+"""The built-in planners' entries: the project's own ``harness.planners`` entry points
+(``pyproject.toml``; a test holds the two equal), read from here so that a built-in name
+resolves without reading the installed packages' metadata."""
+
+_ENTRY = re.compile(r"^[A-Za-z_][\w.]*:[A-Za-z_][\w.]*$")
+
+
+class PlannerEntryError(ValueError):
+    """An entry that names no importable builder."""
 
 
 class NoPlannerSpec(_Strict):
@@ -17,227 +72,260 @@ class NoPlannerSpec(_Strict):
     type: Literal["none"]
 
 
-class DggSpec(_Strict):
-    """Differential geometric guidance (thesis chapter 4.1, ``harness.plan.dgg``)."""
-
-    type: Literal["dgg"]
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 10000.0
-    rejoin_tolerance_m: Annotated[float, Field(gt=0.0)] = 50.0
-    margin: Annotated[float, Field(gt=0.0, le=5.0)] = 1.0
-    lag_correction: bool = True
-    lost_track_margin_s: Annotated[float, Field(ge=0.0, le=600.0)] = 10.0
-    go_around_below_m: Annotated[float, Field(ge=0.0, le=3000.0)] = 300.0
-    final_approach_m: Annotated[float, Field(gt=0.0, le=50000.0)] = 10000.0
-
-
-class BboSpec(_Strict):
-    """The chapter 5 BBO path planner (``harness.plan.bbo_planner``).
+class PluginSpec(_Strict):
+    """A user's planner: ``{type: plugin, entry: "package.module:build", params: {...}}``.
 
     Attributes
     ----------
-    detection_range_m : float
-        An intruder in conflict is acted on when its track is this close, horizontally [m].
-    threat_weight : float
-        J_t of eq. (21): the factor on a segment that crosses a safety zone [-], ≥ 1.
-    zone_radius_m : float
-        Radius of the safety zone around each predicted conflict point [m].
-    waypoints : int
-        k, the waypoints of a path, start and goal included (the thesis's 20).
-    range_m, height_m : float
-        Along-track length and height of the planning range (the thesis's 10000 × 1000 m).
-    floor_height_m : float
-        Lowest altitude of the range above the approach runway (above the origin without
-        one) [m].
-    max_path_angle_deg : float
-        Segments steeper than this flight-path angle are weighted by J_t like a crossing
-        (the follower's pitch and elevator limits cannot fly much steeper) [deg].
-    population, generations : int
-        BBO habitats and generations of one run (the thesis's 30 and 500).
-    restarts : int
-        Independent BBO runs per plan; the best is flown.
-    mutation_max : float
-        m_max of eq. (43) [probability per variable and generation].
-    moving : bool
-        Cost each segment against the intruders' predicted motion instead of fixed points.
-    replan_tolerance_m : float
-        Replan when a predicted conflict point moves by more than this [m].
-    lost_track_margin_s : float
-        A threat whose track is lost counts as clear this long after its predicted CPA [s].
+    entry : str
+        ``"module:attr"`` of the builder, or the name of an entry point of the group
+        ``harness.planners``.
+    params : pydantic model | dict
+        The builder's parameters: validated with its ``Params`` model when it has one
+        (then the model instance), else the mapping as written.
+    name : str | None
+        The method's name in logs, summaries and campaign rows (None: the entry).
     """
 
-    type: Literal["bbo"]
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 5000.0
-    threat_weight: Annotated[float, Field(ge=1.0, le=1000.0)] = 10.0
-    zone_radius_m: Annotated[float, Field(gt=0.0, le=1000.0)] = 250.0
-    waypoints: Annotated[int, Field(ge=3, le=200)] = 20
-    range_m: Annotated[float, Field(gt=0.0, le=100000.0)] = 10000.0
-    height_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 1000.0
-    floor_height_m: Annotated[float, Field(ge=0.0, le=10000.0)] = 100.0
-    max_path_angle_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 6.0
-    population: Annotated[int, Field(ge=4, le=1000)] = 30
-    generations: Annotated[int, Field(ge=1, le=100000)] = 500
-    restarts: Annotated[int, Field(ge=1, le=100)] = 8
-    mutation_max: Annotated[float, Field(ge=0.0, le=1.0)] = 0.005
-    moving: bool = False
-    replan_tolerance_m: Annotated[float, Field(gt=0.0)] = 300.0
-    lost_track_margin_s: Annotated[float, Field(ge=0.0, le=600.0)] = 10.0
+    type: Literal["plugin"]
+    entry: Annotated[str, Field(min_length=1, max_length=300)]
+    params: SerializeAsAny[BaseModel] | dict[str, Any] = Field(default_factory=dict)
+    name: Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_.:-]{0,63}$")] | None = None
+
+    @property
+    def method(self) -> str:
+        """The method's name: ``name``, or the entry."""
+        return self.name or self.entry
 
 
-_Cells = Annotated[int, Field(ge=2, le=400)]
+def planner_names() -> list[str]:
+    """Every planner ``type`` a section may name: ``none``, ``plugin``, the built-ins and the
+    installed packages' ``harness.planners`` entry points."""
+    return [NONE, PLUGIN, *sorted(set(BUILTIN_PLANNERS) | set(_installed_entry_points()))]
 
 
-class MdpSpec(_Strict):
-    """The chapter 6.1 grid-MDP planner (``harness.plan.mdp_planner``).
+def entry_of(name: str) -> str | None:
+    """The ``module:attr`` entry of a planner name (built in or an installed entry point),
+    or None for a name that is neither."""
+    if name in BUILTIN_PLANNERS:
+        return BUILTIN_PLANNERS[name]
+    return _installed_entry_points().get(name)
 
-    Attributes
-    ----------
-    cells : tuple[int, int]
-        Cells east and north of the grid (the thesis's 40 × 40).
-    cell_m : float
-        Side of a square cell [m] (the thesis's 20 m).
-    area_origin_enu_m : tuple[float, float]
-        ENU (east, north) of the grid's south-west corner [m]; the area spans
-        ``cells × cell_m`` from there.
-    goal_enu_m : tuple[float, float]
-        ENU (east, north) of the goal; its cell is the MDP's absorbing goal [m].
-    w_intruder : float | None
-        w₁ of eq. (65) [1/m]; None keeps the core's default.
-    w_goal : float | None
-        w₂ of eq. (66) [1/m]; None keeps the core's default.
-    d_safe_m : float | None
-        d_safe of eq. (65) [m]; None takes the scenario's ``detect.d_safe_m``.
-    sensing_range_m : float | None
-        D_max of eq. (66) [m]; None keeps the core's default.
-    goal_reward, collision_penalty : float | None
-        Reward on entering the goal and the extra penalty inside d_safe of an intruder;
-        None keeps the core's defaults.
-    gamma : float | None
-        Discount factor γ [-]; None keeps the core's default.
-    replan_hz : float
-        Rate at which the MDP is rebuilt from the latest tracks and re-solved while any
-        threat is held [Hz]; a change of the conflict set re-solves at once.
-    detection_range_m : float
-        An intruder in conflict is acted on when its track is this close, horizontally [m].
-    goal_reach_m : float
-        The goal counts as reached within this horizontal distance [m].
-    window_s : float
-        Half-width of the time window around each threat's predicted conflict time over
-        which its track is extrapolated into the MDP [s]; 0: the conflict point alone.
-    window_points : int
-        Points of that window (odd: the conflict point is one).
+
+def load_builder(entry: str) -> Callable[..., Any]:
+    """The builder an entry names: ``"module:attr"`` imported (from the folder the command
+    runs in, or an installed package), or an entry point's name resolved first.
+
+    Raises
+    ------
+    PlannerEntryError
+        Naming the entry and what could not be found.
     """
-
-    type: Literal["mdp"]
-    cells: tuple[_Cells, _Cells] = (40, 40)
-    cell_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 20.0
-    area_origin_enu_m: tuple[float, float] = (0.0, 0.0)
-    goal_enu_m: tuple[float, float]
-    w_intruder: Annotated[float, Field(ge=0.0)] | None = None
-    w_goal: Annotated[float, Field(ge=0.0)] | None = None
-    d_safe_m: Annotated[float, Field(gt=0.0)] | None = None
-    sensing_range_m: Annotated[float, Field(gt=0.0)] | None = None
-    goal_reward: float | None = None
-    collision_penalty: Annotated[float, Field(ge=0.0)] | None = None
-    gamma: Annotated[float, Field(gt=0.0, lt=1.0)] | None = None
-    replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 2000.0
-    goal_reach_m: Annotated[float, Field(gt=0.0)] = 30.0
-    window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 0.0
-    window_points: Annotated[int, Field(ge=1, le=51)] = 5
+    target = entry if ":" in entry else entry_of(entry)
+    if target is None:
+        known = ", ".join(sorted(set(BUILTIN_PLANNERS) | set(_installed_entry_points())))
+        raise PlannerEntryError(
+            f"{entry!r} is neither 'module:attr' nor an entry point of the group "
+            f"{ENTRY_POINT_GROUP} (installed: {known})"
+        )
+    return _load(target)
 
 
-class Mdp3dSpec(_Strict):
-    """The chapter 6.2 3-D grid-MDP planner (``harness.plan.mdp3d_planner``).
-
-    The grid is placed when the first threat is seen: its "north" (the fan's forward axis)
-    is the ownship's course then, the ownship is in the middle of its first row,
-    ``below_m`` above the grid's floor (never below ``floor_m``).
-
-    Attributes
-    ----------
-    cells : tuple[int, int, int]
-        Cells across, along and up (the thesis's 150 × 150 × 100).
-    cell_m : tuple[float, float, float]
-        Cell size across, along and up [m] (the thesis's 100 × 100 × 10).
-    below_m : float
-        Height of the ownship above the grid's floor when it is placed [m].
-    floor_m : float
-        Lowest the floor may be, ENU up [m].
-    goal_ahead_m : float
-        The goal (the rejoin point on the reference line) lies this far along the course
-        beyond the farthest predicted conflict [m].
-    w_cross, w_vertical : float
-        Cost per step per metre off the reference line across and up (the landing
-        references' corridor; not in the thesis) [1/m].
-    w_intruder, w_goal, d_safe_m, sensing_range_m, goal_reward, collision_penalty, gamma :
-        The reward of eqs. (65)–(66) and the discount; None keeps ``REWARD_3D`` and
-        ``GAMMA`` (``d_safe_m``: None takes ``REWARD_3D``'s).
-    replan_hz : float
-        Rate of the check of the path flown while a threat is held [Hz]: it is re-solved
-        when it no longer keeps the clearance it was planned with from the threats'
-        predicted positions (less half a cell); a change of the conflict set re-solves at
-        once.
-    detection_range_m : float
-        An intruder in conflict is acted on when its track is this close [m].
-    window_s : float
-        Half-width of the window of predicted positions around each conflict time [s].
-    window_points : int
-        Points of that window.
-    rejoin_reach_m : float
-        The rejoin point counts as reached this far before it, along the course [m].
-    max_cross_deg : float
-        The path's lateral offsets are widened so that its legs leave the course by at most
-        this angle (the MDP's diagonal moves are 45°, more than the aircraft turns in time
-        at its roll-rate limit) [deg].
-    hold_m : float
-        Each lateral offset is held this far along before and after the cells that need it
-        before it may shrink [m]: the follower's fly-by turns start a lead distance before
-        a corner (about 1 km for 15° at 80 m/s with the RCAM's 3°/s roll rate) and would
-        otherwise cut the widest part of a detour, where the conflict is.
-    """
-
-    type: Literal["mdp3d"]
-    cells: tuple[_Cells, _Cells, _Cells] = (150, 150, 100)
-    cell_m: tuple[float, float, float] = (100.0, 100.0, 10.0)
-    below_m: Annotated[float, Field(ge=0.0)] = 500.0
-    floor_m: float = 0.0
-    goal_ahead_m: Annotated[float, Field(gt=0.0)] = 2000.0
-    w_cross: Annotated[float, Field(ge=0.0)] = 0.002
-    w_vertical: Annotated[float, Field(ge=0.0)] = 0.0005
-    w_intruder: Annotated[float, Field(ge=0.0)] | None = None
-    w_goal: Annotated[float, Field(ge=0.0)] | None = None
-    d_safe_m: Annotated[float, Field(gt=0.0)] | None = None
-    sensing_range_m: Annotated[float, Field(gt=0.0)] | None = None
-    goal_reward: float | None = None
-    collision_penalty: Annotated[float, Field(ge=0.0)] | None = None
-    gamma: Annotated[float, Field(gt=0.0, lt=1.0)] | None = None
-    replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 5000.0
-    window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 3.0
-    window_points: Annotated[int, Field(ge=1, le=51)] = 5
-    rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 50.0
-    max_cross_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 15.0
-    hold_m: Annotated[float, Field(ge=0.0)] = 1000.0
+def method_name(spec: BaseModel) -> str:
+    """The name a run's log, summary and row give the method of a planner section."""
+    if isinstance(spec, PluginSpec):
+        return spec.method
+    return str(getattr(spec, "type", NONE))
 
 
-def _planner_kind(value: object) -> str:
-    if isinstance(value, dict):
-        return str(value.get("type", ""))
-    return str(getattr(value, "type", ""))
+def method_entry(spec: BaseModel) -> str | None:
+    """The entry a planner section is built from (None for ``none``)."""
+    if isinstance(spec, PluginSpec):
+        return spec.entry if ":" in spec.entry else entry_of(spec.entry)
+    kind = str(getattr(spec, "type", NONE))
+    return None if kind == NONE else entry_of(kind)
 
 
-def _bare_name(value: object) -> object:
-    """``planner: dgg`` → ``planner: {type: dgg}``."""
-    return {"type": value} if isinstance(value, str) else value
+@functools.lru_cache(maxsize=1)
+def _installed_entry_points() -> dict[str, str]:
+    """The ``harness.planners`` entry points of the installed packages, name → value."""
+    try:
+        found = importlib.metadata.entry_points(group=ENTRY_POINT_GROUP)
+    except Exception:  # a broken distribution's metadata must not break every scenario
+        return {}
+    return {ep.name: ep.value for ep in found}
+
+
+def _load(target: str) -> Callable[..., Any]:
+    if not _ENTRY.match(target):
+        raise PlannerEntryError(f"{target!r} is not of the form 'package.module:attr'")
+    module_name, _, attr = target.partition(":")
+    cwd = str(Path.cwd())
+    if cwd not in sys.path and "" not in sys.path:
+        # A plug-in beside the scenario, importable from the folder the command runs in.
+        sys.path.append(cwd)
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:
+        raise PlannerEntryError(
+            f"{target!r}: no module named {exc.name!r} importable from {cwd} or the installed "
+            "packages"
+        ) from None
+    except Exception as exc:  # the plug-in's own import failing: say so, in its words
+        raise PlannerEntryError(
+            f"{target!r}: importing {module_name} failed: {type(exc).__name__}: {exc}"
+        ) from None
+    obj: Any = module
+    for part in attr.split("."):
+        if not hasattr(obj, part):
+            raise PlannerEntryError(f"{target!r}: {module_name} has no attribute {attr!r}")
+        obj = getattr(obj, part)
+    if not callable(obj):
+        raise PlannerEntryError(f"{target!r} is not callable, expected build(params, context)")
+    return obj
+
+
+def section_model(value: Any) -> type[BaseModel] | None:
+    """The model a planner section (as written) is validated with, None when it names no
+    planner that can be loaded (for the loader's 'unknown key' messages)."""
+    if isinstance(value, str):
+        value = {"type": value}
+    if not isinstance(value, dict) or not isinstance(value.get("type"), str):
+        return None
+    kind = value["type"]
+    if kind == NONE:
+        return NoPlannerSpec
+    if kind == PLUGIN:
+        return PluginSpec
+    entry = entry_of(kind)
+    try:
+        model = _params_model(_load(entry)) if entry is not None else None
+    except PlannerEntryError:
+        return None
+    return model if model is not None and "type" in model.model_fields else PluginSpec
+
+
+def _params_model(builder: Callable[..., Any]) -> type[BaseModel] | None:
+    params = getattr(builder, "Params", None)
+    if isinstance(params, type) and issubclass(params, BaseModel):
+        return params
+    return None
+
+
+def _validate_section(value: Any, handler: ValidatorFunctionWrapHandler) -> BaseModel:
+    """A planner section (a mapping, a bare name or an already validated model) to its
+    validated model."""
+    if isinstance(value, BaseModel):
+        return value
+    if isinstance(value, str):
+        value = {"type": value}
+    if not isinstance(value, dict):
+        raise ValueError("expected a planner name or a mapping with a type")
+    kind = value.get("type")
+    if kind is None:
+        raise ValueError(f"a planner needs a type, one of: {', '.join(planner_names())}")
+    if not isinstance(kind, str):
+        raise ValueError(f"type must be a planner name, one of: {', '.join(planner_names())}")
+    if kind == NONE:
+        return NoPlannerSpec.model_validate(value)
+    if kind == PLUGIN:
+        return _validate_plugin(value)
+    entry = entry_of(kind)
+    if entry is None:
+        raise ValueError(
+            f"unknown planner type {kind!r}; expected one of: {', '.join(planner_names())}"
+        )
+    try:
+        builder = _load(entry)
+    except PlannerEntryError as exc:
+        raise ValueError(f"planner {kind!r}: {exc}") from None
+    model = _params_model(builder)
+    if model is None or "type" not in model.model_fields:
+        # An installed package's planner under its own name: a plug-in by another name.
+        rest = {k: v for k, v in value.items() if k != "type"}
+        return _validate_plugin({"type": PLUGIN, "entry": kind, "name": kind, "params": rest})
+    return model.model_validate(value)
+
+
+def _validate_plugin(value: dict[str, Any]) -> PluginSpec:
+    entry = value.get("entry")
+    if not isinstance(entry, str) or not entry:
+        return PluginSpec.model_validate(value)  # the located 'entry' error
+    try:
+        builder = load_builder(entry)
+    except PlannerEntryError as exc:
+        raise ValueError(f"entry: {exc}") from None
+    model = _params_model(builder)
+    if value.get("params") is None:
+        value = {**value, "params": {}}
+    if model is None:
+        return PluginSpec.model_validate(value)
+    return _plugin_model(model).model_validate(value)
+
+
+@functools.lru_cache(maxsize=64)
+def _plugin_model(params: type[BaseModel]) -> type[PluginSpec]:
+    """:class:`PluginSpec` with ``params`` of the builder's own model (errors located
+    under ``params``)."""
+    return create_model(
+        f"PluginSpec_{params.__name__}",
+        __base__=PluginSpec,
+        params=(
+            SerializeAsAny[params],  # type: ignore[misc,valid-type]
+            Field(default_factory=dict, validate_default=True),
+        ),
+    )
+
+
+class _PlannerSchema:
+    """The JSON schema of a planner section: every built-in's section, ``plugin`` and
+    ``none`` (the built-ins' models imported only when a schema is asked for)."""
+
+    @classmethod
+    def __get_pydantic_json_schema__(
+        cls, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        choices: list[JsonSchemaValue] = [handler(NoPlannerSpec.__pydantic_core_schema__)]
+        for entry in BUILTIN_PLANNERS.values():
+            model = _params_model(_load(entry))
+            if model is not None:
+                choices.append(handler(model.__pydantic_core_schema__))
+        choices.append(handler(PluginSpec.__pydantic_core_schema__))
+        return {"anyOf": [{"type": "string", "enum": sorted(BUILTIN_PLANNERS)}, *choices]}
 
 
 PlannerSpec = Annotated[
-    Annotated[DggSpec, Tag("dgg")]
-    | Annotated[BboSpec, Tag("bbo")]
-    | Annotated[MdpSpec, Tag("mdp")]
-    | Annotated[Mdp3dSpec, Tag("mdp3d")]
-    | Annotated[NoPlannerSpec, Tag("none")],
-    Discriminator(_planner_kind),
-    BeforeValidator(_bare_name),
+    SerializeAsAny[BaseModel], WrapValidator(_validate_section), _PlannerSchema
 ]
-"""Every planner's section; ``type`` picks one (see ``harness/plan/registry.py``)."""
+"""Every planner's section, validated by its planner's own ``Params`` model."""
+
+
+def describe_errors(exc: ValidationError) -> str:
+    """A planner section's validation errors as one line, ``field: message`` each (no
+    library internals)."""
+    parts = []
+    for err in exc.errors(include_url=False):
+        where = ".".join(str(k) for k in err["loc"]) or "the section"
+        if err["type"] == "missing":
+            msg = "required field is missing"
+        elif err["type"] == "extra_forbidden":
+            msg = "unknown key"
+        else:
+            msg = str(err["msg"]).removeprefix("Value error, ")
+        parts.append(f"{where}: {msg}")
+    return "; ".join(parts)
+
+
+def validate_planner(value: Any) -> BaseModel:
+    """A planner section (mapping or name) validated outside a scenario (a campaign's
+    ``planners:``).
+
+    Raises
+    ------
+    pydantic.ValidationError
+        Located within the section.
+    """
+    return _ADAPTER.validate_python(value)
+
+
+_ADAPTER: TypeAdapter[BaseModel] = TypeAdapter(PlannerSpec)

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from harness.plan.bbo import immigration_emigration, minimize, species_probabilities
-from harness.plan.bbo_path import (
+from harness.plan.bbo.optimiser import immigration_emigration, minimize, species_probabilities
+from harness.plan.bbo.path import (
     PathProblem,
     chapter5_problem,
     dp_optimum,
@@ -154,7 +154,7 @@ def test_bbo_within_one_percent_of_dp_on_a_small_path() -> None:
 
 def test_compiled_path_cost_equals_the_dp_stage_cost() -> None:
     # The BBO's compiled kernel and the DP's numpy stage costs must price a path alike.
-    from harness.plan.bbo_path import _segment_costs
+    from harness.plan.bbo.path import _segment_costs
 
     problem = chapter5_problem()
     x = np.random.default_rng(5).uniform(0.0, 1000.0, (200, problem.dimension))

@@ -6,11 +6,11 @@ import math
 import numpy as np
 
 from harness.detect.conflicts import Detector, DetectorConfig
-from harness.plan import bbo_planner
 from harness.plan.base import GoAround, PathTarget, Perception, Plan
-from harness.plan.bbo_path import path_cost
-from harness.plan.bbo_planner import BboPlanner
-from harness.scenario.planners import BboSpec
+from harness.plan.bbo import planner as bbo_planner
+from harness.plan.bbo.path import path_cost
+from harness.plan.bbo.planner import BboPlanner
+from harness.plan.bbo.spec import BboSpec
 from harness.tracks.track import Track
 from harness.world.runway import Runway
 from harness.world.state import AircraftState, kinematic_state

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from harness.detect.conflicts import Detector, DetectorConfig
-from harness.plan import dgg
 from harness.plan.base import HeadingTarget, Perception, Plan
-from harness.plan.dgg import DggConfig, DggPlanner, dgg_heading_change, influence_factor
+from harness.plan.dgg import planner as dgg
+from harness.plan.dgg.planner import DggConfig, DggPlanner, dgg_heading_change, influence_factor
 from harness.tracks.track import Track
 from harness.world.state import AircraftState, kinematic_state
 

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from harness.plan.dgg_geometry import LEFT, RIGHT, choose_turn
+from harness.plan.dgg.geometry import LEFT, RIGHT, choose_turn
 from harness.run.batch import Job, JobResult, run_job
 
 D_SAFE_M = 1852.0

@@ -3,7 +3,7 @@ path within half a cell, and a detour's widest offset is held beyond where it is
 
 import numpy as np
 
-from harness.plan.mdp3d_path import corners_3d, widened
+from harness.plan.mdp.path3d import corners_3d, widened
 
 CELL_M = np.array([100.0, 100.0, 10.0])
 

@@ -7,8 +7,8 @@ import numpy as np
 from harness.detect.conflicts import Detector, DetectorConfig
 from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception
-from harness.plan.mdp3d_planner import AVOID, Mdp3dPlanner
-from harness.scenario.planners import Mdp3dSpec
+from harness.plan.mdp.planner3d import AVOID, Mdp3dPlanner
+from harness.plan.mdp.spec import Mdp3dSpec
 from harness.tracks.track import Track
 from harness.world.state import AircraftState, kinematic_state
 

@@ -9,8 +9,8 @@ import pytest
 
 from harness.detect.conflicts import Detector, DetectorConfig
 from harness.plan.base import PathTarget, Perception
-from harness.plan.mdp_planner import AVOID, CRUISE, MdpPlanner, corners
-from harness.scenario.planners import MdpSpec
+from harness.plan.mdp.planner2d import AVOID, CRUISE, MdpPlanner, corners
+from harness.plan.mdp.spec import MdpSpec
 from harness.tracks.track import Track
 from harness.world.state import AircraftState, kinematic_state
 

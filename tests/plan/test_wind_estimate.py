@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from harness.plan.dgg_geometry import predicted_miss_m, rate_limited_course, wind_correction_rad
-from harness.plan.wind import WindEstimator
+from harness.plan.dgg.geometry import predicted_miss_m, rate_limited_course, wind_correction_rad
+from harness.plan.dgg.wind import WindEstimator
 from harness.tracks.track import Track
 from harness.world.state import AircraftState, kinematic_state
 

@@ -12,8 +12,8 @@ import pytest
 from harness.metrics.expect import check_expectations
 from harness.metrics.summary import StopReason
 from harness.plan import registry
-from harness.plan.bbo_path import PathProblem, path_cost
-from harness.plan.bbo_planner import BboPlanner, PlanRecord
+from harness.plan.bbo.path import PathProblem, path_cost
+from harness.plan.bbo.planner import BboPlanner, PlanRecord
 from harness.replay.reader import read_log
 from harness.run.runner import run_scenario
 from harness.scenario import load_scenario

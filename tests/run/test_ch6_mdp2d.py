@@ -13,13 +13,13 @@ from rich.console import Console
 from harness.metrics.expect import check_expectations
 from harness.metrics.path_tracking import summarise_errors
 from harness.plan.mdp import LAYOUT_2D, thesis_2d_problem
+from harness.plan.mdp.spec import MdpSpec
 from harness.replay.command import replay
 from harness.replay.mdp_plots import path_errors
 from harness.replay.reader import read_log
 from harness.run.runner import run_scenario
 from harness.scenario import load_scenario
 from harness.scenario.model import Role, without_avoidance
-from harness.scenario.planners import MdpSpec
 
 NAME = "thesis/ch6_mdp2d.yaml"
 SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / NAME

@@ -13,8 +13,8 @@ from rich.console import Console
 
 from harness.metrics.expect import check_expectations
 from harness.plan.mdp import CorridorMdp, thesis_3d_problem
+from harness.plan.mdp.planner3d import GridFrame, widened
 from harness.plan.mdp.problems import first_replan_record
-from harness.plan.mdp3d_planner import GridFrame, widened
 from harness.replay.command import replay
 from harness.replay.reader import read_log
 from harness.run.runner import run_scenario

@@ -13,11 +13,11 @@ from harness.metrics.control import ControlSummary, check_control
 from harness.pilots.autopilot import AutopilotGains
 from harness.pilots.energy import energy_gains
 from harness.pilots.scripted import DEGREE_GAINS, autopilot_gains
-from harness.plan.dgg import DGG_SPEC_ONLY, DggConfig
+from harness.plan.dgg import DggSpec
+from harness.plan.dgg.planner import DGG_SPEC_ONLY, DggConfig
 from harness.scenario.control_expect import ControlExpect
 from harness.scenario.energy import EnergyGainsSpec, EnergyPilotSpec
 from harness.scenario.model import Gains
-from harness.scenario.planners import DggSpec
 from harness.scenario.sense import DetectSpec, SensorSpec
 from harness.sense.station import DETECT_SPEC_ONLY, detector_config
 from harness.sense.traffic import sensor_config

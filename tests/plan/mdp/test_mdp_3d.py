@@ -7,8 +7,8 @@ from mdp_layouts import random_layout_3d
 
 from harness.plan.mdp import GridMdp, layout_3d_problem, thesis_3d_problem
 from harness.plan.mdp.fan_solve import FanWorkspace
+from harness.plan.mdp.grid3d import CorridorMdp
 from harness.plan.mdp.solve import gauss_seidel, policy_iteration
-from harness.plan.mdp3d_grid import CorridorMdp
 
 
 def sparse_q(mdp: GridMdp, V: np.ndarray) -> np.ndarray:

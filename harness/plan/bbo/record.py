@@ -1,6 +1,6 @@
 """A BBO plan as the JSON object logged on ``/planner`` (docs/log-format.md).
 
-:class:`harness.plan.bbo_planner.PlanRecord` holds the path problem in the longitudinal plane
+:class:`harness.plan.bbo.planner.PlanRecord` holds the path problem in the longitudinal plane
 local to the ownship when the plan was made; :class:`PlanFrame` holds that plane's place in
 the scenario's ENU frame (the ownship's position, altitude and course then) and the predicted
 conflict points it was built from. :func:`plan_message` turns the two into one JSON-able
@@ -15,7 +15,7 @@ from typing import Protocol
 import numpy as np
 
 from harness.plan.base import PlanRecordMessage
-from harness.plan.bbo_path import PathProblem
+from harness.plan.bbo.path import PathProblem
 from harness.world.state import AircraftState
 
 HISTORY_DECIMALS = 3  # the cost history is logged to the millimetre (it is read, not replayed)

@@ -23,8 +23,8 @@
   from it can reach; ``GridMdp.solve_from``, the whole grid's solution there), into arrays
   kept from one solve to the next. The most likely path, its lateral offsets widened to
   ``max_cross_deg`` off the course and held ``hold_m`` past where they are needed
-  (:func:`~harness.plan.mdp3d_path.widened`), cut to its horizontal and vertical corners
-  (:func:`~harness.plan.mdp3d_path.corners_3d`), goes to the follower as a 3-D
+  (:func:`~harness.plan.mdp.path3d.widened`), cut to its horizontal and vertical corners
+  (:func:`~harness.plan.mdp.path3d.corners_3d`), goes to the follower as a 3-D
   :class:`PathTarget` in ENU.
 - **When**: a solve when the threat set changes; at ``replan_hz`` while a threat is held, a
   check of the path flown against the threats' predicted positions now, and a new solve
@@ -46,15 +46,15 @@ import numpy as np
 
 from harness.detect.cpa import closest_approach
 from harness.geometry import densified
-from harness.plan.base import PathTarget, Perception, Plan, Rejoin
+from harness.plan.base import PathTarget, Perception, Plan, PlannerContext, Rejoin
 from harness.plan.mdp import actions_3d
 from harness.plan.mdp.fan_solve import FanWorkspace
+from harness.plan.mdp.grid3d import CorridorMdp, GridFrame
+from harness.plan.mdp.path3d import corners_3d, widened
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
-from harness.plan.mdp3d_grid import CorridorMdp, GridFrame
-from harness.plan.mdp3d_path import corners_3d, widened
-from harness.plan.mdp3d_record import Mdp3dPlanRecord
-from harness.plan.threats import update_threats
-from harness.scenario.planners import Mdp3dSpec
+from harness.plan.mdp.record3d import Mdp3dPlanRecord
+from harness.plan.mdp.spec import Mdp3dSpec
+from harness.plan.mdp.threats import update_threats
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 
@@ -72,6 +72,7 @@ __all__ = [
     "GridFrame",
     "Mdp3dPlanRecord",
     "Mdp3dPlanner",
+    "build",
     "widened",
 ]
 
@@ -366,3 +367,12 @@ class Mdp3dPlanner:
             f"{n_cells} cells solved; waypoints {via}"
         )
         return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
+
+
+def build(params: Mdp3dSpec, context: PlannerContext) -> Mdp3dPlanner:
+    """The 3-D grid-MDP planner of a scenario section (its ``type: mdp3d`` entry), with the
+    climb of the pilot's landing references to rejoin."""
+    return Mdp3dPlanner(params, context.reference_climb)
+
+
+build.Params = Mdp3dSpec  # type: ignore[attr-defined]

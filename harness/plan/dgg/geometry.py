@@ -1,6 +1,6 @@
 """The geometry of differential geometric guidance: eqs. (25)–(26), the influence factor,
 the predicted miss of a smoothed turn, the choice of its side, the time to the closest
-approach and the clear test (the planner: ``harness.plan.dgg``).
+approach and the clear test (the planner: ``harness.plan.dgg.planner``).
 
 **Turn direction.** The thesis always turns right: its encounters are head-on, where the
 right turn opens the miss as well as the left. An intruder that would pass a little to the
@@ -36,7 +36,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from harness.geometry import crab_angle_rad, time_of_closest_approach_s, wrap_2pi
+from harness.geometry import crab_angle_rad, wrap_2pi
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 
@@ -104,20 +104,6 @@ def wind_correction_rad(course_rad: float, own: AircraftState) -> float:
     if not (w[0] or w[1]):
         return 0.0
     return crab_angle_rad(course_rad, w[:2], air_speed_h_mps(own))
-
-
-def tau_s(own: AircraftState, track: Track) -> float:
-    """Time to the closest approach from now, eq. (16) [s] (negative: behind)."""
-    rel_p = track.pos_enu_m - own.pos_enu_m - track.vel_enu_mps * (track.t_s - own.t_s)
-    return float(time_of_closest_approach_s(rel_p, track.vel_enu_mps - own.vel_enu_mps))
-
-
-def clear_of(own: AircraftState, track: Track, d_safe_m: float) -> bool:
-    """The closest approach is behind and the range is opening past D_safe."""
-    rel_p = track.pos_enu_m - own.pos_enu_m
-    rel_v = track.vel_enu_mps - own.vel_enu_mps
-    opening = float(rel_p @ rel_v) > 0.0
-    return opening and float(np.linalg.norm(rel_p)) > d_safe_m
 
 
 def rate_limited_course(

@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from harness.plan.base import Perception
-from harness.plan.dgg_geometry import clear_of
+from harness.plan.clearance import clear_of
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 

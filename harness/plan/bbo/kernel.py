@@ -24,10 +24,10 @@ def path_cost_kernel(
     ground_speed_mps: float,
     moving: bool,
     out: FloatArray,
-) -> None:  # pragma: no cover - compiled; covered through harness.plan.bbo_path.path_cost
+) -> None:  # pragma: no cover - compiled; covered through harness.plan.bbo.path.path_cost
     """Path costs of P paths into ``out``: segment lengths, × J_t where a zone is crossed.
 
-    The same computation as :mod:`harness.plan.bbo_path` describes, without temporaries: for
+    The same computation as :mod:`harness.plan.bbo.path` describes, without temporaries: for
     each segment, the squared minimum distance to each zone centre over the segment (static:
     over its parameter; ``moving``: over the time the UAV flies it, the centres moving at
     ``velocities_mps`` from t = 0), with eq. (16)'s τ clipped to the segment.

@@ -1,10 +1,10 @@
 """The search of one in-flight BBO plan: restarts on two encodings under a slope limit.
 
-:func:`search_path` minimises :func:`harness.plan.bbo_path.path_cost_function` (eqs.
+:func:`search_path` minimises :func:`harness.plan.bbo.path.path_cost_function` (eqs.
 20–22) plus — beyond the thesis — the same J_t weight on a segment steeper than
 ``max_path_angle_deg``, which keeps the planned climb within what the pitch and elevator
-limits fly. :func:`harness.plan.bbo.minimize` runs ``restarts`` times from the planner's own
-random stream, alternately on the segments' climbs (each within that angle, see
+limits fly. :func:`harness.plan.bbo.optimiser.minimize` runs ``restarts`` times from the
+planner's own random stream, alternately on the segments' climbs (each within that angle, see
 :class:`ClimbVariables`: flyable paths, but a detour that must begin far from the straight
 line is rarely found) and on the altitudes themselves (the thesis's SIVs: the detours are
 found, on jagged paths). The result is the best run clear of every zone, by the
@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from harness.plan.bbo import BboResult, minimize
-from harness.plan.bbo_path import PathProblem, full_altitudes_m, path_cost_function
-from harness.scenario.planners import BboSpec
+from harness.plan.bbo.optimiser import BboResult, minimize
+from harness.plan.bbo.path import PathProblem, full_altitudes_m, path_cost_function
+from harness.plan.bbo.spec import BboSpec
 
 FloatArray = NDArray[np.float64]
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.geometry import wrap_pi
-from harness.plan.dgg_geometry import air_speed_h_mps
+from harness.plan.dgg.geometry import air_speed_h_mps
 from harness.world.state import AircraftState
 
 _ON_ROUTE_DEG = 3.0  # within this of its first course, the ownship is on its route [deg]

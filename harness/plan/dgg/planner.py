@@ -14,10 +14,10 @@ track along the mirror image of its first leg; on reaching the track it turns ba
 
 **Turn direction, influence factor, turn lag.** The right turn unless the left is the one
 that opens the miss; ρ = |V_r| / (2 |V_own|); and, with the pilot's smoother, the smallest
-turn whose predicted miss reaches D_safe·margin (``harness.plan.dgg_geometry``).
+turn whose predicted miss reaches D_safe·margin (``harness.plan.dgg.geometry``).
 
 **Holding the track.** The original track ψ_i and the hold that keeps the ownship on it
-once back are ``harness.plan.dgg_track``'s.
+once back are ``harness.plan.dgg.track``'s.
 
 **More than one conflict, more than once.** Every intruder in conflict within R becomes a
 threat of the manoeuvre. The turn ψ' is the smallest whose predicted miss reaches
@@ -25,7 +25,7 @@ D_safe·margin against every threat at once (the minimum over their tracks); a c
 appears during the manoeuvre joins the threats and widens the turn, and one that appears
 while returning or after the rejoin starts a new avoidance from the heading flown then,
 always relative to the original track ψ_i. The turn back waits until every threat is clear
-(``harness.plan.dgg_threats``: a lost track never ends an avoidance by itself).
+(``harness.plan.dgg.threats``: a lost track never ends an avoidance by itself).
 
 **On final approach, go around.** An ownship that flies an approach (the pilot hands the
 planner its runway) and is on final — within ``final_approach_m`` before the threshold (or
@@ -43,7 +43,8 @@ import numpy as np
 
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.plan.base import GoAround, HeadingTarget, Perception, Plan
-from harness.plan.dgg_geometry import (
+from harness.plan.clearance import tau_s
+from harness.plan.dgg.geometry import (
     LEFT,
     RIGHT,
     HeadingProfileFn,
@@ -52,13 +53,12 @@ from harness.plan.dgg_geometry import (
     influence_factor,
     predicted_miss_m,
     rate_limited_course,
-    tau_s,
     wind_correction_rad,
 )
-from harness.plan.dgg_threats import Threats
-from harness.plan.dgg_track import OriginalTrack, hold_offset_rad, turn_drift_m
-from harness.plan.wind import WindEstimator
-from harness.scenario.planners import DggSpec
+from harness.plan.dgg.spec import DggSpec
+from harness.plan.dgg.threats import Threats
+from harness.plan.dgg.track import OriginalTrack, hold_offset_rad, turn_drift_m
+from harness.plan.dgg.wind import WindEstimator
 from harness.tracks.track import Track
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
@@ -355,7 +355,7 @@ class DggPlanner:
 
     def _hold_track(self, own: AircraftState) -> Plan | None:
         """Back on the track, keep it: every ``_HOLD_PERIOD_S``, once the last turn has
-        settled, the course ψ_i + ``harness.plan.dgg_track.hold_offset_rad``."""
+        settled, the course ψ_i + ``harness.plan.dgg.track.hold_offset_rad``."""
         if own.t_s + 1e-9 < self._next_check_s:
             return None
         self._next_check_s = own.t_s + _HOLD_PERIOD_S

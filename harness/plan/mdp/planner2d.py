@@ -3,7 +3,7 @@
 On every perception the planner takes the conflicts of ``perception.conflicts`` whose tracks
 are within ``detection_range_m`` (never intruder truth) as threats, and keeps a threat until
 it is clear (its closest approach behind and the range opening past d_safe,
-:func:`harness.plan.dgg_geometry.clear_of`; a lost track once its predicted time of closest
+:func:`harness.plan.dgg.geometry.clear_of`; a lost track once its predicted time of closest
 approach is behind): an intruder the avoidance has taken out of conflict stays in the MDP,
 or the next path would lead straight back into it.
 
@@ -47,11 +47,11 @@ import numpy as np
 
 from harness.detect.cpa import closest_approach
 from harness.geometry import densified
-from harness.plan.base import PathTarget, Perception, Plan
+from harness.plan.base import PathTarget, Perception, Plan, PlannerContext
 from harness.plan.mdp import GridMdp, RewardSpec, actions_2d
 from harness.plan.mdp.problems import GAMMA, REWARD_2D
-from harness.plan.threats import update_threats
-from harness.scenario.planners import MdpSpec
+from harness.plan.mdp.spec import MdpSpec
+from harness.plan.mdp.threats import update_threats
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 
@@ -61,7 +61,7 @@ GOAL = "goal"  # the goal reached
 PHASES = (CRUISE, AVOID, GOAL)
 _SAME_WAYPOINT_M = 1.0  # [m] waypoints this close are the same
 
-__all__ = ["AVOID", "CRUISE", "GOAL", "PHASES", "MdpPlanRecord", "MdpPlanner", "corners"]
+__all__ = ["AVOID", "CRUISE", "GOAL", "PHASES", "MdpPlanRecord", "MdpPlanner", "build", "corners"]
 
 
 @dataclass(frozen=True)
@@ -374,3 +374,11 @@ def corners(points_m: np.ndarray, tolerance_m: float) -> np.ndarray:
             keep[m] = True
             stack.extend([(i, m), (m, j)])
     return p[keep]
+
+
+def build(params: MdpSpec, context: PlannerContext) -> MdpPlanner:
+    """The 2-D grid-MDP planner of a scenario section (its ``type: mdp`` entry)."""
+    return MdpPlanner(params)
+
+
+build.Params = MdpSpec  # type: ignore[attr-defined]

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from harness.plan.mdp3d_grid import GridFrame
+from harness.plan.mdp.grid3d import GridFrame
 
 __all__ = ["Mdp3dPlanRecord"]
 

@@ -22,8 +22,8 @@ predicted conflict point moves by more than ``replan_tolerance_m``, it plans a p
   (``Conflict.intruder_cpa_enu_m``), projected on the plane (the planner replans when a
   point comes within the range or moves; a point being passed keeps the path flown); with
   ``moving`` the zones start at the intruders' present tracked positions and move with
-  their tracked velocities projected on the plane (``harness.plan.bbo_path``).
-- **Cost and search.** :func:`harness.plan.bbo_search.search_path`: the zone cost of
+  their tracked velocities projected on the plane (``harness.plan.bbo.path``).
+- **Cost and search.** :func:`harness.plan.bbo.search.search_path`: the zone cost of
   eqs. 20–22 with — beyond the thesis — a slope limit, minimised by ``restarts`` BBO runs
   on two encodings; the path clear of every zone with the lowest cost.
 - **The plan.** ``Plan(phase="avoid", target=PathTarget(...))`` with the k − 1 waypoints
@@ -31,7 +31,7 @@ predicted conflict point moves by more than ``replan_tolerance_m``, it plans a p
   (``PathTarget.altitudes_msl_m``), flown by the plan follower as altitudes.
 
 Once every threat is clear (the closest approach behind and the range opening past D_safe,
-:func:`harness.plan.dgg_geometry.clear_of`; a lost track once its predicted CPA is
+:func:`harness.plan.dgg.geometry.clear_of`; a lost track once its predicted CPA is
 ``lost_track_margin_s`` behind):
 
 - with traffic still ahead (a track ahead along the course within ``range_m``), the planner
@@ -54,11 +54,11 @@ from numpy.typing import NDArray
 
 from harness.detect.conflicts import Conflict
 from harness.plan.base import GoAround, PathTarget, Perception, Plan, PlanRecordMessage
-from harness.plan.bbo_path import PathProblem, dp_optimum
-from harness.plan.bbo_record import PlanFrame, plan_message
-from harness.plan.bbo_search import search_path
-from harness.plan.dgg_geometry import clear_of
-from harness.scenario.planners import BboSpec
+from harness.plan.bbo.path import PathProblem, dp_optimum
+from harness.plan.bbo.record import PlanFrame, plan_message
+from harness.plan.bbo.search import search_path
+from harness.plan.bbo.spec import BboSpec
+from harness.plan.clearance import clear_of
 from harness.tracks.track import Track
 from harness.world.frames import EnuFrame
 from harness.world.runway import Runway
@@ -192,7 +192,7 @@ class BboPlanner:
 
     def drain_records(self) -> list[PlanRecordMessage]:
         """The ``/planner`` objects of the plans made since the last call
-        (:func:`harness.plan.bbo_record.plan_message`)."""
+        (:func:`harness.plan.bbo.record.plan_message`)."""
         pairs = list(zip(self.records, self._frames, strict=False))[self._drained :]
         out = [
             plan_message(r, f, self._drained + k, self.spec.moving)

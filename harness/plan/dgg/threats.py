@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from harness.plan.base import Perception
-from harness.plan.dgg_geometry import clear_of, tau_s
+from harness.plan.clearance import clear_of, tau_s
 from harness.tracks.track import Track
 from harness.world.state import AircraftState
 

@@ -31,7 +31,7 @@ to an intruder: the minimum over the segment's time interval of the relative dis
 eq. (16)'s τ (as in :func:`harness.geometry.tau_from_products_s`, the same co-moving
 threshold) clipped to the interval. The static cost is the same computation with the
 intruders at rest, over the segment's parameter instead of time. Both are one compiled pass
-over paths × segments × zones (:func:`harness.plan.path_kernel.path_cost_kernel`); the DP's
+over paths × segments × zones (:func:`harness.plan.bbo.kernel.path_cost_kernel`); the DP's
 stage costs, over grids of altitude pairs, are the numpy form of the same static formula.
 
 The DP optimum
@@ -50,7 +50,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from harness.geometry import tau_from_products_s
-from harness.plan.path_kernel import path_cost_kernel
+from harness.plan.bbo.kernel import path_cost_kernel
 
 __all__ = [
     "DpOptimum",
@@ -262,7 +262,8 @@ def path_cost(problem: PathProblem, x: ArrayLike, *, moving: bool = False) -> Fl
 def path_cost_function(
     problem: PathProblem, *, moving: bool = False
 ) -> Callable[[FloatArray], FloatArray]:
-    """The cost of ``problem`` as a function of a population, for :func:`harness.plan.bbo.minimize`.
+    """The cost of ``problem`` as a function of a population, for
+    :func:`harness.plan.bbo.optimiser.minimize`.
 
     Parameters
     ----------
@@ -275,7 +276,7 @@ def path_cost_function(
     -------
     callable
         ``cost(X)`` with X of shape (P, k − 2) [m] returning shape (P,): one call of the
-        compiled :func:`harness.plan.path_kernel.path_cost_kernel`, no numpy temporaries.
+        compiled :func:`harness.plan.bbo.kernel.path_cost_kernel`, no numpy temporaries.
     """
 
     # Everything the kernel reads, unpacked once: a call is then one compiled pass.
