@@ -1,9 +1,9 @@
 """The harness command line: the entry point and its dispatch. The commands live in
 :mod:`harness.commands` — ``run``, ``validate``, ``schema`` (``run``); ``replay``, ``layout``,
 ``compare``, ``recover`` (``logs``); ``regress``, ``sweep``, ``table41``, ``weather-table``,
-``bench`` (``batch``); ``scenarios``, ``docs``, ``models`` (``listing``) — and in
-:mod:`harness.campaign.command` (``campaign``, ``import``); the parser in
-:mod:`harness.commands.parser`.
+``bench`` (``batch``); ``check-planner`` (``planners``); ``scenarios``, ``docs``,
+``models`` (``listing``) — and in :mod:`harness.campaign.command` (``campaign``,
+``import``); the parser in :mod:`harness.commands.parser`.
 
 Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
 exit code 2; a failed ``--check`` or regression exits 1.
@@ -26,6 +26,7 @@ from harness.commands.batch import (
 from harness.commands.listing import cmd_docs, cmd_models, cmd_scenarios
 from harness.commands.logs import cmd_compare, cmd_layout, cmd_recover, cmd_replay
 from harness.commands.parser import build_parser
+from harness.commands.planners import cmd_check_planner
 from harness.commands.run import cmd_run, cmd_schema, cmd_validate
 from harness.errors import HarnessError
 
@@ -39,6 +40,7 @@ _COMMANDS = {
     "layout": cmd_layout,
     "regress": cmd_regress,
     "bench": cmd_bench,
+    "check-planner": cmd_check_planner,
     "sweep": cmd_sweep,
     "table41": cmd_table41,
     "weather-table": cmd_weather_table,

@@ -1,19 +1,21 @@
 """A sense-and-avoid planner written outside the harness: turn away from the nearest threat.
 
-While any predicted conflict is held, fly a heading ``turn_deg`` away from the side the
-nearest threat is on; once none is held, fly the original heading again.
+While a predicted conflict is held, and for ``hold_s`` after the last one clears, fly a
+heading ``turn_deg`` off the original one, away from the side the threat passes on; then fly
+the original heading again.
 """
 
 import math
 
 from pydantic import BaseModel, Field
 
-from harness.plan import HeadingTarget, Perception, Plan, PlannerContext
+from harness.plan import AircraftState, HeadingTarget, Perception, Plan, PlannerContext
 
 
 class Params(BaseModel):
     turn_deg: float = Field(30.0, gt=0.0, le=90.0)  # [deg] the turn away
     rate_dps: float = Field(2.0, gt=0.0, le=10.0)  # [deg/s] its heading rate
+    hold_s: float = Field(20.0, ge=0.0)  # [s] kept this long after the conflicts clear
 
 
 class TurnAway:
@@ -21,20 +23,21 @@ class TurnAway:
     phases = ("cruise", "avoid")
 
     def __init__(self, params: Params, context: PlannerContext) -> None:
-        self.params, self.phase = params, "cruise"
+        self.params, self.phase, self.clear_at = params, "cruise", -math.inf
         self.route_rad = context.start.heading_rad  # the heading to come back to
 
-    def update(self, own, perception: Perception) -> Plan | None:  # noqa: ANN001
+    def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         threat = perception.conflicts.most_serious()
-        phase = "avoid" if threat is not None else "cruise"
-        if phase == self.phase:
+        if threat is not None:
+            self.clear_at = own.t_s + self.params.hold_s
+        phase = "avoid" if own.t_s < self.clear_at else "cruise"
+        if phase == self.phase or (phase == "avoid" and threat is None):
             return None  # keep the plan being flown
         self.phase, heading = phase, self.route_rad
-        if threat is not None:  # the threat's bearing from the ownship decides the side
+        if threat is not None:  # turn away from the side of the threat's closest approach
             rel = threat.intruder_cpa_enu_m - own.pos_enu_m
-            bearing = math.atan2(rel[0], rel[1])
-            side = -1.0 if math.sin(bearing - own.heading_rad) > 0 else 1.0
-            heading = own.heading_rad + side * math.radians(self.params.turn_deg)
+            side = math.sin(math.atan2(rel[0], rel[1]) - own.heading_rad)
+            heading += math.copysign(math.radians(self.params.turn_deg), -side)
         rate = math.radians(self.params.rate_dps)
         return Plan(own.t_s, phase, HeadingTarget(heading % (2 * math.pi), rate))
 
@@ -46,4 +49,4 @@ def build(params: Params, context: PlannerContext) -> TurnAway:
     return TurnAway(params, context)
 
 
-build.Params = Params
+build.Params = Params  # type: ignore[attr-defined]  # harness validate checks params with it

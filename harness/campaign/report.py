@@ -10,11 +10,28 @@ from typing import Any
 
 from harness.campaign import report_plots as plots
 from harness.campaign.dataset import read_rows
-from harness.campaign.stats import MethodStats, method_stats, paired_runs
+from harness.campaign.stats import (
+    CostStats,
+    MethodStats,
+    method_costs,
+    method_stats,
+    paired_runs,
+)
 from harness.errors import HarnessError
+from harness.metrics.separation import SMALL_UAS_HORIZONTAL_M as SUAS_M
 from harness.metrics.wellclear import DMOD_M
 
 NMAC_M = 152.4  # [m] 500 ft, the NMAC horizontal radius (harness.metrics.separation)
+COST_NOTE = (
+    "Mean / largest per run, over the runs flown without error, from the original track "
+    "(the straight line the ownship started on): extra path = the horizontal path flown less "
+    "the distance made good along that track; heading and altitude change = the largest "
+    "departure from the original heading and altitude; time off route = time beyond 100 m of "
+    "the track or 30 m of its altitude; plans = the plans the planner made (plan changes); "
+    "compute per plan = wall time of the planner update that made a plan. LoWC (small UAS): "
+    "2000 ft horizontal and 250 ft vertical at once (Weinert et al. 2018, ASTM F3442), with "
+    "its ratio against none on the same encounters and seeds."
+)
 
 
 def _f(x: float, digits: int = 3) -> str:
@@ -32,7 +49,8 @@ def _ratio(r: tuple[float, float, float]) -> str:
 
 
 def _table(stats: list[MethodStats]) -> list[list[str]]:
-    head = ["method", "runs", "errors", "NMAC", "P(NMAC) [95% CI]", "LoWC", "P(LoWC) [95% CI]",
+    head = ["method", "runs", "errors", "NMAC", "P(NMAC) [95% CI]", "LoWC (DO-365)",
+            "P(LoWC, DO-365) [95% CI]",
             "risk ratio [95% CI]", "LoWC ratio [95% CI]", "induced NMAC / LoWC",
             "resolved NMAC / LoWC", "mean LoWC time [s]", "median min sep. [m]",
             "time per plan mean / max [ms]"]  # fmt: skip
@@ -48,6 +66,26 @@ def _table(stats: list[MethodStats]) -> list[list[str]]:
             "—" if s.method == "none" else f"{s.resolved_nmac} / {s.resolved_lowc}",
             _f(s.mean_lowc_s, 2), _f(s.median_min_3d_m, 0),
             f"{_f(1e3 * s.plan_compute_mean_s, 2)} / {_f(1e3 * s.plan_compute_max_s, 2)}",
+        ])  # fmt: skip
+    return out
+
+
+def _cost_table(costs: list[CostStats]) -> list[list[str]]:
+    """The operational cost of each method: mean / largest per run."""
+    head = ["method", "runs", "extra path [m]", "heading change [°]", "altitude change [m]",
+            "time off route [s]", "plans per run", "compute per plan [ms]",
+            "LoWC (small UAS)", "P(LoWC, small UAS) [95% CI]",
+            "small-UAS LoWC ratio [95% CI]"]  # fmt: skip
+    out = [head]
+    for c in costs:
+        rate = c.lowc_small_uas / c.runs if c.runs else math.nan
+        out.append([
+            c.method, str(c.runs),
+            *(f"{_f(a, 0 if i < 4 else 1)} / {_f(b, 0 if i < 4 else 1)}" for i, (a, b) in
+              enumerate((c.extra_path_m, c.heading_change_deg, c.altitude_change_m,
+                         c.time_off_route_s, c.plans, c.plan_compute_ms))),
+            str(c.lowc_small_uas), f"{_f(rate)} {_ci(c.lowc_small_uas_ci)}",
+            "1 (baseline)" if c.method == "none" else _ratio(c.lowc_small_uas_ratio),
         ])  # fmt: skip
     return out
 
@@ -87,6 +125,7 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     figures: dict[str, tuple[str, bytes]] = {
         "separation_cdf": ("CDF of the minimum separation",
                            plots.separation_cdf(rows, methods, {"NMAC 500 ft": NMAC_M,
+                                                                "small UAS 2000 ft": SUAS_M,
                                                                 "DMOD 4000 ft": DMOD_M})),
     }  # fmt: skip
     for m in methods:
@@ -103,6 +142,7 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     for key, (_, png) in figures.items():
         (fig_dir / f"{key}.png").write_bytes(png)
     table = _table(stats)
+    costs = _cost_table([method_costs(rows, m) for m in methods])
     encounters = len({r["encounter_id"] for r in rows})
     intro = (
         f"{len(rows)} runs: {encounters} encounters × {len(methods)} methods"
@@ -125,6 +165,9 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     md = [f"# Campaign report: {name}", "", intro, "", definitions, "",
           "| " + " | ".join(table[0]) + " |", "|" + "---|" * len(table[0])]  # fmt: skip
     md += ["| " + " | ".join(r) + " |" for r in table[1:]]
+    md += ["", "## What each avoidance costs", "", COST_NOTE, "",
+           "| " + " | ".join(costs[0]) + " |", "|" + "---|" * len(costs[0])]  # fmt: skip
+    md += ["| " + " | ".join(r) + " |" for r in costs[1:]]
     for m, items in induced.items():
         md += ["", f"## Induced losses with {m}: {len(items)}", ""]
         md += [f"- {i['encounter']} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m → "
@@ -140,7 +183,7 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     md_path = report_dir / "report.md"
     md_path.write_text("\n".join(md), encoding="utf-8")
     html_path = report_dir / "report.html"
-    html_path.write_text(_html(name, intro, definitions, table, induced, errors, figures),
+    html_path.write_text(_html(name, intro, definitions, table, induced, errors, figures, costs),
                          encoding="utf-8")  # fmt: skip
     return md_path, html_path
 
@@ -153,13 +196,18 @@ def _html(
     induced: dict[str, list[dict[str, Any]]],
     errors: list[dict[str, Any]],
     figures: dict[str, tuple[str, bytes]],
+    costs: list[list[str]],
 ) -> str:
     e = html.escape
-    rows = "".join(
-        "<tr>" + "".join(f"<{'th' if i == 0 else 'td'}>{e(c)}</{'th' if i == 0 else 'td'}>"
-                         for c in r) + "</tr>"
-        for i, r in enumerate(table)
-    )  # fmt: skip
+
+    def cells(t: list[list[str]]) -> str:
+        return "".join(
+            "<tr>" + "".join(f"<{'th' if i == 0 else 'td'}>{e(c)}</{'th' if i == 0 else 'td'}>"
+                             for c in r) + "</tr>"
+            for i, r in enumerate(t)
+        )  # fmt: skip
+
+    rows = cells(table)
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'>",
         f"<title>Campaign report: {e(name)}</title><style>",
@@ -169,6 +217,7 @@ def _html(
         ".induced{color:#b00}img{max-width:100%}</style></head><body>",
         f"<h1>Campaign report: {e(name)}</h1><p>{e(intro)}</p><p>{e(definitions)}</p>",
         f"<table>{rows}</table>",
+        f"<h2>What each avoidance costs</h2><p>{e(COST_NOTE)}</p><table>{cells(costs)}</table>",
     ]
     for m, items in induced.items():
         parts.append(f"<h2 class='induced'>Induced losses with {e(m)}: {len(items)}</h2><ul>")

@@ -127,3 +127,79 @@ def method_stats(rows: list[dict[str, Any]], method: str) -> MethodStats:
         plan_compute_mean_s=sum(compute) / len(compute) if compute else math.nan,
         plan_compute_max_s=max(maxes) if maxes else math.nan,
     )
+
+
+@dataclass(frozen=True)
+class CostStats:
+    """One method's operational cost over the runs it flew without error: the mean and the
+    largest of each per-run figure (NaN where no run reports it).
+
+    Attributes
+    ----------
+    method : str
+        The method.
+    runs : int
+        Runs counted.
+    extra_path_m : tuple[float, float]
+        Extra path length: the horizontal path flown less the distance made good along
+        the original track [m].
+    heading_change_deg : tuple[float, float]
+        Largest heading change from the original heading, per run [deg].
+    altitude_change_m : tuple[float, float]
+        Largest altitude change from the original altitude, per run [m].
+    time_off_route_s : tuple[float, float]
+        Time off the route (beyond 100 m or 30 m of it) [s].
+    plans : tuple[float, float]
+        Plans made (plan changes) per run.
+    plan_compute_ms : tuple[float, float]
+        Compute per plan: the mean of the runs' means, and the largest [ms].
+    lowc_small_uas : int
+        Runs that lost the small-UAS well clear (2000 ft and 250 ft at once).
+    lowc_small_uas_ci : tuple[float, float]
+        Its rate's Wilson 95 % interval.
+    lowc_small_uas_ratio : tuple[float, float, float]
+        Its ratio against ``none`` on the same encounters and seeds, with its interval.
+    """
+
+    method: str
+    runs: int
+    extra_path_m: tuple[float, float]
+    heading_change_deg: tuple[float, float]
+    altitude_change_m: tuple[float, float]
+    time_off_route_s: tuple[float, float]
+    plans: tuple[float, float]
+    plan_compute_ms: tuple[float, float]
+    lowc_small_uas: int
+    lowc_small_uas_ci: tuple[float, float]
+    lowc_small_uas_ratio: tuple[float, float, float]
+
+
+def _mean_max(values: list[Any], scale: float = 1.0) -> tuple[float, float]:
+    got = [float(v) * scale for v in values if v is not None and not math.isnan(float(v))]
+    return (sum(got) / len(got), max(got)) if got else (math.nan, math.nan)
+
+
+def method_costs(rows: list[dict[str, Any]], method: str) -> CostStats:
+    """The operational cost of one method over the campaign's rows."""
+    ok = [r for r in rows if r["method"] == method and r["status"] == "ok"]
+    col = lambda name: [r.get(name) for r in ok]  # noqa: E731
+    compute = _mean_max(col("plan_compute_mean_s"), 1e3)
+    largest = _mean_max(col("plan_compute_max_s"), 1e3)[1]
+    k = sum(bool(r.get("lowc_small_uas")) for r in ok)
+    pairs = paired_runs(rows, method) if method != "none" else []
+    b = sum(bool(x.get("lowc_small_uas")) for x, _ in pairs)
+    m = sum(bool(y.get("lowc_small_uas")) for _, y in pairs)
+    nan3 = (math.nan, math.nan, math.nan)
+    return CostStats(
+        method=method,
+        runs=len(ok),
+        extra_path_m=_mean_max(col("extra_path_m")),
+        heading_change_deg=_mean_max(col("max_heading_change_deg")),
+        altitude_change_m=_mean_max(col("max_altitude_change_m")),
+        time_off_route_s=_mean_max(col("time_off_route_s")),
+        plans=_mean_max(col("plans")),
+        plan_compute_ms=(compute[0], largest),
+        lowc_small_uas=k,
+        lowc_small_uas_ci=wilson(k, len(ok)),
+        lowc_small_uas_ratio=ratio_interval(m, len(pairs), b, len(pairs)) if pairs else nan3,
+    )

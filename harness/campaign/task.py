@@ -141,6 +141,7 @@ def _min(values: list[float | None]) -> float | None:
 def metrics(summary: RunSummary) -> dict[str, Any]:
     """The row's metrics from a run's summary (the ownship against its nearest intruder)."""
     pairs = summary.pairs
+    route = summary.route[0] if summary.route else None
     row: dict[str, Any] = {
         "min_3d_m": _min([p.min_3d_m for p in pairs]),
         "min_horizontal_m": _min([p.min_horizontal_m for p in pairs]),
@@ -150,6 +151,8 @@ def metrics(summary: RunSummary) -> dict[str, Any]:
         "lowc": any(p.lowc for p in pairs),
         "lowc_s": sum(p.time_lowc_s for p in pairs),
         "t_lowc_s": _min([p.t_lowc_s for p in pairs]),
+        "lowc_small_uas": any(p.lowc_small_uas for p in pairs),
+        "lowc_small_uas_s": sum(p.time_lowc_small_uas_s for p in pairs),
         "first_alert_s": _min([d.first_alert_s for d in summary.detection]),
         "warning_time_s": max(
             (d.warning_time_s for d in summary.detection if d.warning_time_s is not None),
@@ -157,6 +160,10 @@ def metrics(summary: RunSummary) -> dict[str, Any]:
         ),
         "route_deviation_m": abs(summary.route[0].max_cross_track_m) if summary.route else None,
         "final_cross_track_m": summary.route[0].final_cross_track_m if summary.route else None,
+        "extra_path_m": route.extra_path_m if route else None,
+        "max_heading_change_deg": math.degrees(route.max_heading_change_rad) if route else None,
+        "max_altitude_change_m": route.max_altitude_change_m if route else None,
+        "time_off_route_s": route.time_off_route_s if route else None,
         "planner": next((a.planner for a in summary.avoidance), None),
         "planner_entry": next((a.planner_entry for a in summary.avoidance), None),
         "plans": sum(a.plans for a in summary.avoidance),

@@ -156,6 +156,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             )
             return 0
         return bench_mdp3d(console, repeats=args.repeats or 10)
+    if str(args.scenario) == "plans" and not args.scenario.exists():
+        from harness.run.bench_plans import bench_plans
+
+        return bench_plans(console, encounters=args.encounters)
     if str(args.scenario) == "campaign" and not args.scenario.exists():
         from harness.campaign.bench import bench_campaign
 

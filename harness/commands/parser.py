@@ -151,13 +151,39 @@ def build_parser() -> argparse.ArgumentParser:
         help="comma-separated subset of calm, crosswind, light, moderate, mismatch+10, mismatch-10",
     )
 
+    chk = sub.add_parser(
+        "check-planner",
+        help="fly a planner on three standard encounters against none; exit 1 on an exception",
+        description="check-planner: fly a planner (a built-in's name, an installed"
+        " harness.planners entry point, or package.module:build) on a head-on, a crossing and"
+        " an overtaking encounter, with and without it; print what it returned, its"
+        " separations against none and any exception with its traceback. Exit 1 on an"
+        " exception or a plan the follower cannot fly.",
+    )
+    chk.add_argument("entry", metavar="ENTRY", help="dgg, bands, or package.module:build")
+    chk.add_argument(
+        "--encounter",
+        dest="encounters",
+        action="append",
+        default=None,
+        metavar="NAME",
+        help="fly only this one (head-on, crossing or overtaking; repeatable)",
+    )
+    chk.add_argument(
+        "--params",
+        default=None,
+        metavar="JSON",
+        help="the planner's parameters as a JSON object, e.g. '{\"turn_deg\": 30}'",
+    )
+
     bench = sub.add_parser(
         "bench",
-        help="the speed targets in one table (or: bench SCENARIO|bbo|mdp2d|mdp3d|campaign)",
+        help="the speed targets in one table (or: bench SCENARIO|bbo|mdp2d|mdp3d|plans|campaign)",
         description="bench: every speed target in one table (--json for JSON); "
         "bench SCENARIO.yaml: bare JSBSim against the full harness; "
         "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
         "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI; "
+        "bench plans: each method's compute per plan on chapter 4's campaign encounters; "
         "bench campaign: Dask's overhead per task and the dataset's cost per row",
     )
     bench.add_argument(
@@ -165,7 +191,13 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         nargs="?",
         default=None,
-        help="a scenario file, or bbo, mdp2d, mdp3d, campaign (none: the table of targets)",
+        help="a scenario file, or bbo, mdp2d, mdp3d, plans, campaign (none: the table of targets)",
+    )
+    bench.add_argument(
+        "--encounters",
+        type=int,
+        default=6,
+        help="bench plans: encounters of ch4_geometry flown by each method (default 6)",
     )
     bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
     bench.add_argument(

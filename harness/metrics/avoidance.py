@@ -84,6 +84,8 @@ class PlannerTiming:
         Wall time of the updates that made a plan [s].
     plan_max_s : float
         The longest of those [s].
+    plan_wall_s : list of float
+        Wall time of each update that made a plan, in order [s].
     solve_wall_s, solve_cpu_s : list of float
         Wall and CPU time of each of the planner's own solves, for a planner that times them
         (a solve that makes no plan included) [s]; empty otherwise.
@@ -94,6 +96,7 @@ class PlannerTiming:
     total_s: float = 0.0
     plan_total_s: float = 0.0
     plan_max_s: float = 0.0
+    plan_wall_s: list[float] = field(default_factory=list)
     solve_wall_s: list[float] = field(default_factory=list)
     solve_cpu_s: list[float] = field(default_factory=list)
 
@@ -116,6 +119,7 @@ class PlannerTiming:
             self.plans += 1
             self.plan_total_s += wall_s
             self.plan_max_s = max(self.plan_max_s, wall_s)
+            self.plan_wall_s.append(wall_s)
 
 
 def avoidance_summaries(pilots: Iterable[object]) -> list[AvoidanceSummary]:

@@ -18,6 +18,11 @@ from harness.world.state import AircraftState
 
 NMAC_HORIZONTAL_M = 152.4  # [m] 500 ft
 NMAC_VERTICAL_M = 30.48  # [m] 100 ft
+# The small-UAS well clear (Weinert, Campbell, Vela, Schuldt & Kurucar 2018, "Well-clear
+# recommendation for small unmanned aircraft systems based on unmitigated collision risk",
+# as adopted by ASTM F3442): a cylinder of 2000 ft radius and ±250 ft, no time term.
+SMALL_UAS_HORIZONTAL_M = 609.6  # [m] 2000 ft
+SMALL_UAS_VERTICAL_M = 76.2  # [m] 250 ft
 
 
 @dataclass(frozen=True)
@@ -51,6 +56,13 @@ class PairSummary:
     time_lowc_s : float
         Total time in loss of well clear [s] (each sample in loss counts the interval
         since the previous one).
+    lowc_small_uas : bool
+        True when the pair lost the small-UAS well clear (2000 ft horizontal and 250 ft
+        vertical at once: Weinert et al. 2018, as adopted by ASTM F3442) at some sample.
+    t_lowc_small_uas_s : float | None
+        First sample in loss of the small-UAS well clear [s].
+    time_lowc_small_uas_s : float
+        Total time in loss of the small-UAS well clear [s], counted as ``time_lowc_s``.
     """
 
     a: str
@@ -70,6 +82,9 @@ class PairSummary:
     lowc: bool = False
     t_lowc_s: float | None = None
     time_lowc_s: float = 0.0
+    lowc_small_uas: bool = False
+    t_lowc_small_uas_s: float | None = None
+    time_lowc_small_uas_s: float = 0.0
 
 
 @dataclass
@@ -95,6 +110,8 @@ class ReferencePairTracker:
         self.t_nmac: float | None = None
         self.t_lowc: float | None = None
         self.time_lowc_s = 0.0
+        self.t_lowc_suas: float | None = None
+        self.time_lowc_suas_s = 0.0
 
     def update(self, sa: AircraftState, sb: AircraftState) -> None:
         cur = _Sample(sa.t_s, sa.pos_enu_m, sb.pos_enu_m, sb.alt_msl_m - sa.alt_msl_m)
@@ -148,6 +165,13 @@ class ReferencePairTracker:
             if self.t_lowc is None:
                 self.t_lowc = cur.t
             self.time_lowc_s += dt
+        if (
+            abs(cur.dz) < SMALL_UAS_VERTICAL_M
+            and math.hypot(rel[0], rel[1]) < SMALL_UAS_HORIZONTAL_M
+        ):
+            if self.t_lowc_suas is None:
+                self.t_lowc_suas = cur.t
+            self.time_lowc_suas_s += dt
 
     def summary(self) -> PairSummary:
         return _summary(self)
@@ -174,6 +198,8 @@ class _PairTracker:
         self.t_nmac: float | None = None
         self.t_lowc: float | None = None
         self.time_lowc_s = 0.0
+        self.t_lowc_suas: float | None = None
+        self.time_lowc_suas_s = 0.0
 
     def update(self, sa: AircraftState, sb: AircraftState) -> None:
         pa1, pb1 = tuple(sa.pos_enu_m.tolist()), tuple(sb.pos_enu_m.tolist())
@@ -237,6 +263,10 @@ class _PairTracker:
             if self.t_lowc is None:
                 self.t_lowc = t1
             self.time_lowc_s += dt
+        if abs(dz1) < SMALL_UAS_VERTICAL_M and math.hypot(x1, y1) < SMALL_UAS_HORIZONTAL_M:
+            if self.t_lowc_suas is None:
+                self.t_lowc_suas = t1
+            self.time_lowc_suas_s += dt
 
     def summary(self) -> PairSummary:
         return _summary(self)
@@ -289,6 +319,9 @@ def _summary(p: "ReferencePairTracker | _PairTracker") -> PairSummary:
         lowc=p.t_lowc is not None,
         t_lowc_s=p.t_lowc,
         time_lowc_s=p.time_lowc_s,
+        lowc_small_uas=p.t_lowc_suas is not None,
+        t_lowc_small_uas_s=p.t_lowc_suas,
+        time_lowc_small_uas_s=p.time_lowc_suas_s,
     )
 
 

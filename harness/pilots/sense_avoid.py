@@ -26,6 +26,7 @@ from harness.plan.base import (
     PlanRecordMessage,
     RecordingPlanner,
 )
+from harness.plan.registry import check_plan
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 
@@ -96,6 +97,7 @@ class SenseAvoidPilot:
         self.planner_timing.add(time.perf_counter() - start, plan is not None)
         if plan is None:
             return
+        check_plan(plan, self.planner, f"aircraft {self.id!r}: planner {self.method!r}")
         self.plans.append(plan)
         self.follower.follow(plan, own)
         self.events.append(PilotEvent(own.t_s, self.id, plan.phase, len(self.plans) - 1, plan.note))

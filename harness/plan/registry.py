@@ -8,10 +8,22 @@ planner, which is checked to be one (``name``, ``phases``, ``phase``, ``update``
 ``summary``). The built-in planners go through this door exactly as a user's does.
 """
 
+import math
+
+import numpy as np
 from pydantic import BaseModel
 
 from harness.errors import ScenarioError
-from harness.plan.base import Planner, PlannerContext
+from harness.plan.base import (
+    AltitudeProfile,
+    GoAround,
+    HeadingTarget,
+    PathTarget,
+    Plan,
+    Planner,
+    PlannerContext,
+    Rejoin,
+)
 from harness.scenario.planners import (
     BUILTIN_PLANNERS,
     NoPlannerSpec,
@@ -94,3 +106,68 @@ def check_planner(planner: object, where: str) -> None:
     for method in ("update", "summary"):
         if not callable(getattr(planner, method)):
             raise PlannerBuildError(f"{where}: {method} is not a method")
+
+
+class MalformedPlanError(PlannerBuildError):
+    """A planner's ``update`` returned something the plan follower cannot fly."""
+
+
+_TARGETS = (HeadingTarget, AltitudeProfile, PathTarget, GoAround, Rejoin)
+
+
+def check_plan(plan: object, planner: Planner, where: str) -> None:
+    """That ``update``'s answer is a plan the follower can fly: a :class:`Plan` (or None),
+    its phase one of the planner's, its time and numbers finite, its target one of the
+    plan kinds.
+
+    Raises
+    ------
+    MalformedPlanError
+        Naming what is wrong with it.
+    """
+    if plan is None:
+        return
+    if not isinstance(plan, Plan):
+        raise MalformedPlanError(
+            f"{where}: update returned {type(plan).__name__}, expected a Plan or None"
+        )
+    if plan.phase not in planner.phases:
+        raise MalformedPlanError(
+            f"{where}: a plan's phase {plan.phase!r} is not one of its phases {planner.phases}"
+        )
+    if not isinstance(plan.t_s, int | float) or not math.isfinite(plan.t_s):
+        raise MalformedPlanError(f"{where}: a plan's t_s is {plan.t_s!r}, expected a time [s]")
+    if plan.airspeed_mps is not None and not (
+        isinstance(plan.airspeed_mps, int | float)
+        and math.isfinite(plan.airspeed_mps)
+        and plan.airspeed_mps > 0.0
+    ):
+        raise MalformedPlanError(
+            f"{where}: a plan's airspeed_mps is {plan.airspeed_mps!r}, expected a speed > 0 "
+            "[m/s] or None"
+        )
+    target = plan.target
+    if not isinstance(target, _TARGETS):
+        kinds = ", ".join(t.__name__ for t in _TARGETS)
+        raise MalformedPlanError(
+            f"{where}: a plan's target is {type(target).__name__}, expected one of {kinds}"
+        )
+    numbers: list[float] = []
+    if isinstance(target, HeadingTarget):
+        numbers = [target.heading_rad, target.heading_rate_radps]
+        if not target.heading_rate_radps > 0.0:
+            raise MalformedPlanError(
+                f"{where}: a heading target's rate is {target.heading_rate_radps!r} rad/s, "
+                "expected > 0"
+            )
+    elif isinstance(target, AltitudeProfile):
+        numbers = [x for knot in target.knots for x in knot]
+    elif isinstance(target, PathTarget):
+        numbers = list(np.ravel(np.asarray(target.waypoints_enu_m, dtype=float)))
+        for extra in (target.times_s, target.altitudes_msl_m):
+            if extra is not None:
+                numbers += list(np.ravel(np.asarray(extra, dtype=float)))
+    if not all(math.isfinite(float(x)) for x in numbers):
+        raise MalformedPlanError(
+            f"{where}: a plan's {type(target).__name__} holds a NaN or an infinity"
+        )

@@ -35,6 +35,8 @@ from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
 from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
+from harness.pilots.sense_avoid import SenseAvoidPilot
+from harness.plan.base import Plan
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
@@ -69,12 +71,15 @@ class RunResult:
     planner_timing : dict[str, PlannerTiming]
         Wall-clock cost of each sense-and-avoid pilot's planner, by aircraft id (not in the
         summary: it differs from run to run).
+    plans : dict[str, list[Plan]]
+        The plans each sense-and-avoid pilot's planner returned, in order, by aircraft id.
     """
 
     summary: RunSummary
     log_path: Path | None
     error: BaseException | None = None
     planner_timing: dict[str, PlannerTiming] = field(default_factory=dict)
+    plans: dict[str, list[Plan]] = field(default_factory=dict)
 
 
 def run_scenario(
@@ -324,7 +329,8 @@ def _fly(
         for aid, p in pilots.items()
         if isinstance(pt := getattr(p, "planner_timing", None), PlannerTiming)
     }
-    return RunResult(summary, path, error, timing)
+    plans = {aid: list(p.plans) for aid, p in pilots.items() if isinstance(p, SenseAvoidPilot)}
+    return RunResult(summary, path, error, timing, plans)
 
 
 def wall_clock_pacer(factor: float) -> ProgressFn:

@@ -28,6 +28,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
+    ConfigDict,
     Field,
     GetJsonSchemaHandler,
     SerializeAsAny,
@@ -266,7 +267,14 @@ def _validate_plugin(value: dict[str, Any]) -> PluginSpec:
 @functools.lru_cache(maxsize=64)
 def _plugin_model(params: type[BaseModel]) -> type[PluginSpec]:
     """:class:`PluginSpec` with ``params`` of the builder's own model (errors located
-    under ``params``)."""
+    under ``params``). A model that does not say what to do with unknown keys
+    (``model_config['extra']``) refuses them, as every built-in section does: a misspelt
+    parameter is an error, never silently its default."""
+    if "extra" not in params.model_config:
+        config = ConfigDict(**{**params.model_config, "extra": "forbid"})
+        params = type(
+            params.__name__, (params,), {"model_config": config, "__module__": params.__module__}
+        )
     return create_model(
         f"PluginSpec_{params.__name__}",
         __base__=PluginSpec,
@@ -294,9 +302,7 @@ class _PlannerSchema:
         return {"anyOf": [{"type": "string", "enum": sorted(BUILTIN_PLANNERS)}, *choices]}
 
 
-PlannerSpec = Annotated[
-    SerializeAsAny[BaseModel], WrapValidator(_validate_section), _PlannerSchema
-]
+PlannerSpec = Annotated[SerializeAsAny[BaseModel], WrapValidator(_validate_section), _PlannerSchema]
 """Every planner's section, validated by its planner's own ``Params`` model."""
 
 

@@ -74,3 +74,28 @@ def test_the_report_is_self_contained(dataset, tmp_path) -> None:
     for line in summary.splitlines():
         if line.startswith("!["):
             assert (md.parent / line.split("(")[1].rstrip(")")).is_file()
+
+
+def test_the_cost_of_each_avoidance_is_reported(tmp_path) -> None:
+    rows = []
+    for i in range(4):
+        rows.append(row(f"e{i}", "none", 50.0, True, True, lowc_small_uas=True, extra_path_m=0.0,
+                        max_heading_change_deg=0.0, max_altitude_change_m=0.0,
+                        time_off_route_s=0.0, plans=0))  # fmt: skip
+        rows.append(row(f"e{i}", "dgg", 2000.0, False, False, lowc_small_uas=i == 0,
+                        extra_path_m=100.0 * (i + 1), max_heading_change_deg=10.0 * (i + 1),
+                        max_altitude_change_m=0.0, time_off_route_s=30.0, plans=2 + i,
+                        plan_compute_mean_s=0.002, plan_compute_max_s=0.004))  # fmt: skip
+    w = ResultWriter(tmp_path)
+    w.extend(rows)
+    w.flush()
+    from harness.campaign.stats import method_costs
+
+    dgg = method_costs(read_rows(tmp_path).to_pylist(), "dgg")
+    assert dgg.extra_path_m == (250.0, 400.0) and dgg.heading_change_deg == (25.0, 40.0)
+    assert dgg.plans == (3.5, 5.0) and dgg.plan_compute_ms == pytest.approx((2.0, 4.0))
+    assert dgg.lowc_small_uas == 1 and dgg.lowc_small_uas_ratio[0] == pytest.approx(0.25)
+    md, _ = write_report(tmp_path, tmp_path / "report")
+    text = md.read_text(encoding="utf-8")
+    assert "## What each avoidance costs" in text
+    assert "| dgg | 4 | 250 / 400 | 25 / 40 | 0 / 0 | 30 / 30 | 3.5 / 5.0 | 2.0 / 4.0 | 1 |" in text

@@ -33,7 +33,7 @@ def test_every_shipped_campaign_loads() -> None:
     ("text", "where", "message"),
     [
         (GOOD.replace("samples: 2", "sample: 2"), "8:5", "unknown key 'sample'"),
-        (GOOD.replace("[none, dgg]", "[none, dgx]"), "3:1", "unknown method 'dgx'"),
+        (GOOD.replace("[none, dgg]", "[none, dgx]"), "3:17", "unknown method 'dgx'"),
         (GOOD.replace("type: generator", "type: nonsense"), "5:5", "encounters[0]"),
         (
             GOOD.replace("{uniform: [150, 210]}", "{uniform: [150]}"),
@@ -63,7 +63,7 @@ def test_the_cli_exits_2_on_a_bad_campaign_without_a_traceback(tmp_path) -> None
     )  # fmt: skip
     assert proc.returncode == 2, proc.stderr
     assert "Traceback" not in proc.stderr
-    assert f"{path}:3:1:" in proc.stderr
+    assert f"{path}:3:17:" in proc.stderr
 
 
 def test_grids_multiply_and_draws_repeat_with_their_seed() -> None:

@@ -100,3 +100,20 @@ def test_the_float_pair_tracker_matches_the_numpy_reference() -> None:
                 assert got[key] == value, key
         lost += want["time_lost_s"] > 0.0
     assert lost >= 5  # the comparison covered losses of separation too
+
+
+def test_small_uas_well_clear_is_the_2000_ft_by_250_ft_cylinder() -> None:
+    # Parallel tracks 500 m apart (inside 2000 ft = 609.6 m), b 60 m above (inside 250 ft =
+    # 76.2 m), then b climbs away at 2 m/s: in loss until it is 76.2 m above, 8.1 s later.
+    m = SeparationMonitor(["a", "b"], None)
+    for k in range(201):
+        t = k * 0.1
+        a = kinematic_state(t, [0.0, 30.0 * t, 1000.0], [0.0, 30.0, 0.0], alt_msl_m=1000.0)
+        z = 1060.0 + 2.0 * t
+        b = kinematic_state(t, [500.0, 30.0 * t, z], [0.0, 30.0, 2.0], alt_msl_m=z)
+        m.update({"a": a, "b": b})
+    (p,) = m.summaries()
+    assert p.lowc_small_uas and p.t_lowc_small_uas_s == 0.0
+    assert p.time_lowc_small_uas_s == pytest.approx(8.1, abs=0.11)
+    # DO-365's volume is larger (4000 ft within 450 ft): lost the whole 20 s.
+    assert p.lowc and p.time_lowc_s == pytest.approx(20.0, abs=0.11)
