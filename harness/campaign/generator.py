@@ -145,7 +145,14 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
     g = encounter_geometry(p)
     alt = float(p["ownship.altitude_m"])
     t_cpa = float(p["time_to_cpa_s"])
-    v_i = float(g["intruder_airspeed_mps"])  # through the air
+    v_i = float(g["intruder_airspeed_mps"])  # through the air, horizontally
+    vs = float(p.get("intruder.vertical_speed_mps", 0.0))
+    # A climbing or descending intruder: the flight path γ whose vertical speed is vs at
+    # this horizontal speed, its airspeed along that path, started vs·T below (above) the
+    # closest approach's altitude so that it passes it at T.
+    gamma = math.atan2(vs, v_i)
+    v_path = math.hypot(v_i, vs)
+    intruder_alt = alt + float(p["vertical_miss_m"]) - vs * t_cpa
     pilot = {
         "type": "sense_and_avoid",
         **dict(p.get("ownship.pilot", {})),
@@ -157,27 +164,30 @@ def build_scenario(p: Params, name: str, planner: dict[str, Any] | None = None) 
         "model": str(p["intruder.model"]),
         "icao": INTRUDER_ICAO,
         "initial": {
-            "position": {
-                "enu_m": [*map(float, g["intruder_start_m"]), alt + float(p["vertical_miss_m"])]
-            },
+            "position": {"enu_m": [*map(float, g["intruder_start_m"]), intruder_alt]},
             "heading_deg": round(g["intruder_heading_deg"], 9) % 360.0,
-            "airspeed_mps": v_i,
+            "airspeed_mps": v_path if vs != 0.0 else v_i,
         },
     }
+    commands: list[dict[str, Any]] = []
+    if vs != 0.0:
+        intruder["initial"]["flight_path_deg"] = round(math.degrees(gamma), 9)
+        end_alt = alt + float(p["vertical_miss_m"]) + vs * float(p["after_cpa_s"])
+        commands.append({"at_s": 0.0, "altitude_m": end_alt, "climb_rate_mps": abs(vs)})
     dv = float(p["intruder.speed_change_mps"])
     if dv != 0.0:
-        intruder["pilot"] = {
-            "commands": [
-                {
-                    "when_range": {
-                        "aircraft": OWN_ID,
-                        "below_m": float(p["intruder.speed_change_range_m"]),
-                    },
-                    "airspeed_mps": v_i + dv,
-                    "accel_mps2": float(p["intruder.speed_change_accel_mps2"]),
-                }
-            ]
-        }
+        commands.append(
+            {
+                "when_range": {
+                    "aircraft": OWN_ID,
+                    "below_m": float(p["intruder.speed_change_range_m"]),
+                },
+                "airspeed_mps": (v_path if vs != 0.0 else v_i) + dv,
+                "accel_mps2": float(p["intruder.speed_change_accel_mps2"]),
+            }
+        )
+    if commands:
+        intruder["pilot"] = {"commands": commands}
     scenario = {
         "schema_version": 1,
         "name": name,

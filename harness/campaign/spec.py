@@ -108,10 +108,13 @@ class IntruderGen(_Strict):
     """The intruder of generated encounters: scripted, straight and level, changing its
     speed by ``speed_change_mps`` when the ownship comes within ``speed_change_range_m``
     (the thesis's chapter 4 scenarios 2–4 change it when the avoidance starts; a range
-    trigger keeps the change the same whatever the method)."""
+    trigger keeps the change the same whatever the method). With ``vertical_speed_mps`` it
+    climbs (positive) or descends at that rate from the start, through the closest approach's
+    altitude (``vertical_miss_m`` above the ownship) at its time, to the end of the run."""
 
     model: Value = "737"
     speed_mps: Value = 150.0
+    vertical_speed_mps: Value = 0.0
     speed_change_mps: Value = 0.0
     speed_change_range_m: Annotated[float, Field(gt=0.0)] = 14000.0
     speed_change_accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
