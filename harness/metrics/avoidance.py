@@ -19,9 +19,9 @@ class AvoidanceSummary:
         The method as built: a built-in planner's type, a plug-in's name, ``none`` without
         one.
     plans : int
-        Plans issued.
+        Plans issued that were decisions: every plan but the revisions.
     phases : list[tuple[str, float]]
-        Each plan's phase and when it was made [s], in order (DGG: ``avoid``, ``return``,
+        Each decision's phase and when it was made [s], in order (DGG: ``avoid``, ``return``,
         ``resume``, possibly repeated).
     first_turn_deg : float | None
         The first heading plan's change from the initial heading, positive right [deg].
@@ -30,6 +30,9 @@ class AvoidanceSummary:
         influence factor of eq. 26; ``avoidances``).
     planner_entry : str | None
         The ``module:attr`` of the builder the planner was built with (None without one).
+    revisions : int
+        Plans issued that only corrected the one in force (``Plan.revises``: a re-aimed
+        intercept), flown and logged but not counted in ``plans`` or ``phases``.
     """
 
     aircraft: str
@@ -39,6 +42,7 @@ class AvoidanceSummary:
     first_turn_deg: float | None = None
     details: dict[str, float | None] = field(default_factory=dict)
     planner_entry: str | None = None
+    revisions: int = 0
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AvoidanceSummary":
@@ -51,6 +55,7 @@ class AvoidanceSummary:
             first_turn_deg=d.get("first_turn_deg"),
             details=dict(d.get("details", {})),
             planner_entry=d.get("planner_entry"),
+            revisions=int(d.get("revisions", 0)),
         )
 
     def phase_start_s(self, phase: str) -> float | None:

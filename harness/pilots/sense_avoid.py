@@ -116,7 +116,9 @@ class SenseAvoidPilot:
         ]
 
     def avoidance_summary(self) -> AvoidanceSummary:
-        """The phases the planner went through, its first turn and its own figures."""
+        """The phases the planner went through, its first turn and its own figures; the
+        plans that only revise the one in force are counted apart."""
+        decisions = [p for p in self.plans if not p.revises]
         first = None
         heading_plans = [p for p in self.plans if isinstance(p.target, HeadingTarget)]
         if heading_plans:
@@ -127,11 +129,12 @@ class SenseAvoidPilot:
         return AvoidanceSummary(
             aircraft=self.id,
             planner=self.method,
-            plans=len(self.plans),
-            phases=[(p.phase, p.t_s) for p in self.plans],
+            plans=len(decisions),
+            phases=[(p.phase, p.t_s) for p in decisions],
             first_turn_deg=first,
             details=planner.summary() if planner is not None else {},
             planner_entry=self.entry,
+            revisions=len(self.plans) - len(decisions),
         )
 
     def path_tracking_summary(self) -> PathTrackingSummary | None:

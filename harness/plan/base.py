@@ -186,6 +186,11 @@ class Plan:
         Commanded airspeed [m/s], None to keep the present one.
     note : str
         Why, for the log.
+    revises : bool
+        True when the plan only corrects the one in force towards the same goal (a return's
+        intercept course re-aimed as the cross-track distance shrinks), not a new decision:
+        it is flown and logged like any plan, and counted apart from the decisions
+        (``AvoidanceSummary.revisions``), so that a count of plan changes counts decisions.
     """
 
     t_s: float
@@ -193,6 +198,7 @@ class Plan:
     target: PlanTarget
     airspeed_mps: float | None = None
     note: str = ""
+    revises: bool = False
 
 
 CourseProfile = Callable[[np.ndarray], np.ndarray]

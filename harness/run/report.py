@@ -93,7 +93,7 @@ def _avoidance_table(summary: RunSummary) -> Table:
         table.add_row(
             escape(a.aircraft),
             escape(a.planner),
-            str(a.plans),
+            f"{a.plans} (+{a.revisions} re-aimed)" if a.revisions else str(a.plans),
             escape(phases),
             _opt(a.first_turn_deg, 1),
             escape(details or "—"),

@@ -25,7 +25,9 @@ ownship's own navigation state — never intruder truth. Its phases:
   back to the route's altitude (a profile at half the largest vertical speed), then onto its
   line (:meth:`~harness.plan.bands.route.Route.intercept_course_rad`, re-checked every 2 s),
   then ``cruise`` on the route's course. An intercept course in a band gives way to the
-  route's course. With an approach flown, the hand-back is a :class:`Rejoin` instead.
+  route's course. The return is one decision: its first plan, the re-aims of its intercept
+  after it marked ``revises`` (counted apart from the plans in the run summary). With an
+  approach flown, the hand-back is a :class:`Rejoin` instead.
 
 A resolution is kept while it stays conflict-free, and for at least ``hold_s`` even when the
 bands reach it (no chattering). A band on the course during the return starts a new
@@ -106,6 +108,7 @@ class BandsPlanner:
     _clear_since_s: float | None = None  # [s] since when the route is conflict-free
     _next_return_s: float = 0.0  # [s] next check of the return
     _altitude_pending: bool = False
+    _return_planned: bool = False  # the present return has made its first plan
     _largest_rad: float = 0.0
     _planned_course_rad: float | None = None  # [rad] the course of the last heading plan
     _records: list[PlanRecordMessage] = field(default_factory=list)
@@ -273,6 +276,7 @@ class BandsPlanner:
             reason = "the route is clear of the bands"
             return self._plan(own, CRUISE, Rejoin(reason), "route clear: rejoin the approach")
         self.phase = RETURN
+        self._return_planned = False
         self._next_return_s = own.t_s
         self._altitude_pending = abs(own.alt_msl_m - self.route.altitude_m) > _ALTITUDE_TOLERANCE_M
         plan = self._return(own, None)
@@ -330,9 +334,13 @@ class BandsPlanner:
         return self._plan(own, phase, AltitudeProfile(knots), note)
 
     def _plan(self, own: AircraftState, phase: str, target: PlanTarget, note: str) -> Plan:
+        """The plan, and the phase it begins; every return plan after a hand-back's first
+        re-aims the same return (``Plan.revises``), so a count of decisions counts one."""
+        revises = phase == RETURN and self._return_planned
+        self._return_planned = phase == RETURN
         self.phase = phase
         self._planned_s = own.t_s
-        return Plan(own.t_s, phase, target, note=note)
+        return Plan(own.t_s, phase, target, note=note, revises=revises)
 
     def _record(self, own: AircraftState, plan: Plan, bands: Bands, traffic: Traffic) -> None:
         target = plan.target
