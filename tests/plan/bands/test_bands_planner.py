@@ -85,3 +85,17 @@ def test_a_negative_lookahead_is_one_located_error(tmp_path: Path) -> None:
     assert "aircraft[0].pilot.planner.lookahead_s" in line
     assert "-1" in line and "greater than 0" in line
     assert "pydantic" not in line.lower() and "http" not in line and "Traceback" not in line
+
+
+def test_the_docs_tell_this_flight(flights: dict[str, RunResult]) -> None:
+    # docs/bands.md §4 and §7 quote this flight: its phases, plans, re-aims, turn and CPA.
+    doc = (REPO / "docs" / "bands.md").read_text(encoding="utf-8")
+    summary = flights["bands"].summary
+    (avoid,) = summary.avoidance
+    (pair,) = summary.pairs
+    phases = ", ".join(f"{p} {t:.1f}" for p, t in avoid.phases)
+    assert f"`{phases}`" in doc
+    assert f"`{avoid.plans} (+{avoid.revisions} re-aimed)`" in doc
+    assert f"{avoid.revisions} re-aims between" in doc
+    assert f"turns {avoid.first_turn_deg:.0f}° right at {avoid.phases[0][1]:.1f} s" in doc
+    assert f"keeps {pair.min_3d_m:.0f} m at the" in doc
