@@ -114,7 +114,7 @@ class IntruderGen(_Strict):
 
     model: Value = "737"
     speed_mps: Value = 150.0
-    vertical_speed_mps: Value = 0.0
+    vertical_speed_mps: Value | None = None  # None: level (and no parameter: the ids of before)
     speed_change_mps: Value = 0.0
     speed_change_range_m: Annotated[float, Field(gt=0.0)] = 14000.0
     speed_change_accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0

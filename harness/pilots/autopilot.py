@@ -18,6 +18,8 @@ from harness.units import G_MPS2
 from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.state import AircraftState
 
+_CLIMBING_MPS = 0.1  # [m/s] a start climbs or descends at least this fast
+
 
 @dataclass(frozen=True)
 class AutopilotGains:
@@ -125,7 +127,13 @@ class Autopilot:
         self.heading = RampedReference(
             s.heading_rad, s.heading_rad, math.radians(2.0), self._heading_accel(s), angular=True
         )
-        self.altitude = RampedReference(s.alt_msl_m, s.alt_msl_m, 3.0, g.vertical_accel_mps2)
+        # Started where the aircraft is: its altitude and, on a climb or descent
+        # (``initial.flight_path_deg``; a trimmed level start's few mm/s are taken for
+        # level), its vertical speed, so that a climb commanded at once goes on unbroken.
+        vs = s.vertical_speed_mps if abs(s.vertical_speed_mps) >= _CLIMBING_MPS else 0.0
+        self.altitude = RampedReference(
+            s.alt_msl_m, s.alt_msl_m, 3.0, g.vertical_accel_mps2, rate=vs
+        )
         self.airspeed = RampedReference(s.airspeed_mps, s.airspeed_mps, 0.5, g.speed_accel_mps2)
         self._qbar_trim = max(1.0, 0.5 * s.airspeed_mps**2)
         self._i_heading = _Integrator(limit=math.radians(0.5))

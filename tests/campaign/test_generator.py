@@ -64,3 +64,27 @@ def test_ids_are_stable_and_differ_by_parameter() -> None:
     assert a == encounter_id("generator", {"params": {"y": "b", "x": 1.0}})
     assert a != encounter_id("generator", {"params": {"x": 1.5, "y": "b"}})
     assert a == "e258fe2f0335"  # pinned: ids must not change between versions
+
+
+def test_a_climbing_intruder_flies_through_the_closest_approach_altitude_in_jsbsim() -> None:
+    from harness.run.runner import run_scenario
+    from harness.scenario.model import AutopilotSpec, Role
+
+    p = {**BASE, "relative_heading_deg": 90.0, "horizontal_miss_m": 0.0, "time_to_cpa_s": 40.0,
+         "vertical_miss_m": 0.0, "intruder.vertical_speed_mps": 5.0,
+         "after_cpa_s": 5.0}  # fmt: skip
+    text = build_scenario(p, "climb")
+    scenario = load_scenario_text(text, "climb.yaml")
+    intruder = scenario.aircraft[1]
+    assert intruder.initial.position.enu_m[2] == pytest.approx(3000.0 - 5.0 * 40.0)
+    assert intruder.initial.flight_path_deg == pytest.approx(math.degrees(math.atan(5 / 150)))
+    own = next(a for a in scenario.aircraft if a.role == Role.OWNSHIP)
+    autopilot = AutopilotSpec(type="autopilot")
+    flown = scenario.model_copy(
+        update={"aircraft": [own.model_copy(update={"pilot": autopilot}), intruder]}
+    )
+    (pair,) = run_scenario(flown, text, None).summary.pairs
+    # It climbs 200 m in 40 s through the ownship's altitude as they meet: an NMAC at 40 s.
+    assert pair.t_min_horizontal_s == pytest.approx(40.0, abs=1.0)
+    assert pair.t_min_vertical_s == pytest.approx(40.0, abs=2.0)
+    assert pair.min_horizontal_m < 100.0 and pair.nmac
