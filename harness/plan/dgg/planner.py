@@ -37,7 +37,7 @@ conflicts with its turns again.
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -369,12 +369,15 @@ class DggPlanner:
         offset = hold_offset_rad(x, own.ground_speed_mps)
         if abs(offset - self._offset_rad) < math.radians(_HOLD_DEADBAND_DEG):
             return None
-        return self._turn_to(
+        plan = self._turn_to(
             own,
             offset,
             f"{x:.0f} m right of the original track: hold it with ψ_i "
             f"{'+' if offset >= 0.0 else '−'} {abs(math.degrees(offset)):.2f}°",
         )
+        # A correction of the hold re-aims the plan in force (the turn back to ψ_i): flown
+        # and logged, counted apart from the decisions (Plan.revises).
+        return replace(plan, revises=True)
 
     def _rejoin_lead_m(self, own: AircraftState) -> float:
         """Cross-track distance covered by the final turn, from now [m]."""
