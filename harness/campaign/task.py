@@ -167,6 +167,7 @@ def metrics(summary: RunSummary) -> dict[str, Any]:
         "planner": next((a.planner for a in summary.avoidance), None),
         "planner_entry": next((a.planner_entry for a in summary.avoidance), None),
         "plans": sum(a.plans for a in summary.avoidance),
+        "plan_revisions": sum(a.revisions for a in summary.avoidance),
         "first_turn_deg": next(
             (a.first_turn_deg for a in summary.avoidance if a.first_turn_deg is not None), None
         ),
