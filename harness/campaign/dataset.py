@@ -31,7 +31,8 @@ SCHEMA = pa.schema(
         ("route_deviation_m", _F), ("final_cross_track_m", _F), ("extra_path_m", _F),
         ("max_heading_change_deg", _F), ("max_altitude_change_m", _F), ("time_off_route_s", _F),
         ("planner", _S), ("planner_entry", _S),
-        ("plans", _I), ("plan_revisions", _I), ("first_turn_deg", _F), ("planner_calls", _I), ("planner_total_s", _F),
+        ("plans", _I), ("plan_revisions", _I), ("first_turn_deg", _F), ("planner_calls", _I),
+        ("planner_total_s", _F),
         ("plan_compute_mean_s", _F), ("plan_compute_max_s", _F),
         ("sim_s", _F), ("wall_s", _F), ("log", _S),
     ]
