@@ -168,3 +168,15 @@ def test_the_docs_show_the_example_as_it_is() -> None:
     doc = (REPO / "docs" / "planners.md").read_text(encoding="utf-8")
     block = doc.split("```python\n", 1)[1].split("```", 1)[0]
     assert block == EXAMPLE.read_text(encoding="utf-8")
+
+
+def test_a_plugin_flies_in_a_sweep_and_a_regression(plugin_dir: Path) -> None:
+    section = {"type": "plugin", "entry": "turn_away:build", "name": "turn_away"}
+    path = _scenario(plugin_dir, section)
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text + "expect:\n  no_nmac: true\n  min_separation_3d_m: 1852\n", "utf-8")
+    sweep = harness("sweep", str(path), "--seeds", "2", "--jobs", "2", cwd=plugin_dir)
+    assert sweep.returncode == 0, sweep.stdout + sweep.stderr
+    regress = harness("regress", str(plugin_dir), "--out", "reg", cwd=plugin_dir)
+    assert regress.returncode == 0, regress.stdout + regress.stderr
+    assert "1 passed" in regress.stdout or "passed: 1" in regress.stdout, regress.stdout
