@@ -97,12 +97,13 @@ def _mdp_grid(log: RunLog) -> dict[str, Any] | None:
         return None
     for a in scenario.aircraft:
         planner = getattr(a.pilot, "planner", None)
-        if isinstance(planner, MdpSpec):
+        if isinstance(planner, MdpSpec) and planner.goal_enu_m is not None:
+            # Only the goal mode has one grid; the encounter mode places one per plan.
             d_safe = planner.d_safe_m if planner.d_safe_m is not None else scenario.detect.d_safe_m
             return {
-                "cells": planner.cells,
-                "cell_m": planner.cell_m,
-                "area_origin_enu_m": planner.area_origin_enu_m,
+                "cells": planner.grid_cells,
+                "cell_m": planner.grid_cell_m,
+                "area_origin_enu_m": planner.grid_origin_enu_m,
                 "goal_enu_m": planner.goal_enu_m,
                 "d_safe_m": d_safe,
             }

@@ -45,14 +45,13 @@ from typing import Any
 
 import numpy as np
 
-from harness.detect.cpa import closest_approach
 from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception, Plan, PlannerContext
 from harness.plan.mdp import GridMdp, RewardSpec, actions_2d
 from harness.plan.mdp.problems import GAMMA, REWARD_2D
+from harness.plan.mdp.record import MdpPlanRecord, drain
 from harness.plan.mdp.spec import MdpSpec
-from harness.plan.mdp.threats import update_threats
-from harness.tracks.track import Track
+from harness.plan.mdp.threats import ThreatBook, line_cpa_points
 from harness.world.state import AircraftState
 
 CRUISE = "cruise"  # no threat held
@@ -60,59 +59,9 @@ AVOID = "avoid"  # flying the MDP path around the threats
 GOAL = "goal"  # the goal reached
 PHASES = (CRUISE, AVOID, GOAL)
 _SAME_WAYPOINT_M = 1.0  # [m] waypoints this close are the same
+DEFAULT_RANGE_M = 2000.0  # [m] the goal mode's acting range when the section gives none
 
 __all__ = ["AVOID", "CRUISE", "GOAL", "PHASES", "MdpPlanRecord", "MdpPlanner", "build", "corners"]
-
-
-@dataclass(frozen=True)
-class MdpPlanRecord:
-    """One MDP solve, for the summary, the log and the figures.
-
-    Attributes
-    ----------
-    t_s : float
-        When it was made [s].
-    phase : str
-        The phase it began.
-    start_cell : tuple[int, ...]
-        The ownship's cell.
-    intruders_m : numpy.ndarray
-        Predicted intruder positions used (east, north), shape (n, 2) [m].
-    path_cells : numpy.ndarray
-        The policy's most likely path, shape (K, 2) cell indices.
-    waypoints_m : numpy.ndarray
-        The corners sent to the follower (east, north), shape (W, 2) [m].
-    iterations : int
-        Policy-improvement rounds of the solve.
-    solve_s : float
-        Wall time of building and solving the MDP [s] (not logged: it varies run to run).
-    sent : bool
-        Whether it was sent as a new plan (False: the same path as the one flown).
-    """
-
-    t_s: float
-    phase: str
-    start_cell: tuple[int, ...]
-    intruders_m: np.ndarray
-    path_cells: np.ndarray
-    waypoints_m: np.ndarray
-    iterations: int
-    solve_s: float
-    sent: bool
-
-    def message(self) -> dict[str, Any]:
-        """A JSON-able record (``/planner``): everything but the wall time."""
-        return {
-            "t_s": self.t_s,
-            "kind": "path",
-            "phase": self.phase,
-            "start_cell": [int(c) for c in self.start_cell],
-            "intruders_enu_m": np.round(self.intruders_m, 3).tolist(),
-            "path_cells": self.path_cells.astype(int).tolist(),
-            "waypoints_enu_m": np.round(self.waypoints_m, 3).tolist(),
-            "iterations": self.iterations,
-            "sent": self.sent,
-        }
 
 
 @dataclass
@@ -131,8 +80,9 @@ class MdpPlanner:
     phase: str = CRUISE
     records: list[MdpPlanRecord] = field(default_factory=list)
     goal_reached_s: float | None = None
-    _threats: dict[int, Track] = field(default_factory=dict)
-    _t_cpa: dict[int, float] = field(default_factory=dict)
+    solve_wall_s: list[float] = field(default_factory=list)
+    solve_cpu_s: list[float] = field(default_factory=list)
+    _threats: ThreatBook = field(default_factory=ThreatBook)
     _solved_for: frozenset[int] | None = None
     _last_solve_s: float = -math.inf
     _flown: np.ndarray | None = None  # waypoints of the path being flown, (W, 2)
@@ -144,13 +94,13 @@ class MdpPlanner:
         """A new path when the threats change or at the replanning rate."""
         if self.phase == GOAL:
             return None
-        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
+        goal = self._goal()
         if float(np.hypot(*(own.pos_enu_m[:2] - goal))) <= self.spec.goal_reach_m:
             self.phase = GOAL
             self.goal_reached_s = own.t_s
             return None
-        self._update_threats(own, perception)
-        key = frozenset(self._threats)
+        self._threats.update(own, perception, self._range_m(), horizontal=True)
+        key = self._threats.key
         changed = key != self._solved_for
         due = (bool(key) or self._flown is not None) and (
             own.t_s - self._last_solve_s >= 1.0 / self.spec.replan_hz - 1e-9
@@ -167,26 +117,25 @@ class MdpPlanner:
         return {
             "solves": float(len(self.records)),
             "plans_sent": float(sum(r.sent for r in self.records)),
-            "max_iterations": float(max((r.iterations for r in self.records), default=0)),
+            "max_iterations": float(max((r.iterations or 0 for r in self.records), default=0)),
             "goal_reached_s": self.goal_reached_s,
         }
 
     def drain_records(self) -> list[dict[str, Any]]:
         """The records of the solves since the last call (logged on ``/planner``)."""
-        out = [r.message() for r in self.records[self._drained :]]
+        out = drain(self.records, self._drained)
         self._drained = len(self.records)
         return out
 
-    # -- threats ----------------------------------------------------------------------------
-    def _update_threats(self, own: AircraftState, perception: Perception) -> None:
-        update_threats(
-            self._threats,
-            self._t_cpa,
-            own,
-            perception,
-            self.spec.detection_range_m,
-            horizontal=True,
-        )
+    def _goal(self) -> np.ndarray:
+        """The scenario's goal, ENU (east, north), shape (2,) [m]."""
+        assert self.spec.goal_enu_m is not None
+        return np.asarray(self.spec.goal_enu_m, dtype=float)
+
+    def _range_m(self) -> float:
+        """The acting range [m] (2000 m unless the section gives one)."""
+        r = self.spec.detection_range_m
+        return DEFAULT_RANGE_M if r is None else r
 
     def predicted_positions_m(self, own: AircraftState) -> np.ndarray:
         """Each threat's track extrapolated to its closest approach to the ownship flying
@@ -194,7 +143,7 @@ class MdpPlanner:
         ``window_points`` times spread evenly over ± ``window_s`` around it (the stretch of
         track the intruder flies while the ownship crosses), east and north, shape
         (n × window_points, 2) [m], threats in ICAO order."""
-        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
+        goal = self._goal()
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         to_goal = goal - pos
         dist = float(np.hypot(*to_goal))
@@ -202,25 +151,21 @@ class MdpPlanner:
         v_own = to_goal / max(dist, 1e-6) * speed
         n = self.spec.window_points if self.spec.window_s > 0.0 else 1
         offsets = np.linspace(-self.spec.window_s, self.spec.window_s, n) if n > 1 else [0.0]
-        out = []
-        for icao in sorted(self._threats):
-            tr = self._threats[icao]
-            p = tr.pos_enu_m[:2] + tr.vel_enu_mps[:2] * (own.t_s - tr.t_s)
-            cpa = closest_approach(_xy0(pos), _xy0(v_own), _xy0(p), _xy0(tr.vel_enu_mps[:2]))
-            tau = float(np.clip(np.asarray(cpa.tau_s).reshape(-1)[0], 0.0, dist / speed))
-            for dt in offsets:
-                out.append(p + tr.vel_enu_mps[:2] * max(tau + dt, 0.0))
-        return np.array(out, dtype=float).reshape(-1, 2)
+        points, _ = line_cpa_points(
+            self._threats.sorted(), own.t_s, pos, v_own, list(offsets), dist / speed
+        )
+        return points
 
     # -- planning ---------------------------------------------------------------------------
     def problem(self, own: AircraftState, d_safe_m: float) -> GridMdp:
         """The MDP of the present situation: the scenario's grid, the predicted intruder
         positions and the goal (``thesis_2d_problem()`` is the shipped scenario's first)."""
         spec = self.spec
-        origin = np.asarray(spec.area_origin_enu_m, dtype=float) + 0.5 * spec.cell_m
+        cell = spec.grid_cell_m
+        origin = np.asarray(spec.grid_origin_enu_m, dtype=float) + 0.5 * cell
         probe = GridMdp(
-            shape=tuple(spec.cells),
-            cell_m=(spec.cell_m, spec.cell_m),
+            shape=tuple(spec.grid_cells),
+            cell_m=(cell, cell),
             origin_m=origin,
             actions=actions_2d(),
             goal=(0, 0),
@@ -228,27 +173,29 @@ class MdpPlanner:
             reward_spec=_reward(REWARD_2D, spec, d_safe_m),
             gamma=GAMMA if spec.gamma is None else spec.gamma,
         )
-        return replace(probe, goal=probe.cell_of(np.asarray(spec.goal_enu_m, dtype=float)))
+        return replace(probe, goal=probe.cell_of(self._goal()))
 
     def _plan(self, own: AircraftState, perception: Perception, key: frozenset[int]) -> Plan | None:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         mdp = self.problem(own, perception.d_safe_m)
         solution = mdp.solve("policy_iteration")
         start = mdp.cell_of(np.asarray(own.pos_enu_m[:2], dtype=float))
         cells = np.asarray(mdp.most_likely_path(solution.policy, start), dtype=int)
-        solve_s = time.perf_counter() - t0
+        solve_s, solve_cpu_s = time.perf_counter() - t0, time.thread_time() - c0
+        self.solve_wall_s.append(solve_s)
+        self.solve_cpu_s.append(solve_cpu_s)
+        cell = self.spec.grid_cell_m
         centres = np.array([mdp.centre_m(tuple(c)) for c in cells], dtype=float)
-        waypoints = corners(centres, 0.5 * self.spec.cell_m)
+        waypoints = corners(centres, 0.5 * cell)
         # Corners not at least a cell ahead along the course (the ownship's own cell centre,
         # one it is passing) would make the follower turn back: the path starts after them.
         course = np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
         while (
             len(waypoints) > 1
-            and float((waypoints[0] - own.pos_enu_m[:2]) @ course) < self.spec.cell_m
+            and float((waypoints[0] - own.pos_enu_m[:2]) @ course) < cell
         ):
             waypoints = waypoints[1:]
-        goal = np.asarray(self.spec.goal_enu_m, dtype=float)
-        waypoints[-1] = goal
+        waypoints[-1] = self._goal()
         phase = AVOID if key else CRUISE
         on_path = self._near_flown(own)
         clear = on_path and self._flown_clear(own, mdp.intruders_m, mdp.reward_spec.d_safe_m)
@@ -259,12 +206,16 @@ class MdpPlanner:
                 own.t_s,
                 phase,
                 tuple(int(c) for c in start),
-                mdp.intruders_m,
-                cells,
+                np.asarray(mdp.intruders_m, dtype=float).reshape(-1, 2),
                 waypoints,
-                solution.iterations,
+                mdp.centre_m(mdp.goal),
+                tuple(sorted(key)),
+                mdp.n_states,
                 solve_s,
+                solve_cpu_s,
                 sent,
+                iterations=solution.iterations,
+                path_cells=cells,
             )
         )
         self._solved_for = key
@@ -296,7 +247,8 @@ class MdpPlanner:
         dense = self._flown_dense()
         near = float(np.min(np.hypot(*(dense - own.pos_enu_m[:2]).T)))
         past_end = float(np.hypot(*(dense[-1] - own.pos_enu_m[:2]))) <= near + 1e-9
-        return near <= 2.0 * self.spec.cell_m and not (past_end and near > self.spec.cell_m)
+        cell = self.spec.grid_cell_m
+        return near <= 2.0 * cell and not (past_end and near > cell)
 
     def _flown_clear(self, own: AircraftState, intruders_m: np.ndarray, d_safe_m: float) -> bool:
         """The rest of the path being flown keeps d_safe plus a cell from every predicted
@@ -304,7 +256,7 @@ class MdpPlanner:
         dense = self._flown_dense()
         k = int(np.argmin(np.hypot(*(dense - own.pos_enu_m[:2]).T)))
         ahead = dense[k:]
-        margin = d_safe_m + self.spec.cell_m
+        margin = d_safe_m + self.spec.grid_cell_m
         return all(float(np.min(np.hypot(*(ahead - c).T))) >= margin for c in intruders_m)
 
     def _same_as_flown(self, waypoints: np.ndarray) -> bool:
@@ -314,11 +266,6 @@ class MdpPlanner:
             return False
         tail = flown[len(flown) - len(waypoints) :]
         return bool(np.all(np.hypot(*(tail - waypoints).T) < _SAME_WAYPOINT_M))
-
-
-def _xy0(v: np.ndarray) -> np.ndarray:
-    """(east, north) → (east, north, 0): the planning is in the horizontal plane."""
-    return np.array([float(v[0]), float(v[1]), 0.0])
 
 
 def _reward(base: RewardSpec, spec: MdpSpec, d_safe_m: float) -> RewardSpec:

@@ -52,16 +52,18 @@ from harness.plan.mdp.fan_solve import FanWorkspace
 from harness.plan.mdp.grid3d import CorridorMdp, GridFrame
 from harness.plan.mdp.path3d import corners_3d, widened
 from harness.plan.mdp.problems import GAMMA, REWARD_3D
-from harness.plan.mdp.record3d import Mdp3dPlanRecord
+from harness.plan.mdp.record import MdpPlanRecord, drain
 from harness.plan.mdp.spec import Mdp3dSpec
-from harness.plan.mdp.threats import update_threats
-from harness.tracks.track import Track
+from harness.plan.mdp.threats import ThreatBook
 from harness.world.state import AircraftState
 
 CRUISE = "cruise"
 AVOID = "avoid"
 REJOIN = "rejoin"
 PHASES = (CRUISE, AVOID, REJOIN)
+DEFAULT_RANGE_M = 5000.0  # [m] the landing mode's acting range when the section gives none
+THESIS_CELLS = (150, 150, 100)  # L1469
+THESIS_CELL_M = (100.0, 100.0, 10.0)  # [m] L1469
 
 __all__ = [
     "AVOID",
@@ -70,8 +72,8 @@ __all__ = [
     "REJOIN",
     "CorridorMdp",
     "GridFrame",
-    "Mdp3dPlanRecord",
     "Mdp3dPlanner",
+    "MdpPlanRecord",
     "build",
     "widened",
 ]
@@ -92,11 +94,10 @@ class Mdp3dPlanner:
     name: str = "mdp3d"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
-    records: list[Mdp3dPlanRecord] = field(default_factory=list)
+    records: list[MdpPlanRecord] = field(default_factory=list)
     solve_wall_s: list[float] = field(default_factory=list)
     solve_cpu_s: list[float] = field(default_factory=list)
-    _threats: dict[int, Track] = field(default_factory=dict)
-    _t_cpa: dict[int, float] = field(default_factory=dict)
+    _threats: ThreatBook = field(default_factory=ThreatBook)
     _frame: GridFrame | None = None
     _line_z: np.ndarray = field(default_factory=lambda: np.zeros(1))  # (ny,) [m]
     _goal_along_m: float = 0.0
@@ -119,8 +120,11 @@ class Mdp3dPlanner:
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A path when the threats change or at the replanning rate; the rejoin at its end."""
-        self._update_threats(own, perception)
-        key = frozenset(self._threats)
+        r = self.spec.detection_range_m
+        self._threats.update(
+            own, perception, DEFAULT_RANGE_M if r is None else r, horizontal=False
+        )
+        key = self._threats.key
         if self._frame is None:
             if not key:
                 return None
@@ -149,7 +153,7 @@ class Mdp3dPlanner:
         assert self._frame is not None
         if self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr) >= min(
             self._planned_clearance_m, self._d_safe_m()
-        ) - 0.5 * self.spec.cell_m[0]:
+        ) - 0.5 * self.cell_m[0]:
             return None
         return self._plan(own, key, intr)
 
@@ -184,23 +188,19 @@ class Mdp3dPlanner:
 
     def drain_records(self) -> list[dict[str, Any]]:
         """The records of the solves since the last call (logged on ``/planner``)."""
-        out = [
-            {**r.message(), "index": self._drained + i}
-            for i, r in enumerate(self.records[self._drained :])
-        ]
+        out = drain(self.records, self._drained)
         self._drained = len(self.records)
         return out
 
-    # -- threats ----------------------------------------------------------------------------
-    def _update_threats(self, own: AircraftState, perception: Perception) -> None:
-        update_threats(
-            self._threats,
-            self._t_cpa,
-            own,
-            perception,
-            self.spec.detection_range_m,
-            horizontal=False,
-        )
+    @property
+    def cells(self) -> tuple[int, int, int]:
+        """The grid's cells (the thesis's unless the section gives them)."""
+        return self.spec.cells if self.spec.cells is not None else THESIS_CELLS
+
+    @property
+    def cell_m(self) -> tuple[float, float, float]:
+        """The grid's cell size [m] (the thesis's unless the section gives it)."""
+        return self.spec.cell_m if self.spec.cell_m is not None else THESIS_CELL_M
 
     # -- the grid ---------------------------------------------------------------------------
     def _place(self, own: AircraftState) -> None:
@@ -208,7 +208,7 @@ class Mdp3dPlanner:
         p = np.asarray(own.pos_enu_m, dtype=float)
         self._frame = GridFrame(np.array([p[0], p[1], 0.0]), float(own.course_rad))
         gs = max(own.ground_speed_mps, 1.0)
-        along = np.arange(self.spec.cells[1]) * self.spec.cell_m[1]
+        along = np.arange(self.cells[1]) * self.cell_m[1]
         t = own.t_s + along / gs
         if self.reference_climb is None:
             climb = np.full(along.shape, float(own.vel_enu_mps[2]))
@@ -220,7 +220,7 @@ class Mdp3dPlanner:
 
     def _line_at(self, along_m: float) -> tuple[float, float]:
         """The reference line's height [m] and slope [-] at a distance along [m]."""
-        cy = self.spec.cell_m[1]
+        cy = self.cell_m[1]
         k = int(np.clip(along_m // cy, 0, len(self._line_z) - 2))
         z = self._line_z
         slope = float(z[k + 1] - z[k]) / cy
@@ -238,8 +238,7 @@ class Mdp3dPlanner:
         n = self.spec.window_points if self.spec.window_s > 0.0 else 1
         offsets = np.linspace(-self.spec.window_s, self.spec.window_s, n) if n > 1 else [0.0]
         out = []
-        for icao in sorted(self._threats):
-            tr = self._threats[icao]
+        for tr in self._threats.sorted():
             v = frame.vector_to_local(tr.vel_enu_mps)
             p = frame.to_local(tr.pos_enu_m + tr.vel_enu_mps * (own.t_s - tr.t_s))
             cpa = closest_approach(p_line, v_line, p, v)
@@ -254,8 +253,8 @@ class Mdp3dPlanner:
         spec = self.spec
         frame = self._frame
         assert frame is not None
-        nx, ny, nz = spec.cells
-        cx, cy, cz = spec.cell_m
+        nx, ny, nz = self.cells
+        cx, cy, cz = self.cell_m
         z0 = float(self._line_z[0])
         # The floor: below_m under the ownship, lower if the line descends below that (with
         # ten cells to spare), never below floor_m.
@@ -339,7 +338,7 @@ class Mdp3dPlanner:
         waypoints = frame.to_enu(wp)
         phase = AVOID if key else REJOIN
         self.records.append(
-            Mdp3dPlanRecord(
+            MdpPlanRecord(
                 own.t_s,
                 phase,
                 tuple(int(c) for c in start),
@@ -351,8 +350,9 @@ class Mdp3dPlanner:
                 solve_s,
                 solve_cpu_s,
                 True,  # every solve is sent (the periodic check solves only when needed)
-                mdp.to_record(),
-                frame,
+                decimals=2,
+                problem=mdp.to_record(),
+                frame=frame,
             )
         )
         self._solved_for = key

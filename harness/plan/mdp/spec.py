@@ -1,10 +1,16 @@
 """The scenario sections of chapter 6's grid-MDP planners: ``planner: {type: mdp, ...}``
 (2-D, ``harness.plan.mdp.planner2d``) and ``{type: mdp3d, ...}`` (3-D,
-``harness.plan.mdp.planner3d``)."""
+``harness.plan.mdp.planner3d``).
 
-from typing import Annotated, Literal
+Both run in one of two modes. With their thesis fields (the 2-D planner's ``goal_enu_m``;
+the 3-D planner's landing, an approach or landing references in the pilot) they fly chapter
+6's set-ups as before; without them, in any encounter, each places its problem from the
+ownship's route, performance and the predicted conflicts (``harness.plan.mdp.placement``,
+``harness.plan.mdp.encounter``)."""
 
-from pydantic import Field
+from typing import Annotated, Literal, Self
+
+from pydantic import Field, model_validator
 
 from harness.scenario.base import StrictModel as _Strict
 
@@ -47,15 +53,17 @@ class MdpSpec(MdpRewardSpec):
 
     Attributes
     ----------
-    cells : tuple[int, int]
-        Cells east and north of the grid (the thesis's 40 × 40).
-    cell_m : float
-        Side of a square cell [m] (the thesis's 20 m).
-    area_origin_enu_m : tuple[float, float]
-        ENU (east, north) of the grid's south-west corner [m]; the area spans
-        ``cells × cell_m`` from there.
-    goal_enu_m : tuple[float, float]
-        ENU (east, north) of the goal; its cell is the MDP's absorbing goal [m].
+    cells : tuple[int, int] | None
+        Cells east and north of the scenario's grid (goal mode; None: the thesis's 40 × 40).
+    cell_m : float | None
+        Side of a square cell [m] (None: the thesis's 20 m with a goal; in an encounter,
+        sized from the turn radius, ``harness.plan.mdp.placement.cell_2d_m``).
+    area_origin_enu_m : tuple[float, float] | None
+        ENU (east, north) of the grid's south-west corner [m] (goal mode; None: the origin);
+        the area spans ``cells × cell_m`` from there.
+    goal_enu_m : tuple[float, float] | None
+        ENU (east, north) of the goal; its cell is the MDP's absorbing goal [m]. None: the
+        encounter mode, the grid placed ahead along the route at each plan.
     w_intruder : float | None
         w₁ of eq. (65) [1/m]; None keeps the core's default.
     w_goal : float | None
@@ -70,10 +78,12 @@ class MdpSpec(MdpRewardSpec):
     gamma : float | None
         Discount factor γ [-]; None keeps the core's default.
     replan_hz : float
-        Rate at which the MDP is rebuilt from the latest tracks and re-solved while any
-        threat is held [Hz]; a change of the conflict set re-solves at once.
-    detection_range_m : float
-        An intruder in conflict is acted on when its track is this close, horizontally [m].
+        Goal mode: rate at which the MDP is rebuilt from the latest tracks and re-solved
+        while any threat is held [Hz]; a change of the conflict set re-solves at once. (The
+        encounter mode re-solves only when the conflict set changes.)
+    detection_range_m : float | None
+        An intruder in conflict is acted on when its track is this close, horizontally [m];
+        None: 2000 m with a goal, every conflict the detector predicts in an encounter.
     goal_reach_m : float
         The goal counts as reached within this horizontal distance [m].
     window_s : float
@@ -81,18 +91,54 @@ class MdpSpec(MdpRewardSpec):
         which its track is extrapolated into the MDP [s]; 0: the conflict point alone.
     window_points : int
         Points of that window (odd: the conflict point is one).
+    miss_tolerance_m : float | None
+        Encounter mode: a threat's predicted position at its planned conflict time that
+        moves by more than this re-solves [m]; None: a quarter of d_safe.
+    zone_margin : float
+        Encounter mode: the MDP's zone radius is d_safe × (1 + zone_margin) [-] (the
+        follower's fly-by turns cut the corners of the cells' path).
     """
 
     type: Literal["mdp"] = "mdp"
-    cells: tuple[_Cells, _Cells] = (40, 40)
-    cell_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 20.0
-    area_origin_enu_m: tuple[float, float] = (0.0, 0.0)
-    goal_enu_m: tuple[float, float]
+    cells: tuple[_Cells, _Cells] | None = None
+    cell_m: Annotated[float, Field(gt=0.0, le=10000.0)] | None = None
+    area_origin_enu_m: tuple[float, float] | None = None
+    goal_enu_m: tuple[float, float] | None = None
     replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 2000.0
+    detection_range_m: Annotated[float, Field(gt=0.0)] | None = None
     goal_reach_m: Annotated[float, Field(gt=0.0)] = 30.0
     window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 0.0
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
+    miss_tolerance_m: Annotated[float, Field(gt=0.0)] | None = None
+    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.2
+
+    @model_validator(mode="after")
+    def _grid_needs_a_goal(self) -> Self:
+        """The scenario's grid (cells, area) belongs to the goal mode: without a goal the
+        grid is placed along the route, and those fields would be ignored."""
+        if self.goal_enu_m is None:
+            given = [k for k in ("cells", "area_origin_enu_m") if getattr(self, k) is not None]
+            if given:
+                raise ValueError(
+                    f"{', '.join(given)}: a grid placed by hand needs goal_enu_m; without a "
+                    "goal the grid is placed ahead along the route (leave them out)"
+                )
+        return self
+
+    @property
+    def grid_cells(self) -> tuple[int, int]:
+        """The goal mode's cells (the thesis's 40 × 40 unless given)."""
+        return self.cells if self.cells is not None else (40, 40)
+
+    @property
+    def grid_cell_m(self) -> float:
+        """The goal mode's cell side [m] (the thesis's 20 m unless given)."""
+        return self.cell_m if self.cell_m is not None else 20.0
+
+    @property
+    def grid_origin_enu_m(self) -> tuple[float, float]:
+        """The goal mode's south-west corner [m] (the origin unless given)."""
+        return self.area_origin_enu_m if self.area_origin_enu_m is not None else (0.0, 0.0)
 
 
 class Mdp3dSpec(MdpRewardSpec):
@@ -100,14 +146,18 @@ class Mdp3dSpec(MdpRewardSpec):
 
     The grid is placed when the first threat is seen: its "north" (the fan's forward axis)
     is the ownship's course then, the ownship is in the middle of its first row,
-    ``below_m`` above the grid's floor (never below ``floor_m``).
+    ``below_m`` above the grid's floor (never below ``floor_m``). That is the landing mode
+    (the pilot flies an approach or landing references); in any other encounter the fan is
+    placed at each plan along the route (``harness.plan.mdp.placement.place_3d``).
 
     Attributes
     ----------
-    cells : tuple[int, int, int]
-        Cells across, along and up (the thesis's 150 × 150 × 100).
-    cell_m : tuple[float, float, float]
-        Cell size across, along and up [m] (the thesis's 100 × 100 × 10).
+    cells : tuple[int, int, int] | None
+        Cells across, along and up (None: the thesis's 150 × 150 × 100 when landing, placed
+        from the conflicts in an encounter).
+    cell_m : tuple[float, float, float] | None
+        Cell size across, along and up [m] (None: the thesis's 100 × 100 × 10 when landing,
+        sized from the turn radius and the climb limit in an encounter).
     below_m : float
         Height of the ownship above the grid's floor when it is placed [m].
     floor_m : float
@@ -122,12 +172,13 @@ class Mdp3dSpec(MdpRewardSpec):
         The reward of eqs. (65)–(66) and the discount; None keeps ``REWARD_3D`` and
         ``GAMMA`` (``d_safe_m``: None takes ``REWARD_3D``'s).
     replan_hz : float
-        Rate of the check of the path flown while a threat is held [Hz]: it is re-solved
-        when it no longer keeps the clearance it was planned with from the threats'
-        predicted positions (less half a cell); a change of the conflict set re-solves at
-        once.
-    detection_range_m : float
-        An intruder in conflict is acted on when its track is this close [m].
+        Landing mode: rate of the check of the path flown while a threat is held [Hz]: it
+        is re-solved when it no longer keeps the clearance it was planned with from the
+        threats' predicted positions (less half a cell); a change of the conflict set
+        re-solves at once (the only re-solve of the encounter mode).
+    detection_range_m : float | None
+        An intruder in conflict is acted on when its track is this close [m]; None: 5000 m
+        when landing, every conflict the detector predicts in an encounter.
     window_s : float
         Half-width of the window of predicted positions around each conflict time [s].
     window_points : int
@@ -142,21 +193,26 @@ class Mdp3dSpec(MdpRewardSpec):
         Each lateral offset is held this far along before and after the cells that need it
         before it may shrink [m]: the follower's fly-by turns start a lead distance before
         a corner (about 1 km for 15° at 80 m/s with the RCAM's 3°/s roll rate) and would
-        otherwise cut the widest part of a detour, where the conflict is.
+        otherwise cut the widest part of a detour, where the conflict is. (In an encounter
+        the fan's lateral move itself is ``max_cross_deg`` off the course.)
+    miss_tolerance_m, zone_margin :
+        As the 2-D planner's (encounter mode).
     """
 
     type: Literal["mdp3d"] = "mdp3d"
-    cells: tuple[_Cells, _Cells, _Cells] = (150, 150, 100)
-    cell_m: tuple[float, float, float] = (100.0, 100.0, 10.0)
+    cells: tuple[_Cells, _Cells, _Cells] | None = None
+    cell_m: tuple[float, float, float] | None = None
     below_m: Annotated[float, Field(ge=0.0)] = 500.0
     floor_m: float = 0.0
     goal_ahead_m: Annotated[float, Field(gt=0.0)] = 2000.0
     w_cross: Annotated[float, Field(ge=0.0)] = 0.002
     w_vertical: Annotated[float, Field(ge=0.0)] = 0.0005
     replan_hz: Annotated[float, Field(gt=0.0, le=100.0)] = 1.0
-    detection_range_m: Annotated[float, Field(gt=0.0)] = 5000.0
+    detection_range_m: Annotated[float, Field(gt=0.0)] | None = None
     window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 3.0
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
     rejoin_reach_m: Annotated[float, Field(ge=0.0)] = 50.0
     max_cross_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 15.0
     hold_m: Annotated[float, Field(ge=0.0)] = 1000.0
+    miss_tolerance_m: Annotated[float, Field(gt=0.0)] | None = None
+    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.2
