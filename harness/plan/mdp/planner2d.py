@@ -48,6 +48,8 @@ import numpy as np
 from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception, Plan, PlannerContext
 from harness.plan.mdp import GridMdp, RewardSpec, actions_2d
+from harness.plan.mdp.encounter2d import EncounterMdpPlanner
+from harness.plan.mdp.path2d import corners
 from harness.plan.mdp.problems import GAMMA, REWARD_2D
 from harness.plan.mdp.record import MdpPlanRecord, drain
 from harness.plan.mdp.spec import MdpSpec
@@ -61,7 +63,17 @@ PHASES = (CRUISE, AVOID, GOAL)
 _SAME_WAYPOINT_M = 1.0  # [m] waypoints this close are the same
 DEFAULT_RANGE_M = 2000.0  # [m] the goal mode's acting range when the section gives none
 
-__all__ = ["AVOID", "CRUISE", "GOAL", "PHASES", "MdpPlanRecord", "MdpPlanner", "build", "corners"]
+__all__ = [
+    "AVOID",
+    "CRUISE",
+    "GOAL",
+    "PHASES",
+    "EncounterMdpPlanner",
+    "MdpPlanRecord",
+    "MdpPlanner",
+    "build",
+    "corners",
+]
 
 
 @dataclass
@@ -281,51 +293,13 @@ def _reward(base: RewardSpec, spec: MdpSpec, d_safe_m: float) -> RewardSpec:
     return replace(base, d_safe_m=d_safe, **{k: v for k, v in given.items() if v is not None})
 
 
-def corners(points_m: np.ndarray, tolerance_m: float) -> np.ndarray:
-    """The corners of a path of cell centres: its first point, the points where the move
-    changes, its last point, thinned by Ramer–Douglas–Peucker within ``tolerance_m``.
-
-    Parameters
-    ----------
-    points_m : numpy.ndarray
-        The path, shape (K, 2) [m].
-    tolerance_m : float
-        Largest distance of a dropped point from the simplified path [m].
-
-    Returns
-    -------
-    numpy.ndarray
-        The kept points in order, shape (W, 2) [m], first and last included.
-    """
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
-    if len(p) <= 2:
-        return p.copy()
-    keep = np.zeros(len(p), dtype=bool)
-    keep[0] = keep[-1] = True
-    stack = [(0, len(p) - 1)]
-    while stack:
-        i, j = stack.pop()
-        if j <= i + 1:
-            continue
-        a, b = p[i], p[j]
-        ab = b - a
-        length = float(np.hypot(*ab))
-        inner = p[i + 1 : j]
-        if length < 1e-9:
-            d = np.hypot(*(inner - a).T)
-        else:
-            d = np.abs(ab[0] * (inner[:, 1] - a[1]) - ab[1] * (inner[:, 0] - a[0])) / length
-        k = int(np.argmax(d))
-        if d[k] > tolerance_m:
-            m = i + 1 + k
-            keep[m] = True
-            stack.extend([(i, m), (m, j)])
-    return p[keep]
-
-
-def build(params: MdpSpec, context: PlannerContext) -> MdpPlanner:
-    """The 2-D grid-MDP planner of a scenario section (its ``type: mdp`` entry)."""
-    return MdpPlanner(params)
+def build(params: MdpSpec, context: PlannerContext) -> MdpPlanner | EncounterMdpPlanner:
+    """The 2-D grid-MDP planner of a scenario section (its ``type: mdp`` entry): the goal
+    mode with a goal, else the encounter mode (``harness.plan.mdp.encounter2d``) with the
+    follower's limits."""
+    if params.goal_enu_m is not None:
+        return MdpPlanner(params)
+    return EncounterMdpPlanner.of(params, context.limits)
 
 
 build.Params = MdpSpec  # type: ignore[attr-defined]

@@ -48,6 +48,7 @@ from harness.detect.cpa import closest_approach
 from harness.geometry import densified
 from harness.plan.base import PathTarget, Perception, Plan, PlannerContext, Rejoin
 from harness.plan.mdp import actions_3d
+from harness.plan.mdp.encounter3d import EncounterMdp3dPlanner
 from harness.plan.mdp.fan_solve import FanWorkspace
 from harness.plan.mdp.grid3d import CorridorMdp, GridFrame
 from harness.plan.mdp.path3d import corners_3d, widened
@@ -71,6 +72,7 @@ __all__ = [
     "PHASES",
     "REJOIN",
     "CorridorMdp",
+    "EncounterMdp3dPlanner",
     "GridFrame",
     "Mdp3dPlanner",
     "MdpPlanRecord",
@@ -121,9 +123,7 @@ class Mdp3dPlanner:
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """A path when the threats change or at the replanning rate; the rejoin at its end."""
         r = self.spec.detection_range_m
-        self._threats.update(
-            own, perception, DEFAULT_RANGE_M if r is None else r, horizontal=False
-        )
+        self._threats.update(own, perception, DEFAULT_RANGE_M if r is None else r, horizontal=False)
         key = self._threats.key
         if self._frame is None:
             if not key:
@@ -151,9 +151,10 @@ class Mdp3dPlanner:
         self.checks += 1
         intr = self.predicted_local_m(own)
         assert self._frame is not None
-        if self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr) >= min(
-            self._planned_clearance_m, self._d_safe_m()
-        ) - 0.5 * self.cell_m[0]:
+        if (
+            self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr)
+            >= min(self._planned_clearance_m, self._d_safe_m()) - 0.5 * self.cell_m[0]
+        ):
             return None
         return self._plan(own, key, intr)
 
@@ -369,10 +370,14 @@ class Mdp3dPlanner:
         return Plan(own.t_s, phase, PathTarget(waypoints), note=note)
 
 
-def build(params: Mdp3dSpec, context: PlannerContext) -> Mdp3dPlanner:
-    """The 3-D grid-MDP planner of a scenario section (its ``type: mdp3d`` entry), with the
-    climb of the pilot's landing references to rejoin."""
-    return Mdp3dPlanner(params, context.reference_climb)
+def build(params: Mdp3dSpec, context: PlannerContext) -> Mdp3dPlanner | EncounterMdp3dPlanner:
+    """The 3-D grid-MDP planner of a scenario section (its ``type: mdp3d`` entry): the
+    landing mode, with the climb of the pilot's landing references to rejoin, when the pilot
+    flies an approach; else the encounter mode
+    (``harness.plan.mdp.encounter3d``) with the follower's limits."""
+    if context.approach is not None:
+        return Mdp3dPlanner(params, context.reference_climb)
+    return EncounterMdp3dPlanner.of(params, context.limits)
 
 
 build.Params = Mdp3dSpec  # type: ignore[attr-defined]

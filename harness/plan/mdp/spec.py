@@ -110,7 +110,7 @@ class MdpSpec(MdpRewardSpec):
     window_s: Annotated[float, Field(ge=0.0, le=600.0)] = 0.0
     window_points: Annotated[int, Field(ge=1, le=51)] = 5
     miss_tolerance_m: Annotated[float, Field(gt=0.0)] | None = None
-    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.2
+    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.35
 
     @model_validator(mode="after")
     def _grid_needs_a_goal(self) -> Self:
@@ -215,4 +215,4 @@ class Mdp3dSpec(MdpRewardSpec):
     max_cross_deg: Annotated[float, Field(gt=0.0, le=45.0)] = 15.0
     hold_m: Annotated[float, Field(ge=0.0)] = 1000.0
     miss_tolerance_m: Annotated[float, Field(gt=0.0)] | None = None
-    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.2
+    zone_margin: Annotated[float, Field(ge=0.0, le=5.0)] = 0.35
