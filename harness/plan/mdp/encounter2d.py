@@ -14,7 +14,8 @@ The loop is :class:`~harness.plan.mdp.encounter.EncounterPlanner`'s. Each solve:
 - the compiled policy iteration over the whole grid (a few hundred cells), the policy's
   most likely path from the ownship's cell cut to its corners
   (:func:`~harness.plan.mdp.path2d.corners`, half a cell), those less than a cell ahead
-  dropped, the goal and a point two cells on along the route last.
+  dropped, the goal and a point 120 s of flight on along the route last (the follower's
+  carrot chasing on that leg brings the ownship onto the route's line).
 """
 
 import math
@@ -37,7 +38,7 @@ from harness.world.state import AircraftState
 
 __all__ = ["EncounterMdpPlanner", "encounter_reward_2d"]
 
-_BEYOND_CELLS = 2.0  # the last waypoint lies this many cells past the goal on the route
+_BEYOND_S = 120.0  # [s] the last waypoint lies this much flight past the goal on the route
 _SENSING_CELLS = 3.0  # D_max lies this many cells beyond the zone
 
 
@@ -144,7 +145,8 @@ class EncounterMdpPlanner(EncounterPlanner):
         while len(wp) > 1 and float((wp[0] - own_q[:2]) @ course) < cell:
             wp = wp[1:]  # corners not a cell ahead: flying to them means turning back
         goal = mdp.centre_m(mdp.goal)
-        wp = np.vstack([wp[:-1], goal, goal + np.array([0.0, _BEYOND_CELLS * cell])])
+        beyond = max(_BEYOND_S * own.ground_speed_mps, 2.0 * cell)
+        wp = np.vstack([wp[:-1], goal, goal + np.array([0.0, beyond])])
         up = self.route_up_m(own)
         enu = frame.to_enu(np.column_stack([wp, np.full(len(wp), up)]))[:, :2]
         record = MdpPlanRecord(

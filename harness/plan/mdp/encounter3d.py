@@ -15,7 +15,8 @@ The loop is :class:`~harness.plan.mdp.encounter.EncounterPlanner`'s. Each solve:
 - the fan's exact pass over the forward cone of the ownship's cell
   (:meth:`~harness.plan.mdp.grid.GridMdp.solve_from`), the most likely path cut to its
   horizontal and vertical corners (:func:`~harness.plan.mdp.path3d.corners_3d`), those
-  less than a row ahead dropped, the goal and a point two rows on along the route last.
+  less than a row ahead dropped, the goal and a point 120 s of flight on along the route
+  last (the follower's carrot chasing on that leg brings the ownship onto the route's line).
   The fan's lateral move is already ``max_cross_deg`` off the route: no widening.
 """
 
@@ -40,7 +41,7 @@ from harness.world.state import AircraftState
 
 __all__ = ["EncounterMdp3dPlanner", "encounter_reward_3d"]
 
-_BEYOND_ROWS = 2.0  # the last waypoint lies this many rows past the goal on the route
+_BEYOND_S = 120.0  # [s] the last waypoint lies this much flight past the goal on the route
 _SENSING_OF_ZONE = 2.0  # D_max, of the zone radius
 
 
@@ -148,7 +149,8 @@ class EncounterMdp3dPlanner(EncounterPlanner):
         while len(wp) > 1 and wp[0, 1] - own_q[1] < mdp.cell_m[1]:
             wp = wp[1:]  # corners not a row ahead: flying to them means turning back
         goal = mdp.centre_m(mdp.goal)
-        beyond = goal + np.array([0.0, _BEYOND_ROWS * mdp.cell_m[1], 0.0])
+        ahead = max(_BEYOND_S * own.ground_speed_mps, 2.0 * mdp.cell_m[1])
+        beyond = goal + np.array([0.0, ahead, 0.0])
         wp = np.vstack([wp[:-1], goal, beyond])
         enu = frame.to_enu(wp)
         record = MdpPlanRecord(
