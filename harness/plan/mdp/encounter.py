@@ -17,7 +17,7 @@ share, and the order of one update:
 4. **The plan**: the subclass places its grid ahead along the route over the predicted
    conflicts (:mod:`~harness.plan.mdp.placement`), intruders moving
    (:mod:`~harness.plan.mdp.timed`), solves, and cuts the policy's path to corners; the
-   path ends at the goal on the route and goes on along it (a last waypoint 120 s of flight
+   path ends at the goal on the route and goes on along it (a last waypoint 600 s of flight
    on), so that the follower's carrot chasing on that leg holds the route's line.
 5. **Hand-back**: when the last threat is clear (a change of the set) the planner plans
    once more with no intruder: the return to the route (phase ``rejoin``); once the

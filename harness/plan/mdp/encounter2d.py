@@ -14,7 +14,7 @@ The loop is :class:`~harness.plan.mdp.encounter.EncounterPlanner`'s. Each solve:
 - the compiled policy iteration over the whole grid (a few hundred cells), the policy's
   most likely path from the ownship's cell cut to its corners
   (:func:`~harness.plan.mdp.path2d.corners`, half a cell), those less than a cell ahead
-  dropped, the goal and a point 120 s of flight on along the route last (the follower's
+  dropped, the goal and a point 600 s of flight on along the route last (the follower's
   carrot chasing on that leg brings the ownship onto the route's line).
 """
 
@@ -38,7 +38,7 @@ from harness.world.state import AircraftState
 
 __all__ = ["EncounterMdpPlanner", "encounter_reward_2d"]
 
-_BEYOND_S = 120.0  # [s] the last waypoint lies this much flight past the goal on the route
+_BEYOND_S = 600.0  # [s] the last waypoint lies this much flight past the goal on the route
 _SENSING_CELLS = 3.0  # D_max lies this many cells beyond the zone
 
 

@@ -15,7 +15,7 @@ The loop is :class:`~harness.plan.mdp.encounter.EncounterPlanner`'s. Each solve:
 - the fan's exact pass over the forward cone of the ownship's cell
   (:meth:`~harness.plan.mdp.grid.GridMdp.solve_from`), the most likely path cut to its
   horizontal and vertical corners (:func:`~harness.plan.mdp.path3d.corners_3d`), those
-  less than a row ahead dropped, the goal and a point 120 s of flight on along the route
+  less than a row ahead dropped, the goal and a point 600 s of flight on along the route
   last (the follower's carrot chasing on that leg brings the ownship onto the route's line).
   The fan's lateral move is already ``max_cross_deg`` off the route: no widening.
 """
@@ -41,7 +41,7 @@ from harness.world.state import AircraftState
 
 __all__ = ["EncounterMdp3dPlanner", "encounter_reward_3d"]
 
-_BEYOND_S = 120.0  # [s] the last waypoint lies this much flight past the goal on the route
+_BEYOND_S = 600.0  # [s] the last waypoint lies this much flight past the goal on the route
 _SENSING_OF_ZONE = 2.0  # D_max, of the zone radius
 
 
