@@ -15,7 +15,9 @@ The loop is :class:`~harness.plan.mdp.encounter.EncounterPlanner`'s. Each solve:
   most likely path from the ownship's cell cut to its corners
   (:func:`~harness.plan.mdp.path2d.corners`, half a cell), those less than a cell ahead
   dropped, the goal and a point 600 s of flight on along the route last (the follower's
-  carrot chasing on that leg brings the ownship onto the route's line).
+  carrot chasing on that leg brings the ownship onto the route's line);
+- with no threat left, no MDP: one leg back onto the route at most 15° off it, then on
+  along the route (:meth:`EncounterMdpPlanner.rejoin`).
 """
 
 import math
@@ -40,6 +42,7 @@ __all__ = ["EncounterMdpPlanner", "encounter_reward_2d"]
 
 _BEYOND_S = 600.0  # [s] the last waypoint lies this much flight past the goal on the route
 _SENSING_CELLS = 3.0  # D_max lies this many cells beyond the zone
+_REJOIN_DEG = 15.0  # the return leg's largest angle off the route [deg]
 
 
 def encounter_reward_2d(cell_m: float, zone_m: float, spec: MdpSpec) -> RewardSpec:
@@ -130,7 +133,10 @@ class EncounterMdpPlanner(EncounterPlanner):
         return mdp, conflicts
 
     def solve(self, own: AircraftState, tracks: list[Track], zone_m: float) -> Solved:
-        """Place, build and solve the 2-D MDP (module docstring)."""
+        """Place, build and solve the 2-D MDP (module docstring); with no threat left, the
+        return to the route (:meth:`rejoin`)."""
+        if not tracks:
+            return self.rejoin(own)
         mdp, conflicts = self.problem(own, tracks, zone_m)
         cell = mdp.cell_m[0]
         frame = self.frame
@@ -154,5 +160,25 @@ class EncounterMdpPlanner(EncounterPlanner):
             frame.to_enu(conflicts)[:, :2], enu, frame.to_enu(np.array([*goal, up]))[:2],
             tuple(t.icao for t in tracks), mdp.n_states, 0.0, 0.0, True,
             iterations=solution.iterations, path_cells=cells, frame=frame,
+        )  # fmt: skip
+        return Solved(enu, float(goal[1]), record)
+
+    def rejoin(self, own: AircraftState) -> Solved:
+        """The return to the route once every threat is clear: one leg onto the route at
+        most ``_REJOIN_DEG`` off it (no less than two cells long), then on along it. (The
+        MDP's return is 45° off the route, whose fly-by turn and the follower's carrot
+        chasing overshoot the line by kilometres at a fighter's turn radius; nothing is
+        left to avoid, so the gentle leg is flown.)"""
+        frame = self.frame
+        q = frame.to_local(own.pos_enu_m)
+        cell = self.cell_m(own)
+        reach = max(abs(float(q[0])) / math.tan(math.radians(_REJOIN_DEG)), 2.0 * cell)
+        goal = np.array([0.0, float(q[1]) + reach])
+        beyond = goal + np.array([0.0, max(_BEYOND_S * own.ground_speed_mps, 2.0 * cell)])
+        up = self.route_up_m(own)
+        enu = frame.to_enu(np.column_stack([np.vstack([goal, beyond]), [up, up]]))[:, :2]
+        record = MdpPlanRecord(
+            own.t_s, "", (), np.zeros((0, 2)), enu, enu[0], (), 0, 0.0, 0.0, True,
+            frame=frame,
         )  # fmt: skip
         return Solved(enu, float(goal[1]), record)
