@@ -139,10 +139,11 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
 
         return bench_bbo(console, seeds=args.seeds)
     if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
+        from harness.campaign.mdp_encounters import ch4_scenarios
         from harness.run.bench_mdp import bench_mdp2d, bench_mdp3d
 
         if str(args.scenario) == "mdp2d":
-            return bench_mdp2d(console, repeats=args.repeats or 20)
+            return bench_mdp2d(console, args.repeats or 20, ch4_scenarios("mdp"))
         if args.record_problem is not None:
             from harness.plan.mdp.problems import FIRST_REPLAN_3D
             from harness.run.first_replan import write_first_replan
@@ -155,7 +156,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
                 f"{len(rec['problem']['intruders_m'])} predicted positions → {out}"
             )
             return 0
-        return bench_mdp3d(console, repeats=args.repeats or 10)
+        return bench_mdp3d(console, args.repeats or 10, ch4_scenarios("mdp3d"))
     if str(args.scenario) == "campaign" and not args.scenario.exists():
         from harness.campaign.bench import bench_campaign
 

@@ -15,7 +15,8 @@ number of sweeps and extrapolated to the sweeps its error bound needs.
 
 Both then print one more line: the encounter mode's time per plan
 (:func:`encounter_plan_times`): a handful of ``ch4_geometry``-class encounters (the
-campaign generator's defaults) flown through the runner with ``planner: {type: mdp}`` or
+campaign generator's defaults, built by ``harness.campaign.mdp_encounters``: the campaign
+package imports this one) flown through the runner with ``planner: {type: mdp}`` or
 ``{type: mdp3d}`` alone, the median and largest wall time of the planner's solves (each one
 a plan: placing, building, solving and cutting the path) read from the pilot's
 ``PlannerTiming``; the compiled kernels are loaded when the planner is built, outside the
@@ -36,13 +37,9 @@ import numpy as np
 import scipy.sparse
 from rich.console import Console
 
-from harness.campaign.generator import build_scenario
-from harness.campaign.spec import GeneratorSource
-from harness.campaign.values import flatten
 from harness.plan.mdp import GridMdp, thesis_2d_problem, thesis_3d_problem
-from harness.run.runner import RunResult, run_scenario
-from harness.scenario import load_scenario_text
-from harness.scenario.model import Scenario, without_avoidance
+from harness.run.runner import run_scenario
+from harness.scenario.model import Scenario
 
 TARGET_2D_S = 2e-3  # [s] median solve of §6.1's problem
 TARGET_3D_S = 0.3  # [s] median solve of §6.2's problem
@@ -81,8 +78,9 @@ def _quantecon(mdp: GridMdp, dense: bool) -> Any:
     )
 
 
-def bench_mdp2d(console: Console, repeats: int = 20) -> int:
-    """Run ``harness bench mdp2d`` and print its table; returns the exit code."""
+def bench_mdp2d(console: Console, repeats: int = 20, encounters: Sequence[Scenario] = ()) -> int:
+    """Run ``harness bench mdp2d`` and print its table, and the encounter mode's line when
+    ``encounters`` are given (:func:`encounter_plan_times`); returns the exit code."""
     mdp = thesis_2d_problem()
     rows: list[tuple[str, float, float, int, np.ndarray]] = []
     for method in ("policy_iteration", "modified_policy_iteration", "gauss_seidel"):
@@ -143,7 +141,9 @@ def bench_mdp2d(console: Console, repeats: int = 20) -> int:
         f"aim: ours PI median wall ≤ {TARGET_2D_S * 1e3:g} ms → {verdict} "
         f"(median CPU {base_cpu * 1e3:.2f} ms)"
     )
-    console.print(encounter_plan_times("mdp").line(ENCOUNTER_TARGET_S["mdp"]))
+    if encounters:
+        times = encounter_plan_times("mdp", encounters)
+        console.print(times.line(ENCOUNTER_TARGET_S["mdp"]))
     return 0
 
 
@@ -166,8 +166,9 @@ def _numpy_vi_capped(mdp: GridMdp, V_star: np.ndarray, sweeps: int) -> tuple[flo
     return per_sweep, float(np.abs(V - V_star).max()), peak
 
 
-def bench_mdp3d(console: Console, repeats: int = 10) -> int:
-    """Run ``harness bench mdp3d`` and print its table; returns the exit code."""
+def bench_mdp3d(console: Console, repeats: int = 10, encounters: Sequence[Scenario] = ()) -> int:
+    """Run ``harness bench mdp3d`` and print its table, and the encounter mode's line when
+    ``encounters`` are given (:func:`encounter_plan_times`); returns the exit code."""
     mdp = thesis_3d_problem()
     lines = []
     ok = True
@@ -220,71 +221,14 @@ def bench_mdp3d(console: Console, repeats: int = 10) -> int:
         f"aim: median ≤ {TARGET_3D_S:g} s, error ≤ {TARGET_3D_REL:g} of the range, "
         f"≤ {TARGET_3D_MB:g} MB → {'met' if ok else 'NOT met'}"
     )
-    console.print(encounter_plan_times("mdp3d").line(ENCOUNTER_TARGET_S["mdp3d"]))
+    if encounters:
+        times = encounter_plan_times("mdp3d", encounters)
+        console.print(times.line(ENCOUNTER_TARGET_S["mdp3d"]))
     return 0
 
 
 # -- the encounter mode, per plan -------------------------------------------------------------
 ENCOUNTER_TARGET_S = {"mdp": 0.020, "mdp3d": 0.150}  # [s] median wall time per plan
-
-
-@dataclass(frozen=True)
-class Encounter:
-    """One ``ch4_geometry``-class encounter.
-
-    Attributes
-    ----------
-    relative_heading_deg : float
-        The intruder's heading less the ownship's [deg] (180 head-on).
-    horizontal_miss_m : float
-        The straight-line miss, positive on the ownship's right [m].
-    speed_change_mps : float
-        The intruder's speed change when 14 km away [m/s].
-    """
-
-    relative_heading_deg: float
-    horizontal_miss_m: float
-    speed_change_mps: float = 0.0
-
-
-ENCOUNTERS = (
-    Encounter(180.0, 0.0),
-    Encounter(180.0, 1500.0, 20.0),
-    Encounter(120.0, -900.0, -20.0),
-    Encounter(90.0, 0.0),
-    Encounter(225.0, 600.0, 20.0),
-)
-"""Head-on, offset head-on speeding up, crossing from the left slowing down, crossing at
-right angles, crossing from the right speeding up: each comes within d_safe unavoided."""
-
-
-def encounter_scenario(
-    encounter: Encounter, planner: dict[str, Any] | None, after_cpa_s: float = 60.0
-) -> Scenario:
-    """The scenario of an encounter, the ownship's planner ``planner`` (None: flown without
-    avoidance), flown ``after_cpa_s`` [s] past the straight-line closest approach."""
-    src = GeneratorSource(type="generator")
-    values = flatten({k: v for k, v in dict(src).items() if k not in ("type", "samples", "seed")})
-    p = {k: v for k, v in values.items() if v is not None}
-    p.update(
-        {
-            "ownship.heading_deg": 161.0,  # ch4_geometry's
-            "relative_heading_deg": encounter.relative_heading_deg,
-            "horizontal_miss_m": encounter.horizontal_miss_m,
-            "intruder.speed_change_mps": encounter.speed_change_mps,
-            "after_cpa_s": after_cpa_s,
-        }
-    )
-    text = build_scenario(p, "mdp-encounter", planner or {"type": "mdp"})
-    scenario = load_scenario_text(text, "mdp-encounter.yaml")
-    return without_avoidance(scenario) if planner is None else scenario
-
-
-def fly_encounter(
-    encounter: Encounter, planner: dict[str, Any] | None, after_cpa_s: float = 60.0
-) -> RunResult:
-    """Fly one encounter (no log)."""
-    return run_scenario(encounter_scenario(encounter, planner, after_cpa_s), "", None)
 
 
 @dataclass(frozen=True)
@@ -327,12 +271,13 @@ class PlanTimes:
         )
 
 
-def encounter_plan_times(planner: str, encounters: Sequence[Encounter] = ENCOUNTERS) -> PlanTimes:
-    """Fly ``encounters`` with ``{type: planner}`` alone and collect every plan's wall time
-    and each encounter's least separation (module docstring)."""
+def encounter_plan_times(planner: str, scenarios: Sequence[Scenario]) -> PlanTimes:
+    """Fly ``scenarios`` (each with the ownship's planner section ``{type: planner}`` alone:
+    ``harness.campaign.mdp_encounters.ch4_scenarios``) and collect every plan's wall time and
+    each one's least separation (module docstring)."""
     out = PlanTimes(planner)
-    for enc in encounters:
-        result = fly_encounter(enc, {"type": planner})
+    for scenario in scenarios:
+        result = run_scenario(scenario, "", None)
         for timing in result.planner_timing.values():
             out.solve_wall_s.extend(timing.solve_wall_s)
         out.min_separation_m.append(min(p.min_3d_m for p in result.summary.pairs))

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from harness.run.bench_mdp import Encounter, fly_encounter
+from harness.campaign.mdp_encounters import Encounter, fly_encounter
 
 D_SAFE_M = 1852.0  # the generator's detect.d_safe_m
 AFTER_CPA_S = 200.0  # [s] long enough for the return to the route to end
