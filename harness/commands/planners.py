@@ -36,7 +36,7 @@ def parse_params(text: str | None) -> dict[str, Any]:
 
 def cmd_check_planner(args: argparse.Namespace, console: Console) -> int:
     """``harness check-planner ENTRY [--params JSON]``."""
-    from harness.run.check_planner import check_planner
+    from harness.campaign.check_planner import check_planner
 
     params = parse_params(args.params)
     _, ok = check_planner(args.entry, params, console, args.encounters)

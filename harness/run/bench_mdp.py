@@ -12,6 +12,15 @@ mdp3d: §6.2's problem (2.25 M states × 9 actions) by the compiled Gauss-Seidel
 sweeps, the Bellman residual, the implied error bound ``residual / (1 − γ)`` against the value
 range, and the peak of traced memory; beside it plain numpy value iteration run for a capped
 number of sweeps and extrapolated to the sweeps its error bound needs.
+
+Both then print one more line: the encounter mode's time per plan
+(:func:`encounter_plan_times`): a handful of ``ch4_geometry``-class encounters (the
+campaign generator's defaults, built by ``harness.campaign.mdp_encounters``: the campaign
+package imports this one) flown through the runner with ``planner: {type: mdp}`` or
+``{type: mdp3d}`` alone, the median and largest wall time of the planner's solves (each one
+a plan: placing, building, solving and cutting the path) read from the pilot's
+``PlannerTiming``; the compiled kernels are loaded when the planner is built, outside the
+timing. Importable for a cross-method bench.
 """
 
 import math
@@ -19,7 +28,8 @@ import os
 import resource
 import time
 import tracemalloc
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from functools import partial
 from typing import Any, TypeVar
 
@@ -28,6 +38,8 @@ import scipy.sparse
 from rich.console import Console
 
 from harness.plan.mdp import GridMdp, thesis_2d_problem, thesis_3d_problem
+from harness.run.runner import run_scenario
+from harness.scenario.model import Scenario
 
 TARGET_2D_S = 2e-3  # [s] median solve of §6.1's problem
 TARGET_3D_S = 0.3  # [s] median solve of §6.2's problem
@@ -66,8 +78,9 @@ def _quantecon(mdp: GridMdp, dense: bool) -> Any:
     )
 
 
-def bench_mdp2d(console: Console, repeats: int = 20) -> int:
-    """Run ``harness bench mdp2d`` and print its table; returns the exit code."""
+def bench_mdp2d(console: Console, repeats: int = 20, encounters: Sequence[Scenario] = ()) -> int:
+    """Run ``harness bench mdp2d`` and print its table, and the encounter mode's line when
+    ``encounters`` are given (:func:`encounter_plan_times`); returns the exit code."""
     mdp = thesis_2d_problem()
     rows: list[tuple[str, float, float, int, np.ndarray]] = []
     for method in ("policy_iteration", "modified_policy_iteration", "gauss_seidel"):
@@ -128,6 +141,9 @@ def bench_mdp2d(console: Console, repeats: int = 20) -> int:
         f"aim: ours PI median wall ≤ {TARGET_2D_S * 1e3:g} ms → {verdict} "
         f"(median CPU {base_cpu * 1e3:.2f} ms)"
     )
+    if encounters:
+        times = encounter_plan_times("mdp", encounters)
+        console.print(times.line(ENCOUNTER_TARGET_S["mdp"]))
     return 0
 
 
@@ -150,8 +166,9 @@ def _numpy_vi_capped(mdp: GridMdp, V_star: np.ndarray, sweeps: int) -> tuple[flo
     return per_sweep, float(np.abs(V - V_star).max()), peak
 
 
-def bench_mdp3d(console: Console, repeats: int = 10) -> int:
-    """Run ``harness bench mdp3d`` and print its table; returns the exit code."""
+def bench_mdp3d(console: Console, repeats: int = 10, encounters: Sequence[Scenario] = ()) -> int:
+    """Run ``harness bench mdp3d`` and print its table, and the encounter mode's line when
+    ``encounters`` are given (:func:`encounter_plan_times`); returns the exit code."""
     mdp = thesis_3d_problem()
     lines = []
     ok = True
@@ -204,4 +221,64 @@ def bench_mdp3d(console: Console, repeats: int = 10) -> int:
         f"aim: median ≤ {TARGET_3D_S:g} s, error ≤ {TARGET_3D_REL:g} of the range, "
         f"≤ {TARGET_3D_MB:g} MB → {'met' if ok else 'NOT met'}"
     )
+    if encounters:
+        times = encounter_plan_times("mdp3d", encounters)
+        console.print(times.line(ENCOUNTER_TARGET_S["mdp3d"]))
     return 0
+
+
+# -- the encounter mode, per plan -------------------------------------------------------------
+ENCOUNTER_TARGET_S = {"mdp": 0.020, "mdp3d": 0.150}  # [s] median wall time per plan
+
+
+@dataclass(frozen=True)
+class PlanTimes:
+    """Time per plan of a planner over encounters.
+
+    Attributes
+    ----------
+    planner : str
+        ``mdp`` or ``mdp3d``.
+    solve_wall_s : list of float
+        Every plan's wall time [s].
+    min_separation_m : list of float
+        Each encounter's least 3-D separation [m].
+    """
+
+    planner: str
+    solve_wall_s: list[float] = field(default_factory=list)
+    min_separation_m: list[float] = field(default_factory=list)
+
+    @property
+    def median_s(self) -> float:
+        """Median wall time per plan [s] (nan without plans)."""
+        return float(np.median(self.solve_wall_s)) if self.solve_wall_s else float("nan")
+
+    @property
+    def max_s(self) -> float:
+        """Largest wall time of a plan [s] (nan without plans)."""
+        return float(np.max(self.solve_wall_s)) if self.solve_wall_s else float("nan")
+
+    def line(self, target_s: float) -> str:
+        """One line: plans, median and largest time per plan, separations, the verdict."""
+        verdict = "met" if self.median_s <= target_s else "NOT met"
+        seps = ", ".join(f"{d:.0f}" for d in self.min_separation_m)
+        return (
+            f"encounter mode ({{type: {self.planner}}} alone, {len(self.min_separation_m)} "
+            f"ch4_geometry encounters): {len(self.solve_wall_s)} plans, median "
+            f"{self.median_s * 1e3:.1f} ms, max {self.max_s * 1e3:.1f} ms wall per plan "
+            f"(aim ≤ {target_s * 1e3:g} ms → {verdict}); least separations {seps} m"
+        )
+
+
+def encounter_plan_times(planner: str, scenarios: Sequence[Scenario]) -> PlanTimes:
+    """Fly ``scenarios`` (each with the ownship's planner section ``{type: planner}`` alone:
+    ``harness.campaign.mdp_encounters.ch4_scenarios``) and collect every plan's wall time and
+    each one's least separation (module docstring)."""
+    out = PlanTimes(planner)
+    for scenario in scenarios:
+        result = run_scenario(scenario, "", None)
+        for timing in result.planner_timing.values():
+            out.solve_wall_s.extend(timing.solve_wall_s)
+        out.min_separation_m.append(min(p.min_3d_m for p in result.summary.pairs))
+    return out

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
+from harness.campaign.check_planner import encounter_text
 from harness.campaign.dataset import read_rows
-from harness.run.check_planner import encounter_text
 from harness.scenario.planners import BUILTIN_PLANNERS, ENTRY_POINT_GROUP
 
 REPO = Path(__file__).resolve().parents[2]
