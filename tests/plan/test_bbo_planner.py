@@ -35,7 +35,7 @@ def perceive(own: AircraftState, *tracks: Track) -> Perception:
 
 
 def planner(seed: int = 1, **fields: object) -> BboPlanner:
-    spec = BboSpec.model_validate({"type": "bbo", **fields})
+    spec = BboSpec.model_validate({"type": "bbo", **fields}).landing()
     return BboPlanner(spec, np.random.default_rng(seed), RUNWAY)
 
 

@@ -57,7 +57,7 @@ from harness.plan.base import GoAround, PathTarget, Perception, Plan, PlanRecord
 from harness.plan.bbo.path import PathProblem, dp_optimum
 from harness.plan.bbo.record import PlanFrame, plan_message
 from harness.plan.bbo.search import search_path
-from harness.plan.bbo.spec import BboSpec
+from harness.plan.bbo.spec import LandingSpec
 from harness.plan.clearance import clear_of
 from harness.tracks.track import Track
 from harness.world.frames import EnuFrame
@@ -124,8 +124,8 @@ class BboPlanner:
 
     Parameters
     ----------
-    spec : BboSpec
-        Its scenario section.
+    spec : LandingSpec
+        Its scenario section, the landing defaults filled in (``BboSpec.landing``).
     rng : numpy.random.Generator
         Its own random stream (from the run's seed).
     approach : Runway | None
@@ -136,7 +136,7 @@ class BboPlanner:
         altitudes, about 45 m wrong at 24 km from the origin).
     """
 
-    spec: BboSpec
+    spec: LandingSpec
     rng: np.random.Generator
     approach: Runway | None = None
     frame: EnuFrame | None = None
@@ -371,7 +371,7 @@ def _course_unit(own: AircraftState) -> np.ndarray:
     return np.array([math.sin(own.course_rad), math.cos(own.course_rad)])
 
 
-def _traffic_ahead(own: AircraftState, tracks: Iterable[Track], spec: BboSpec) -> bool:
+def _traffic_ahead(own: AircraftState, tracks: Iterable[Track], spec: LandingSpec) -> bool:
     """A track ahead of the ownship (along its course) within the planning range."""
     u = _course_unit(own)
     for t in tracks:

@@ -1,5 +1,8 @@
 """A BBO plan as the JSON object logged on ``/planner`` (docs/log-format.md).
 
+Landing plans (``kind: path``) and route-mode plans (``kind: route_path``,
+:class:`RoutePlanRecord`).
+
 :class:`harness.plan.bbo.planner.PlanRecord` holds the path problem in the longitudinal plane
 local to the ownship when the plan was made; :class:`PlanFrame` holds that plane's place in
 the scenario's ENU frame (the ownship's position, altitude and course then) and the predicted
@@ -10,12 +13,16 @@ per-generation best cost.
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from harness.plan.base import PlanRecordMessage
 from harness.plan.bbo.path import PathProblem
+from harness.plan.bbo.placement import RouteProblem
+
+if TYPE_CHECKING:
+    from harness.plan.bbo.route_search import RouteSearch
 from harness.world.state import AircraftState
 
 HISTORY_DECIMALS = 3  # the cost history is logged to the millimetre (it is read, not replayed)
@@ -151,6 +158,89 @@ def plan_message(record: _Record, frame: PlanFrame, index: int, moving: bool) ->
         "zones": zones,
         "cost_m": float(record.cost),
         "dp_cost_m": None if record.dp_cost is None else float(record.dp_cost),
+        "restart_costs_m": [float(c) for c in record.restart_costs],
+        "history_m": [round(float(c), HISTORY_DECIMALS) for c in record.history],
+    }
+
+
+@dataclass(frozen=True)
+class RoutePlanRecord:
+    """One route-mode BBO plan (:mod:`harness.plan.bbo.encounter`).
+
+    Attributes
+    ----------
+    t_s : float
+        When it was made [s].
+    problem : RouteProblem
+        The problem solved.
+    offsets_m : numpy.ndarray
+        Inner offsets of the path flown [m], shape (k − 2,).
+    cost, length_m : float
+        Its cost [m, weighted] and length [m].
+    history : numpy.ndarray
+        Best cost per generation of the run chosen [m, weighted].
+    restart_costs : tuple[float, ...]
+        Each restart's best cost [m, weighted].
+    clean : bool
+        No zone crossed and every segment flyable.
+    generations : int
+        Generations of each run.
+    """
+
+    t_s: float
+    problem: RouteProblem
+    offsets_m: np.ndarray
+    cost: float
+    length_m: float
+    history: np.ndarray
+    restart_costs: tuple[float, ...]
+    clean: bool
+    generations: int
+
+    @classmethod
+    def of(cls, t_s: float, problem: RouteProblem, found: "RouteSearch") -> "RoutePlanRecord":
+        """The record of a search's result."""
+        return cls(t_s, problem, found.offsets_m, found.cost, found.length_m, found.history,
+                   found.restart_costs, found.clean, found.generations)  # fmt: skip
+
+    @property
+    def icaos(self) -> tuple[int, ...]:
+        """The threats whose zones the problem holds."""
+        return self.problem.icaos
+
+
+def route_plan_message(record: RoutePlanRecord, index: int) -> PlanRecordMessage:
+    """The ``/planner`` object of one route-mode plan (``kind: route_path``): the problem's
+    frame and sizes, the path in the route frame and in ENU, the zones, the costs."""
+    p = record.problem
+    en, alt = p.waypoints_enu(record.offsets_m)
+    return {
+        "t_s": float(record.t_s),
+        "index": int(index),
+        "kind": "route_path",
+        "plane": p.plane,
+        "route_course_rad": float(p.route.course_rad),
+        "route_origin_en_m": [float(v) for v in p.route.origin_en_m],
+        "route_alt_msl_m": float(p.route.altitude_m),
+        "start_along_m": float(p.start_along_m),
+        "stations_m": [float(s) for s in p.stations_m],
+        "offsets_m": [float(q) for q in p.offsets_m(record.offsets_m)],
+        "waypoints_en_m": [[float(v) for v in w] for w in en],
+        "alt_msl_m": None if alt is None else [float(z) for z in alt],
+        "turn_radius_m": float(p.turn_radius_m),
+        "max_turn_rad": float(p.max_turn_rad),
+        "bounds_m": [float(p.lower_m), float(p.upper_m)],
+        "ground_speed_mps": float(p.ground_speed_mps),
+        "zone_radius_m": float(p.zone_radius_m),
+        "threat_weight": float(p.threat_weight),
+        "zones": [
+            {"icao": int(i), "centre_m": list(map(float, c)), "velocity_mps": list(map(float, w))}
+            for i, c, w in zip(p.icaos, p.centres_m, p.velocities_mps, strict=True)
+        ],
+        "cost_m": float(record.cost),
+        "length_m": float(record.length_m),
+        "clean": bool(record.clean),
+        "generations": int(record.generations),
         "restart_costs_m": [float(c) for c in record.restart_costs],
         "history_m": [round(float(c), HISTORY_DECIMALS) for c in record.history],
     }

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from harness.plan.bbo.optimiser import BboResult, minimize
 from harness.plan.bbo.path import PathProblem, full_altitudes_m, path_cost_function
-from harness.plan.bbo.spec import BboSpec
+from harness.plan.bbo.spec import LandingSpec
 
 FloatArray = NDArray[np.float64]
 
@@ -53,14 +53,14 @@ class PathSearch:
     crosses: bool
 
 
-def search_path(problem: PathProblem, spec: BboSpec, rng: np.random.Generator) -> PathSearch:
+def search_path(problem: PathProblem, spec: LandingSpec, rng: np.random.Generator) -> PathSearch:
     """The best of ``spec.restarts`` BBO runs on ``problem`` (module docstring).
 
     Parameters
     ----------
     problem : PathProblem
         The path problem.
-    spec : BboSpec
+    spec : LandingSpec
         The planner's settings (population, generations, restarts, m_max, slope limit,
         ``moving``).
     rng : numpy.random.Generator
