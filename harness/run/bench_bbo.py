@@ -247,7 +247,8 @@ def bench_bbo_encounters(console: Console, count: int = 6) -> int:
         p = f.params
         console.print(
             f"{f.encounter}: rel. heading {float(p['relative_heading_deg']):6.1f}°, miss "
-            f"{float(p['horizontal_miss_m']):7.0f} m, Δv {float(p['intruder.speed_change_mps']):+.0f}"
+            f"{float(p['horizontal_miss_m']):7.0f} m, Δv "
+            f"{float(p['intruder.speed_change_mps']):+.0f}"
             f" m/s: min 3-D none {f.none_min_3d_m:6.0f} m, bbo {f.bbo_min_3d_m:6.0f} m"
             f"{' (LoWC)' if f.bbo_lowc else ''}; {f.plans} plans; final cross-track "
             f"{f.final_cross_track_m:6.0f} m"

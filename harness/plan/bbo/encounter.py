@@ -22,10 +22,11 @@ from where the plan placed it (a speed change, a turn). It is flown as a
 (horizontal: east–north, the altitude kept; vertical: on the route's line with their
 altitudes MSL).
 
-**The hand-back.** Once every threat is clear the planner flies back onto the route: a
-path to the route's line ``RETURN_LOOKAHEAD_S`` of flight ahead (or farther, so that the
-intercept is at most ``RETURN_ANGLE_DEG``), then along it (phase ``return``); the plan
-follower's carrot chasing keeps it on the line.
+**The hand-back.** Once every threat is clear the planner flies back onto the route: the
+same problem with no threat, the shortest flyable path from where the ownship is onto the
+route (phase ``return``). Every path ends with a waypoint ``ROUTE_AHEAD_S`` of flight
+along the route after its tail point, so that the follower's carrot chasing keeps the
+ownship on the line once the path is flown.
 """
 
 import math
@@ -52,10 +53,7 @@ REPLAN_FRACTION = 0.25  # replan tolerance / D_safe
 LOST_TRACK_MARGIN_S = 10.0  # [s] as the landing's
 ON_ROUTE_DEG = 3.0  # [deg] still on the start route within this of its course
 ON_ROUTE_RADII = 0.25  # ... and this many turn radii of its line
-RETURN_LOOKAHEAD_S = 30.0  # [s] the hand-back rejoins the route this far ahead at least
-RETURN_ANGLE_DEG = 30.0  # [deg] the hand-back's largest intercept
-RETURN_CLIMB_DEG = 3.0  # [deg] the vertical hand-back's largest flight-path angle
-ROUTE_AHEAD_S = 600.0  # [s] the hand-back's last waypoint, along the route
+ROUTE_AHEAD_S = 600.0  # [s] a path's last waypoint, this far along the route after its tail
 
 __all__ = ["AVOID", "CRUISE", "PHASES", "RETURN", "RoutePlanner"]
 
@@ -135,7 +133,7 @@ class RoutePlanner:
                 del self._threats[icao]
                 changed = True
         if not self._threats:
-            return self._hand_back(own) if self.phase == AVOID else None
+            return self._hand_back(own, perception.d_safe_m) if self.phase == AVOID else None
         if self.phase == AVOID and not changed and not self._moved(perception.d_safe_m):
             return None
         return self._plan(own, perception.d_safe_m)
@@ -207,33 +205,23 @@ class RoutePlanner:
         for th in self._threats.values():
             th.t_ref_s = max(th.threat.conflict.t_cpa_s, own.t_s)
             th.planned_enu_m = th.predicted_enu_m(th.t_ref_s)
-        self.phase = AVOID
+        self.phase = AVOID if threats else RETURN
         en, alt = problem.waypoints_enu(found.offsets_m)
+        # Along the route after the tail point: the follower's carrot keeps it on the line.
+        u = np.array([math.sin(self.route.course_rad), math.cos(self.route.course_rad)])
+        en = np.vstack([en, en[-1] + ROUTE_AHEAD_S * problem.ground_speed_mps * u])
+        if alt is not None:
+            alt = np.append(alt, alt[-1])
         zones = ", ".join(f"{i:06X}" for i in problem.icaos)
+        what = f"around {zones}" if zones else "back onto the route"
         note = (
             f"BBO path {len(self.records)} ({self.plane}, k = {problem.waypoints}, "
-            f"{problem.range_m:.0f} m) around {zones}: cost {found.cost:.0f} m, length "
+            f"{problem.range_m:.0f} m) {what}: cost {found.cost:.0f} m, length "
             f"{found.length_m:.0f} m" + ("" if found.clean else "; no clean path found")
         )
-        return Plan(own.t_s, AVOID, PathTarget(en, altitudes_msl_m=alt), note=note)
+        return Plan(own.t_s, self.phase, PathTarget(en, altitudes_msl_m=alt), note=note)
 
-    def _hand_back(self, own: AircraftState) -> Plan:
-        """Back onto the route's line ahead, then along it."""
-        assert self.route is not None
-        r = self.route
-        v = max(own.ground_speed_mps, 1.0)
-        u = np.array([math.sin(r.course_rad), math.cos(r.course_rad)])
-        along = float((np.asarray(own.pos_enu_m[:2]) - r.origin_en_m) @ u)
-        off = abs(r.cross_track_m(own))
-        ahead = max(RETURN_LOOKAHEAD_S * v, off / math.tan(math.radians(RETURN_ANGLE_DEG)))
-        alt = None
-        if self.plane == "vertical":
-            dz = abs(own.alt_msl_m - r.altitude_m)
-            ahead = max(ahead, dz / math.tan(math.radians(RETURN_CLIMB_DEG)))
-            alt = np.full(2, r.altitude_m)
-        stations = along + np.array([ahead, ahead + ROUTE_AHEAD_S * v])
-        en = r.origin_en_m[None, :] + stations[:, None] * u[None, :]
-        self.phase = RETURN
+    def _hand_back(self, own: AircraftState, d_safe_m: float) -> Plan:
+        """Back onto the route: the same problem with no threat."""
         self.returns += 1
-        note = f"every threat clear: back onto the route ({off:.0f} m off it)"
-        return Plan(own.t_s, RETURN, PathTarget(en, altitudes_msl_m=alt), note=note)
+        return self._plan(own, d_safe_m)

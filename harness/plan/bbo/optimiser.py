@@ -176,6 +176,7 @@ def minimize(
     mutation_max: float = 0.005,
     clear_duplicates: bool = True,
     seed: int | np.random.Generator | None = None,
+    initial: ArrayLike | None = None,
 ) -> BboResult:
     """Minimise ``cost`` within box bounds by chapter 5's BBO (see the module docstring).
 
@@ -199,6 +200,10 @@ def minimize(
         (Simon 2008's duplicate clearing; step 5b of the module docstring).
     seed : int, numpy.random.Generator or None
         Seed of the one random generator of the run (same seed, same result).
+    initial : array_like, optional
+        Habitats that replace the first rows of the uniform initial population, shape
+        (m, d) with m ≤ P, clipped to the bounds (the draws are made all the same, so the
+        stream is the same with or without).
 
     Returns
     -------
@@ -242,6 +247,11 @@ def minimize(
         costs[:] = c
 
     pop = lo + span * rng.random((population, n_var))
+    if initial is not None:
+        seeds = np.atleast_2d(np.asarray(initial, dtype=np.float64))[:population]
+        if seeds.shape[1] != n_var:
+            raise ValueError(f"initial habitats must have {n_var} variables; got {seeds.shape}")
+        pop[: seeds.shape[0]] = np.clip(seeds, lo, hi)
     evaluate(pop)
     history = np.empty(generations)
     for g in range(generations):

@@ -20,16 +20,21 @@ Each choice and its reason:
   The distance is 3-D, as D_safe is a 3-D miss distance.
 - **Length** L: the farthest of the conflicts' predicted points along the route (the
   intruder's and the ownship's at the predicted CPA, and the closest approach if the
-  ownship flew the route straight from here), plus the zone and ``TAIL_RADII`` turn radii
-  to come back onto the route; the tail leg is one more zone and turn radius.
+  ownship flew the route straight from here) — at least the distance to come back from
+  the present offset at ``RETURN_ANGLE_DEG`` — plus the zone and ``TAIL_RADII`` turn radii
+  to come back onto the route; the tail leg is one more zone and turn radius. With no
+  threat the same problem is the hand-back: the shortest flyable path onto the route.
 - **Spacing** about ``SPACING_RADII`` × R (between ``MIN_WAYPOINTS`` and ``MAX_WAYPOINTS``
   waypoints): close enough to place a detour of one zone, far enough apart that a
   fly-by turn at a waypoint fits in the legs either side.
-- **Flyable segments.** A fly-by turn of Δψ at radius R starts R tan(Δψ/2) before its
-  waypoint; it fits in half a leg when Δψ ≤ 2 atan(Δs / (2 R')), R' = ``TURN_MARGIN`` × R
-  for the roll-in and roll-out. That is the largest turn at a waypoint (from the present
-  course at the start, onto the route at the goal); segments within ``MAX_INTERCEPT_DEG`` of
-  the route. Vertically: the segment's flight-path angle within the climb and descent
+- **Flyable segments.** The follower flies a heading change Δψ as a flatness step whose
+  settling time keeps the peak rate within the bank (eq. 78) or heading-rate (eq. 37) limit:
+  its mean rate is e / 5.83 of the peak, so it turns like an arc of radius
+  R' = (5.83 / e) R ≈ 2.14 R (``SMOOTH_FACTOR``). A fly-by turn at that radius starts
+  R' tan(Δψ/2) before its waypoint; it fits in half a leg when Δψ ≤ 2 atan(Δs / (2 R')).
+  That is the largest turn at a waypoint (from the present course at the start, onto the
+  route at the goal); segments within ``MAX_INTERCEPT_DEG`` of the route.
+  Vertically: the segment's flight-path angle within the climb and descent
   limits (``max_path_angle_deg``, else the smaller of 6° and half the pitch limits), no
   limit on the change. An unflyable segment is weighted like a crossing.
 - **Bounds.** Horizontal offsets within ± (2 zones + R); vertical within ± the climb over
@@ -56,11 +61,12 @@ from harness.world.state import AircraftState
 FloatArray = NDArray[np.float64]
 
 ROLL_FALLBACK_RAD = math.radians(25.0)  # bank limit without the follower's limits
-ZONE_MARGIN = 1.2  # zone radius / D_safe
+ZONE_MARGIN = 1.35  # zone radius / D_safe
 TAIL_RADII = 2.0  # turn radii after the farthest conflict point and its zone
 SPACING_RADII = 0.75  # waypoint spacing / turn radius
 MIN_WAYPOINTS, MAX_WAYPOINTS = 5, 20
-TURN_MARGIN = 1.3  # R' / R: room for the roll-in and roll-out of a smoothed turn
+SMOOTH_FACTOR = 5.83 / math.e  # R' / R: peak over mean rate of a flatness step (eq. 37)
+RETURN_ANGLE_DEG = 30.0  # [deg] a path comes back from its start offset at most this steeply
 MAX_INTERCEPT_DEG = 60.0  # [deg] largest angle of a segment to the route (horizontal)
 MAX_PATH_ANGLE_DEG = 6.0  # [deg] climb or descent cap (vertical), as the landing's
 FLOOR_HEIGHT_M = 100.0  # [m] lowest path above the datum (vertical)
@@ -303,6 +309,8 @@ def place_problem(
         centres.append([float((p[:2] - here[:2]) @ u), float((p[:2] - route.origin_en_m) @ right),
                         up])  # fmt: skip
         velocities.append([float(vel[:2] @ u), float(vel[:2] @ right), float(vel[2])])
+    back = abs(own.alt_msl_m - route.altitude_m if not horizontal else cross)
+    far = max(far, back / math.tan(math.radians(RETURN_ANGLE_DEG)))
     length = spec.range_m if spec.range_m is not None else far + zone + TAIL_RADII * radius
     if spec.waypoints is not None:
         k = spec.waypoints
@@ -312,7 +320,7 @@ def place_problem(
     spacing = length / (k - 1)
     stations = np.append(np.linspace(0.0, length, k), length + zone + radius)
     if horizontal:
-        max_turn = 2.0 * math.atan(spacing / (2.0 * TURN_MARGIN * radius))
+        max_turn = 2.0 * math.atan(spacing / (2.0 * SMOOTH_FACTOR * radius))
         a_max = math.radians(MAX_INTERCEPT_DEG)
         a_min = -a_max
         bound = spec.height_m if spec.height_m is not None else 2.0 * zone + radius

@@ -5,15 +5,17 @@
 :func:`harness.plan.bbo.optimiser.minimize`, alternately
 
 - on the offsets themselves (the thesis's SIVs: a waypoint's offset at its station), which
-  reaches any detour but is often jagged, and
+  reaches any detour but is often jagged — so ``SEEDED`` of its initial habitats are smooth
+  detours (:func:`detour_seeds`: a sin² bump either side peaking at the farthest
+  conflict point, amplitudes spread over the bounds) instead of uniform draws, and
 - on the turns (each SIV the change of the segment's angle at a waypoint, within the
   largest flyable turn; the offsets follow by summing), flyable by construction up to the
   goal, where the last turn onto the route may not be.
 
 The result is the run whose path is clean (its cost is its length: no zone crossed, every
 segment flyable) with the lowest cost; a path that is not clean only when no run found a
-clean one. The budget is sized to the problem: ``restarts`` (default 2, one per encoding)
-runs of ``population`` (30, the thesis's) habitats and ``generations`` (default
+clean one. The budget is sized to the problem: ``restarts`` (default 3: offsets, turns,
+offsets) runs of ``population`` (30, the thesis's) habitats and ``generations`` (default
 ``GENERATIONS_PER_VARIABLE`` per variable within ``MIN_GENERATIONS``–``MAX_GENERATIONS``),
 so a plan of the chapter 4 encounters costs about 20 ms, not chapter 5's 15 030 evaluations
 × 8.
@@ -32,13 +34,14 @@ from harness.plan.bbo.spec import BboSpec
 FloatArray = NDArray[np.float64]
 
 POPULATION = 30  # the thesis's n
-RESTARTS = 2
+RESTARTS = 3  # offsets, turns, offsets
 GENERATIONS_PER_VARIABLE = 12
 MIN_GENERATIONS, MAX_GENERATIONS = 60, 160
+SEEDED = 14  # initial habitats of the offsets run that are smooth detours
 MUTATION_MAX = 0.02  # m_max of eq. (43): above the thesis's 0.005 for the short runs
 CLEAN_TOLERANCE_M = 1e-6  # [m] a clean path's cost equals its length within this
 
-__all__ = ["RouteSearch", "TurnVariables", "heading_change_rad", "search_route"]
+__all__ = ["RouteSearch", "TurnVariables", "detour_seeds", "heading_change_rad", "search_route"]
 
 
 @dataclass(frozen=True)
@@ -94,6 +97,25 @@ class TurnVariables:
         return out
 
 
+def detour_seeds(problem: RouteProblem, count: int) -> FloatArray:
+    """Smooth detours [m], shape (count, k − 2): the start offset fading linearly to the
+    goal plus a sin² bump that rises to its amplitude at the farthest conflict point and
+    falls back to 0 at the goal, amplitudes alternately right and left, spread up to the
+    bounds."""
+    p = problem
+    s = p.stations_m[1:-2]
+    length = p.range_m
+    peak = min(max(p.conflict_along_m, 0.1 * length), 0.9 * length)
+    rise = np.sin(0.5 * np.pi * np.minimum(s / peak, 1.0)) ** 2
+    fall = np.cos(0.5 * np.pi * np.clip((s - peak) / (length - peak), 0.0, 1.0)) ** 2
+    bump = np.where(s <= peak, rise, fall)
+    base = p.start_offset_m * (1.0 - s / length)
+    half = max(count // 2, 1)
+    levels = np.arange(1, half + 1) / half
+    amps = np.concatenate([levels * p.upper_m, levels * p.lower_m])[:count]
+    return np.asarray(base[None, :] + amps[:, None] * bump[None, :])
+
+
 def generations_for(problem: RouteProblem, spec: BboSpec) -> int:
     """Generations of one run: the spec's, else sized to the variables."""
     if spec.generations is not None:
@@ -127,6 +149,7 @@ def search_route(problem: RouteProblem, spec: BboSpec, rng: np.random.Generator)
     n = problem.dimension
     lo, hi = np.full(n, problem.lower_m), np.full(n, problem.upper_m)
     tb = np.full(n, turns.bound_rad)
+    population = spec.population if spec.population is not None else POPULATION
 
     def turn_cost(c: FloatArray) -> FloatArray:
         return cost(turns.offsets_m(c))
@@ -138,10 +161,11 @@ def search_route(problem: RouteProblem, spec: BboSpec, rng: np.random.Generator)
             turn_cost if on_turns else cost,
             -tb if on_turns else lo,
             tb if on_turns else hi,
-            population=spec.population if spec.population is not None else POPULATION,
+            population=population,
             generations=generations,
             mutation_max=spec.mutation_max if spec.mutation_max is not None else MUTATION_MAX,
             seed=rng,
+            initial=None if on_turns else detour_seeds(problem, min(SEEDED, population // 2)),
         )
         x = turns.offsets_m(run.x[None, :]) if on_turns else run.x[None, :]
         c, ell = float(cost(x)[0]), float(length(x)[0])

@@ -57,8 +57,8 @@ class BboSpec(_Strict):
         Generations of one run (the thesis's 500). Route mode, None: sized to the number
         of variables.
     restarts : int | None
-        Independent BBO runs per plan; the best is flown. Route mode, None: 2 (one on each
-        encoding).
+        Independent BBO runs per plan; the best is flown. Route mode, None: 3 (alternating
+        the two encodings).
     mutation_max : float | None
         m_max of eq. (43) [probability per variable and generation].
     moving : bool | None
