@@ -23,7 +23,9 @@ Each choice and its reason:
   ownship flew the route straight from here) — at least the distance to come back from
   the present offset at ``RETURN_ANGLE_DEG`` — plus the zone and ``TAIL_RADII`` turn radii
   to come back onto the route; the tail leg is one more zone and turn radius. With no
-  threat the same problem is the hand-back: the shortest flyable path onto the route.
+  threat the same problem is the hand-back, over the return at ``RETURN_ANGLE_DEG`` and
+  one turn radius: the path length of eq. (22) spreads a return evenly over the range, so
+  the range is kept short for the return to be prompt.
 - **Spacing** about ``SPACING_RADII`` × R (between ``MIN_WAYPOINTS`` and ``MAX_WAYPOINTS``
   waypoints): close enough to place a detour of one zone, far enough apart that a
   fly-by turn at a waypoint fits in the legs either side.
@@ -311,7 +313,12 @@ def place_problem(
         velocities.append([float(vel[:2] @ u), float(vel[:2] @ right), float(vel[2])])
     back = abs(own.alt_msl_m - route.altitude_m if not horizontal else cross)
     far = max(far, back / math.tan(math.radians(RETURN_ANGLE_DEG)))
-    length = spec.range_m if spec.range_m is not None else far + zone + TAIL_RADII * radius
+    if spec.range_m is not None:
+        length = spec.range_m
+    elif threats:
+        length = far + zone + TAIL_RADII * radius
+    else:  # the hand-back: no longer than a return at RETURN_ANGLE_DEG and one radius
+        length = far + radius
     if spec.waypoints is not None:
         k = spec.waypoints
     else:
