@@ -182,7 +182,7 @@ class EncounterFlight:
 
 
 def fly_ch4_encounters(
-    count: int = 6, campaign: str | Path = CH4_CAMPAIGN, planner: dict[str, Any] | None = None
+    count: int = 10, campaign: str | Path = CH4_CAMPAIGN, planner: dict[str, Any] | None = None
 ) -> list[EncounterFlight]:
     """Fly the first ``count`` encounters of a ch4 campaign through the run loop, each
     without avoidance and with the BBO planner, and read the pilot's planner timing.
@@ -239,7 +239,7 @@ def fly_ch4_encounters(
     return out
 
 
-def bench_bbo_encounters(console: Console, count: int = 6) -> int:
+def bench_bbo_encounters(console: Console, count: int = 10) -> int:
     """Fly ch4_geometry encounters with ``{type: bbo}`` and print the separations and the
     median and largest time per plan; returns the exit code."""
     flights = fly_ch4_encounters(count)

@@ -7,10 +7,11 @@ from typing import Any
 
 import pytest
 
+import harness.plan.bbo as bbo_package
 from harness.campaign.generator import build_scenario
 from harness.campaign.spec import GeneratorSource
 from harness.metrics.summary import RunSummary
-from harness.plan import registry
+from harness.plan.base import PlannerContext
 from harness.plan.bbo.encounter import RoutePlanner
 from harness.run.runner import run_scenario
 from harness.scenario import load_scenario_text
@@ -48,16 +49,16 @@ def _fly(name: str) -> Flown:
     scenario = load_scenario_text(text, f"{name}.yaml")
     none = run_scenario(without_avoidance(scenario), text, None).summary
     planners: list[RoutePlanner] = []
-    build = registry.PLANNERS["bbo"]
+    build = bbo_package.build
 
-    def keep(spec: Any, context: registry.PlannerContext) -> Any:
+    def keep(spec: Any, context: PlannerContext) -> Any:
         planner = build(spec, context)
         assert isinstance(planner, RoutePlanner)
         planners.append(planner)
         return planner
 
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setitem(registry.PLANNERS, "bbo", keep)
+    with pytest.MonkeyPatch.context() as patch:  # the builder its entry names, kept
+        patch.setattr(bbo_package, "build", keep)
         bbo = run_scenario(scenario, text, None).summary
     (planner,) = planners
     return Flown(none, bbo, planner)
