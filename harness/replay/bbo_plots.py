@@ -52,10 +52,12 @@ _SCENE_MARGIN_S = 30.0  # [s] of flight drawn before the first plan
 
 
 def bbo_plans(log: RunLog) -> dict[str, list[dict[str, Any]]]:
-    """The ``/planner`` messages of bbo planners, by aircraft, in time order."""
+    """The ``/planner`` messages of bbo planners' landing plans (``kind: path``; the route
+    mode's ``route_path`` plans have no longitudinal plane to draw), by aircraft, in time
+    order."""
     out: dict[str, list[dict[str, Any]]] = {}
     for m in log.topics.get(ch.PLANNER_TOPIC, []):
-        if m.get("planner") == "bbo":
+        if m.get("planner") == "bbo" and m.get("kind", "path") == "path":
             out.setdefault(str(m["aircraft"]), []).append(m)
     return out
 
