@@ -9,9 +9,10 @@ from typing import Any
 import numpy as np
 import pytest
 
+import harness.plan.bbo as bbo_package
 from harness.metrics.expect import check_expectations
 from harness.metrics.summary import StopReason
-from harness.plan import registry
+from harness.plan.base import PlannerContext
 from harness.plan.bbo.path import PathProblem, path_cost
 from harness.plan.bbo.planner import BboPlanner, PlanRecord
 from harness.replay.reader import read_log
@@ -35,9 +36,9 @@ def flown(scenario_flight):
 def _avoidance(tmp: Path, name: str) -> tuple[list[tuple[float, str, str]], list[PlanRecord]]:
     """The planner's events and records over the avoidances (the run cut after them)."""
     planners: list[BboPlanner] = []
-    build = registry.PLANNERS["bbo"]
+    build = bbo_package.build
 
-    def keep(spec: Any, context: registry.PlannerContext) -> Any:
+    def keep(spec: Any, context: PlannerContext) -> Any:
         planner = build(spec, context)
         assert isinstance(planner, BboPlanner)
         planners.append(planner)
@@ -47,7 +48,7 @@ def _avoidance(tmp: Path, name: str) -> tuple[list[tuple[float, str, str]], list
         update={"duration_s": AVOIDANCE_S, "expect": None}
     )
     with pytest.MonkeyPatch.context() as patch:
-        patch.setitem(registry.PLANNERS, "bbo", keep)
+        patch.setattr(bbo_package, "build", keep)  # the builder its entry names, kept
         result = run_scenario(scenario, SCENARIO.read_text(), tmp / f"{name}.mcap")
     assert result.log_path is not None
     events = [
