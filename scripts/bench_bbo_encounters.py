@@ -1,9 +1,11 @@
-"""Fly the first encounters of scenarios/campaigns/ch4_geometry.yaml without avoidance and
-with ``planner: {type: bbo}`` alone, and print the separations and the BBO time per plan.
+"""Fly the first conflicting encounters of scenarios/campaigns/ch4_geometry.yaml without
+avoidance and with ``planner: {type: bbo}`` alone, and print the separations and the BBO
+time per plan.
 
-Usage: ``.venv/bin/python scripts/bench_bbo_encounters.py [COUNT]`` (default 10). The
-numba kernels are loaded from their cache (or compiled) before the first flight, outside
-the timings (:func:`harness.run.bench_bbo.fly_ch4_encounters`).
+Usage: ``.venv/bin/python scripts/bench_bbo_encounters.py [COUNT]`` (default 10: the first
+ten whose straight-line miss is below D_safe). The numba kernels are loaded from their
+cache (or compiled) before the first flight, outside the timings
+(:func:`harness.run.bench_bbo.fly_ch4_encounters`).
 """
 
 import sys
@@ -14,4 +16,4 @@ from harness.run.bench_bbo import bench_bbo_encounters
 
 if __name__ == "__main__":
     count = int(sys.argv[1]) if len(sys.argv) > 1 else 10
-    sys.exit(bench_bbo_encounters(Console(), count))
+    sys.exit(bench_bbo_encounters(Console(width=200), count))

@@ -182,7 +182,10 @@ class EncounterFlight:
 
 
 def fly_ch4_encounters(
-    count: int = 10, campaign: str | Path = CH4_CAMPAIGN, planner: dict[str, Any] | None = None
+    count: int = 10,
+    campaign: str | Path = CH4_CAMPAIGN,
+    planner: dict[str, Any] | None = None,
+    conflicts_only: bool = True,
 ) -> list[EncounterFlight]:
     """Fly the first ``count`` encounters of a ch4 campaign through the run loop, each
     without avoidance and with the BBO planner, and read the pilot's planner timing.
@@ -195,6 +198,9 @@ def fly_ch4_encounters(
         The campaign file (relative paths from the repository root).
     planner : dict | None
         The planner section (None: ``{type: bbo}`` alone).
+    conflicts_only : bool
+        Only the encounters whose straight-line miss is below D_safe (the others make no
+        plan).
 
     Returns
     -------
@@ -206,6 +212,7 @@ def fly_ch4_encounters(
     from harness.campaign.task import RunTask, flown_scenario
     from harness.plan.bbo.route_search import warm_up
     from harness.run.runner import run_scenario
+    from harness.scenario import load_scenario_text
 
     path = Path(campaign)
     if not path.is_absolute():
@@ -214,7 +221,13 @@ def fly_ch4_encounters(
     section = planner or {"type": "bbo"}
     warm_up()  # numba's cache loaded (or the kernels compiled) outside the timings
     out = []
-    for e in build_encounters(spec, path.parent)[:count]:
+    for e in build_encounters(spec, path.parent):
+        if len(out) == count:
+            break
+        miss = abs(float(e.params.get("horizontal_miss_m", 0.0)))
+        d_safe = load_scenario_text(e.text, e.filename).detect.d_safe_m
+        if conflicts_only and miss >= d_safe:
+            continue
         runs = {}
         for method, sec in (("none", None), ("bbo", section)):
             scenario = flown_scenario(RunTask(spec.name, e, method, sec, spec.seeds[0]))
