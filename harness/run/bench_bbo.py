@@ -220,7 +220,7 @@ def fly_ch4_encounters(
     spec = load_campaign(path)
     section = planner or {"type": "bbo"}
     warm_up()  # numba's cache loaded (or the kernels compiled) outside the timings
-    out = []
+    out: list[EncounterFlight] = []
     for e in build_encounters(spec, path.parent):
         if len(out) == count:
             break
