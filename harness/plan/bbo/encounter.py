@@ -36,6 +36,7 @@ from typing import Literal
 
 import numpy as np
 
+from harness.geometry import wrap_pi
 from harness.plan.bands.route import Route
 from harness.plan.base import PathTarget, Perception, Plan, PlanRecordMessage
 from harness.plan.bbo.placement import Performance, Threat, place_problem
@@ -183,7 +184,7 @@ class RoutePlanner:
         """The start route while the ownship is still on it, else its present track."""
         start = Route.of(self.start)
         radius = self.performance.turn_radius_m(max(own.ground_speed_mps, 1.0))
-        off_course = abs(math.remainder(own.course_rad - start.course_rad, 2.0 * math.pi))
+        off_course = abs(wrap_pi(own.course_rad - start.course_rad))
         on_line = abs(start.cross_track_m(own)) <= ON_ROUTE_RADII * radius
         if off_course <= math.radians(ON_ROUTE_DEG) and on_line:
             return start
