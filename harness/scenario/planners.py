@@ -294,7 +294,9 @@ class _PlannerSchema:
         return {"anyOf": [{"type": "string", "enum": sorted(BUILTIN_PLANNERS)}, *choices]}
 
 
-PlannerSpec = Annotated[SerializeAsAny[BaseModel], WrapValidator(_validate_section), _PlannerSchema]
+PlannerSpec = Annotated[
+    SerializeAsAny[BaseModel], WrapValidator(_validate_section), _PlannerSchema
+]
 """Every planner's section, validated by its planner's own ``Params`` model."""
 
 

@@ -147,10 +147,9 @@ class Mdp3dPlanner:
         self.checks += 1
         intr = self.predicted_local_m(own)
         assert self._frame is not None
-        if (
-            self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr)
-            >= min(self._planned_clearance_m, self._d_safe_m()) - 0.5 * self.spec.cell_m[0]
-        ):
+        if self._path_clearance_m(self._frame.to_local(own.pos_enu_m), intr) >= min(
+            self._planned_clearance_m, self._d_safe_m()
+        ) - 0.5 * self.spec.cell_m[0]:
             return None
         return self._plan(own, key, intr)
 
