@@ -9,10 +9,10 @@ from typing import Any
 import numpy as np
 import pytest
 
+import harness.plan.bbo as bbo_package
 from harness.metrics.expect import check_expectations
 from harness.metrics.summary import StopReason
-from harness.pilots import registry as pilots_registry
-from harness.plan import PlannerContext
+from harness.plan.base import PlannerContext
 from harness.plan.bbo.path import PathProblem, path_cost
 from harness.plan.bbo.planner import BboPlanner, PlanRecord
 from harness.replay.reader import read_log
@@ -36,7 +36,7 @@ def flown(scenario_flight):
 def _avoidance(tmp: Path, name: str) -> tuple[list[tuple[float, str, str]], list[PlanRecord]]:
     """The planner's events and records over the avoidances (the run cut after them)."""
     planners: list[BboPlanner] = []
-    build = pilots_registry.build_planner
+    build = bbo_package.build
 
     def keep(spec: Any, context: PlannerContext) -> Any:
         planner = build(spec, context)
@@ -48,7 +48,7 @@ def _avoidance(tmp: Path, name: str) -> tuple[list[tuple[float, str, str]], list
         update={"duration_s": AVOIDANCE_S, "expect": None}
     )
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(pilots_registry, "build_planner", keep)
+        patch.setattr(bbo_package, "build", keep)  # the builder its entry names, kept
         result = run_scenario(scenario, SCENARIO.read_text(), tmp / f"{name}.mcap")
     assert result.log_path is not None
     events = [
