@@ -36,12 +36,10 @@ def test_the_section_alone_keeps_d_safe_and_hands_back_to_the_route(
     (avoid,) = summary.avoidance
     assert avoid.planner == planner
     phases = [p for p, _ in avoid.phases]
-    assert phases[0] == "avoid" and phases[-1] == "rejoin"
-    assert 2 <= avoid.plans <= 5  # the first plan, a re-plan or two, the return
-    if planner == "mdp3d":
-        # Back on the route's line and course. (The 2-D planner's return leg is sent, but
-        # the follower's carrot chasing — 20 s lookahead, shorter than the RCAM's 4.9 km
-        # turn radius — does not settle on it in every encounter: docs/planning-mdp2d.md.)
-        (route,) = summary.route
-        assert abs(route.final_cross_track_m) < 300.0
-        assert abs(math.degrees(route.final_heading_error_rad)) < 5.0
+    # The first plan, a re-plan or two, the return, and the route held past its goal.
+    assert phases[0] == "avoid" and phases[-2:] == ["rejoin", "cruise"], phases
+    assert 3 <= avoid.plans <= 6
+    # Back on the route's line and course.
+    (route,) = summary.route
+    assert abs(route.final_cross_track_m) < 300.0
+    assert abs(math.degrees(route.final_heading_error_rad)) < 5.0

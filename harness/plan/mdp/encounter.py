@@ -19,9 +19,17 @@ share, and the order of one update:
    (:mod:`~harness.plan.mdp.timed`), solves, and cuts the policy's path to corners; the
    path ends at the goal on the route and goes on along it (a last waypoint 600 s of flight
    on), so that the follower's carrot chasing on that leg holds the route's line.
-5. **Hand-back**: when the last threat is clear (a change of the set) the planner plans
-   once more with no intruder: the return to the route (phase ``rejoin``); once the
-   ownship is past its goal the phase is ``cruise`` again, on the route.
+5. **Hand-back**: when the last threat is clear (a change of the set) the 3-D planner
+   plans once more with no intruder: the return to the route (phase ``rejoin``); once the
+   ownship is past its goal the phase is ``cruise`` again. The 2-D planner (``hold_return``)
+   flies the return as the route hold itself, ``cruise`` once on the line. The route is
+   held: every
+   2 s, the course onto the route's line (:meth:`~harness.plan.bands.route.Route.
+   intercept_course_rad`, the bearing of a point 30 s ahead on it, at most 30° off), or the
+   route's own course once within 50 m of the line and 3° of its course, as a heading in
+   the ownship's wind. (A path's last leg alone leaves the follower's carrot chasing to take
+   the line, which on a grid of kilometre cells, the RCAM's, swings kilometres about it.)
+   The first such plan is a decision; its re-aims are ``Plan.revises``.
 """
 
 import math
@@ -31,8 +39,9 @@ from typing import Any
 
 import numpy as np
 
+from harness.geometry import crab_angle_rad, wrap_2pi, wrap_pi
 from harness.plan.bands.route import Route
-from harness.plan.base import PathTarget, Perception, Plan
+from harness.plan.base import HeadingTarget, PathTarget, Perception, Plan
 from harness.plan.mdp.grid3d import GridFrame
 from harness.plan.mdp.record import MdpPlanRecord, drain
 from harness.plan.mdp.threats import ConflictMark, ThreatBook, line_cpa_points
@@ -45,6 +54,10 @@ AVOID = "avoid"  # a path around the threats
 REJOIN = "rejoin"  # the threats clear: back to the route
 PHASES = (CRUISE, AVOID, REJOIN)
 MISS_TOLERANCE_OF_D_SAFE = 0.25  # the default tolerance, of d_safe [-]
+_HOLD_PERIOD_S = 2.0  # [s] the route hold re-checks the cross-track distance this often
+_HOLD_DEADBAND_DEG = 0.5  # a smaller change of the held course is not flown [deg]
+_ON_ROUTE_M = 50.0  # [m] on the route's line within this cross-track distance
+_ON_COURSE_DEG = 3.0  # and its course within this [deg]
 
 __all__ = ["AVOID", "CRUISE", "PHASES", "REJOIN", "EncounterPlanner", "Solved"]
 
@@ -85,6 +98,9 @@ class EncounterPlanner:
         Zone radius = d_safe × (1 + zone_margin) [-].
     limits : AircraftLimits | None
         The follower's envelope (bank limit, pitch limits).
+    heading_rate_radps : float
+        Heading rate of the route hold's turns [rad/s] (the pilot's bound, set by the
+        builder).
     """
 
     detection_range_m: float | None
@@ -100,6 +116,10 @@ class EncounterPlanner:
     solve_cpu_s: list[float] = field(default_factory=list)
     horizontal: bool = True  # the acting range measured horizontally
     route: Route | None = None
+    heading_rate_radps: float = math.radians(2.0)
+    hold_return: bool = False  # the return flown by the route hold instead of a path
+    _hold_next_s: float = -math.inf
+    _hold_course_rad: float | None = None
     _threats: ThreatBook = field(default_factory=ThreatBook)
     _mark: ConflictMark | None = None
     _goal_along_m: float = math.inf
@@ -118,10 +138,40 @@ class EncounterPlanner:
         if self._mark is not None:
             tol = self.miss_tolerance_m or MISS_TOLERANCE_OF_D_SAFE * d_safe
             if not self._mark.changed(self._threats, tol):
+                if self.phase == REJOIN and self.hold_return:
+                    return self._hold_route(own)
                 if self.phase == REJOIN and self._along_m(own) >= self._goal_along_m:
-                    self.phase = CRUISE  # on the route again: nothing left to fly
+                    self.phase = CRUISE  # past the return's goal: hold the route
+                if self.phase == CRUISE and not self._threats.key:
+                    return self._hold_route(own)
                 return None
         return self._plan(own, d_safe)
+
+    def _hold_route(self, own: AircraftState) -> Plan | None:
+        """The route hold of the hand-back (module docstring, 5), every ``_HOLD_PERIOD_S``."""
+        route = self.route
+        if route is None or own.t_s + 1e-9 < self._hold_next_s:
+            return None
+        self._hold_next_s = own.t_s + _HOLD_PERIOD_S
+        x = route.cross_track_m(own)
+        on_line = abs(x) <= _ON_ROUTE_M and abs(wrap_pi(own.course_rad - route.course_rad)) <= (
+            math.radians(_ON_COURSE_DEG)
+        )
+        course = route.course_rad if on_line else route.intercept_course_rad(own)
+        last = self._hold_course_rad
+        phase = self.phase
+        if self.phase == REJOIN and on_line:
+            phase = CRUISE  # the held return ends on the route: a decision
+        elif last is not None and abs(wrap_pi(course - last)) < math.radians(_HOLD_DEADBAND_DEG):
+            return None
+        self._hold_course_rad = course
+        air = own.air_velocity_enu_mps
+        crab = crab_angle_rad(course, own.wind_mps[:2], float(np.hypot(air[0], air[1])))
+        target = HeadingTarget(wrap_2pi(course + crab), self.heading_rate_radps)
+        note = f"{x:.0f} m right of the route: hold it on {math.degrees(course) % 360.0:.1f}°"
+        revises = last is not None and phase == self.phase
+        self.phase = phase
+        return Plan(own.t_s, phase, target, note=note, revises=revises)
 
     def summary(self) -> dict[str, float | None]:
         """Solves (each one a plan sent) and the cells solved per solve."""
@@ -187,8 +237,14 @@ class EncounterPlanner:
         """Place, build and solve the MDP for ``tracks`` (none: the return to the route)."""
         raise NotImplementedError
 
-    def _plan(self, own: AircraftState, d_safe_m: float) -> Plan:
+    def _plan(self, own: AircraftState, d_safe_m: float) -> Plan | None:
         tracks = self._threats.sorted()
+        self._hold_course_rad, self._hold_next_s = None, -math.inf
+        if not tracks and self.hold_return:
+            # The return flown as the route hold from now (module docstring, 5).
+            self._mark = ConflictMark.of([], [])
+            self.phase = REJOIN
+            return self._hold_route(own)
         t0, c0 = time.perf_counter(), time.thread_time()
         solved = self.solve(own, tracks, d_safe_m * (1.0 + self.zone_margin))
         wall, cpu = time.perf_counter() - t0, time.thread_time() - c0

@@ -299,7 +299,10 @@ def build(params: MdpSpec, context: PlannerContext) -> MdpPlanner | EncounterMdp
     follower's limits."""
     if params.goal_enu_m is not None:
         return MdpPlanner(params)
-    return EncounterMdpPlanner.of(params, context.limits)
+    planner = EncounterMdpPlanner.of(params, context.limits)
+    planner.heading_rate_radps = context.max_heading_rate_radps
+    planner.hold_return = True
+    return planner
 
 
 build.Params = MdpSpec  # type: ignore[attr-defined]

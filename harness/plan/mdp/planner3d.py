@@ -377,7 +377,9 @@ def build(params: Mdp3dSpec, context: PlannerContext) -> Mdp3dPlanner | Encounte
     (``harness.plan.mdp.encounter3d``) with the follower's limits."""
     if context.approach is not None:
         return Mdp3dPlanner(params, context.reference_climb)
-    return EncounterMdp3dPlanner.of(params, context.limits)
+    planner = EncounterMdp3dPlanner.of(params, context.limits)
+    planner.heading_rate_radps = context.max_heading_rate_radps
+    return planner
 
 
 build.Params = Mdp3dSpec  # type: ignore[attr-defined]
