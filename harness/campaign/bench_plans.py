@@ -99,7 +99,7 @@ def bench_plans(console: Console, encounters: int = 6, methods: tuple[str, ...] 
     )
     table = Table(title="compute per plan (wall time of the update that made it)")
     for col in ("method", "runs", "plans/run", "median [ms]", "p90 [ms]", "max [ms]"):
-        table.add_column(col, justify="left" if col == "method" else "right")
+        table.add_column(col, justify="left" if col == "method" else "right", no_wrap=True)
     table.add_column("target")
     table.add_column("runs [s]", justify="right")
     ok = True
