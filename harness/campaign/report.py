@@ -5,6 +5,7 @@ import base64
 import html
 import json
 import math
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -90,6 +91,17 @@ def _cost_table(costs: list[CostStats]) -> list[list[str]]:
     return out
 
 
+def _json_safe(value: Any) -> Any:
+    """NaN to None, tuples to lists, recursively (``report.json``)."""
+    if isinstance(value, float):
+        return None if math.isnan(value) else value
+    if isinstance(value, list | tuple):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    return value
+
+
 def _induced(rows: list[dict[str, Any]], method: str) -> list[dict[str, Any]]:
     return [
         {
@@ -106,7 +118,9 @@ def _induced(rows: list[dict[str, Any]], method: str) -> list[dict[str, Any]]:
 
 
 def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
-    """Write ``report.md`` (with its PNGs) and ``report.html`` for the dataset in ``out_dir``.
+    """Write ``report.md`` (with its PNGs), ``report.html`` and ``report.json`` (every number
+of the tables: per method its ``stats`` and ``costs``, NaN as null) for the dataset in
+    ``out_dir``.
 
     Raises
     ------
@@ -142,7 +156,8 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     for key, (_, png) in figures.items():
         (fig_dir / f"{key}.png").write_bytes(png)
     table = _table(stats)
-    costs = _cost_table([method_costs(rows, m) for m in methods])
+    cost_stats = [method_costs(rows, m) for m in methods]
+    costs = _cost_table(cost_stats)
     encounters = len({r["encounter_id"] for r in rows})
     intro = (
         f"{len(rows)} runs: {encounters} encounters × {len(methods)} methods"
@@ -180,6 +195,24 @@ def write_report(out_dir: Path, report_dir: Path) -> tuple[Path, Path]:
     md += [""]
     for key, (title, _) in figures.items():
         md += [f"![{title}](report_files/{key}.png)", ""]
+    results = {
+        "campaign": name,
+        "runs": len(rows),
+        "encounters": encounters,
+        "methods": methods,
+        "seeds": sorted({r["seed"] for r in rows}),
+        "mean_wall_s": sum(r["wall_s"] or 0 for r in rows) / len(rows),
+        "stats": {s.method: _json_safe(asdict(s)) for s in stats},
+        "costs": {c.method: _json_safe(asdict(c)) for c in cost_stats},
+        "errors": [
+            {k: r[k] for k in ("encounter_id", "method", "seed", "error")} for r in errors
+        ],
+        "induced": {m: len(items) for m, items in induced.items()},
+        "tables": {"outcomes": table, "costs": costs},
+    }
+    (report_dir / "report.json").write_text(
+        json.dumps(results, indent=1, sort_keys=True) + "\n", encoding="utf-8"
+    )
     md_path = report_dir / "report.md"
     md_path.write_text("\n".join(md), encoding="utf-8")
     html_path = report_dir / "report.html"

@@ -99,3 +99,16 @@ def test_the_cost_of_each_avoidance_is_reported(tmp_path) -> None:
     text = md.read_text(encoding="utf-8")
     assert "## What each avoidance costs" in text
     assert "| dgg | 4 | 250 / 400 | 25 / 40 | 0 / 0 | 30 / 30 | 3.5 / 5.0 | 2.0 / 4.0 | 1 |" in text
+
+
+def test_the_report_writes_its_numbers_as_json(dataset) -> None:
+    import json
+
+    write_report(dataset, dataset / "report")
+    results = json.loads((dataset / "report" / "report.json").read_text(encoding="utf-8"))
+    assert results["methods"] == ["dgg", "none"] or set(results["methods"]) == {"none", "dgg"}
+    dgg = results["stats"]["dgg"]
+    assert (dgg["runs"], dgg["errors"], dgg["induced_lowc"]) == (10, 1, 1)
+    assert results["costs"]["none"]["plan_compute_ms"] == [None, None]  # NaN as null
+    assert results["tables"]["outcomes"][0][0] == "method"
+    assert results["induced"] == {"dgg": 1}
