@@ -157,7 +157,8 @@ def describe_plan(plan: Plan) -> str:
         what = type(t).__name__
     speed = f", airspeed {plan.airspeed_mps:.1f} m/s" if plan.airspeed_mps is not None else ""
     note = f" — {plan.note}" if plan.note else ""
-    return f"{plan.t_s:7.1f} s  {plan.phase}: {what}{speed}{note}"
+    again = " (re-aim)" if plan.revises else ""
+    return f"{plan.t_s:7.1f} s  {plan.phase}{again}: {what}{speed}{note}"
 
 
 def check_planner(
@@ -207,7 +208,7 @@ def _print_runs(runs: list[CheckRun], method: str, console: Console) -> None:
     table = Table(title=f"{method} against none on the standard encounters")
     for col in ("encounter", "method", "min 3-D [m]", "min horiz. [m]", "min vert. [m]"):
         table.add_column(col, justify="left" if col in ("encounter", "method") else "right")
-    for col in ("LoWC", "NMAC", "plans", "result"):
+    for col in ("LoWC", "NMAC", "decisions", "result"):
         table.add_column(col)
     for r in runs:
         p = r.pair
@@ -217,13 +218,18 @@ def _print_runs(runs: list[CheckRun], method: str, console: Console) -> None:
         ]
         flags = ["yes" if p.lowc else "no", "yes" if p.nmac else "no"] if p else ["–", "–"]
         result = "error" if r.error else "ok"
-        plans = str(len(r.plans)) if r.method != "none" else "–"
+        plans = str(sum(not p.revises for p in r.plans)) if r.method != "none" else "–"
         table.add_row(r.encounter, r.method, *nums, *flags, plans, result)
     console.print(table)
     for r in runs:
         if r.method == "none":
             continue
-        console.print(f"\n{r.encounter}: {method} returned {len(r.plans)} plans", highlight=False)
+        again = sum(p.revises for p in r.plans)
+        console.print(
+            f"\n{r.encounter}: {method} returned {len(r.plans)} plans ({len(r.plans) - again} "
+            f"decisions, {again} re-aims of the plan in force)",
+            highlight=False,
+        )
         for plan in r.plans[:_PLANS_SHOWN]:
             console.print("  " + describe_plan(plan), highlight=False, markup=False)
         if len(r.plans) > _PLANS_SHOWN:
