@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from harness.campaign import report_plots as plots
+from harness.campaign import report_tables
 from harness.campaign.dataset import read_rows
 from harness.campaign.stats import (
     CostStats,
@@ -158,6 +159,7 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
     table = _table(stats)
     cost_stats = [method_costs(rows, m) for m in methods]
     costs = _cost_table(cost_stats)
+    groups = report_tables.group_tables(rows, methods)
     encounters = len({r["encounter_id"] for r in rows})
     intro = (
         f"{len(rows)} runs: {encounters} encounters × {len(methods)} methods"
@@ -183,6 +185,9 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
     md += ["", "## What each avoidance costs", "", COST_NOTE, "",
            "| " + " | ".join(costs[0]) + " |", "|" + "---|" * len(costs[0])]  # fmt: skip
     md += ["| " + " | ".join(r) + " |" for r in costs[1:]]
+    md += ["", "## Outcomes by geometry and by intruder", "", report_tables.CELL_NOTE, ""]
+    md += [*report_tables.markdown(groups["by_geometry"]), ""]
+    md += report_tables.markdown(groups["by_intruder"])
     for m, items in induced.items():
         md += ["", f"## Induced losses with {m}: {len(items)}", ""]
         md += [f"- {i['encounter']} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m → "
@@ -208,7 +213,7 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
             {k: r[k] for k in ("encounter_id", "method", "seed", "error")} for r in errors
         ],
         "induced": {m: len(items) for m, items in induced.items()},
-        "tables": {"outcomes": table, "costs": costs},
+        "tables": {"outcomes": table, "costs": costs, **groups},
     }
     (report_dir / "report.json").write_text(
         json.dumps(results, indent=1, sort_keys=True) + "\n", encoding="utf-8"
@@ -216,8 +221,8 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
     md_path = report_dir / "report.md"
     md_path.write_text("\n".join(md), encoding="utf-8")
     html_path = report_dir / "report.html"
-    html_path.write_text(_html(name, intro, definitions, table, induced, errors, figures, costs),
-                         encoding="utf-8")  # fmt: skip
+    html_path.write_text(_html(name, intro, definitions, table, induced, errors, figures, costs,
+                               groups), encoding="utf-8")  # fmt: skip
     return md_path, html_path
 
 
@@ -230,6 +235,7 @@ def _html(
     errors: list[dict[str, Any]],
     figures: dict[str, tuple[str, bytes]],
     costs: list[list[str]],
+    groups: dict[str, list[list[str]]],
 ) -> str:
     e = html.escape
 
@@ -251,6 +257,9 @@ def _html(
         f"<h1>Campaign report: {e(name)}</h1><p>{e(intro)}</p><p>{e(definitions)}</p>",
         f"<table>{rows}</table>",
         f"<h2>What each avoidance costs</h2><p>{e(COST_NOTE)}</p><table>{cells(costs)}</table>",
+        "<h2>Outcomes by geometry and by intruder</h2>",
+        f"<p>{e(report_tables.CELL_NOTE)}</p><table>{cells(groups['by_geometry'])}</table>",
+        f"<p></p><table>{cells(groups['by_intruder'])}</table>",
     ]
     for m, items in induced.items():
         parts.append(f"<h2 class='induced'>Induced losses with {e(m)}: {len(items)}</h2><ul>")

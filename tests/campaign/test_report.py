@@ -112,3 +112,33 @@ def test_the_report_writes_its_numbers_as_json(dataset) -> None:
     assert results["costs"]["none"]["plan_compute_ms"] == [None, None]  # NaN as null
     assert results["tables"]["outcomes"][0][0] == "method"
     assert results["induced"] == {"dgg": 1}
+
+
+def test_outcomes_are_tabled_by_geometry_and_by_intruder(tmp_path) -> None:
+    """Head-on and crossing encounters each land in their class, a cell counts that method's
+    DO-365 losses, small-UAS losses and NMACs there, and the intruder's motion names its
+    class."""
+    rows = []
+    for i, (rel, vs) in enumerate([(180.0, 2.5), (170.0, 0.0), (90.0, -2.5), (20.0, 0.0)]):
+        params = f'{{"intruder.model": "c172p", "intruder.vertical_speed_mps": {vs}}}'
+        rows.append(row(f"e{i}", "none", 100.0, i == 0, True, lowc_small_uas=i < 3,
+                        g_relative_heading_deg=rel, params_json=params))  # fmt: skip
+        rows.append(row(f"e{i}", "bands", 900.0, False, i == 2, lowc_small_uas=False,
+                        g_relative_heading_deg=rel, params_json=params))  # fmt: skip
+    w = ResultWriter(tmp_path)
+    w.extend(rows)
+    w.flush()
+    md, _ = write_report(tmp_path, tmp_path / "report")
+    text = md.read_text(encoding="utf-8")
+    import json
+
+    tables = json.loads((tmp_path / "report" / "report.json").read_text("utf-8"))["tables"]
+    geometry = {r[0]: r[1:] for r in tables["by_geometry"][1:]}
+    methods = tables["by_geometry"][0][2:]
+    assert geometry["head-on"][0] == "2"
+    assert geometry["head-on"][1 + methods.index("none")] == "2 · 2 · 1"
+    assert geometry["crossing"][1 + methods.index("bands")] == "1 · 0 · 0"
+    assert geometry["same direction (overtaking)"][1 + methods.index("none")] == "1 · 0 · 0"
+    intruder = {r[0] for r in tables["by_intruder"][1:]}
+    assert intruder == {"c172p, climbing", "c172p, level", "c172p, descending"}
+    assert "## Outcomes by geometry and by intruder" in text and "| head-on | 2 |" in text

@@ -1,0 +1,74 @@
+"""A campaign's results in a hand-written document: blocks of Markdown generated from the
+campaign's ``report.json`` between markers, so that the numbers a document quotes are the
+ones the campaign measured and a test can tell when they differ.
+
+A block is the text between ``<!-- BEGIN KEY -->`` and ``<!-- END KEY -->`` on lines of
+their own; :func:`campaign_blocks` gives the blocks of one campaign (``NAME.summary``,
+``NAME.outcomes``, ``NAME.costs``, ``NAME.by_geometry``, ``NAME.by_intruder``,
+``NAME.figures``), :func:`fill` writes them into a document and :func:`stale` names those
+that differ from what the document holds.
+"""
+
+import re
+from typing import Any
+
+from harness.campaign.report_tables import CELL_NOTE, markdown
+from harness.errors import HarnessError
+
+_BLOCK = re.compile(r"<!-- BEGIN (\S+) -->\n(.*?)<!-- END \1 -->", re.S)
+
+
+def campaign_blocks(name: str, report: dict[str, Any], figures_dir: str) -> dict[str, str]:
+    """The generated blocks of campaign ``name`` from its ``report.json`` contents;
+    ``figures_dir`` is the folder of its figures relative to the document."""
+    tables = report["tables"]
+    stats = report["stats"]
+    methods: list[str] = report["methods"]
+    summary = (
+        f"{report['runs']} runs: {report['encounters']} encounters × {len(methods)} methods "
+        f"({', '.join(methods)}) × seeds {report['seeds']}; "
+        f"{sum(s['errors'] for s in stats.values())} errors; "
+        f"wall time per run {report['mean_wall_s']:.1f} s (mean, two workers)."
+    )
+    figures = [f"![separation CDF, every method]({figures_dir}/separation_cdf.png)", ""]
+    figures += [f"![outcomes by geometry: {m}]({figures_dir}/geometry_{m}.png)" for m in methods]
+    figures += ["", f"![compute time per plan]({figures_dir}/compute.png)"]
+    blocks = {
+        "summary": summary,
+        "outcomes": "\n".join(markdown(tables["outcomes"])),
+        "costs": "\n".join(markdown(tables["costs"])),
+        "by_geometry": "\n".join([CELL_NOTE, "", *markdown(tables["by_geometry"])]),
+        "by_intruder": "\n".join(markdown(tables["by_intruder"])),
+        "figures": "\n".join(figures),
+    }
+    return {f"{name}.{k}": v + "\n" for k, v in blocks.items()}
+
+
+def _held(text: str) -> dict[str, str]:
+    return {m.group(1): m.group(2) for m in _BLOCK.finditer(text)}
+
+
+def fill(text: str, blocks: dict[str, str]) -> str:
+    """``text`` with each block's body replaced by ``blocks[key]``.
+
+    Raises
+    ------
+    HarnessError
+        A block of ``blocks`` has no markers in ``text``.
+    """
+    missing = sorted(set(blocks) - set(_held(text)))
+    if missing:
+        raise HarnessError(f"no <!-- BEGIN … --> markers for {', '.join(missing)}")
+
+    def body(m: re.Match[str]) -> str:
+        key = m.group(1)
+        new = blocks.get(key, m.group(2))
+        return f"<!-- BEGIN {key} -->\n{new}<!-- END {key} -->"
+
+    return _BLOCK.sub(body, text)
+
+
+def stale(text: str, blocks: dict[str, str]) -> list[str]:
+    """The keys of ``blocks`` whose body in ``text`` differs (or is missing)."""
+    held = _held(text)
+    return sorted(k for k, v in blocks.items() if held.get(k) != v)

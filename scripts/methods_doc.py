@@ -1,0 +1,49 @@
+"""Write the generated parts of docs/methods.md from the two methods campaigns.
+
+    harness campaign run scenarios/campaigns/methods.yaml --out logs/methods --workers 2
+    harness campaign run scenarios/campaigns/small_uav.yaml --out logs/small_uav --workers 2
+    .venv/bin/python scripts/methods_doc.py [--logs logs]
+
+Writes each campaign's report (``harness campaign report``), copies its ``report.json`` to
+``docs/methods/NAME.json`` and its figures to ``docs/methods/NAME/``, and rewrites the
+blocks between ``<!-- BEGIN NAME.… -->`` markers in docs/methods.md
+(tests/campaign/test_methods_doc.py checks that the document and the JSON agree).
+"""
+
+import argparse
+import json
+import shutil
+from pathlib import Path
+
+from harness.campaign.report import write_report
+from harness.campaign.results_doc import campaign_blocks, fill
+
+ROOT = Path(__file__).resolve().parents[1]
+CAMPAIGNS = ("methods", "small_uav")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--logs", type=Path, default=ROOT / "logs")
+    args = parser.parse_args()
+    out = ROOT / "docs" / "methods"
+    doc = ROOT / "docs" / "methods.md"
+    text = doc.read_text(encoding="utf-8")
+    for name in CAMPAIGNS:
+        run_dir = args.logs / name
+        write_report(run_dir, run_dir)
+        report = json.loads((run_dir / "report.json").read_text(encoding="utf-8"))
+        (out / name).mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(run_dir / "report.json", out / f"{name}.json")
+        files = run_dir / "report_files"
+        keep = ["separation_cdf.png", "compute.png"]
+        keep += [f"geometry_{m}.png" for m in report["methods"]]
+        for f in keep:
+            shutil.copyfile(files / f, out / name / f)
+        text = fill(text, campaign_blocks(name, report, f"methods/{name}"))
+    doc.write_text(text, encoding="utf-8")
+    print(f"wrote {doc.relative_to(ROOT)} and docs/methods/")
+
+
+if __name__ == "__main__":
+    main()
