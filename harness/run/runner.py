@@ -18,7 +18,7 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 """
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Generator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,7 +36,7 @@ from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
 from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
 from harness.pilots.sense_avoid import SenseAvoidPilot
-from harness.plan.base import Plan
+from harness.plan.base import Perception, Plan
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
@@ -82,6 +82,105 @@ class RunResult:
     plans: dict[str, list[Plan]] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class SenseTick:
+    """What a :class:`Flight` yields at each sense-and-avoid tick, before the ownship's pilot
+    perceives it (so that a caller may decide what the ownship's planner does with it).
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time [s].
+    ownship : str
+        The ownship's id.
+    states : dict[str, AircraftState]
+        Every aircraft's true state, by id: for metrics and rewards, never for a planner.
+    perception : Perception
+        What the ownship's station perceives (tracks and predicted conflicts), which its pilot
+        is handed next.
+    """
+
+    t_s: float
+    ownship: str
+    states: dict[str, AircraftState]
+    perception: Perception
+
+
+class Flight:
+    """One run, built and ready to fly: :meth:`ticks` flies it, yielding at each
+    sense-and-avoid tick, and returns its :class:`RunResult` (:func:`run_scenario` flies a
+    flight through without stopping).
+
+    Parameters are those of :func:`run_scenario`.
+
+    Attributes
+    ----------
+    world : World
+        The aircraft and their FDMs.
+    pilots : dict[str, Pilot]
+        Every aircraft's pilot, by id.
+    sensing : SensingLoop | None
+        The link, station and detection, None in a scenario without a link.
+
+    Raises
+    ------
+    ModelError, TrimError
+        While building; nothing is left on disk then.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        scenario_text: str,
+        log_path: Path | None,
+        progress: ProgressFn | None = None,
+        stop: StopFlag | None = None,
+        pace: ProgressFn | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self._args = (scenario_text, log_path, progress, stop, pace)
+        self.world = world = World(scenario)
+        start = world.states()
+        streams = RandomStreams(scenario.seed)
+        self.pilots = {
+            spec.id: build_pilot(
+                spec,
+                world.aircraft[spec.id],
+                start[spec.id],
+                world.frame,
+                streams.pilot(spec.id),
+                world.runways,
+            )
+            for spec in scenario.aircraft
+        }
+        self.sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
+
+    def ticks(self) -> Generator[SenseTick, None, RunResult]:
+        """Fly the run to its end, yielding at each sense-and-avoid tick; returns the result
+        (``StopIteration.value``). The link is closed when the generator ends or is closed.
+
+        Raises
+        ------
+        LogError
+            The log could not be started; nothing is left on disk then.
+        """
+        text, log_path, progress, stop, pace = self._args
+        try:
+            return (
+                yield from _fly(
+                    self.scenario, text, log_path, progress, self.world, self.pilots,
+                    self.sensing, stop, pace,
+                )
+            )  # fmt: skip
+        finally:
+            self.close()
+
+    def close(self) -> None:
+        """Close the link's sockets (idempotent)."""
+        if self.sensing is not None:
+            self.sensing.close()
+
+
 def run_scenario(
     scenario: Scenario,
     scenario_text: str,
@@ -114,26 +213,16 @@ def run_scenario(
     ModelError, TrimError, LogError
         Before the loop starts; nothing is left on disk then.
     """
-    world = World(scenario)
-    start = world.states()
-    streams = RandomStreams(scenario.seed)
-    pilots = {
-        spec.id: build_pilot(
-            spec,
-            world.aircraft[spec.id],
-            start[spec.id],
-            world.frame,
-            streams.pilot(spec.id),
-            world.runways,
-        )
-        for spec in scenario.aircraft
-    }
-    sensing = SensingLoop.build(scenario, world.frame, streams) if scenario.link else None
+    flight = Flight(scenario, scenario_text, log_path, progress, stop, pace)
+    ticks = flight.ticks()
     try:
-        return _fly(scenario, scenario_text, log_path, progress, world, pilots, sensing, stop, pace)
+        while True:
+            next(ticks)
+    except StopIteration as done:
+        result: RunResult = done.value
+        return result
     finally:
-        if sensing is not None:
-            sensing.close()
+        flight.close()
 
 
 def _fly(
@@ -146,7 +235,7 @@ def _fly(
     sensing: SensingLoop | None,
     stop: StopFlag | None,
     pace: ProgressFn | None,
-) -> RunResult:
+) -> Generator[SenseTick, None, RunResult]:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
     separation = SeparationMonitor(ids, ownship, scenario.detect.d_safe_m)
@@ -219,7 +308,9 @@ def _fly(
                 if log is not None:
                     sensing.record(log, sent, station_tick)
                 own = sensing.ownship
-                pilots[own].perceive(states[own], sensing.perception(station_tick))
+                perception = sensing.perception(station_tick)
+                yield SenseTick(states[own].t_s, own, states, perception)
+                pilots[own].perceive(states[own], perception)
                 if log is not None:
                     log_plan_records(log, recorders)
             if pilot_tick or last:
@@ -271,6 +362,8 @@ def _fly(
             world.step()
     except KeyboardInterrupt as exc:
         reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
+    except GeneratorExit:  # Flight.ticks() closed before the end: finish the log all the same
+        reason, detail = StopReason.INTERRUPTED, "closed by its caller"
     except Exception as exc:  # the log must still be finished; the caller reports the error
         reason, detail, error = StopReason.ERROR, f"{type(exc).__name__}: {exc}", exc
     t_end = next(iter(world.aircraft.values())).sim_time_s()
