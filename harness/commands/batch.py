@@ -110,6 +110,11 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             f"--record-problem: an option of harness bench mdp3d, not of harness bench "
             f"{args.scenario or '(the table)'}"
         )
+    if args.out is not None and str(args.scenario) != "gym":
+        raise HarnessError(
+            f"--out: an option of harness bench gym, not of harness bench "
+            f"{args.scenario or '(the table)'}"
+        )
     if args.scenario is None:
         from harness.catalog import find_scenario
         from harness.run.bench import bench_targets
@@ -161,6 +166,10 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
         from harness.campaign.bench_plans import bench_plans
 
         return bench_plans(console, encounters=args.encounters)
+    if str(args.scenario) == "gym" and not args.scenario.exists():
+        from harness.gym.bench import bench_gym
+
+        return bench_gym(console, episodes=args.encounters, json_out=args.out)
     if str(args.scenario) == "campaign" and not args.scenario.exists():
         from harness.campaign.bench import bench_campaign
 

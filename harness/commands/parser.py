@@ -178,26 +178,33 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="the speed targets in one table (or: bench SCENARIO|bbo|mdp2d|mdp3d|plans|campaign)",
+        help="the speed targets in one table "
+        "(or: bench SCENARIO|bbo|mdp2d|mdp3d|plans|campaign|gym)",
         description="bench: every speed target in one table (--json for JSON); "
         "bench SCENARIO.yaml: bare JSBSim against the full harness; "
         "bench bbo: chapter 5's BBO plan against DE and the DP optimum; "
         "bench mdp2d / mdp3d: chapter 6's grid MDPs against quantecon, pymdptoolbox, numpy VI; "
         "bench plans: each method's compute per plan on chapter 4's campaign encounters; "
-        "bench campaign: Dask's overhead per task and the dataset's cost per row",
+        "bench campaign: Dask's overhead per task and the dataset's cost per row; "
+        "bench gym: the Gymnasium environment's steps per second against the bare loop",
     )
     bench.add_argument(
         "scenario",
         type=Path,
         nargs="?",
         default=None,
-        help="a scenario file, or bbo, mdp2d, mdp3d, plans, campaign (none: the table of targets)",
+        help="a scenario file, or bbo, mdp2d, mdp3d, plans, campaign, gym "
+        "(none: the table of targets)",
     )
     bench.add_argument(
         "--encounters",
         type=int,
         default=6,
-        help="bench plans: encounters of ch4_geometry flown by each method (default 6)",
+        help="bench plans: encounters of ch4_geometry flown by each method (default 6); "
+        "bench gym: episodes (default 6)",
+    )
+    bench.add_argument(
+        "--out", type=Path, default=None, metavar="JSON", help="bench gym: write the figures"
     )
     bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
     bench.add_argument(
