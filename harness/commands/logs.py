@@ -20,12 +20,35 @@ def cmd_layout(args: argparse.Namespace, console: Console) -> int:
     """``harness layout``."""
     from harness.replay.layout import write_layout
 
+    if args.live:
+        return _live_layout(args, console)
     out = args.out if args.out is not None else args.log.with_suffix(".layout.json")
     try:
         write_layout(args.log, out)
     except OSError as exc:
         raise HarnessError(f"{out}: cannot be written: {exc.strerror or exc}") from None
     console.print(f"layout: {out} (Foxglove: Layouts → Import, then open {args.log})")
+    return EXIT_OK
+
+
+def _live_layout(args: argparse.Namespace, console: Console) -> int:
+    """``harness layout --live SCENARIO``: the layout of a live connection to its run."""
+    from harness.catalog import find_scenario
+    from harness.replay.layout import write_scenario_layout
+    from harness.scenario import load_scenario
+
+    scenario = load_scenario(find_scenario(str(args.log)))
+    default = Path("logs") / f"{scenario.name.replace('/', '_')}.live.layout.json"
+    out = args.out if args.out is not None else default
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_scenario_layout(scenario, out)
+    except OSError as exc:
+        raise HarnessError(f"{out}: cannot be written: {exc.strerror or exc}") from None
+    console.print(
+        f"layout: {out} (Foxglove: Layouts → Import, then connect to "
+        f"`harness run {args.log} --live`)"
+    )
     return EXIT_OK
 
 

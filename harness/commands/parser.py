@@ -45,6 +45,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="pace the run against the wall clock (FACTOR times real time, default 1), so a"
         " ground station or Foxglove watches it live",
     )
+    run.add_argument(
+        "--live",
+        nargs="?",
+        const="127.0.0.1:8765",
+        default=None,
+        metavar="HOST:PORT",
+        help="serve the log's channels live over the Foxglove WebSocket protocol while the run"
+        " flies (default 127.0.0.1:8765); with --realtime it is watchable",
+    )
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     run.add_argument(
         "--check",
@@ -77,8 +86,16 @@ def build_parser() -> argparse.ArgumentParser:
     lay = sub.add_parser(
         "layout", help="write a Foxglove layout for a log (map, 3-D scene, range, P(conflict))"
     )
-    lay.add_argument("log", type=Path)
-    lay.add_argument("--out", type=Path, default=None, help="default: LOG.layout.json")
+    lay.add_argument("log", type=Path, help="a log (or, with --live, a scenario name or file)")
+    lay.add_argument(
+        "--live",
+        action="store_true",
+        help="the layout for `harness run SCENARIO --live`, from the scenario's aircraft",
+    )
+    lay.add_argument(
+        "--out", type=Path, default=None,
+        help="default: LOG.layout.json (with --live: logs/NAME.live.layout.json)",
+    )  # fmt: skip
 
     cmp = sub.add_parser(
         "compare", help="two logs' closest approaches side by side (e.g. with and without S&A)"

@@ -94,12 +94,20 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     scenario = _with_ground_station(scenario, args.gcs, args.system_id)
     if args.realtime is not None and not 0.01 <= args.realtime <= 1000:
         raise HarnessError(f"--realtime: got {args.realtime}, expected a factor from 0.01 to 1000")
+    if args.live is not None and args.no_log:
+        raise HarnessError(
+            "--live serves the log's channels as they are written: it needs the log "
+            "(drop --no-log)"
+        )
     text = read_scenario_text(args.scenario)
     log_path = None if args.no_log else _log_path(args.out, scenario.name, args.force)
     made = _check_writable(log_path) if log_path is not None else []
+    live = _start_live(args.live, scenario.name, console, made)
     with stop_on_signals() as stop:
         try:
-            result = _run_with_progress(scenario, text, log_path, console, stop, args.realtime)
+            result = _run_with_progress(
+                scenario, text, log_path, console, stop, args.realtime, live
+            )
         except TrimError as exc:
             _remove_empty(made)  # it failed before the loop: no log, no folder left behind
             ids = [a.id for a in scenario.aircraft]
@@ -114,6 +122,9 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         except BaseException:
             _remove_empty(made)
             raise
+        finally:
+            if live is not None:
+                live.close()
         print_summary(console, result.summary)
         for aid, timing in result.planner_timing.items():
             if (line := timing.solves_line()) is not None:
@@ -174,14 +185,29 @@ def _with_ground_station(scenario, gcs: str | None, system_id: int | None):  # t
     return scenario.model_copy(update={"link": scenario.link.model_copy(update=update)})
 
 
-def _run_with_progress(scenario, text, log_path, console, stop, realtime=None):  # type: ignore[no-untyped-def]
+def _start_live(endpoint: str | None, name: str, console: Console, made: list[Path]):  # type: ignore[no-untyped-def]
+    """The ``--live`` server, started before the run (None without ``--live``)."""
+    if endpoint is None:
+        return None
+    from harness.record.live import LiveServer, parse_endpoint
+
+    try:
+        server = LiveServer(*parse_endpoint(endpoint), name=f"harness: {name}")
+    except HarnessError:
+        _remove_empty(made)
+        raise
+    console.print(f"live: {server.url} (Foxglove: Open connection → Foxglove WebSocket)")
+    return server
+
+
+def _run_with_progress(scenario, text, log_path, console, stop, realtime=None, live=None):  # type: ignore[no-untyped-def]
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from harness.run.runner import run_scenario, wall_clock_pacer
 
     pace = wall_clock_pacer(realtime) if realtime is not None else None
     if not console.is_terminal:
-        return run_scenario(scenario, text, log_path, stop=stop, pace=pace)
+        return run_scenario(scenario, text, log_path, stop=stop, pace=pace, live=live)
     with Progress(
         TextColumn(f"[bold]{scenario.name}"),
         BarColumn(),
@@ -198,6 +224,7 @@ def _run_with_progress(scenario, text, log_path, console, stop, realtime=None): 
             lambda t: bar.update(task, completed=t),
             stop=stop,
             pace=pace,
+            live=live,
         )
 
 

@@ -18,6 +18,7 @@ from mcap.writer import CompressionType
 
 from harness.errors import LogError
 from harness.record import channels as ch
+from harness.record.live import LiveServer, LiveTee
 from harness.record.mcap_fast import FastWriter
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
@@ -79,6 +80,9 @@ class LogWriter:
     reference_ids : list[str] | None
         Aircraft whose pilots log a flight controller's reference (all when None); the
         others get no ``/aircraft/<id>/reference`` channel, rather than an empty one.
+    live : LiveServer | None
+        A Foxglove WebSocket server to send every channel and message to as well
+        (``harness.record.live``); None sends nothing.
 
     Raises
     ------
@@ -92,6 +96,7 @@ class LogWriter:
         aircraft_ids: list[str],
         library: str,
         reference_ids: list[str] | None = None,
+        live: LiveServer | None = None,
     ) -> None:
         self.path = path
         self.part = path.with_name(path.name + ".part")
@@ -102,7 +107,8 @@ class LogWriter:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
         # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
         # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
-        self._w = FastWriter(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
+        mcap = FastWriter(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
+        self._w: FastWriter | LiveTee = mcap if live is None else live.tee(mcap)
         self._w.start(profile="", library=library)
         self._seq: dict[int, int] = {}
         self._channels: dict[str, int] = {}

@@ -3,7 +3,9 @@ sense-and-avoid station's range and P(conflict) per intruder against time.
 
 Built with the Foxglove SDK's layout types (``foxglove.layouts``) from the log's own aircraft
 ids, so the topics it names are the log's. ``harness layout LOG.mcap`` writes it; Foxglove's
-"Import layout" opens it beside the log.
+"Import layout" opens it beside the log. ``harness layout --live SCENARIO`` writes the same
+layout from a scenario's aircraft, for a live connection to ``harness run SCENARIO --live``
+(the live server carries the log's topics).
 """
 
 import json
@@ -13,6 +15,7 @@ from foxglove import layouts as fl
 
 from harness.record import channels as ch
 from harness.replay.reader import read_log
+from harness.scenario.model import Role, Scenario
 
 DETECTIONS_TOPIC = "/sa/detections"
 
@@ -106,4 +109,12 @@ def write_layout(log_path: Path, out: Path) -> Path:
         ownship = own[0] if own else None
     text = foxglove_layout(ids, ownship, bool(log.topics.get(DETECTIONS_TOPIC)))
     out.write_text(text, encoding="utf-8")
+    return out
+
+
+def write_scenario_layout(scenario: Scenario, out: Path) -> Path:
+    """Write the layout of a run of ``scenario`` (what its log will hold) to ``out``."""
+    ids = [a.id for a in scenario.aircraft]
+    ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
+    out.write_text(foxglove_layout(ids, ownship, scenario.link is not None), encoding="utf-8")
     return out

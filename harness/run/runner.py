@@ -39,6 +39,7 @@ from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.plan.base import Perception, Plan
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
+from harness.record.live import LiveServer
 from harness.record.writer import LogWriter
 from harness.run.flight_watch import check_flight, touchdown_record
 from harness.run.loop_log import log_events, log_plan_records, log_targets, start_log
@@ -136,9 +137,10 @@ class Flight:
         progress: ProgressFn | None = None,
         stop: StopFlag | None = None,
         pace: ProgressFn | None = None,
+        live: LiveServer | None = None,
     ) -> None:
         self.scenario = scenario
-        self._args = (scenario_text, log_path, progress, stop, pace)
+        self._args = (scenario_text, log_path, progress, stop, pace, live)
         self.world = world = World(scenario)
         start = world.states()
         streams = RandomStreams(scenario.seed)
@@ -164,12 +166,12 @@ class Flight:
         LogError
             The log could not be started; nothing is left on disk then.
         """
-        text, log_path, progress, stop, pace = self._args
+        text, log_path, progress, stop, pace, live = self._args
         try:
             return (
                 yield from _fly(
                     self.scenario, text, log_path, progress, self.world, self.pilots,
-                    self.sensing, stop, pace,
+                    self.sensing, stop, pace, live,
                 )
             )  # fmt: skip
         finally:
@@ -188,6 +190,7 @@ def run_scenario(
     progress: ProgressFn | None = None,
     stop: StopFlag | None = None,
     pace: ProgressFn | None = None,
+    live: LiveServer | None = None,
 ) -> RunResult:
     """Fly a scenario to its end and write its log.
 
@@ -207,13 +210,16 @@ def run_scenario(
     pace : callable, optional
         Called with the simulation time [s] at every log tick, before the step; a pacer
         (:func:`wall_clock_pacer`) sleeps there to hold the run to the wall clock.
+    live : LiveServer, optional
+        A Foxglove WebSocket server the log's channels and messages are sent to as they are
+        written (``harness.record.live``; needs a ``log_path``).
 
     Raises
     ------
     ModelError, TrimError, LogError
         Before the loop starts; nothing is left on disk then.
     """
-    flight = Flight(scenario, scenario_text, log_path, progress, stop, pace)
+    flight = Flight(scenario, scenario_text, log_path, progress, stop, pace, live)
     ticks = flight.ticks()
     try:
         while True:
@@ -235,6 +241,7 @@ def _fly(
     sensing: SensingLoop | None,
     stop: StopFlag | None,
     pace: ProgressFn | None,
+    live: LiveServer | None = None,
 ) -> Generator[SenseTick, None, RunResult]:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
@@ -251,7 +258,7 @@ def _fly(
     landing: LandingRecord | None = None
     with_reference = [aid for aid, p in pilots.items() if p.reference() is not None]
     log = (
-        LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference)
+        LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference, live)
         if log_path
         else None
     )
