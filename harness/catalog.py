@@ -6,6 +6,7 @@ importing the world that flies it, and every command can take a shipped scenario
 """
 
 import difflib
+import functools
 import os
 import re
 from dataclasses import dataclass
@@ -112,13 +113,18 @@ class ShippedScenario:
     path : pathlib.Path
         The file.
     description : str
-        The first sentence of its ``description:``.
+        The first sentence of its ``description:`` (read from the file when first asked for:
+        finding a scenario by name parses no YAML).
     """
 
     name: str
     folder: str
     path: Path
-    description: str
+
+    @functools.cached_property
+    def description(self) -> str:
+        """The first sentence of the ``description:``."""
+        return _first_sentence(self.path)
 
 
 def shipped_scenarios_dir() -> Path | None:
@@ -153,7 +159,7 @@ def shipped_scenarios() -> list[ShippedScenario]:
     for path in scenario_files(root):
         folder = path.parent.relative_to(root).as_posix()
         folder = "" if folder == "." else folder
-        out.append(ShippedScenario(path.stem, folder, path, _first_sentence(path)))
+        out.append(ShippedScenario(path.stem, folder, path))
     return out
 
 
@@ -189,14 +195,39 @@ def find_scenario(given: str | Path) -> Path:
 
 
 def _first_sentence(path: Path) -> str:
-    """The first sentence of a shipped file's ``description:`` (empty if it has none)."""
+    """The first sentence of a shipped file's ``description:`` (empty if it has none).
+
+    Only the top-level ``description:`` entry is parsed (its line and the indented lines under
+    it), not the whole file: ``harness scenarios`` reads every shipped file.
+    """
     try:
-        data = YAML(typ="safe").load(path.read_text(encoding="utf-8"))
-    except (OSError, YAMLError, UnicodeDecodeError):
+        lines = path.read_text(encoding="utf-8").splitlines()
+        start = next(i for i, line in enumerate(lines) if line.startswith("description:"))
+        end = start + 1
+        while end < len(lines) and (not lines[end].strip() or lines[end][0] in " \t#"):
+            end += 1
+        data = YAML(typ="safe").load("\n".join(lines[start:end]))
+    except (OSError, YAMLError, UnicodeDecodeError, StopIteration):
         return ""
     text = " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
-    head, dot, _ = text.partition(". ")
-    return head + ("." if dot else "")
+    return _sentence(text)
+
+
+# Abbreviations after which ". " does not end a sentence.
+_ABBREVIATIONS = ("Fig.", "Figs.", "Eq.", "Eqs.", "eq.", "eqs.", "e.g.", "i.e.", "cf.", "vs.",
+                  "et al.", "No.", "Sec.", "Ch.", "approx.")  # fmt: skip
+
+
+def _sentence(text: str) -> str:
+    """The first sentence of ``text``: up to the first ". " that does not follow one of the
+    usual abbreviations ("Fig.", "eq.", "e.g.", ...)."""
+    at = 0
+    while (dot := text.find(". ", at)) >= 0:
+        head = text[: dot + 1]
+        if not head.endswith(_ABBREVIATIONS):
+            return head
+        at = dot + 2
+    return text
 
 
 def docs_dir() -> Path | None:

@@ -35,7 +35,6 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from harness.detect.cpa_kernel import conflict_pairs_kernel, upper_triangle_kernel
 from harness.geometry import REL_SPEED_EPS_M2PS2, tau_from_products_s
 
 __all__ = [
@@ -379,6 +378,8 @@ def closest_approach_all_pairs(pos: ArrayLike, vel: ArrayLike) -> AllPairsApproa
     n = p.shape[0]
     m = n * (n - 1) // 2
     tau, miss = np.empty(m), np.empty(m)
+    from harness.detect.cpa_kernel import upper_triangle_kernel  # numba: only when used
+
     upper_triangle_kernel(*_components(p), *_components(v), tau, miss)
     return AllPairsApproach(p, v, tau, miss)
 
@@ -408,6 +409,8 @@ def conflicting_pairs(
     if not (d_safe_m > 0.0 and horizon_s > 0.0):
         raise ValueError(f"need d_safe_m > 0 and horizon_s > 0; got {d_safe_m!r}, {horizon_s!r}")
     p, v = _pos_vel(pos, vel)
+    from harness.detect.cpa_kernel import conflict_pairs_kernel  # numba: only when used
+
     i, j, t, m = conflict_pairs_kernel(
         *_components(p), *_components(v), float(d_safe_m), float(horizon_s)
     )

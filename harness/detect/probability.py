@@ -27,7 +27,6 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import ndtr
 
 FloatArray = NDArray[np.float64]
 
@@ -55,6 +54,8 @@ def conflict_probability(
     numpy.ndarray
         P(conflict) in [0, 1], the broadcast shape.
     """
+    from scipy.special import ndtr  # imported here: the run loop uses the scalar form below
+
     mean = np.abs(np.asarray(miss_distance_m, dtype=np.float64))
     sigma = np.asarray(sigma_m, dtype=np.float64)
     d_safe = np.asarray(d_safe_m, dtype=np.float64)

@@ -224,7 +224,7 @@ class GridMdp:
 
     def solve(
         self,
-        method: str = "policy_iteration",
+        method: str = "auto",
         *,
         tol: float = 1e-10,
         max_iter: int = 10_000,
@@ -236,8 +236,11 @@ class GridMdp:
         Parameters
         ----------
         method : str
-            ``policy_iteration`` (the thesis's), ``modified_policy_iteration``,
-            ``gauss_seidel`` or ``value_iteration`` (plain numpy).
+            ``auto`` (default): the exact one-pass ``gauss_seidel`` when every move advances
+            along one axis (a forward fan, :attr:`Stencil.is_fan`), else
+            ``policy_iteration``; or one of ``policy_iteration`` (the thesis's),
+            ``modified_policy_iteration``, ``gauss_seidel``, ``value_iteration`` (plain
+            numpy). The solution's ``method`` names the one used.
         tol : float
             Tolerance: of the policy evaluation's error (PI), of the Bellman residual (MPI,
             value iteration), of a sweep's largest change (Gauss-Seidel).
@@ -253,6 +256,8 @@ class GridMdp:
         MdpSolution
         """
         st = self.stencil()
+        if method == "auto":
+            method = "gauss_seidel" if st.is_fan else "policy_iteration"
         r = self.state_reward()
         targets = self.outcome_targets() if method == "value_iteration" else None
         try:

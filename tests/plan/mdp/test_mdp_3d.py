@@ -88,3 +88,15 @@ def test_solve_from_a_cell_is_the_whole_solution_on_its_forward_cone() -> None:
                 mdp.most_likely_path(sol.policy, start, ny),
                 mdp.most_likely_path(full.policy, start, ny),
             )
+
+
+def test_solve_picks_the_exact_pass_on_a_fan_and_policy_iteration_elsewhere() -> None:
+    from harness.plan.mdp import thesis_2d_problem
+
+    fan = layout_3d_problem()
+    auto = fan.solve()
+    assert auto.method == "gauss_seidel" and auto.iterations == 1
+    assert np.array_equal(auto.policy, fan.solve("gauss_seidel").policy)
+    compass = thesis_2d_problem()
+    assert compass.solve().method == "policy_iteration"
+    assert np.array_equal(compass.solve().policy, compass.solve("policy_iteration").policy)
