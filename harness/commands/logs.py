@@ -72,9 +72,22 @@ def cmd_recover(args: argparse.Namespace, console: Console) -> int:
         raise HarnessError(f"--out {out}: is the log being recovered, expected another file")
     if out.exists() and not args.force:
         raise HarnessError(f"{out}: exists; give --force to overwrite it or --out another file")
-    salvage = recover(src, out)
+    from harness.replay.cut_short import cut_short_summary
+
+    done = recover(
+        src,
+        out,
+        delete_input=args.delete_input,
+        summary=lambda salvage: cut_short_summary(salvage, str(src)),
+    )
+    salvage = done.salvage
     console.print(
         f"recovered {len(salvage.messages)} messages on {len(salvage.channels)} channels "
         f"into {out}" + (f" (lost: {salvage.lost})" if salvage.lost else " (nothing lost)")
+    )
+    if done.summary_added:
+        console.print("added a /summary: the run was cut short (harness replay reads it)")
+    console.print(
+        f"deleted {src}" if done.input_deleted else f"kept {src} (--delete-input removes it)"
     )
     return EXIT_OK

@@ -111,6 +111,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--out", type=Path, default=None, help="the finished log (default: LOG without .part)"
     )
     rec.add_argument("--force", action="store_true", help="overwrite an existing --out")
+    rec.add_argument(
+        "--delete-input",
+        action="store_true",
+        help="delete LOG once the finished copy is written and checked (kept by default)",
+    )
 
     reg = sub.add_parser("regress", help="run every scenario with an expect: block, in parallel")
     reg.add_argument(

@@ -10,7 +10,7 @@ import numpy as np
 from harness.errors import LogError
 from harness.metrics.summary import RunSummary
 from harness.record import channels as ch
-from harness.replay.salvage import read_messages
+from harness.replay.salvage import Salvage, read_messages
 
 
 @dataclass
@@ -89,7 +89,17 @@ def read_log(path: Path) -> RunLog:
     LogError
         When the file is missing, is not an MCAP, or is not a harness log.
     """
-    salvage = read_messages(path)
+    return log_from_salvage(path, read_messages(path))
+
+
+def log_from_salvage(path: Path, salvage: Salvage) -> RunLog:
+    """:func:`read_log` of what :func:`harness.replay.salvage.read_messages` read from ``path``.
+
+    Raises
+    ------
+    LogError
+        When it is not a harness log.
+    """
     rows: dict[str, list[dict[str, Any]]] = {}
     summary: RunSummary | None = None
     events: list[dict[str, Any]] = []

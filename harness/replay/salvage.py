@@ -10,8 +10,10 @@ salvaged records as a finished log (``harness recover``).
 """
 
 import io
+import os
+import stat
 import struct
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -84,6 +86,10 @@ def read_messages(path: Path) -> Salvage:
         When the file is missing, unreadable, or not an MCAP file at all.
     """
     try:
+        if not stat.S_ISREG(path.stat().st_mode):  # a FIFO would block, /dev/zero never end
+            raise LogError(
+                f"{path}: is not a regular file (a FIFO, socket or device), expected a log"
+            )
         data = path.read_bytes()
     except FileNotFoundError:
         raise LogError(f"{path}: no such log file") from None
@@ -152,46 +158,142 @@ def _keep(out: Salvage, record: object) -> None:
         out.metadata.append(record)
 
 
-def recover(path: Path, out_path: Path) -> Salvage:
+@dataclass(frozen=True)
+class Recovery:
+    """What ``harness recover`` wrote.
+
+    Attributes
+    ----------
+    salvage : Salvage
+        What was read from the input.
+    written : int
+        Messages in the finished copy (the salvaged ones, plus a ``/summary`` when the input
+        had none), checked by reading the copy back through its index.
+    summary_added : bool
+        Whether a ``/summary`` saying the run was cut short was added.
+    input_deleted : bool
+        Whether the input was deleted (only with ``delete_input``, after the check).
+    """
+
+    salvage: Salvage
+    written: int
+    summary_added: bool
+    input_deleted: bool
+
+
+def recover(
+    path: Path,
+    out_path: Path,
+    *,
+    delete_input: bool = False,
+    summary: Callable[[Salvage], tuple[int, bytes] | None] | None = None,
+) -> Recovery:
     """Write the salvaged records of ``path`` as a finished log at ``out_path``.
 
-    The copy is written as ``out_path.part`` and renamed when complete; the metadata gain a
-    ``recovered`` record saying from what and what was lost.
+    The input is only read: the copy is written to a temporary file beside ``out_path``
+    (never the input's name), flushed to disk, read back through its index and checked to
+    hold every message written, and only then renamed to ``out_path``. The input is deleted
+    only with ``delete_input``, and only after that. The metadata gain a ``recovered`` record
+    saying from what and what was lost. When the input has no ``/summary`` (its writer was
+    killed), ``summary(salvage)`` gives one to add, as ``(log_time_ns, json_bytes)``.
 
     Raises
     ------
     LogError
-        When nothing can be read from ``path`` or ``out_path`` cannot be written.
+        When nothing can be read from ``path`` or ``out_path`` cannot be written; the input
+        is untouched and nothing is left at ``out_path``.
     """
     salvage = read_messages(path)
-    part = out_path.with_name(out_path.name + ".part")
+    has_summary = any(c.topic == "/summary" for c in salvage.channels.values()) and any(
+        salvage.channels[m.channel_id].topic == "/summary"
+        for m in salvage.messages
+        if m.channel_id in salvage.channels
+    )
+    extra = None if has_summary or summary is None else summary(salvage)
+    tmp = out_path.with_name(f".{out_path.name}.{os.getpid()}.recovering")
+    if _same_file(tmp, path):  # cannot happen with the pid in the name; never risk it
+        raise LogError(f"{out_path}: the temporary copy would be the input; choose another --out")
     try:
-        with open(part, "wb") as f:
-            writer = Writer(f, compression=CompressionType.ZSTD)
-            writer.start(profile="", library="harness recover")
-            schema_ids = {
-                s.id: writer.register_schema(s.name, s.encoding, s.data)
-                for s in salvage.schemas.values()
-            }
-            ids: dict[int, int] = {}
-            for channel in salvage.channels.values():
-                ids[channel.id] = writer.register_channel(
-                    channel.topic,
-                    channel.message_encoding,
-                    schema_ids.get(channel.schema_id, 0),
-                    dict(channel.metadata),
-                )
-            for meta in salvage.metadata:
-                writer.add_metadata(meta.name, dict(meta.metadata))
-            writer.add_metadata("recovered", {"from": str(path), "lost": salvage.lost or "nothing"})
-            for m in salvage.messages:
-                if m.channel_id in ids:
-                    writer.add_message(
-                        ids[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence
-                    )
-            writer.finish()
-        part.replace(out_path)
+        written = _write_copy(path, salvage, tmp, extra)
+        _check_copy(tmp, written)
+        os.replace(tmp, out_path)
     except OSError as exc:
-        part.unlink(missing_ok=True)
-        raise LogError(f"{out_path}: cannot be written: {exc.strerror or exc}") from None
-    return salvage
+        tmp.unlink(missing_ok=True)
+        raise LogError(
+            f"{out_path}: cannot be written: {exc.strerror or exc} (the input {path} is kept)"
+        ) from None
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    if delete_input:
+        path.unlink()
+    return Recovery(salvage, written, extra is not None, delete_input)
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve() or (a.exists() and a.samefile(b))
+    except OSError:
+        return False
+
+
+def _write_copy(
+    path: Path, salvage: Salvage, tmp: Path, extra: tuple[int, bytes] | None
+) -> int:
+    """The finished copy at ``tmp``, flushed to disk; returns the messages written."""
+    n = 0
+    with open(tmp, "xb") as f:
+        writer = Writer(f, compression=CompressionType.ZSTD)
+        writer.start(profile="", library="harness recover")
+        schema_ids = {
+            s.id: writer.register_schema(s.name, s.encoding, s.data)
+            for s in salvage.schemas.values()
+        }
+        ids: dict[int, int] = {}
+        for channel in salvage.channels.values():
+            ids[channel.id] = writer.register_channel(
+                channel.topic,
+                channel.message_encoding,
+                schema_ids.get(channel.schema_id, 0),
+                dict(channel.metadata),
+            )
+        for meta in salvage.metadata:
+            writer.add_metadata(meta.name, dict(meta.metadata))
+        writer.add_metadata("recovered", {"from": str(path), "lost": salvage.lost or "nothing"})
+        for m in salvage.messages:
+            if m.channel_id in ids:
+                writer.add_message(
+                    ids[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence
+                )
+                n += 1
+        if extra is not None:
+            summary_id = next(
+                (ids[c.id] for c in salvage.channels.values() if c.topic == "/summary"), None
+            )
+            if summary_id is None:
+                sid = writer.register_schema(
+                    "harness.RunSummary", "jsonschema", b'{"title": "harness.RunSummary"}'
+                )
+                summary_id = writer.register_channel("/summary", "json", sid)
+            writer.add_message(summary_id, extra[0], extra[1], extra[0], 0)
+            n += 1
+        writer.finish()
+        f.flush()
+        os.fsync(f.fileno())
+    return n
+
+
+def _check_copy(tmp: Path, written: int) -> None:
+    """The copy reads whole through its index and holds every message written."""
+    try:
+        got = _indexed(tmp.read_bytes())
+    except _READ_ERRORS as exc:
+        raise LogError(
+            f"{tmp}: the recovered copy does not read back ({type(exc).__name__}); "
+            "the input is kept"
+        ) from None
+    if len(got.messages) != written:
+        raise LogError(
+            f"{tmp}: the recovered copy holds {len(got.messages)} of {written} messages; "
+            "the input is kept"
+        )

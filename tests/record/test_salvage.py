@@ -119,3 +119,58 @@ def test_a_log_with_malformed_states_is_one_line_and_exit_2(
     assert main(["replay", str(path)]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
+
+
+def _digest(p: Path) -> str:
+    import hashlib
+
+    return hashlib.sha256(p.read_bytes()).hexdigest()
+
+
+def test_recover_by_default_keeps_its_input_and_the_copy_replays(
+    killed_log: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import shutil
+
+    part = tmp_path / "run.mcap.part"  # the default output is run.mcap, beside it
+    shutil.copyfile(killed_log, part)
+    before = _digest(part)
+    assert main(["recover", str(part)]) == 0
+    out = capsys.readouterr().out
+    assert _digest(part) == before  # read only: not truncated, not deleted
+    assert "kept" in out and "added a /summary" in out
+    assert not list(tmp_path.glob(".*recovering"))  # no temporary left behind
+    whole = read_log(tmp_path / "run.mcap")
+    assert whole.summary is not None and whole.summary.stop_reason == "interrupted"
+    assert whole.summary.stop_detail.startswith("cut short: the log ends at t = ")
+    end = min(float(t.t_s[-1]) for t in whole.tracks.values())  # the last whole tick
+    assert whole.summary.t_end_s == pytest.approx(end, abs=1e-6)
+    assert whole.summary.pairs and whole.summary.pairs[0].min_3d_m > 0
+    assert main(["replay", str(tmp_path / "run.mcap")]) == 0
+    assert "cut short" in capsys.readouterr().out.replace("\n", " ")
+    assert main(["recover", str(part), "--out", str(tmp_path / "b.mcap"), "--delete-input"]) == 0
+    assert not part.exists() and read_log(tmp_path / "b.mcap").summary is not None
+
+
+def test_recover_that_cannot_write_keeps_its_input(killed_log: Path, tmp_path: Path) -> None:
+    import shutil
+
+    part = tmp_path / "run.mcap.part"
+    shutil.copyfile(killed_log, part)
+    before = _digest(part)
+    missing = tmp_path / "no-such-folder" / "x.mcap"
+    assert main(["recover", str(part), "--out", str(missing), "--delete-input"]) == 2
+    assert _digest(part) == before and not missing.parent.exists()
+
+
+def test_a_fifo_is_refused_not_waited_on(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import os
+
+    fifo = tmp_path / "pipe.mcap"
+    os.mkfifo(fifo)
+    for command in (["replay", str(fifo)], ["recover", str(fifo), "--out", str(tmp_path / "o")]):
+        assert main(command) == 2
+        err = capsys.readouterr().err
+        assert "is not a regular file" in err and "Traceback" not in err
