@@ -102,6 +102,9 @@ def read_messages(path: Path) -> Salvage:
 
 
 def _indexed(data: bytes) -> Salvage:
+    """Through the index; a log whose messages fall short of its summary's statistics (a
+    damaged chunk the index still points at: a zeroed CRC reads as "no CRC") is read again
+    record by record, and the better reading kept with what was lost."""
     reader = make_reader(io.BytesIO(data), validate_crcs=True)
     out = Salvage(metadata=list(reader.iter_metadata()))
     for schema, channel, message in reader.iter_messages(log_time_order=True):
@@ -109,6 +112,21 @@ def _indexed(data: bytes) -> Salvage:
             out.schemas[schema.id] = schema
         out.channels[channel.id] = channel
         out.messages.append(message)
+    summary = reader.get_summary()
+    stats = summary.statistics if summary is not None else None
+    if stats is not None and len(out.messages) < stats.message_count:
+        expected = stats.message_count
+        try:
+            streamed = _streamed(Path("<log>"), data)
+        except LogError:
+            streamed = None
+        best = out if streamed is None or len(streamed.messages) <= len(out.messages) else streamed
+        best.finished = False
+        best.lost = (
+            f"read {len(best.messages)} of the {expected} messages its summary counts "
+            f"({expected - len(best.messages)} lost in damaged chunks)"
+        )
+        return best
     return out
 
 

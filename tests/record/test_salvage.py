@@ -174,3 +174,25 @@ def test_a_fifo_is_refused_not_waited_on(
         assert main(command) == 2
         err = capsys.readouterr().err
         assert "is not a regular file" in err and "Traceback" not in err
+
+
+def test_a_zeroed_chunk_header_is_counted_against_the_summary_statistics(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from mcap.reader import make_reader
+
+    log = tmp_path / "run.mcap"
+    assert main(["run", str(SCENARIO), "--out", str(log), "--set", "duration_s=60"]) == 0
+    with open(log, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None and summary.statistics is not None
+    total = summary.statistics.message_count
+    start = summary.chunk_indexes[len(summary.chunk_indexes) // 2].chunk_start_offset
+    data = bytearray(log.read_bytes())
+    data[start : start + 4096] = bytes(4096)  # a zero CRC reads as "no CRC"
+    damaged = tmp_path / "damaged.mcap"
+    damaged.write_bytes(bytes(data))
+    capsys.readouterr()
+    assert main(["replay", str(damaged)]) == 0
+    err = capsys.readouterr().err
+    assert f"of the {total} messages its summary counts" in err and "lost" in err
