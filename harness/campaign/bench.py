@@ -86,7 +86,8 @@ def task_overhead_s(tasks: int = 8) -> TaskOverhead:
 
 
 def dataset_costs_s(rows: int) -> tuple[float, float]:
-    """Writing ``rows`` rows in parts of 50 and reading them all back: seconds per row."""
+    """Writing ``rows`` rows (each journalled and synced, in parts of 50) and reading them all
+    back: seconds per row."""
     row: dict[str, Any] = {f.name: None for f in SCHEMA}
     row.update(campaign="b", method="dgg", seed=1, status="ok", min_3d_m=1.0, nmac=False)
     with tempfile.TemporaryDirectory() as tmp:
@@ -95,7 +96,7 @@ def dataset_costs_s(rows: int) -> tuple[float, float]:
         start = time.perf_counter()
         for i in range(rows):
             w.add({**row, "encounter_id": f"{i:012x}"})
-        w.flush()
+        w.close()
         write = (time.perf_counter() - start) / rows
         start = time.perf_counter()
         n = read_rows(out).num_rows

@@ -86,20 +86,38 @@ def _run(args: argparse.Namespace, console: Any) -> int:
             last[0] = tenth
             console.print(f"{spec.name}: {done}/{total} runs, {failed} failed")
 
-    with bar:
+    from harness.run.signals import stop_on_signals
+
+    with bar, stop_on_signals() as stop:
         outcome = run_campaign(
-            spec, args.file, args.out, args.scheduler, args.workers, args.limit, progress
+            spec, args.file, args.out, args.scheduler, args.workers, args.limit, progress, stop
+        )
+    if outcome.compacted:
+        console.print(
+            f"{_n(outcome.compacted, 'row')} of an earlier campaign that was cut off recovered "
+            "from its journal"
         )
     console.print(
-        f"{spec.name}: {outcome.done} runs flown ({outcome.failed} failed), "
-        f"{outcome.skipped} already done, of {outcome.total}; {outcome.workers} workers, "
-        f"{outcome.wall_s:.1f} s, {outcome.runs_per_minute:.1f} runs/min; dataset: "
-        f"{args.out / 'runs'}"
+        f"{spec.name}: {_n(outcome.done, 'run')} flown ({outcome.failed} failed), "
+        f"{outcome.skipped} already done, of {outcome.total}; "
+        f"{_n(outcome.workers, 'worker')}, {outcome.wall_s:.1f} s, "
+        f"{outcome.runs_per_minute:.1f} runs/min; dataset: {args.out / 'runs'}"
     )
+    if outcome.lost:
+        console.print(
+            f"{_n(outcome.lost, 'run')} lost with {'its' if outcome.lost == 1 else 'their'} "
+            "worker process (killed, out of memory): not results; run again to fly them"
+        )
     if outcome.interrupted:
-        console.print("interrupted: the rows finished so far are written; run again to resume")
-        return EXIT_INTERRUPTED
+        how = f"stopped by {outcome.stopped_by}" if outcome.stopped_by else "interrupted"
+        console.print(f"{how}: the rows finished so far are written; run again to resume")
+        return stop.exit_code if stop.requested else EXIT_INTERRUPTED
     return EXIT_OK
+
+
+def _n(count: int, noun: str) -> str:
+    """``1 run``, ``2 runs``, ``0 runs``."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
 
 
 def cmd_import(args: argparse.Namespace, console: Any) -> int:

@@ -1,12 +1,22 @@
 """The campaign's results: a Parquet dataset (pyarrow), one row per (encounter, method, seed).
 
-Rows are written in parts (``runs/part-NNNNNN.parquet``), each to a temporary name first
-and renamed when complete, so a campaign stopped at any moment (Ctrl-C, a crash) leaves a
-dataset that reads, and a resumed one skips the keys already there. Every part has the one
-schema :data:`SCHEMA`; an encounter's own parameters are a JSON column (sources differ in
-them) beside its straight-line geometry, which every source has.
+Every finished run is durable when it finishes: its row is appended to ``runs/journal.jsonl``
+(one JSON line, flushed and synced to disk) before anything else. Rows are gathered into
+parts (``runs/part-NNNNNN.parquet``), each written to a temporary name and renamed when
+complete, after which the journal is emptied. A campaign killed at any moment (SIGKILL, out
+of memory, power) thus loses at most the run in flight: the next start compacts what the
+journal holds into a part (a torn last line, from a kill mid-write, is dropped, and rows
+already in a part are not repeated), and a rerun skips the keys already there.
+
+A row of status ``lost`` (its worker process died: a failure of the machinery, not a result)
+does not count as done: a rerun flies that run again, and its new row replaces the old one
+(:func:`read_rows` keeps the last row of each key). Every part has the one schema
+:data:`SCHEMA`; an encounter's own parameters are a JSON column (sources differ in them)
+beside its straight-line geometry, which every source has.
 """
 
+import json
+import math
 import os
 from collections.abc import Iterable
 from pathlib import Path
@@ -39,35 +49,90 @@ SCHEMA = pa.schema(
 )  # fmt: skip
 
 
+JOURNAL = "journal.jsonl"
+LOST = "lost"  # the status of a run whose worker died: retried on the next run
+
+
 def _part_paths(out_dir: Path) -> list[Path]:
     folder = out_dir / RUNS
     return sorted(folder.glob("part-*.parquet")) if folder.is_dir() else []
 
 
+def _key(row: dict[str, Any]) -> tuple[str, str, int]:
+    return (row["encounter_id"], row["method"], row["seed"])
+
+
+def journal_rows(out_dir: Path) -> list[dict[str, Any]]:
+    """The rows in the journal (finished runs not yet in a part); a torn last line (the
+    process killed while writing it) is dropped."""
+    path = out_dir / RUNS / JOURNAL
+    try:
+        lines = path.read_bytes().split(b"\n")
+    except FileNotFoundError:
+        return []
+    rows = []
+    for line in lines:
+        if not line.strip():
+            continue
+        try:
+            row = json.loads(line)
+        except ValueError:
+            continue  # torn: the run it was for is flown again
+        if isinstance(row, dict) and all(k in row for k in ("encounter_id", "method", "seed")):
+            rows.append(row)
+    return rows
+
+
+def _table(rows: list[dict[str, Any]]) -> pa.Table:
+    columns = {f.name: [r.get(f.name) for r in rows] for f in SCHEMA}
+    return pa.Table.from_pydict(columns, schema=SCHEMA)
+
+
 def read_rows(out_dir: Path) -> pa.Table:
-    """Every row written so far (an empty table with :data:`SCHEMA` when none)."""
+    """Every row written so far, parts then journal, the last row of each key only (an empty
+    table with :data:`SCHEMA` when none)."""
     parts = [pq.read_table(p, schema=SCHEMA) for p in _part_paths(out_dir)]
-    return pa.concat_tables(parts) if parts else SCHEMA.empty_table()
+    journal = journal_rows(out_dir)
+    if journal:
+        parts.append(_table(journal))
+    if not parts:
+        return SCHEMA.empty_table()
+    table = pa.concat_tables(parts)
+    keys = table.select(["encounter_id", "method", "seed"]).to_pydict()
+    last = {k: i for i, k in enumerate(zip(*keys.values(), strict=True))}
+    if len(last) == table.num_rows:
+        return table
+    return table.take(sorted(last.values()))
 
 
 def done_keys(out_dir: Path) -> set[tuple[str, str, int]]:
-    """The (encounter id, method, seed) of every row written so far."""
-    t = read_rows(out_dir).select(["encounter_id", "method", "seed"]).to_pydict()
-    return set(zip(t["encounter_id"], t["method"], t["seed"], strict=True))
+    """The (encounter id, method, seed) of every run with a result (not ``lost``)."""
+    t = read_rows(out_dir).select(["encounter_id", "method", "seed", "status"]).to_pydict()
+    return {
+        (e, m, s)
+        for e, m, s, st in zip(t["encounter_id"], t["method"], t["seed"], t["status"], strict=True)
+        if st != LOST
+    }
+
+
+def _json_value(v: Any) -> Any:
+    return None if isinstance(v, float) and not math.isfinite(v) else v
 
 
 class ResultWriter:
-    """Buffers rows and writes them as parts of the dataset.
+    """Journals each row as it comes and writes them as parts of the dataset.
 
     Parameters
     ----------
     out_dir : pathlib.Path
-        The campaign's output folder.
+        The campaign's output folder. A journal left by a campaign that was killed is
+        compacted into a part first.
     every : int
         Rows per part (a part is also written by :meth:`flush`).
     """
 
     def __init__(self, out_dir: Path, every: int = 50) -> None:
+        self._out = out_dir
         self._folder = out_dir / RUNS
         self._folder.mkdir(parents=True, exist_ok=True)
         self._rows: list[dict[str, Any]] = []
@@ -75,28 +140,66 @@ class ResultWriter:
         existing = _part_paths(out_dir)
         self._next = int(existing[-1].stem.split("-")[1]) + 1 if existing else 0
         self.written = 0
+        self._journal_path = self._folder / JOURNAL
+        self.compacted = self._compact()
+        self._journal = open(self._journal_path, "ab")  # noqa: SIM115 (closed in close())
+
+    def _compact(self) -> int:
+        """Write the journal's rows that no part holds as a part; returns how many."""
+        rows = journal_rows(self._out)
+        if not rows:
+            self._journal_path.unlink(missing_ok=True)
+            return 0
+        in_parts: dict[tuple[str, str, int], str] = {}
+        for p in _part_paths(self._out):
+            t = pq.read_table(p, columns=["encounter_id", "method", "seed", "status"]).to_pydict()
+            for e, m, s, st in zip(
+                t["encounter_id"], t["method"], t["seed"], t["status"], strict=True
+            ):
+                in_parts[(e, m, s)] = st
+        # A part renamed just before the kill holds the journal's rows already.
+        fresh = [r for r in rows if in_parts.get(_key(r)) != r.get("status")]
+        if fresh:
+            self._write_part(fresh)
+        self._journal_path.unlink(missing_ok=True)
+        return len(fresh)
 
     def add(self, row: dict[str, Any]) -> None:
-        """Buffer one row; write a part when ``every`` are buffered."""
+        """Journal one row (durable on return); write a part when ``every`` are buffered."""
+        line = json.dumps({k: _json_value(row.get(k)) for k in SCHEMA.names}) + "\n"
+        self._journal.write(line.encode())
+        self._journal.flush()
+        os.fsync(self._journal.fileno())
         self._rows.append(row)
         if len(self._rows) >= self._every:
             self.flush()
 
     def extend(self, rows: Iterable[dict[str, Any]]) -> None:
-        """Buffer several rows."""
+        """Add several rows."""
         for r in rows:
             self.add(r)
 
-    def flush(self) -> None:
-        """Write the buffered rows as one part (atomically: temporary name, then rename)."""
-        if not self._rows:
-            return
-        columns = {f.name: [r.get(f.name) for r in self._rows] for f in SCHEMA}
-        table = pa.Table.from_pydict(columns, schema=SCHEMA)
+    def _write_part(self, rows: list[dict[str, Any]]) -> None:
         final = self._folder / f"part-{self._next:06d}.parquet"
         tmp = final.with_suffix(".parquet.tmp")
-        pq.write_table(table, tmp)
+        pq.write_table(_table(rows), tmp)
         os.replace(tmp, final)
         self._next += 1
+
+    def flush(self) -> None:
+        """Write the buffered rows as one part (temporary name, then rename), then empty the
+        journal."""
+        if not self._rows:
+            return
+        self._write_part(self._rows)
         self.written += len(self._rows)
         self._rows = []
+        self._journal.truncate(0)
+        self._journal.flush()
+        os.fsync(self._journal.fileno())
+
+    def close(self) -> None:
+        """Flush and close the journal (removed: every row is in a part)."""
+        self.flush()
+        self._journal.close()
+        self._journal_path.unlink(missing_ok=True)

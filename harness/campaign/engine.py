@@ -3,10 +3,13 @@
 By default on a ``dask.distributed`` LocalCluster of one single-threaded worker process per
 core (JSBSim is per process); with ``scheduler`` on an existing cluster
 (``tcp://HOST:PORT``), whose workers must have the harness installed. Rows already in the
-output folder are skipped (resume); results are written as they complete; Ctrl-C cancels
-what is left and leaves every finished row written.
+output folder are skipped (resume); each result is durable as it completes
+(:mod:`harness.campaign.dataset`); Ctrl-C, SIGTERM or SIGHUP cancel what is left and leave
+every finished row written. One campaign at a time writes to a folder (a lock). A run whose
+worker process died is not a result: its row has status ``lost`` and a rerun flies it again.
 """
 
+import fcntl
 import json
 import os
 import time
@@ -15,11 +18,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from harness.campaign.dataset import ResultWriter, done_keys
+from harness.campaign.dataset import LOST, ResultWriter, done_keys
 from harness.campaign.encounters import build_encounters
 from harness.campaign.spec import CampaignSpec
 from harness.campaign.task import RunTask, error_row, planner_section, run_task
 from harness.errors import HarnessError
+from harness.run.signals import StopFlag
 
 ProgressFn = Callable[[int, int, int], None]  # (done, failed, total) after each row
 IN_FLIGHT_PER_WORKER = 4  # tasks submitted ahead per worker
@@ -42,9 +46,15 @@ class CampaignOutcome:
     wall_s : float
         Wall time of the runs [s] (after the cluster started).
     workers : int
-        Workers of the cluster.
+        Worker processes that flew at least one run.
     interrupted : bool
-        Stopped by Ctrl-C.
+        Stopped by Ctrl-C or a stop signal.
+    lost : int
+        Runs whose worker died for good (status ``lost``: flown again by a rerun).
+    compacted : int
+        Rows of an earlier, killed campaign recovered from its journal at the start.
+    stopped_by : str
+        The stop signal's name (``SIGTERM``), empty for Ctrl-C or none.
     """
 
     total: int
@@ -54,6 +64,9 @@ class CampaignOutcome:
     wall_s: float
     workers: int
     interrupted: bool = False
+    lost: int = 0
+    compacted: int = 0
+    stopped_by: str = ""
 
     @property
     def runs_per_minute(self) -> float:
@@ -104,6 +117,7 @@ def run_campaign(
     workers: int | None = None,
     limit: int | None = None,
     progress: ProgressFn | None = None,
+    stop: StopFlag | None = None,
 ) -> CampaignOutcome:
     """Fly every run not yet in ``out_dir`` and write its row.
 
@@ -123,10 +137,69 @@ def run_campaign(
         Run at most this many of the remaining runs (a sample).
     progress : callable, optional
         Called with (done, failed, total) after each finished run.
+    stop : StopFlag, optional
+        Read after each finished run: once a stop signal has set it, what is left is
+        cancelled (as for Ctrl-C).
+
+    Raises
+    ------
+    HarnessError
+        Another campaign is writing to ``out_dir``, or it holds another campaign's rows.
     """
+    tasks = campaign_tasks(spec, campaign_path, out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lock = _lock(out_dir)
+    try:
+        return _run_locked(
+            spec, campaign_path, out_dir, tasks, scheduler, workers, limit, progress, stop
+        )
+    finally:
+        lock.close()
+
+
+LOCK = "campaign.lock"
+
+
+def _lock(out_dir: Path) -> Any:
+    """An exclusive lock on ``out_dir`` for this process (released when closed or when the
+    process dies).
+
+    Raises
+    ------
+    HarnessError
+        Another ``harness campaign run`` holds it.
+    """
+    f = open(out_dir / LOCK, "a+")  # noqa: SIM115 (closed by the caller)
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.seek(0)
+        holder = f.read().strip() or "another process"
+        f.close()
+        raise HarnessError(
+            f"{out_dir}: another harness campaign run is writing to it ({holder}); wait for "
+            "it to finish or give another --out"
+        ) from None
+    f.seek(0)
+    f.truncate()
+    f.write(f"pid {os.getpid()}\n")
+    f.flush()
+    return f
+
+
+def _run_locked(
+    spec: CampaignSpec,
+    campaign_path: Path,
+    out_dir: Path,
+    tasks: list[RunTask],
+    scheduler: str | None,
+    workers: int | None,
+    limit: int | None,
+    progress: ProgressFn | None,
+    stop: StopFlag | None,
+) -> CampaignOutcome:
     from dask.distributed import as_completed
 
-    tasks = campaign_tasks(spec, campaign_path, out_dir)
     meta_path = out_dir / "campaign.json"
     if meta_path.is_file():
         try:
@@ -138,20 +211,19 @@ def run_campaign(
                 f"{out_dir}: holds the rows of campaign {earlier!r}, not {spec.name!r}; "
                 "give another --out (a folder resumes only its own campaign)"
             )
-    out_dir.mkdir(parents=True, exist_ok=True)
     meta = {"name": spec.name, "file": str(campaign_path), "methods": spec.methods,
             "seeds": spec.seeds, "runs": len(tasks),
             "encounters": len({t.encounter.id for t in tasks})}  # fmt: skip
     meta_path.write_text(json.dumps(meta, indent=1), encoding="utf-8")
+    writer = ResultWriter(out_dir)  # first: compacts the journal of a killed campaign
     done = done_keys(out_dir)
     todo = [t for t in tasks if t.key not in done]
     if limit is not None:
         todo = todo[: max(0, limit)]
-    writer = ResultWriter(out_dir)
-    finished = failed = 0
+    finished = failed = lost = 0
     interrupted = False
+    ran_on: set[object] = set()
     client = _client(scheduler, workers) if todo else None
-    n_workers = len(client.scheduler_info()["workers"]) if client is not None else 0
     start = time.perf_counter()
     try:
         if client is not None:
@@ -168,6 +240,7 @@ def run_campaign(
                 futures[f] = t
                 return f
 
+            n_workers = len(client.scheduler_info()["workers"])
             window = max(4, IN_FLIGHT_PER_WORKER * max(n_workers, 1))
             queue = as_completed([f for f in (submit_next() for _ in range(window)) if f])
             try:
@@ -175,21 +248,29 @@ def run_campaign(
                     task = futures.pop(future)
                     try:
                         row = future.result()
-                    except Exception as exc:  # a worker lost mid-run: the run's row says so
-                        row = error_row(task, f"{type(exc).__name__}: {exc}")
-                    following = submit_next()
+                    except Exception:  # its worker process died (Dask gave up on it)
+                        row = {
+                            **error_row(task, LOST_DETAIL),
+                            "status": LOST,
+                        }
+                    ran_on.add(row.pop("worker", None))
+                    stopping = stop is not None and stop.requested
+                    following = None if stopping else submit_next()
                     if following is not None:
                         queue.add(following)
                     writer.add(row)
                     finished += 1
                     failed += row["status"] == "error"
+                    lost += row["status"] == LOST
                     if progress is not None:
                         progress(finished, failed, len(todo))
+                    if stopping:
+                        raise KeyboardInterrupt
             except KeyboardInterrupt:
                 interrupted = True
                 client.cancel(list(futures))
     finally:
-        writer.flush()
+        writer.close()
         if client is not None:
             cluster = getattr(client, "cluster", None)
             client.close()
@@ -201,6 +282,15 @@ def run_campaign(
         done=finished,
         failed=failed,
         wall_s=time.perf_counter() - start,
-        workers=n_workers,
+        workers=len(ran_on - {None}),
         interrupted=interrupted,
+        lost=lost,
+        compacted=writer.compacted,
+        stopped_by=stop.name if stop is not None else "",
     )
+
+
+LOST_DETAIL = (
+    "the worker process flying it died (killed, out of memory) and was not replaced in "
+    "time; not a result: a rerun flies it again"
+)

@@ -11,7 +11,7 @@ from typing import Any
 
 from harness.campaign import report_plots as plots
 from harness.campaign import report_tables
-from harness.campaign.dataset import read_rows
+from harness.campaign.dataset import LOST, read_rows
 from harness.campaign.stats import (
     CostStats,
     MethodStats,
@@ -161,6 +161,7 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
     costs = _cost_table(cost_stats)
     groups = report_tables.group_tables(rows, methods)
     encounters = len({r["encounter_id"] for r in rows})
+    lost = [r for r in rows if r["status"] == LOST]
     intro = (
         f"{len(rows)} runs: {encounters} encounters × {len(methods)} methods"
         f" ({', '.join(methods)}) × seeds {sorted({r['seed'] for r in rows})}"
@@ -170,6 +171,7 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
             else ""
         )
         + f". Wall time per run: mean {sum(r['wall_s'] or 0 for r in rows) / len(rows):.1f} s."
+        + (f" {len(lost)} lost with their worker: not in any rate." if lost else "")
     )
     definitions = (
         "NMAC: horizontal < 500 ft and vertical < 100 ft at once. LoWC (DO-365, DAIDALUS "
@@ -179,6 +181,7 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
     )
     induced = {m: _induced(rows, m) for m in methods if m != "none"}
     errors = [r for r in rows if r["status"] == "error"]
+    lost = [r for r in rows if r["status"] == LOST]
     md = [f"# Campaign report: {name}", "", intro, "", definitions, "",
           "| " + " | ".join(table[0]) + " |", "|" + "---|" * len(table[0])]  # fmt: skip
     md += ["| " + " | ".join(r) + " |" for r in table[1:]]
@@ -193,6 +196,11 @@ of the tables: per method its ``stats`` and ``costs``, NaN as null) for the data
         md += [f"- {i['encounter']} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m → "
                f"{_f(i['method_min_3d_m'], 0)} m{' NMAC' if i['nmac'] else ''}; {i['params']}"
                for i in items[:50]]  # fmt: skip
+    if lost:
+        md += ["", f"## Runs lost with their worker: {len(lost)}", "",
+               "Not results (the worker process flying them died): kept out of every rate "
+               "above; `harness campaign run` again flies them.", ""]  # fmt: skip
+        md += [f"- {r['encounter_id']} {r['method']} seed {r['seed']}" for r in lost[:50]]
     if errors:
         md += ["", f"## Runs that failed: {len(errors)}", ""]
         md += [f"- {r['encounter_id']} {r['method']} seed {r['seed']}: {r['error']}"

@@ -13,6 +13,8 @@ its other methods and seeds), model load and trim. ``harness bench campaign`` me
 import functools
 import json
 import math
+import os
+import socket
 import time
 import traceback
 from dataclasses import dataclass
@@ -231,4 +233,5 @@ def run_task(task: RunTask) -> dict[str, Any]:
         log.unlink()
         log = None
     row["log"] = str(log) if log is not None and log.exists() else None
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"  # not a column: workers counted
     return row

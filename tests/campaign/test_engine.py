@@ -187,3 +187,78 @@ def test_an_output_folder_resumes_only_its_own_campaign(tmp_path) -> None:
     (out / "campaign.json").write_text('{"name": "another"}', encoding="utf-8")
     with pytest.raises(HarnessError, match="holds the rows of campaign 'another'"):
         run_campaign(load_campaign(path), path, out, workers=1)
+
+
+def _start(path: Path, out: Path) -> subprocess.Popen[str]:
+    cmd = [sys.executable, "-m", "harness", "campaign", "run", str(path), "--out", str(out),
+           "--workers", "1"]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    return subprocess.Popen(
+        cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True,  # its own process group: the client and its workers
+    )  # fmt: skip
+
+
+def _wait_for_a_run(proc: subprocess.Popen[str]) -> None:
+    assert proc.stdout is not None
+    for line in proc.stdout:  # not a terminal: a line every tenth of the runs
+        if "runs," in line and not line.split(": ")[1].startswith("0/"):
+            return
+    pytest.fail("the campaign ended before a run finished")
+
+
+def test_a_killed_campaign_keeps_every_finished_run_and_a_rerun_flies_the_rest(
+    tmp_path,
+) -> None:
+    path = write(tmp_path, 6)
+    out = tmp_path / "out"
+    proc = _start(path, out)
+    _wait_for_a_run(proc)
+    os.killpg(proc.pid, signal.SIGKILL)  # the client and its workers, as a power cut would
+    proc.wait(timeout=60)
+    done = read_rows(out).num_rows  # from the journal: no part of 50 was ever written
+    assert 1 <= done < 12
+    rest = run_campaign(load_campaign(path), path, out, workers=1)
+    assert rest.compacted == done and rest.skipped == done and rest.done == 12 - done
+    assert rest.workers == 1
+    assert read_rows(out).num_rows == 12 and not (out / "runs" / "journal.jsonl").exists()
+
+
+def test_sigterm_stops_a_campaign_with_its_rows_and_a_second_run_is_refused(tmp_path) -> None:
+    path = write(tmp_path, 6)
+    out = tmp_path / "out"
+    proc = _start(path, out)
+    _wait_for_a_run(proc)
+    second = subprocess.run(
+        [sys.executable, "-m", "harness", "campaign", "run", str(path), "--out", str(out)],
+        env={**os.environ, "PYTHONPATH": str(REPO)}, capture_output=True, text=True,
+        timeout=120,
+    )  # fmt: skip
+    assert second.returncode == 2
+    assert "another harness campaign run is writing to it" in second.stderr
+    assert "Traceback" not in second.stderr
+    proc.send_signal(signal.SIGTERM)
+    stdout, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, err
+    assert "stopped by SIGTERM" in stdout and "Traceback" not in err
+    assert 1 <= read_rows(out).num_rows < 12
+
+
+def test_a_run_lost_with_its_worker_is_flown_again_and_replaced(tmp_path) -> None:
+    from harness.campaign.dataset import LOST, SCHEMA, ResultWriter, done_keys, journal_rows
+
+    out = tmp_path / "out"
+    base = {f.name: None for f in SCHEMA} | {"campaign": "c", "method": "dgg", "seed": 1}
+    w = ResultWriter(out)
+    w.add({**base, "encounter_id": "a", "status": "ok", "min_3d_m": 100.0})
+    w.add({**base, "encounter_id": "b", "status": LOST, "error": "lost"})
+    w.close()
+    assert done_keys(out) == {("a", "dgg", 1)}  # the lost run is to be flown again
+    w = ResultWriter(out)
+    w.add({**base, "encounter_id": "b", "status": "ok", "min_3d_m": 50.0})
+    with open(out / "runs" / "journal.jsonl", "ab") as f:
+        f.write(b'{"encounter_id": "c", "meth')  # a line torn by a kill
+    assert [r["encounter_id"] for r in journal_rows(out)] == ["b"]
+    t = read_rows(out).to_pydict()  # the part's lost row replaced by the journal's
+    assert sorted(zip(t["encounter_id"], t["status"], strict=True)) == [("a", "ok"), ("b", "ok")]
+    assert done_keys(out) == {("a", "dgg", 1), ("b", "dgg", 1)}
