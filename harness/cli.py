@@ -55,7 +55,7 @@ _COMMANDS = {
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``harness`` console command."""
     args = build_parser().parse_args(argv)
-    console = Console() if sys.stdout.isatty() else Console(width=120)
+    console = _Console() if sys.stdout.isatty() else _Console(width=120)
     try:
         return _COMMANDS[args.command](args, console)
     except HarnessError as exc:
@@ -64,6 +64,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("harness: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        return _stdout_closed()
+
+
+class _Console(Console):
+    """Rich's console, but a closed stdout reaches :func:`main` (rich would exit 1 silently)."""
+
+    def on_broken_pipe(self) -> None:
+        """Raise, for :func:`main` to say so and exit with the shell's code."""
+        raise BrokenPipeError
+
+
+EXIT_BROKEN_PIPE = 128 + 13  # the shell's code for SIGPIPE
+
+
+def _stdout_closed() -> int:
+    """The reader of stdout went away (``| head -1``, ``| true``): no traceback, one line, and
+    no second error when Python flushes stdout at exit."""
+    import os
+
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    os.close(devnull)
+    print("harness: the output was closed before it was all written (broken pipe)", file=sys.stderr)
+    return EXIT_BROKEN_PIPE
 
 
 if __name__ == "__main__":
