@@ -122,7 +122,7 @@ def load_model_text(
         return model.model_validate(_plain(data))
     except ValidationError as exc:
         tags = _UNION_TAGS | union_tags
-        lines = _format_errors(exc, data, filename, model, tags, MAX_ERROR_LINES)
+        lines = _format_errors(exc, data, filename, model, tags, MAX_ERROR_LINES, overrides)
         more = exc.error_count() - len(lines)
         if more > 0:
             lines.append(f"{filename}: … and {more} more errors")
@@ -309,8 +309,11 @@ def _format_errors(
     model: type[BaseModel] = Scenario,
     tags: frozenset[str] = _UNION_TAGS,
     limit: int | None = None,
+    overrides: Sequence[str] = (),
 ) -> list[str]:
     lines: list[str] = []
+    # An error in a value a --set gave is that argument's, not the file's.
+    given = {item.partition("=")[0].strip(): item for item in overrides}
     for err in exc.errors(include_url=False):
         if limit is not None and len(lines) >= limit:
             break
@@ -338,5 +341,10 @@ def _format_errors(
             if not isinstance(err.get("input"), dict | list):
                 msg += f" (got {err.get('input')!r})"
             path = _path(loc, tagged, tags)
-        lines.append(f"{filename}:{line + 1}:{col + 1}: {path}: {msg}")
+        keys = ".".join(str(k) for k in loc if k not in tags)
+        setter = next(
+            (item for p, item in given.items() if keys == p or keys.startswith(p + ".")), None
+        )
+        where = f"--set {setter}" if setter is not None else f"{filename}:{line + 1}:{col + 1}"
+        lines.append(f"{where}: {path}: {msg}")
     return lines

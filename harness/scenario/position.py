@@ -6,11 +6,18 @@ from pydantic import Discriminator, Field, Tag
 
 from harness.scenario.base import StrictModel as _Strict
 
+# The flat ENU frame and the models' envelopes bound where an aircraft may start: within
+# 1000 km of the origin, from 500 m below it to 40 km above it.
+HORIZONTAL_LIMIT_M = 1_000_000.0
+_Horizontal = Annotated[float, Field(ge=-HORIZONTAL_LIMIT_M, le=HORIZONTAL_LIMIT_M)]
+_Height = Annotated[float, Field(ge=-500.0, le=40_000.0)]
+
 
 class EnuPosition(_Strict):
-    """A position in the scenario's ENU frame [m]: east, north, up (height above the origin)."""
+    """A position in the scenario's ENU frame [m]: east, north, up (height above the origin),
+    east and north within ±1000 km, up from −500 m to 40 km."""
 
-    enu_m: tuple[float, float, float]
+    enu_m: tuple[_Horizontal, _Horizontal, _Height]
 
 
 class GeodeticPosition(_Strict):
@@ -18,7 +25,7 @@ class GeodeticPosition(_Strict):
 
     lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)]
     lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)]
-    alt_msl_m: float
+    alt_msl_m: Annotated[float, Field(ge=-500.0, le=40_000.0)]
 
 
 def _position_kind(value: object) -> str | None:
