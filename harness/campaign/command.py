@@ -109,7 +109,8 @@ def _run(args: argparse.Namespace, console: Any) -> int:
             "worker process (killed, out of memory): not results; run again to fly them"
         )
     if outcome.interrupted:
-        how = f"stopped by {outcome.stopped_by}" if outcome.stopped_by else "interrupted"
+        by = outcome.stopped_by
+        how = f"stopped by {by}" if by not in ("", "SIGINT") else "interrupted"
         console.print(f"{how}: the rows finished so far are written; run again to resume")
         return stop.exit_code if stop.requested else EXIT_INTERRUPTED
     return EXIT_OK

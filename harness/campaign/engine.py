@@ -12,6 +12,8 @@ worker process died is not a result: its row has status ``lost`` and a rerun fli
 import fcntl
 import json
 import os
+import signal
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -99,13 +101,22 @@ def _client(scheduler: str | None, workers: int | None) -> Any:
     if scheduler is not None:
         return Client(scheduler, timeout="30s")
     n = max(1, workers or os.cpu_count() or 1)
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=":0",
-        silence_logs=40,  # errors only: a campaign's output is its progress bar
-    )
+    # Ctrl-C at a terminal signals the whole process group: the workers start with SIGINT
+    # ignored (a disposition a new process inherits), so that only this process handles it
+    # (cancelling what is left) instead of each worker printing its KeyboardInterrupt.
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=":0",
+            silence_logs=40,  # errors only: a campaign's output is its progress bar
+        )
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
     return Client(cluster)
 
 

@@ -159,18 +159,13 @@ def test_logs_are_kept_only_for_the_runs_asked(tmp_path, policy: str) -> None:
 def test_ctrl_c_leaves_a_readable_dataset_and_the_rest_resumes(tmp_path) -> None:
     path = write(tmp_path, 6)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "harness", "campaign", "run", str(path), "--out", str(out),
-           "--workers", "1"]  # fmt: skip
-    env = {**os.environ, "PYTHONPATH": str(REPO)}
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert proc.stdout is not None
-    for line in proc.stdout:  # not a terminal: a line every tenth of the runs
-        if "runs," in line and not line.startswith("small: 0/"):
-            break
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=120)
+    proc = _start(path, out)
+    _wait_for_a_run(proc)
+    os.killpg(proc.pid, signal.SIGINT)  # as Ctrl-C at a terminal: the whole process group
+    stdout, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
-    assert "Traceback" not in err
+    assert "interrupted: the rows finished so far are written" in stdout
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err  # not the workers'
     done = read_rows(out).num_rows
     assert 1 <= done < 12
     rest = run_campaign(load_campaign(path), path, out, workers=2)
