@@ -163,6 +163,104 @@ def shipped_scenarios() -> list[ShippedScenario]:
     return out
 
 
+@dataclass(frozen=True)
+class ShippedFile:
+    """A shipped file that is not a scenario: a campaign, a settings file or an encounter.
+
+    Attributes
+    ----------
+    name : str
+        Its file name without its extension (a campaign's: ``harness campaign run NAME``).
+    folder : str
+        Its folder below the scenarios root.
+    path : pathlib.Path
+        The file.
+    kind : str
+        ``campaign`` (``campaigns/*.yaml``), ``settings`` (``*.set``, for ``--set-file``) or
+        ``daa`` (DAIDALUS ``*.daa`` encounters, for ``harness import daa``).
+    """
+
+    name: str
+    folder: str
+    path: Path
+    kind: str
+
+    @functools.cached_property
+    def description(self) -> str:
+        """The first sentence of what the file says about itself."""
+        if self.kind == "campaign":
+            return _first_sentence(self.path)
+        if self.kind == "settings":
+            return _sentence(" ".join(_leading_comment(self.path).split()))
+        return _daa_description(self.path)
+
+
+def shipped_files() -> list[ShippedFile]:
+    """The shipped campaigns, settings files and DAIDALUS encounters, by kind, then folder
+    and name."""
+    root = shipped_scenarios_dir()
+    if root is None:
+        return []
+    found = [(p, "campaign") for p in sorted((root / CAMPAIGNS_FOLDER).glob("*.yaml"))]
+    found += [(p, "settings") for p in sorted(root.rglob("*.set"))]
+    found += [(p, "daa") for p in sorted(root.rglob("*.daa"))]
+    out = []
+    for path, kind in found:
+        folder = path.parent.relative_to(root).as_posix()
+        out.append(ShippedFile(path.stem, "" if folder == "." else folder, path, kind))
+    return out
+
+
+def find_campaign(given: str | Path) -> Path:
+    """The campaign file a command was given: a path, or a shipped campaign's name.
+
+    Raises
+    ------
+    HarnessError
+        When it is neither, naming the closest shipped names.
+    """
+    path = Path(given)
+    if path.exists():
+        return path
+    text = str(given).removesuffix(".yaml").removeprefix(f"{CAMPAIGNS_FOLDER}/")
+    campaigns = [f for f in shipped_files() if f.kind == "campaign"]
+    for f in campaigns:
+        if f.name == text:
+            return f.path
+    close = difflib.get_close_matches(text, [f.name for f in campaigns], n=3)
+    hint = f" (did you mean {', '.join(close)}?)" if close else ""
+    raise HarnessError(
+        f"{given}: no such campaign file or shipped campaign{hint}; harness scenarios lists"
+        " the shipped ones"
+    )
+
+
+def _leading_comment(path: Path) -> str:
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError):
+        return ""
+    out = []
+    for line in lines:
+        if not line.startswith("#"):
+            break
+        out.append(line.lstrip("#").strip())
+    return " ".join(out)
+
+
+def _daa_description(path: Path) -> str:
+    """A ``.daa`` file's row in its folder's README table (``| `NAME.daa`, ... | what |``)."""
+    try:
+        readme = (path.parent / "README.md").read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return ""
+    for line in readme.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 2 and f"`{path.name}`" in cells[0]:
+            return cells[1][:1].upper() + cells[1][1:]
+    return ""
+
+
 def find_scenario(given: str | Path) -> Path:
     """The scenario file a command was given: a path, or a shipped scenario's name.
 

@@ -59,7 +59,9 @@ def _run(args: argparse.Namespace, console: Any) -> int:
 
     from harness.campaign.engine import run_campaign
     from harness.campaign.spec import load_campaign
+    from harness.catalog import find_campaign
 
+    args.file = find_campaign(args.file)
     spec = load_campaign(args.file, tuple(args.set))
     if args.out.exists() and not args.out.is_dir():
         raise HarnessError(f"--out {args.out}: is a file, expected a folder")

@@ -12,7 +12,7 @@ def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
     """``harness scenarios``."""
     from rich.table import Table
 
-    from harness.catalog import shipped_scenarios, shipped_scenarios_dir
+    from harness.catalog import shipped_files, shipped_scenarios, shipped_scenarios_dir
 
     table = Table(title=f"shipped scenarios ({shipped_scenarios_dir()})", title_justify="left")
     for column in ("name", "folder", "what it flies"):
@@ -21,6 +21,20 @@ def cmd_scenarios(args: argparse.Namespace, console: Console) -> int:
         table.add_row(s.name, s.folder, s.description)
     console.print(table)
     console.print("run one by name: harness run NAME (or FOLDER/NAME, or a path)")
+    files = shipped_files()
+    for kind, title, usage in (
+        ("campaign", "shipped campaigns", "harness campaign run NAME --out DIR"),
+        ("settings", "settings files", "harness sweep SCENARIO --set-file FILE"),
+        ("daa", "DAIDALUS encounters", "harness import daa FILE"),
+    ):
+        table = Table(title=f"{title} ({usage})", title_justify="left")
+        for column in ("name", "folder", "what it is"):
+            table.add_column(column, overflow="fold")
+        for f in files:
+            if f.kind == kind:
+                table.add_row(f.path.name if kind != "campaign" else f.name, f.folder,
+                              f.description)  # fmt: skip
+        console.print(table)
     return EXIT_OK
 
 

@@ -23,3 +23,24 @@ def test_a_sentence_runs_past_figure_and_equation_numbers(tmp_path) -> None:
         encoding="utf-8",
     )
     assert _first_sentence(f) == "Flies Fig. 4.3, e.g. the head-on of eq. 12."
+
+
+def test_shipped_campaigns_settings_and_encounters_are_found_by_name(capsys) -> None:
+    import pytest
+
+    from harness.catalog import find_campaign, shipped_files
+    from harness.cli import main
+    from harness.errors import HarnessError
+
+    files = shipped_files()
+    assert {f.kind for f in files} == {"campaign", "settings", "daa"}
+    for f in files:
+        assert f.description and not f.description.endswith(_ABBREVIATIONS), f.path
+    assert find_campaign("ch4_geometry_ci").name == "ch4_geometry_ci.yaml"
+    assert find_campaign("campaigns/methods_ci.yaml").name == "methods_ci.yaml"
+    with pytest.raises(HarnessError, match="did you mean methods_ci"):
+        find_campaign("method_ci")
+    assert main(["scenarios"]) == 0
+    out = capsys.readouterr().out
+    assert "shipped campaigns" in out and "small_uav_ci" in out
+    assert "crosswind_ch4.set" in out and "H1_SUM.daa" in out
