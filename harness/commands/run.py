@@ -51,6 +51,12 @@ def _check_writable(path: Path) -> list[Path]:
     made (deepest first), for removal when the run fails before writing anything."""
     folder = path.parent
     made = [p for p in (folder, *folder.parents) if not p.exists()]
+    blocking = next((p for p in (folder, *folder.parents) if p.exists() and not p.is_dir()), None)
+    if blocking is not None:
+        raise HarnessError(
+            f"cannot write the log {path}: {blocking} is a file, not a folder; expected a "
+            "path whose folders are folders"
+        )
     try:
         folder.mkdir(parents=True, exist_ok=True)
         probe = folder / f".{path.name}.probe"

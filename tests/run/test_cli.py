@@ -104,6 +104,8 @@ def test_unwritable_log_path(write_scenario, short_head_on, tmp_path: Path) -> N
     blocker.write_text("not a folder")
     proc = harness("run", str(write_scenario(short_head_on())), "--out", str(blocker / "logs"))
     assert_clean_error(proc, "cannot write the log", str(blocker))
+    proc = harness("run", str(write_scenario(short_head_on())), "--out", str(blocker / "x.mcap"))
+    assert_clean_error(proc, f"{blocker} is a file, not a folder")  # not "File exists"
 
 
 def test_out_is_checked_before_the_run(write_scenario, short_head_on, tmp_path: Path) -> None:
