@@ -138,6 +138,9 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
         if result.log_path is not None:
             _thesis_tracking(scenario.name, result.log_path, console)
             console.print(f"log: {result.log_path}")
+    if result.log_error is not None:
+        print(f"harness: {result.log_error}", file=sys.stderr)
+        return EXIT_USAGE
     status = EXIT_OK
     if stop.requested:
         status = stop.exit_code  # 130, 143 or 129, even if the run had just ended

@@ -4,6 +4,7 @@ The file is written under a temporary name (``.part``) and renamed when finished
 with the final name is always a complete, readable MCAP.
 """
 
+import contextlib
 import json
 import math
 import os
@@ -146,6 +147,8 @@ class LogWriter:
         self._channel(ch.EVENTS_TOPIC, self._schema("harness.Event", ch.EVENT_SCHEMA))
         self._channel(ch.SUMMARY_TOPIC, self._schema("harness.RunSummary", ch.SUMMARY_SCHEMA))
         self._closed = False
+        # The first write that failed (a full disk, say): nothing more is written after it.
+        self.failed: OSError | None = None
 
     def register_json(self, topic: str, schema: dict[str, Any]) -> None:
         """Register a further JSON channel (its schema's ``title`` names it)."""
@@ -161,13 +164,23 @@ class LogWriter:
         self._add_at(self._channels[topic], ch.LOG_EPOCH_NS + round(t_s * 1e9), data)
 
     def _add_at(self, cid: int, t_ns: int, data: bytes) -> None:
+        if self.failed is not None:
+            return
         seq = self._seq.get(cid, 0)
         self._seq[cid] = seq + 1
-        self._w.add_message(cid, t_ns, data, t_ns, seq)
+        try:
+            self._w.add_message(cid, t_ns, data, t_ns, seq)
+        except OSError as exc:  # the run goes on; close() says the log was not written
+            self.failed = exc
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         """Add a metadata record."""
-        self._w.add_metadata(name, data)
+        if self.failed is not None:
+            return
+        try:
+            self._w.add_metadata(name, data)
+        except OSError as exc:
+            self.failed = exc
 
     def json(self, topic: str, t_s: float, obj: dict[str, Any]) -> None:
         """Log a JSON message on a registered topic at simulation time ``t_s`` [s]."""
@@ -272,14 +285,34 @@ class LogWriter:
         self._add(ch.SCENE_TOPIC, t_s, fm.SceneUpdate(entities=entities).encode())
 
     def close(self) -> Path:
-        """Finish the MCAP and move it to its final name; returns that name."""
+        """Finish the MCAP and move it to its final name; returns that name.
+
+        Raises
+        ------
+        LogError
+            A write failed (during the run or now: a full disk, a lost mount). The log is
+            not finished; what reached the disk stays in ``NAME.mcap.part``, which
+            ``harness recover`` salvages.
+        """
         if self._closed:
             return self.path
         self._closed = True
-        self._w.finish()
-        self._file.close()
-        os.replace(self.part, self.path)
-        return self.path
+        if self.failed is None:
+            try:
+                self._w.finish()
+                self._file.close()
+                os.replace(self.part, self.path)
+                return self.path
+            except OSError as exc:
+                self.failed = exc
+        with contextlib.suppress(OSError):  # the same failure again: nothing more to write
+            self._file.close()
+        size = self.part.stat().st_size if self.part.exists() else 0
+        raise LogError(
+            f"the log could not be written: {self.failed.strerror or self.failed}; the run "
+            f"went on without it; the {size} bytes written are in {self.part} (harness "
+            "recover salvages what is whole)"
+        )
 
     def discard(self) -> None:
         """Abandon the file (used only when nothing was simulated)."""

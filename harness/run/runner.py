@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import harness
+from harness.errors import LogError
 from harness.metrics.avoidance import PlannerTiming, avoidance_summaries
 from harness.metrics.control import control_summaries
 from harness.metrics.goal import GoalMonitor
@@ -74,6 +75,9 @@ class RunResult:
         summary: it differs from run to run).
     plans : dict[str, list[Plan]]
         The plans each sense-and-avoid pilot's planner returned, in order, by aircraft id.
+    log_error : LogError | None
+        Why the log could not be written (a full disk), with ``log_path`` None; the summary
+        is the run's all the same.
     """
 
     summary: RunSummary
@@ -81,6 +85,7 @@ class RunResult:
     error: BaseException | None = None
     planner_timing: dict[str, PlannerTiming] = field(default_factory=dict)
     plans: dict[str, list[Plan]] = field(default_factory=dict)
+    log_error: LogError | None = None
 
 
 @dataclass(frozen=True)
@@ -397,6 +402,7 @@ def _fly(
         goals=[g.summary() for g in goals],
     )
     path = None
+    log_error: LogError | None = None
     if log is not None:
         log_events(log, pilots, n_events)
         if landing is not None:
@@ -423,14 +429,17 @@ def _fly(
             },
         )
         log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
-        path = log.close()
+        try:
+            path = log.close()
+        except LogError as exc:
+            log_error = exc
     timing = {
         aid: pt
         for aid, p in pilots.items()
         if isinstance(pt := getattr(p, "planner_timing", None), PlannerTiming)
     }
     plans = {aid: list(p.plans) for aid, p in pilots.items() if isinstance(p, SenseAvoidPilot)}
-    return RunResult(summary, path, error, timing, plans)
+    return RunResult(summary, path, error, timing, plans, log_error)
 
 
 def wall_clock_pacer(factor: float) -> ProgressFn:

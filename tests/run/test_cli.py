@@ -228,3 +228,26 @@ def test_sweep_fails_when_a_seed_fails_its_expect_block(write_scenario, short_he
     assert cells[2] == "2" and cells[6] == "0/2" and cells[7] == "0"
     # Each failing seed names the checks it missed.
     assert "seed 1: min_separation_3d_m[own-intr]" in sweep.stdout.replace("\n", "")
+
+
+def test_a_log_that_cannot_be_written_mid_run_is_one_line_after_the_summary(
+    tmp_path: Path,
+) -> None:
+    import resource
+    import signal
+
+    def small_files() -> None:  # a full disk, as the run sees it: writes past 200 kB fail
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (200_000, 200_000))
+
+    log = tmp_path / "run.mcap"
+    proc = subprocess.run(
+        [sys.executable, "-m", "harness", "run", "ch4_s1", "--out", str(log)],
+        capture_output=True, text=True, timeout=600, preexec_fn=small_files,
+    )  # fmt: skip
+    assert proc.returncode == 2, proc.stderr
+    assert "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert "the log could not be written" in proc.stderr and "harness recover" in proc.stderr
+    assert "verdict: completed at 260.0 s" in proc.stdout  # the run went on to its end
+    part = log.with_name(log.name + ".part")
+    assert not log.exists() and part.is_file() and str(part) in proc.stderr
