@@ -7,7 +7,8 @@
 Writes each campaign's report (``harness campaign report``), copies its ``report.json`` to
 ``docs/methods/NAME.json`` and its figures to ``docs/methods/NAME/``, and rewrites the
 blocks between ``<!-- BEGIN NAME.… -->`` markers in docs/methods.md
-(tests/campaign/test_methods_doc.py checks that the document and the JSON agree).
+and the cost per run that sizes a cluster in docs/campaigns.md
+(tests/campaign/test_methods_doc.py checks that the documents and the JSON agree).
 """
 
 import argparse
@@ -40,7 +41,14 @@ def main() -> None:
         keep += [f"geometry_{m}.png" for m in report["methods"]]
         for f in keep:
             shutil.copyfile(files / f, out / name / f)
-        text = fill(text, campaign_blocks(name, report, f"methods/{name}"))
+        blocks = campaign_blocks(name, report, f"methods/{name}")
+        text = fill(text, {k: v for k, v in blocks.items() if not k.endswith(".sizing")})
+        if name == "methods":  # the cost per run that sizes a cluster
+            campaigns = ROOT / "docs" / "campaigns.md"
+            sizing = {k: v for k, v in blocks.items() if k.endswith(".sizing")}
+            campaigns.write_text(
+                fill(campaigns.read_text(encoding="utf-8"), sizing), encoding="utf-8"
+            )
     doc.write_text(text, encoding="utf-8")
     print(f"wrote {doc.relative_to(ROOT)} and docs/methods/")
 

@@ -4,7 +4,7 @@ ones the campaign measured and a test can tell when they differ.
 
 A block is the text between ``<!-- BEGIN KEY -->`` and ``<!-- END KEY -->`` on lines of
 their own; :func:`campaign_blocks` gives the blocks of one campaign (``NAME.summary``,
-``NAME.outcomes``, ``NAME.costs``, ``NAME.by_geometry``, ``NAME.by_intruder``,
+``NAME.sizing``, ``NAME.outcomes``, ``NAME.costs``, ``NAME.by_geometry``, ``NAME.by_intruder``,
 ``NAME.figures``), :func:`fill` writes them into a document and :func:`stale` names those
 that differ from what the document holds.
 """
@@ -33,8 +33,16 @@ def campaign_blocks(name: str, report: dict[str, Any], figures_dir: str) -> dict
     figures = [f"![separation CDF, every method]({figures_dir}/separation_cdf.png)", ""]
     figures += [f"![outcomes by geometry: {m}]({figures_dir}/geometry_{m}.png)" for m in methods]
     figures += ["", f"![compute time per plan]({figures_dir}/compute.png)"]
+    wall = float(report["mean_wall_s"])
+    sizing = (
+        f"Measured on this machine ({name}, {report['runs']} runs on two workers, one core "
+        f"each): {wall:.1f} s of wall time per run, so 100 000 such runs take about "
+        f"{wall * 100_000 / 3600:.0f} core-hours: {wall * 100_000 / 3600 / 64:.1f} hours on "
+        "64 workers, plus the cluster's start."
+    )
     blocks = {
         "summary": summary,
+        "sizing": sizing,
         "outcomes": "\n".join(markdown(tables["outcomes"])),
         "costs": "\n".join(markdown(tables["costs"])),
         "by_geometry": "\n".join([CELL_NOTE, "", *markdown(tables["by_geometry"])]),
