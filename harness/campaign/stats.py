@@ -67,6 +67,7 @@ class MethodStats:
     median_min_3d_m: float
     plan_compute_mean_s: float
     plan_compute_max_s: float
+    lost: int = 0
 
     @property
     def nmac_rate(self) -> float:
@@ -110,7 +111,7 @@ def method_stats(rows: list[dict[str, Any]], method: str) -> MethodStats:
     return MethodStats(
         method=method,
         runs=n,
-        errors=len(mine) - n,
+        errors=sum(r["status"] == "error" for r in mine),
         nmac=k_nmac,
         lowc=k_lowc,
         nmac_ci=wilson(k_nmac, n),
@@ -126,6 +127,7 @@ def method_stats(rows: list[dict[str, Any]], method: str) -> MethodStats:
         median_min_3d_m=seps[len(seps) // 2] if seps else math.nan,
         plan_compute_mean_s=sum(compute) / len(compute) if compute else math.nan,
         plan_compute_max_s=max(maxes) if maxes else math.nan,
+        lost=sum(r["status"] == "lost" for r in mine),
     )
 
 
