@@ -8,8 +8,8 @@ from pathlib import Path
 
 from rich.console import Console
 
+from harness.bench.gym import bench_gym, doc_block
 from harness.campaign.results_doc import fill
-from harness.gym.bench import bench_gym, doc_block
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,6 +1,6 @@
 """``ch4_geometry``-class encounters for the grid-MDP planners' encounter mode: the campaign
 generator's defaults (the RCAM at 150 m/s against a 737, d_safe 1852 m) at a few geometries,
-the ownship's planner section alone (``harness.run.bench_mdp.encounter_plan_times`` times them;
+the ownship's planner section alone (``harness.bench.mdp.encounter_plan_times`` times them;
 ``tests/plan/test_mdp_encounters.py`` flies them)."""
 
 from collections.abc import Sequence

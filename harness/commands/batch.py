@@ -116,9 +116,9 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             f"{args.scenario or '(the table)'}"
         )
     if args.scenario is None:
+        from harness.bench.scenario import bench_targets
+        from harness.bench.table import CH4_SCENARIO, CPA_LARGE_N, CPA_N, HEAD_ON_SCENARIO
         from harness.catalog import find_scenario
-        from harness.run.bench import bench_targets
-        from harness.run.bench_table import CH4_SCENARIO, CPA_LARGE_N, CPA_N, HEAD_ON_SCENARIO
 
         cpa_n = CPA_N if args.cpa_n is None else args.cpa_n
         cpa_large_n = CPA_LARGE_N if args.cpa_large_n is None else args.cpa_large_n
@@ -140,12 +140,12 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             f"not of harness bench {args.scenario}"
         )
     if str(args.scenario) == "bbo" and not args.scenario.exists():
-        from harness.run.bench_bbo import bench_bbo
+        from harness.bench.bbo import bench_bbo
 
         return bench_bbo(console, seeds=args.seeds)
     if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
+        from harness.bench.mdp import bench_mdp2d, bench_mdp3d
         from harness.campaign.mdp_encounters import ch4_scenarios
-        from harness.run.bench_mdp import bench_mdp2d, bench_mdp3d
 
         if str(args.scenario) == "mdp2d":
             return bench_mdp2d(console, args.repeats or 20, ch4_scenarios("mdp"))
@@ -163,18 +163,18 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             return 0
         return bench_mdp3d(console, args.repeats or 10, ch4_scenarios("mdp3d"))
     if str(args.scenario) == "plans" and not args.scenario.exists():
-        from harness.campaign.bench_plans import bench_plans
+        from harness.bench.plans import bench_plans
 
         return bench_plans(console, encounters=args.encounters)
     if str(args.scenario) == "gym" and not args.scenario.exists():
-        from harness.gym.bench import bench_gym
+        from harness.bench.gym import bench_gym
 
         return bench_gym(console, episodes=args.encounters, json_out=args.out)
     if str(args.scenario) == "campaign" and not args.scenario.exists():
-        from harness.campaign.bench import bench_campaign
+        from harness.bench.campaign import bench_campaign
 
         return bench_campaign(console)
+    from harness.bench.scenario import bench
     from harness.catalog import find_scenario
-    from harness.run.bench import bench
 
     return bench(find_scenario(args.scenario), console)

@@ -4,8 +4,8 @@
 import json
 from pathlib import Path
 
+from harness.bench.gym import doc_block
 from harness.campaign.results_doc import stale
-from harness.gym.bench import doc_block
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 

@@ -1,9 +1,9 @@
 """``harness bench``: the speed targets in one table, or one scenario's harness against JSBSim.
 
-``harness bench`` (no scenario) measures every target of :mod:`harness.run.bench_table` and
+``harness bench`` (no scenario) measures every target of :mod:`harness.bench.table` and
 prints one table (``--json``: the same rows as JSON). ``harness bench SCENARIO`` times one
 scenario: bare JSBSim stepping with the harness's property traffic
-(:func:`harness.run.bench_loop.bare_stepping`) against the harness's loop with and without
+(:func:`harness.bench.loop.bare_stepping`) against the harness's loop with and without
 its MCAP log, start-up excluded, and prints the wall times and their ratio.
 """
 
@@ -14,8 +14,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from harness.run.bench_loop import bare_stepping, harness_loop
-from harness.run.bench_table import (
+from harness.bench.loop import bare_stepping, harness_loop
+from harness.bench.table import (
     BLUESKY_CPP_MS,
     BLUESKY_PYTHON_MS,
     CPA_LARGE_N,

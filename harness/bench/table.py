@@ -8,7 +8,7 @@ The targets (all on the 2-core reference machine):
 
 * chapter 4 scenario 1 with its log at least 150× real time, at least 200× without it;
 * ``harness bench`` of that scenario at most 4× bare JSBSim, the head-on pair at most 1.5×,
-  against the fair baseline of :mod:`harness.run.bench_loop`;
+  against the fair baseline of :mod:`harness.bench.loop`;
 * ``closest_approach_all_pairs`` at N = 1000 in at most 5 ms (more than 100× BlueSky's
   Python detection, about 600 ms there); N = 10 000 reported;
 * per-run start-up (imports, model load, trim) reported.
@@ -25,8 +25,8 @@ from typing import Any
 import jsbsim
 
 import harness
+from harness.bench.loop import bare_stepping, harness_loop, startup
 from harness.catalog import find_scenario
-from harness.run.bench_loop import bare_stepping, harness_loop, startup
 from harness.scenario import load_scenario
 
 CH4_SCENARIO = "thesis/ch4_s1"
@@ -125,7 +125,7 @@ def _loop_rows(
 
 
 def _cpa_rows(n: int, large_n: int, progress: ProgressFn) -> list[BenchRow]:
-    from harness.detect.bench import time_all_pairs_s
+    from harness.bench.cpa import time_all_pairs_s
 
     progress(f"all-pairs CPA, N = {n}")
     small = time_all_pairs_s(n, budget_s=2.0)  # best of many: a shared machine is noisy

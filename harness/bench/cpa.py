@@ -1,6 +1,6 @@
 """Benchmark: the compiled all-pairs CPA against the numpy reference and a per-pair loop.
 
-Run ``python -m harness.detect.bench``; prints the time per call of the compiled kernel
+Run ``python -m harness.bench.cpa``; prints the time per call of the compiled kernel
 (:func:`closest_approach_all_pairs`, τ and miss distance of every pair), its compact form
 (:func:`conflicting_pairs`), the numpy reference (every field of every ordered pair) and the
 plain Python loop, for 10, 100, 1000 and 10 000 aircraft (the reference and the loop only

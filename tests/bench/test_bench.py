@@ -5,8 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from harness.bench.table import BenchRow, table_rows
 from harness.plan.mdp.problems import FIRST_REPLAN_3D
-from harness.run.bench_table import BenchRow, table_rows
 
 EXPECTED_KEYS = {
     "ch4_log_rtf",
