@@ -149,6 +149,47 @@ def bare_stepping(scenario: Scenario) -> LoopTiming:
     return LoopTiming(wall, scenario.duration_s, n_steps * len(aircraft))
 
 
+def bare_run_only(scenario: Scenario) -> LoopTiming:
+    """``FGFDMExec.run()`` alone: the same trimmed aircraft stepped for the same number of
+    steps, with no property read or write between steps (the floor no loop can beat)."""
+    world = World(scenario)
+    n_steps = round(scenario.duration_s * world.clock.fdm_hz)
+    fdms = [a.fdm for a in world.aircraft.values()]
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        for fdm in fdms:
+            fdm.run()
+    wall = time.perf_counter() - t0
+    return LoopTiming(wall, scenario.duration_s, n_steps * len(fdms))
+
+
+def harness_command() -> list[str]:
+    """The ``harness`` command as a user runs it: the console script beside this
+    interpreter, or ``python -m harness`` when there is none."""
+    script = Path(sys.executable).with_name("harness")
+    return [str(script)] if script.is_file() else [sys.executable, "-m", "harness"]
+
+
+def process_wall_s(*args: str, repeats: int = 2) -> float:
+    """Wall time of ``harness ARGS`` as a whole process, as ``time`` gives it: start-up, the
+    command, its end (best of ``repeats``) [s].
+
+    Raises
+    ------
+    RuntimeError
+        The command failed.
+    """
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        done = subprocess.run([*harness_command(), *args], capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        if done.returncode != 0:
+            raise RuntimeError(f"harness {' '.join(args)}: exit {done.returncode}: {done.stderr}")
+        best = min(best, wall)
+    return best
+
+
 def _zero_duration(scenario: Scenario) -> Scenario:
     return scenario.model_copy(update={"duration_s": 0.0})
 

@@ -63,8 +63,10 @@ def bench_targets(
     cpa_n: int = CPA_N,
     cpa_large_n: int = CPA_LARGE_N,
     as_json: bool = False,
+    campaign: bool = True,
 ) -> int:
     """Measure every target and print the table (or its JSON); returns the exit code.
+    ``campaign`` False leaves out the campaign row (``--no-campaign``).
 
     The exit code is 0 whether or not the targets are met: this is a report, not a test.
     """
@@ -73,7 +75,7 @@ def bench_targets(
         if not as_json:
             print(f"measuring {what} …", file=sys.stderr, flush=True)
 
-    rows = measure(ch4_path, head_on_path, cpa_n, cpa_large_n, progress)
+    rows = measure(ch4_path, head_on_path, cpa_n, cpa_large_n, progress, campaign)
     if as_json:
         print(json.dumps(to_json(rows), indent=1, ensure_ascii=False))
         return 0

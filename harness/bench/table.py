@@ -11,7 +11,19 @@ The targets (all on the 2-core reference machine):
   against the fair baseline of :mod:`harness.bench.loop`;
 * ``closest_approach_all_pairs`` at N = 1000 in at most 5 ms (more than 100× BlueSky's
   Python detection, about 600 ms there); N = 10 000 reported;
-* per-run start-up (imports, model load, trim) reported.
+* per-run start-up (imports, model load, trim) reported;
+
+and, measured as a user measures them (issue "speed, second step"):
+
+* ``harness run ch4_s1`` as a whole process (start-up, run, log, end) at least 100× real
+  time, 130× with ``--no-log``;
+* the loop at most 3× ``FGFDMExec.run()`` alone on ch4_s1, 1.5× on the head-on pair, with the
+  fair baseline (the property traffic) beside it;
+* start-up of ``harness run NAME`` before its first step at most 0.4 s (a 0.01 s run as a
+  process), ``harness --help`` and ``harness scenarios`` at most 0.3 s each;
+* ``thesis_3d_problem().solve()`` at most 0.3 s;
+* a campaign (``ch4_geometry_ci``, 2 workers) at most 3.5× ``FGFDMExec.run()`` per simulated
+  second (wall × workers ÷ simulated seconds).
 """
 
 import datetime
@@ -25,7 +37,13 @@ from typing import Any
 import jsbsim
 
 import harness
-from harness.bench.loop import bare_stepping, harness_loop, startup
+from harness.bench.loop import (
+    bare_run_only,
+    bare_stepping,
+    harness_loop,
+    process_wall_s,
+    startup,
+)
 from harness.catalog import find_scenario
 from harness.scenario import load_scenario
 
@@ -112,8 +130,16 @@ def _loop_rows(
             BenchRow(f"{tag}_nolog_rtf", f"{label} without log", "x real time",
                      unlogged.real_time_factor, 200.0, True, "48×" if shipped else ""),
         ]  # fmt: skip
+    progress(f"{label}: FGFDMExec.run() alone")
+    run_only = bare_run_only(scenario)
     target, baseline = (4.0, "21–27×") if with_rtf else (1.5, "3.5–4.6×")
+    floor_target, floor_baseline = (3.0, "12×") if with_rtf else (1.5, "")
     rows += [
+        BenchRow(f"{tag}_run_only_rtf", f"{label} FGFDMExec.run() alone", "x real time",
+                 run_only.real_time_factor),
+        BenchRow(f"{tag}_vs_run_only", f"{label} harness with log / FGFDMExec.run() alone",
+                 "x bare", logged.wall_s / run_only.wall_s, floor_target, False,
+                 floor_baseline if shipped else ""),
         BenchRow(f"{tag}_bare_rtf", f"{label} bare JSBSim (fair)", "x real time",
                  bare.real_time_factor),
         BenchRow(f"{tag}_bare_us", f"{label} bare JSBSim per aircraft-step", "µs",
@@ -172,14 +198,99 @@ def _startup_rows(path: Path, progress: ProgressFn) -> list[BenchRow]:
     ]  # fmt: skip
 
 
+def _process_rows(path: Path, sim_s: float, progress: ProgressFn) -> list[BenchRow]:
+    import tempfile
+
+    shipped = path.resolve() == find_scenario(CH4_SCENARIO).resolve()
+    name = path.stem if shipped else str(path)  # a user runs the shipped one by its name
+    progress(f"harness run {name} as a process")
+    with tempfile.TemporaryDirectory() as tmp:
+        logged = process_wall_s("run", name, "--out", f"{tmp}/run.mcap", "--force")
+    unlogged = process_wall_s("run", name, "--no-log")
+    progress("start-up as a process")
+    first_step = process_wall_s("run", name, "--no-log", "--set", "duration_s=0.01", repeats=3)
+    help_s = process_wall_s("--help", repeats=3)
+    listing = process_wall_s("scenarios", repeats=3)
+    return [
+        BenchRow("ch4_process_rtf", f"harness run {name} (process, with log)", "x real time",
+                 sim_s / logged, 100.0, True, "30–34×" if shipped else ""),
+        BenchRow("ch4_process_nolog_rtf", f"harness run {name} --no-log (process)",
+                 "x real time", sim_s / unlogged, 130.0, True),
+        BenchRow("startup_process_s", f"harness run {name}: start-up to the first step "
+                 "(a 0.01 s run)", "s", first_step, 0.4, False, "1.2–1.3 s" if shipped else ""),
+        BenchRow("help_s", "harness --help (process)", "s", help_s, 0.3),
+        BenchRow("scenarios_s", "harness scenarios (process)", "s", listing, 0.3),
+    ]  # fmt: skip
+
+
+def _solve_rows(progress: ProgressFn) -> list[BenchRow]:
+    import time
+
+    from harness.plan.mdp import thesis_3d_problem
+
+    progress("thesis_3d_problem().solve()")
+    problem = thesis_3d_problem()
+    t0 = time.perf_counter()
+    first = problem.solve()
+    first_s = time.perf_counter() - t0
+    best = float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        problem.solve()
+        best = min(best, time.perf_counter() - t0)
+    return [
+        BenchRow("mdp3d_solve_s", f"thesis_3d_problem().solve() ({first.method})", "s", best,
+                 0.3, False, "24 s"),
+        BenchRow("mdp3d_solve_first_s", "the same, first call (compiled code loaded)", "s",
+                 first_s),
+    ]  # fmt: skip
+
+
+CAMPAIGN = "ch4_geometry_ci"
+CAMPAIGN_WORKERS = 2
+
+
+def _campaign_rows(progress: ProgressFn) -> list[BenchRow]:
+    import tempfile
+    import time
+
+    from harness.campaign.dataset import read_rows
+    from harness.campaign.engine import campaign_tasks, run_campaign
+    from harness.campaign.spec import load_campaign
+    from harness.campaign.task import flown_scenario
+    from harness.catalog import find_campaign
+
+    path = find_campaign(CAMPAIGN)
+    spec = load_campaign(path)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "campaign"
+        first = flown_scenario(campaign_tasks(spec, path, out)[0])
+        progress(f"campaign {CAMPAIGN}: FGFDMExec.run() alone on its first encounter")
+        bare = bare_run_only(first)
+        progress(f"campaign {CAMPAIGN} on {CAMPAIGN_WORKERS} workers")
+        t0 = time.perf_counter()
+        outcome = run_campaign(spec, path, out, workers=CAMPAIGN_WORKERS)
+        wall = time.perf_counter() - t0
+        sim = sum(s or 0.0 for s in read_rows(out).column("sim_s").to_pylist())
+    per_sim = wall * max(outcome.workers, 1) / sim
+    bare_per_sim = bare.wall_s / bare.sim_s
+    return [
+        BenchRow("campaign_s_per_sim_s", f"campaign {CAMPAIGN}: wall × workers / simulated",
+                 "s", per_sim),
+        BenchRow("campaign_vs_run_only", f"campaign {CAMPAIGN} / FGFDMExec.run() alone, per "
+                 "simulated second", "x bare", per_sim / bare_per_sim, 3.5, False, "18.5×"),
+    ]  # fmt: skip
+
+
 def measure(
     ch4_path: Path,
     head_on_path: Path,
     cpa_n: int = CPA_N,
     cpa_large_n: int = CPA_LARGE_N,
     progress: ProgressFn | None = None,
+    campaign: bool = True,
 ) -> list[BenchRow]:
-    """Every row of the table, measured now (about a minute with the shipped scenarios).
+    """Every row of the table, measured now (a few minutes with the shipped scenarios).
 
     Parameters
     ----------
@@ -189,14 +300,21 @@ def measure(
         Aircraft counts of the all-pairs CPA rows.
     progress : callable, optional
         Called with what is being measured next.
+    campaign : bool
+        Also fly the campaign of the campaign row (a minute or two); False leaves it out.
     """
     say = progress or (lambda _: None)
-    return [
+    rows = [
         *_loop_rows("ch4", ch4_path.stem, ch4_path, say, with_rtf=True),
         *_loop_rows("head_on", head_on_path.stem, head_on_path, say, with_rtf=False),
         *_cpa_rows(cpa_n, cpa_large_n, say),
         *_startup_rows(ch4_path, say),
     ]
+    sim_s = load_scenario(ch4_path).duration_s
+    rows += [*_process_rows(ch4_path, sim_s, say), *_solve_rows(say)]
+    if campaign:
+        rows += _campaign_rows(say)
+    return rows
 
 
 def machine() -> dict[str, Any]:

@@ -132,6 +132,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             cpa_n,
             cpa_large_n,
             args.json,
+            not args.no_campaign,
         )
     given = [name for name, value in table_options.items() if value is not None]
     if given:

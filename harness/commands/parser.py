@@ -230,6 +230,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
     bench.add_argument(
+        "--no-campaign",
+        action="store_true",
+        help="bench (no scenario): leave out the campaign row (it flies ch4_geometry_ci)",
+    )
+    bench.add_argument(
         "--ch4", default=None, help="bench: the table's chapter 4 scenario (thesis/ch4_s1)"
     )
     bench.add_argument(

@@ -27,6 +27,17 @@ EXPECTED_KEYS = {
     "startup_trim_s",
     "startup_run_setup_s",
     "campaign_task_s",
+    "ch4_run_only_rtf",
+    "ch4_vs_run_only",
+    "head_on_run_only_rtf",
+    "head_on_vs_run_only",
+    "ch4_process_rtf",
+    "ch4_process_nolog_rtf",
+    "startup_process_s",
+    "help_s",
+    "scenarios_s",
+    "mdp3d_solve_s",
+    "mdp3d_solve_first_s",
 }
 
 
@@ -36,7 +47,7 @@ def test_bench_json_has_every_target_with_its_ratio_and_verdict(
     tiny = str(write_scenario(short_head_on(duration=3)))
     proc = subprocess.run(
         [sys.executable, "-m", "harness", "bench", "--json", "--ch4", tiny, "--head-on", tiny,
-         "--cpa-n", "40", "--cpa-large-n", "60"],
+         "--cpa-n", "40", "--cpa-large-n", "60", "--no-campaign"],
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert proc.returncode == 0, proc.stderr
@@ -56,6 +67,9 @@ def test_bench_json_has_every_target_with_its_ratio_and_verdict(
     assert rows["ch4_ratio"]["target"] == 4.0 and not rows["ch4_ratio"]["at_least"]
     assert rows["head_on_ratio"]["target"] == 1.5
     assert rows["cpa_kernel_ms"]["target"] == 5.0
+    assert rows["ch4_process_rtf"]["target"] == 100.0 and rows["ch4_process_rtf"]["at_least"]
+    assert rows["ch4_vs_run_only"]["target"] == 3.0 and rows["head_on_vs_run_only"]["target"] == 1.5
+    assert rows["startup_process_s"]["target"] == 0.4 and rows["mdp3d_solve_s"]["target"] == 0.3
     # A scenario other than the shipped ones has no recorded baseline to stand beside.
     assert rows["ch4_log_rtf"]["baseline"] == "" and rows["head_on_ratio"]["baseline"] == ""
 
