@@ -5,6 +5,7 @@ import base64
 import html
 import json
 import math
+import re
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -245,7 +246,9 @@ def _html(
     costs: list[list[str]],
     groups: dict[str, list[list[str]]],
 ) -> str:
-    e = html.escape
+    def e(text: str) -> str:
+        """Escaped, with the Markdown code spans (`name`) of the shared texts as <code>."""
+        return re.sub(r"`([^`]+)`", r"<code>\1</code>", html.escape(text))
 
     def cells(t: list[list[str]]) -> str:
         return "".join(
@@ -270,7 +273,8 @@ def _html(
         f"<p></p><table>{cells(groups['by_intruder'])}</table>",
     ]
     for m, items in induced.items():
-        parts.append(f"<h2 class='induced'>Induced losses with {e(m)}: {len(items)}</h2><ul>")
+        flag = " class='induced'" if items else ""  # red only when there are some
+        parts.append(f"<h2{flag}>Induced losses with {e(m)}: {len(items)}</h2><ul>")
         parts += [f"<li>{e(i['encounter'])} (seed {i['seed']}): {_f(i['none_min_3d_m'], 0)} m"
                   f" → {_f(i['method_min_3d_m'], 0)} m{' NMAC' if i['nmac'] else ''};"
                   f" {e(i['params'])}</li>" for i in items[:50]]  # fmt: skip

@@ -3,6 +3,7 @@
 with the safety circle at the closest approach."""
 
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -20,6 +21,22 @@ def has_avoidance(log: RunLog) -> bool:
     return bool(log.summary and log.summary.avoidance)
 
 
+MIN_SPEED_SPAN_MPS = 2.0  # [m/s] a steady speed is drawn as flat, not as its noise magnified
+
+
+def keep_span(ax: Any, values: np.ndarray, min_span: float) -> None:
+    """Give ``ax`` a y range of at least ``min_span`` around its data, so that a panel whose
+    data barely move (a speed held to a few cm/s) shows them as flat, not as noise blown up
+    to the panel's height."""
+    finite = values[np.isfinite(values)]
+    if finite.size == 0:
+        return
+    lo, hi = float(finite.min()), float(finite.max())
+    if hi - lo < min_span:
+        mid = 0.5 * (lo + hi)
+        ax.set_ylim(mid - 0.5 * min_span, mid + 0.5 * min_span)
+
+
 def plot_avoidance(log: RunLog, path: Path, d_safe_m: float) -> Path:
     """Write the three-panel figure; returns its path."""
     assert log.summary is not None
@@ -31,9 +48,12 @@ def plot_avoidance(log: RunLog, path: Path, d_safe_m: float) -> Path:
     ax_v = fig.add_subplot(2, 2, 1)
     ax_h = fig.add_subplot(2, 2, 3, sharex=ax_v)
     ax_xy = fig.add_subplot(1, 2, 2)
+    speeds = []
     for aid, tr in log.tracks.items():
         speed = np.hypot(tr.vel_enu_mps[:, 0], tr.vel_enu_mps[:, 1])
+        speeds.append(speed)
         ax_v.plot(tr.t_s, speed, label=aid)
+    keep_span(ax_v, np.concatenate(speeds), MIN_SPEED_SPAN_MPS)
     ax_v.set_ylabel("ground speed [m/s]")
     ax_v.set_title("(a) speeds")
     ax_v.legend(fontsize=8)
