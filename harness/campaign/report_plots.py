@@ -59,11 +59,21 @@ def losses_by_geometry(rows: list[dict[str, Any]], method: str) -> bytes:
         ("loss of well clear", lambda r: r["lowc"] and not r["nmac"], "#ff7f0e", "s", 16),
         ("NMAC", lambda r: r["nmac"], "#d62728", "x", 26),
     )
+    # The counts are the report's: a loss of well clear counts every run that lost it, the
+    # NMACs among them too (they are drawn with their own mark).
+    n_lowc = sum(bool(r["lowc"]) for r in ok)
+    n_nmac = sum(bool(r["nmac"]) for r in ok)
+    counts = {
+        "well clear": f"{len(ok) - n_lowc}",
+        "loss of well clear": f"{n_lowc}" + (f", {n_nmac} of them NMAC" if n_nmac else ""),
+        "NMAC": f"{n_nmac}",
+    }
     for label, test, colour, marker, size in groups:
         sel = [r for r in ok if test(r)]
-        if sel:
+        if sel or (label == "loss of well clear" and n_lowc):
             ax.scatter([r["g_relative_bearing_deg"] for r in sel], [r["g_hmd_m"] for r in sel],
-                       s=size, c=colour, marker=marker, label=f"{label} ({len(sel)})")  # fmt: skip
+                       s=size, c=colour, marker=marker,
+                       label=f"{label} ({counts[label]})")  # fmt: skip
     ax.set_xlabel("relative bearing of the intruder at the start [deg]")
     ax.set_ylabel("straight-line horizontal miss [m]")
     ax.set_title(f"outcomes by geometry: {method}")
