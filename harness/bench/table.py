@@ -246,6 +246,30 @@ def _solve_rows(progress: ProgressFn) -> list[BenchRow]:
     ]  # fmt: skip
 
 
+def _sampler_rows(progress: ProgressFn) -> list[BenchRow]:
+    import time
+
+    import numpy as np
+
+    from harness.encounters import CORRELATED
+    from harness.encounters.model_file import read_model
+    from harness.encounters.sampler import sample
+
+    progress("encounter-model sampler")
+    model = read_model(CORRELATED)
+    rng = np.random.default_rng(0)
+    sample(model, 1000, rng)
+    n, best = 50_000, float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        sample(model, n, rng)
+        best = min(best, time.perf_counter() - t0)
+    return [
+        BenchRow("encounter_samples_per_s", "correlated encounter samples per second "
+                 "(50 s each, one core)", "/s", n / best, 20_000.0, True),
+    ]  # fmt: skip
+
+
 CAMPAIGN = "ch4_geometry_ci"
 CAMPAIGN_WORKERS = 2
 
@@ -311,7 +335,7 @@ def measure(
         *_startup_rows(ch4_path, say),
     ]
     sim_s = load_scenario(ch4_path).duration_s
-    rows += [*_process_rows(ch4_path, sim_s, say), *_solve_rows(say)]
+    rows += [*_process_rows(ch4_path, sim_s, say), *_solve_rows(say), *_sampler_rows(say)]
     if campaign:
         rows += _campaign_rows(say)
     return rows
@@ -339,6 +363,8 @@ def _fmt(value: float | None, unit: str) -> str:
         return f"{value:.2f} ms"
     if unit == "µs":
         return f"{value:.1f} µs"
+    if unit == "/s":
+        return f"{value:,.0f}/s"
     return f"{value:.1f}×" if value < 100 else f"{value:.0f}×"
 
 

@@ -38,6 +38,7 @@ EXPECTED_KEYS = {
     "scenarios_s",
     "mdp3d_solve_s",
     "mdp3d_solve_first_s",
+    "encounter_samples_per_s",
 }
 
 
