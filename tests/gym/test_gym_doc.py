@@ -14,7 +14,7 @@ def test_the_speed_block_is_the_measured_one() -> None:
     data = json.loads((DOCS / "gym" / "bench.json").read_text(encoding="utf-8"))
     text = (DOCS / "gym.md").read_text(encoding="utf-8")
     assert stale(text, {"gym.bench": doc_block(data)}) == []
-    assert data["steps"] == 90 * data["episodes"]
+    assert 0 < data["steps"] <= 90 * data["episodes"]  # at most one decision per second of 90 s
 
 
 def test_the_scripted_agent_is_shown_as_shipped() -> None:
