@@ -16,6 +16,7 @@ import json
 import shutil
 from pathlib import Path
 
+from harness.campaign.dataset import read_rows
 from harness.campaign.report import write_report
 from harness.campaign.results_doc import campaign_blocks, fill
 
@@ -32,6 +33,14 @@ def main() -> None:
     text = doc.read_text(encoding="utf-8")
     for name in CAMPAIGNS:
         run_dir = args.logs / name
+        if not (run_dir / "runs").is_dir():
+            print(f"{name}: no campaign in {run_dir}; its blocks are left as they are")
+            continue
+        planned = json.loads((run_dir / "campaign.json").read_text(encoding="utf-8"))["runs"]
+        flown = read_rows(run_dir).num_rows
+        if flown < planned:
+            print(f"{name}: {flown} of {planned} runs in {run_dir}; its blocks are left as is")
+            continue
         write_report(run_dir, run_dir)
         report = json.loads((run_dir / "report.json").read_text(encoding="utf-8"))
         (out / name).mkdir(parents=True, exist_ok=True)

@@ -12,6 +12,7 @@ that differ from what the document holds.
 import re
 from typing import Any
 
+from harness.campaign.report import COST_NOTE
 from harness.campaign.report_tables import CELL_NOTE, markdown
 from harness.errors import HarnessError
 
@@ -44,7 +45,7 @@ def campaign_blocks(name: str, report: dict[str, Any], figures_dir: str) -> dict
         "summary": summary,
         "sizing": sizing,
         "outcomes": "\n".join(markdown(tables["outcomes"])),
-        "costs": "\n".join(markdown(tables["costs"])),
+        "costs": "\n".join([COST_NOTE, "", *markdown(tables["costs"])]),
         "by_geometry": "\n".join([CELL_NOTE, "", *markdown(tables["by_geometry"])]),
         "by_intruder": "\n".join(markdown(tables["by_intruder"])),
         "figures": "\n".join(figures),
