@@ -68,6 +68,8 @@ class MethodStats:
     plan_compute_mean_s: float
     plan_compute_max_s: float
     lost: int = 0
+    min_min_3d_m: float = math.nan
+    max_lowc_s: float = math.nan
 
     @property
     def nmac_rate(self) -> float:
@@ -128,6 +130,8 @@ def method_stats(rows: list[dict[str, Any]], method: str) -> MethodStats:
         plan_compute_mean_s=sum(compute) / len(compute) if compute else math.nan,
         plan_compute_max_s=max(maxes) if maxes else math.nan,
         lost=sum(r["status"] == "lost" for r in mine),
+        min_min_3d_m=seps[0] if seps else math.nan,
+        max_lowc_s=max((r["lowc_s"] or 0.0 for r in ok), default=math.nan),
     )
 
 

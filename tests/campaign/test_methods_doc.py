@@ -13,6 +13,7 @@ from harness.campaign.results_doc import campaign_blocks, stale
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 METHODS = ["none", "dgg", "bbo", "mdp", "mdp3d", "bands"]
+D_SAFE_M = 1852.0  # [m] the methods campaign's d_safe (chapter 4's 1 NM)
 CAMPAIGNS = [p.stem for p in sorted((DOCS / "methods").glob("*.json"))]
 
 
@@ -45,3 +46,37 @@ def test_the_campaign_is_whole_and_no_method_adds_nmacs(name: str) -> None:
         assert stats[method]["runs"] == report["encounters"], method
         assert stats[method]["nmac"] <= stats["none"]["nmac"], method
         assert stats[method]["induced_nmac"] == 0, method
+
+
+def test_what_the_page_says_of_the_methods_campaign_holds() -> None:
+    report = json.loads((DOCS / "methods" / "methods.json").read_text(encoding="utf-8"))
+    stats, costs = report["stats"], report["costs"]
+    avoiding = [m for m in METHODS if m != "none"]
+    for m in avoiding:  # every NMAC resolved, no loss induced
+        assert stats[m]["nmac"] == 0 and stats[m]["resolved_nmac"] == stats["none"]["nmac"]
+        assert stats[m]["induced_nmac"] == 0 and stats[m]["induced_lowc"] == 0
+        assert costs[m]["plan_compute_ms"][0] < 10.0  # a few milliseconds a plan
+    # The 2-D MDP: never a loss, the largest detour and the widest passes.
+    assert stats["mdp"]["lowc"] == 0
+    assert max(avoiding, key=lambda m: costs[m]["extra_path_m"][0]) == "mdp"
+    assert max(avoiding, key=lambda m: stats[m]["median_min_3d_m"]) == "mdp"
+    # BBO and the 3-D MDP: one loss each, a crossing; far smaller detours; the 3-D MDP alone
+    # changes altitude.
+    geometry = {row[0]: dict(zip(report["tables"]["by_geometry"][0], row, strict=True))
+                for row in report["tables"]["by_geometry"][1:]}  # fmt: skip
+
+    def lowc(cls: str, m: str) -> int:
+        return int(geometry[cls][m].split(" · ")[0])
+
+    for m in ("bbo", "mdp3d"):
+        assert stats[m]["lowc"] == 1 and lowc("crossing", m) == 1 and lowc("head-on", m) == 0
+        assert costs[m]["extra_path_m"][0] < costs["mdp"]["extra_path_m"][0] / 3
+    assert max(avoiding, key=lambda m: costs[m]["altitude_change_m"][0]) == "mdp3d"
+    assert all(costs[m]["altitude_change_m"][0] < 5.0 for m in avoiding if m != "mdp3d")
+    # DGG: every loss head-on, a few seconds long, never inside the thesis's D_safe.
+    assert stats["dgg"]["lowc"] > 0 and lowc("crossing", "dgg") == 0
+    assert stats["dgg"]["min_min_3d_m"] > D_SAFE_M and stats["dgg"]["max_lowc_s"] < 10.0
+    # The bands: the cheapest, in path, heading and plans; their losses brief.
+    for key in ("extra_path_m", "heading_change_deg", "plans"):
+        assert min(avoiding, key=lambda m, k=key: costs[m][k][0]) == "bands", key
+    assert stats["bands"]["mean_lowc_s"] < 1.0 and stats["bands"]["max_lowc_s"] < 5.0
