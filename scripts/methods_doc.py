@@ -54,7 +54,7 @@ def main() -> None:
         text = fill(text, {k: v for k, v in blocks.items() if not k.endswith(".sizing")})
         if name == "methods":  # the cost per run that sizes a cluster
             campaigns = ROOT / "docs" / "campaigns.md"
-            sizing = {k: v for k, v in blocks.items() if k.endswith(".sizing")}
+            sizing = {k: v for k, v in blocks.items() if k.endswith((".sizing", ".summary"))}
             campaigns.write_text(
                 fill(campaigns.read_text(encoding="utf-8"), sizing), encoding="utf-8"
             )
