@@ -15,8 +15,12 @@ vertical rates [m/s], turn rates [rad/s], accelerations [m/s²].
 """
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from harness.encounters.sampler import Samples
 
 TCA_S = 40  # the correlated model's time of closest approach [s]
 SECONDS = 50  # its encounter length [s]
@@ -187,3 +191,51 @@ def build(
         beta_rad,
         ahead,
     )
+
+
+# Altitude layers of the correlated model, ft (the layer L of a sample): the lower aircraft
+# is in its layer at TCA in every one of Lincoln Laboratory's reference encounters.
+LAYERS_FT = ((1000.0, 3000.0), (3000.0, 10000.0), (10000.0, 18000.0), (18000.0, 29000.0),
+             (29000.0, 50000.0))  # fmt: skip
+_FT = 0.3048
+_KT = 1852.0 / 3600.0
+_NM = 1852.0
+
+
+def from_samples(samples: "Samples", rng: np.random.Generator) -> list[Encounter]:
+    """An encounter per sample of the correlated model (``harness.encounters.sampler``).
+
+    Units converted here: speeds kt → m/s, accelerations kt/s → m/s², vertical rates ft/min →
+    m/s, turn rates °/s → rad/s, hmd NM → m, vmd ft → m. The lower aircraft (aircraft 2) is
+    put uniformly within the sample's altitude layer at TCA and aircraft 1 vmd above it, as in
+    the reference encounters; the side of a vanishing relative velocity is drawn from ``rng``.
+    """
+    col = samples.column
+    beta = np.radians(col("\\beta"))
+    hmd, vmd = col("hmd") * _NM, col("vmd") * _FT
+    chi, layer = col("\\chi").astype(int), col("L").astype(int)
+    out = []
+    for k in range(len(samples)):
+        lo, hi = LAYERS_FT[layer[k] - 1]
+        lower = rng.uniform(lo, hi) * _FT
+        schedules = [
+            Schedule(
+                speed0_mps=float(col(f"v_{i}")[k]) * _KT,
+                accel_mps2=float(col(f"\\dot v_{i}")[k]) * _KT,
+                vertical_rate_mps=samples.series(f"\\dot h_{i}")[k] * _FT / 60.0,
+                turn_rate_radps=np.radians(samples.series(f"\\dot \\psi_{i}")[k]),
+            )
+            for i in (1, 2)
+        ]
+        out.append(
+            build(
+                *schedules,
+                beta_rad=float(beta[k]),
+                hmd_m=float(hmd[k]),
+                vmd_m=float(vmd[k]),
+                ahead=bool(chi[k] == 1),
+                own_altitude_at_tca_m=lower + float(vmd[k]),
+                side_if_parallel=1.0 if rng.random() < 0.5 else -1.0,
+            )
+        )
+    return out

@@ -59,3 +59,22 @@ def test_the_builder_reproduces_lincoln_laboratorys_encounter(eid: int) -> None:
     assert p1[2] - p2[2] == pytest.approx(vmd_ft * FT, abs=1e-9)
     assert built.intruder.heading_rad[TCA_S] == pytest.approx(np.radians(beta), abs=1e-12)
     assert (p2[0] > 0.0) == (chi == 1)  # ahead of aircraft 1 (χ = 1) or behind
+
+
+def test_sampled_encounters_have_their_geometry_at_tca() -> None:
+    from harness.encounters import CORRELATED
+    from harness.encounters.correlated import LAYERS_FT, from_samples
+    from harness.encounters.model_file import read_model
+    from harness.encounters.sampler import sample
+
+    s = sample(read_model(CORRELATED), 300, np.random.default_rng(8))
+    built = from_samples(s, np.random.default_rng(9))
+    for k, e in enumerate(built):
+        p1, p2 = e.own.pos_m[TCA_S], e.intruder.pos_m[TCA_S]
+        assert np.hypot(*(p2[:2] - p1[:2])) == pytest.approx(s.column("hmd")[k] * NM, rel=1e-9)
+        assert p1[2] - p2[2] == pytest.approx(s.column("vmd")[k] * FT, abs=1e-6)
+        relative = (e.intruder.heading_rad[TCA_S] - e.own.heading_rad[TCA_S]) % (2 * np.pi)
+        assert relative == pytest.approx(np.radians(s.column("\\beta")[k]) % (2 * np.pi), abs=1e-9)
+        assert (p2[0] > 0.0) == (s.column("\\chi")[k] == 1) or abs(p2[0]) < 1e-6
+        lo, hi = LAYERS_FT[int(s.column("L")[k]) - 1]
+        assert lo * FT <= p2[2] <= hi * FT  # the lower aircraft in its layer at TCA
