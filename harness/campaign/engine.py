@@ -158,8 +158,14 @@ def run_campaign(
         Another campaign is writing to ``out_dir``, or it holds another campaign's rows.
     """
     tasks = campaign_tasks(spec, campaign_path, out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    lock = _lock(out_dir)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        lock = _lock(out_dir)
+    except OSError as exc:
+        raise HarnessError(
+            f"--out {out_dir}: cannot write there: {exc.strerror or exc}; expected a folder "
+            "this user can write"
+        ) from None
     try:
         return _run_locked(
             spec, campaign_path, out_dir, tasks, scheduler, workers, limit, progress, stop
@@ -225,8 +231,14 @@ def _run_locked(
     meta = {"name": spec.name, "file": str(campaign_path), "methods": spec.methods,
             "seeds": spec.seeds, "runs": len(tasks),
             "encounters": len({t.encounter.id for t in tasks})}  # fmt: skip
-    meta_path.write_text(json.dumps(meta, indent=1), encoding="utf-8")
-    writer = ResultWriter(out_dir)  # first: compacts the journal of a killed campaign
+    try:
+        meta_path.write_text(json.dumps(meta, indent=1), encoding="utf-8")
+        writer = ResultWriter(out_dir)  # first: compacts the journal of a killed campaign
+    except OSError as exc:
+        raise HarnessError(
+            f"--out {out_dir}: cannot write there: {exc.strerror or exc}; expected a folder "
+            "this user can write"
+        ) from None
     done = done_keys(out_dir)
     todo = [t for t in tasks if t.key not in done]
     if limit is not None:
@@ -234,6 +246,7 @@ def _run_locked(
     finished = failed = lost = 0
     interrupted = False
     ran_on: set[object] = set()
+    write_error: OSError | None = None
     client = _client(scheduler, workers) if todo else None
     start = time.perf_counter()
     try:
@@ -280,13 +293,25 @@ def _run_locked(
             except KeyboardInterrupt:
                 interrupted = True
                 client.cancel(list(futures))
+            except OSError as exc:  # the dataset cannot be written (a full disk)
+                write_error = exc
+                client.cancel(list(futures))
     finally:
-        writer.close()
+        try:
+            writer.close()
+        except OSError as exc:
+            write_error = write_error or exc
         if client is not None:
             cluster = getattr(client, "cluster", None)
             client.close()
             if cluster is not None and scheduler is None:
                 cluster.close()
+    if write_error is not None:
+        raise HarnessError(
+            f"{out_dir / 'runs'}: cannot be written: {write_error.strerror or write_error}; "
+            f"the {max(writer.written, 0)} rows written before are kept (and any in "
+            "runs/journal.jsonl); make room and run again to resume"
+        )
     return CampaignOutcome(
         total=len(tasks),
         skipped=len(tasks) - len([t for t in tasks if t.key not in done]),

@@ -257,3 +257,27 @@ def test_a_run_lost_with_its_worker_is_flown_again_and_replaced(tmp_path) -> Non
     t = read_rows(out).to_pydict()  # the part's lost row replaced by the journal's
     assert sorted(zip(t["encounter_id"], t["status"], strict=True)) == [("a", "ok"), ("b", "ok")]
     assert done_keys(out) == {("a", "dgg", 1), ("b", "dgg", 1)}
+
+
+def test_a_dataset_that_cannot_be_written_is_one_line_and_keeps_what_was_written(
+    tmp_path,
+) -> None:
+    import resource
+
+    def small_files() -> None:  # a full disk, as the client sees it: writes past 3 kB fail
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (3_000, 3_000))
+
+    path = write(tmp_path, 6)
+    out = tmp_path / "out"
+    proc = subprocess.run(
+        [sys.executable, "-m", "harness", "campaign", "run", str(path), "--out", str(out),
+         "--workers", "1"],
+        env={**os.environ, "PYTHONPATH": str(REPO)}, capture_output=True, text=True,
+        timeout=300, preexec_fn=small_files,
+    )  # fmt: skip
+    assert proc.returncode == 2, proc.stderr
+    assert "cannot be written" in proc.stderr and "run again to resume" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    done = read_rows(out).num_rows  # whatever reached the disk still reads
+    assert 0 <= done < 12
