@@ -7,14 +7,17 @@
 
 Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
 exit code 2; a failed ``--check`` or regression exits 1. Stop signals are handled from the
-first moment: SIGINT, SIGTERM or SIGHUP before a run starts (while the harness imports, or
-loads the scenario) end the process with one line and the shell's code for the signal (130,
-143, 129); during a run the run's own handlers take over (:mod:`harness.run.signals`). This
+first moment: SIGINT, SIGTERM or SIGHUP end the process with one line and the shell's code for
+the signal (130, 143, 129) — while the harness imports, parses its arguments, or runs a
+command with nothing to finish — and a command that has something to finish installs its own
+handlers (a run finishes its log, a campaign its rows: :mod:`harness.run.signals`). This
 module imports nothing heavy before its handlers are in: the commands are imported when one
 is called.
 """
 
+import contextlib
 import importlib
+import os
 import signal
 import sys
 import threading
@@ -49,42 +52,33 @@ _COMMANDS = {
 }
 
 
-class _Stopped(KeyboardInterrupt):
-    """A stop signal outside a run (raised by the early handler): a KeyboardInterrupt, so
-    that every command's Ctrl-C clean-up runs for SIGTERM and SIGHUP too."""
-
-    def __init__(self, signum: int) -> None:
-        super().__init__(signum)
-        self.signum = signum
-
-
-def _raise_stopped(signum: int, frame: FrameType | None) -> None:
-    # The first signal wins: repeats are ignored from here on, so that a second one cannot
-    # land while the first is being handled.
-    _stopping.append(signum)
-    for s in _STOP_SIGNALS:
-        signal.signal(s, signal.SIG_IGN)
-    raise _Stopped(signum)
+def _exit_now(signum: int, frame: FrameType | None) -> None:
+    """A stop signal where no command has handlers of its own (start-up, or a command with
+    nothing to finish): one line, and the shell's code for the signal, at once."""
+    name = signal.Signals(signum).name
+    line = "harness: interrupted\n" if signum == signal.SIGINT else f"harness: stopped by {name}\n"
+    os.write(2, line.encode())
+    os._exit(128 + signum)
 
 
 @contextmanager
-def _early_signals() -> Iterator[None]:
-    """SIGINT, SIGTERM and SIGHUP raise :class:`_Stopped` while the block runs (outside the
-    main thread, where handlers cannot be installed, nothing changes)."""
+def _early_signals(restore: bool) -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP end the process with one line and their code while the block
+    runs, unless a command installs handlers of its own (a run finishes its log, a campaign
+    its rows: :mod:`harness.run.signals`), which it restores when done. With ``restore``
+    False they stay in after the block (the process is ending: a signal during its exit
+    still gets its code). Outside the main thread, where handlers cannot be installed,
+    nothing changes."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = {s: signal.signal(s, _raise_stopped) for s in _STOP_SIGNALS}
-    _stopping.clear()
+    previous = {s: signal.signal(s, _exit_now) for s in _STOP_SIGNALS}
     try:
         yield
     finally:
-        if not _stopping:  # once stopped, repeats stay ignored until the process ends
+        if restore:
             for s, handler in previous.items():
                 signal.signal(s, handler)
-
-
-_stopping: list[int] = []  # the stop signal being handled, if any
 
 
 def _command(name: str) -> Callable[[Any, Any], int]:
@@ -93,12 +87,22 @@ def _command(name: str) -> Callable[[Any, Any], int]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``harness`` console command."""
-    try:
-        with _early_signals():
-            return _main(argv)
-    except _Stopped as stopped:
-        return _stopped(stopped.signum)
+    """Entry point of the ``harness`` console command (``argv`` None: the process's own
+    arguments, and the process ends after it; otherwise a caller's, and its signal handlers
+    are put back on return)."""
+    with _early_signals(restore=argv is not None):
+        code = _main(argv)
+    if argv is None and code in _STOPPED_CODES:
+        # Stopped by a signal: end now. Python's own exit puts the default handlers back
+        # first, so a repeat of the signal during it would kill the process by the signal.
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(Exception):
+                stream.flush()
+        os._exit(code)
+    return code
+
+
+_STOPPED_CODES = frozenset(128 + s for s in _STOP_SIGNALS)
 
 
 def _main(argv: Sequence[str] | None) -> int:
@@ -112,22 +116,11 @@ def _main(argv: Sequence[str] | None) -> int:
     except HarnessError as exc:
         print(f"harness: {exc}" if "\n" not in str(exc) else str(exc), file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt as exc:  # a stop signal a command's own handlers let through
-        return _stopped(getattr(exc, "signum", signal.SIGINT))
+    except KeyboardInterrupt:  # raised by a command's own handling of a stop
+        print("harness: interrupted", file=sys.stderr)
+        return 128 + signal.SIGINT
     except BrokenPipeError:
         return _stdout_closed()
-
-
-def _stopped(signum: int) -> int:
-    """One line and the shell's code for the signal; repeats of it are ignored from now on."""
-    if threading.current_thread() is threading.main_thread():
-        _stopping.append(signum)
-        for s in _STOP_SIGNALS:
-            signal.signal(s, signal.SIG_IGN)
-    name = signal.Signals(signum).name
-    print(f"harness: {'interrupted' if signum == signal.SIGINT else f'stopped by {name}'}",
-          file=sys.stderr)  # fmt: skip
-    return 128 + signum
 
 
 def _console() -> Any:

@@ -48,9 +48,9 @@ def test_a_signal_during_start_up_is_one_line_and_its_exit_code(
     time.sleep(0.1)
     if proc.poll() is None:
         proc.send_signal(sig)  # a second one, 100 ms after the first
-    _, err = proc.communicate(timeout=300)
+    out, err = proc.communicate(timeout=300)
     assert proc.returncode == code, err
-    assert "Traceback" not in err
-    # Before the run: the harness's one line. Once the run has started, the run stops
-    # with a finished summary instead (harness.run.signals).
-    assert err.strip() == line or "interrupted" in err or "stopped by" in err, err
+    assert "Traceback" not in err and "Exception ignored" not in err
+    # Before the run: the harness's one line. Once the run has started, the run stops with
+    # a finished log and its summary instead (harness.run.signals).
+    assert err.strip() == line or "interrupted" in out, (out, err)
