@@ -35,8 +35,9 @@ class Schedule:
     ----------
     speed0_mps : float
         Airspeed at t = 0 (along the flight path) [m/s].
-    accel_mps2 : float
-        Constant longitudinal acceleration [m/s²].
+    accel_mps2 : float | numpy.ndarray
+        Longitudinal acceleration [m/s²]: constant (the correlated model), or held during
+        each second, shape (T,) (the uncorrelated model's dynamic acceleration).
     vertical_rate_mps : numpy.ndarray
         Vertical rate held during each second [t, t + 1) [m/s], shape (T,).
     turn_rate_radps : numpy.ndarray
@@ -44,7 +45,7 @@ class Schedule:
     """
 
     speed0_mps: float
-    accel_mps2: float
+    accel_mps2: "float | np.ndarray"
     vertical_rate_mps: np.ndarray
     turn_rate_radps: np.ndarray
 
@@ -79,12 +80,13 @@ def fly(s: Schedule) -> Track:
     n = s.vertical_rate_mps.size
     pos = np.zeros((n + 1, 3))
     heading = np.zeros(n + 1)
-    speed = s.speed0_mps + s.accel_mps2 * np.arange(n + 1)
+    accel = np.broadcast_to(np.asarray(s.accel_mps2, dtype=np.float64), (n,))
+    speed = s.speed0_mps + np.concatenate([[0.0], np.cumsum(accel)])
     dt = 1.0 / SUBSTEPS
     mid = (np.arange(SUBSTEPS) + 0.5) * dt  # within a second
     for t in range(n):
         vz, wz = float(s.vertical_rate_mps[t]), float(s.turn_rate_radps[t])
-        v = s.speed0_mps + s.accel_mps2 * (t + mid)
+        v = speed[t] + accel[t] * mid
         vh = np.sqrt(np.maximum(v * v - vz * vz, 0.0))
         psi = heading[t] + wz * mid
         pos[t + 1, 0] = pos[t, 0] + float(np.sum(vh * np.cos(psi))) * dt
