@@ -2,6 +2,8 @@
 are finite, the horizontal miss's weights make it uniform, and the intruder's heading comes
 more often where the relative speed is higher (encounter flux)."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -27,7 +29,7 @@ def tracks():  # type: ignore[no-untyped-def]
 
 def test_tracks_fly_within_the_models_altitudes_and_speeds(tracks) -> None:  # type: ignore[no-untyped-def]
     for t in tracks:
-        assert 500 * FT <= t.track.pos_m[:, 2].min() and t.track.pos_m[:, 2].max() <= 18000 * FT
+        assert t.track.pos_m[:, 2].min() >= 500 * FT and t.track.pos_m[:, 2].max() <= 18000 * FT
         assert np.all(t.track.speed_mps > np.abs(np.append(t.vertical_rate_mps, 0.0)))
 
 
@@ -58,7 +60,7 @@ def test_the_miss_weights_make_it_uniform_and_headings_follow_the_flux(tracks) -
     hmd_a, w = np.array(hmd), np.array(w_hmd)
     # Weighted mass per foot in each proposal bin: the same in every bin (uniform miss).
     mass = np.array([w[(hmd_a >= a) & (hmd_a < b)].sum() for a, b in
-                     zip(HMD_EDGES_FT[:-1], HMD_EDGES_FT[1:], strict=True)])  # fmt: skip
+                     itertools.pairwise(HMD_EDGES_FT)])  # fmt: skip
     density = mass / np.diff(HMD_EDGES_FT)
     assert np.all(np.abs(density / density.mean() - 1.0) < 0.25), density
     # Head-on headings (|ψ| > 135°) come more often than same-direction ones (|ψ| < 45°).
