@@ -45,7 +45,8 @@ def test_the_campaign_is_whole_and_no_method_adds_nmacs(name: str) -> None:
         assert stats[method]["errors"] == 0, method
         assert stats[method]["runs"] == report["encounters"], method
         assert stats[method]["nmac"] <= stats["none"]["nmac"], method
-        assert stats[method]["induced_nmac"] == 0, method
+    if name == "methods":  # on the small UAV some methods induce NMACs: the page says which
+        assert all(stats[m]["induced_nmac"] == 0 for m in METHODS), name
 
 
 def test_what_the_page_says_of_the_methods_campaign_holds() -> None:
@@ -80,3 +81,26 @@ def test_what_the_page_says_of_the_methods_campaign_holds() -> None:
     for key in ("extra_path_m", "heading_change_deg", "plans"):
         assert min(avoiding, key=lambda m, k=key: costs[m][k][0]) == "bands", key
     assert stats["bands"]["mean_lowc_s"] < 1.0 and stats["bands"]["max_lowc_s"] < 5.0
+
+
+def test_what_the_page_says_of_the_small_uav_campaign_holds() -> None:
+    report = json.loads((DOCS / "methods" / "small_uav.json").read_text(encoding="utf-8"))
+    stats, costs = report["stats"], report["costs"]
+    avoiding = [m for m in METHODS if m != "none"]
+    # DO-365's well clear is lost in every run, whatever the method.
+    assert all(stats[m]["lowc"] == stats[m]["runs"] for m in METHODS)
+    # The bands (with the small-UAS volume) and DGG: no NMAC; the bands the fewest small-UAS
+    # losses, DGG the next.
+    assert stats["bands"]["nmac"] == 0 and stats["dgg"]["nmac"] == 0
+    order = sorted(avoiding, key=lambda m: costs[m]["lowc_small_uas"])
+    assert order[0] == "bands" and order[1] in ("dgg", "mdp")
+    # BBO and both MDPs: fewer NMACs than without avoidance, but some induced.
+    for m in ("bbo", "mdp", "mdp3d"):
+        assert 0 < stats[m]["nmac"] < stats["none"]["nmac"] and stats[m]["induced_nmac"] > 0
+    # The 3-D MDP manoeuvres least and keeps the small-UAS well clear least often.
+    assert order[-1] == "mdp3d"
+    for key in ("heading_change_deg", "extra_path_m"):
+        assert min(avoiding, key=lambda m, k=key: costs[m][k][0]) == "mdp3d", key
+    assert costs["mdp3d"]["altitude_change_m"][0] < 5.0
+    # DGG's losses of the small-UAS well clear: about one in five runs, most in crossings.
+    assert 0.1 < costs["dgg"]["lowc_small_uas"] / stats["dgg"]["runs"] < 0.3
