@@ -52,12 +52,11 @@ def main() -> None:
             shutil.copyfile(files / f, out / name / f)
         blocks = campaign_blocks(name, report, f"methods/{name}")
         text = fill(text, {k: v for k, v in blocks.items() if not k.endswith(".sizing")})
-        if name == "methods":  # the cost per run that sizes a cluster
-            campaigns = ROOT / "docs" / "campaigns.md"
-            sizing = {k: v for k, v in blocks.items() if k.endswith((".sizing", ".summary"))}
-            campaigns.write_text(
-                fill(campaigns.read_text(encoding="utf-8"), sizing), encoding="utf-8"
-            )
+        # docs/campaigns.md: each campaign's summary, and the cost per run that sizes a cluster
+        campaigns = ROOT / "docs" / "campaigns.md"
+        ends = (".sizing", ".summary") if name == "methods" else (".summary",)
+        quoted = {k: v for k, v in blocks.items() if k.endswith(ends)}
+        campaigns.write_text(fill(campaigns.read_text(encoding="utf-8"), quoted), encoding="utf-8")
     doc.write_text(text, encoding="utf-8")
     print(f"wrote {doc.relative_to(ROOT)} and docs/methods/")
 

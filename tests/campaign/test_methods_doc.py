@@ -28,9 +28,9 @@ def test_the_page_holds_the_campaigns_blocks_and_figures(name: str) -> None:
     page = (DOCS / "methods.md").read_text(encoding="utf-8")
     page_blocks = {k: v for k, v in blocks.items() if not k.endswith(".sizing")}
     assert stale(page, page_blocks) == []
-    if name == "methods":
-        sizing = {k: v for k, v in blocks.items() if k.endswith((".sizing", ".summary"))}
-        assert stale((DOCS / "campaigns.md").read_text(encoding="utf-8"), sizing) == []
+    ends = (".sizing", ".summary") if name == "methods" else (".summary",)
+    quoted = {k: v for k, v in blocks.items() if k.endswith(ends)}
+    assert stale((DOCS / "campaigns.md").read_text(encoding="utf-8"), quoted) == []
     for figure in re.findall(rf"\]\((methods/{name}/[^)]+)\)", page):
         assert (DOCS / figure).is_file(), figure
 
