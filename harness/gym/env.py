@@ -22,7 +22,8 @@ from harness.gym.episodes import EpisodeSource, episodes
 from harness.gym.policy import PolicyParams, PolicyPlanner, action_space, observation_space
 from harness.gym.reward import RewardMeter, RewardWeights
 from harness.metrics.summary import StopReason
-from harness.run.runner import Flight, RunResult, SenseTick
+from harness.run.results import RunResult, SenseTick
+from harness.run.runner import Flight
 from harness.scenario.model import Role
 
 ENTRY = "harness.gym.policy:build"

@@ -1,12 +1,17 @@
 """What the run loop writes to its log besides the states: the channels, scene and metadata
-before the first step, each pilot's targets, the pilots' events and the planners' records."""
+before the first step, each pilot's targets, the pilots' events and the planners' records,
+and the records that end it (the touchdown, the stop, the summary)."""
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import jsbsim
 
 import harness
+from harness.metrics.landing import LandingRecord
+from harness.metrics.summary import RunSummary
 from harness.pilots.base import Pilot, PlanRecordingPilot
+from harness.pilots.events import EventKind
 from harness.record import channels as ch
 from harness.record.writer import LogWriter
 from harness.scenario.model import Scenario
@@ -78,3 +83,47 @@ def log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) ->
     for pilot in recorders:
         for record in pilot.drain_plan_records():
             log.json(ch.PLANNER_TOPIC, float(record["t_s"]), record)
+
+
+def finish_log(
+    log: LogWriter,
+    pilots: dict[str, Pilot],
+    n_events: int,
+    landing: LandingRecord | None,
+    t_end: float,
+    summary: RunSummary,
+) -> Path:
+    """Write the last events, the touchdown (if any), the stop event and the summary, and
+    close the log; returns its path.
+
+    Raises
+    ------
+    LogError
+        The log could not be written (harness.record.writer.LogWriter.close).
+    """
+    log_events(log, pilots, n_events)
+    if landing is not None:
+        log.json(
+            ch.EVENTS_TOPIC,
+            landing.t_s,
+            {
+                "t_s": round(landing.t_s, 9),
+                "aircraft": landing.aircraft,
+                "kind": str(EventKind.TOUCHDOWN),
+                "index": 0,
+                "detail": f"{landing.outcome}: {landing.detail}",
+            },
+        )
+    log.json(
+        ch.EVENTS_TOPIC,
+        t_end,
+        {
+            "t_s": t_end,
+            "aircraft": "",
+            "kind": "stop",
+            "index": 0,
+            "detail": f"{summary.stop_reason}: {summary.stop_detail}",
+        },
+    )
+    log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
+    return log.close()

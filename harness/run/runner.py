@@ -17,9 +17,7 @@ ground or diverges still finishes its log, with a summary saying why and when it
 With runways, the first touchdown ends the run as landed or crashed (``TouchdownMonitor``).
 """
 
-import time
 from collections.abc import Callable, Generator, Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import harness
@@ -34,16 +32,21 @@ from harness.metrics.separation import SeparationMonitor
 from harness.metrics.summary import RunSummary, StopReason
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
-from harness.pilots.events import EventKind
 from harness.pilots.registry import build_pilot
 from harness.pilots.sense_avoid import SenseAvoidPilot
-from harness.plan.base import Perception, Plan
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
 from harness.record.live import LiveServer
 from harness.record.writer import LogWriter
 from harness.run.flight_watch import check_flight, touchdown_record
-from harness.run.loop_log import log_events, log_plan_records, log_targets, start_log
+from harness.run.loop_log import (
+    finish_log,
+    log_events,
+    log_plan_records,
+    log_targets,
+    start_log,
+)
+from harness.run.results import RunResult, SenseTick
 from harness.run.signals import StopFlag
 from harness.scenario.model import Role, Scenario
 from harness.sense.loop import SensingLoop
@@ -56,60 +59,6 @@ ProgressFn = Callable[[float], None]
 # could lose between two pilot ticks at this sink rate, and at least this floor.
 CONTACT_WATCH_SINK_MPS = 150.0  # [m/s] faster than anything here sinks
 CONTACT_WATCH_M = 50.0  # [m]
-
-
-@dataclass(frozen=True)
-class RunResult:
-    """What :func:`run_scenario` returns.
-
-    Attributes
-    ----------
-    summary : RunSummary
-        The run's metrics and stop reason.
-    log_path : pathlib.Path | None
-        The finished MCAP log, if one was written.
-    error : BaseException | None
-        The exception that stopped the loop, for ``StopReason.ERROR`` and ``INTERRUPTED``.
-    planner_timing : dict[str, PlannerTiming]
-        Wall-clock cost of each sense-and-avoid pilot's planner, by aircraft id (not in the
-        summary: it differs from run to run).
-    plans : dict[str, list[Plan]]
-        The plans each sense-and-avoid pilot's planner returned, in order, by aircraft id.
-    log_error : LogError | None
-        Why the log could not be written (a full disk), with ``log_path`` None; the summary
-        is the run's all the same.
-    """
-
-    summary: RunSummary
-    log_path: Path | None
-    error: BaseException | None = None
-    planner_timing: dict[str, PlannerTiming] = field(default_factory=dict)
-    plans: dict[str, list[Plan]] = field(default_factory=dict)
-    log_error: LogError | None = None
-
-
-@dataclass(frozen=True)
-class SenseTick:
-    """What a :class:`Flight` yields at each sense-and-avoid tick, before the ownship's pilot
-    perceives it (so that a caller may decide what the ownship's planner does with it).
-
-    Attributes
-    ----------
-    t_s : float
-        Simulation time [s].
-    ownship : str
-        The ownship's id.
-    states : dict[str, AircraftState]
-        Every aircraft's true state, by id: for metrics and rewards, never for a planner.
-    perception : Perception
-        What the ownship's station perceives (tracks and predicted conflicts), which its pilot
-        is handed next.
-    """
-
-    t_s: float
-    ownship: str
-    states: dict[str, AircraftState]
-    perception: Perception
 
 
 class Flight:
@@ -404,33 +353,8 @@ def _fly(
     path = None
     log_error: LogError | None = None
     if log is not None:
-        log_events(log, pilots, n_events)
-        if landing is not None:
-            log.json(
-                ch.EVENTS_TOPIC,
-                landing.t_s,
-                {
-                    "t_s": round(landing.t_s, 9),
-                    "aircraft": landing.aircraft,
-                    "kind": str(EventKind.TOUCHDOWN),
-                    "index": 0,
-                    "detail": f"{landing.outcome}: {landing.detail}",
-                },
-            )
-        log.json(
-            ch.EVENTS_TOPIC,
-            t_end,
-            {
-                "t_s": t_end,
-                "aircraft": "",
-                "kind": "stop",
-                "index": 0,
-                "detail": f"{reason}: {detail}",
-            },
-        )
-        log.json(ch.SUMMARY_TOPIC, t_end, summary.to_json())
         try:
-            path = log.close()
+            path = finish_log(log, pilots, n_events, landing, t_end, summary)
         except LogError as exc:
             log_error = exc
     timing = {
@@ -440,18 +364,6 @@ def _fly(
     }
     plans = {aid: list(p.plans) for aid, p in pilots.items() if isinstance(p, SenseAvoidPilot)}
     return RunResult(summary, path, error, timing, plans, log_error)
-
-
-def wall_clock_pacer(factor: float) -> ProgressFn:
-    """A ``pace`` callback that holds simulated time to ``factor`` × the wall clock."""
-    start = time.monotonic()
-
-    def pace(t_s: float) -> None:
-        delay = start + t_s / factor - time.monotonic()
-        if delay > 0.0:
-            time.sleep(delay)
-
-    return pace
 
 
 def pilot_truth(states: dict[str, AircraftState]) -> Mapping[str, AircraftState]:

@@ -342,7 +342,7 @@ def test_a_run_reports_to_the_ground_station_given_on_the_command_line(tmp_path:
 def test_the_wall_clock_pacer_never_lets_simulated_time_run_ahead() -> None:
     import time
 
-    from harness.run.runner import wall_clock_pacer
+    from harness.run.pacing import wall_clock_pacer
 
     pace = wall_clock_pacer(4.0)
     start = time.monotonic()
