@@ -227,10 +227,15 @@ def find_campaign(given: str | Path) -> Path:
     for f in campaigns:
         if f.name == text:
             return f.path
-    close = difflib.get_close_matches(text, [f.name for f in campaigns], n=3)
+    raise _not_found(given, text, [f.name for f in campaigns], "campaign")
+
+
+def _not_found(given: str | Path, name: str, names: list[str], kind: str) -> HarnessError:
+    """The error for a name that is no file and no shipped one, with the closest names."""
+    close = difflib.get_close_matches(name, names, n=3)
     hint = f" (did you mean {', '.join(close)}?)" if close else ""
-    raise HarnessError(
-        f"{given}: no such campaign file or shipped campaign{hint}; harness scenarios lists"
+    return HarnessError(
+        f"{given}: no such {kind} file or shipped {kind}{hint}; harness scenarios lists"
         " the shipped ones"
     )
 
@@ -284,12 +289,7 @@ def find_scenario(given: str | Path) -> Path:
     if len(matches) > 1:
         folders = ", ".join(f"{s.folder}/{s.name}" for s in shipped if s.name == text)
         raise HarnessError(f"{given}: more than one shipped scenario has that name: {folders}")
-    close = difflib.get_close_matches(text.rpartition("/")[2], names, n=3)
-    hint = f" (did you mean {', '.join(close)}?)" if close else ""
-    raise HarnessError(
-        f"{given}: no such scenario file or shipped scenario{hint}; harness scenarios lists"
-        " the shipped ones"
-    )
+    raise _not_found(given, text.rpartition("/")[2], names, "scenario")
 
 
 def _first_sentence(path: Path) -> str:

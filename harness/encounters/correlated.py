@@ -19,6 +19,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from harness.units import FT_TO_M, KT_TO_MPS, NMI_TO_M
+
 if TYPE_CHECKING:
     from harness.encounters.sampler import Samples
 
@@ -96,7 +98,7 @@ def fly(s: Schedule) -> Track:
     return Track(pos, heading, speed)
 
 
-def _place(track: Track, at: int, heading_rad: float, origin_m: np.ndarray) -> Track:
+def place(track: Track, at: int, heading_rad: float, origin_m: np.ndarray) -> Track:
     """The track moved so that its position at second ``at`` is ``origin_m`` (horizontal) and
     its heading there is ``heading_rad``: translated, then turned about that point."""
     turn = heading_rad - float(track.heading_rad[at])
@@ -166,7 +168,7 @@ def build(
         TCA [s] (40 in the correlated model).
     """
     a, b = fly(own), fly(intruder)
-    a = _place(a, tca_s, 0.0, np.zeros(2))
+    a = place(a, tca_s, 0.0, np.zeros(2))
     v1 = a.horizontal_speed_mps(
         tca_s, float(own.vertical_rate_mps[min(tca_s, own.vertical_rate_mps.size - 1)])
     )
@@ -181,7 +183,7 @@ def build(
         d = hmd_m * np.array([-w[1], w[0]]) / norm
         if (d[0] > 0.0) != ahead:
             d = -d
-    b = _place(b, tca_s, beta_rad, d)
+    b = place(b, tca_s, beta_rad, d)
     pa, pb = a.pos_m.copy(), b.pos_m.copy()
     pa[:, 2] += own_altitude_at_tca_m - pa[tca_s, 2]
     pb[:, 2] += own_altitude_at_tca_m - vmd_m - pb[tca_s, 2]
@@ -199,9 +201,6 @@ def build(
 # is in its layer at TCA in every one of Lincoln Laboratory's reference encounters.
 LAYERS_FT = ((1000.0, 3000.0), (3000.0, 10000.0), (10000.0, 18000.0), (18000.0, 29000.0),
              (29000.0, 50000.0))  # fmt: skip
-_FT = 0.3048
-_KT = 1852.0 / 3600.0
-_NM = 1852.0
 
 
 def from_samples(samples: "Samples", rng: np.random.Generator) -> list[Encounter]:
@@ -214,17 +213,17 @@ def from_samples(samples: "Samples", rng: np.random.Generator) -> list[Encounter
     """
     col = samples.column
     beta = np.radians(col("\\beta"))
-    hmd, vmd = col("hmd") * _NM, col("vmd") * _FT
+    hmd, vmd = col("hmd") * NMI_TO_M, col("vmd") * FT_TO_M
     chi, layer = col("\\chi").astype(int), col("L").astype(int)
     out = []
     for k in range(len(samples)):
         lo, hi = LAYERS_FT[layer[k] - 1]
-        lower = rng.uniform(lo, hi) * _FT
+        lower = rng.uniform(lo, hi) * FT_TO_M
         schedules = [
             Schedule(
-                speed0_mps=float(col(f"v_{i}")[k]) * _KT,
-                accel_mps2=float(col(f"\\dot v_{i}")[k]) * _KT,
-                vertical_rate_mps=samples.series(f"\\dot h_{i}")[k] * _FT / 60.0,
+                speed0_mps=float(col(f"v_{i}")[k]) * KT_TO_MPS,
+                accel_mps2=float(col(f"\\dot v_{i}")[k]) * KT_TO_MPS,
+                vertical_rate_mps=samples.series(f"\\dot h_{i}")[k] * FT_TO_M / 60.0,
                 turn_rate_radps=np.radians(samples.series(f"\\dot \\psi_{i}")[k]),
             )
             for i in (1, 2)

@@ -23,13 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.encounters.correlated import Schedule, Track, _place, fly
+from harness.encounters.correlated import Schedule, Track, fly, place
 from harness.encounters.model_file import EncounterModel
 from harness.encounters.sampler import sample
+from harness.units import FT_TO_M, KT_TO_MPS, NMI_TO_M
 
-FT = 0.3048
-KT = 1852.0 / 3600.0
-NM = 1852.0
+FT, KT, NM = FT_TO_M, KT_TO_MPS, NMI_TO_M
 # The altitude layers, ft AGL; the file's top edge says 12 500 ft, the model's scope and the
 # pairing tool 18 000 ft (docs/encounter-models.md: the top layer taken as 5000–18 000 ft).
 LAYERS_FT = ((500.0, 1200.0), (1200.0, 3000.0), (3000.0, 5000.0), (5000.0, 18000.0))
@@ -191,11 +190,11 @@ def pair(
             break
     hmd_ft, density = _piecewise(HMD_EDGES_FT, HMD_PROPORTIONS, rng)
     w_hmd = (1.0 / (2.0 * HMD_MAX_M)) / (density / FT)
-    a = _place(own.track, tca_s, 0.0, np.zeros(2))
+    a = place(own.track, tca_s, 0.0, np.zeros(2))
     w = np.array([s2 * np.cos(psi2) - s1, s2 * np.sin(psi2)])
     norm = float(np.hypot(*w))
     normal = np.array([-w[1], w[0]]) / norm if norm > 1e-9 else np.array([0.0, 1.0])
-    b = _place(intruder.track, tca_s, psi2, hmd_ft * FT * normal)
+    b = place(intruder.track, tca_s, psi2, hmd_ft * FT * normal)
     nu = _flux(s1, s2, dvz)
     shift = a.pos_m[0, :2].copy()  # the ownship starts at the origin
     pa, pb = a.pos_m.copy(), b.pos_m.copy()

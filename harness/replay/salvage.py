@@ -222,11 +222,7 @@ def recover(
         is untouched and nothing is left at ``out_path``.
     """
     salvage = read_messages(path)
-    has_summary = any(c.topic == "/summary" for c in salvage.channels.values()) and any(
-        salvage.channels[m.channel_id].topic == "/summary"
-        for m in salvage.messages
-        if m.channel_id in salvage.channels
-    )
+    has_summary = any(channel.topic == "/summary" for channel, _ in salvage.iter_messages())
     extra = None if has_summary or summary is None else summary(salvage)
     tmp = out_path.with_name(f".{out_path.name}.{os.getpid()}.recovering")
     if _same_file(tmp, path):  # cannot happen with the pid in the name; never risk it
