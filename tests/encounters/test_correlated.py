@@ -78,3 +78,11 @@ def test_sampled_encounters_have_their_geometry_at_tca() -> None:
         assert (p2[0] > 0.0) == (s.column("\\chi")[k] == 1) or abs(p2[0]) < 1e-6
         lo, hi = LAYERS_FT[int(s.column("L")[k]) - 1]
         assert lo * FT <= p2[2] <= hi * FT  # the lower aircraft in its layer at TCA
+
+
+def test_the_page_quotes_the_builders_constants() -> None:
+    from harness.encounters.correlated import LAYERS_FT, SUBSTEPS, TCA_S
+
+    page = (Path(__file__).resolve().parents[2] / "docs" / "encounter-models.md").read_text()
+    assert f"in {SUBSTEPS} midpoint steps a second" in page and f"{TCA_S} s into" in page
+    assert "29 000–50 000 ft" in page and LAYERS_FT[-1] == (29000.0, 50000.0)

@@ -177,3 +177,10 @@ def test_a_taken_port_or_no_log_is_refused_before_the_run(tmp_path: Path) -> Non
     proc = start_run(tmp_path / "y.mcap", "--live", "--no-log")
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 2 and "--live" in err and "--no-log" in err
+
+
+def test_the_log_format_page_quotes_the_live_defaults() -> None:
+    from harness.record.live import BACKLOG, DEFAULT_HOST, DEFAULT_PORT
+
+    page = (Path(__file__).resolve().parents[2] / "docs" / "log-format.md").read_text()
+    assert f"`{DEFAULT_HOST}:{DEFAULT_PORT}`" in page and f"a queue of {BACKLOG} messages" in page
