@@ -25,8 +25,8 @@ from typing import Literal
 import numpy as np
 
 from harness.geometry import wrap_2pi, wrap_pi
-from harness.plan.bands.route import Route
 from harness.plan.base import AltitudeProfile, HeadingTarget, PlanTarget
+from harness.plan.route import Route
 from harness.world.state import AircraftState
 
 ActionKind = Literal["continuous", "acas_xu"]

@@ -7,7 +7,7 @@ a slot without a track is all zeros (its ``present`` is 0). Units are SI: metres
 second, radians, seconds. Each feature is clipped to the bounds of
 :func:`observation_bounds`.
 
-Own features, against the *route* (:class:`harness.plan.bands.route.Route`: the course, line
+Own features, against the *route* (:class:`harness.plan.route.Route`: the course, line
 and altitude the ownship flew at the start of the episode):
 
 - ``ground_speed_mps`` [m/s]; ``vertical_speed_mps`` [m/s], up positive;
@@ -34,8 +34,8 @@ import numpy as np
 
 from harness.detect.cpa import cpa_from_relative
 from harness.geometry import wrap_pi
-from harness.plan.bands.route import Route
 from harness.plan.base import Perception
+from harness.plan.route import Route
 from harness.world.state import AircraftState
 
 OWN_FEATURES = (

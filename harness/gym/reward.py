@@ -22,7 +22,7 @@ import numpy as np
 
 from harness.metrics.separation import NMAC_HORIZONTAL_M, NMAC_VERTICAL_M
 from harness.metrics.wellclear import assess
-from harness.plan.bands.route import Route
+from harness.plan.route import Route
 from harness.world.state import AircraftState
 
 OFF_ROUTE_HORIZONTAL_M = 100.0  # [m] the deviation's horizontal scale

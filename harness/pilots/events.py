@@ -9,6 +9,7 @@ class EventKind(StrEnum):
 
     COMMAND = "command"  # a scripted command fired
     WAYPOINT = "waypoint"  # a waypoint was reached
+    ROUTE = "route"  # a sense-and-avoid pilot flies its waypoints (from the start, a hand-back)
     APPROACH = "approach"  # an approach started: glide path captured
     FLARE = "flare"  # the flare started
     GO_AROUND = "go_around"  # the approach was abandoned: climb and fly a circuit

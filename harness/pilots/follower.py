@@ -152,6 +152,12 @@ class PlanFollower:
         self.errors = PathErrorLog()
         self.desired_en_m: np.ndarray | None = None
 
+    @property
+    def path_leg(self) -> int | None:
+        """The leg of the path being flown (0: towards its first waypoint), None when no path
+        is flown (none given, or its last waypoint reached)."""
+        return None if self._path is None else self._path.leg
+
     # -- plans ----------------------------------------------------------------------------
     def follow(self, plan: Plan, own: AircraftState) -> None:
         """Fly a new plan from now on.
@@ -200,6 +206,15 @@ class PlanFollower:
                 self.errors.stop()
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
+
+    def planned_track_m(self, own: AircraftState, waypoints_en_m: np.ndarray) -> np.ndarray:
+        """The ground track [m], shape (M, 2), of a path of ``waypoints_en_m`` (east, north
+        [m], shape (K, 2)) flown from ``own`` on its course at its ground speed: the turn
+        onto the first leg, the legs, and their fly-by corners at the follower's limits."""
+        limits = heading_limits(self._limits_now(), own.airspeed_mps, None)
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        v = max(own.ground_speed_mps, 1.0)
+        return smoothed_path_m(pos, own.course_rad, waypoints_en_m, limits, v, self.reach_m)
 
     def _start_desired_path(self, own: AircraftState, waypoints_en_m: np.ndarray) -> None:
         """The smoothed path this plan's references fly (the error's reference): the

@@ -16,8 +16,9 @@ from harness.pilots.scripted import ScriptedPilot, autopilot_gains
 from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.plan.base import PlannerContext
 from harness.plan.registry import build_planner
+from harness.plan.route import FlightRoute
 from harness.scenario.energy import EnergyPilotSpec
-from harness.scenario.model import AircraftSpec, AutopilotSpec, SenseAvoidSpec
+from harness.scenario.model import AircraftSpec, AutopilotSpec, RouteWaypoint, SenseAvoidSpec
 from harness.scenario.planners import method_entry, method_name
 from harness.world.aircraft import Aircraft
 from harness.world.frames import EnuFrame
@@ -64,6 +65,11 @@ def _sense_and_avoid(
     if pilot.controller == "energy":
         energy_pilot = EnergyPilot(spec.id, energy, aircraft, start, rng)
         approach = _fly_approach(spec.id, energy_pilot, runways)
+        if approach is not None and pilot.waypoints:
+            raise ScenarioError(
+                f"aircraft {spec.id!r}: pilot.waypoints: a pilot that flies an approach to a "
+                "runway takes no waypoints (the approach is its route)"
+            )
         inner = EnergyLoop(energy_pilot)
         climb = energy_pilot.scheduled_climb_mps
     else:
@@ -88,6 +94,7 @@ def _sense_and_avoid(
         if pilot.path_settle_tolerance_deg is None
         else math.radians(pilot.path_settle_tolerance_deg),
     )
+    route = _flight_route(pilot.waypoints, start, frame) if pilot.waypoints else None
     context = PlannerContext(
         aircraft_id=spec.id,
         start=start,
@@ -100,6 +107,7 @@ def _sense_and_avoid(
         reference_climb=climb,
         frame=frame,
         limits=path_limits,
+        route=route,
     )
     planner = build_planner(pilot.planner, context)
     return SenseAvoidPilot(
@@ -112,7 +120,25 @@ def _sense_and_avoid(
         method=method_name(pilot.planner),
         entry=method_entry(pilot.planner),
         route=pilot.commands,
+        waypoints=route,
     )
+
+
+def _flight_route(
+    waypoints: Sequence[RouteWaypoint], start: AircraftState, frame: EnuFrame
+) -> FlightRoute:
+    """The pilot's waypoints as legs from the start (ENU east–north [m], altitudes MSL [m]:
+    a waypoint without one keeps the previous)."""
+    points = [np.array(start.pos_enu_m[:2], dtype=float)]
+    altitudes = [start.alt_msl_m]
+    for w in waypoints:
+        if w.enu_m is not None:
+            points.append(np.array(w.enu_m, dtype=float))
+        else:
+            assert w.lat_deg is not None and w.lon_deg is not None
+            points.append(np.asarray(frame.to_enu(w.lat_deg, w.lon_deg, frame.alt0_m))[:2])
+        altitudes.append(altitudes[-1] if w.altitude_m is None else w.altitude_m)
+    return FlightRoute(np.array(points), np.array(altitudes))
 
 
 def _energy(

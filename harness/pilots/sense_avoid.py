@@ -6,6 +6,14 @@ perception (tracks and the conflict set, never intruder truth); its planner — 
 (``harness.pilots.follower``) smooths into heading and altitude references within the
 aircraft's limits; the inner controller flies them every pilot tick. Its ``update`` takes the
 ownship's own state only: no truth of the other aircraft reaches it.
+
+**Its route** is timed commands to its autopilot, flown until the first plan, or waypoints
+(:class:`~harness.plan.route.FlightRoute`), flown as a path by the follower. With waypoints,
+the planner's avoidance leaves and returns to the active leg, and once the planner hands back
+(its idle phase, or one of its ``holding_phases``: :class:`~harness.plan.base.Planner`) the
+pilot flies on from the leg the ownship has reached — direct to that leg's end, then the
+rest; past the last waypoint, on along the last leg — and does not fly the planner's plans
+of those phases while it does.
 """
 
 import math
@@ -19,6 +27,7 @@ from harness.link.ownship import CollisionAction
 from harness.metrics.avoidance import AvoidanceSummary, PlannerTiming
 from harness.metrics.control import ControlSummary
 from harness.metrics.path_tracking import PathTrackingSummary
+from harness.metrics.route import RouteTrack
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import AutopilotLoop, InnerLoop
@@ -26,6 +35,7 @@ from harness.pilots.scripted import fire_command
 from harness.plan.base import (
     AltitudeProfile,
     GoAround,
+    HandsBack,
     HeadingTarget,
     PathTarget,
     Perception,
@@ -36,9 +46,12 @@ from harness.plan.base import (
     Rejoin,
 )
 from harness.plan.registry import check_plan
+from harness.plan.route import FlightRoute
 from harness.scenario.model import Command
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
+
+ON_ALONG_S = 3600.0  # [s] the route's path ends this far in flight beyond its last waypoint
 
 
 class SenseAvoidPilot:
@@ -67,6 +80,9 @@ class SenseAvoidPilot:
     route : sequence of Command
         The ownship's own route, timed commands to its autopilot (``inner`` an
         :class:`~harness.pilots.inner.AutopilotLoop`), flown until the first plan.
+    waypoints : FlightRoute | None
+        The ownship's own route as waypoints (the planner's ``PlannerContext.route``, the
+        same object), flown from the start and again after each hand-back.
     """
 
     def __init__(
@@ -80,8 +96,11 @@ class SenseAvoidPilot:
         method: str | None = None,
         entry: str | None = None,
         route: Sequence[Command] = (),
+        waypoints: FlightRoute | None = None,
     ) -> None:
         self.id = aircraft_id
+        if route and waypoints is not None:
+            raise ValueError("a sense-and-avoid route is commands or waypoints, not both")
         self._route = sorted(route, key=lambda c: float(c.at_s or 0.0))
         if self._route and not isinstance(inner, AutopilotLoop):
             raise ValueError("a sense-and-avoid route of commands needs the autopilot loop")
@@ -103,21 +122,124 @@ class SenseAvoidPilot:
                 setattr(self.planner_timing, name, times)
         # Decided once: a protocol isinstance check is too slow for every tick.
         self._recorder = planner if isinstance(planner, RecordingPlanner) else None
+        self.waypoints = waypoints
+        self.route_resumes = 0  # hand-backs after which the waypoints were flown again
+        self._on_route = False  # the follower flies the waypoints
+        self._route_base = 0  # the active leg when the follower's path of them began
+        self._route_done = False  # the last waypoint reached
+        if planner is not None:
+            self._holding = (planner.phases[0], *getattr(planner, "holding_phases", ()))
+        else:
+            self._holding = ()
+        if waypoints is not None:
+            self._fly_waypoints(initial, f"route: {waypoints.legs} waypoint(s)")
 
     def perceive(self, own: AircraftState, perception: Perception) -> None:
         """One sense-and-avoid tick: let the planner act on what the station perceived."""
         self.follower.check(own)
+        if self._on_route:
+            self._track_waypoints(own)
         if not self.avoid or self.planner is None:
             return
         start = time.perf_counter()
         plan = self.planner.update(own, perception)
         self.planner_timing.add(time.perf_counter() - start, plan is not None)
+        if self.waypoints is not None and self.planner.phase in self._holding:
+            # The hand-back (module docstring): the waypoints are flown, not the plan.
+            if plan is not None and not self._on_route:
+                check_plan(plan, self.planner, f"aircraft {self.id!r}: planner {self.method!r}")
+                self.plans.append(plan)
+                n = len(self.plans) - 1
+                self.events.append(PilotEvent(own.t_s, self.id, plan.phase, n, plan.note))
+            if not self._on_route and self.plans:
+                self._resume_waypoints(own)
+            return
         if plan is None:
             return
         check_plan(plan, self.planner, f"aircraft {self.id!r}: planner {self.method!r}")
         self.plans.append(plan)
+        self._on_route = False
         self.follower.follow(plan, own)
         self.events.append(PilotEvent(own.t_s, self.id, plan.phase, len(self.plans) - 1, plan.note))
+
+    # -- the waypoints --------------------------------------------------------------------
+    def _fly_waypoints(self, own: AircraftState, note: str) -> None:
+        """Fly the waypoints from the active leg's end on, and on along the last leg (a
+        point ``ON_ALONG_S`` of flight beyond the last waypoint: the follower's carrot keeps
+        the ownship on that line once the route is flown)."""
+        route = self.waypoints
+        assert route is not None
+        last = route.legs - 1
+        leg = route.leg(last)
+        u = np.array([np.sin(leg.course_rad), np.cos(leg.course_rad)])
+        beyond = route.points_en_m[-1] + ON_ALONG_S * max(own.ground_speed_mps, 1.0) * u
+        if route.leg_index == last and route.past_end(own, last, self.follower.reach_m):
+            waypoints, altitudes = beyond[None, :], route.altitudes_m[-1:]
+            self._route_done = True
+            note = f"{note}: on along the last leg, {np.degrees(leg.course_rad):.1f}°"
+        else:
+            waypoints, altitudes = route.ahead()
+            waypoints = np.vstack([waypoints, beyond])
+            altitudes = np.append(altitudes, altitudes[-1])
+            note = f"{note}: direct to waypoint {route.leg_index + 1}"
+        self.follower.follow(Plan(own.t_s, "route", PathTarget(waypoints, None, altitudes)), own)
+        # The path error of chapter 6.1 (Figs. 6.4-6.7) is a plan's: the route is not one.
+        self.follower.errors.stop()
+        self._on_route, self._route_base = True, route.leg_index
+        self.events.append(PilotEvent(own.t_s, self.id, EventKind.ROUTE, route.leg_index, note))
+
+    def route_track(self) -> RouteTrack | None:
+        """Its waypoints as flown without avoidance (the route metrics' reference): the
+        follower's smoothed track through them from the start, on along the last leg, with
+        the waypoints' altitudes; None without waypoints."""
+        route = self.waypoints
+        if route is None:
+            return None
+        track = self.follower.planned_track_m(self.initial, route.points_en_m[1:])
+        leg = route.leg(route.legs - 1)
+        u = np.array([np.sin(leg.course_rad), np.cos(leg.course_rad)])
+        far = ON_ALONG_S * max(self.initial.ground_speed_mps, 1.0)  # [m] on along it
+        track = np.vstack([track, route.points_en_m[-1] + far * u])
+        probe = RouteTrack(track, np.zeros(1), route.altitudes_m[:1])
+        along: list[float] = []
+        k = 0
+        for point in route.points_en_m:
+            k, _, s, _ = probe.locate(float(point[0]), float(point[1]), k)
+            along.append(max(s, along[-1] if along else 0.0))
+        alts = route.altitudes_m
+        return RouteTrack(track, np.maximum.accumulate(np.array(along)), alts)
+
+    def _track_waypoints(self, own: AircraftState) -> None:
+        """The active leg follows the follower's path of the waypoints; each one reached is
+        an event."""
+        route = self.waypoints
+        assert route is not None
+        if self._route_done:
+            return
+        leg = self.follower.path_leg
+        index = route.legs if leg is None else self._route_base + leg  # legs: the beyond point
+        while route.leg_index < min(index, route.legs - 1):
+            route.leg_index += 1
+            self._waypoint_event(own, route.leg_index)
+        if index >= route.legs:
+            self._route_done = True  # the last one reached: on along the last leg
+            self._waypoint_event(own, route.legs)
+
+    def _waypoint_event(self, own: AircraftState, index: int) -> None:
+        assert self.waypoints is not None
+        note = f"waypoint {index} of {self.waypoints.legs} reached"
+        self.events.append(PilotEvent(own.t_s, self.id, EventKind.WAYPOINT, index, note))
+
+    def _resume_waypoints(self, own: AircraftState) -> None:
+        """The planner has handed back: on from the leg reached (module docstring)."""
+        route = self.waypoints
+        assert route is not None and self.planner is not None
+        for index in route.catch_up(own, self.follower.reach_m):
+            self._waypoint_event(own, index)
+        self.route_resumes += 1
+        if isinstance(self.planner, HandsBack):
+            self.planner.hand_back(own)
+        self._fly_waypoints(own, f"{self.method} handed back")
 
     def records_plans(self) -> bool:
         """True when its planner keeps a record of each plan (logged on ``/planner``)."""
@@ -166,12 +288,12 @@ class SenseAvoidPilot:
 
     def collision_action(self) -> CollisionAction:
         """What the ownship is doing about its threats, for the ground station's COLLISION:
-        REPORT while it flies its route (no planner, no avoidance, no plan yet, or the
-        planner in its first phase, its cruise); ASCEND_OR_DESCEND while its plan changes
-        altitude (an altitude profile, a go-around, a path whose altitudes differ by more
-        than a metre); MOVE_HORIZONTALLY while it flies any other plan."""
+        REPORT while it flies its route (no planner, no avoidance, no plan yet, its
+        waypoints flown, or the planner in its first phase, its cruise); ASCEND_OR_DESCEND
+        while its plan changes altitude (an altitude profile, a go-around, a path whose
+        altitudes differ by more than a metre); MOVE_HORIZONTALLY while it flies any other plan."""
         planner = self.planner
-        if not self.avoid or planner is None or not self.plans:
+        if not self.avoid or planner is None or not self.plans or self._on_route:
             return CollisionAction.REPORT
         if planner.phases and planner.phase == planner.phases[0]:
             return CollisionAction.REPORT

@@ -15,6 +15,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from harness.detect.conflicts import ConflictSet
+from harness.plan.route import FlightRoute
 from harness.tracks.track import Track
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
@@ -232,6 +233,12 @@ class Planner(Protocol):
         Its phase names, the idle one first; logged on ``/events`` and shown by the replay.
     phase : str
         The present phase.
+
+    **The hand-back.** When the pilot flies waypoints (``PlannerContext.route``), a planner
+    hands the ownship back to them by returning to its idle phase, ``phases[0]`` (or to one
+    of the optional ``holding_phases``, the phases that only hold the route): the pilot then
+    flies its waypoints again from the leg reached, and plans made in those phases are not
+    flown while it does. A planner with the optional :class:`HandsBack` method hears of it.
     """
 
     name: str
@@ -244,6 +251,16 @@ class Planner(Protocol):
 
     def summary(self) -> dict[str, float | None]:
         """Its own figures for the run summary (SI or named with their unit)."""
+        ...
+
+
+@runtime_checkable
+class HandsBack(Protocol):
+    """A planner told when the pilot takes its waypoints back (optional beside
+    :class:`Planner`): the next avoidance fixes its route afresh, from the leg active then."""
+
+    def hand_back(self, own: AircraftState) -> None:
+        """The pilot flies its waypoints again from now."""
         ...
 
 
@@ -298,6 +315,11 @@ class PlannerContext:
         roll and roll-rate limits scaled by the pilot's ``path_limit_fraction``): the bank
         limit sets the turn radius at a speed, the pitch limits the steepest climb and
         descent. None: a planner falls back on its own defaults.
+    route : FlightRoute | None
+        The pilot's waypoint route, shared with the pilot (which keeps its active leg): an
+        avoidance leaves and returns to the active leg
+        (:func:`harness.plan.route.route_of`). None: the pilot flies no waypoints, and an
+        avoidance returns to the track flown when it began.
     """
 
     aircraft_id: str
@@ -309,3 +331,4 @@ class PlannerContext:
     reference_climb: Callable[[float], float] | None = None
     frame: EnuFrame | None = None
     limits: AircraftLimits | None = None
+    route: FlightRoute | None = None

@@ -208,7 +208,12 @@ def _fly(
         i: TrackingMonitor(i, tracking_spec[i].settle_s if i in tracking_spec else 5.0) for i in ids
     }
     first = world.states()
-    routes = [RouteMonitor(ownship, first[ownship])] if ownship is not None else []
+    routes = []
+    if ownship is not None:
+        # The pilot's waypoints as flown, when it has them; else the line it starts on.
+        route_track = getattr(pilots.get(ownship), "route_track", None)
+        track = route_track() if callable(route_track) else None
+        routes.append(RouteMonitor(ownship, first[ownship], track))
     goal = scenario.expect.goal if scenario.expect else None
     goals = [GoalMonitor(goal.aircraft, goal.position_enu_m, goal.within_m)] if goal else []
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None

@@ -43,7 +43,8 @@ class DetectionExpect(_Strict):
 
 
 class RouteExpect(_Strict):
-    """Pass criteria on the ownship's return to the line it started on (chapter 4)."""
+    """Pass criteria on the ownship's return to its route: the line it started on (chapter 4), or
+    its pilot's waypoints as flown."""
 
     max_final_cross_track_m: Annotated[float, Field(gt=0.0)] | None = None
     max_final_heading_error_deg: Annotated[float, Field(gt=0.0)] | None = None

@@ -146,6 +146,25 @@ class Waypoint(_Strict):
         return self
 
 
+class RouteWaypoint(_Strict):
+    """A waypoint of a sense-and-avoid pilot's route, in ENU [m] (east, north) or geodetic,
+    with an optional altitude MSL [m] (None: the previous waypoint's, or the start's)."""
+
+    enu_m: tuple[float, float] | None = None
+    lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)] | None = None
+    lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)] | None = None
+    altitude_m: Annotated[float, Field(ge=-500.0, le=20000.0)] | None = None
+
+    @model_validator(mode="after")
+    def _one_position(self) -> "RouteWaypoint":
+        geodetic = self.lat_deg is not None or self.lon_deg is not None
+        if (self.enu_m is None) == (not geodetic):
+            raise ValueError("give either enu_m or both lat_deg and lon_deg")
+        if geodetic and (self.lat_deg is None or self.lon_deg is None):
+            raise ValueError("give both lat_deg and lon_deg")
+        return self
+
+
 class Gains(_Strict):
     """Optional overrides of the autopilot's gains (see ``AutopilotGains``)."""
 
@@ -206,6 +225,10 @@ class SenseAvoidSpec(_Strict):
     # format; controller autopilot), flown until its planner's first plan: from then on
     # the planner flies it, and hands back to the track it had then.
     commands: list[Command] = Field(default=[])
+    # ... or as waypoints, flown as a path from the start: an avoidance leaves and returns
+    # to the leg it began on, and after each hand-back the pilot flies on from the leg
+    # reached (harness.pilots.sense_avoid).
+    waypoints: list[RouteWaypoint] = Field(default=[])
 
     @field_validator("energy", mode="before")
     @classmethod
@@ -217,6 +240,8 @@ class SenseAvoidSpec(_Strict):
 
     @model_validator(mode="after")
     def _inner(self) -> "SenseAvoidSpec":
+        if self.commands and self.waypoints:
+            raise ValueError("waypoints: give the route as commands or as waypoints, not both")
         if self.commands:
             if self.controller != "autopilot":
                 raise ValueError("commands: the route's commands need controller: autopilot")

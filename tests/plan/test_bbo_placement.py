@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from harness.detect.conflicts import Detector, DetectorConfig
-from harness.plan.bands.route import Route
 from harness.plan.bbo.placement import (
     SMOOTH_FACTOR,
     ZONE_MARGIN,
@@ -18,6 +17,7 @@ from harness.plan.bbo.placement import (
 )
 from harness.plan.bbo.route_search import heading_change_rad, search_route
 from harness.plan.bbo.spec import BboSpec
+from harness.plan.route import Route
 from harness.tracks.track import Track
 from harness.units import G_MPS2
 from harness.world.state import AircraftState, kinematic_state

@@ -44,7 +44,7 @@ def build(params: BandsSpec, context: "PlannerContext") -> BandsPlanner:
     rate = context.max_heading_rate_radps
     if params.max_heading_rate_dps is not None:
         rate = math.radians(params.max_heading_rate_dps)
-    return BandsPlanner(params, rate, context.approach)
+    return BandsPlanner(params, rate, context.approach, context.route)
 
 
 build.Params = BandsSpec  # type: ignore[attr-defined]

@@ -5,8 +5,8 @@ against the perceived tracks within ``detection_range_m`` (``harness.plan.bands.
 ownship's own navigation state — never intruder truth. Its phases:
 
 - ``cruise`` (idle): on the route. When the present course enters a direction band (or a loss
-  of well clear has begun), the route — the course, line and altitude flown then — is fixed
-  and a resolution flown.
+  of well clear has begun), the route — the active leg of the pilot's waypoints, else the
+  course, line and altitude flown then — is fixed and a resolution flown.
 - ``avoid``: the conflict-free direction nearest the route's direction, ``buffer_deg`` beyond
   the band edge (:func:`~harness.plan.bands.resolution.escape_directions`), on the side the
   shorter turn reaches unless the other is nearer the route by ``side_margin_deg``
@@ -23,7 +23,7 @@ ownship's own navigation state — never intruder truth. Its phases:
   separation on a tie, the direction on a further tie).
 - ``return``: the route — its direction, level — has been conflict-free for ``clear_for_s``:
   back to the route's altitude (a profile at half the largest vertical speed), then onto its
-  line (:meth:`~harness.plan.bands.route.Route.intercept_course_rad`, re-checked every 2 s),
+  line (:meth:`~harness.plan.route.Route.intercept_course_rad`, re-checked every 2 s),
   then ``cruise`` on the route's course. An intercept course in a band gives way to the
   route's course. The return is one decision: its first plan, the re-aims of its intercept
   after it marked ``revises`` (counted apart from the plans in the run summary). With an
@@ -62,6 +62,7 @@ from harness.plan.base import (
     PlanTarget,
     Rejoin,
 )
+from harness.plan.route import FlightRoute, route_of
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
 
@@ -89,11 +90,14 @@ class BandsPlanner:
         Largest heading rate of its turns [rad/s].
     approach : Runway | None
         The runway the pilot flies an approach to (the hand-back is then a rejoin), or None.
+    flight_route : FlightRoute | None
+        The pilot's waypoints: the route of an avoidance is the leg active when it begins.
     """
 
     spec: BandsSpec
     heading_rate_radps: float
     approach: Runway | None = None
+    flight_route: FlightRoute | None = None
     name: str = "bands"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
@@ -145,7 +149,7 @@ class BandsPlanner:
         if self.phase == CRUISE:
             if not threatened:
                 return None
-            self.route = Route.of(own)
+            self.route = route_of(self.flight_route, own)
             plan = self._resolve(own, bands, traffic)
             self.avoidances += plan is not None
             if plan is None:

@@ -1,9 +1,8 @@
 """The route a bands avoidance leaves and hands back to, and the traffic it is computed against.
 
-**The route** is what the ownship was flying when the avoidance began: its course over ground,
-a point of its line and its altitude. The return to it flies the course ψ_r − atan(x / L)
-(carrot chasing: the bearing of a point L ahead on the line, L the distance of 30 s of flight,
-x the distance right of the line), at most 30° off ψ_r.
+**The route** (:class:`harness.plan.route.Route`) is what the ownship was flying when the
+avoidance began — the active leg of the pilot's waypoints, or its present track without
+them: a course over ground, a point of its line and an altitude.
 
 **The traffic** is the perception's tracks within the detection range, each predicted with its
 own velocity to the ownship's time: the planner never sees intruder truth.
@@ -14,49 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.geometry import wrap_2pi
 from harness.plan.base import Perception
+from harness.plan.route import RETURN_LOOKAHEAD_S, RETURN_MAX_DEG, Route
 from harness.world.state import AircraftState
-
-RETURN_LOOKAHEAD_S = 30.0  # [s] the return aims this far ahead along the route's line
-RETURN_MAX_DEG = 30.0  # the return's largest intercept angle [deg]
-
-
-@dataclass(frozen=True)
-class Route:
-    """The route of an avoidance.
-
-    Attributes
-    ----------
-    course_rad : float
-        ψ_r, its course over ground, clockwise from north [rad].
-    origin_en_m : numpy.ndarray
-        A point of its line, ENU (east, north) [m], shape (2,).
-    altitude_m : float
-        Its altitude MSL [m].
-    """
-
-    course_rad: float
-    origin_en_m: np.ndarray
-    altitude_m: float
-
-    @classmethod
-    def of(cls, own: AircraftState) -> "Route":
-        """The route the ownship flies now."""
-        return cls(own.course_rad, np.array(own.pos_enu_m[:2], dtype=float), own.alt_msl_m)
-
-    def cross_track_m(self, own: AircraftState) -> float:
-        """Signed distance right of the route's line [m]."""
-        c = self.course_rad
-        d = np.asarray(own.pos_enu_m[:2], dtype=float) - self.origin_en_m
-        return float(d[0] * math.cos(c) - d[1] * math.sin(c))
-
-    def intercept_course_rad(self, own: AircraftState) -> float:
-        """The course back onto the line: ψ_r − atan(x / L), within ±``RETURN_MAX_DEG`` [rad]."""
-        lookahead_m = RETURN_LOOKAHEAD_S * max(own.ground_speed_mps, 1.0)
-        bound = math.radians(RETURN_MAX_DEG)
-        offset = min(max(-math.atan2(self.cross_track_m(own), lookahead_m), -bound), bound)
-        return wrap_2pi(self.course_rad + offset)
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ def build(params: BboSpec, context: "PlannerContext") -> "Planner":
     warm_up()  # the compiled kernels loaded (or compiled) here, not in the first plan
     performance = Performance.of(context.limits, context.max_heading_rate_radps)
     plane = params.plane or "horizontal"
-    return RoutePlanner(params, rng, performance, context.start, plane)
+    return RoutePlanner(params, rng, performance, context.start, plane, context.route)
 
 
 build.Params = BboSpec  # type: ignore[attr-defined]

@@ -4,8 +4,8 @@ conflicts, then back onto the route.
 **The route** is what the ownship flies when it first acts on a conflict: the track it
 started on while it is still on it (within ``ON_ROUTE_DEG`` of that course and
 ``ON_ROUTE_RADII`` turn radii of that line), else its present track
-(:class:`harness.plan.bands.route.Route`). The sense-and-avoid pilot flies no waypoints of
-its own, so the route is a line, course and altitude.
+(:class:`harness.plan.route.Route`): a line, course and altitude. With the pilot's waypoints
+it is the leg active when the avoidance begins.
 
 **The threats** are the conflicts of ``perception.conflicts`` (never intruder truth), those
 within ``detection_range_m`` when it is given; a threat stays one until it is clear (the
@@ -32,7 +32,9 @@ much faster than the ownship a small timing error is hundreds of metres of its p
 same problem with no threat, the shortest flyable path from where the ownship is onto the
 route (phase ``return``). Every path ends with a waypoint ``ROUTE_AHEAD_S`` of flight
 along the route after its tail point, so that the follower's carrot chasing keeps the
-ownship on the line once the path is flown.
+ownship on the line once the path is flown. With the pilot's waypoints, the planner is back
+in ``cruise`` once the ownship is on the leg's line (within ``ON_LINE_M`` and
+``ON_ROUTE_DEG`` of its course), and the pilot flies the waypoints on from there.
 """
 
 import math
@@ -43,13 +45,13 @@ from typing import Literal
 import numpy as np
 
 from harness.geometry import wrap_pi
-from harness.plan.bands.route import Route
 from harness.plan.base import PathTarget, Perception, Plan, PlanRecordMessage
 from harness.plan.bbo.placement import Performance, Threat, place_problem
 from harness.plan.bbo.record import RoutePlanRecord, route_plan_message
 from harness.plan.bbo.route_search import search_route
 from harness.plan.bbo.spec import BboSpec
 from harness.plan.clearance import clear_of, core_closeness
+from harness.plan.route import FlightRoute, Route
 from harness.world.state import AircraftState
 
 CRUISE = "cruise"  # no conflict acted on yet
@@ -60,6 +62,7 @@ REPLAN_FRACTION = 0.25  # replan tolerance / D_safe
 LOST_TRACK_MARGIN_S = 10.0  # [s] as the landing's
 ON_ROUTE_DEG = 3.0  # [deg] still on the start route within this of its course
 ON_ROUTE_RADII = 0.25  # ... and this many turn radii of its line
+ON_LINE_M = 50.0  # [m] back on the leg's line within this cross-track distance
 ROUTE_AHEAD_S = 600.0  # [s] a path's last waypoint, this far along the route after its tail
 
 __all__ = ["AVOID", "CRUISE", "PHASES", "RETURN", "RoutePlanner"]
@@ -92,6 +95,8 @@ class RoutePlanner:
         The ownship at the start (its start route).
     plane : {"horizontal", "vertical"}
         Axis of the waypoint offsets.
+    flight_route : FlightRoute | None
+        The pilot's waypoints: the route of an avoidance is the leg active when it begins.
     """
 
     spec: BboSpec
@@ -99,6 +104,7 @@ class RoutePlanner:
     performance: Performance
     start: AircraftState
     plane: Literal["horizontal", "vertical"] = "horizontal"
+    flight_route: FlightRoute | None = None
     name: str = "bbo"
     phases: tuple[str, ...] = PHASES
     phase: str = CRUISE
@@ -140,6 +146,8 @@ class RoutePlanner:
                 del self._threats[icao]
                 changed = True
         if not self._threats:
+            if self.phase == RETURN and self._back_on_leg(own):
+                self.phase = CRUISE  # the pilot flies its waypoints on (module docstring)
             return self._hand_back(own, perception.d_safe_m) if self.phase == AVOID else None
         if self.phase == AVOID and not changed and not self._moved(perception.d_safe_m):
             return None
@@ -186,8 +194,23 @@ class RoutePlanner:
                 return True
         return False
 
+    def hand_back(self, own: AircraftState) -> None:
+        """The pilot flies its waypoints again: the next avoidance fixes the leg active then."""
+        self.phase, self.route = CRUISE, None
+
+    def _back_on_leg(self, own: AircraftState) -> bool:
+        """With the pilot's waypoints, the ownship is on the route's line and course."""
+        route = self.route
+        if self.flight_route is None or route is None:
+            return False
+        off = abs(wrap_pi(own.course_rad - route.course_rad))
+        return abs(route.cross_track_m(own)) <= ON_LINE_M and off <= math.radians(ON_ROUTE_DEG)
+
     def _route_for(self, own: AircraftState) -> Route:
-        """The start route while the ownship is still on it, else its present track."""
+        """The active leg of the pilot's waypoints; without them, the start route while the
+        ownship is still on it, else its present track."""
+        if self.flight_route is not None:
+            return self.flight_route.leg()
         start = Route.of(self.start)
         radius = self.performance.turn_radius_m(max(own.ground_speed_mps, 1.0))
         off_course = abs(wrap_pi(own.course_rad - start.course_rad))

@@ -1,7 +1,7 @@
 """Where a route-mode BBO problem lies: waypoint offsets along the route, sized from the
 ownship's performance and the encounter.
 
-The frame is the route's (``harness.plan.bands.route.Route``): s along its course from the
+The frame is the route's (``harness.plan.route.Route``): s along its course from the
 ownship's foot on it, y right of its line, z above its altitude. A path is k waypoints at
 fixed stations s_0 = 0 < s_1 < … < s_{k−1} = L, each with an offset from the route — y in
 the ``horizontal`` plane, z in the ``vertical`` one — that BBO chooses (the k − 2 inner
@@ -60,10 +60,10 @@ from numpy.typing import NDArray
 
 from harness.detect.conflicts import Conflict
 from harness.geometry import wrap_pi
-from harness.plan.bands.route import Route
 from harness.plan.bbo.kernel import route_cost_kernel
 from harness.plan.bbo.spec import BboSpec
 from harness.plan.clearance import CORE_HEIGHT_M, CORE_RADIUS_M
+from harness.plan.route import Route
 from harness.tracks.track import Track
 from harness.units import G_MPS2
 from harness.world.limits import AircraftLimits

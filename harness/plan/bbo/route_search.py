@@ -193,8 +193,8 @@ def heading_change_rad(problem: RouteProblem, inner_m: FloatArray) -> FloatArray
 def warm_up() -> None:
     """Run the compiled kernels once on a tiny problem, so that numba loads them from its
     cache (or compiles them, the first time on a machine) before the first plan."""
-    from harness.plan.bands.route import Route
     from harness.plan.bbo.placement import RouteProblem
+    from harness.plan.route import Route
 
     route = Route(0.0, np.zeros(2), 0.0)
     problem = RouteProblem(

@@ -20,7 +20,7 @@ def build(params: DggSpec, context: "PlannerContext") -> "Planner":
 
     config = DggConfig.from_spec(params, context.max_heading_rate_radps)
     profile = context.predictor.predict_course if params.lag_correction else None
-    return DggPlanner(config, profile, context.approach)
+    return DggPlanner(config, profile, context.approach, context.route)
 
 
 build.Params = DggSpec  # type: ignore[attr-defined]

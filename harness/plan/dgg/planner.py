@@ -59,6 +59,7 @@ from harness.plan.dgg.spec import DggSpec
 from harness.plan.dgg.threats import Threats
 from harness.plan.dgg.track import OriginalTrack, hold_offset_rad, turn_drift_m
 from harness.plan.dgg.wind import WindEstimator
+from harness.plan.route import FlightRoute
 from harness.tracks.track import Track
 from harness.world.runway import Runway
 from harness.world.state import AircraftState
@@ -136,13 +137,18 @@ class DggPlanner:
         printed.
     approach : Runway | None
         The runway the ownship flies an approach to, None without one.
+    route : FlightRoute | None
+        The pilot's waypoints: the original track is the leg active at each avoidance's
+        start, and the track hold (``resume``) is where the pilot takes them back.
     """
 
     config: DggConfig = field(default_factory=DggConfig)
     heading_profile: HeadingProfileFn | None = None
     approach: Runway | None = None
+    route: FlightRoute | None = None
     name: str = "dgg"
     phases: tuple[str, ...] = PHASES
+    holding_phases: tuple[str, ...] = (RESUME,)
     phase: str = CRUISE
     psi_star_rad: float = 0.0
     rho: float = 1.0
@@ -158,6 +164,16 @@ class DggPlanner:
 
     def __post_init__(self) -> None:
         self._threats = Threats(self.config.lost_track_margin_s)
+        if self.route is not None:
+            self._track = OriginalTrack(leg=self.route.leg)
+
+    def hand_back(self, own: AircraftState) -> None:
+        """The pilot flies its waypoints again: the next avoidance starts from ``cruise``
+        against the leg active then."""
+        self.phase = CRUISE
+        self._offset_rad = 0.0
+        self._threats.clear()
+        self._track = OriginalTrack(leg=self.route.leg if self.route is not None else None)
 
     def update(self, own: AircraftState, perception: Perception) -> Plan | None:
         """Advance the manoeuvre's state machine; a new plan when the phase or turn changes."""

@@ -6,6 +6,9 @@ line — else the low-passed course flown then, from where it is: the drift gust
 turbulence add before the conflict is then taken out too, and the rejoin ends on the route
 rather than on a line beside it.
 
+**With the pilot's waypoints** (:class:`harness.plan.route.FlightRoute`) the original track
+is the active leg, fixed at each avoidance's start.
+
 **Holding the track.** Back on it, the heading ψ_i alone leaves every drift a gust or
 turbulence puts across the track in place (in light and moderate turbulence chapter 4
 scenario 1 ended 246–388 m off it); so once the last turn has settled the planner re-checks
@@ -22,6 +25,7 @@ import numpy as np
 
 from harness.geometry import wrap_pi
 from harness.plan.dgg.geometry import air_speed_h_mps
+from harness.plan.route import Route
 from harness.world.state import AircraftState
 
 _ON_ROUTE_DEG = 3.0  # within this of its first course, the ownship is on its route [deg]
@@ -40,10 +44,13 @@ class OriginalTrack:
         ψ_i, the course of the original track [rad]; None before the first avoidance.
     origin : numpy.ndarray | None
         A point of the original track, ENU [m], shape (2,); None before the first avoidance.
+    leg : Callable[[], Route] | None
+        The active leg of the pilot's waypoints, the original track when given.
     """
 
     psi_i: float | None = None
     origin: np.ndarray | None = None
+    leg: Callable[[], Route] | None = None
     _route: tuple[np.ndarray, float] | None = None  # start position [m] and course [rad]
 
     def note_start(self, own: AircraftState) -> None:
@@ -59,6 +66,10 @@ class OriginalTrack:
         since) ``low_passed_course_rad`` [rad], the course flown until now, from here.
         """
         if self.psi_i is not None:
+            return
+        if self.leg is not None:
+            route = self.leg()
+            self.psi_i, self.origin = route.course_rad, route.origin_en_m.copy()
             return
         here = np.array(own.pos_enu_m[:2], dtype=float)
         self.psi_i, self.origin = low_passed_course_rad, here

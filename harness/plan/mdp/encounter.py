@@ -6,9 +6,10 @@ share, and the order of one update:
 1. **Threats** (:class:`~harness.plan.mdp.threats.ThreatBook`): the perception's predicted
    conflicts within the acting range (every one the detector predicts unless the section
    gives ``detection_range_m``), held until clear. Tracks only, never intruder truth.
-2. **The route** (:class:`harness.plan.bands.route.Route`): the track the ownship flies when
-   the first threat is acted on — the sense-and-avoid pilot has no waypoints — kept for the
-   rest of the run. Grid axes are the route's (x across, y along, z up).
+2. **The route** (:class:`harness.plan.route.Route`): the active leg of the pilot's
+   waypoints when the first threat is acted on, or, without waypoints, the track the ownship
+   flies then, kept for the rest of the run. Grid axes are the route's (x across, y along,
+   z up).
 3. **When to plan**: at the first threat, then only when the conflict set changes
    (:class:`~harness.plan.mdp.threats.ConflictMark`): a threat new or lost, or a threat's
    position at its planned conflict time, predicted again from its latest track, more than
@@ -28,11 +29,13 @@ share, and the order of one update:
    ownship is past its goal the phase is ``cruise`` again. The 2-D planner (``hold_return``)
    flies the return as the route hold itself, ``cruise`` once on the line. The route is
    held: every
-   2 s, the course onto the route's line (:meth:`~harness.plan.bands.route.Route.
+   2 s, the course onto the route's line (:meth:`~harness.plan.route.Route.
    intercept_course_rad`, the bearing of a point 30 s ahead on it, at most 30° off), or the
    route's own course once within 50 m of the line and 3° of its course, as a heading in
    the ownship's wind. (A path's last leg alone leaves the follower's carrot chasing to take
    the line, which on a grid of kilometre cells, the RCAM's, swings kilometres about it.)
+   With the pilot's waypoints, ``cruise`` is the hand-back: the pilot flies them on from the
+   leg reached, and the next threat fixes the leg active then (:meth:`hand_back`).
    The first such plan is a decision; its re-aims are ``Plan.revises``.
 """
 
@@ -44,12 +47,12 @@ from typing import Any
 import numpy as np
 
 from harness.geometry import crab_angle_rad, wrap_2pi, wrap_pi
-from harness.plan.bands.route import Route
 from harness.plan.base import HeadingTarget, PathTarget, Perception, Plan
 from harness.plan.clearance import core_closeness
 from harness.plan.mdp.grid3d import GridFrame
 from harness.plan.mdp.record import MdpPlanRecord, drain
 from harness.plan.mdp.threats import ConflictMark, ThreatBook, line_cpa_points
+from harness.plan.route import FlightRoute, Route, route_of
 from harness.tracks.track import Track
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
@@ -122,6 +125,7 @@ class EncounterPlanner:
     solve_cpu_s: list[float] = field(default_factory=list)
     horizontal: bool = True  # the acting range measured horizontally
     route: Route | None = None
+    flight_route: FlightRoute | None = None  # the pilot's waypoints: the route a leg of them
     heading_rate_radps: float = math.radians(2.0)
     hold_return: bool = False  # the return flown by the route hold instead of a path
     _hold_next_s: float = -math.inf
@@ -139,7 +143,7 @@ class EncounterPlanner:
         if self.route is None:
             if not self._threats.key:
                 return None
-            self.route = Route.of(own)
+            self.route = route_of(self.flight_route, own)
         d_safe = self.d_safe_m if self.d_safe_m is not None else perception.d_safe_m
         if self._mark is not None:
             tol = self.miss_tolerance_m or MISS_TOLERANCE_OF_D_SAFE * d_safe
@@ -152,6 +156,12 @@ class EncounterPlanner:
                     return self._hold_route(own)
                 return None
         return self._plan(own, d_safe)
+
+    def hand_back(self, own: AircraftState) -> None:
+        """The pilot flies its waypoints again: the next threat fixes the leg active then."""
+        self.phase, self.route, self._mark = CRUISE, None, None
+        self._hold_course_rad, self._hold_next_s = None, -math.inf
+        self._goal_along_m = math.inf
 
     def _hold_route(self, own: AircraftState) -> Plan | None:
         """The route hold of the hand-back (module docstring, 5), every ``_HOLD_PERIOD_S``."""

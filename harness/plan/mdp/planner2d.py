@@ -298,6 +298,7 @@ def build(params: MdpSpec, context: PlannerContext) -> MdpPlanner | EncounterMdp
         return MdpPlanner(params)
     planner = EncounterMdpPlanner.of(params, context.limits)
     planner.heading_rate_radps = context.max_heading_rate_radps
+    planner.flight_route = context.route
     planner.hold_return = True
     return planner
 

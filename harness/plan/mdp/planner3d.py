@@ -379,6 +379,7 @@ def build(params: Mdp3dSpec, context: PlannerContext) -> Mdp3dPlanner | Encounte
         return Mdp3dPlanner(params, context.reference_climb)
     planner = EncounterMdp3dPlanner.of(params, context.limits)
     planner.heading_rate_radps = context.max_heading_rate_radps
+    planner.flight_route = context.route
     return planner
 
 
