@@ -9,7 +9,10 @@ Writes each campaign's report (``harness campaign report``), copies its ``report
 blocks between ``<!-- BEGIN NAME.… -->`` markers in docs/methods.md
 and the cost per run that sizes a cluster in docs/campaigns.md, and the compute per plan
 that ``harness bench plans --out docs/methods/bench/plans.json`` measured
-(tests/campaign/test_methods_doc.py checks that the documents and the JSON agree).
+(tests/campaign/test_methods_doc.py checks that the documents and the JSON agree). With
+``--route`` it first flies ``scenarios/encounters/route_dogleg.yaml`` with every method
+(``harness.run.route_methods``, two minutes on two cores) into
+``docs/methods/route/route_dogleg.json``; the page's ``route.table`` block is filled from it.
 """
 
 import argparse
@@ -18,6 +21,7 @@ from pathlib import Path
 
 from harness.bench.plans import plans_block
 from harness.campaign.results_doc import campaign_blocks, fill, publish
+from harness.run.route_methods import fly_route_methods, route_block
 
 ROOT = Path(__file__).resolve().parents[1]
 CAMPAIGNS = ("methods", "small_uav")
@@ -26,6 +30,7 @@ CAMPAIGNS = ("methods", "small_uav")
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--logs", type=Path, default=ROOT / "logs")
+    parser.add_argument("--route", action="store_true", help="fly the route scenario first")
     args = parser.parse_args()
     out = ROOT / "docs" / "methods"
     doc = ROOT / "docs" / "methods.md"
@@ -44,6 +49,13 @@ def main() -> None:
     bench = out / "bench" / "plans.json"  # harness bench plans --out docs/methods/bench/plans.json
     if bench.is_file():
         text = fill(text, {"plans.bench": plans_block(json.loads(bench.read_text("utf-8")))})
+    route = out / "route" / "route_dogleg.json"
+    if args.route:
+        data = fly_route_methods(ROOT / "scenarios" / "encounters" / "route_dogleg.yaml")
+        route.parent.mkdir(parents=True, exist_ok=True)
+        route.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    if route.is_file():
+        text = fill(text, {"route.table": route_block(json.loads(route.read_text("utf-8")))})
     doc.write_text(text, encoding="utf-8")
     print(f"wrote {doc.relative_to(ROOT)} and docs/methods/")
 

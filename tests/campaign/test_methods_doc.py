@@ -153,3 +153,25 @@ def test_the_compute_per_plan_is_the_measured_one_and_meets_its_targets() -> Non
         m = data["methods"][method]
         assert m["errors"] == 0 and m["plans"] > 0, method
         assert m["median_s"] <= target, method  # BBO 50 ms, 2-D MDP 20 ms, 3-D MDP 150 ms
+
+
+def test_the_route_table_is_the_flown_one_and_every_method_hands_back_to_the_waypoints() -> None:
+    from harness.run.route_methods import METHODS as ROUTE_METHODS
+    from harness.run.route_methods import route_block
+
+    data = json.loads((DOCS / "methods" / "route" / "route_dogleg.json").read_text("utf-8"))
+    page = (DOCS / "methods.md").read_text(encoding="utf-8")
+    assert stale(page, {"route.table": route_block(data)}) == []
+    methods = data["methods"]
+    assert list(methods) == list(ROUTE_METHODS)
+    unavoided = methods["none"]
+    # The encounters are real (each intruder within 200 m unavoided); the route alone is flown
+    # through every waypoint at no cost against itself.
+    assert max(unavoided["min_3d_m"].values()) < 200.0 and unavoided["hand_backs"] == 0
+    assert abs(unavoided["extra_path_m"]) < 200.0
+    for name, m in methods.items():
+        assert m["waypoints_reached"] == [1, 2, 3], name
+        if name == "none":
+            continue
+        assert m["nmacs"] == 0 and m["hand_backs"] == 2, name
+        assert min(m["min_3d_m"].values()) > 4.0 * max(unavoided["min_3d_m"].values()), name
