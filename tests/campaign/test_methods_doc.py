@@ -175,3 +175,6 @@ def test_the_route_table_is_the_flown_one_and_every_method_hands_back_to_the_way
             continue
         assert m["nmacs"] == 0 and m["hand_backs"] == 2, name
         assert min(m["min_3d_m"].values()) > 4.0 * max(unavoided["min_3d_m"].values()), name
+    # The 2-D MDP ends farthest off the last leg.
+    end = {name: abs(m["final_cross_track_m"]) for name, m in methods.items()}
+    assert max(end, key=end.get) == "mdp"  # type: ignore[arg-type]
