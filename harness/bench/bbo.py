@@ -7,11 +7,23 @@ duplicate clearing. Beside it: scipy's ``differential_evolution`` on the same co
 (30 individuals, 500 generations, vectorised, no polishing, no early stop), mealpy's
 ``OriginalBBO`` when mealpy is importable (the ``bench`` extra), and the DP optimum on a 1 m
 altitude grid.
+
+Costs are lengths [m] (a clean path's cost is its length), so each gap to the DP optimum is
+given in metres: the **detour** of a path is its cost less the straight line from start to
+goal; the **excess** is its cost less the optimum's; and the detour is given as a multiple of
+the optimum's own detour — a quarter of a percent of a 10 km path is tens of metres where
+the optimum needs ten. ``--out JSON`` writes every figure; :func:`bbo_block` renders it for
+``docs/planning-bbo.md``.
 """
 
+import json
+import math
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import scipy.optimize
@@ -45,8 +57,9 @@ def _timed(name: str, plan: Callable[[int], tuple[float, int]], seeds: int) -> R
     return Runs(name, np.array(costs), np.array(walls), evals)
 
 
-def bench_bbo(console: Console, seeds: int = 20) -> int:
-    """Run the benchmark and print its table; returns the exit code."""
+def bench_bbo(console: Console, seeds: int = 20, json_out: Path | None = None) -> int:
+    """Run the benchmark and print its table (``json_out``: write its figures, module
+    docstring); returns the exit code."""
     problem = chapter5_problem()
     cost = path_cost_function(problem)
     lo, hi = problem.lower_m, problem.upper_m
@@ -119,26 +132,93 @@ def bench_bbo(console: Console, seeds: int = 20) -> int:
         runs.append(_timed("mealpy OriginalBBO", mealpy_bbo, seeds))
         mealpy_note = ""
 
+    straight = math.hypot(problem.range_m, problem.goal_alt_m - problem.start_alt_m)
+    data = _figures(runs, dp.cost, dp_s, straight, seeds)
     console.print(
         f"chapter 5 path problem: k = {problem.waypoints} waypoints ({problem.dimension} "
         f"altitudes), {len(problem.conflicts_m)} conflicts, J_t = {problem.threat_weight:g}, "
         f"R_zone = {problem.zone_radius_m:g} m; {seeds} seeds"
     )
     console.print(
-        f"DP optimum ({DP_STEP_M:g} m altitude grid): cost {dp.cost:.1f} m in {dp_s:.2f} s"
+        f"DP optimum ({DP_STEP_M:g} m altitude grid): cost {dp.cost:.1f} m in {dp_s:.2f} s; "
+        f"straight line {straight:.1f} m, so the optimum's detour is {dp.cost - straight:.1f} m"
     )
-    base = float(np.median(runs[0].wall_s))
-    for r in runs:
-        med = float(np.median(r.costs))
-        q1, q3 = np.percentile(r.costs, [25, 75])
-        wall = float(np.median(r.wall_s))
+    for r in data["methods"]:
         console.print(
-            f"{r.name:21s}: {r.evaluations} evaluations, median wall {wall * 1e3:7.1f} ms "
-            f"({wall / base:5.2f}× BBO); cost median {med:.1f} m (IQR {q1:.1f}–{q3:.1f}, "
-            f"range {r.costs.min():.1f}–{r.costs.max():.1f}); median gap to DP "
-            f"{100.0 * (med / dp.cost - 1.0):+.2f} %"
+            f"{r['name']:21s}: {r['evaluations']} evaluations, median wall "
+            f"{r['median_wall_s'] * 1e3:7.1f} ms ({r['wall_vs_bbo']:5.2f}× BBO); cost median "
+            f"{r['median_cost_m']:.1f} m: detour {r['median_detour_m']:.1f} m "
+            f"({r['detour_multiple']:.2f}× the optimum's), {r['median_excess_m']:+.1f} m over DP "
+            f"(range {r['min_excess_m']:+.1f} – {r['max_excess_m']:+.1f} m)"
         )
     if mealpy_note:
         console.print(mealpy_note)
     console.print("aims: BBO median wall ≤ 30 ms, median gap to DP ≤ 0.5 %")
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        json_out.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+        console.print(f"wrote {json_out}")
     return 0
+
+
+def _figures(
+    runs: list[Runs], dp_cost_m: float, dp_s: float, straight_m: float, seeds: int
+) -> dict[str, Any]:
+    """Every figure of the benchmark, JSON-able (module docstring)."""
+    optimum_detour = dp_cost_m - straight_m
+    base = float(np.median(runs[0].wall_s))
+    methods = []
+    for r in runs:
+        med = float(np.median(r.costs))
+        q1, q3 = (float(q) for q in np.percentile(r.costs, [25, 75]))
+        wall = float(np.median(r.wall_s))
+        methods.append({
+            "name": r.name,
+            "evaluations": r.evaluations,
+            "median_wall_s": wall,
+            "wall_vs_bbo": wall / base,
+            "median_cost_m": med,
+            "cost_iqr_m": [q1, q3],
+            "median_detour_m": med - straight_m,
+            "detour_multiple": (med - straight_m) / optimum_detour,
+            "median_excess_m": med - dp_cost_m,
+            "min_excess_m": float(r.costs.min()) - dp_cost_m,
+            "max_excess_m": float(r.costs.max()) - dp_cost_m,
+            "median_gap_percent": 100.0 * (med / dp_cost_m - 1.0),
+        })  # fmt: skip
+    return {
+        "seeds": seeds,
+        "load_average": os.getloadavg()[0],
+        "cores": os.cpu_count(),
+        "dp_step_m": DP_STEP_M,
+        "dp_cost_m": dp_cost_m,
+        "dp_wall_s": dp_s,
+        "straight_m": straight_m,
+        "optimum_detour_m": optimum_detour,
+        "methods": methods,
+    }
+
+
+def bbo_block(data: dict[str, Any]) -> str:
+    """The Markdown table of a ``bench bbo --out`` JSON, for docs/planning-bbo.md."""
+    rows = [
+        f"{data['seeds']} seeds (`harness bench bbo --out docs/results/bbo_bench.json`). The DP "
+        f"optimum ({data['dp_step_m']:g} m altitude grid, {data['dp_wall_s']:.1f} s) costs "
+        f"{data['dp_cost_m']:.1f} m, a detour of {data['optimum_detour_m']:.1f} m over the "
+        f"{data['straight_m']:.1f} m straight line; each method's detour is the same measure, "
+        "and the excess is its cost less the optimum's. Wall times at a load average of "
+        f"{data['load_average']:.1f} on {data['cores']} cores.",
+        "",
+        "| method | evaluations | median wall [ms] | × BBO | median cost [m] | median detour [m] "
+        "| × the optimum's detour | median excess [m] | range of excess [m] | median gap [%] |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for m in data["methods"]:
+        rows.append(
+            f"| {m['name']} | {m['evaluations']} | {m['median_wall_s'] * 1e3:.1f} "
+            f"| {m['wall_vs_bbo']:.2f} | {m['median_cost_m']:.1f} | {m['median_detour_m']:.1f} "
+            f"| {m['detour_multiple']:.2f} | {m['median_excess_m']:+.1f} "
+            f"| {m['min_excess_m']:+.1f} – {m['max_excess_m']:+.1f} "
+            f"| {m['median_gap_percent']:+.2f} |"
+        )
+    return "\n".join(rows) + "\n"

@@ -110,9 +110,9 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
             f"--record-problem: an option of harness bench mdp3d, not of harness bench "
             f"{args.scenario or '(the table)'}"
         )
-    if args.out is not None and str(args.scenario) not in ("gym", "plans"):
+    if args.out is not None and str(args.scenario) not in ("gym", "plans", "bbo"):
         raise HarnessError(
-            f"--out: an option of harness bench gym and plans, not of harness bench "
+            f"--out: an option of harness bench gym, plans and bbo, not of harness bench "
             f"{args.scenario or '(the table)'}"
         )
     if args.scenario is None:
@@ -143,7 +143,7 @@ def cmd_bench(args: argparse.Namespace, console: Console) -> int:
     if str(args.scenario) == "bbo" and not args.scenario.exists():
         from harness.bench.bbo import bench_bbo
 
-        return bench_bbo(console, seeds=args.seeds)
+        return bench_bbo(console, seeds=args.seeds, json_out=args.out)
     if str(args.scenario) in ("mdp2d", "mdp3d") and not args.scenario.exists():
         from harness.bench.mdp import bench_mdp2d, bench_mdp3d
         from harness.campaign.mdp_encounters import ch4_scenarios

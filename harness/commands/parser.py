@@ -230,7 +230,7 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         default=None,
         metavar="JSON",
-        help="bench gym or plans: write the figures",
+        help="bench gym, plans or bbo: write the figures",
     )
     bench.add_argument("--json", action="store_true", help="bench (no scenario): as JSON")
     bench.add_argument(
