@@ -11,7 +11,7 @@ and the cost per run that sizes a cluster in docs/campaigns.md, and the compute 
 that ``harness bench plans --out docs/methods/bench/plans.json`` measured
 (tests/campaign/test_methods_doc.py checks that the documents and the JSON agree). With
 ``--route`` it first flies ``scenarios/encounters/route_dogleg.yaml`` with every method
-(``harness.run.route_methods``, two minutes on two cores) into
+(``harness.bench.route``, two minutes on two cores) into
 ``docs/methods/route/route_dogleg.json``; the page's ``route.table`` block is filled from it.
 """
 
@@ -20,8 +20,8 @@ import json
 from pathlib import Path
 
 from harness.bench.plans import plans_block
+from harness.bench.route import fly_route_methods, route_block
 from harness.campaign.results_doc import campaign_blocks, fill, publish
-from harness.run.route_methods import fly_route_methods, route_block
 
 ROOT = Path(__file__).resolve().parents[1]
 CAMPAIGNS = ("methods", "small_uav")

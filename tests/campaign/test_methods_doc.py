@@ -156,8 +156,8 @@ def test_the_compute_per_plan_is_the_measured_one_and_meets_its_targets() -> Non
 
 
 def test_the_route_table_is_the_flown_one_and_every_method_hands_back_to_the_waypoints() -> None:
-    from harness.run.route_methods import METHODS as ROUTE_METHODS
-    from harness.run.route_methods import route_block
+    from harness.bench.route import METHODS as ROUTE_METHODS
+    from harness.bench.route import route_block
 
     data = json.loads((DOCS / "methods" / "route" / "route_dogleg.json").read_text("utf-8"))
     page = (DOCS / "methods.md").read_text(encoding="utf-8")
