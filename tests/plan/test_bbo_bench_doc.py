@@ -32,3 +32,18 @@ def test_the_aims_hold_and_the_gaps_in_metres_read_as_the_page_says() -> None:
     # Clearing duplicates is what brings BBO that close; DE ends closer, at several times the wall.
     assert no_clearing["median_excess_m"] > 2.0 * bbo["median_excess_m"]
     assert de["median_excess_m"] < bbo["median_excess_m"] and de["wall_vs_bbo"] > 2.0
+
+
+def test_the_in_loop_plans_are_the_flown_ones_each_within_metres_of_the_optimum() -> None:
+    from harness.bench.bbo_loop import bbo_plans_block
+
+    data = json.loads((DOCS / "results" / "ch5_bbo_plans.json").read_text(encoding="utf-8"))
+    page = (DOCS / "planning-bbo.md").read_text(encoding="utf-8")
+    assert stale(page, {"ch5.plans": bbo_plans_block(data)}) == []
+    plans = data["plans"]
+    assert [p["kind"] for p in plans] == ["avoid", "return", "avoid", "return", "avoid"]
+    for p in plans:
+        # Each plan is the best of four restarts, within a couple of metres of the DP optimum
+        # (a grid optimum: BBO's continuous altitudes may end a little below it).
+        assert p["restarts"] == 4 and abs(p["excess_m"]) < 2.0
+        assert p["wall_in_loop_s"] is not None and p["wall_in_loop_s"] > 0.0
