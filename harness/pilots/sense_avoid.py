@@ -123,7 +123,6 @@ class SenseAvoidPilot:
         # Decided once: a protocol isinstance check is too slow for every tick.
         self._recorder = planner if isinstance(planner, RecordingPlanner) else None
         self.waypoints = waypoints
-        self.route_resumes = 0  # hand-backs after which the waypoints were flown again
         self._on_route = False  # the follower flies the waypoints
         self._route_base = 0  # the active leg when the follower's path of them began
         self._route_done = False  # the last waypoint reached
@@ -175,7 +174,9 @@ class SenseAvoidPilot:
         beyond = route.points_en_m[-1] + ON_ALONG_S * max(own.ground_speed_mps, 1.0) * u
         if route.leg_index == last and route.past_end(own, last, self.follower.reach_m):
             waypoints, altitudes = beyond[None, :], route.altitudes_m[-1:]
-            self._route_done = True
+            if not self._route_done:  # an avoidance carried the ownship past the last one
+                self._route_done = True
+                self._waypoint_event(own, route.legs)
             note = f"{note}: on along the last leg, {np.degrees(leg.course_rad):.1f}°"
         else:
             waypoints, altitudes = route.ahead()
@@ -236,7 +237,6 @@ class SenseAvoidPilot:
         assert route is not None and self.planner is not None
         for index in route.catch_up(own, self.follower.reach_m):
             self._waypoint_event(own, index)
-        self.route_resumes += 1
         if isinstance(self.planner, HandsBack):
             self.planner.hand_back(own)
         self._fly_waypoints(own, f"{self.method} handed back")
