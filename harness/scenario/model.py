@@ -124,45 +124,38 @@ class Command(_Strict):
         return self
 
 
-class Waypoint(_Strict):
-    """A point to fly over, in ENU [m] (east, north) or geodetic, with optional targets."""
+class _Point(_Strict):
+    """A horizontal position, in ENU [m] (east, north) or geodetic: exactly one of the two."""
 
     enu_m: tuple[float, float] | None = None
     lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)] | None = None
     lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)] | None = None
+
+    @model_validator(mode="after")
+    def _one_position(self) -> "_Point":
+        geodetic = self.lat_deg is not None or self.lon_deg is not None
+        if (self.enu_m is None) == (not geodetic):
+            raise ValueError("give either enu_m or both lat_deg and lon_deg")
+        if geodetic and (self.lat_deg is None or self.lon_deg is None):
+            raise ValueError("give both lat_deg and lon_deg")
+        return self
+
+
+class Waypoint(_Point):
+    """A point to fly over, in ENU [m] (east, north) or geodetic, with optional targets."""
+
     altitude_m: float | None = None
     climb_rate_mps: Annotated[float, Field(gt=0.0, le=50.0)] = 3.0
     airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
     accel_mps2: Annotated[float, Field(gt=0.0, le=10.0)] = 0.5
     turn_rate_dps: Annotated[float, Field(gt=0.0, le=10.0)] = 2.0
 
-    @model_validator(mode="after")
-    def _one_position(self) -> "Waypoint":
-        geodetic = self.lat_deg is not None or self.lon_deg is not None
-        if (self.enu_m is None) == (not geodetic):
-            raise ValueError("give either enu_m or both lat_deg and lon_deg")
-        if geodetic and (self.lat_deg is None or self.lon_deg is None):
-            raise ValueError("give both lat_deg and lon_deg")
-        return self
 
-
-class RouteWaypoint(_Strict):
+class RouteWaypoint(_Point):
     """A waypoint of a sense-and-avoid pilot's route, in ENU [m] (east, north) or geodetic,
     with an optional altitude MSL [m] (None: the previous waypoint's, or the start's)."""
 
-    enu_m: tuple[float, float] | None = None
-    lat_deg: Annotated[float, Field(ge=-89.0, le=89.0)] | None = None
-    lon_deg: Annotated[float, Field(ge=-180.0, le=180.0)] | None = None
     altitude_m: Annotated[float, Field(ge=-500.0, le=20000.0)] | None = None
-
-    @model_validator(mode="after")
-    def _one_position(self) -> "RouteWaypoint":
-        geodetic = self.lat_deg is not None or self.lon_deg is not None
-        if (self.enu_m is None) == (not geodetic):
-            raise ValueError("give either enu_m or both lat_deg and lon_deg")
-        if geodetic and (self.lat_deg is None or self.lon_deg is None):
-            raise ValueError("give both lat_deg and lon_deg")
-        return self
 
 
 class Gains(_Strict):
