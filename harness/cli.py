@@ -2,8 +2,9 @@
 :mod:`harness.commands` — ``run``, ``validate``, ``schema`` (``run``); ``replay``, ``layout``,
 ``compare``, ``recover`` (``logs``); ``regress``, ``sweep``, ``table41``, ``weather-table``,
 ``bench`` (``batch``); ``check-planner`` (``planners``); ``scenarios``, ``docs``,
-``models`` (``listing``) — and in :mod:`harness.campaign.command` (``campaign``,
-``import``); the parser in :mod:`harness.commands.parser`.
+``models`` (``listing``) — in :mod:`harness.campaign.command` (``campaign``, ``import``)
+and :mod:`harness.reproduce.command` (``reproduce``); the parser in
+:mod:`harness.commands.parser`.
 
 Every user error (a bad file, an unknown model, an unwritable log) is one line on stderr and
 exit code 2; a failed ``--check`` or regression exits 1. Stop signals are handled from the
@@ -44,6 +45,7 @@ _COMMANDS = {
     "sweep": "harness.commands.batch:cmd_sweep",
     "table41": "harness.commands.batch:cmd_table41",
     "weather-table": "harness.commands.batch:cmd_weather_table",
+    "reproduce": "harness.reproduce.command:cmd_reproduce",
     "scenarios": "harness.commands.listing:cmd_scenarios",
     "models": "harness.commands.listing:cmd_models",
     "docs": "harness.commands.listing:cmd_docs",

@@ -154,6 +154,26 @@ def build_parser() -> argparse.ArgumentParser:
     )
     t41.add_argument("--jobs", type=int, default=None)
 
+    rep = sub.add_parser(
+        "reproduce",
+        help="fly every thesis experiment; results.json and its tables beside the thesis's",
+    )
+    rep.add_argument("--quick", action="store_true", help="one seed of each (CI)")
+    rep.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="folder for results.json, README.md and the figures (default: the project's"
+        " docs/results, which also rewrites the README's generated chapter tables)",
+    )
+    rep.add_argument(
+        "--only",
+        default=None,
+        help="comma-separated subset of ch4, ch5, ch6_1, ch6_2, landings (replaces just their"
+        " entries of an existing results.json)",
+    )
+    rep.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+
     wt = sub.add_parser(
         "weather-table",
         help="chapters 4 and 5 in wind, turbulence and plant mismatch (docs/weather.md)",

@@ -13,6 +13,7 @@ from harness.metrics.landing import LandingRecord, Outcome
 from harness.metrics.path_tracking import PathTrackingSummary
 from harness.metrics.route import RouteSummary
 from harness.metrics.separation import MANNED_NMAC, NmacVolume, PairSummary
+from harness.metrics.timed_tracking import TimedTrackingSummary
 from harness.metrics.tracking import TrackingSummary
 
 
@@ -63,7 +64,10 @@ class RunSummary:
     landing : LandingRecord | None
         The touchdown that ended the run, in a scenario with runways.
     path_tracking : list[PathTrackingSummary]
-        The flown track against the smoothed path, for pilots that flew planned paths.
+        The flown track against the smoothed path, for pilots that flew planned paths (the
+        lenient reading: the nearest point of each plan's path).
+    path_tracking_strict : list[TimedTrackingSummary]
+        The same against the timed reference, along and across track, never reset.
     goals : list[GoalSummary]
         The approach to the goal point of ``expect.goal``.
     nmac_definition : NmacVolume
@@ -85,6 +89,7 @@ class RunSummary:
     avoidance: list[AvoidanceSummary] = field(default_factory=list)
     landing: LandingRecord | None = None
     path_tracking: list[PathTrackingSummary] = field(default_factory=list)
+    path_tracking_strict: list[TimedTrackingSummary] = field(default_factory=list)
     goals: list[GoalSummary] = field(default_factory=list)
     nmac_definition: NmacVolume = MANNED_NMAC
 
@@ -131,6 +136,7 @@ class RunSummary:
             avoidance=[AvoidanceSummary.from_json(a) for a in d.get("avoidance", [])],
             landing=_landing(d.get("landing")),
             path_tracking=[_path_tracking(x) for x in d.get("path_tracking", [])],
+            path_tracking_strict=[_timed(x) for x in d.get("path_tracking_strict", [])],
             goals=[
                 GoalSummary(
                     **{**g, "goal_enu_m": tuple(g["goal_enu_m"]), "t_min_s": _nan(g["t_min_s"])}
@@ -146,6 +152,11 @@ class RunSummary:
 def _path_tracking(d: dict[str, Any]) -> PathTrackingSummary:
     nums = {k: _nan(v) for k, v in d.items() if k not in ("aircraft", "samples")}
     return PathTrackingSummary(aircraft=d["aircraft"], samples=int(d["samples"]), **nums)
+
+
+def _timed(d: dict[str, Any]) -> TimedTrackingSummary:
+    nums = {k: _nan(v) for k, v in d.items() if k not in ("xy", "plans")}
+    return TimedTrackingSummary(xy=_path_tracking(d["xy"]), plans=int(d["plans"]), **nums)
 
 
 def _landing(d: dict[str, Any] | None) -> LandingRecord | None:

@@ -28,6 +28,7 @@ import numpy as np
 from harness.errors import HarnessError
 from harness.geometry import crab_angle_rad, wrap_pi
 from harness.metrics.path_tracking import PathErrorLog
+from harness.metrics.timed_tracking import TimedPathErrorLog
 from harness.pilots.inner import InnerLoop
 from harness.plan.base import (
     AltitudeProfile,
@@ -150,6 +151,8 @@ class PlanFollower:
         self._path: _ActivePath | None = None
         # The flown track against the smoothed path of the plan in force (Figs. 6.4–6.7).
         self.errors = PathErrorLog()
+        # ... and against the timed reference, never reset (the strict reading).
+        self.timed_errors = TimedPathErrorLog()
         self.desired_en_m: np.ndarray | None = None
 
     @property
@@ -170,11 +173,11 @@ class PlanFollower:
             if not self.inner.go_around(own.t_s, target.reason):
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
             self._path = None  # the approach guidance flies the circuit
-            self.errors.stop()
+            self._stop_errors(own.t_s)
             return
         if isinstance(target, Rejoin):
             self._path = None
-            self.errors.stop()
+            self._stop_errors(own.t_s)
             if self.inner.rejoin(own.t_s):
                 heading = self.inner.heading_reference()
                 if heading is not None:
@@ -189,7 +192,7 @@ class PlanFollower:
             self._path = None
         if isinstance(target, HeadingTarget):
             self._path = None
-            self.errors.stop()
+            self._stop_errors(own.t_s)
             change = wrap_pi(target.heading_rad - self._heading_target(own.t_s))
             self._set_heading(self._with_step(own, change, target.heading_rate_radps))
         elif isinstance(target, AltitudeProfile):
@@ -203,7 +206,7 @@ class PlanFollower:
             if wp.shape[1] == 2:  # the lateral path error of chapter 6.1 (Figs. 6.4-6.7)
                 self._start_desired_path(own, wp[:, :2])
             else:
-                self.errors.stop()
+                self._stop_errors(own.t_s)
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
 
@@ -228,9 +231,14 @@ class PlanFollower:
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         first = pos + np.vstack([np.zeros((1, 2)), np.cumsum(step[:-1], axis=0)])
         limits = heading_limits(self._limits_now(), own.airspeed_mps, None)
-        self.errors.start(
-            smoothed_path_m(pos, float(psi[-1]), waypoints_en_m, limits, v, self.reach_m, first)
-        )
+        track = smoothed_path_m(pos, float(psi[-1]), waypoints_en_m, limits, v, self.reach_m, first)
+        self.errors.start(track)
+        self.timed_errors.start(own.t_s, track, v, pos)
+
+    def _stop_errors(self, t_s: float) -> None:
+        """No path's error measured from ``t_s`` [s] on."""
+        self.errors.stop()
+        self.timed_errors.stop(t_s)
 
     def check(self, own: AircraftState) -> None:
         """Keep a path on track (every sense-and-avoid tick): fly by a waypoint when the turn
@@ -243,6 +251,7 @@ class PlanFollower:
             return
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         self.desired_en_m = self.errors.sample(own.t_s, pos)
+        self.timed_errors.sample(own.t_s, pos)
         wp = path.waypoints_enu_m[:, :2]
         advanced = False
         while path.leg < len(wp) and self._reached(own, pos, path):
@@ -252,7 +261,7 @@ class PlanFollower:
             advanced = True
         if path.leg >= len(wp):
             self._path = None
-            self.errors.stop()
+            self._stop_errors(own.t_s)
             return
         if advanced and path.prev_en_m is not None:
             # The fly-by turn: onto the new leg's course, which it ends on.

@@ -28,6 +28,7 @@ from harness.metrics.avoidance import AvoidanceSummary, PlannerTiming
 from harness.metrics.control import ControlSummary
 from harness.metrics.path_tracking import PathTrackingSummary
 from harness.metrics.route import RouteTrack
+from harness.metrics.timed_tracking import TimedTrackingSummary
 from harness.pilots.events import EventKind, PilotEvent, PilotTargets
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import AutopilotLoop, InnerLoop
@@ -281,6 +282,10 @@ class SenseAvoidPilot:
     def path_tracking_summary(self) -> PathTrackingSummary | None:
         """The flown track against the smoothed path of each plan (None without a path)."""
         return self.follower.errors.summary(self.id)
+
+    def timed_tracking_summary(self) -> TimedTrackingSummary | None:
+        """The flown track against the timed reference, never reset (None without a path)."""
+        return self.follower.timed_errors.summary(self.id)
 
     def control_summary(self) -> ControlSummary | None:
         """The inner loop's flight-control statistics (the energy controller keeps them)."""

@@ -31,6 +31,7 @@ from harness.metrics.path_tracking import path_tracking_summaries
 from harness.metrics.route import RouteMonitor
 from harness.metrics.separation import SeparationMonitor
 from harness.metrics.summary import RunSummary, StopReason
+from harness.metrics.timed_tracking import timed_tracking_summaries
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
 from harness.pilots.registry import build_pilot
@@ -369,6 +370,7 @@ def _fly(
         avoidance=avoidance_summaries(pilots.values()),
         landing=landing,
         path_tracking=path_tracking_summaries(pilots.values()),
+        path_tracking_strict=timed_tracking_summaries(pilots.values()),
         goals=[g.summary() for g in goals],
     )
     path = None

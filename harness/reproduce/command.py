@@ -1,0 +1,154 @@
+"""``harness reproduce [--quick] [--out DIR] [--only NAME,…] [--jobs N]``: fly every thesis
+experiment, write ``DIR/results.json``, its figures and ``DIR/README.md``; with the default
+``--out`` (the project's ``docs/results``) also the project README's generated tables.
+
+Nothing is written unless every run flew: a failed run is reported and the command exits 1,
+leaving the files as they were. ``--only`` flies some experiments and replaces just their
+entries of an existing ``results.json``.
+"""
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import tempfile
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+
+from harness.errors import HarnessError
+from harness.reproduce.experiments import NAMES, experiments
+from harness.run.batch import Job, progress_runner, run_jobs
+
+
+def _commit(folder: Path) -> str | None:
+    """The git commit of the checkout holding ``folder`` (None outside one)."""
+    try:
+        out = subprocess.run(
+            ["git", "-C", str(folder), "rev-parse", "HEAD"],
+            capture_output=True, text=True, check=True, timeout=10,
+        )  # fmt: skip
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() or None
+
+
+def _default_out() -> Path:
+    from harness.catalog import docs_dir
+
+    docs = docs_dir()
+    return (docs if docs is not None else Path("docs")) / "results"
+
+
+def _only(text: str | None) -> list[str]:
+    if text is None:
+        return list(NAMES)
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    unknown = [n for n in names if n not in NAMES]
+    if unknown or not names:
+        raise HarnessError(
+            f"--only: got {text!r}; expected a comma-separated subset of {', '.join(NAMES)}"
+        )
+    return names
+
+
+def _write(path: Path, text: str) -> None:
+    """Write ``text`` whole or not at all (a temporary file renamed over ``path``)."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def reproduce(
+    quick: bool, out: Path, only: list[str], workers: int | None, console: Console
+) -> int:
+    """Fly the experiments and write the results; returns the exit code."""
+    out.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        chosen = [e for e in experiments(quick, Path(tmp)) if e.name in only]
+        jobs: list[Job] = list(dict.fromkeys(j for e in chosen for j in e.jobs))
+        n_workers = max(1, workers or os.cpu_count() or 1)
+        console.print(
+            f"reproduce: {', '.join(e.name for e in chosen)}"
+            f" ({'quick, one seed each' if quick else 'full'}): {len(jobs)} runs on"
+            f" {n_workers} worker{'s' if n_workers > 1 else ''}"
+        )
+        bar, done = progress_runner(console, len(jobs), "reproduce")
+        with bar:
+            flown = run_jobs(jobs, n_workers, done)
+        failed = [r for r in flown if r.error is not None or r.summary is None]
+        for r in failed:
+            console.print(f"[red]{r.name} (seed {r.job.seed}): {r.error}[/]")
+        if failed:
+            console.print(f"[red]{len(failed)} of {len(jobs)} runs failed; nothing written[/]")
+            return 1
+        results = {r.job: r for r in flown}
+        figures = {e.name: e.collect(results) for e in chosen}
+    wall = time.perf_counter() - start
+    return _publish(out, figures, quick, len(jobs), n_workers, wall, console)
+
+
+def _publish(
+    out: Path,
+    figures: dict[str, Any],
+    quick: bool,
+    runs: int,
+    workers: int,
+    wall_s: float,
+    console: Console,
+) -> int:
+    import jsbsim
+    import numpy as np
+
+    from harness.campaign.code import code_version
+    from harness.reproduce.page import page
+    from harness.reproduce.plots import draw
+
+    path = out / "results.json"
+    results: dict[str, Any] = {}
+    if path.is_file() and set(figures) != set(NAMES):
+        results = json.loads(path.read_text(encoding="utf-8"))
+    results.update(figures)
+    results["run"] = {
+        "command": "harness reproduce" + (" --quick" if quick else ""),
+        "experiments": sorted(figures),
+        "quick": quick,
+        "runs": runs,
+        "workers": workers,
+        "wall_s": wall_s,
+        "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "commit": _commit(Path(__file__).parent),
+        "code": code_version(),
+        "versions": {
+            "python": platform.python_version(),
+            "jsbsim": jsbsim.__version__,
+            "numpy": np.__version__,
+            "machine": platform.machine(),
+        },
+    }
+    results["run"]["figures"] = draw(results, out)
+    ordered = {k: results[k] for k in ("run", *NAMES) if k in results}
+    _write(path, json.dumps(ordered, indent=1, allow_nan=False) + "\n")
+    _write(out / "README.md", page(ordered))
+    console.print(f"wrote {path}, {out / 'README.md'} and {len(results['run']['figures'])} figures")
+    readme = out.parent.parent / "README.md"
+    if out.resolve() == _default_out().resolve() and readme.is_file():
+        from harness.campaign.results_doc import fill
+        from harness.reproduce.document import README_BLOCKS, blocks
+
+        shown = {k: v for k, v in blocks(ordered).items() if k in README_BLOCKS}
+        _write(readme, fill(readme.read_text(encoding="utf-8"), shown))
+        console.print(f"rewrote the generated tables of {readme}")
+    console.print(f"{runs} runs, {wall_s:.0f} s")
+    return 0
+
+
+def cmd_reproduce(args: argparse.Namespace, console: Console) -> int:
+    """``harness reproduce``."""
+    out = args.out if args.out is not None else _default_out()
+    return reproduce(args.quick, out, _only(args.only), args.jobs, console)

@@ -1,0 +1,266 @@
+"""The tables of ``results.json`` beside the thesis's: ``docs/results/README.md`` whole, and
+the generated blocks of the project README (``<!-- BEGIN results.* -->``).
+
+Everything here is rendered from the results; the thesis's own figures are printed beside
+ours for comparison only (Table 4.1, §6.1.4, L1604), never used as measured values.
+"""
+
+import statistics
+from typing import Any
+
+from harness.replay.eq84 import eq84_block
+
+THESIS_TABLE_4_1_M = {"ch4_s1": 2043.0, "ch4_s2": 2032.0, "ch4_s3": 2146.0, "ch4_s4": 1998.0}
+"""Table 4.1, "Minimum relative distance" [m], as published."""
+THESIS_6_1 = {
+    "x_within_0_35_m_fraction": 0.89,
+    "x_peak_m": 0.55,
+    "y_within_0_8_m_fraction": 0.85,
+    "y_peak_m": 1.3,
+    "x_sum_m": 26.8433,
+    "y_sum_m": 67.0565,
+}
+"""Chapter 6.1's path following as §6.1.4 (L1442) gives it."""
+CH4_CASES = {
+    "ch4_s1": "both 150 m/s",
+    "ch4_s2": "A speeds up when B avoids",
+    "ch4_s3": "A at 180 m/s",
+    "ch4_s4": "A slows down when B avoids",
+}
+D_SAFE_CH4_M = 1852.0  # [m] chapter 4's D_safe
+
+BOX_NEAR_M, BOX_FAR_M = 61.0, 823.0
+"""The autoland touchdown box beyond the threshold [m] (FAA AC 120-28D: 200–2700 ft)."""
+SINK_MAX_MPS = 1.5  # [m/s] the largest sink rate at touchdown
+CENTRELINE_MAX_M = 8.0  # [m] the largest offset from the centreline at touchdown
+
+
+def _m(v: float | None, digits: int = 0) -> str:
+    return "—" if v is None else f"{v:.{digits}f}"
+
+
+def _pct(v: float) -> str:
+    return f"{100 * v:.1f} %"
+
+
+def _spread(values: list[float], digits: int = 0) -> str:
+    """min / median / max."""
+    if not values:
+        return "—"
+    return " / ".join(
+        f"{v:.{digits}f}" for v in (min(values), statistics.median(values), max(values))
+    )
+
+
+def ch4_table(r: dict[str, Any]) -> str:
+    """Table 4.1 beside the thesis's, and the noise sweep."""
+    lines = [
+        "| scenario | case | thesis [m] | with S&A [m] | without S&A [m] | ρ | ψ* [°] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for n, row in r["table_4_1"].items():
+        first, largest = row["first_turn_deg"], row["psi_star_deg"]
+        if first is None:
+            psi = "—"
+        elif largest is None or largest - first < 0.1:
+            psi = f"{first:.1f}"
+        else:
+            psi = f"{first:.1f} → {largest:.1f}"
+        rho = "—" if row["rho"] is None else f"{row['rho']:.3f}"
+        lines.append(
+            f"| {n} | {CH4_CASES[n]} | {THESIS_TABLE_4_1_M[n]:.0f} | {row['with_sa_m']:.0f} |"
+            f" {row['without_sa_m']:.0f} | {rho} | {psi} |"
+        )
+    runs = r["noise"]["runs"]
+    seeds = len(next(iter(runs.values()))["seeds"])
+    worst = min(min(v["min_3d_m"]) for v in runs.values())
+    kept = all(min(v["min_3d_m"]) >= D_SAFE_CH4_M for v in runs.values())
+    lines += [
+        "",
+        f"With ADS-B noise, latency and loss (`scenarios/thesis/sensor_noise.set`), {seeds}"
+        f" seed{'s' if seeds > 1 else ''} per scenario: closest approach min / median / max [m]",
+        "",
+        "| scenario | " + " | ".join(runs) + " |",
+        "|---|" + "---|" * len(runs),
+        "| with noise | " + " | ".join(_spread(v["min_3d_m"]) for v in runs.values()) + " |",
+        "",
+        f"Every run {'keeps' if kept else 'does not keep'} D_safe ({D_SAFE_CH4_M:.0f} m):"
+        f" the closest is {worst:.0f} m.",
+    ]
+    return "\n".join(lines)
+
+
+def ch5_table(r: dict[str, Any]) -> str:
+    """The tracking cases' figures and the BBO landing's."""
+    lines = [
+        "| case | seed | pitch error RMS / max [°] | altitude error RMS / max [m] |"
+        " elevator [°] | throttle [°] | saturated |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for n, c in r["tracking"].items():
+        alt = (
+            "—"
+            if c["altitude_error_rms_m"] is None
+            else f"{c['altitude_error_rms_m']:.2f} / {c['altitude_error_max_m']:.2f}"
+        )
+        lines.append(
+            f"| {n} | {c['seed']} | {c['pitch_error_rms_deg']:.2f} /"
+            f" {c['pitch_error_max_deg']:.2f} | {alt} | {c['elevator_min_deg']:.1f} …"
+            f" {c['elevator_max_deg']:.1f} | {c['throttle_min_deg']:.2f} …"
+            f" {c['throttle_max_deg']:.2f} | {_pct(c['saturated_fraction'])} |"
+        )
+    b = r["bbo_landing"]
+    ids = list(b["closest_m"])
+    lines += [
+        "",
+        f"The BBO landing (`ch5_bbo_landing`, seed {b['seed']}, {b['plans']} plans):",
+        "",
+        "| | " + " | ".join(ids) + " |",
+        "|---|" + "---|" * len(ids),
+        "| closest approach with the planner [m] (D_safe 200 m) | "
+        + " | ".join(f"{b['closest_m'][i]:.0f}" for i in ids)
+        + " |",
+        "| without the planner [m] | "
+        + " | ".join(f"{b['closest_without_planner_m'][i]:.0f}" for i in ids)
+        + " |",
+        "",
+        _touchdown(b["landing"]),
+    ]
+    return "\n".join(lines)
+
+
+def _touchdown(d: dict[str, Any] | None) -> str:
+    if not d:
+        return "It did not touch down."
+    aim = d["aim_point_distance_m"]
+    return (
+        f"Touchdown at {d['t_s']:.0f} s: {d['sink_rate_mps']:.2f} m/s sink,"
+        f" {abs(aim):.0f} m {'past' if aim >= 0 else 'before'} the aim point,"
+        f" {abs(d['centreline_offset_m']):.1f} m off the centreline."
+    )
+
+
+def ch6_1_table(r: dict[str, Any]) -> str:
+    """The path following in both readings beside the thesis's."""
+    le, st = r["tracking"]["lenient"], r["tracking"]["strict"]
+    th = THESIS_6_1
+    closest = ", ".join(f"{v:.0f}" for v in r["closest_m"].values())
+    without = ", ".join(f"{v:.1f}" for v in r["closest_without_planner_m"].values())
+    goal = (
+        "not reached" if r["goal_reached_s"] is None else f"reached at {r['goal_reached_s']:.1f} s"
+    )
+    lines = [
+        f"Seed {r['seed']}: closest approach to the three intruders {closest} m ({without} m"
+        f" without the planner); goal {goal}.",
+        "",
+        "| | lenient: nearest point, reset each plan | strict: timed, never reset | thesis |",
+        "|---|---|---|---|",
+        f"| x error within ±0.35 m | {_pct(le['x_within_0_35_m_fraction'])} |"
+        f" {_pct(st['x_within_0_35_m_fraction'])} | {100 * th['x_within_0_35_m_fraction']:.0f} % |",
+        f"| y error within ±0.8 m | {_pct(le['y_within_0_8_m_fraction'])} |"
+        f" {_pct(st['y_within_0_8_m_fraction'])} | {100 * th['y_within_0_8_m_fraction']:.0f} % |",
+        f"| peak x, y [m] | {le['x_peak_m']:.2f}, {le['y_peak_m']:.2f} |"
+        f" {st['x_peak_m']:.2f}, {st['y_peak_m']:.2f} | {th['x_peak_m']:g}, {th['y_peak_m']:g} |",
+        f"| Σ\\|e\\| x, y [m] ({le['samples']} samples at 10 Hz; thesis: sample time unstated) |"
+        f" {le['x_sum_m']:.1f}, {le['y_sum_m']:.1f} | {st['x_sum_m']:.1f}, {st['y_sum_m']:.1f} |"
+        f" {th['x_sum_m']:g}, {th['y_sum_m']:g} |",
+        f"| along-, cross-track RMS [m] | —, — | {st['along_rms_m']:.2f}, {st['cross_rms_m']:.2f}"
+        " | — |",
+    ]
+    sweep = r.get("sweep") or []
+    if sweep:
+        lines += [
+            "",
+            f"Over seeds {sweep[0]['seed']}–{sweep[-1]['seed']} (min / median / max):",
+            "",
+            "| | lenient | strict |",
+            "|---|---|---|",
+            *(
+                f"| {label} | {_spread([100 * s[f'lenient.{k}'] for s in sweep], 1)} % |"
+                f" {_spread([100 * s[f'strict.{k}'] for s in sweep], 1)} % |"
+                for label, k in (
+                    ("x within ±0.35 m", "x_within_0_35_m_fraction"),
+                    ("y within ±0.8 m", "y_within_0_8_m_fraction"),
+                )
+            ),
+            f"| closest approach [m] | {_spread([s['closest_m'] for s in sweep])} | |",
+        ]
+    return "\n".join(lines)
+
+
+def ch6_2_table(r: dict[str, Any]) -> str:
+    """e_tra every way, the separations and the touchdown."""
+    closest = ", ".join(f"{v:.0f}" for v in r["closest_m"].values())
+    without = ", ".join(f"{v:.0f}" for v in r["closest_without_planner_m"].values())
+    e, t = r["elevator_deg"], r["throttle_deg"]
+    return "\n".join(
+        [
+            f"Seed {r['seed']}, logged at {r['log_hz']} Hz: closest approach to the three"
+            f" intruders {closest} m ({without} m without the planner) against the safety"
+            f" distance of 300 m. {_touchdown(r['landing'])} Largest roll {r['roll_max_deg']:.1f}°;"
+            f" elevator {e[0]:.1f} … {e[1]:.1f}°, aileron up to {r['aileron_max_deg']:.1f}°,"
+            f" rudder up to {r['rudder_max_deg']:.1f}°, throttle {t[0]:.2f} … {t[1]:.2f}°;"
+            f" saturated {_pct(r['saturated_fraction'])} of the time.",
+            "",
+            eq84_block(r["e_tra_deg"]).rstrip("\n"),
+        ]
+    )
+
+
+def in_box(aim_point_m: float | None, aim_m: float, sink: float, offset: float) -> bool:
+    """The touchdown is inside the autoland box."""
+    if aim_point_m is None:
+        return False
+    beyond = aim_point_m + aim_m
+    return (
+        BOX_NEAR_M <= beyond <= BOX_FAR_M
+        and sink <= SINK_MAX_MPS
+        and abs(offset) <= CENTRELINE_MAX_M
+    )
+
+
+def landings_table(r: dict[str, Any]) -> str:
+    """Per scenario: the seeds in the box, and the spread of each figure."""
+    lines = [
+        f"The box: touchdown {BOX_NEAR_M:.0f}–{BOX_FAR_M:.0f} m beyond the threshold (FAA AC"
+        " 120-28D's 200–2700 ft; with the aim point 300 m beyond the threshold, 239 m before to"
+        f" 523 m past it), sink at most {SINK_MAX_MPS} m/s, within {CENTRELINE_MAX_M:.0f} m of"
+        " the centreline.",
+        "",
+        "| scenario | seeds | landed | in the box | past the aim point [m] | sink [m/s] |"
+        " off the centreline [m] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for n, d in r.items():
+        rows = [
+            (a, s, c)
+            for a, s, c, o in zip(
+                d["aim_point_distance_m"], d["sink_rate_mps"], d["centreline_offset_m"],
+                d["outcome"], strict=True,
+            )
+            if o == "landed"
+        ]  # fmt: skip
+        box = sum(in_box(d["aim_point_m"], a, s, c) for a, s, c in rows)
+        lines.append(
+            f"| {n} | {len(d['seeds'])} | {len(rows)} | {box} |"
+            f" {_spread([a for a, _, _ in rows])} | {_spread([s for _, s, _ in rows], 2)} |"
+            f" {_spread([abs(c) for _, _, c in rows], 1)} |"
+        )
+    lines += ["", "Each figure: min / median / max over the seeds that landed."]
+    return "\n".join(lines)
+
+
+def blocks(results: dict[str, Any]) -> dict[str, str]:
+    """The generated blocks of every experiment present, keyed ``results.NAME``."""
+    render = {
+        "ch4": ch4_table,
+        "ch5": ch5_table,
+        "ch6_1": ch6_1_table,
+        "ch6_2": ch6_2_table,
+        "landings": landings_table,
+    }
+    return {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+
+
+README_BLOCKS = ("results.ch4", "results.ch5", "results.ch6_1", "results.ch6_2")
+"""The blocks the project README shows (docs/results/README.md shows them all)."""
