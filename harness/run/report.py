@@ -258,16 +258,20 @@ THESIS_PATH_TRACKING = {
 
 
 def path_tracking_table(summary: RunSummary) -> Table:
-    """The flown track against the smoothed desired path, beside the thesis's §6.1.4."""
+    """The flown track against the smoothed desired path, beside the thesis's §6.1.4: the
+    lenient reading (the nearest point of each plan's path) and the strict one (the path
+    timed at the plan's ground speed, never reset: :mod:`harness.metrics.timed_tracking`)."""
     table = Table(
         title="path following: flown against the smoothed desired path (thesis Figs. 6.5–6.7)",
         title_justify="left",
     )
-    for col in ("aircraft", "axis", "within band", "peak [m]", "RMS [m]", "Σ|e| [m]",
+    for col in ("aircraft", "reading", "axis", "within band", "peak [m]", "RMS [m]", "Σ|e| [m]",
                 "∫|e|dt [m·s]", "samples", "thesis: within, peak, Σ"):  # fmt: skip
-        table.add_column(col, justify="left" if col in ("aircraft", "axis") else "right")
+        table.add_column(col, justify="left" if col in ("aircraft", "reading", "axis") else "right")
     th = THESIS_PATH_TRACKING
-    for p in summary.path_tracking:
+    readings = [("lenient", p) for p in summary.path_tracking]
+    readings += [("strict", t.xy) for t in summary.path_tracking_strict]
+    for reading, p in readings:
         for axis, band, within, peak, rms, total, integral in (
             ("x (east)", p.x_band_m, p.x_within_fraction, p.x_peak_m, p.x_rms_m, p.x_sum_m,
              p.x_integral_m_s),
@@ -277,6 +281,7 @@ def path_tracking_table(summary: RunSummary) -> Table:
             key = axis[0]
             table.add_row(
                 escape(p.aircraft),
+                reading,
                 axis,
                 f"{100 * within:.1f} % in ±{band:g} m",
                 _fmt(peak),
