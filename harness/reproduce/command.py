@@ -136,14 +136,18 @@ def _publish(
     _write(path, json.dumps(ordered, indent=1, allow_nan=False) + "\n")
     _write(out / "README.md", page(ordered))
     console.print(f"wrote {path}, {out / 'README.md'} and {len(results['run']['figures'])} figures")
-    readme = out.parent.parent / "README.md"
-    if out.resolve() == _default_out().resolve() and readme.is_file():
+    root = out.parent.parent
+    if out.resolve() == _default_out().resolve():
         from harness.campaign.results_doc import fill
-        from harness.reproduce.document import README_BLOCKS, blocks
+        from harness.reproduce.document import DOC_BLOCKS, blocks
 
-        shown = {k: v for k, v in blocks(ordered).items() if k in README_BLOCKS}
-        _write(readme, fill(readme.read_text(encoding="utf-8"), shown))
-        console.print(f"rewrote the generated tables of {readme}")
+        rendered = blocks(ordered)
+        for name, keys in DOC_BLOCKS.items():
+            doc = root / name
+            shown = {k: rendered[k] for k in keys if k in rendered}
+            if doc.is_file() and shown:
+                _write(doc, fill(doc.read_text(encoding="utf-8"), shown))
+                console.print(f"rewrote the generated tables of {doc}")
     console.print(f"{runs} runs, {wall_s:.0f} s")
     return 0
 

@@ -188,6 +188,44 @@ def ch6_1_table(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def ch6_1_sensitivity_table(r: dict[str, Any]) -> str:
+    """Which limit holds the path following back: each cell's medians over its seeds."""
+    rows = r["sensitivity"]
+    n = len(rows[0]["seeds"])
+    seeds = rows[0]["seeds"]
+    which = f"seeds {seeds[0]}–{seeds[-1]}" if n > 1 else f"seed {seeds[0]}"
+    lines = [
+        f"Medians over {n} seed{'s' if n > 1 else ''} per cell ({which}); the roll limit is the"
+        " one the path's turns are smoothed to (eqs. 75–78) of the Aerosonde's 45°; the closest"
+        " approach is the least over the cell's seeds.",
+        "",
+        "| cell [m] | roll limit [°] | noise | x within ±0.35 m, lenient / strict |"
+        " y within ±0.8 m, lenient / strict | peak x, y lenient [m] | closest [m] | goal reached |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for c in rows:
+        lines.append(
+            f"| {c['cell_m']} | {c['roll_limit_deg']} | {'on' if c['noise'] else 'off'} |"
+            f" {_pct(c['lenient.x_within_0_35_m_fraction'])} /"
+            f" {_pct(c['strict.x_within_0_35_m_fraction'])} |"
+            f" {_pct(c['lenient.y_within_0_8_m_fraction'])} /"
+            f" {_pct(c['strict.y_within_0_8_m_fraction'])} |"
+            f" {c['lenient.x_peak_m']:.2f}, {c['lenient.y_peak_m']:.2f} | {c['closest_m']:.0f} |"
+            f" {c['goal_reached']} of {len(c['seeds'])} |"
+        )
+    best = max(rows, key=lambda c: c["lenient.x_within_0_35_m_fraction"])
+    lines += [
+        "",
+        f"The best cell (lenient x): {best['cell_m']} m cells, roll {best['roll_limit_deg']}°,"
+        f" noise {'on' if best['noise'] else 'off'}:"
+        f" {_pct(best['lenient.x_within_0_35_m_fraction'])} in x,"
+        f" {_pct(best['lenient.y_within_0_8_m_fraction'])} in y, against the thesis's"
+        f" {100 * THESIS_6_1['x_within_0_35_m_fraction']:.0f} % and"
+        f" {100 * THESIS_6_1['y_within_0_8_m_fraction']:.0f} %.",
+    ]
+    return "\n".join(lines)
+
+
 def ch6_2_table(r: dict[str, Any]) -> str:
     """e_tra every way, the separations and the touchdown."""
     closest = ", ".join(f"{v:.0f}" for v in r["closest_m"].values())
@@ -259,8 +297,16 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         "ch6_2": ch6_2_table,
         "landings": landings_table,
     }
-    return {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+    out = {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+    if "sensitivity" in results.get("ch6_1", {}):
+        out["results.ch6_1_sensitivity"] = ch6_1_sensitivity_table(results["ch6_1"])
+    return out
 
 
 README_BLOCKS = ("results.ch4", "results.ch5", "results.ch6_1", "results.ch6_2")
 """The blocks the project README shows (docs/results/README.md shows them all)."""
+DOC_BLOCKS = {
+    "README.md": README_BLOCKS,
+    "docs/planning-mdp2d.md": ("results.ch6_1", "results.ch6_1_sensitivity"),
+}
+"""The project's pages, relative to its root, and the blocks each shows."""

@@ -239,12 +239,72 @@ def _goal_s(summary: dict[str, Any]) -> float | None:
     return goals[0]["reached_s"] if goals else None
 
 
+CELL_OVERRIDES = {20: ("cells=[40, 40]", "cell_m=20"), 40: ("cells=[20, 20]", "cell_m=40")}
+ROLL_OVERRIDES = {25: (f"path_limit_fraction={25 / 45:.6f}",), 45: ("path_limit_fraction=1",)}
+NOISE_OVERRIDES = {True: ("energy.noise.enabled=true",), False: ("energy.noise.enabled=false",)}
+"""Chapter 6.1's sensitivity cells: the grid's cell (the same 800 m area), the roll limit the
+path's turns are smoothed to (of the Aerosonde's 45°), the measurement noise on or off."""
+_PILOT = "aircraft.0.pilot."
+
+
+def _sensitivity_jobs(path: str, seeds: list[int]) -> dict[tuple[int, int, bool], list[Job]]:
+    cells = {}
+    for cell, grid in CELL_OVERRIDES.items():
+        for roll, smoothing in ROLL_OVERRIDES.items():
+            for noise, sensed in NOISE_OVERRIDES.items():
+                overrides = (
+                    *(f"{_PILOT}planner.{o}" for o in grid),
+                    *(f"{_PILOT}{o}" for o in (*smoothing, *sensed)),
+                )
+                cells[cell, roll, noise] = [Job(path, s, overrides) for s in seeds]
+    return cells
+
+
+def _sensitivity(
+    results: dict[Job, JobResult], cells: dict[tuple[int, int, bool], list[Job]]
+) -> list[dict[str, Any]]:
+    import statistics
+
+    rows = []
+    for (cell, roll, noise), jobs in cells.items():
+        runs = [_summary(results, j) for j in jobs]
+        tracking = [_tracking(r) for r in runs]
+        o = _ownship(runs[0])
+
+        def median(reading: str, key: str, tracking: list[dict[str, Any]] = tracking) -> float:
+            return statistics.median(t[reading][key] for t in tracking)
+
+        rows.append(
+            {
+                "cell_m": cell,
+                "roll_limit_deg": roll,
+                "noise": noise,
+                "seeds": [r["seed"] for r in runs],
+                **{
+                    f"{reading}.{key}": median(reading, key)
+                    for reading in ("lenient", "strict")
+                    for key in (
+                        "x_within_0_35_m_fraction",
+                        "y_within_0_8_m_fraction",
+                        "x_peak_m",
+                        "y_peak_m",
+                    )
+                },
+                "closest_m": min(min(_closest(r, o).values()) for r in runs),
+                "goal_reached": sum(_goal_s(r) is not None for r in runs),
+            }
+        )
+    return rows
+
+
 def ch6_1(quick: bool) -> Experiment:
-    """Chapter 6.1's crossing: its path following both ways, and its seed sweep."""
+    """Chapter 6.1's crossing: its path following both ways, its seed sweep, and which of
+    the Aerosonde's limits holds it back (the sensitivity cells)."""
     path = _path("ch6_mdp2d")
     own, base = Job(path), Job(path, None, (), False)
     seeds = [] if quick else list(range(1, SWEEP_SEEDS + 1))
     sweep = [Job(path, s) for s in seeds]
+    cells = _sensitivity_jobs(path, _seeds(quick, SWEEP_SEEDS))
 
     def collect(results: dict[Job, JobResult]) -> dict[str, Any]:
         s, b = _summary(results, own), _summary(results, base)
@@ -265,9 +325,11 @@ def ch6_1(quick: bool) -> Experiment:
             "closest_without_planner_m": _closest(b, o),
             "goal_reached_s": _goal_s(s),
             "sweep": per_seed,
+            "sensitivity": _sensitivity(results, cells),
         }
 
-    return Experiment("ch6_1", "Chapter 6.1: the 2-D MDP crossing", [own, base, *sweep], collect)
+    jobs = [own, base, *sweep, *(j for c in cells.values() for j in c)]
+    return Experiment("ch6_1", "Chapter 6.1: the 2-D MDP crossing", jobs, collect)
 
 
 def ch6_2(quick: bool, log_dir: Path) -> Experiment:

@@ -115,6 +115,13 @@ def page(results: dict[str, Any]) -> str:
         if key not in results:
             continue
         lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"], ""]
+        if f"results.{key}_sensitivity" in rendered:
+            lines += [
+                "### Which limit holds it back",
+                "",
+                rendered[f"results.{key}_sensitivity"],
+                "",
+            ]
         lines += [f"![{f}]({f})" for f in figures if f in meta.get("figures", [])]
         if any(f in meta.get("figures", []) for f in figures):
             lines.append("")

@@ -9,7 +9,6 @@ import pytest
 from harness.cli import main
 from harness.reproduce.page import page
 
-
 CH4 = {
     "table_4_1": {
         "ch4_s1": {"seed": 1, "with_sa_m": 1900.0, "without_sa_m": 20.0, "rho": 1.0,

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from harness.campaign.results_doc import stale
-from harness.reproduce.document import README_BLOCKS, blocks, in_box
+from harness.reproduce.document import DOC_BLOCKS, blocks, in_box
 from harness.reproduce.experiments import LANDING_SEEDS, LANDINGS, NAMES
 from harness.reproduce.page import page
 
@@ -48,10 +48,11 @@ def test_the_results_page_is_generated_from_them(results: dict) -> None:
         assert (RESULTS / figure).stat().st_size > 10_000, figure
 
 
-def test_the_readme_chapter_tables_are_generated_from_them(results: dict) -> None:
-    shown = {k: v for k, v in blocks(results).items() if k in README_BLOCKS}
-    assert set(shown) == set(README_BLOCKS)
-    assert stale((ROOT / "README.md").read_text(encoding="utf-8"), shown) == []
+@pytest.mark.parametrize("doc", sorted(DOC_BLOCKS))
+def test_the_pages_tables_are_generated_from_them(results: dict, doc: str) -> None:
+    shown = {k: v for k, v in blocks(results).items() if k in DOC_BLOCKS[doc]}
+    assert set(shown) == set(DOC_BLOCKS[doc])
+    assert stale((ROOT / doc).read_text(encoding="utf-8"), shown) == []
 
 
 def test_the_autoland_box() -> None:
