@@ -144,6 +144,12 @@ def _touchdown_checks(summary: RunSummary, spec: TouchdownExpect) -> list[Check]
         v = abs(float(getattr(rec, name)))
         ok = not math.isnan(v) and v <= bound
         checks.append(Check(f"touchdown.{name}", f"{v:.2f}{unit}", f"<= {bound:g}{unit}", ok))
+    if spec.beyond_threshold_m is not None:
+        near, far = spec.beyond_threshold_m
+        x = math.nan if rec is None else float(rec.threshold_distance_m)
+        shown = "no touchdown" if rec is None or math.isnan(x) else f"{x:.1f} m"
+        ok = not math.isnan(x) and near <= x <= far
+        checks.append(Check("touchdown.beyond_threshold", shown, f"{near:g}…{far:g} m", ok))
     return checks
 
 

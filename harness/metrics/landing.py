@@ -45,6 +45,8 @@ class LandingRecord:
         Landed or crashed.
     detail : str
         Why (what touched, which limit was broken).
+    threshold_distance_m : float
+        Along the runway from its threshold to the contact [m] (NaN off every runway).
     """
 
     aircraft: str
@@ -58,6 +60,7 @@ class LandingRecord:
     ground_speed_mps: float
     outcome: Outcome
     detail: str
+    threshold_distance_m: float = math.nan
 
 
 class TouchdownMonitor:
@@ -91,11 +94,11 @@ class TouchdownMonitor:
                 on = (rwy, p)
                 break
         if on is None:
-            runway, aim, cross = None, math.nan, math.nan
+            runway, aim, cross, along = None, math.nan, math.nan, math.nan
             problems = ["touched down off every runway"]
         else:
             rwy, p = on
-            runway, aim, cross = rwy.id, p.along_m - rwy.aim_point_m, p.cross_m
+            runway, aim, cross, along = rwy.id, p.along_m - rwy.aim_point_m, p.cross_m, p.along_m
             lim = self.limits[rwy.id]
             problems = []
             if sink > lim.crash_sink_rate_mps:
@@ -124,4 +127,5 @@ class TouchdownMonitor:
             ground_speed_mps=ground_speed,
             outcome=outcome,
             detail=detail,
+            threshold_distance_m=along,
         )

@@ -170,6 +170,7 @@ def _landing(d: dict[str, Any] | None) -> LandingRecord | None:
         **{k: _nan(d[k]) for k in (*nums, *more)},
         outcome=Outcome(d["outcome"]),
         detail=d["detail"],
+        threshold_distance_m=_nan(d.get("threshold_distance_m")),
     )
 
 

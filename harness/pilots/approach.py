@@ -18,6 +18,14 @@ Vertically, with h the wheels' height above the runway and d the distance to the
 on the glide path of angle γ_gs, h_gs = d tan γ_gs and ḣ_c = −V_g tan γ_gs + (h_gs − h*)/τ_h;
 from the flare height h_f down, ḣ_c = −(h* + h₀)/τ with τ = h_f/(V_g tan γ_gs − ḣ_td) and
 h₀ = ḣ_td τ, so the flare starts at the glide path's sink rate and ends at ``ḣ_td``.
+
+Where the glide path meets the runway: the flare's reference reaches the ground
+t_f = τ ln((h_f + h₀)/h₀) after it starts, V t_f along the runway, while the glide path would
+have met the ground h_f / tan γ_gs after the flare's start; the difference is how far the
+flare floats beyond the glide path's touchdown (:func:`flare_float_m`, about 320 m at
+80 m/s, 3° and a 12 m flare to 0.5 m/s). With ``aim: touchdown`` the glide path meets the
+runway that far short of the aim point, so the reference touches down on it; with
+``aim: glide_path`` at the aim point itself.
 """
 
 import math
@@ -99,6 +107,18 @@ class _Leg:
         return self.sign * (float(getattr(p, self.axis)) - self.until) >= 0.0
 
 
+def flare_float_m(
+    speed_mps: float, tan_gs: float, flare_height_m: float, sink_td_mps: float
+) -> float:
+    """How far beyond the glide path's own touchdown the flare's reference touches down [m],
+    flown at ``speed_mps`` [m/s] (module docstring)."""
+    sink_gs = speed_mps * tan_gs
+    sink_td = min(sink_td_mps, 0.9 * sink_gs)
+    tau = flare_height_m / (sink_gs - sink_td)
+    h0 = sink_td * tau
+    return speed_mps * tau * math.log((flare_height_m + h0) / h0) - flare_height_m / tan_gs
+
+
 def _clip(x: float, bound: float) -> float:
     return max(-bound, min(bound, x))
 
@@ -139,6 +159,12 @@ class ApproachGuidance:
         self.tan_gs = math.tan(math.radians(spec.glide_slope_deg))
         self.v_app = spec.approach_airspeed_mps or start.airspeed_mps
         self.v_td = spec.touchdown_airspeed_mps or self.v_app
+        # Where the glide path meets the runway, along it from the threshold [m].
+        self.glide_origin_m = runway.aim_point_m
+        if spec.aim == "touchdown":
+            self.glide_origin_m -= flare_float_m(
+                self.v_app, self.tan_gs, spec.flare_height_m, spec.touchdown_sink_rate_mps
+            )
         self.phase = Phase.APPROACH
         self.approach_number = 1
         self.captured = False  # on the glide path (else holding altitude until it is met)
@@ -222,7 +248,7 @@ class ApproachGuidance:
         radius = self.v_app**2 / (G_MPS2 * math.tan(bank))
         width = 2.5 * radius
         height = self.hold_altitude_m - rwy.elevation_m - self.limits.gear_height_m
-        final_m = max(height, 0.0) / self.tan_gs + 2.0 * radius + rwy.aim_point_m
+        final_m = max(height, 0.0) / self.tan_gs + 2.0 * radius + self.glide_origin_m
         turn_out = rwy.length_m + 2.0 * radius
         psi = rwy.heading_rad
         quarter = side * 0.5 * math.pi
@@ -263,7 +289,7 @@ class ApproachGuidance:
             return
         # Joined once the path comes down to the aircraft (or at once when it is above it).
         near = self._glide_height_m(p) - wheels_m <= CAPTURE_BAND_M
-        if not self.captured and near and p.along_m < self.runway.aim_point_m:
+        if not self.captured and near and p.along_m < self.glide_origin_m:
             self.captured = True
             self._event(t_s, EventKind.APPROACH, f"glide path captured at {wheels_m:.0f} m")
         if self.captured and wheels_m <= self.spec.flare_height_m:
@@ -276,7 +302,7 @@ class ApproachGuidance:
 
     def _glide_height_m(self, p: RunwayPosition) -> float:
         """The glide path's wheel height above the runway at this point [m]."""
-        return (self.runway.aim_point_m - p.along_m) * self.tan_gs
+        return (self.glide_origin_m - p.along_m) * self.tan_gs
 
     # -- the three filtered references --------------------------------------------------------
 

@@ -257,18 +257,9 @@ def in_box(aim_point_m: float | None, aim_m: float, sink: float, offset: float) 
     )
 
 
-def landings_table(r: dict[str, Any]) -> str:
-    """Per scenario: the seeds in the box, and the spread of each figure."""
-    lines = [
-        f"The box: touchdown {BOX_NEAR_M:.0f}–{BOX_FAR_M:.0f} m beyond the threshold (FAA AC"
-        " 120-28D's 200–2700 ft; with the aim point 300 m beyond the threshold, 239 m before to"
-        f" 523 m past it), sink at most {SINK_MAX_MPS} m/s, within {CENTRELINE_MAX_M:.0f} m of"
-        " the centreline.",
-        "",
-        "| scenario | seeds | landed | in the box | past the aim point [m] | sink [m/s] |"
-        " off the centreline [m] |",
-        "|---|---|---|---|---|---|---|",
-    ]
+def _landing_rows(r: dict[str, Any]) -> list[str]:
+    """One table row per scenario: the seeds in the box, and the spread of each figure."""
+    out = []
     for n, d in r.items():
         rows = [
             (a, s, c)
@@ -279,11 +270,43 @@ def landings_table(r: dict[str, Any]) -> str:
             if o == "landed"
         ]  # fmt: skip
         box = sum(in_box(d["aim_point_m"], a, s, c) for a, s, c in rows)
-        lines.append(
+        out.append(
             f"| {n} | {len(d['seeds'])} | {len(rows)} | {box} |"
             f" {_spread([a for a, _, _ in rows])} | {_spread([s for _, s, _ in rows], 2)} |"
             f" {_spread([abs(c) for _, _, c in rows], 1)} |"
         )
+    return out
+
+
+LANDING_HEADER = (
+    "| scenario | seeds | landed | in the box | past the aim point [m] | sink [m/s] |"
+    " off the centreline [m] |\n|---|---|---|---|---|---|---|"
+)
+
+
+def landings_table(r: dict[str, Any]) -> str:
+    """Per scenario: the seeds in the box, and the spread of each figure; with the glide
+    path aimed at the aim point beside, when flown."""
+    scenarios = {k: v for k, v in r.items() if k != "glide_path_aim"}
+    lines = [
+        f"The box: touchdown {BOX_NEAR_M:.0f}–{BOX_FAR_M:.0f} m beyond the threshold (FAA AC"
+        " 120-28D's 200–2700 ft; with the aim point 300 m beyond the threshold, 239 m before to"
+        f" 523 m past it), sink at most {SINK_MAX_MPS} m/s, within {CENTRELINE_MAX_M:.0f} m of"
+        " the centreline. The glide path aimed short of the aim point by the flare's float"
+        " (`approach.aim: touchdown`, the default):",
+        "",
+        LANDING_HEADER,
+        *_landing_rows(scenarios),
+    ]
+    if "glide_path_aim" in r:
+        lines += [
+            "",
+            "The glide path aimed at the aim point (`approach.aim: glide_path`, the guidance"
+            " before the default changed), the same scenarios:",
+            "",
+            LANDING_HEADER,
+            *_landing_rows(r["glide_path_aim"]),
+        ]
     lines += ["", "Each figure: min / median / max over the seeds that landed."]
     return "\n".join(lines)
 

@@ -43,6 +43,7 @@ EQ84_LOG_HZ = 60  # [Hz] the pilot's control rate: the log samples every control
 NOISE_SEEDS = 10
 SWEEP_SEEDS = 20
 LANDING_SEEDS = 20
+GLIDE_PATH_SEEDS = 5
 
 NOISE_SET = (
     "link.sensor.pos_sigma_m=10",
@@ -371,32 +372,54 @@ def ch6_2(quick: bool, log_dir: Path) -> Experiment:
     return Experiment("ch6_2", "Chapter 6.2: the 3-D MDP landing", [own, base], collect)
 
 
+APPROACH_AT = {
+    "ch5_bbo_landing": "aircraft.0.pilot.energy.approach",
+    "ch6_mdp3d_landing": "aircraft.0.pilot.energy.approach",
+    "rcam_landing": "aircraft.0.pilot.approach",
+}
+"""Where each landing scenario's ``approach:`` section is (for the ``glide_path`` aim)."""
+
+
 def landings(quick: bool) -> Experiment:
-    """Every landing scenario over its seeds, with its noise."""
+    """Every landing scenario over its seeds, with its noise, with the default aim; and over
+    ``GLIDE_PATH_SEEDS`` with the glide path to the aim point (``approach.aim: glide_path``,
+    the aim before the touchdown one), beside it."""
     seeds = {n: [None] if quick else list(range(1, LANDING_SEEDS + 1)) for n in LANDINGS}
     jobs = [Job(_path(n), s) for n in LANDINGS for s in seeds[n]]
+    older = {n: (f"{APPROACH_AT[n]}.aim=glide_path",) for n in LANDINGS}
+    old_seeds = [] if quick else list(range(1, GLIDE_PATH_SEEDS + 1))
+    jobs += [Job(_path(n), s, older[n]) for n in LANDINGS for s in old_seeds]
 
     def collect(results: dict[Job, JobResult]) -> dict[str, Any]:
-        from harness.scenario import load_scenario
-
-        out: dict[str, Any] = {}
-        for n in LANDINGS:
-            runs = [_summary(results, Job(_path(n), s)) for s in seeds[n]]
-            lands = [_landing(r) or {} for r in runs]
-            runway = {r.id: r for r in load_scenario(_path(n)).runways}
-            touched = {d.get("runway") for d in (r.get("landing") or {} for r in runs)}
-            aims = {runway[t].aim_point_m for t in touched if t in runway}
-            out[n] = {
-                "aim_point_m": aims.pop() if len(aims) == 1 else None,
-                "seeds": [r["seed"] for r in runs],
-                "outcome": [d.get("outcome") for d in lands],
-                "aim_point_distance_m": [d.get("aim_point_distance_m") for d in lands],
-                "sink_rate_mps": [d.get("sink_rate_mps") for d in lands],
-                "centreline_offset_m": [d.get("centreline_offset_m") for d in lands],
-            }
+        out = _landings(results, {n: [Job(_path(n), s) for s in seeds[n]] for n in LANDINGS})
+        if old_seeds:
+            flown = {n: [Job(_path(n), s, older[n]) for s in old_seeds] for n in LANDINGS}
+            out["glide_path_aim"] = _landings(results, flown)
         return out
 
     return Experiment("landings", "Landings: 20 seeds of each with its noise", jobs, collect)
+
+
+def _landings(results: dict[Job, JobResult], jobs: dict[str, list[Job]]) -> dict[str, Any]:
+    """Per scenario, per seed: the touchdown figures."""
+    from harness.scenario import load_scenario
+
+    out: dict[str, Any] = {}
+    for n, flown in jobs.items():
+        runs = [_summary(results, j) for j in flown]
+        lands = [_landing(r) or {} for r in runs]
+        runway = {r.id: r for r in load_scenario(_path(n)).runways}
+        touched = {d.get("runway") for d in (r.get("landing") or {} for r in runs)}
+        aims = {runway[t].aim_point_m for t in touched if t in runway}
+        out[n] = {
+            "aim_point_m": aims.pop() if len(aims) == 1 else None,
+            "seeds": [r["seed"] for r in runs],
+            "outcome": [d.get("outcome") for d in lands],
+            "aim_point_distance_m": [d.get("aim_point_distance_m") for d in lands],
+            "sink_rate_mps": [d.get("sink_rate_mps") for d in lands],
+            "centreline_offset_m": [d.get("centreline_offset_m") for d in lands],
+        }
+    return out
 
 
 def experiments(quick: bool, log_dir: Path) -> list[Experiment]:

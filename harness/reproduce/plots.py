@@ -78,16 +78,24 @@ def landings(r: dict[str, Any], path: Path) -> None:
     import matplotlib.patches as patches
 
     fig, (ax, bx) = _figure(11.0, 4.5, 2)
-    for i, (n, d) in enumerate(r.items()):
-        aim = d["aim_point_m"] or 0.0
-        pts = [
-            (aim + a, c, s)
-            for a, c, s, o in zip(d["aim_point_distance_m"], d["centreline_offset_m"],
-                                  d["sink_rate_mps"], d["outcome"], strict=True)
-            if o == "landed"
-        ]  # fmt: skip
-        ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=16, label=n)
-        bx.scatter([i] * len(pts), [p[2] for p in pts], s=16)
+    scenarios = [k for k in r if k != "glide_path_aim"]
+    for i, n in enumerate(scenarios):
+        colour = f"C{i}"
+        for d, older in ((r[n], False), (r.get("glide_path_aim", {}).get(n), True)):
+            if d is None:
+                continue
+            aim = d["aim_point_m"] or 0.0
+            pts = [
+                (aim + a, c, s)
+                for a, c, s, o in zip(d["aim_point_distance_m"], d["centreline_offset_m"],
+                                      d["sink_rate_mps"], d["outcome"], strict=True)
+                if o == "landed"
+            ]  # fmt: skip
+            style = {"facecolors": "none", "edgecolors": colour} if older else {"color": colour}
+            label = f"{n}, glide path to the aim point" if older else n
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=16, label=label, **style)
+            bx.scatter([i + (0.2 if older else 0.0)] * len(pts), [p[2] for p in pts], s=16,
+                       **style)  # fmt: skip
     ax.add_patch(patches.Rectangle((BOX_NEAR_M, -CENTRELINE_MAX_M), BOX_FAR_M - BOX_NEAR_M,
                                    2 * CENTRELINE_MAX_M, fill=False, ec="tab:red", ls="--",
                                    label="autoland box"))  # fmt: skip
@@ -96,7 +104,7 @@ def landings(r: dict[str, Any], path: Path) -> None:
     ax.legend(fontsize=8)
     ax.set_title("Touchdown dispersion")
     bx.axhline(SINK_MAX_MPS, color="tab:red", ls="--")
-    bx.set_xticks(range(len(r)), list(r), fontsize=8)
+    bx.set_xticks(range(len(scenarios)), scenarios, fontsize=8)
     bx.set_ylabel("sink rate at touchdown [m/s]")
     bx.set_title("Sink rate")
     _save(fig, path)

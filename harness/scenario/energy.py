@@ -108,11 +108,15 @@ class ApproachSpec(_Strict):
     """Approach and landing on a runway of the scenario (``harness.pilots.approach``).
 
     The pilot captures and tracks the extended centreline, descends on a glide path of
-    ``glide_slope_deg`` to the aim point once it meets it, and flares from ``flare_height_m``
-    (wheels above the runway) on h_dot = −(h + h0)/τ, which meets the glide path's sink rate
-    at the flare height and ``touchdown_sink_rate_mps`` on the ground. It slows to
-    ``approach_airspeed_mps`` (default: the initial airspeed) on the approach and to
-    ``touchdown_airspeed_mps`` (default: the approach airspeed) in the flare.
+    ``glide_slope_deg`` once it meets it, and flares from ``flare_height_m`` (wheels above the
+    runway) on h_dot = −(h + h0)/τ, which meets the glide path's sink rate at the flare height
+    and ``touchdown_sink_rate_mps`` on the ground. It slows to ``approach_airspeed_mps``
+    (default: the initial airspeed) on the approach and to ``touchdown_airspeed_mps``
+    (default: the approach airspeed) in the flare. With ``aim: touchdown`` (the default) the
+    glide path is placed short of the runway's aim point by as far as the flare carries the
+    reference beyond the glide path's own touchdown, so the reference touches down on the aim
+    point; with ``aim: glide_path`` the glide path meets the runway at the aim point and the
+    flare touches down beyond it.
     """
 
     runway: Annotated[str, Field(min_length=1)]
@@ -122,6 +126,7 @@ class ApproachSpec(_Strict):
     approach_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
     touchdown_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
     intercept_angle_deg: Annotated[float, Field(gt=0.0, le=90.0)] = 30.0
+    aim: Literal["touchdown", "glide_path"] = "touchdown"
     go_around: GoAroundSpec | None = None
     # [s] when the guidance takes over; None: from the start. With a time the pilot flies
     # its schedules until then (chapter 6.2's twelve segments end on the glide path).

@@ -2,7 +2,7 @@
 
 from typing import Annotated
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from harness.scenario.base import StrictModel as _Strict
 from harness.scenario.position import GeodeticPosition, Position
@@ -58,11 +58,21 @@ class TouchdownExpect(_Strict):
     """Bounds on the ownship's touchdown (``expect.touchdown``); each is optional.
 
     ``max_aim_point_distance_m`` bounds the distance from the aim point either way, along the
-    runway; ``max_centreline_offset_m`` the distance from the centreline.
+    runway; ``beyond_threshold_m`` [near, far] where along the runway from its threshold the
+    touchdown must be (an autoland box: FAA AC 120-28D's 200–2700 ft is [61, 823]);
+    ``max_centreline_offset_m`` the distance from the centreline.
     """
 
     max_sink_rate_mps: Annotated[float, Field(gt=0.0)] | None = None
     max_aim_point_distance_m: Annotated[float, Field(gt=0.0)] | None = None
+    beyond_threshold_m: tuple[float, float] | None = None
+
+    @field_validator("beyond_threshold_m")
+    @classmethod
+    def _ordered(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        if v is not None and not v[0] < v[1]:
+            raise ValueError(f"give [near, far] with near < far; got [{v[0]:g}, {v[1]:g}]")
+        return v
     max_centreline_offset_m: Annotated[float, Field(gt=0.0)] | None = None
     max_bank_deg: Annotated[float, Field(gt=0.0)] | None = None
     runway: Annotated[str, Field(pattern=RUNWAY_ID_PATTERN)] | None = None

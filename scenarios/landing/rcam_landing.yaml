@@ -42,7 +42,10 @@ expect:
   landed: true
   touchdown:
     runway: "09"
+    # The autoland box (FAA AC 120-28D): 200-2700 ft beyond the threshold and at most
+    # 1.5 m/s of sink (docs/results: 20 seeds against it); 3 m of the box's 8 m off the
+    # centreline.
+    beyond_threshold_m: [61, 823]
     max_sink_rate_mps: 1.5
-    max_aim_point_distance_m: 600
     max_centreline_offset_m: 3
     max_bank_deg: 3

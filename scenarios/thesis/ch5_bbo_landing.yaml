@@ -124,9 +124,10 @@ expect:
       max_airspeed_mps: 82
   touchdown:
     runway: "09"
-    # Wider than the 70 m/s landings' 1.5 m/s and 600 m: the RCAM touches down at the
-    # thesis's 80 m/s with the chapter's measurement noise on (measured: 1.6 m/s, 614 m).
-    max_sink_rate_mps: 2.0
-    max_aim_point_distance_m: 800
+    # The autoland box (FAA AC 120-28D): 200-2700 ft beyond the threshold and at most
+    # 1.5 m/s of sink (docs/results: 20 seeds against it); 3 m of the box's 8 m off the
+    # centreline.
+    beyond_threshold_m: [61, 823]
+    max_sink_rate_mps: 1.5
     max_centreline_offset_m: 3
     max_bank_deg: 3

@@ -6,8 +6,10 @@ from pathlib import Path
 
 import pytest
 
+from harness.errors import HarnessError
 from harness.metrics.expect import check_expectations
 from harness.metrics.landing import Outcome
+from harness.pilots.approach import flare_float_m
 from harness.replay.reader import read_log
 from harness.run.runner import RunResult, run_scenario
 from harness.run.summary import RunSummary, StopReason
@@ -54,7 +56,8 @@ def test_rcam_lands_in_the_touchdown_zone_within_its_bounds(landing) -> None:
     rec = s.landing
     assert rec is not None and rec.outcome == Outcome.LANDED and rec.runway == "09"
     assert 0.0 < rec.sink_rate_mps < 1.5
-    assert 0.0 < rec.aim_point_distance_m < 600.0  # beyond the aim point, in the zone
+    assert 61.0 <= rec.threshold_distance_m <= 823.0  # in the autoland box
+    assert rec.threshold_distance_m == pytest.approx(300.0 + rec.aim_point_distance_m)
     assert abs(rec.centreline_offset_m) < 3.0 and abs(rec.bank_deg) < 3.0
     assert 0.0 < rec.pitch_deg < 9.9  # nose up, the tail clear of the runway
     assert 65.0 < rec.ground_speed_mps < 80.0
@@ -94,6 +97,11 @@ def test_expect_checks_fail_when_a_touchdown_bound_is_broken(landing) -> None:
     )
     failed = {c.name for c in check_expectations(s, tight, 1852.0) if not c.passed}
     assert failed == {"touchdown.sink_rate_mps", "touchdown.aim_point_distance_m"}
+    x = s.landing.threshold_distance_m
+    for box, ok in (((x - 1.0, x + 1.0), True), ((x + 1.0, x + 100.0), False)):
+        expect = Expect(landed=True, touchdown=TouchdownExpect(beyond_threshold_m=box))
+        (check,) = [c for c in check_expectations(s, expect, 1852.0) if "threshold" in c.name]
+        assert check.passed == ok, box
     # The same touchdown, judged a crash: landed and completes both fail.
     crashed = replace(
         s,
@@ -143,3 +151,41 @@ def test_a_touchdown_off_the_runway_ends_the_run_crashed(tmp_path: Path) -> None
     checks = check_expectations(s, scenario.expect, scenario.detect.d_safe_m)
     failed = {c.name for c in checks if not c.passed}
     assert failed == {"landed", "completes"}
+
+
+def test_the_flare_floats_as_far_as_its_exponential_carries_the_reference() -> None:
+    # The reference's flare integrated step by step: from h_f on dh/dt = -(h + h0)/tau to
+    # the ground, at 80 m/s, against where the 3 deg glide path would have met the ground.
+    v, tan_gs, h_f, sink_td = 80.0, math.tan(math.radians(3.0)), 12.0, 0.5
+    tau = h_f / (v * tan_gs - sink_td)
+    h, t, dt = h_f, 0.0, 1e-4
+    while h > 0.0:
+        h -= (h + sink_td * tau) / tau * dt
+        t += dt
+    assert flare_float_m(v, tan_gs, h_f, sink_td) == pytest.approx(v * t - h_f / tan_gs, abs=0.1)
+
+
+def test_the_glide_path_aimed_short_by_the_float_lands_that_much_nearer_the_aim_point(
+    landing, tmp_path: Path
+) -> None:
+    path = LANDING / "rcam_landing.yaml"
+    older = load_scenario(path, ["aircraft.0.pilot.approach.aim=glide_path"])
+    old = run_scenario(older, path.read_text(), None).summary.landing
+    new = landing[0].summary.landing
+    assert old is not None and new is not None and old.outcome == Outcome.LANDED
+    spec = older.aircraft[0].pilot.approach  # type: ignore[union-attr]
+    shift = flare_float_m(75.0, math.tan(math.radians(3.0)), spec.flare_height_m,
+                          spec.touchdown_sink_rate_mps)  # fmt: skip
+    assert old.aim_point_distance_m - new.aim_point_distance_m == pytest.approx(shift, abs=30.0)
+    assert abs(new.aim_point_distance_m) < abs(old.aim_point_distance_m)
+
+
+def test_a_box_whose_ends_are_swapped_is_a_clear_error(tmp_path: Path) -> None:
+    text = (
+        (LANDING / "rcam_landing.yaml")
+        .read_text()
+        .replace("beyond_threshold_m: [61, 823]", "beyond_threshold_m: [823, 61]")
+    )
+    with pytest.raises(HarnessError) as err:
+        load_scenario_text(text, "rcam_landing.yaml")
+    assert "beyond_threshold_m" in str(err.value) and "near < far" in str(err.value)
