@@ -68,3 +68,37 @@ def test_what_the_page_says_of_the_correlated_campaign_holds() -> None:
     # The 3-D MDP departs controlled flight the most.
     endings = {row[0]: int(row[2]) for row in report["tables"]["endings"][1:]}
     assert max(endings, key=endings.get) == "mdp3d"
+
+
+def test_what_the_page_says_of_the_uncorrelated_campaign_holds() -> None:
+    report = json.loads((DOCS / "campaigns" / "ll_uncorrelated.json").read_text(encoding="utf-8"))
+    stats, costs = report["stats"], report["costs"]
+    methods = [m for m in report["methods"] if m != "none"]
+    lowc = {m: stats[m]["lowc_ratio"][0] for m in methods}
+    order = sorted(lowc, key=lowc.get)
+    # Weighted, with the effective sample size the page quotes.
+    assert all(stats[m]["weighted"] for m in report["methods"])
+    assert round(stats["none"]["effective_runs"]) == 628 and report["encounters"] == 2141
+    # DGG best, no NMAC, every NMAC of none resolved, the longest plan computations.
+    assert order[0] == "dgg" and stats["dgg"]["nmac"] == 0
+    assert stats["dgg"]["resolved_nmac"] == stats["none"]["nmac"]
+    assert costs["dgg"]["plan_compute_ms"][1] > 1000.0
+    assert max(costs, key=lambda m: costs[m]["plan_compute_ms"][1] or 0.0) == "dgg"
+    # The bands second with no NMAC, and their ratio far below the correlated model's.
+    correlated = json.loads((DOCS / "campaigns" / "ll_correlated.json").read_text("utf-8"))
+    assert order[1] == "bands" and stats["bands"]["nmac"] == 0
+    assert lowc["bands"] < 0.5 * correlated["stats"]["bands"]["lowc_ratio"][0]
+    # The 2-D MDP: no NMAC, the largest extra path.
+    extra = {m: costs[m]["extra_path_m"][0] for m in methods}
+    assert stats["mdp"]["nmac"] == 0 and max(extra, key=extra.get) == "mdp"
+    # BBO and the 3-D MDP worst on well clear, both inducing NMACs.
+    assert set(order[-2:]) == {"bbo", "mdp3d"}
+    assert stats["bbo"]["induced_nmac"] > 0 and stats["mdp3d"]["induced_nmac"] > 0
+    endings = {row[0]: (int(row[2]), int(row[3])) for row in report["tables"]["endings"][1:]}
+    departed = endings["mdp3d"][0] / report["encounters"]
+    assert 0.05 < departed < 0.09 and max(endings, key=lambda m: endings[m][0]) == "mdp3d"
+    assert [m for m, (_, ground) in endings.items() if ground > 0] == ["mdp3d"]
+    # No risk ratio resolved: every method's interval reaches far above 1.
+    assert all(stats[m]["risk_ratio"][2] > 5.0 for m in methods)
+    # The LoWC ratios are resolved: every upper bound below 1.
+    assert all(stats[m]["lowc_ratio"][2] < 1.0 for m in methods)
