@@ -173,6 +173,11 @@ def build_parser() -> argparse.ArgumentParser:
         " entries of an existing results.json)",
     )
     rep.add_argument("--jobs", type=int, default=None, help="parallel runs (default: cores)")
+    rep.add_argument(
+        "--render",
+        action="store_true",
+        help="fly nothing: redraw the figures and rewrite the pages from the results.json there",
+    )
 
     wt = sub.add_parser(
         "weather-table",

@@ -12,7 +12,7 @@ an error that is smooth at the sampling rate f that is √f × the time RMS, so
 
 :func:`eq84_figures` computes these from a log's control channels
 (:mod:`harness.replay.control_metrics`); :func:`eq84_block` renders them for
-``docs/planning-mdp3d.md`` (``scripts/eq84_doc.py`` flies the scenario and writes both).
+``docs/planning-mdp3d.md`` (``harness reproduce`` flies the scenario and writes both).
 """
 
 from typing import Any

@@ -14,6 +14,7 @@ import platform
 import subprocess
 import tempfile
 import time
+from collections.abc import Callable
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -22,7 +23,7 @@ from rich.console import Console
 
 from harness.errors import HarnessError
 from harness.reproduce.experiments import NAMES, experiments
-from harness.run.batch import Job, progress_runner, run_jobs
+from harness.run.batch import Job, JobResult, progress_runner, run_jobs
 
 
 def _commit(folder: Path) -> str | None:
@@ -63,12 +64,30 @@ def _write(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+def _lines(console: Console, total: int, start: float) -> Callable[[JobResult], None]:
+    """A progress line every 5 % of ``total`` runs, for output that is not a terminal."""
+    step = max(1, total // 20)
+    count = [0]
+
+    def done(_result: JobResult) -> None:
+        count[0] += 1
+        if count[0] % step == 0 or count[0] == total:
+            wall = time.perf_counter() - start
+            console.print(f"reproduce: {count[0]}/{total} runs, {wall:.0f} s")
+
+    return done
+
+
 def reproduce(
     quick: bool, out: Path, only: list[str], workers: int | None, console: Console
 ) -> int:
     """Fly the experiments and write the results; returns the exit code."""
+    from harness.campaign.code import code_version
+
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
+    # What flies, taken before the runs (the checkout may change while they fly).
+    made_by = {"commit": _commit(Path(__file__).parent), "code": code_version()}
     with tempfile.TemporaryDirectory() as tmp:
         chosen = [e for e in experiments(quick, Path(tmp)) if e.name in only]
         jobs: list[Job] = list(dict.fromkeys(j for e in chosen for j in e.jobs))
@@ -79,6 +98,8 @@ def reproduce(
             f" {n_workers} worker{'s' if n_workers > 1 else ''}"
         )
         bar, done = progress_runner(console, len(jobs), "reproduce")
+        if not console.is_terminal:  # a log file: a line every 5 % of the runs
+            done = _lines(console, len(jobs), time.perf_counter())
         with bar:
             flown = run_jobs(jobs, n_workers, done)
         failed = [r for r in flown if r.error is not None or r.summary is None]
@@ -90,12 +111,13 @@ def reproduce(
         results = {r.job: r for r in flown}
         figures = {e.name: e.collect(results) for e in chosen}
     wall = time.perf_counter() - start
-    return _publish(out, figures, quick, len(jobs), n_workers, wall, console)
+    return _publish(out, figures, made_by, quick, len(jobs), n_workers, wall, console)
 
 
 def _publish(
     out: Path,
     figures: dict[str, Any],
+    made_by: dict[str, str | None],
     quick: bool,
     runs: int,
     workers: int,
@@ -104,10 +126,6 @@ def _publish(
 ) -> int:
     import jsbsim
     import numpy as np
-
-    from harness.campaign.code import code_version
-    from harness.reproduce.page import page
-    from harness.reproduce.plots import draw
 
     path = out / "results.json"
     results: dict[str, Any] = {}
@@ -122,8 +140,7 @@ def _publish(
         "workers": workers,
         "wall_s": wall_s,
         "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
-        "commit": _commit(Path(__file__).parent),
-        "code": code_version(),
+        **made_by,
         "versions": {
             "python": platform.python_version(),
             "jsbsim": jsbsim.__version__,
@@ -131,28 +148,48 @@ def _publish(
             "machine": platform.machine(),
         },
     }
-    results["run"]["figures"] = draw(results, out)
     ordered = {k: results[k] for k in ("run", *NAMES) if k in results}
-    _write(path, json.dumps(ordered, indent=1, allow_nan=False) + "\n")
-    _write(out / "README.md", page(ordered))
+    write_pages(out, ordered, console)
+    console.print(f"{runs} runs, {wall_s:.0f} s")
+    return 0
+
+
+def write_pages(out: Path, results: dict[str, Any], console: Console) -> None:
+    """Draw the figures and write ``results.json``, ``README.md`` and, when ``out`` is the
+    project's ``docs/results``, the generated blocks of the project's pages."""
+    from harness.reproduce.page import page
+    from harness.reproduce.plots import draw
+
+    path = out / "results.json"
+    results["run"]["figures"] = draw(results, out)
+    _write(path, json.dumps(results, indent=1, allow_nan=False) + "\n")
+    _write(out / "README.md", page(results))
     console.print(f"wrote {path}, {out / 'README.md'} and {len(results['run']['figures'])} figures")
     root = out.parent.parent
     if out.resolve() == _default_out().resolve():
         from harness.campaign.results_doc import fill
         from harness.reproduce.document import DOC_BLOCKS, blocks
 
-        rendered = blocks(ordered)
+        rendered = blocks(results)
         for name, keys in DOC_BLOCKS.items():
             doc = root / name
             shown = {k: rendered[k] for k in keys if k in rendered}
             if doc.is_file() and shown:
                 _write(doc, fill(doc.read_text(encoding="utf-8"), shown))
                 console.print(f"rewrote the generated tables of {doc}")
-    console.print(f"{runs} runs, {wall_s:.0f} s")
-    return 0
 
 
 def cmd_reproduce(args: argparse.Namespace, console: Console) -> int:
     """``harness reproduce``."""
     out = args.out if args.out is not None else _default_out()
+    if args.render:
+        path = out / "results.json"
+        if not path.is_file():
+            raise HarnessError(f"--render: {path} does not exist; fly the experiments first")
+        try:
+            results = json.loads(path.read_text(encoding="utf-8"))
+        except ValueError as exc:
+            raise HarnessError(f"--render: {path} is not JSON ({exc})") from None
+        write_pages(out, results, console)
+        return 0
     return reproduce(args.quick, out, _only(args.only), args.jobs, console)

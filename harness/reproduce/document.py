@@ -227,7 +227,7 @@ def ch6_1_sensitivity_table(r: dict[str, Any]) -> str:
 
 
 def ch6_2_table(r: dict[str, Any]) -> str:
-    """e_tra every way, the separations and the touchdown."""
+    """The separations, the touchdown and the controls."""
     closest = ", ".join(f"{v:.0f}" for v in r["closest_m"].values())
     without = ", ".join(f"{v:.0f}" for v in r["closest_without_planner_m"].values())
     e, t = r["elevator_deg"], r["throttle_deg"]
@@ -239,10 +239,13 @@ def ch6_2_table(r: dict[str, Any]) -> str:
             f" elevator {e[0]:.1f} … {e[1]:.1f}°, aileron up to {r['aileron_max_deg']:.1f}°,"
             f" rudder up to {r['rudder_max_deg']:.1f}°, throttle {t[0]:.2f} … {t[1]:.2f}°;"
             f" saturated {_pct(r['saturated_fraction'])} of the time.",
-            "",
-            eq84_block(r["e_tra_deg"]).rstrip("\n"),
         ]
     )
+
+
+def ch6_2_e_tra_table(r: dict[str, Any]) -> str:
+    """Eq. (84) every way: the time RMS, as printed at each rate, the axis ratios."""
+    return eq84_block(r["e_tra_deg"]).rstrip("\n")
 
 
 def in_box(aim_point_m: float | None, aim_m: float, sink: float, offset: float) -> bool:
@@ -321,15 +324,24 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         "landings": landings_table,
     }
     out = {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+    if "ch6_2" in results:
+        out["results.ch6_2_e_tra"] = ch6_2_e_tra_table(results["ch6_2"])
     if "sensitivity" in results.get("ch6_1", {}):
         out["results.ch6_1_sensitivity"] = ch6_1_sensitivity_table(results["ch6_1"])
     return out
 
 
-README_BLOCKS = ("results.ch4", "results.ch5", "results.ch6_1", "results.ch6_2")
+README_BLOCKS = (
+    "results.ch4",
+    "results.ch5",
+    "results.ch6_1",
+    "results.ch6_2",
+    "results.ch6_2_e_tra",
+)
 """The blocks the project README shows (docs/results/README.md shows them all)."""
 DOC_BLOCKS = {
     "README.md": README_BLOCKS,
     "docs/planning-mdp2d.md": ("results.ch6_1", "results.ch6_1_sensitivity"),
+    "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
 }
 """The project's pages, relative to its root, and the blocks each shows."""

@@ -49,16 +49,15 @@ SECTIONS = (
 
 _FILES = (
     ("results.json", "harness reproduce",
-     "this page, the [README](../../README.md)'s chapter tables",
+     "this page; the [README](../../README.md)'s chapter tables,"
+     " [planning-mdp2d](../planning-mdp2d.md)'s and [planning-mdp3d](../planning-mdp3d.md)'s"
+     " results",
      "tests/reproduce/test_results_doc.py"),
     ("bbo_bench.json", "harness bench bbo --out docs/results/bbo_bench.json",
      "[planning-bbo](../planning-bbo.md), *Measured*", "tests/plan/test_bbo_bench_doc.py"),
     ("ch5_bbo_plans.json", ".venv/bin/python scripts/ch5_plans_doc.py",
      "[planning-bbo](../planning-bbo.md), the plans of `ch5_bbo_landing`",
      "tests/plan/test_bbo_bench_doc.py"),
-    ("ch6_2_e_tra.json", ".venv/bin/python scripts/eq84_doc.py",
-     "[planning-mdp3d](../planning-mdp3d.md), *Reading the thesis's e_tra*",
-     "tests/replay/test_eq84_doc.py"),
     ("ch4_study.json", ".venv/bin/python scripts/ch4_study_doc.py",
      "[sense and avoid](../sense-and-avoid.md), the chapter 4 scenarios",
      "tests/sense/test_ch4_study_doc.py"),
@@ -115,6 +114,8 @@ def page(results: dict[str, Any]) -> str:
         if key not in results:
             continue
         lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"], ""]
+        if f"results.{key}_e_tra" in rendered:
+            lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"], ""]
         if f"results.{key}_sensitivity" in rendered:
             lines += [
                 "### Which limit holds it back",

@@ -73,6 +73,7 @@ class TouchdownExpect(_Strict):
         if v is not None and not v[0] < v[1]:
             raise ValueError(f"give [near, far] with near < far; got [{v[0]:g}, {v[1]:g}]")
         return v
+
     max_centreline_offset_m: Annotated[float, Field(gt=0.0)] | None = None
     max_bank_deg: Annotated[float, Field(gt=0.0)] | None = None
     runway: Annotated[str, Field(pattern=RUNWAY_ID_PATTERN)] | None = None

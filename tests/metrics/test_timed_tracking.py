@@ -53,12 +53,12 @@ def test_a_new_plan_carries_the_lag_on_where_the_lenient_reading_resets_it() -> 
         lenient.sample(float(t), late(float(t)))
     # A replan at t = 30 s from the aircraft's position, turning north.
     here = late(30.0)
-    north = np.array([here, here + [0.0, 1000.0]])
+    north = np.array([here, here + np.array([0.0, 1000.0])])
     strict.start(30.0, north, V, here)
     lenient.start(north)
 
     def up(t: float) -> np.ndarray:
-        return here + [0.0, V * (t - 30.0)]  # flies the new path from its start, on time
+        return here + np.array([0.0, V * (t - 30.0)])  # flies the new path from its start, on time
 
     for t in np.arange(30.0, 60.0, 0.1):
         strict.sample(float(t), up(float(t)))
@@ -80,7 +80,7 @@ def test_between_plans_the_reference_flies_on() -> None:
     log.sample(12.0, np.array([0.0, 0.0]))
     assert log.summary("uav") is None or log.summary("uav").xy.samples == 0
     here = np.array([V * 20.0, 0.0])  # at t = 20 s, on time
-    log.start(20.0, np.array([here, here + [1000.0, 0.0]]), V, here)
-    log.sample(25.0, here + [V * 5.0, 0.0])
+    log.start(20.0, np.array([here, here + np.array([1000.0, 0.0])]), V, here)
+    log.sample(25.0, here + np.array([V * 5.0, 0.0]))
     s = log.summary("uav")
     assert s is not None and s.xy.x_peak_m == pytest.approx(0.0, abs=1e-6)

@@ -1,16 +1,14 @@
 """Chapter 6.2's e_tra read every way (harness.replay.eq84): the equation as printed is √f × the
 time RMS, so one rate reproduces the thesis only if every axis asks for the same one, and the
-axis ratios never depend on the rate; docs/planning-mdp3d.md shows the figures
-docs/results/ch6_2_e_tra.json holds."""
+axis ratios never depend on the rate (tests/reproduce/test_results_doc.py holds
+docs/planning-mdp3d.md to the figures docs/results/results.json holds)."""
 
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from harness.campaign.results_doc import stale
 from harness.replay.control_metrics import (
     PRINTED_RATES_HZ,
     AxisMetrics,
@@ -53,13 +51,3 @@ def test_one_rate_reproduces_the_thesis_only_when_every_axis_asks_for_it() -> No
     assert not data["ratios_reproduced"]
     assert data["ratios"]["as_printed_1000hz"] == pytest.approx(data["ratios"]["rms"])
     assert "no single rate could" in eq84_block(data)
-
-
-def test_the_page_shows_the_flown_figures() -> None:
-    data = json.loads((DOCS / "results" / "ch6_2_e_tra.json").read_text(encoding="utf-8"))
-    page = (DOCS / "planning-mdp3d.md").read_text(encoding="utf-8")
-    assert stale(page, {"ch6_2.e_tra": eq84_block(data)}) == []
-    assert data["scenario"] == "ch6_mdp3d_landing" and data["axes"] == ["pitch", "roll", "heading"]
-    assert len(data["as_printed_100hz"]) == 3 and len(data["rms"]) == 3
-    # Within the roll limit, the time RMS of the roll error is a fraction of a degree.
-    assert 0.0 < data["rms"][1] < 2.0

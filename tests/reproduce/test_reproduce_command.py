@@ -59,3 +59,19 @@ def test_an_unknown_experiment_is_a_clear_error(
     err = capsys.readouterr().err
     assert "--only: got 'ch7'" in err and "ch4, ch5, ch6_1, ch6_2, landings" in err
     assert "Traceback" not in err and not any(tmp_path.iterdir())
+
+
+def test_render_rewrites_the_page_from_the_results_without_flying(quick_ch6_1: Path) -> None:
+    readme = quick_ch6_1 / "README.md"
+    before = readme.read_text(encoding="utf-8")
+    readme.write_text("stale\n", encoding="utf-8")
+    assert main(["reproduce", "--render", "--out", str(quick_ch6_1)]) == 0
+    assert readme.read_text(encoding="utf-8") == before
+
+
+def test_render_without_results_is_a_clear_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["reproduce", "--render", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "results.json does not exist" in err and "Traceback" not in err
