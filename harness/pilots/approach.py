@@ -16,14 +16,19 @@ control tick), built from three flat outputs kept as filtered states:
 
 Vertically, with h the wheels' height above the runway and d the distance to the aim point:
 on the glide path of angle γ_gs, h_gs = d tan γ_gs and ḣ_c = −V_g tan γ_gs + (h_gs − h*)/τ_h;
-from the flare height h_f down, ḣ_c = −(h* + h₀)/τ with τ = h_f/(V_g tan γ_gs − ḣ_td) and
-h₀ = ḣ_td τ, so the flare starts at the glide path's sink rate and ends at ``ḣ_td``.
+from the flare height h_f down, ḣ_c = −(h + h₀)/τ with τ = h_f/(V_g tan γ_gs − ḣ_td) and
+h₀ = ḣ_td τ, so the flare starts at the glide path's sink rate and ends at ``ḣ_td``. In the
+flare h is the aircraft's own wheel height, not the reference's, and the height reference is
+the aircraft's: the flare is a sink-rate law closed on the measured height (as an autoland's
+on its radio altitude). Closed on the reference's own curve instead, the altitude loop chased
+a height error through the flare, overshot in pitch, ballooned and sank onto the runway at
+up to 1.6 m/s.
 
 Where the glide path meets the runway: the flare's reference reaches the ground
 t_f = τ ln((h_f + h₀)/h₀) after it starts, V t_f along the runway, while the glide path would
 have met the ground h_f / tan γ_gs after the flare's start; the difference is how far the
-flare floats beyond the glide path's touchdown (:func:`flare_float_m`, about 320 m at
-80 m/s, 3° and a 12 m flare to 0.5 m/s). With ``aim: touchdown`` the glide path meets the
+flare floats beyond the glide path's touchdown (:func:`flare_float_m`, about 410 m at
+80 m/s, 3° and a 15 m flare to 0.5 m/s). With ``aim: touchdown`` the glide path meets the
 runway that far short of the aim point, so the reference touches down on it; with
 ``aim: glide_path`` at the aim point itself.
 """
@@ -342,8 +347,11 @@ class ApproachGuidance:
         h_ref = self._h[0] - self.runway.elevation_m - self.limits.gear_height_m
         if self.phase == Phase.FLARE:
             tau, h0 = self._flare
-            rate = -(max(h_ref, 0.0) + h0) / tau
-            return rate, (-self._h[1] / tau if h_ref > 0.0 else 0.0)
+            # Closed on the aircraft's own wheel height: a balloon asks for more sink, a
+            # low flare for less, instead of a height error against an open-loop curve.
+            wheels = p.height_m - self.limits.gear_height_m
+            rate = -(max(wheels, 0.0) + h0) / tau
+            return rate, (-self._h[1] / tau if wheels > 0.0 else 0.0)
         if self.phase == Phase.APPROACH and self.captured:
             # The correction towards the path is at most the path's own sink rate.
             gs = -vg * self.tan_gs
@@ -359,6 +367,9 @@ class ApproachGuidance:
         command, command_rate = self._climb_command(p, vg)
         command = max(lo, min(hi, command))
         h, rate, accel = self._h
+        if self.phase == Phase.FLARE:
+            # The flare flies a sink rate: the height reference is the aircraft's own.
+            h = p.height_m + self.runway.elevation_m
         # A second-order filter on ḣ* with the command's own rate fed forward: no lag on the
         # flare's exponential, which it must follow closely (faster in the flare).
         w = CLIMB_OMEGA_RPS

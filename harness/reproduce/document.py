@@ -287,30 +287,44 @@ LANDING_HEADER = (
 )
 
 
+VARIANT_TITLES = {
+    "flare_12m": "flaring from 12 m instead of 15 m",
+    "flare_12m_glide_path_aim": "flaring from 12 m, the glide path meeting the runway at the"
+    " aim point (`approach.aim: glide_path`): the guidance before both changes but the flare"
+    " closed on the aircraft's height",
+}
+
+
 def landings_table(r: dict[str, Any]) -> str:
-    """Per scenario: the seeds in the box, and the spread of each figure; with the glide
-    path aimed at the aim point beside, when flown."""
-    scenarios = {k: v for k, v in r.items() if k != "glide_path_aim"}
+    """Per scenario: the seeds in the box, and the spread of each figure; the earlier settings
+    beside, when flown."""
+    scenarios = {k: v for k, v in r.items() if k != "variants"}
     lines = [
         f"The box: touchdown {BOX_NEAR_M:.0f}–{BOX_FAR_M:.0f} m beyond the threshold (FAA AC"
         " 120-28D's 200–2700 ft; with the aim point 300 m beyond the threshold, 239 m before to"
         f" 523 m past it), sink at most {SINK_MAX_MPS} m/s, within {CENTRELINE_MAX_M:.0f} m of"
-        " the centreline. The glide path aimed short of the aim point by the flare's float"
-        " (`approach.aim: touchdown`, the default):",
+        " the centreline. As shipped (a 15 m flare closed on the wheels' height, the glide path"
+        " aimed short of the aim point by the flare's float):",
         "",
         LANDING_HEADER,
         *_landing_rows(scenarios),
     ]
-    if "glide_path_aim" in r:
+    for v, flown in (r.get("variants") or {}).items():
+        lines += ["", f"The same scenarios {VARIANT_TITLES[v]}:", "", LANDING_HEADER,
+                  *_landing_rows(flown)]  # fmt: skip
+    lines += ["", "Each figure: min / median / max over the seeds that landed."]
+    closest = {n: d["closest_m"] for n, d in scenarios.items() if any(d.get("closest_m") or [])}
+    if closest:
         lines += [
             "",
-            "The glide path aimed at the aim point (`approach.aim: glide_path`, the guidance"
-            " before the default changed), the same scenarios:",
+            "Closest approach to each intruder over the seeds, min / median / max [m]:",
             "",
-            LANDING_HEADER,
-            *_landing_rows(r["glide_path_aim"]),
+            "| scenario | intruder | closest approach [m] |",
+            "|---|---|---|",
         ]
-    lines += ["", "Each figure: min / median / max over the seeds that landed."]
+        for n, per_seed in closest.items():
+            for who in per_seed[0]:
+                lines.append(f"| {n} | {who} | {_spread([c[who] for c in per_seed])} |")
     return "\n".join(lines)
 
 
@@ -343,5 +357,6 @@ DOC_BLOCKS = {
     "README.md": README_BLOCKS,
     "docs/planning-mdp2d.md": ("results.ch6_1", "results.ch6_1_sensitivity"),
     "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
+    "docs/planning-bbo.md": ("results.ch5", "results.landings"),
 }
 """The project's pages, relative to its root, and the blocks each shows."""

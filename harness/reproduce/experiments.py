@@ -43,7 +43,7 @@ EQ84_LOG_HZ = 60  # [Hz] the pilot's control rate: the log samples every control
 NOISE_SEEDS = 10
 SWEEP_SEEDS = 20
 LANDING_SEEDS = 20
-GLIDE_PATH_SEEDS = 5
+VARIANT_SEEDS = 5
 
 NOISE_SET = (
     "link.sensor.pos_sigma_m=10",
@@ -377,24 +377,34 @@ APPROACH_AT = {
     "ch6_mdp3d_landing": "aircraft.0.pilot.energy.approach",
     "rcam_landing": "aircraft.0.pilot.approach",
 }
-"""Where each landing scenario's ``approach:`` section is (for the ``glide_path`` aim)."""
+"""Where each landing scenario's ``approach:`` section is (for the variants)."""
+
+VARIANTS = {
+    "flare_12m": ("flare_height_m=12",),
+    "flare_12m_glide_path_aim": ("flare_height_m=12", "aim=glide_path"),
+}
+"""The landing guidance's earlier settings, flown beside the default over ``VARIANT_SEEDS``:
+the 12 m flare, and the 12 m flare with the glide path meeting the runway at the aim point
+(the guidance before the glide path was aimed short by the flare's float)."""
 
 
 def landings(quick: bool) -> Experiment:
-    """Every landing scenario over its seeds, with its noise, with the default aim; and over
-    ``GLIDE_PATH_SEEDS`` with the glide path to the aim point (``approach.aim: glide_path``,
-    the aim before the touchdown one), beside it."""
+    """Every landing scenario over its seeds, with its noise, as shipped; and (full runs) each
+    of :data:`VARIANTS` over ``VARIANT_SEEDS``, beside it."""
     seeds = {n: [None] if quick else list(range(1, LANDING_SEEDS + 1)) for n in LANDINGS}
     jobs = [Job(_path(n), s) for n in LANDINGS for s in seeds[n]]
-    older = {n: (f"{APPROACH_AT[n]}.aim=glide_path",) for n in LANDINGS}
-    old_seeds = [] if quick else list(range(1, GLIDE_PATH_SEEDS + 1))
-    jobs += [Job(_path(n), s, older[n]) for n in LANDINGS for s in old_seeds]
+    variant_seeds = [] if quick else list(range(1, VARIANT_SEEDS + 1))
+    variants = {
+        v: {n: [Job(_path(n), s, tuple(f"{APPROACH_AT[n]}.{o}" for o in overrides))
+                for s in variant_seeds] for n in LANDINGS}
+        for v, overrides in VARIANTS.items()
+    }  # fmt: skip
+    jobs += [j for v in variants.values() for js in v.values() for j in js]
 
     def collect(results: dict[Job, JobResult]) -> dict[str, Any]:
         out = _landings(results, {n: [Job(_path(n), s) for s in seeds[n]] for n in LANDINGS})
-        if old_seeds:
-            flown = {n: [Job(_path(n), s, older[n]) for s in old_seeds] for n in LANDINGS}
-            out["glide_path_aim"] = _landings(results, flown)
+        if variant_seeds:
+            out["variants"] = {v: _landings(results, flown) for v, flown in variants.items()}
         return out
 
     return Experiment("landings", "Landings: 20 seeds of each with its noise", jobs, collect)
@@ -418,6 +428,7 @@ def _landings(results: dict[Job, JobResult], jobs: dict[str, list[Job]]) -> dict
             "aim_point_distance_m": [d.get("aim_point_distance_m") for d in lands],
             "sink_rate_mps": [d.get("sink_rate_mps") for d in lands],
             "centreline_offset_m": [d.get("centreline_offset_m") for d in lands],
+            "closest_m": [_closest(r, _ownship(r)) for r in runs],
         }
     return out
 

@@ -78,10 +78,11 @@ def landings(r: dict[str, Any], path: Path) -> None:
     import matplotlib.patches as patches
 
     fig, (ax, bx) = _figure(11.0, 4.5, 2)
-    scenarios = [k for k in r if k != "glide_path_aim"]
+    scenarios = [k for k in r if k != "variants"]
+    before = (r.get("variants") or {}).get("flare_12m_glide_path_aim", {})
     for i, n in enumerate(scenarios):
         colour = f"C{i}"
-        for d, older in ((r[n], False), (r.get("glide_path_aim", {}).get(n), True)):
+        for d, older in ((r[n], False), (before.get(n), True)):
             if d is None:
                 continue
             aim = d["aim_point_m"] or 0.0
@@ -92,7 +93,7 @@ def landings(r: dict[str, Any], path: Path) -> None:
                 if o == "landed"
             ]  # fmt: skip
             style = {"facecolors": "none", "edgecolors": colour} if older else {"color": colour}
-            label = f"{n}, glide path to the aim point" if older else n
+            label = f"{n}, before (12 m flare, glide path to the aim point)" if older else n
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=16, label=label, **style)
             bx.scatter([i + (0.2 if older else 0.0)] * len(pts), [p[2] for p in pts], s=16,
                        **style)  # fmt: skip

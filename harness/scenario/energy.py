@@ -121,7 +121,7 @@ class ApproachSpec(_Strict):
 
     runway: Annotated[str, Field(min_length=1)]
     glide_slope_deg: Annotated[float, Field(gt=0.0, le=10.0)] = 3.0
-    flare_height_m: Annotated[float, Field(gt=0.0, le=100.0)] = 12.0
+    flare_height_m: Annotated[float, Field(gt=0.0, le=100.0)] = 15.0
     touchdown_sink_rate_mps: Annotated[float, Field(gt=0.0, le=5.0)] = 0.5
     approach_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None
     touchdown_airspeed_mps: Annotated[float, Field(gt=0.0, le=400.0)] | None = None

@@ -40,7 +40,7 @@ aircraft:
         approach:
           runway: "09"
           glide_slope_deg: 3
-          flare_height_m: 12
+          flare_height_m: 15
           touchdown_sink_rate_mps: 0.5
           approach_airspeed_mps: 75
           touchdown_airspeed_mps: 70

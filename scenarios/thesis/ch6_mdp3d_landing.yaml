@@ -74,7 +74,7 @@ aircraft:
           runway: "27"
           start_s: 675
           glide_slope_deg: 3
-          flare_height_m: 12
+          flare_height_m: 15
           touchdown_sink_rate_mps: 0.5
           approach_airspeed_mps: 80
           touchdown_airspeed_mps: 80
