@@ -132,6 +132,14 @@ def _publish(
     if path.is_file() and set(figures) != set(NAMES):
         results = json.loads(path.read_text(encoding="utf-8"))
     results.update(figures)
+    made = {
+        "quick": quick,
+        "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        **made_by,
+    }
+    previous = results.get("made_by") or _made_by_of(results.get("run"))
+    results["made_by"] = {n: made if n in figures else previous.get(n) for n in NAMES}
+    results["made_by"] = {n: m for n, m in results["made_by"].items() if m is not None}
     results["run"] = {
         "command": "harness reproduce" + (" --quick" if quick else ""),
         "experiments": sorted(figures),
@@ -148,10 +156,19 @@ def _publish(
             "machine": platform.machine(),
         },
     }
-    ordered = {k: results[k] for k in ("run", *NAMES) if k in results}
+    ordered = {k: results[k] for k in ("run", "made_by", *NAMES) if k in results}
     write_pages(out, ordered, console)
     console.print(f"{runs} runs, {wall_s:.0f} s")
     return 0
+
+
+def _made_by_of(run: dict[str, Any] | None) -> dict[str, Any]:
+    """Each experiment's provenance from a results file's ``run`` record (files written
+    before ``made_by`` was kept per experiment)."""
+    if not run:
+        return {}
+    keys = ("quick", "finished_utc", "commit", "code")
+    return {n: {k: run.get(k) for k in keys} for n in run.get("experiments", [])}
 
 
 def write_pages(out: Path, results: dict[str, Any], console: Console) -> None:

@@ -90,12 +90,17 @@ def ch4_table(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def ch5_table(r: dict[str, Any]) -> str:
-    """The tracking cases' figures and the BBO landing's."""
+def _range(lo: float | None, hi: float | None, digits: int) -> str:
+    return "—" if lo is None or hi is None else f"{lo:.{digits}f} … {hi:.{digits}f}"
+
+
+def ch5_tracking_table(r: dict[str, Any]) -> str:
+    """The energy controller's tracking cases: errors, demands, roll, saturation."""
     lines = [
         "| case | seed | pitch error RMS / max [°] | altitude error RMS / max [m] |"
-        " elevator [°] | throttle [°] | saturated |",
-        "|---|---|---|---|---|---|---|",
+        " elevator [°] | throttle [°] | airspeed [m/s] | roll max, roll error max [°] |"
+        " saturated |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for n, c in r["tracking"].items():
         alt = (
@@ -103,12 +108,25 @@ def ch5_table(r: dict[str, Any]) -> str:
             if c["altitude_error_rms_m"] is None
             else f"{c['altitude_error_rms_m']:.2f} / {c['altitude_error_max_m']:.2f}"
         )
-        lines.append(
-            f"| {n} | {c['seed']} | {c['pitch_error_rms_deg']:.2f} /"
-            f" {c['pitch_error_max_deg']:.2f} | {alt} | {c['elevator_min_deg']:.1f} …"
-            f" {c['elevator_max_deg']:.1f} | {c['throttle_min_deg']:.2f} …"
-            f" {c['throttle_max_deg']:.2f} | {_pct(c['saturated_fraction'])} |"
+        roll = (
+            "—"
+            if c.get("roll_error_max_deg") is None
+            else f"{c['roll_max_deg']:.1f}, {c['roll_error_max_deg']:.2f}"
         )
+        lines.append(
+            f"| {n} | {c['seed']} | {c['pitch_error_rms_deg']:.3f} /"
+            f" {c['pitch_error_max_deg']:.3f} | {alt} |"
+            f" {_range(c['elevator_min_deg'], c['elevator_max_deg'], 1)} |"
+            f" {_range(c['throttle_min_deg'], c['throttle_max_deg'], 2)} |"
+            f" {_range(c['airspeed_min_mps'], c['airspeed_max_mps'], 2)} | {roll} |"
+            f" {_pct(c['saturated_fraction'])} |"
+        )
+    return "\n".join(lines)
+
+
+def ch5_table(r: dict[str, Any]) -> str:
+    """The tracking cases' figures and the BBO landing's."""
+    lines = [ch5_tracking_table(r)]
     b = r["bbo_landing"]
     ids = list(b["closest_m"])
     lines += [
@@ -338,6 +356,8 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         "landings": landings_table,
     }
     out = {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+    if "ch5" in results:
+        out["results.ch5_tracking"] = ch5_tracking_table(results["ch5"])
     if "ch6_2" in results:
         out["results.ch6_2_e_tra"] = ch6_2_e_tra_table(results["ch6_2"])
     if "sensitivity" in results.get("ch6_1", {}):
@@ -358,5 +378,6 @@ DOC_BLOCKS = {
     "docs/planning-mdp2d.md": ("results.ch6_1", "results.ch6_1_sensitivity"),
     "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
     "docs/planning-bbo.md": ("results.ch5", "results.landings"),
+    "docs/flight-control.md": ("results.ch5_tracking",),
 }
 """The project's pages, relative to its root, and the blocks each shows."""

@@ -36,7 +36,11 @@ CH5_TRACKING = (
     "ch5_pitch_tracking_noise",
     "ch5_altitude_tracking",
     "ch5_altitude_tracking_noise",
+    "ch6_turn",
+    "aerosonde_energy",
 )
+"""The energy controller's own cases: chapter 5's pitch and altitude tracking, chapter 6's
+coordinated turn and the Aerosonde flying the same controller."""
 LANDINGS = ("ch5_bbo_landing", "ch6_mdp3d_landing", "rcam_landing")
 EQ84_LOG_HZ = 60  # [Hz] the pilot's control rate: the log samples every control tick
 
@@ -166,6 +170,8 @@ def _control(summary: dict[str, Any]) -> dict[str, Any]:
         "saturated_fraction",
         "airspeed_min_mps",
         "airspeed_max_mps",
+        "roll_max_deg",
+        "roll_error_max_deg",
     )
     return {k: c[k] for k in keys}
 

@@ -102,13 +102,26 @@ def page(results: dict[str, Any]) -> str:
         " sections are generated from the same file. The thesis's figures stand beside ours"
         " for comparison only.",
         "",
-        f"This run: {mode}; {meta['runs']} runs in {_duration(meta['wall_s'])} of wall time"
+        f"The last run: {mode} ({', '.join(meta['experiments'])}); {meta['runs']} runs in"
+        f" {_duration(meta['wall_s'])} of wall time"
         f" on {meta['workers']} worker{'s' if meta['workers'] > 1 else ''}; commit `{commit}`,"
         f" code `{meta['code']}`; Python"
         f" {meta['versions']['python']}, JSBSim {meta['versions']['jsbsim']}, numpy"
         f" {meta['versions']['numpy']}.",
         "",
     ]
+    made = results.get("made_by") or {}
+    if made:
+        lines += [
+            "| experiment | flown | commit | code |",
+            "|---|---|---|---|",
+            *(
+                f"| {n} | {m['finished_utc']}{' (quick)' if m['quick'] else ''} |"
+                f" `{(m['commit'] or 'not a git checkout')[:12]}` | `{m['code']}` |"
+                for n, m in made.items()
+            ),
+            "",
+        ]
     rendered = blocks(results)
     for key, title, intro, figures in SECTIONS:
         if key not in results:

@@ -22,9 +22,10 @@ def results() -> dict:
 
 
 def test_the_results_are_a_full_run_of_every_experiment(results: dict) -> None:
-    run = results["run"]
-    assert run["quick"] is False and set(run["experiments"]) == set(NAMES)
-    assert run["commit"] and run["code"]
+    made = results["made_by"]
+    assert set(made) == set(NAMES)
+    for name, m in made.items():
+        assert m["quick"] is False and m["commit"] and m["code"], name
     for n in LANDINGS:
         assert results["landings"][n]["seeds"] == list(range(1, LANDING_SEEDS + 1))
 
