@@ -362,7 +362,7 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         out["results.ch6_2_e_tra"] = ch6_2_e_tra_table(results["ch6_2"])
     if "sensitivity" in results.get("ch6_1", {}):
         out["results.ch6_1_sensitivity"] = ch6_1_sensitivity_table(results["ch6_1"])
-    return out
+    return {k: v.rstrip("\n") + "\n" for k, v in out.items()}  # a block ends its last line
 
 
 README_BLOCKS = (

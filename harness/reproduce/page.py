@@ -126,9 +126,9 @@ def page(results: dict[str, Any]) -> str:
     for key, title, intro, figures in SECTIONS:
         if key not in results:
             continue
-        lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"], ""]
+        lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"]]
         if f"results.{key}_e_tra" in rendered:
-            lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"], ""]
+            lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"]]
         if f"results.{key}_sensitivity" in rendered:
             lines += [
                 "### Which limit holds it back",
