@@ -94,6 +94,38 @@ def _range(lo: float | None, hi: float | None, digits: int) -> str:
     return "—" if lo is None or hi is None else f"{lo:.{digits}f} … {hi:.{digits}f}"
 
 
+def ch4_flight_table(r: dict[str, Any]) -> str:
+    """How UAV-B flew each avoidance: back on its track, its bank and roll rate, its speed."""
+    lines = [
+        "| scenario | expect met | off the track at the end [m] | off the heading at the end [°] |"
+        " bank max [°] | roll rate max [°/s] | airspeed [m/s] | saturated |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for n, row in r["table_4_1"].items():
+        v = row["airspeed_mps"]
+        lines.append(
+            f"| {n} | {'yes' if row['expect_met'] else 'no'} |"
+            f" {abs(row['final_cross_track_m']):.1f} | {abs(row['final_heading_error_deg']):.2f} |"
+            f" {row['roll_max_deg']:.1f} | {row['roll_rate_max_dps']:.2f} |"
+            f" {v[0]:.2f} … {v[1]:.2f} | {_pct(row['saturated_fraction'])} |"
+        )
+    return "\n".join(lines)
+
+
+def ch4_noise_table(r: dict[str, Any]) -> str:
+    """The noise sweep per scenario: closest approach and the expect blocks met."""
+    lines = [
+        "| scenario | runs | closest approach min / median / max [m] | expect met |",
+        "|---|---|---|---|",
+    ]
+    for n, v in r["noise"]["runs"].items():
+        met = v.get("expect_met") or []
+        lines.append(
+            f"| {n} | {len(v['seeds'])} | {_spread(v['min_3d_m'])} | {sum(met)}/{len(met)} |"
+        )
+    return "\n".join(lines)
+
+
 def ch5_tracking_table(r: dict[str, Any]) -> str:
     """The energy controller's tracking cases: errors, demands, roll, saturation."""
     lines = [
@@ -356,6 +388,9 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         "landings": landings_table,
     }
     out = {f"results.{k}": f(results[k]) for k, f in render.items() if k in results}
+    if "ch4" in results and "expect_met" in next(iter(results["ch4"]["table_4_1"].values())):
+        out["results.ch4_flight"] = ch4_flight_table(results["ch4"])
+        out["results.ch4_noise"] = ch4_noise_table(results["ch4"])
     if "ch5" in results:
         out["results.ch5_tracking"] = ch5_tracking_table(results["ch5"])
     if "ch6_2" in results:
@@ -379,5 +414,6 @@ DOC_BLOCKS = {
     "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
     "docs/planning-bbo.md": ("results.ch5", "results.landings"),
     "docs/flight-control.md": ("results.ch5_tracking",),
+    "docs/sense-and-avoid.md": ("results.ch4_flight", "results.ch4_noise"),
 }
 """The project's pages, relative to its root, and the blocks each shows."""

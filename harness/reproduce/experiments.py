@@ -22,6 +22,7 @@ one of the landings) are flown once.
   distance, sink rate and centreline offset per seed, against the autoland box.
 """
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -133,6 +134,9 @@ def ch4(quick: bool) -> Experiment:
             without = _summary(results, Job(_path(n), None, (), False))
             avoid = (with_sa.get("avoidance") or [{}])[0]
             details = avoid.get("details") or {}
+            own = _ownship(with_sa)
+            route = next(r for r in with_sa["route"] if r["aircraft"] == own)
+            control = next(c for c in with_sa["control"] if c["aircraft"] == own)
             rows[n] = {
                 "seed": with_sa["seed"],
                 "with_sa_m": with_sa["pairs"][0]["min_3d_m"],
@@ -140,6 +144,13 @@ def ch4(quick: bool) -> Experiment:
                 "rho": details.get("rho"),
                 "first_turn_deg": avoid.get("first_turn_deg"),
                 "psi_star_deg": details.get("psi_star_deg"),
+                "expect_met": results[Job(_path(n), None, (), True)].passed,
+                "final_cross_track_m": route["final_cross_track_m"],
+                "final_heading_error_deg": math.degrees(route["final_heading_error_rad"]),
+                "roll_max_deg": control["roll_max_deg"],
+                "roll_rate_max_dps": control["roll_rate_max_dps"],
+                "airspeed_mps": [control["airspeed_min_mps"], control["airspeed_max_mps"]],
+                "saturated_fraction": control["saturated_fraction"],
             }
         noise = {
             n: {
@@ -148,6 +159,7 @@ def ch4(quick: bool) -> Experiment:
                     _summary(results, Job(_path(n), s, NOISE_SET))["pairs"][0]["min_3d_m"]
                     for s in seeds
                 ],
+                "expect_met": [results[Job(_path(n), s, NOISE_SET)].passed for s in seeds],
             }
             for n in CH4
         }

@@ -127,6 +127,8 @@ def page(results: dict[str, Any]) -> str:
         if key not in results:
             continue
         lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"]]
+        if f"results.{key}_flight" in rendered:
+            lines += ["### How the ownship flew it", "", rendered[f"results.{key}_flight"]]
         if f"results.{key}_e_tra" in rendered:
             lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"]]
         if f"results.{key}_sensitivity" in rendered:
