@@ -112,6 +112,28 @@ def ch4_flight_table(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def ch4_more_table(r: dict[str, Any]) -> str:
+    """The two-intruder encounters: closest approaches with and without, the planner's
+    phases, and where the ownship ends."""
+    lines = [
+        "| scenario | closest approach with S&A [m] | without S&A [m] |"
+        " first turn, largest ψ* [°] | planner's phases [s] |"
+        " at the end: off the track [m], off the heading [°] | expect met |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for n, m in r.get("more", {}).items():
+        closest = ", ".join(f"{k} {v:.0f}" for k, v in m["closest_m"].items())
+        without = ", ".join(f"{k} {v:.0f}" for k, v in m["closest_without_sa_m"].items())
+        phases = ", ".join(f"{ph} {t:.1f}" for ph, t in m["phases"])
+        turn = f"{_m(m['first_turn_deg'], 1)}, {_m(m['psi_star_deg'], 1)}"
+        lines.append(
+            f"| {n} | {closest} | {without} | {turn} | {phases} |"
+            f" {abs(m['final_cross_track_m']):.1f}, {abs(m['final_heading_error_deg']):.2f} |"
+            f" {'yes' if m['expect_met'] else 'no'} |"
+        )
+    return "\n".join(lines)
+
+
 def ch4_noise_table(r: dict[str, Any]) -> str:
     """The noise sweep per scenario: closest approach and the expect blocks met."""
     lines = [
@@ -391,6 +413,8 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
     if "ch4" in results and "expect_met" in next(iter(results["ch4"]["table_4_1"].values())):
         out["results.ch4_flight"] = ch4_flight_table(results["ch4"])
         out["results.ch4_noise"] = ch4_noise_table(results["ch4"])
+    if "more" in results.get("ch4", {}):
+        out["results.ch4_more"] = ch4_more_table(results["ch4"])
     if "ch5" in results:
         out["results.ch5_tracking"] = ch5_tracking_table(results["ch5"])
     if "ch6_2" in results:
@@ -414,6 +438,6 @@ DOC_BLOCKS = {
     "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
     "docs/planning-bbo.md": ("results.ch5", "results.landings"),
     "docs/flight-control.md": ("results.ch5_tracking",),
-    "docs/sense-and-avoid.md": ("results.ch4_flight", "results.ch4_noise"),
+    "docs/sense-and-avoid.md": ("results.ch4_flight", "results.ch4_noise", "results.ch4_more"),
 }
 """The project's pages, relative to its root, and the blocks each shows."""

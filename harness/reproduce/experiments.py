@@ -32,6 +32,8 @@ from harness.catalog import find_scenario
 from harness.run.batch import Job, JobResult
 
 CH4 = ("ch4_s1", "ch4_s2", "ch4_s3", "ch4_s4")
+CH4_MORE = ("ch4_sequential", "ch4_simultaneous")
+"""Chapter 4's scenario 1 with a second intruder: one after the other, and both at once."""
 CH5_TRACKING = (
     "ch5_pitch_tracking",
     "ch5_pitch_tracking_noise",
@@ -124,6 +126,7 @@ def _landing(summary: dict[str, Any]) -> dict[str, Any] | None:
 def ch4(quick: bool) -> Experiment:
     """Table 4.1 and its noise sweep."""
     table = [Job(_path(n), None, (), avoid) for n in CH4 for avoid in (True, False)]
+    table += [Job(_path(n), None, (), avoid) for n in CH4_MORE for avoid in (True, False)]
     seeds = _seeds(quick, NOISE_SEEDS)
     noisy = [Job(_path(n), s, NOISE_SET) for n in CH4 for s in seeds]
 
@@ -163,7 +166,29 @@ def ch4(quick: bool) -> Experiment:
             }
             for n in CH4
         }
-        return {"table_4_1": rows, "noise": {"settings": list(NOISE_SET), "runs": noise}}
+        more = {}
+        for n in CH4_MORE:
+            with_sa = _summary(results, Job(_path(n), None, (), True))
+            without = _summary(results, Job(_path(n), None, (), False))
+            own = _ownship(with_sa)
+            avoid = (with_sa.get("avoidance") or [{}])[0]
+            route = next(r for r in with_sa["route"] if r["aircraft"] == own)
+            more[n] = {
+                "seed": with_sa["seed"],
+                "closest_m": _closest(with_sa, own),
+                "closest_without_sa_m": _closest(without, own),
+                "phases": avoid.get("phases") or [],
+                "psi_star_deg": (avoid.get("details") or {}).get("psi_star_deg"),
+                "first_turn_deg": avoid.get("first_turn_deg"),
+                "final_cross_track_m": route["final_cross_track_m"],
+                "final_heading_error_deg": math.degrees(route["final_heading_error_rad"]),
+                "expect_met": results[Job(_path(n), None, (), True)].passed,
+            }
+        return {
+            "table_4_1": rows,
+            "more": more,
+            "noise": {"settings": list(NOISE_SET), "runs": noise},
+        }
 
     return Experiment("ch4", "Chapter 4: Table 4.1 and its noise sweep", table + noisy, collect)
 

@@ -129,6 +129,8 @@ def page(results: dict[str, Any]) -> str:
         lines += [f"## {title}", "", intro, "", rendered[f"results.{key}"]]
         if f"results.{key}_flight" in rendered:
             lines += ["### How the ownship flew it", "", rendered[f"results.{key}_flight"]]
+        if f"results.{key}_more" in rendered:
+            lines += ["### Two intruders", "", rendered[f"results.{key}_more"]]
         if f"results.{key}_e_tra" in rendered:
             lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"]]
         if f"results.{key}_sensitivity" in rendered:
