@@ -128,7 +128,10 @@ def _client(scheduler: str | None, workers: int | None) -> Any:
             threads_per_worker=1,
             processes=True,
             dashboard_address=":0",
-            silence_logs=40,  # errors only: a campaign's output is its progress bar
+            # Critical only: a campaign's output is its progress bar, and a run's errors
+            # reach it as rows. At ERROR the workers printed a traceback of their heartbeat
+            # when the scheduler closed first on a stop signal (a race in shutting down).
+            silence_logs=50,
         )
     finally:
         if previous is not None:
