@@ -32,12 +32,9 @@ def cmd_sweep(args: argparse.Namespace, console: Console) -> int:
     args.paths = [find_scenario(p) for p in args.paths]
     overrides = list(args.overrides)
     if args.set_file is not None:
-        try:
-            lines = args.set_file.read_text(encoding="utf-8").splitlines()
-        except OSError as exc:
-            raise HarnessError(f"{args.set_file}: cannot be read: {exc.strerror or exc}") from None
-        overrides = [ln.split("#", 1)[0].strip() for ln in lines if ln.split("#", 1)[0].strip()]
-        overrides += list(args.overrides)
+        from harness.scenario.loader import read_set_file
+
+        overrides = read_set_file(args.set_file) + list(args.overrides)
     return sweep(
         args.paths,
         args.seeds,

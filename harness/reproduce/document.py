@@ -9,24 +9,14 @@ import statistics
 from typing import Any
 
 from harness.replay.eq84 import eq84_block
+from harness.run.report import THESIS_PATH_TRACKING
+from harness.run.table41 import CASES, THESIS_TABLE_4_1_M
 
-THESIS_TABLE_4_1_M = {"ch4_s1": 2043.0, "ch4_s2": 2032.0, "ch4_s3": 2146.0, "ch4_s4": 1998.0}
-"""Table 4.1, "Minimum relative distance" [m], as published."""
-THESIS_6_1 = {
-    "x_within_0_35_m_fraction": 0.89,
-    "x_peak_m": 0.55,
-    "y_within_0_8_m_fraction": 0.85,
-    "y_peak_m": 1.3,
-    "x_sum_m": 26.8433,
-    "y_sum_m": 67.0565,
-}
-"""Chapter 6.1's path following as §6.1.4 (L1442) gives it."""
-CH4_CASES = {
-    "ch4_s1": "both 150 m/s",
-    "ch4_s2": "A speeds up when B avoids",
-    "ch4_s3": "A at 180 m/s",
-    "ch4_s4": "A slows down when B avoids",
-}
+_CONTRACT_KEY = {"x_within_fraction": "x_within_0_35_m_fraction",
+                 "y_within_fraction": "y_within_0_8_m_fraction"}  # fmt: skip
+THESIS_6_1 = {_CONTRACT_KEY.get(k, k): v for k, v in THESIS_PATH_TRACKING.items()}
+"""Chapter 6.1's path following as §6.1.4 (L1442) gives it, under results.json's keys."""
+CH4_CASES = CASES
 D_SAFE_CH4_M = 1852.0  # [m] chapter 4's D_safe
 
 BOX_NEAR_M, BOX_FAR_M = 61.0, 823.0
@@ -41,6 +31,10 @@ def _m(v: float | None, digits: int = 0) -> str:
 
 def _pct(v: float) -> str:
     return f"{100 * v:.1f} %"
+
+
+def _range(lo: float | None, hi: float | None, digits: int) -> str:
+    return "—" if lo is None or hi is None else f"{lo:.{digits}f} … {hi:.{digits}f}"
 
 
 def _spread(values: list[float], digits: int = 0) -> str:
@@ -90,10 +84,6 @@ def ch4_table(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _range(lo: float | None, hi: float | None, digits: int) -> str:
-    return "—" if lo is None or hi is None else f"{lo:.{digits}f} … {hi:.{digits}f}"
-
-
 def ch4_flight_table(r: dict[str, Any]) -> str:
     """How UAV-B flew each avoidance: back on its track, its bank and roll rate, its speed."""
     lines = [
@@ -102,12 +92,12 @@ def ch4_flight_table(r: dict[str, Any]) -> str:
         "|---|---|---|---|---|---|---|---|",
     ]
     for n, row in r["table_4_1"].items():
-        v = row["airspeed_mps"]
         lines.append(
             f"| {n} | {'yes' if row['expect_met'] else 'no'} |"
             f" {abs(row['final_cross_track_m']):.1f} | {abs(row['final_heading_error_deg']):.2f} |"
             f" {row['roll_max_deg']:.1f} | {row['roll_rate_max_dps']:.2f} |"
-            f" {v[0]:.2f} … {v[1]:.2f} | {_pct(row['saturated_fraction'])} |"
+            f" {_range(row['airspeed_mps'][0], row['airspeed_mps'][1], 2)} |"
+            f" {_pct(row['saturated_fraction'])} |"
         )
     return "\n".join(lines)
 

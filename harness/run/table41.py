@@ -16,7 +16,7 @@ from harness.run.batch import Job, progress_runner, run_jobs
 
 # Table 4.1 of the thesis, "Minimum relative distance" [m], as published.
 THESIS_TABLE_4_1_M = {"ch4_s1": 2043.0, "ch4_s2": 2032.0, "ch4_s3": 2146.0, "ch4_s4": 1998.0}
-_CASES = {
+CASES = {
     "ch4_s1": "both 150 m/s",
     "ch4_s2": "A speeds up when B avoids",
     "ch4_s3": "A at 180 m/s",
@@ -48,7 +48,7 @@ def table41(folder: Path, jobs: int | None, console: Console) -> int:
         rho, psi = _turn(with_sa.summary)
         table.add_row(
             n,
-            _CASES[n],
+            CASES[n],
             f"{THESIS_TABLE_4_1_M[n]:.0f}",
             f"{d_with:.0f}",
             f"{d_without:.0f}",

@@ -13,7 +13,7 @@ from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
-from harness.errors import ScenarioError
+from harness.errors import HarnessError, ScenarioError
 from harness.scenario.model import Scenario
 from harness.scenario.planners import section_model
 from harness.scenario.rules import FieldError
@@ -81,6 +81,22 @@ def read_scenario_text(path: Path) -> str:
             " scenario YAML file"
         ) from None
     return text
+
+
+def read_set_file(path: Path) -> list[str]:
+    """The ``PATH=VALUE`` overrides of a settings file (``--set-file``): one a line, ``#``
+    starting a comment, blank lines skipped.
+
+    Raises
+    ------
+    HarnessError
+        The file cannot be read.
+    """
+    try:
+        lines = Path(path).read_text(encoding="utf-8").splitlines()
+    except OSError as exc:
+        raise HarnessError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+    return [ln.split("#", 1)[0].strip() for ln in lines if ln.split("#", 1)[0].strip()]
 
 
 def load_scenario_text(
