@@ -100,16 +100,15 @@ class _TimedPath:
         return float(self.cum[k] + s[k])
 
 
-class TimedPathErrorLog:
-    """Error samples against the timed reference, kept by a plan follower."""
+class TimedReference:
+    """The timed reference of the module docstring: each plan's path flown at its speed from
+    where the reference of the plan before had got to, flown on along its course between
+    plans (also what a path tracker flies: :mod:`harness.pilots.path_tracker`)."""
 
     def __init__(self) -> None:
         self._ref: _TimedPath | None = None
-        self._flying = False
+        self.flying = False  # a path is flown (not the course after one)
         self.plans = 0
-        self.t_s: list[float] = []
-        self.error_en_m: list[np.ndarray] = []
-        self.course_en: list[np.ndarray] = []
 
     def start(
         self, t_s: float, track_en_m: np.ndarray, speed_mps: float, pos_en_m: np.ndarray
@@ -123,22 +122,53 @@ class TimedPathErrorLog:
             p = np.asarray(pos_en_m, dtype=float)[:2]
             path.s0_m = path.arc_of(p) - float((p - ref) @ u)
         self._ref = path
-        self._flying = True
+        self.flying = True
         self.plans += 1
 
     def stop(self, t_s: float) -> None:
         """No path flown from ``t_s`` [s]: the reference flies on along its course."""
-        if self._ref is None or not self._flying:
+        if self._ref is None or not self.flying:
             return
         p, u = self._ref.at(t_s)
         self._ref = _TimedPath(np.vstack([p, p + u]), t_s, 0.0, self._ref.speed_mps)
-        self._flying = False
+        self.flying = False
+
+    def at(self, t_s: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """The reference's position [m] and unit course vector at ``t_s`` [s]; None before
+        the first plan."""
+        return None if self._ref is None else self._ref.at(t_s)
+
+
+class TimedPathErrorLog:
+    """Error samples against the timed reference, kept by a plan follower."""
+
+    def __init__(self) -> None:
+        self.reference = TimedReference()
+        self.t_s: list[float] = []
+        self.error_en_m: list[np.ndarray] = []
+        self.course_en: list[np.ndarray] = []
+
+    @property
+    def plans(self) -> int:
+        """Paths spliced into the reference."""
+        return self.reference.plans
+
+    def start(
+        self, t_s: float, track_en_m: np.ndarray, speed_mps: float, pos_en_m: np.ndarray
+    ) -> None:
+        """A new plan's path (:meth:`TimedReference.start`)."""
+        self.reference.start(t_s, track_en_m, speed_mps, pos_en_m)
+
+    def stop(self, t_s: float) -> None:
+        """No path flown from ``t_s`` [s] (:meth:`TimedReference.stop`)."""
+        self.reference.stop(t_s)
 
     def sample(self, t_s: float, pos_en_m: np.ndarray) -> None:
         """Record one sample while a path is flown."""
-        if self._ref is None or not self._flying:
+        at = self.reference.at(t_s)
+        if at is None or not self.reference.flying:
             return
-        p, u = self._ref.at(t_s)
+        p, u = at
         self.t_s.append(float(t_s))
         self.error_en_m.append(np.asarray(pos_en_m, dtype=float)[:2] - p)
         self.course_en.append(u)

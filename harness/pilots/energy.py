@@ -32,6 +32,7 @@ from harness.pilots.energy_reference import (
     trim_point,
 )
 from harness.pilots.events import PilotEvent, PilotTargets
+from harness.pilots.path_tracker import PathGuidance
 from harness.scenario.energy import EnergyPilotSpec
 from harness.smooth import (
     AltitudeLimits,
@@ -41,6 +42,7 @@ from harness.smooth import (
     ScalarReference,
 )
 from harness.smooth.basis import Component, Shape
+from harness.smooth.flight import flight_sample
 from harness.smooth.superpose import truncated
 from harness.world.aircraft import Aircraft, ControlCommand
 from harness.world.limits import load_limits
@@ -100,6 +102,8 @@ class EnergyPilot:
         self.authority = authority
         self.gear_height_m = aircraft.gear_height_m
         self.guidance: ApproachGuidance | None = None
+        # A path tracker correcting the course and airspeed references at each tick.
+        self.path_guidance: PathGuidance | None = None
         self._released: ApproachGuidance | None = None  # paused while a planner's plan flies
         try:
             self.flight = build_reference(spec, start, self.trim, authority, self.limits)
@@ -306,6 +310,8 @@ class EnergyPilot:
             self._approach_due(own.t_s)
         if self.guidance is not None:
             self._sample = ref = self.guidance.sample(own)
+        elif self.path_guidance is not None:
+            self._sample = ref = self._guided(own, self.path_guidance)
         else:
             self._sample = ref = self.flight.at(own.t_s)
         measured = self._sensors.measure(own, self._period_s)
@@ -314,6 +320,29 @@ class EnergyPilot:
         self._command = self.controller.command(out.surfaces)
         self._record(own, ref, out)
         return self._command
+
+    def _guided(self, own: AircraftState, tracker: PathGuidance) -> FlightSample:
+        """The reference with the tracker's heading and airspeed (the path's course and the
+        airspeed reference, corrected)."""
+        f, t = self.flight, own.t_s
+        heading, airspeed = tracker.guide(own, f.heading.at(t), f.airspeed.at(t))
+        pitch = f.pitch.at(t) if f.pitch is not None else None
+        altitude = f.altitude.at(t) if f.altitude is not None else None
+        return flight_sample(t, airspeed, heading, pitch, altitude, f.g_mps2)
+
+    def set_path_guidance(self, tracker: PathGuidance | None, t_s: float) -> None:
+        """Fly the references through a path tracker from now on; None ends it: the heading
+        then continues from the last guided one (value and rate) and the airspeed holds the
+        last guided one (the caller ramps it back)."""
+        if tracker is None and self.path_guidance is not None:
+            ref = self._sample
+            self.flight = replace(
+                self.flight,
+                heading=_continuing(ref.heading_rad, ref.heading_rate_radps, t_s, "heading_rad"),
+                airspeed=ScalarReference(ref.airspeed_mps, (), "airspeed_mps"),
+            )
+            self._heading_last_start_s = t_s
+        self.path_guidance = tracker
 
     def _record(self, s: AircraftState, ref: FlightSample, out: ControlOutput) -> None:
         p, q, r = plain_rates(s.rates_radps)

@@ -30,6 +30,7 @@ from harness.geometry import crab_angle_rad, wrap_pi
 from harness.metrics.path_tracking import PathErrorLog
 from harness.metrics.timed_tracking import TimedPathErrorLog
 from harness.pilots.inner import InnerLoop
+from harness.pilots.path_tracker import PathTracker
 from harness.plan.base import (
     AltitudeProfile,
     CourseProfile,
@@ -44,6 +45,7 @@ from harness.smooth.limits import HeadingLimits
 from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
+from harness.smooth.timed_path import timed_path
 from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
@@ -122,6 +124,10 @@ class PlanFollower:
         Floor on the settling time of an altitude profile's corners [s] (the energy pilot's
         ``min_settling_s``: its pitch loop is not fast enough for the sharpest reference the
         limits allow).
+    tracker : PathTracker | None
+        Track paths instead of flying them by (module docstring): their course as one timed
+        reference, corrected at every control tick by this tracker (an inner loop with
+        ``set_path_guidance``: the energy controller); None flies them by.
     """
 
     def __init__(
@@ -135,8 +141,11 @@ class PlanFollower:
         lookahead_s: float = 20.0,
         min_settling_s: float = 5.0,
         settle_tolerance_rad: float | None = None,
+        tracker: PathTracker | None = None,
     ) -> None:
         self.lookahead_s = lookahead_s
+        self.tracker = tracker
+        self._tracking = False  # the tracker guides the inner loop
         self.inner = inner
         self.frame = frame
         self.reach_m = reach_m
@@ -169,6 +178,8 @@ class PlanFollower:
         approach's guidance, from the heading, altitude and airspeed it flies now.
         """
         target = plan.target
+        if not isinstance(target, PathTarget | AltitudeProfile):
+            self._end_tracking(own.t_s)  # a heading, a go-around or a rejoin ends a path
         if isinstance(target, GoAround):
             if not self.inner.go_around(own.t_s, target.reason):
                 raise PlanError(f"t = {own.t_s:.2f} s: a go-around, but no approach is flown")
@@ -185,6 +196,7 @@ class PlanFollower:
                 self.altitude = self.inner.altitude_reference()
             return
         if self.inner.release(own.t_s):
+            self._end_tracking(own.t_s)
             heading = self.inner.heading_reference()
             assert heading is not None
             self.heading = heading
@@ -202,11 +214,14 @@ class PlanFollower:
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
             self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
             self._path.altitudes_m = self._altitudes_m(target, wp)
-            self._fly_path(own)
-            if wp.shape[1] == 2:  # the lateral path error of chapter 6.1 (Figs. 6.4-6.7)
-                self._start_desired_path(own, wp[:, :2])
+            if self.tracker is not None:
+                self._track_path(own)
             else:
-                self._stop_errors(own.t_s)
+                self._fly_path(own)
+                if wp.shape[1] == 2:  # the lateral path error of chapter 6.1 (Figs. 6.4-6.7)
+                    self._start_desired_path(own, wp[:, :2])
+                else:
+                    self._stop_errors(own.t_s)
         if plan.airspeed_mps is not None:
             self.inner.set_airspeed(plan.airspeed_mps, own.t_s)
 
@@ -235,6 +250,49 @@ class PlanFollower:
         self.errors.start(track)
         self.timed_errors.start(own.t_s, track, v, pos)
 
+    def _track_path(self, own: AircraftState) -> None:
+        """Track the path just set: its course as one timed reference from the one in force
+        (:func:`~harness.smooth.timed_path.timed_path`), the tracker guiding the inner loop
+        along its trajectory; its altitude profile as a fly-by's."""
+        path, tracker = self._path, self.tracker
+        assert path is not None and tracker is not None
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        course_now = self.heading
+        if not self._tracking:  # a heading reference: the course is the heading less the crab
+            crab = _heading_for(own, course_now.target) - course_now.target
+            course_now = ScalarReference(
+                course_now.initial - crab, course_now.components, "course_rad"
+            )
+        limits = heading_limits(self._limits_now(), own.airspeed_mps, None)
+        v = tracker.path_speed_mps(own, course_now.target)
+        wp = path.waypoints_enu_m[:, :2]
+        planned = timed_path(course_now, own.t_s, pos, wp, limits, v, self.reach_m)
+        self._set_heading(planned.course)
+        tracker.reference.start(own.t_s, planned.track_en_m, v, pos)
+        if not self._tracking:
+            self.inner.set_path_guidance(tracker, own.t_s)
+            self._tracking = True
+        if path.altitudes_m is not None:
+            self._set_altitude(self._with_profile(own, self._path_knots(own, path)))
+        if path.waypoints_enu_m.shape[1] == 2:  # chapter 6.1's error (Figs. 6.4-6.7)
+            self.errors.start(planned.track_en_m)
+            self.timed_errors.start(own.t_s, planned.track_en_m, v, pos)
+        else:
+            self._stop_errors(own.t_s)
+
+    def _end_tracking(self, t_s: float) -> None:
+        """Stop tracking (if tracking): the heading reference continues from the last
+        guided one."""
+        if not self._tracking:
+            return
+        assert self.tracker is not None
+        self.inner.set_path_guidance(None, t_s)
+        heading = self.inner.heading_reference()
+        if heading is not None:
+            self.heading = heading
+        self.tracker.reset()
+        self._tracking = False
+
     def _stop_errors(self, t_s: float) -> None:
         """No path's error measured from ``t_s`` [s] on."""
         self.errors.stop()
@@ -262,7 +320,10 @@ class PlanFollower:
         if path.leg >= len(wp):
             self._path = None
             self._stop_errors(own.t_s)
+            self._end_tracking(own.t_s)
             return
+        if self._tracking:
+            return  # the tracker corrects the track at every control tick
         if advanced and path.prev_en_m is not None:
             # The fly-by turn: onto the new leg's course, which it ends on.
             self._steer(own, _bearing(path.prev_en_m, wp[path.leg]))

@@ -12,6 +12,7 @@ from harness.metrics.control import ControlSummary
 from harness.pilots.autopilot import Autopilot
 from harness.pilots.energy import EnergyPilot
 from harness.pilots.events import PilotEvent, PilotTargets
+from harness.pilots.path_tracker import PathGuidance
 from harness.smooth.limits import PitchLimits
 from harness.smooth.reference import ScalarReference
 from harness.smooth.schedule import AltitudeLimits
@@ -53,6 +54,11 @@ class InnerLoop(Protocol):
 
     def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
         """Change to this airspeed [m/s] from ``t_s`` [s] on."""
+        ...
+
+    def set_path_guidance(self, tracker: PathGuidance | None, t_s: float) -> None:
+        """Fly the references through a path tracker from ``t_s`` [s] on (None: no more;
+        the references continue from the last guided ones)."""
         ...
 
     def heading_reference(self) -> ScalarReference | None:
@@ -135,6 +141,11 @@ class AutopilotLoop:
     def set_airspeed(self, airspeed_mps: float, t_s: float) -> None:
         """Change airspeed at the planned acceleration."""
         self.autopilot.set_airspeed(airspeed_mps, _AIRSPEED_ACCEL_MPS2)
+
+    def set_path_guidance(self, tracker: PathGuidance | None, t_s: float) -> None:
+        """The autopilot holds heading targets: it cannot track a timed path."""
+        if tracker is not None:
+            raise ValueError("a tracked path needs the energy controller (controller: energy)")
 
     def heading_reference(self) -> ScalarReference | None:
         """The heading reference set, None before one is."""
@@ -220,6 +231,17 @@ class EnergyLoop:
         self.pilot.replace_airspeed(
             ScalarReference(base.initial, (*base.components, *ramp), base.name)
         )
+
+    def set_path_guidance(self, tracker: PathGuidance | None, t_s: float) -> None:
+        """Fly the references through a path tracker from ``t_s`` [s] on; None ends it: the
+        heading continues from the last guided one and the airspeed ramps from the last
+        guided one back to the airspeed reference's target."""
+        if tracker is None and self.pilot.path_guidance is not None:
+            target = self.pilot.flight.airspeed.target
+            self.pilot.set_path_guidance(None, t_s)
+            self.set_airspeed(target, t_s)
+            return
+        self.pilot.set_path_guidance(tracker, t_s)
 
     def heading_reference(self) -> ScalarReference | None:
         """The controller's heading reference, None while an approach guides it."""

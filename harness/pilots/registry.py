@@ -12,6 +12,7 @@ from harness.pilots.base import Pilot
 from harness.pilots.energy import EnergyPilot
 from harness.pilots.follower import PlanFollower
 from harness.pilots.inner import AutopilotLoop, EnergyLoop, InnerLoop
+from harness.pilots.path_tracker import PathTracker, TrackGains
 from harness.pilots.scripted import ScriptedPilot, autopilot_gains
 from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.plan.base import PlannerContext
@@ -93,6 +94,7 @@ def _sense_and_avoid(
         settle_tolerance_rad=None
         if pilot.path_settle_tolerance_deg is None
         else math.radians(pilot.path_settle_tolerance_deg),
+        tracker=_tracker(pilot) if pilot.path_following == "track" else None,
     )
     route = _flight_route(pilot.waypoints, start, frame) if pilot.waypoints else None
     context = PlannerContext(
@@ -121,6 +123,22 @@ def _sense_and_avoid(
         entry=method_entry(pilot.planner),
         route=pilot.commands,
         waypoints=route,
+    )
+
+
+def _tracker(pilot: SenseAvoidSpec) -> PathTracker:
+    """The path tracker of ``path_following: track``, from its ``path_track`` section."""
+    t = pilot.path_track
+    return PathTracker(
+        TrackGains(
+            cross_track_per_s=t.cross_track_per_s,
+            cross_track_integral_per_s2=t.cross_track_integral_per_s2,
+            along_track_per_s=t.along_track_per_s,
+            along_track_integral_per_s2=t.along_track_integral_per_s2,
+            max_correction_rad=math.radians(t.max_correction_deg),
+            max_speed_change_mps=t.max_speed_change_mps,
+            filter_radps=t.filter_rad_per_s,
+        )
     )
 
 

@@ -122,6 +122,48 @@ def _sensitivity(
     return rows
 
 
+FOLLOWERS = {
+    "fly_by": ("the fly-by follower (heading steps at the 10 Hz ticks, carrot)",
+               ("path_following=fly_by",)),
+    "track_first_guess": (
+        "tracked, first-guess gains (k_c 0.5, k_ci 0.02, k_a 0.3, k_ai 0.02, ω 2 rad/s)",
+        ("path_track.cross_track_per_s=0.5", "path_track.cross_track_integral_per_s2=0.02",
+         "path_track.along_track_per_s=0.3", "path_track.along_track_integral_per_s2=0.02",
+         "path_track.filter_rad_per_s=2"),
+    ),
+}  # fmt: skip
+"""Chapter 6.1 flown by other path followers than the scenario's (the tracker at its default
+gains): what the tracker changed, and its gains before they were chosen."""
+
+
+def _follower_rows(
+    results: dict[Job, JobResult], followers: dict[str, list[Job]], shipped: list[Job]
+) -> list[dict[str, Any]]:
+    rows = []
+    for name, jobs in (*followers.items(), ("track", shipped)):
+        runs = [summary_of(results, j) for j in jobs]
+        tracking = [_tracking(r) for r in runs]
+        label = FOLLOWERS[name][0] if name in FOLLOWERS else "tracked, default gains (shipped)"
+        rows.append(
+            {
+                "follower": name,
+                "label": label,
+                "seeds": [r["seed"] for r in runs],
+                **{
+                    f"{reading}.{key}": [t[reading][key] for t in tracking]
+                    for reading in ("lenient", "strict")
+                    for key in (
+                        "x_within_0_35_m_fraction",
+                        "y_within_0_8_m_fraction",
+                        "x_peak_m",
+                        "y_peak_m",
+                    )
+                },
+            }
+        )
+    return rows
+
+
 def ch6_1(quick: bool) -> Experiment:
     """Chapter 6.1's crossing: its path following both ways, its seed sweep, and which of
     the Aerosonde's limits holds it back (the sensitivity cells)."""
@@ -130,6 +172,12 @@ def ch6_1(quick: bool) -> Experiment:
     seeds = [] if quick else list(range(1, SWEEP_SEEDS + 1))
     sweep = [Job(path, s) for s in seeds]
     cells = _sensitivity_jobs(path, seeds_for(quick, SWEEP_SEEDS))
+    follower_seeds = seeds_for(quick, SWEEP_SEEDS)
+    followers = {
+        name: [Job(path, s, tuple(f"{_PILOT}{o}" for o in ovs)) for s in follower_seeds]
+        for name, (_, ovs) in FOLLOWERS.items()
+    }
+    shipped = sweep if sweep else [Job(path, s) for s in follower_seeds]
 
     def collect(results: dict[Job, JobResult]) -> dict[str, Any]:
         s, b = summary_of(results, own), summary_of(results, base)
@@ -151,9 +199,11 @@ def ch6_1(quick: bool) -> Experiment:
             "goal_reached_s": _goal_s(s),
             "sweep": per_seed,
             "sensitivity": _sensitivity(results, cells),
+            "followers": _follower_rows(results, followers, shipped),
         }
 
-    jobs = [own, base, *sweep, *(j for c in cells.values() for j in c)]
+    extra = [j for js in followers.values() for j in js] + [j for j in shipped if j not in sweep]
+    jobs = [own, base, *sweep, *(j for c in cells.values() for j in c), *extra]
     return Experiment("ch6_1", "Chapter 6.1: the 2-D MDP crossing", jobs, collect)
 
 

@@ -288,6 +288,37 @@ def ch6_1_sensitivity_table(r: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def ch6_1_followers_table(r: dict[str, Any]) -> str:
+    """The path followers beside each other over the same seeds (min / median / max)."""
+    rows = r["followers"]
+    seeds = rows[0]["seeds"]
+    which = f"seeds {seeds[0]}–{seeds[-1]}" if len(seeds) > 1 else f"seed {seeds[0]}"
+    lines = [
+        f"Over {which} (min / median / max; peaks: the largest over the seeds), the thesis's"
+        f" {100 * THESIS_6_1['x_within_0_35_m_fraction']:.0f} % in x and"
+        f" {100 * THESIS_6_1['y_within_0_8_m_fraction']:.0f} % in y, peaks"
+        f" {THESIS_6_1['x_peak_m']:g} and {THESIS_6_1['y_peak_m']:g} m:",
+        "",
+        "| follower | x within ±0.35 m, lenient | strict | y within ±0.8 m, lenient | strict |"
+        " peak x, y lenient [m] | peak x, y strict [m] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for f in rows:
+
+        def pct(key: str, f: dict[str, Any] = f) -> str:
+            return f"{_spread([100 * v for v in f[key]], 1)} %"
+
+        lines.append(
+            f"| {f['label']} | {pct('lenient.x_within_0_35_m_fraction')} |"
+            f" {pct('strict.x_within_0_35_m_fraction')} |"
+            f" {pct('lenient.y_within_0_8_m_fraction')} |"
+            f" {pct('strict.y_within_0_8_m_fraction')} |"
+            f" {max(f['lenient.x_peak_m']):.2f}, {max(f['lenient.y_peak_m']):.2f} |"
+            f" {max(f['strict.x_peak_m']):.2f}, {max(f['strict.y_peak_m']):.2f} |"
+        )
+    return "\n".join(lines)
+
+
 def ch6_2_table(r: dict[str, Any]) -> str:
     """The separations, the touchdown and the controls."""
     closest = ", ".join(f"{v:.0f}" for v in r["closest_m"].values())
@@ -411,6 +442,8 @@ def blocks(results: dict[str, Any]) -> dict[str, str]:
         out["results.ch6_2_e_tra"] = ch6_2_e_tra_table(results["ch6_2"])
     if "sensitivity" in results.get("ch6_1", {}):
         out["results.ch6_1_sensitivity"] = ch6_1_sensitivity_table(results["ch6_1"])
+    if "followers" in results.get("ch6_1", {}):
+        out["results.ch6_1_followers"] = ch6_1_followers_table(results["ch6_1"])
     return {k: v.rstrip("\n") + "\n" for k, v in out.items()}  # a block ends its last line
 
 
@@ -424,7 +457,11 @@ README_BLOCKS = (
 """The blocks the project README shows (docs/results/README.md shows them all)."""
 DOC_BLOCKS = {
     "README.md": README_BLOCKS,
-    "docs/planning-mdp2d.md": ("results.ch6_1", "results.ch6_1_sensitivity"),
+    "docs/planning-mdp2d.md": (
+        "results.ch6_1",
+        "results.ch6_1_followers",
+        "results.ch6_1_sensitivity",
+    ),
     "docs/planning-mdp3d.md": ("results.ch6_2", "results.ch6_2_e_tra", "results.landings"),
     "docs/planning-bbo.md": ("results.ch5", "results.landings"),
     "docs/flight-control.md": ("results.ch5_tracking",),

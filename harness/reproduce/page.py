@@ -133,6 +133,13 @@ def page(results: dict[str, Any]) -> str:
             lines += ["### Two intruders", "", rendered[f"results.{key}_more"]]
         if f"results.{key}_e_tra" in rendered:
             lines += ["### e_tra, eq. (84)", "", rendered[f"results.{key}_e_tra"]]
+        if f"results.{key}_followers" in rendered:
+            lines += [
+                "### The path followers",
+                "",
+                rendered[f"results.{key}_followers"],
+                "",
+            ]
         if f"results.{key}_sensitivity" in rendered:
             lines += [
                 "### Which limit holds it back",

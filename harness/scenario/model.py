@@ -192,6 +192,19 @@ class AutopilotSpec(_Strict):
     gains: Gains = Gains()
 
 
+class PathTrackSpec(_Strict):
+    """The path tracker's gains and limits (``path_following: track``;
+    harness.pilots.path_tracker): the cross- and along-track errors decay at these rates."""
+
+    cross_track_per_s: Annotated[float, Field(gt=0.0, le=10.0)] = 2.0
+    cross_track_integral_per_s2: Annotated[float, Field(ge=0.0, le=1.0)] = 0.02
+    along_track_per_s: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    along_track_integral_per_s2: Annotated[float, Field(ge=0.0, le=1.0)] = 0.0
+    max_correction_deg: Annotated[float, Field(gt=0.0, le=60.0)] = 20.0
+    max_speed_change_mps: Annotated[float, Field(ge=0.0, le=20.0)] = 3.0
+    filter_rad_per_s: Annotated[float, Field(gt=0.0, le=20.0)] = 4.0
+
+
 class SenseAvoidSpec(_Strict):
     """The ownship flown by the sense-and-avoid loop: plan → smooth → control."""
 
@@ -214,6 +227,11 @@ class SenseAvoidSpec(_Strict):
     # the rest for the controller's tracking error and the measurement noise.
     path_reach_m: Annotated[float, Field(gt=0.0, le=10000.0)] = 50.0
     path_limit_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
+    # How a path is flown: ``fly_by``, heading steps at the sense-and-avoid ticks (the
+    # carrot above); ``track``, its course as one timed reference, corrected across and
+    # along track at every control tick (controller: energy; harness.pilots.path_tracker).
+    path_following: Literal["fly_by", "track"] = "fly_by"
+    path_track: PathTrackSpec = PathTrackSpec()
     # The ownship's own route as timed commands (``at_s`` triggers, the scripted pilot's
     # format; controller autopilot), flown until its planner's first plan: from then on
     # the planner flies it, and hands back to the track it had then.
@@ -240,6 +258,8 @@ class SenseAvoidSpec(_Strict):
                 raise ValueError("commands: the route's commands need controller: autopilot")
             if any(c.at_s is None for c in self.commands):
                 raise ValueError("commands: a sense_and_avoid route's commands are timed (at_s)")
+        if self.path_following == "track" and self.controller != "energy":
+            raise ValueError("path_following: track needs controller: energy")
         e = self.energy
         if e is not None:
             if self.controller != "energy":

@@ -13,7 +13,9 @@ description: >
   the diagonal through (410, 390) m at 21.9 s, the third crosses from the north through
   (570, 590) m at 34.6 s. Without avoidance each comes within d_safe = 60 m. The grid-MDP
   planner re-solves at 2 Hz and when the threats change; the policy's path, cut to its
-  corners, is flown by the plan follower's roll-limited fly-by turns (eqs. 75–78).
+  corners, is tracked: its course smoothed as one timed flatness reference within the roll
+  limits (eqs. 75–78, corners closer than a turn merged), fed forward to the lateral loop and
+  corrected across and along track at 60 Hz (harness.pilots.path_tracker).
 seed: 11
 duration_s: 75
 rates: {fdm_hz: 120, pilot_hz: 60, log_hz: 10}
@@ -32,6 +34,7 @@ aircraft:
       path_reach_m: 10
       path_settle_tolerance_deg: 3
       path_limit_fraction: 0.6
+      path_following: track
       planner:
         type: mdp
         cells: [40, 40]

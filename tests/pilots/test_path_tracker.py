@@ -1,0 +1,58 @@
+"""The path tracker on chapter 6.1's crossing, in JSBSim: the MDP's paths flown inside the
+thesis's bands, where the fly-by follower is not; a tracked path needs the energy controller."""
+
+from pathlib import Path
+
+import pytest
+
+from harness.errors import ScenarioError
+from harness.run.runner import Flight
+from harness.scenario.loader import load_scenario, read_scenario_text
+
+SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "thesis" / "ch6_mdp2d.yaml"
+FOLLOWING = "aircraft.0.pilot.path_following"
+
+
+def _fly(*overrides: str) -> Flight:
+    flight = Flight(load_scenario(SCENARIO, overrides), read_scenario_text(SCENARIO), None)
+    ticks = flight.ticks()
+    with pytest.raises(StopIteration):
+        while True:
+            next(ticks)
+    return flight
+
+
+@pytest.fixture(scope="module")
+def flights() -> dict[str, Flight]:
+    return {mode: _fly(f"{FOLLOWING}={mode}") for mode in ("track", "fly_by")}
+
+
+def test_tracked_paths_stay_inside_the_thesis_bands(flights: dict[str, Flight]) -> None:
+    follower = flights["track"].pilots["uav"].follower  # type: ignore[attr-defined]
+    lenient = follower.errors.summary("uav")
+    strict = follower.timed_errors.summary("uav")
+    # The thesis's Figs. 6.5-6.6: x within ±0.35 m 89 % of the time, y within ±0.8 m 85 %;
+    # the scenario seed is held to them in both readings (the strict one against the timed
+    # trajectory, never reset), its peaks to the thesis's 0.55 and 1.3 m.
+    for s in (lenient, strict.xy):
+        assert s.x_within_fraction >= 0.89 and s.y_within_fraction >= 0.85
+        assert s.x_peak_m <= 0.55 and s.y_peak_m <= 1.3
+    assert strict.plans >= 3  # replans spliced in, the error carried across them
+
+
+def test_the_fly_by_follower_is_far_looser(flights: dict[str, Flight]) -> None:
+    follower = flights["fly_by"].pilots["uav"].follower  # type: ignore[attr-defined]
+    strict = follower.timed_errors.summary("uav")
+    assert strict.xy.x_within_fraction < 0.5 and strict.xy.x_peak_m > 2.0
+
+
+def test_tracking_reaches_the_goal_without_saturating_a_control(flights: dict[str, Flight]) -> None:
+    pilot = flights["track"].pilots["uav"]
+    assert pilot.planner.summary()["goal_reached_s"] is not None  # type: ignore[attr-defined]
+    monitor = pilot.inner.pilot.monitor.summary()  # type: ignore[attr-defined]
+    assert monitor.saturated_fraction == 0.0
+
+
+def test_a_tracked_path_needs_the_energy_controller() -> None:
+    with pytest.raises(ScenarioError, match="path_following: track needs controller: energy"):
+        load_scenario(SCENARIO, [f"{FOLLOWING}=track", "aircraft.0.pilot.controller=autopilot"])
