@@ -122,14 +122,23 @@ def _sensitivity(
     return rows
 
 
+_SHIPPED = "tracked, default gains, K_ds 1 s⁻¹ (the scenario as shipped)"
+_SPEED_DEFAULT = "energy.gains.speed_kds_ps=0.3"  # the controller's default speed loop
 FOLLOWERS = {
-    "fly_by": ("the fly-by follower (heading steps at the 10 Hz ticks, carrot)",
-               ("path_following=fly_by",)),
+    "fly_by": (
+        "the fly-by follower (heading steps at the 10 Hz ticks, carrot), K_ds 0.3 s⁻¹",
+        ("path_following=fly_by", _SPEED_DEFAULT),
+    ),
     "track_first_guess": (
-        "tracked, first-guess gains (k_c 0.5, k_ci 0.02, k_a 0.3, k_ai 0.02, ω 2 rad/s)",
+        "tracked, first-guess gains (k_c 0.5, k_ci 0.02, k_a 0.3, k_ai 0.02, ω 2 rad/s),"
+        " K_ds 0.3 s⁻¹",
         ("path_track.cross_track_per_s=0.5", "path_track.cross_track_integral_per_s2=0.02",
          "path_track.along_track_per_s=0.3", "path_track.along_track_integral_per_s2=0.02",
-         "path_track.filter_rad_per_s=2"),
+         "path_track.filter_rad_per_s=2", _SPEED_DEFAULT),
+    ),
+    "track_speed_default": (
+        "tracked, default gains, K_ds 0.3 s⁻¹ (the controller's default speed loop)",
+        (_SPEED_DEFAULT,),
     ),
 }  # fmt: skip
 """Chapter 6.1 flown by other path followers than the scenario's (the tracker at its default
@@ -143,7 +152,7 @@ def _follower_rows(
     for name, jobs in (*followers.items(), ("track", shipped)):
         runs = [summary_of(results, j) for j in jobs]
         tracking = [_tracking(r) for r in runs]
-        label = FOLLOWERS[name][0] if name in FOLLOWERS else "tracked, default gains (shipped)"
+        label = FOLLOWERS[name][0] if name in FOLLOWERS else _SHIPPED
         rows.append(
             {
                 "follower": name,

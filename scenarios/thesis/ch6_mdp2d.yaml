@@ -49,7 +49,9 @@ aircraft:
       energy:
         control_hz: 60
         min_settling_s: 15
-        gains: {roll_kp_ps2: 16, roll_kd_ps: 8, heading_kp_ps2: 4, heading_kd_ps: 4}
+        # The speed loop as quick as the tracker's along-track loop it serves (k_a = 1/s; the
+        # controller's default 0.3/s lags it: docs/planning-mdp2d.md shows both).
+        gains: {roll_kp_ps2: 16, roll_kd_ps: 8, heading_kp_ps2: 4, heading_kd_ps: 4, speed_kds_ps: 1.0}
         noise: {enabled: true, angle_sigma_rad: 0.01, velocity_sigma_mps: 1.5, filter_tau_s: 1.0}
   - id: intruder1
     role: intruder
