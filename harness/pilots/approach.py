@@ -27,7 +27,7 @@ up to 1.6 m/s.
 Where the glide path meets the runway: the flare's reference reaches the ground
 t_f = τ ln((h_f + h₀)/h₀) after it starts, V t_f along the runway, while the glide path would
 have met the ground h_f / tan γ_gs after the flare's start; the difference is how far the
-flare floats beyond the glide path's touchdown (:func:`flare_float_m`, about 410 m at
+flare floats beyond the glide path's touchdown (:func:`flare_float_m`, about 400 m at
 80 m/s, 3° and a 15 m flare to 0.5 m/s). With ``aim: touchdown`` the glide path meets the
 runway that far short of the aim point, so the reference touches down on it; with
 ``aim: glide_path`` at the aim point itself.
