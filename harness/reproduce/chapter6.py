@@ -64,6 +64,9 @@ def _goal_s(summary: dict[str, Any]) -> float | None:
     return goals[0]["reached_s"] if goals else None
 
 
+READINGS = ("lenient", "strict")
+SPREAD_KEYS = ("x_within_0_35_m_fraction", "y_within_0_8_m_fraction", "x_peak_m", "y_peak_m")
+"""The path-following figures a seed sweep gives per reading."""
 CELL_OVERRIDES = {20: ("cells=[40, 40]", "cell_m=20"), 40: ("cells=[20, 20]", "cell_m=40")}
 ROLL_OVERRIDES = {25: (f"path_limit_fraction={25 / 45:.6f}",), 45: ("path_limit_fraction=1",)}
 NOISE_OVERRIDES = {True: ("energy.noise.enabled=true",), False: ("energy.noise.enabled=false",)}
@@ -107,13 +110,8 @@ def _sensitivity(
                 "seeds": [r["seed"] for r in runs],
                 **{
                     f"{reading}.{key}": median(reading, key)
-                    for reading in ("lenient", "strict")
-                    for key in (
-                        "x_within_0_35_m_fraction",
-                        "y_within_0_8_m_fraction",
-                        "x_peak_m",
-                        "y_peak_m",
-                    )
+                    for reading in READINGS
+                    for key in SPREAD_KEYS
                 },
                 "closest_m": min(min(closest_m(r, o).values()) for r in runs),
                 "goal_reached": sum(_goal_s(r) is not None for r in runs),
@@ -160,13 +158,8 @@ def _follower_rows(
                 "seeds": [r["seed"] for r in runs],
                 **{
                     f"{reading}.{key}": [t[reading][key] for t in tracking]
-                    for reading in ("lenient", "strict")
-                    for key in (
-                        "x_within_0_35_m_fraction",
-                        "y_within_0_8_m_fraction",
-                        "x_peak_m",
-                        "y_peak_m",
-                    )
+                    for reading in READINGS
+                    for key in SPREAD_KEYS
                 },
             }
         )

@@ -1,13 +1,16 @@
 """The path tracker on chapter 6.1's crossing, in JSBSim: the MDP's paths flown inside the
 thesis's bands, where the fly-by follower is not; a tracked path needs the energy controller."""
 
+import math
 from pathlib import Path
 
 import pytest
 
 from harness.errors import ScenarioError
+from harness.pilots.path_tracker import TrackGains
 from harness.run.runner import Flight
 from harness.scenario.loader import load_scenario, read_scenario_text
+from harness.scenario.model import PathTrackSpec
 
 SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "thesis" / "ch6_mdp2d.yaml"
 FOLLOWING = "aircraft.0.pilot.path_following"
@@ -56,3 +59,14 @@ def test_tracking_reaches_the_goal_without_saturating_a_control(flights: dict[st
 def test_a_tracked_path_needs_the_energy_controller() -> None:
     with pytest.raises(ScenarioError, match="path_following: track needs controller: energy"):
         load_scenario(SCENARIO, [f"{FOLLOWING}=track", "aircraft.0.pilot.controller=autopilot"])
+
+
+def test_the_scenario_defaults_are_the_trackers() -> None:
+    spec, gains = PathTrackSpec(), TrackGains()
+    assert spec.cross_track_per_s == gains.cross_track_per_s
+    assert spec.cross_track_integral_per_s2 == gains.cross_track_integral_per_s2
+    assert spec.along_track_per_s == gains.along_track_per_s
+    assert spec.along_track_integral_per_s2 == gains.along_track_integral_per_s2
+    assert math.radians(spec.max_correction_deg) == gains.max_correction_rad
+    assert spec.max_speed_change_mps == gains.max_speed_change_mps
+    assert spec.filter_rad_per_s == gains.filter_radps
