@@ -138,6 +138,11 @@ class TimedReference:
         the first plan."""
         return None if self._ref is None else self._ref.at(t_s)
 
+    @property
+    def speed_mps(self) -> float | None:
+        """The ground speed the reference flies at [m/s]; None before the first plan."""
+        return None if self._ref is None else self._ref.speed_mps
+
 
 class TimedPathErrorLog:
     """Error samples against the timed reference, kept by a plan follower."""

@@ -267,6 +267,12 @@ class PlanFollower:
         v = tracker.path_speed_mps(own, course_now.target)
         wp = path.waypoints_enu_m[:, :2]
         planned = timed_path(course_now, own.t_s, pos, wp, limits, v, self.reach_m)
+        if own.wind_enu_mps is not None and (own.wind_enu_mps[0] or own.wind_enu_mps[1]):
+            # In a wind the ground speed changes with the course: time the path at the mean
+            # the airspeed reference gives over it, so the tracker's airspeed changes to hold
+            # the clock are as large into the wind as with it.
+            v = tracker.mean_path_speed_mps(own, planned.course.eval(planned.t_s).value)
+            planned = timed_path(course_now, own.t_s, pos, wp, limits, v, self.reach_m)
         self._set_heading(planned.course)
         tracker.reference.start(own.t_s, planned.track_en_m, v, pos)
         if not self._tracking:

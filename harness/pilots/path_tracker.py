@@ -20,7 +20,10 @@ the strict reading of chapter 6.1 measures against):
   so the correction reaches the lateral loop with a continuous rate and acceleration (no
   roll-rate step), and clipped to ``max_correction`` and ``max_speed_change``;
 - the heading flown is the course plus δ plus the crab angle of the wind (the course is over
-  ground).
+  ground); in a wind the airspeed also takes the change that holds the path's ground speed
+  on the present course (√(V² − w_c²) + w_a changes as the course turns against the wind),
+  and the follower times a path at the mean ground speed over it, so those changes are as
+  large into the wind as with it.
 
 The defaults (k_c = 2 s⁻¹, k_ci = 0.02 s⁻², k_a = 1 s⁻¹, k_ai = 0, ω = 4 rad/s) were chosen
 on chapter 6.1's Aerosonde at 20 m/s from a grid on its scenario seed and held over 20 seeds;
@@ -132,6 +135,31 @@ class PathTracker:
         u = np.array([math.sin(course_rad), math.cos(course_rad)])
         return max(base + float(own.wind_mps[:2] @ u), 1.0)
 
+    def mean_path_speed_mps(self, own: AircraftState, courses_rad: np.ndarray) -> float:
+        """The mean ground speed over a path's courses [rad] at the airspeed reference in
+        the aircraft's wind [m/s] (:meth:`path_speed_mps` on each)."""
+        base = own.airspeed_mps if self.airspeed_base_mps is None else self.airspeed_base_mps
+        w = own.wind_mps
+        u = np.column_stack([np.sin(courses_rad), np.cos(courses_rad)])
+        along = u @ w[:2]
+        cross = u[:, 1] * w[0] - u[:, 0] * w[1]
+        ground = np.sqrt(np.maximum(base * base - cross * cross, 1.0)) + along
+        return max(float(np.mean(ground)), 1.0)
+
+    def _wind_speed_change(self, own: AircraftState, u: np.ndarray, base_mps: float) -> float:
+        """The airspeed change that holds the reference's ground speed on the course ``u``
+        in the wind [m/s]: the ground speed at the airspeed reference is
+        √(V² − w_c²) + w_a (w_c, w_a the wind across and along the course), which differs
+        from the path's when the course has turned against the wind since the plan."""
+        w = own.wind_enu_mps
+        speed = self.reference.speed_mps
+        if w is None or speed is None or not (w[0] or w[1]):
+            return 0.0
+        along = float(w[0] * u[0] + w[1] * u[1])
+        cross = float(w[0] * u[1] - w[1] * u[0])
+        ground = math.sqrt(max(base_mps * base_mps - cross * cross, 1.0)) + along
+        return speed - ground
+
     def guide(
         self, own: AircraftState, heading: Derivatives, airspeed: Derivatives
     ) -> tuple[Derivatives, Derivatives]:
@@ -154,6 +182,7 @@ class PathTracker:
         if abs(delta) < g.max_correction_rad:  # no wind-up while clipped
             self._cross_integral += cross * dt
         dv = -(g.along_track_per_s * along + g.along_track_integral_per_s2 * self._along_integral)
+        dv += self._wind_speed_change(own, u, airspeed[0])
         if abs(dv) < g.max_speed_change_mps:
             self._along_integral += along * dt
         lim = g.max_correction_rad

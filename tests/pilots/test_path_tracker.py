@@ -56,6 +56,16 @@ def test_tracking_reaches_the_goal_without_saturating_a_control(flights: dict[st
     assert monitor.saturated_fraction == 0.0
 
 
+def test_in_a_wind_the_tracked_path_stays_inside_the_bands() -> None:
+    # A 4 m/s wind from 300° (a fifth of the airspeed, across the diagonal): the crab angle,
+    # and the airspeed change that holds the ground speed as the course turns.
+    flight = _fly(f"{FOLLOWING}=track", "atmosphere={wind: {from_deg: 300, speed_mps: 4}}")
+    follower = flight.pilots["uav"].follower  # type: ignore[attr-defined]
+    lenient = follower.errors.summary("uav")
+    assert lenient.x_within_fraction >= 0.89 and lenient.y_within_fraction >= 0.85
+    assert follower.timed_errors.summary("uav").along_rms_m < 3.0
+
+
 def test_a_tracked_path_needs_the_energy_controller() -> None:
     with pytest.raises(ScenarioError, match="path_following: track needs controller: energy"):
         load_scenario(SCENARIO, [f"{FOLLOWING}=track", "aircraft.0.pilot.controller=autopilot"])
