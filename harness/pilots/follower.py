@@ -45,7 +45,6 @@ from harness.smooth.limits import HeadingLimits
 from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
-from harness.smooth.timed_path import timed_path
 from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
 from harness.world.limits import AircraftLimits
@@ -264,15 +263,8 @@ class PlanFollower:
                 course_now.initial - crab, course_now.components, "course_rad"
             )
         limits = heading_limits(self._limits_now(), own.airspeed_mps, None)
-        v = tracker.path_speed_mps(own, course_now.target)
-        wp = path.waypoints_enu_m[:, :2]
-        planned = timed_path(course_now, own.t_s, pos, wp, limits, v, self.reach_m)
-        if own.wind_enu_mps is not None and (own.wind_enu_mps[0] or own.wind_enu_mps[1]):
-            # In a wind the ground speed changes with the course: time the path at the mean
-            # the airspeed reference gives over it, so the tracker's airspeed changes to hold
-            # the clock are as large into the wind as with it.
-            v = tracker.mean_path_speed_mps(own, planned.course.eval(planned.t_s).value)
-            planned = timed_path(course_now, own.t_s, pos, wp, limits, v, self.reach_m)
+        planned = tracker.plan(own, course_now, path.waypoints_enu_m[:, :2], limits, self.reach_m)
+        v = planned.speed_mps
         self._set_heading(planned.course)
         tracker.reference.start(own.t_s, planned.track_en_m, v, pos)
         if not self._tracking:

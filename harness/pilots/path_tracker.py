@@ -42,6 +42,9 @@ import numpy as np
 from harness.geometry import crab_angle_rad
 from harness.metrics.timed_tracking import TimedReference
 from harness.smooth.flight import Derivatives
+from harness.smooth.limits import HeadingLimits
+from harness.smooth.reference import ScalarReference
+from harness.smooth.timed_path import TimedPath, timed_path
 from harness.world.state import AircraftState
 
 
@@ -85,6 +88,24 @@ class PathGuidance(Protocol):
         """The heading and airspeed references to fly now, from the course and airspeed
         references in force ([rad], [m/s], each with three derivatives)."""
         ...
+
+
+def _windy(own: AircraftState) -> bool:
+    """The aircraft knows of a horizontal wind."""
+    w = own.wind_enu_mps
+    return w is not None and bool(w[0] or w[1])
+
+
+def ground_speed_mps(
+    air_mps: float, courses_rad: np.ndarray, wind_en_mps: np.ndarray
+) -> np.ndarray:
+    """Ground speed on each course [rad] at airspeed ``air_mps`` in a wind [m/s]:
+    √(V² − w_c²) + w_a, with w_c and w_a the wind across and along the course."""
+    u = np.column_stack([np.sin(courses_rad), np.cos(courses_rad)])
+    along = u @ wind_en_mps[:2]
+    cross = u[:, 1] * wind_en_mps[0] - u[:, 0] * wind_en_mps[1]
+    out: np.ndarray = np.sqrt(np.maximum(air_mps * air_mps - cross * cross, 1.0)) + along
+    return out
 
 
 class _Shaped:
@@ -135,30 +156,37 @@ class PathTracker:
         u = np.array([math.sin(course_rad), math.cos(course_rad)])
         return max(base + float(own.wind_mps[:2] @ u), 1.0)
 
-    def mean_path_speed_mps(self, own: AircraftState, courses_rad: np.ndarray) -> float:
-        """The mean ground speed over a path's courses [rad] at the airspeed reference in
-        the aircraft's wind [m/s] (:meth:`path_speed_mps` on each)."""
-        base = own.airspeed_mps if self.airspeed_base_mps is None else self.airspeed_base_mps
-        w = own.wind_mps
-        u = np.column_stack([np.sin(courses_rad), np.cos(courses_rad)])
-        along = u @ w[:2]
-        cross = u[:, 1] * w[0] - u[:, 0] * w[1]
-        ground = np.sqrt(np.maximum(base * base - cross * cross, 1.0)) + along
-        return max(float(np.mean(ground)), 1.0)
+    def plan(
+        self,
+        own: AircraftState,
+        course_now: ScalarReference,
+        waypoints_en_m: np.ndarray,
+        limits: HeadingLimits,
+        floor_m: float,
+    ) -> TimedPath:
+        """A new path's course reference and trajectory from the aircraft (``timed_path``),
+        timed at :meth:`path_speed_mps`; in a wind, where the ground speed changes with the
+        course, timed again at the mean ground speed over the first one's courses, so the
+        airspeed changes that hold the clock are as large into the wind as with it."""
+        pos = np.asarray(own.pos_enu_m[:2], dtype=float)
+        v = self.path_speed_mps(own, course_now.target)
+        planned = timed_path(course_now, own.t_s, pos, waypoints_en_m, limits, v, floor_m)
+        if _windy(own):
+            base = own.airspeed_mps if self.airspeed_base_mps is None else self.airspeed_base_mps
+            courses = planned.course.eval(planned.t_s).value
+            v = max(float(np.mean(ground_speed_mps(base, courses, own.wind_mps))), 1.0)
+            planned = timed_path(course_now, own.t_s, pos, waypoints_en_m, limits, v, floor_m)
+        return planned
 
     def _wind_speed_change(self, own: AircraftState, u: np.ndarray, base_mps: float) -> float:
         """The airspeed change that holds the reference's ground speed on the course ``u``
-        in the wind [m/s]: the ground speed at the airspeed reference is
-        √(V² − w_c²) + w_a (w_c, w_a the wind across and along the course), which differs
-        from the path's when the course has turned against the wind since the plan."""
-        w = own.wind_enu_mps
+        in the wind [m/s] (:func:`ground_speed_mps` at the airspeed reference differs from
+        the path's when the course has turned against the wind since the plan)."""
         speed = self.reference.speed_mps
-        if w is None or speed is None or not (w[0] or w[1]):
+        if speed is None or not _windy(own):
             return 0.0
-        along = float(w[0] * u[0] + w[1] * u[1])
-        cross = float(w[0] * u[1] - w[1] * u[0])
-        ground = math.sqrt(max(base_mps * base_mps - cross * cross, 1.0)) + along
-        return speed - ground
+        course = np.array([math.atan2(u[0], u[1])])
+        return speed - float(ground_speed_mps(base_mps, course, own.wind_mps)[0])
 
     def guide(
         self, own: AircraftState, heading: Derivatives, airspeed: Derivatives
@@ -190,10 +218,7 @@ class PathTracker:
         lim = g.max_speed_change_mps
         self._dv.step(min(max(dv, -lim), lim), dt)
         psi, psi_d, psi_dd, psi_ddd = heading
-        w = own.wind_enu_mps
-        crab = 0.0
-        if w is not None and (w[0] or w[1]):
-            crab = crab_angle_rad(psi, w[:2], own.airspeed_mps)
+        crab = crab_angle_rad(psi, own.wind_mps[:2], own.airspeed_mps) if _windy(own) else 0.0
         d = self._delta
         s = self._dv
         return (
