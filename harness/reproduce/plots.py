@@ -3,13 +3,13 @@
 from pathlib import Path
 from typing import Any
 
+from harness.reproduce.ch6_1_tables import THESIS_6_1
 from harness.reproduce.document import (
     BOX_FAR_M,
     BOX_NEAR_M,
     CENTRELINE_MAX_M,
     D_SAFE_CH4_M,
     SINK_MAX_MPS,
-    THESIS_6_1,
     THESIS_TABLE_4_1_M,
 )
 
