@@ -12,10 +12,6 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import jsbsim
-from ruamel.yaml import YAML
-from ruamel.yaml.error import YAMLError
-
 from harness.errors import HarnessError, ModelError
 
 MODEL_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$")  # a folder name, never a path
@@ -60,6 +56,8 @@ def project_aircraft_dir() -> Path | None:
 
 def stock_root_dir() -> Path:
     """JSBSim's shipped data folder (aircraft, engine, systems)."""
+    import jsbsim  # imported when a model is looked up: listing names needs no FDM
+
     return Path(jsbsim.get_default_root_dir())
 
 
@@ -295,20 +293,36 @@ def find_scenario(given: str | Path) -> Path:
 def _first_sentence(path: Path) -> str:
     """The first sentence of a shipped file's ``description:`` (empty if it has none).
 
-    Only the top-level ``description:`` entry is parsed (its line and the indented lines under
-    it), not the whole file: ``harness scenarios`` reads every shipped file.
+    Only the top-level ``description:`` entry is read (its line and the indented lines under
+    it), not the whole file: ``harness scenarios`` reads every shipped file. A block scalar
+    (``>`` or ``|``) whose lines are all indented is read as text (its words are what the
+    sentence keeps); any other form is parsed as YAML.
     """
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
         start = next(i for i, line in enumerate(lines) if line.startswith("description:"))
-        end = start + 1
-        while end < len(lines) and (not lines[end].strip() or lines[end][0] in " \t#"):
-            end += 1
-        data = YAML(typ="safe").load("\n".join(lines[start:end]))
-    except (OSError, YAMLError, UnicodeDecodeError, StopIteration):
+    except (OSError, UnicodeDecodeError, StopIteration):
         return ""
-    text = " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
-    return _sentence(text)
+    end = start + 1
+    while end < len(lines) and (not lines[end].strip() or lines[end][0] in " \t#"):
+        end += 1
+    block = lines[start:end]
+    head = block[0].removeprefix("description:").strip()
+    if head in (">", ">-", "|", "|-") and all(not x.strip() or x[0] in " \t" for x in block[1:]):
+        return _sentence(" ".join(" ".join(block[1:]).split()))
+    return _sentence(_parsed_description("\n".join(block)))
+
+
+def _parsed_description(text: str) -> str:
+    """The ``description:`` entry of ``text`` parsed as YAML, its whitespace collapsed."""
+    from ruamel.yaml import YAML
+    from ruamel.yaml.error import YAMLError
+
+    try:
+        data = YAML(typ="safe").load(text)
+    except YAMLError:
+        return ""
+    return " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
 
 
 # Abbreviations after which ". " does not end a sentence.

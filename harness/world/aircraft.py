@@ -268,10 +268,16 @@ class Aircraft:
             wd,
             _agl,
         ) = [get() for get in self._getters]
-        frame = self.frame
         alt = h_ft * FT_TO_M
-        pos = frame.enu_xyz(lat, lon, alt)
-        vel = frame.local_xyz(ve * FT_TO_M, vn * FT_TO_M, -vd * FT_TO_M, lat, lon)
+        pos, vel, wind = self.frame.position_and_vectors(
+            lat,
+            lon,
+            alt,
+            (
+                (ve * FT_TO_M, vn * FT_TO_M, -vd * FT_TO_M),
+                (we * FT_TO_M, wn * FT_TO_M, -wd * FT_TO_M),
+            ),
+        )
         return AircraftState(
             t_s=t,
             pos_enu_m=np.array(pos),
@@ -286,15 +292,10 @@ class Aircraft:
             airspeed_mps=vt * FT_TO_M,
             alpha_rad=alpha,
             beta_rad=beta,
-            controls=Controls(
-                aileron_rad=ail,
-                elevator_rad=elev,
-                rudder_rad=rud,
-                throttle_norm=tuple([get() for get in self._throttle_getters]),
-            ),
+            controls=Controls(ail, elev, rud, tuple([get() for get in self._throttle_getters])),
             climb_mps=-vd * FT_TO_M,
             density_kgm3=rho * SLUG_FT3_TO_KG_M3,
-            wind_enu_mps=self.frame.local_to_enu(np.array([we, wn, -wd]) * FT_TO_M, lat, lon),
+            wind_enu_mps=np.array(wind),
         )
 
     def height_agl_m(self) -> float:

@@ -1,5 +1,6 @@
 """The scenario's local East-North-Up frame and its link to WGS-84 geodetic coordinates."""
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -71,6 +72,47 @@ class EnuFrame:
         dx, dy, dz = local_enu_to_ecef(e_local, n_local, u_local, lat_deg, lon_deg)
         (a, b, c), (d, e, f), (g, h, i) = self._rows
         return a * dx + b * dy + c * dz, d * dx + e * dy + f * dz, g * dx + h * dy + i * dz
+
+    def position_and_vectors(
+        self,
+        lat_deg: float,
+        lon_deg: float,
+        alt_m: float,
+        vectors: tuple[tuple[float, float, float], ...],
+    ) -> tuple[tuple[float, float, float], ...]:
+        """A geodetic position in this frame and vectors given in the local ENU frame there
+        rotated into this frame, in one pass: :meth:`enu_xyz` followed by :meth:`local_xyz`
+        for each vector, with the same arithmetic (the sines and cosines of the latitude and
+        longitude computed once: the per-tick state read).
+
+        Parameters
+        ----------
+        lat_deg, lon_deg, alt_m : float
+            Geodetic position [deg, deg, m].
+        vectors : tuple of (east, north, up) tuples
+            Vectors in the local ENU frame at that position (any unit).
+
+        Returns
+        -------
+        tuple of (x, y, z) tuples
+            The position [m], then each vector (same unit), in this frame.
+        """
+        lat, lon = math.radians(lat_deg), math.radians(lon_deg)
+        slat, clat, slon, clon = math.sin(lat), math.cos(lat), math.sin(lon), math.cos(lon)
+        n = WGS84_A_M / math.sqrt(1.0 - WGS84_E2 * slat * slat)
+        ox, oy, oz = self._origin
+        dx = (n + alt_m) * clat * clon - ox
+        dy = (n + alt_m) * clat * slon - oy
+        dz = (n * (1.0 - WGS84_E2) + alt_m) * slat - oz
+        (a, b, c), (d, e, f), (g, h, i) = self._rows
+        out = [(a * dx + b * dy + c * dz, d * dx + e * dy + f * dz, g * dx + h * dy + i * dz)]
+        for ve, vn, vu in vectors:
+            t = clat * vu - slat * vn
+            dx, dy, dz = clon * t - slon * ve, slon * t + clon * ve, slat * vu + clat * vn
+            out.append(
+                (a * dx + b * dy + c * dz, d * dx + e * dy + f * dz, g * dx + h * dy + i * dz)
+            )
+        return tuple(out)
 
     def to_enu(self, lat_deg: float, lon_deg: float, alt_m: float) -> np.ndarray:
         """Geodetic position to ENU [m], shape (3,)."""
