@@ -21,6 +21,7 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, Surfaces
 from harness.smooth.flight import FlightSample
 from harness.units import G_MPS2
+from harness.values import fast_init
 from harness.world.aircraft import ControlCommand
 from harness.world.limits import AircraftLimits
 
@@ -58,6 +59,7 @@ class TrimPoint:
     command_trim_norm: tuple[float, float, float]
 
 
+@fast_init
 @dataclass(frozen=True)
 class ControlOutput:
     """One tick's result.

@@ -28,8 +28,10 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, LateralTerms
 from harness.geometry import wrap_pi
 from harness.smooth.flight import FlightSample
+from harness.values import fast_init
 
 
+@fast_init
 @dataclass(frozen=True)
 class LateralOutput:
     """What the lateral law asks for.

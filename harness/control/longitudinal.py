@@ -37,11 +37,13 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, PitchTerms
 from harness.control.reserve import protected_rate_radps, reserve_surplus_mps2
 from harness.units import G_MPS2
+from harness.values import fast_init
 
 _PITCH_INTEGRAL_MAX_RADPS2 = 0.05  # [rad/s²] the pitch integral's largest pitch acceleration
 _TANH_ARG_MAX = 3.0  # |0.1∫e| is held below this (tanh(3) = 0.995): anti-windup
 
 
+@fast_init
 @dataclass(frozen=True)
 class PitchReference:
     """The pitch the inner loop tracks.
@@ -57,6 +59,7 @@ class PitchReference:
     pitch_accel_radps2: float
 
 
+@fast_init
 @dataclass(frozen=True)
 class AltitudeReference:
     """The outer loop's reference (eq. 61).
@@ -73,6 +76,7 @@ class AltitudeReference:
     climb_rate_mps: float
 
 
+@fast_init
 @dataclass(frozen=True)
 class LongitudinalOutput:
     """What the longitudinal loops ask for (unclipped) and why.

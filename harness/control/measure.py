@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from harness.control.model import FlightCondition, Vec, Vec3
+from harness.values import fast_init
 
 
 def plain_rates(rates_radps: Vec | Vec3) -> Vec3:
@@ -17,6 +18,7 @@ def plain_rates(rates_radps: Vec | Vec3) -> Vec3:
     return float(rates_radps[0]), float(rates_radps[1]), float(rates_radps[2])
 
 
+@fast_init
 @dataclass(frozen=True)
 class Measurement:
     """The controller's (possibly noisy) view of the aircraft (SI, body rates).

@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from harness.smooth.limits import PitchAuthority
+from harness.values import fast_init
 from harness.world.limits import AircraftLimits
 from harness.world.state import AircraftState
 
@@ -49,6 +50,7 @@ def air_density_kgm3(state: "AircraftState") -> float:
     return isa_density(state.alt_msl_m)
 
 
+@fast_init
 @dataclass(frozen=True)
 class FlightCondition:
     """The aerodynamic state the model terms are evaluated at (SI, body axes).
@@ -77,6 +79,7 @@ class FlightCondition:
         return 0.5 * self.density_kgm3 * self.airspeed_mps**2
 
 
+@fast_init
 @dataclass(frozen=True)
 class Surfaces:
     """Control positions in the model's own conventions.
@@ -99,6 +102,7 @@ class Surfaces:
     throttle: float
 
 
+@fast_init
 @dataclass(frozen=True)
 class PitchTerms:
     """The pitch axis of eq. (5) at one condition: M = M₀ + M_δe δe + M_δth δth.
@@ -122,6 +126,7 @@ class PitchTerms:
     damping_nms_per_rad: float
 
 
+@fast_init
 @dataclass(frozen=True)
 class LateralTerms:
     """Roll and yaw moments about the CG at one condition: [L, N] = [L₀, N₀] + B [δa, δr].

@@ -14,6 +14,7 @@ from typing import Any, Protocol, runtime_checkable
 from harness.geometry import wrap_pi
 from harness.metrics.check import Check
 from harness.scenario.control_expect import ControlExpect
+from harness.values import fast_init
 
 _DEG = 180.0 / math.pi
 
@@ -152,6 +153,7 @@ class _Stat:
         return float(self.hi) if self.n else math.nan
 
 
+@fast_init
 @dataclass(frozen=True)
 class ControlSample:
     """One control tick as the monitor needs it (SI; true state, not the measurement).

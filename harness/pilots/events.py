@@ -3,6 +3,8 @@
 from dataclasses import dataclass
 from enum import StrEnum
 
+from harness.values import fast_init
+
 
 class EventKind(StrEnum):
     """What happened."""
@@ -44,6 +46,7 @@ class PilotEvent:
     detail: str
 
 
+@fast_init
 @dataclass(frozen=True)
 class PilotTargets:
     """The pilot's targets and smoothed references now (SI).

@@ -9,8 +9,10 @@ from numpy.typing import ArrayLike
 from harness.smooth.basis import Array
 from harness.smooth.reference import ScalarReference
 from harness.units import G_MPS2
+from harness.values import fast_init
 
 
+@fast_init
 @dataclass(frozen=True)
 class FlightSample:
     """The reference at one instant (SI). NaN for an axis the reference does not drive.

@@ -13,6 +13,7 @@ import numpy as np
 from harness.errors import ModelError, TrimError
 from harness.geometry import wrap_2pi
 from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT, SLUG_FT3_TO_KG_M3
+from harness.values import fast_init
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
@@ -63,6 +64,7 @@ class GroundContact:
     structure: bool
 
 
+@fast_init
 @dataclass(frozen=True)
 class ControlCommand:
     """Normalised control inputs, JSBSim conventions.

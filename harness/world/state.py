@@ -6,8 +6,10 @@ from typing import Any, Protocol
 import numpy as np
 
 from harness.geometry import wrap_2pi
+from harness.values import fast_init
 
 
+@fast_init
 @dataclass(frozen=True, slots=True)
 class Controls:
     """Control-surface and throttle positions as the FDM reports them.
@@ -30,6 +32,7 @@ class Controls:
     throttle_norm: tuple[float, ...]
 
 
+@fast_init
 @dataclass(frozen=True, slots=True)
 class AircraftState:
     """The true state of one aircraft at one instant.
