@@ -172,17 +172,24 @@ def harness_command() -> list[str]:
 
 def process_wall_s(*args: str, repeats: int = 2) -> float:
     """Wall time of ``harness ARGS`` as a whole process, as ``time`` gives it: start-up, the
-    command, its end (best of ``repeats``) [s].
+    command, its end (best of ``repeats``, after one untimed run) [s].
 
     Raises
     ------
     RuntimeError
         The command failed.
     """
+    # As a user's Python leaves it after a first run: bytecode written and read back (an
+    # environment that forbids writing it, PYTHONDONTWRITEBYTECODE, would compile every
+    # module at every start, about 0.2 s), so one untimed run comes first.
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    subprocess.run([*harness_command(), *args], capture_output=True, env=env)
     best = float("inf")
     for _ in range(repeats):
         t0 = time.perf_counter()
-        done = subprocess.run([*harness_command(), *args], capture_output=True, text=True)
+        done = subprocess.run(
+            [*harness_command(), *args], capture_output=True, text=True, env=env
+        )
         wall = time.perf_counter() - t0
         if done.returncode != 0:
             raise RuntimeError(f"harness {' '.join(args)}: exit {done.returncode}: {done.stderr}")
@@ -229,8 +236,10 @@ def _wall_s(fn: Callable[[], object]) -> float:
 
 
 def _fresh_interpreter_s(code: str) -> float:
-    """Wall time of ``python -c code`` in a fresh interpreter with this one's path [s]."""
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
+    """Wall time of ``python -c code`` in a fresh interpreter with this one's path, bytecode
+    written as a user's Python writes it (:func:`process_wall_s`) [s]."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], check=True, env=env, capture_output=True)
     return time.perf_counter() - t0
