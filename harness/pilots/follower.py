@@ -21,14 +21,23 @@ and rate however far the previous one had got.
 """
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.geometry import crab_angle_rad, wrap_pi
+from harness.geometry import wrap_pi
 from harness.metrics.path_tracking import PathErrorLog
 from harness.metrics.timed_tracking import TimedPathErrorLog
+from harness.pilots.fly_by import (
+    ActivePath,
+    carrot_en_m,
+    heading_for,
+    heading_limits,
+    passed_waypoint,
+    path_altitudes_m,
+    path_knots,
+)
 from harness.pilots.inner import InnerLoop
 from harness.pilots.path_tracker import PathTracker
 from harness.plan.base import (
@@ -41,7 +50,6 @@ from harness.plan.base import (
     Rejoin,
 )
 from harness.smooth.basis import Component, Shape
-from harness.smooth.limits import HeadingLimits
 from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
 from harness.smooth.reference import ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
@@ -55,43 +63,7 @@ class PlanError(HarnessError, RuntimeError):
     """A plan the pilot cannot fly (a planner's mistake)."""
 
 
-def heading_limits(
-    limits: AircraftLimits, airspeed_mps: float, heading_rate_radps: float | None
-) -> HeadingLimits:
-    """The smoother's heading limits: a heading-rate bound (eq. 37) and the aircraft's roll
-    and roll-rate limits (eqs. 75–78), at an airspeed [m/s]."""
-    return HeadingLimits(
-        airspeed_mps=max(airspeed_mps, 1.0),
-        heading_rate_max_rps=heading_rate_radps,
-        roll_max_rad=limits.roll_max_rad,
-        roll_rate_max_rps=limits.roll_rate_max_rps,
-    )
-
-
 _bearing = bearing_rad
-
-
-def _heading_for(own: AircraftState, course_rad: float) -> float:
-    """The heading [rad] that holds ``course_rad`` over ground in the aircraft's wind (the
-    course itself in calm air or without air data)."""
-    w = own.wind_enu_mps
-    if w is None or not (w[0] or w[1]):
-        return course_rad
-    air = np.asarray(own.vel_enu_mps[:2]) - w[:2]
-    return course_rad + crab_angle_rad(course_rad, w[:2], float(np.hypot(air[0], air[1])))
-
-
-@dataclass
-class _ActivePath:
-    """The path being flown: its waypoints and the leg the aircraft is on."""
-
-    waypoints_enu_m: np.ndarray  # (K, 2 or 3)
-    times_s: np.ndarray | None
-    rate_radps: float | None  # heading-rate bound; None: the roll limits alone
-    leg: int = 0
-    prev_en_m: np.ndarray | None = None
-    lead_m: float | None = None  # where the turn onto the next leg starts, before the waypoint
-    altitudes_m: np.ndarray | None = None  # (K,) MSL [m] of a path with heights, else None
 
 
 class PlanFollower:
@@ -156,7 +128,7 @@ class PlanFollower:
         self.limits = limits
         self.heading = ScalarReference(initial.heading_rad, (), "heading_rad")
         self.altitude = inner.altitude_reference()
-        self._path: _ActivePath | None = None
+        self._path: ActivePath | None = None
         # The flown track against the smoothed path of the plan in force (Figs. 6.4–6.7).
         self.errors = PathErrorLog()
         # ... and against the timed reference, never reset (the strict reading).
@@ -211,8 +183,8 @@ class PlanFollower:
         elif isinstance(target, PathTarget):
             wp = np.asarray(target.waypoints_enu_m, dtype=float)
             times = None if target.times_s is None else np.asarray(target.times_s, dtype=float)
-            self._path = _ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
-            self._path.altitudes_m = self._altitudes_m(target, wp)
+            self._path = ActivePath(wp, times, None, 0, np.array(own.pos_enu_m[:2], float))
+            self._path.altitudes_m = path_altitudes_m(target, wp, self.frame)
             if self.tracker is not None:
                 self._track_path(own)
             else:
@@ -258,7 +230,7 @@ class PlanFollower:
         pos = np.asarray(own.pos_enu_m[:2], dtype=float)
         course_now = self.heading
         if not self._tracking:  # a heading reference: the course is the heading less the crab
-            crab = _heading_for(own, course_now.target) - course_now.target
+            crab = heading_for(own, course_now.target) - course_now.target
             course_now = ScalarReference(
                 course_now.initial - crab, course_now.components, "course_rad"
             )
@@ -271,7 +243,7 @@ class PlanFollower:
             self.inner.set_path_guidance(tracker, own.t_s)
             self._tracking = True
         if path.altitudes_m is not None:
-            self._set_altitude(self._with_profile(own, self._path_knots(own, path)))
+            self._set_altitude(self._with_profile(own, path_knots(own, path)))
         if path.waypoints_enu_m.shape[1] == 2:  # chapter 6.1's error (Figs. 6.4-6.7)
             self.errors.start(planned.track_en_m)
             self.timed_errors.start(own.t_s, planned.track_en_m, v, pos)
@@ -326,44 +298,21 @@ class PlanFollower:
             # The fly-by turn: onto the new leg's course, which it ends on.
             self._steer(own, _bearing(path.prev_en_m, wp[path.leg]))
             return
-        carrot = self._carrot(own, pos, path)
+        carrot = carrot_en_m(own, pos, path, self.lookahead_s)
         target = self._heading_target(own.t_s)
-        off = wrap_pi(_heading_for(own, _bearing(pos, carrot)) - target)
+        off = wrap_pi(heading_for(own, _bearing(pos, carrot)) - target)
         settled = abs(wrap_pi(self.heading.at(own.t_s)[0] - target)) < self.settle_tolerance_rad
         if settled and abs(off) > self.aim_tolerance_rad:
             self._steer(own, _bearing(pos, carrot))
 
-    def _carrot(self, own: AircraftState, pos: np.ndarray, path: "_ActivePath") -> np.ndarray:
-        """The point on the leg ``lookahead_s`` of flight ahead of the aircraft's foot on it,
-        or the waypoint when that is closer (carrot chasing) [m]."""
-        target = path.waypoints_enu_m[path.leg, :2]
-        a = path.prev_en_m if path.prev_en_m is not None else pos
-        leg = target - a
-        length = float(np.hypot(*leg))
-        if length < 1e-6:
-            return target
-        u = leg / length
-        ahead = float((pos - a) @ u) + self.lookahead_s * max(own.ground_speed_mps, 1.0)
-        return target if ahead >= length else a + ahead * u
+    def _reached(self, own: AircraftState, pos: np.ndarray, path: ActivePath) -> bool:
+        """Past the current waypoint, or where the turn onto the next leg starts
+        (:func:`~harness.pilots.fly_by.passed_waypoint`)."""
 
-    def _reached(self, own: AircraftState, pos: np.ndarray, path: "_ActivePath") -> bool:
-        """The aircraft is past the current waypoint, or close enough to it that the turn
-        onto the next leg should start (a fly-by, :meth:`_corner_lead_m`)."""
-        wp = path.waypoints_enu_m[:, :2]
-        target = wp[path.leg]
-        a = path.prev_en_m if path.prev_en_m is not None else pos
-        leg = target - a
-        length = float(np.hypot(*leg))
-        if length < 1e-6 or float((pos - a) @ leg) >= length * length:
-            return True
-        distance = float(np.hypot(*(target - pos)))
-        if path.leg + 1 >= len(wp):
-            return distance < self.reach_m
-        if path.lead_m is None:
-            path.lead_m = self._corner_lead_m(
-                own, _bearing(a, target), _bearing(target, wp[path.leg + 1]), path.rate_radps
-            )
-        return distance < max(self.reach_m, path.lead_m)
+        def lead(from_rad: float, to_rad: float, rate_radps: float | None) -> float:
+            return self._corner_lead_m(own, from_rad, to_rad, rate_radps)
+
+        return passed_waypoint(pos, path, self.reach_m, lead)
 
     def _corner_lead_m(
         self, own: AircraftState, from_rad: float, to_rad: float, rate_radps: float | None
@@ -445,7 +394,7 @@ class PlanFollower:
         assert path is not None
         self._steer(own)
         if path.altitudes_m is not None:
-            self._set_altitude(self._with_profile(own, self._path_knots(own, path)))
+            self._set_altitude(self._with_profile(own, path_knots(own, path)))
 
     def _steer(self, own: AircraftState, course_rad: float | None = None) -> None:
         """A heading step onto ``course_rad``, by default the bearing of the current
@@ -457,28 +406,6 @@ class PlanFollower:
         if course_rad is not None:
             bearing = course_rad
         # The path is over ground: in a wind the nose points off the bearing by the crab angle.
-        change = wrap_pi(_heading_for(own, bearing) - self._heading_target(own.t_s))
+        change = wrap_pi(heading_for(own, bearing) - self._heading_target(own.t_s))
         if abs(change) > 1e-6:
             self._set_heading(self._with_step(own, change, path.rate_radps))
-
-    def _altitudes_m(self, target: PathTarget, wp: np.ndarray) -> np.ndarray | None:
-        """Altitudes MSL of a path's waypoints [m], shape (K,): as the plan gives them, or
-        from 3-D waypoints' ENU heights through the frame; None for a 2-D path."""
-        if target.altitudes_msl_m is not None:
-            return np.asarray(target.altitudes_msl_m, dtype=float)
-        if wp.shape[1] == 3:
-            return np.array([self.frame.to_geodetic(p)[2] for p in wp])
-        return None
-
-    def _path_knots(self, own: AircraftState, path: _ActivePath) -> tuple[tuple[float, float], ...]:
-        """(time [s], altitude MSL [m]) of the remaining waypoints of a path with heights."""
-        assert path.altitudes_m is not None
-        rest = path.waypoints_enu_m[path.leg :]
-        if path.times_s is not None:
-            times = path.times_s[path.leg :]
-        else:
-            pts = np.vstack([np.asarray(own.pos_enu_m[:2]), rest[:, :2]])
-            dist = np.cumsum(np.hypot(*np.diff(pts, axis=0).T))
-            times = own.t_s + dist / max(own.ground_speed_mps, 1.0)
-        alts = path.altitudes_m[path.leg :]
-        return tuple((float(t), float(h)) for t, h in zip(times, alts, strict=True))
