@@ -15,12 +15,10 @@ import numpy as np
 
 from harness.control.controller import ControlOutput, EnergyController
 from harness.control.disturbance import RollRateMargin
-from harness.control.measure import plain_rates
 from harness.control.model import FlightCondition
 from harness.control.models import model_for
 from harness.errors import ScenarioError
-from harness.geometry import wrap_2pi, wrap_pi
-from harness.metrics.control import ControlMonitor, ControlSample, ControlSummary
+from harness.metrics.control import ControlMonitor, ControlSummary
 from harness.pilots.approach import ApproachGuidance, GuidanceLimits
 from harness.pilots.energy_measure import ControllerSensors
 from harness.pilots.energy_reference import (
@@ -30,6 +28,12 @@ from harness.pilots.energy_reference import (
     pitch_room,
     rejoined,
     trim_point,
+)
+from harness.pilots.energy_report import (
+    control_sample,
+    guided_targets,
+    logged_reference,
+    schedule_targets,
 )
 from harness.pilots.events import PilotEvent, PilotTargets
 from harness.pilots.path_tracker import PathGuidance
@@ -58,10 +62,6 @@ def _continuing(value: float, rate: float, t_s: float, name: str) -> ScalarRefer
     start = value - rate * _HANDOVER_LEAD_S
     slope = Component(Shape.SLOPE, t_s - _HANDOVER_LEAD_S, rate, 1e-3)
     return ScalarReference(start, (slope,), name)
-
-
-_STEADY_RATE = 1e-5  # [unit/s] a reference slower than this sits on its target
-_SETTLED_RAD = math.radians(0.1)  # heading reference this close to its last target: settled
 
 
 class EnergyPilot:
@@ -345,40 +345,25 @@ class EnergyPilot:
         self.path_guidance = tracker
 
     def _record(self, s: AircraftState, ref: FlightSample, out: ControlOutput) -> None:
-        p, q, r = plain_rates(s.rates_radps)
-        sp, cp = math.sin(s.roll_rad), math.cos(s.roll_rad)
-        roll_rate = p + (q * sp + r * cp) * math.tan(s.pitch_rad)
+        heading_target = (
+            ref.heading_rad if self.guidance is not None else self.flight.heading.target
+        )
+        sample = control_sample(
+            s,
+            ref,
+            out,
+            heading_target,
+            self._heading_last_start_s,
+            self.limits.throttle_min_rad is not None,
+            self.model,
+        )
         self._roll_margin.update(
-            s.t_s, roll_rate - ref.roll_rate_radps, ref.roll_rate_radps, self._period_s
+            s.t_s,
+            sample.roll_rate_radps - ref.roll_rate_radps,
+            ref.roll_rate_radps,
+            self._period_s,
         )
-        d, u = out.demand, out.surfaces
-        thr_rad = d.throttle if self.limits.throttle_min_rad is not None else math.nan
-        guided = self.guidance is not None
-        heading_target = ref.heading_rad if guided else self.flight.heading.target
-        self.monitor.update(
-            ControlSample(
-                pitch_rad=s.pitch_rad,
-                pitch_rate_radps=q * cp - r * sp,
-                roll_rad=s.roll_rad,
-                roll_rate_radps=roll_rate,
-                heading_rad=s.heading_rad,
-                airspeed_mps=s.airspeed_mps,
-                altitude_m=s.alt_msl_m,
-                pitch_ref_rad=out.pitch.pitch_rad,
-                roll_ref_rad=ref.roll_rad,
-                heading_ref_rad=ref.heading_rad,
-                altitude_ref_m=ref.altitude_m,
-                heading_target_rad=heading_target,
-                heading_settled=s.t_s >= self._heading_last_start_s
-                and abs(ref.heading_rad - heading_target) < _SETTLED_RAD,
-                elevator_rad=d.elevator_rad,
-                aileron_rad=d.aileron_rad,
-                rudder_rad=d.rudder_rad,
-                throttle_rad=thr_rad,
-                throttle_norm=self.model.throttle_to_norm(d.throttle),
-                saturated=d != u,
-            )
-        )
+        self.monitor.update(sample)
 
     def perceive(self, own: AircraftState, perception: object) -> None:
         """The energy pilot flies its schedules; it does not use the sensing station's view."""
@@ -388,63 +373,13 @@ class EnergyPilot:
 
     def targets(self) -> PilotTargets:
         """Heading, altitude and airspeed: the schedule's target and the smoothed reference."""
-        ref, t = self._sample, self._own.t_s
         if self.guidance is not None:  # closed-loop guidance: no schedule, never steady
-            return PilotTargets(
-                heading_target_rad=wrap_2pi(ref.heading_rad),
-                heading_ref_rad=wrap_2pi(ref.heading_rad),
-                altitude_target_m=ref.altitude_m,
-                altitude_ref_m=ref.altitude_m,
-                airspeed_target_mps=ref.airspeed_mps,
-                airspeed_ref_mps=ref.airspeed_mps,
-                heading_steady=False,
-                altitude_steady=False,
-                airspeed_steady=False,
-            )
-        heading_target = self.flight.heading.schedule(t)
-        heading_steady = abs(ref.heading_rate_radps) < _STEADY_RATE and (
-            abs(wrap_pi(ref.heading_rad - heading_target)) < 1e-3
-        )
-        if self.flight.altitude is not None:
-            alt_target = self.flight.altitude.schedule(t)
-            alt_ref = ref.altitude_m
-            alt_steady = (
-                abs(ref.altitude_rate_mps) < _STEADY_RATE and abs(alt_ref - alt_target) < 0.01
-            )
-        else:  # a pitch schedule: no altitude target
-            alt_target = alt_ref = self._own.alt_msl_m
-            alt_steady = False
-        return PilotTargets(
-            heading_target_rad=wrap_2pi(heading_target),
-            heading_ref_rad=wrap_2pi(ref.heading_rad),
-            altitude_target_m=alt_target,
-            altitude_ref_m=alt_ref,
-            airspeed_target_mps=ref.airspeed_mps,
-            airspeed_ref_mps=ref.airspeed_mps,
-            heading_steady=heading_steady,
-            altitude_steady=alt_steady,
-            airspeed_steady=True,
-        )
+            return guided_targets(self._sample)
+        return schedule_targets(self.flight, self._sample, self._own)
 
     def reference(self) -> dict[str, float] | None:
         """The controller's reference at the last control tick (SI keys)."""
-        ref = self._sample
-        pitch = self._output.pitch if self._output is not None else None
-        out = {
-            "pitch_rad": pitch.pitch_rad if pitch else self.trim.pitch_rad,
-            "pitch_rate_radps": pitch.pitch_rate_radps if pitch else 0.0,
-            "roll_rad": ref.roll_rad,
-            "roll_rate_radps": ref.roll_rate_radps,
-            "heading_rad": wrap_2pi(ref.heading_rad),
-            "heading_rate_radps": ref.heading_rate_radps,
-            "airspeed_mps": ref.airspeed_mps,
-            "airspeed_rate_mps2": ref.airspeed_rate_mps2,
-        }
-        if not math.isnan(ref.altitude_m):
-            out["altitude_m"] = ref.altitude_m
-            out["altitude_rate_mps"] = ref.altitude_rate_mps
-            out["gamma_rad"] = ref.gamma_rad
-        return out
+        return logged_reference(self._sample, self._output, self.trim.pitch_rad)
 
     def control_summary(self) -> ControlSummary:
         """The controller's statistics so far (true state against the reference)."""
