@@ -44,6 +44,7 @@ import numpy as np
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.plan.base import GoAround, HeadingTarget, Perception, Plan
 from harness.plan.clearance import tau_s
+from harness.plan.dgg.config import DGG_SPEC_ONLY, DggConfig
 from harness.plan.dgg.geometry import (
     LEFT,
     RIGHT,
@@ -55,7 +56,6 @@ from harness.plan.dgg.geometry import (
     rate_limited_course,
     wind_correction_rad,
 )
-from harness.plan.dgg.spec import DggSpec
 from harness.plan.dgg.threats import Threats
 from harness.plan.dgg.track import OriginalTrack, hold_offset_rad, turn_drift_m
 from harness.plan.dgg.wind import WindEstimator
@@ -76,52 +76,6 @@ _RIGHT_OF_WAY_DEG = 5.0  # the right turn is taken if no wider than the left by 
 _HOLD_SETTLED_DEG = 2.0  # the hold starts once the course is this close to its target [deg]
 _HOLD_DEADBAND_DEG = 0.25  # a smaller change of the correction is not flown [deg]
 _HOLD_PERIOD_S = 2.0  # [s] the track hold re-checks the cross-track error this often
-
-
-@dataclass(frozen=True)
-class DggConfig:
-    """Parameters of the geometric guidance.
-
-    Attributes
-    ----------
-    detection_range_m : float
-        Detection distance R [m]: the avoidance starts when an intruder in conflict is
-        this close.
-    max_heading_rate_radps : float
-        Largest heading rate of the manoeuvre [rad/s] (chapter 4: 2°/s).
-    rejoin_tolerance_m : float
-        Cross-track distance at which the ownship counts as back on its track [m].
-    margin : float
-        Multiplier on ψ* (1 = the thesis's geometry).
-    lost_track_margin_s : float
-        How long past its last predicted closest approach a threat whose track was lost
-        is still avoided [s].
-    go_around_below_m : float
-        On final approach below this height above the runway, a conflict means a go-around
-        instead of a turn [m] (0: never).
-    final_approach_m : float
-        How far before the threshold the final approach begins [m].
-    """
-
-    detection_range_m: float = 10000.0
-    max_heading_rate_radps: float = math.radians(2.0)
-    rejoin_tolerance_m: float = 50.0
-    margin: float = 1.0
-    lost_track_margin_s: float = 10.0
-    go_around_below_m: float = 300.0
-    final_approach_m: float = 10000.0
-
-    @classmethod
-    def from_spec(cls, spec: DggSpec, max_heading_rate_radps: float) -> "DggConfig":
-        """The configuration of a scenario's ``planner: {type: dgg}`` section (every field
-        but ``type`` and ``lag_correction``, which picks the planner's predictor), with the
-        pilot's heading-rate bound [rad/s]."""
-        fields = spec.model_dump(exclude=set(DGG_SPEC_ONLY))
-        return cls(max_heading_rate_radps=max_heading_rate_radps, **fields)
-
-
-DGG_SPEC_ONLY = ("type", "lag_correction")
-"""Fields of the scenario's DGG section that are not :class:`DggConfig`'s."""
 
 
 @dataclass
