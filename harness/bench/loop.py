@@ -187,9 +187,7 @@ def process_wall_s(*args: str, repeats: int = 2) -> float:
     best = float("inf")
     for _ in range(repeats):
         t0 = time.perf_counter()
-        done = subprocess.run(
-            [*harness_command(), *args], capture_output=True, text=True, env=env
-        )
+        done = subprocess.run([*harness_command(), *args], capture_output=True, text=True, env=env)
         wall = time.perf_counter() - t0
         if done.returncode != 0:
             raise RuntimeError(f"harness {' '.join(args)}: exit {done.returncode}: {done.stderr}")

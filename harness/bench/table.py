@@ -38,6 +38,7 @@ import jsbsim
 
 import harness
 from harness.bench.loop import (
+    LoopTiming,
     bare_run_only,
     bare_stepping,
     harness_loop,
@@ -108,22 +109,30 @@ class BenchRow:
 ProgressFn = Callable[[str], None]
 
 
+LOOP_REPEATS = 2  # best of this many: one run on a shared machine can lose tens of percent
+
+
+def _best(measure: Callable[[], LoopTiming]) -> LoopTiming:
+    """The fastest of ``LOOP_REPEATS`` timings of the same loop."""
+    return min((measure() for _ in range(LOOP_REPEATS)), key=lambda t: t.wall_s)
+
+
 def _loop_rows(
     tag: str, label: str, path: Path, progress: ProgressFn, with_rtf: bool
 ) -> list[BenchRow]:
     scenario = load_scenario(path)
     text = path.read_text(encoding="utf-8")
     progress(f"{label}: bare JSBSim")
-    bare = bare_stepping(scenario)
+    bare = _best(lambda: bare_stepping(scenario))
     progress(f"{label}: harness with its log")
-    logged = harness_loop(scenario, text, with_log=True)
+    logged = _best(lambda: harness_loop(scenario, text, with_log=True))
     # The recorded baselines are of the shipped scenarios; another scenario has none.
     default = find_scenario(CH4_SCENARIO if with_rtf else HEAD_ON_SCENARIO)
     shipped = path.resolve() == default.resolve()
     rows = []
     if with_rtf:
         progress(f"{label}: harness without a log")
-        unlogged = harness_loop(scenario, text, with_log=False)
+        unlogged = _best(lambda: harness_loop(scenario, text, with_log=False))
         rows += [
             BenchRow(f"{tag}_log_rtf", f"{label} with log", "x real time",
                      logged.real_time_factor, 150.0, True, "40×" if shipped else ""),
@@ -131,7 +140,7 @@ def _loop_rows(
                      unlogged.real_time_factor, 200.0, True, "48×" if shipped else ""),
         ]  # fmt: skip
     progress(f"{label}: FGFDMExec.run() alone")
-    run_only = bare_run_only(scenario)
+    run_only = _best(lambda: bare_run_only(scenario))
     target, baseline = (4.0, "21–27×") if with_rtf else (1.5, "3.5–4.6×")
     floor_target, floor_baseline = (3.0, "12×") if with_rtf else (1.5, "")
     rows += [
@@ -290,7 +299,7 @@ def _campaign_rows(progress: ProgressFn) -> list[BenchRow]:
         out = Path(tmp) / "campaign"
         first = flown_scenario(campaign_tasks(spec, path, out)[0])
         progress(f"campaign {CAMPAIGN}: FGFDMExec.run() alone on its first encounter")
-        bare = bare_run_only(first)
+        bare = _best(lambda: bare_run_only(first))
         progress(f"campaign {CAMPAIGN} on {CAMPAIGN_WORKERS} workers")
         t0 = time.perf_counter()
         outcome = run_campaign(spec, path, out, workers=CAMPAIGN_WORKERS)

@@ -4,6 +4,7 @@ and the records that end it (the touchdown, the stop, the summary)."""
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import jsbsim
 
@@ -13,13 +14,15 @@ from harness.metrics.summary import RunSummary
 from harness.pilots.base import Pilot, PlanRecordingPilot
 from harness.pilots.events import EventKind
 from harness.record import channels as ch
-from harness.record.writer import LogWriter
 from harness.scenario.model import Scenario
 from harness.sense.loop import SensingLoop
 
+if TYPE_CHECKING:
+    from harness.record.writer import LogWriter
+
 
 def start_log(
-    log: LogWriter,
+    log: "LogWriter",
     scenario: Scenario,
     scenario_text: str,
     ids: list[str],
@@ -61,7 +64,7 @@ def log_targets(pilot: Pilot) -> dict[str, float | bool]:
     }
 
 
-def log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
+def log_events(log: "LogWriter", pilots: dict[str, Pilot], already: int) -> int:
     """Log pilot events not yet logged; returns the new count."""
     events = sorted(
         (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
@@ -81,7 +84,7 @@ def log_events(log: LogWriter, pilots: dict[str, Pilot], already: int) -> int:
     return len(events)
 
 
-def log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) -> None:
+def log_plan_records(log: "LogWriter", recorders: Sequence[PlanRecordingPilot]) -> None:
     """Log the plan records the planners made since the last call, one message each."""
     for pilot in recorders:
         for record in pilot.drain_plan_records():
@@ -89,7 +92,7 @@ def log_plan_records(log: LogWriter, recorders: Sequence[PlanRecordingPilot]) ->
 
 
 def finish_log(
-    log: LogWriter,
+    log: "LogWriter",
     pilots: dict[str, Pilot],
     n_events: int,
     landing: LandingRecord | None,

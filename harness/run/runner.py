@@ -19,6 +19,7 @@ With runways, the first touchdown ends the run as landed or crashed (``Touchdown
 
 from collections.abc import Callable, Generator, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import harness
 from harness.errors import LogError
@@ -38,8 +39,6 @@ from harness.pilots.registry import build_pilot
 from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.randomness import RandomStreams
 from harness.record import channels as ch
-from harness.record.live import LiveServer
-from harness.record.writer import LogWriter
 from harness.run.flight_watch import check_flight, touchdown_record
 from harness.run.loop_log import (
     finish_log,
@@ -56,6 +55,9 @@ from harness.sense.loop import SensingLoop
 from harness.world.aircraft import ControlCommand
 from harness.world.state import AircraftState
 from harness.world.world import World
+
+if TYPE_CHECKING:
+    from harness.record.live import LiveServer
 
 ProgressFn = Callable[[float], None]
 # Below a watch height an aircraft's ground contact is checked every FDM step: the height it
@@ -94,7 +96,7 @@ class Flight:
         progress: ProgressFn | None = None,
         stop: StopFlag | None = None,
         pace: ProgressFn | None = None,
-        live: LiveServer | None = None,
+        live: "LiveServer | None" = None,
     ) -> None:
         self.scenario = scenario
         self._args = (scenario_text, log_path, progress, stop, pace, live)
@@ -147,7 +149,7 @@ def run_scenario(
     progress: ProgressFn | None = None,
     stop: StopFlag | None = None,
     pace: ProgressFn | None = None,
-    live: LiveServer | None = None,
+    live: "LiveServer | None" = None,
 ) -> RunResult:
     """Fly a scenario to its end and write its log.
 
@@ -198,7 +200,7 @@ def _fly(
     sensing: SensingLoop | None,
     stop: StopFlag | None,
     pace: ProgressFn | None,
-    live: LiveServer | None = None,
+    live: "LiveServer | None" = None,
 ) -> Generator[SenseTick, None, RunResult]:
     ids = list(world.aircraft)
     ownship = next((a.id for a in scenario.aircraft if a.role == Role.OWNSHIP), None)
@@ -220,11 +222,11 @@ def _fly(
     touchdown = TouchdownMonitor(world.runways, scenario.runways) if scenario.runways else None
     landing: LandingRecord | None = None
     with_reference = [aid for aid, p in pilots.items() if p.reference() is not None]
-    log = (
-        LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference, live)
-        if log_path
-        else None
-    )
+    log = None
+    if log_path:
+        from harness.record.writer import LogWriter  # mcap and foxglove: only with a log
+
+        log = LogWriter(log_path, ids, f"harness {harness.__version__}", with_reference, live)
     # Pilots whose planners keep a record of each plan, logged on /planner.
     recorders = [
         p for p in pilots.values() if isinstance(p, PlanRecordingPilot) and p.records_plans()

@@ -5,7 +5,7 @@ at the detection rate, before the pilots, and hands the result to :meth:`record`
 """
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from harness.errors import HarnessError
 from harness.link.ownship import CollisionAction
@@ -13,12 +13,14 @@ from harness.link.transport import endpoint_factory
 from harness.metrics.detection import DetectionMonitor
 from harness.plan.base import Perception
 from harness.randomness import RandomStreams
-from harness.record.writer import LogWriter
 from harness.scenario.model import Role, Scenario
 from harness.sense.station import SenseStation, StationTick
 from harness.sense.traffic import SentDatagram, TrafficFeed, intruder_icaos, sensor_config
 from harness.world.frames import EnuFrame
 from harness.world.state import AircraftState
+
+if TYPE_CHECKING:
+    from harness.record.writer import LogWriter
 
 DATAGRAMS_TOPIC = "/link/datagrams"
 TRACKS_TOPIC = "/sa/tracks"
@@ -225,14 +227,14 @@ class SensingLoop:
         """What the sense-and-avoid side knows after a tick, for the ownship's planner."""
         return Perception(tick.t_s, tuple(tick.tracks), tick.conflicts, self.d_safe_m)
 
-    def register(self, log: LogWriter) -> None:
+    def register(self, log: "LogWriter") -> None:
         """Register the sensing channels in a log."""
         log.register_json(DATAGRAMS_TOPIC, _DATAGRAM_SCHEMA)
         log.register_json(TRACKS_TOPIC, _TRACKS_SCHEMA)
         log.register_json(DETECTIONS_TOPIC, _DETECTIONS_SCHEMA)
         log.register_json(STATS_TOPIC, _STATS_SCHEMA)
 
-    def record(self, log: LogWriter, sent: list[SentDatagram], tick: StationTick) -> None:
+    def record(self, log: "LogWriter", sent: list[SentDatagram], tick: StationTick) -> None:
         """Log the tick's datagrams (raw bytes as hex), the tracks and the detection.
 
         Every datagram of the feed and of the ground-station link is logged; of other
