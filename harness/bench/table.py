@@ -214,12 +214,12 @@ def _process_rows(path: Path, sim_s: float, progress: ProgressFn) -> list[BenchR
     name = path.stem if shipped else str(path)  # a user runs the shipped one by its name
     progress(f"harness run {name} as a process")
     with tempfile.TemporaryDirectory() as tmp:
-        logged = process_wall_s("run", name, "--out", f"{tmp}/run.mcap", "--force")
-    unlogged = process_wall_s("run", name, "--no-log")
+        logged = process_wall_s("run", name, "--out", f"{tmp}/run.mcap", "--force", repeats=3)
+    unlogged = process_wall_s("run", name, "--no-log", repeats=3)
     progress("start-up as a process")
-    first_step = process_wall_s("run", name, "--no-log", "--set", "duration_s=0.01", repeats=3)
-    help_s = process_wall_s("--help", repeats=3)
-    listing = process_wall_s("scenarios", repeats=3)
+    first_step = process_wall_s("run", name, "--no-log", "--set", "duration_s=0.01", repeats=5)
+    help_s = process_wall_s("--help", repeats=5)
+    listing = process_wall_s("scenarios", repeats=5)
     return [
         BenchRow("ch4_process_rtf", f"harness run {name} (process, with log)", "x real time",
                  sim_s / logged, 100.0, True, "30–34×" if shipped else ""),

@@ -61,6 +61,9 @@ _FILES = (
     ("ch4_study.json", ".venv/bin/python scripts/ch4_study_doc.py",
      "[sense and avoid](../sense-and-avoid.md), the chapter 4 scenarios",
      "tests/sense/test_ch4_study_doc.py"),
+    ("bench.json", "harness bench --json > docs/results/bench.json, then"
+     " python -m harness.bench.readme",
+     "the [README](../../README.md)'s speed table", "tests/bench/test_readme_speed.py"),
 )  # fmt: skip
 """Each results file of the folder: what writes it, where it is shown, what test holds it."""
 
