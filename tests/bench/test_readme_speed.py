@@ -29,7 +29,7 @@ def test_the_readme_shows_the_recorded_bench_table() -> None:
 def test_the_recorded_table_has_every_target_with_its_verdict() -> None:
     data = json.loads(BENCH.read_text(encoding="utf-8"))
     rows = {r["key"]: r for r in data["rows"]}
-    assert TARGETS <= set(rows)
+    assert set(rows) >= TARGETS
     for key in TARGETS:
         assert rows[key]["target"] is not None and rows[key]["passed"] in (True, False), key
     table = speed_table(data)
