@@ -191,6 +191,8 @@ class Aircraft:
         self._throttle_cmd_nodes = [
             _node(manager, f"fcs/throttle-cmd-norm[{i}]") for i in range(self.n_engines)
         ]
+        self._cmd_setters = [n.set_double_value for n in self._cmd_nodes]
+        self._throttle_setters = [n.set_double_value for n in self._throttle_cmd_nodes]
         self._wow = _node(manager, "gear/wow") if manager.hasNode("gear/wow") else None
         self._gear_wow, self._structure_wow, self.gear_height_m = _contacts(self.fdm)
 
@@ -234,13 +236,13 @@ class Aircraft:
 
     def command(self, cmd: ControlCommand) -> None:
         """Set the normalised control inputs (clipped to their ranges)."""
-        a, e, r = self._cmd_nodes
-        a.set_double_value(min(1.0, max(-1.0, cmd.aileron_norm)))
-        e.set_double_value(min(1.0, max(-1.0, cmd.elevator_norm)))
-        r.set_double_value(min(1.0, max(-1.0, cmd.rudder_norm)))
-        thr = min(1.0, max(0.0, cmd.throttle_norm))
-        for node in self._throttle_cmd_nodes:
-            node.set_double_value(thr)
+        set_a, set_e, set_r = self._cmd_setters
+        set_a(_clip(cmd.aileron_norm, -1.0))
+        set_e(_clip(cmd.elevator_norm, -1.0))
+        set_r(_clip(cmd.rudder_norm, -1.0))
+        thr = _clip(cmd.throttle_norm, 0.0)
+        for set_throttle in self._throttle_setters:
+            set_throttle(thr)
 
     def state(self) -> AircraftState:
         """The aircraft's true state now, SI units, scenario ENU frame."""
@@ -320,6 +322,13 @@ class Aircraft:
     def sim_time_s(self) -> float:
         """The FDM's simulation time [s]."""
         return float(self._nodes[0].get_double_value())
+
+
+def _clip(x: float, low: float) -> float:
+    """``min(1.0, max(low, x))`` in plain comparisons, NaN included (it gives ``low``, as
+    the builtins do): four of these per aircraft at every pilot tick."""
+    x = x if x > low else low
+    return x if x < 1.0 else 1.0
 
 
 def _contacts(
