@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 
 from harness.control.disturbance import AccelerationObserver
+from harness.control.energy_step import compiled_energy_step
 from harness.control.gains import EnergyGains
 from harness.control.lateral import lateral_law
 from harness.control.longitudinal import (
@@ -92,10 +93,19 @@ class EnergyController:
         Gains.
     trim : TrimPoint
         The initial trim.
+    compiled : bool
+        Fly the compiled tick (:mod:`harness.control.energy_step`) where there is one for the
+        model (the RCAM) and its extension is built; False flies this module's Python, the
+        reference, always. Both give the same bits.
     """
 
     def __init__(
-        self, model: AircraftModel, limits: AircraftLimits, gains: EnergyGains, trim: TrimPoint
+        self,
+        model: AircraftModel,
+        limits: AircraftLimits,
+        gains: EnergyGains,
+        trim: TrimPoint,
+        compiled: bool = True,
     ) -> None:
         self.model = model
         self.limits = limits
@@ -113,6 +123,19 @@ class EnergyController:
         self.observer = AccelerationObserver(gains.lateral_observer_tau_s)
         qs = 0.5 * trim.density_kgm3 * trim.airspeed_mps**2 * model.wing_area_m2
         self._cl_trim = model.mass_kg * G_MPS2 / qs
+        self.compiled = (
+            compiled_energy_step(
+                model,
+                limits,
+                gains,
+                trim.alpha_rad,
+                self._cl_trim,
+                self.throttle_range,
+                trim.surfaces.elevator_rad,
+            )
+            if compiled
+            else None
+        )
 
     def pitch_reference(self, m: Measurement, ref: FlightSample) -> PitchReference:
         """θ_d from the pitch schedule, or from the altitude's flight path (flatness).
@@ -152,6 +175,14 @@ class EnergyController:
         dt_s : float
             Time since the previous tick [s] (for the integrals).
         """
+        if self.compiled is not None:
+            surfaces, demand, pitch = self.compiled.update(m, ref, dt_s)
+            self.last = surfaces
+            return ControlOutput(surfaces, demand, pitch)
+        return self.update_reference(m, ref, dt_s)
+
+    def update_reference(self, m: Measurement, ref: FlightSample, dt_s: float) -> ControlOutput:
+        """:meth:`update` in Python, the reference the compiled tick is held to."""
         lim = self.limits
         pitch = self.pitch_reference(m, ref)
         altitude = None

@@ -1,0 +1,56 @@
+"""The compiled per-tick steps: which C extensions are loaded, and why not.
+
+Each step has its Python reference beside it (the code that documents the equations) and a C
+extension built at install (``hatch_build.py``) that computes the same bits faster; a test
+holds the two together. An extension is used only when it was built from the source beside
+it: the SHA-256 compiled into it must match its ``.c`` file's, so a source edited since the
+build (an editable install not yet rebuilt: ``scripts/setup``) falls back to the reference
+with a warning rather than flying stale code. ``HARNESS_PURE_PYTHON=1`` in the environment
+turns every extension off (the reference everywhere).
+"""
+
+import hashlib
+import importlib
+import os
+import warnings
+from functools import cache
+from pathlib import Path
+from types import ModuleType
+
+PURE_PYTHON_ENV = "HARNESS_PURE_PYTHON"
+
+# Extension module → its C source inside the package (as hatch_build.py builds them).
+EXTENSIONS = {
+    "harness.control._energy_step": "control/_energy_step.c",
+}
+
+_PACKAGE = Path(__file__).resolve().parent
+
+
+def _status(name: str) -> tuple[ModuleType | None, str]:
+    if os.environ.get(PURE_PYTHON_ENV, "") not in ("", "0"):
+        return None, f"off ({PURE_PYTHON_ENV} is set)"
+    try:
+        module = importlib.import_module(name)
+    except ImportError:
+        return None, "not built (no C compiler at install?): the Python reference runs"
+    source = _PACKAGE / EXTENSIONS[name]
+    built = getattr(module, "SOURCE_SHA256", "")
+    if not source.is_file() or hashlib.sha256(source.read_bytes()).hexdigest() != built:
+        return None, f"stale (built from another {source.name}: run scripts/setup)"
+    return module, "compiled"
+
+
+@cache
+def extension(name: str) -> ModuleType | None:
+    """The extension ``name`` when it is built from its source beside it, else None (with a
+    warning when it is stale)."""
+    module, status = _status(name)
+    if status.startswith("stale"):
+        warnings.warn(f"harness: {name} is {status}; the Python reference runs", stacklevel=2)
+    return module
+
+
+def statuses() -> dict[str, str]:
+    """Each extension's state: ``compiled``, ``off``, ``not built`` or ``stale`` (with why)."""
+    return {name: _status(name)[1] for name in EXTENSIONS}

@@ -1,0 +1,88 @@
+"""Build hook: compiles the harness's C extensions (the per-tick steps) beside their sources.
+
+Each extension is one C file inside the package, built in place with the interpreter's own
+compiler settings (setuptools' ``build_ext``), so an editable install imports it from the
+checkout and a wheel carries it. The file's SHA-256 is compiled in
+(``HARNESS_SOURCE_SHA256``): at import the harness compares it with the source beside it and
+flies the Python reference when they differ (a source edited since the build) or when no
+extension was built (no compiler) — ``harness.compiled`` says which.
+
+Floating point is compiled as Python computes it: IEEE double, no fused multiply-add, no
+fast-math, the same libm calls, so a compiled step gives the reference's bits.
+"""
+
+import hashlib
+import os
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from hatchling.builders.hooks.plugin.interface import BuildHookInterface
+
+# Extension module name → its C source, relative to the project root.
+# Extension module name → its C source, relative to the project root (harness.compiled
+# lists the same, relative to the package).
+EXTENSIONS = {
+    "harness.control._energy_step": "harness/control/_energy_step.c",
+}
+COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
+
+
+def source_sha256(path: Path) -> str:
+    """The SHA-256 of a C source, as compiled into its extension."""
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def build_extensions(root: Path) -> list[Path]:
+    """Compile every extension in place under ``root``; returns the built files.
+
+    Raises
+    ------
+    Exception
+        The compiler failed (setuptools' errors, as they come).
+    """
+    from setuptools import Distribution, Extension
+    from setuptools.command.build_ext import build_ext
+
+    modules = [
+        Extension(
+            name,
+            [source],
+            extra_compile_args=COMPILE_ARGS,
+            define_macros=[("HARNESS_SOURCE_SHA256", f'"{source_sha256(root / source)}"')],
+        )
+        for name, source in EXTENSIONS.items()
+    ]
+    here = Path.cwd()
+    os.chdir(root)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            dist = Distribution({"name": "harness-extensions", "ext_modules": modules})
+            cmd = build_ext(dist)
+            cmd.inplace = True
+            cmd.build_temp = tmp
+            cmd.ensure_finalized()
+            cmd.run()
+            return [root / cmd.get_ext_filename(m.name) for m in modules]
+    finally:
+        os.chdir(here)
+
+
+class ExtensionsHook(BuildHookInterface):  # type: ignore[misc]
+    """hatchling's hook: the extensions built before the wheel (or editable wheel) is."""
+
+    PLUGIN_NAME = "custom"
+
+    def initialize(self, version: str, build_data: dict[str, Any]) -> None:
+        """Build in place; a wheel with compiled code is tagged for this interpreter."""
+        try:
+            built = build_extensions(Path(self.root))
+        except Exception as exc:  # no compiler: the harness flies its Python reference
+            print(f"harness: C extensions not built ({exc}); the Python steps run", file=sys.stderr)
+            return
+        build_data["pure_python"] = False
+        build_data["infer_tag"] = True
+        for path in built:
+            rel = path.relative_to(self.root).as_posix()
+            build_data["force_include"][str(path)] = rel
