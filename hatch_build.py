@@ -5,7 +5,8 @@ compiler settings (setuptools' ``build_ext``), so an editable install imports it
 checkout and a wheel carries it. The file's SHA-256 is compiled in
 (``HARNESS_SOURCE_SHA256``): at import the harness compares it with the source beside it and
 flies the Python reference when they differ (a source edited since the build) or when no
-extension was built (no compiler) — ``harness.compiled`` says which.
+extension was built (no C compiler on the machine) — ``harness.compiled`` says which. A source
+that does not compile fails the install.
 
 Floating point is compiled as Python computes it: IEEE double, no fused multiply-add, no
 fast-math, the same libm calls, so a compiled step gives the reference's bits.
@@ -25,6 +26,7 @@ from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 # lists the same, relative to the package).
 EXTENSIONS = {
     "harness.control._energy_step": "harness/control/_energy_step.c",
+    "harness.world._state_read": "harness/world/_state_read.c",
 }
 COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
 
@@ -40,7 +42,7 @@ def build_extensions(root: Path) -> list[Path]:
     Raises
     ------
     Exception
-        The compiler failed (setuptools' errors, as they come).
+        A source did not compile (setuptools' error, after the compiler's own messages).
     """
     from setuptools import Distribution, Extension
     from setuptools.command.build_ext import build_ext
@@ -69,18 +71,28 @@ def build_extensions(root: Path) -> list[Path]:
         os.chdir(here)
 
 
+def has_compiler() -> bool:
+    """Whether the interpreter's C compiler (sysconfig's ``CC``) is on this machine."""
+    import shutil
+    import sysconfig
+
+    cc = (sysconfig.get_config_var("CC") or "cc").split()
+    return bool(cc) and shutil.which(cc[0]) is not None
+
+
 class ExtensionsHook(BuildHookInterface):  # type: ignore[misc]
     """hatchling's hook: the extensions built before the wheel (or editable wheel) is."""
 
     PLUGIN_NAME = "custom"
 
     def initialize(self, version: str, build_data: dict[str, Any]) -> None:
-        """Build in place; a wheel with compiled code is tagged for this interpreter."""
-        try:
-            built = build_extensions(Path(self.root))
-        except Exception as exc:  # no compiler: the harness flies its Python reference
-            print(f"harness: C extensions not built ({exc}); the Python steps run", file=sys.stderr)
+        """Build in place; a wheel with compiled code is tagged for this interpreter. With no
+        C compiler the build goes on without them (the harness flies its Python reference);
+        a source that does not compile fails the build."""
+        if not has_compiler():
+            print("harness: no C compiler: the Python steps run", file=sys.stderr)
             return
+        built = build_extensions(Path(self.root))
         build_data["pure_python"] = False
         build_data["infer_tag"] = True
         for path in built:

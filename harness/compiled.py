@@ -22,6 +22,7 @@ PURE_PYTHON_ENV = "HARNESS_PURE_PYTHON"
 # Extension module → its C source inside the package (as hatch_build.py builds them).
 EXTENSIONS = {
     "harness.control._energy_step": "control/_energy_step.c",
+    "harness.world._state_read": "world/_state_read.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -5,11 +5,13 @@ every property is read and converted here, once.
 """
 
 import math
+from array import array
 from dataclasses import dataclass
 
 import jsbsim
 import numpy as np
 
+from harness.compiled import extension
 from harness.errors import ModelError, TrimError
 from harness.geometry import wrap_2pi
 from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT, SLUG_FT3_TO_KG_M3
@@ -17,6 +19,8 @@ from harness.values import fast_init
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
+
+STATE_READ = "harness.world._state_read"  # the compiled state read (harness.compiled)
 
 
 @dataclass(frozen=True)
@@ -180,6 +184,10 @@ class Aircraft:
             _node(manager, f"fcs/throttle-pos-norm[{i}]") for i in range(self.n_engines)
         ]
         self._throttle_getters = [n.get_double_value for n in self._throttle_nodes]
+        # The compiled state read, where its extension is built (the reference otherwise).
+        compiled = extension(STATE_READ)
+        self._read = compiled.read if compiled is not None else None
+        self._frame_values = array("d", state_read_frame(frame))
         self._cmd_nodes = [
             _node(manager, p)
             for p in (
@@ -245,7 +253,38 @@ class Aircraft:
             set_throttle(thr)
 
     def state(self) -> AircraftState:
-        """The aircraft's true state now, SI units, scenario ENU frame."""
+        """The aircraft's true state now, SI units, scenario ENU frame (the compiled read of
+        :meth:`state_reference`'s arithmetic where it is built)."""
+        read = self._read
+        if read is None:
+            return self.state_reference()
+        (t, lat, lon, alt, phi, theta, heading, p, q, r, vt, alpha, beta, ail, elev, rud, rho,
+         climb, pos, vel, wind, throttles) = read(
+            self._getters, self._throttle_getters, self._frame_values
+        )  # fmt: skip
+        return AircraftState(
+            t_s=t,
+            pos_enu_m=np.array(pos),
+            vel_enu_mps=np.array(vel),
+            lat_deg=lat,
+            lon_deg=lon,
+            alt_msl_m=alt,
+            roll_rad=phi,
+            pitch_rad=theta,
+            heading_rad=heading,
+            rates_radps=np.array((p, q, r)),
+            airspeed_mps=vt,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            controls=Controls(ail, elev, rud, throttles),
+            climb_mps=climb,
+            density_kgm3=rho,
+            wind_enu_mps=np.array(wind),
+        )
+
+    def state_reference(self) -> AircraftState:
+        """:meth:`state` in Python: the property reads, the units and the frame
+        (:meth:`~harness.world.frames.EnuFrame.position_and_vectors`)."""
         (
             t,
             lat,
@@ -322,6 +361,16 @@ class Aircraft:
     def sim_time_s(self) -> float:
         """The FDM's simulation time [s]."""
         return float(self._nodes[0].get_double_value())
+
+
+def state_read_frame(frame: EnuFrame) -> tuple[float, ...]:
+    """The compiled state read's constants (its ``FRAME_NAMES``): the frame's ECEF origin
+    and rotation rows, WGS-84's a and e², and the unit factors."""
+    from harness.geodesy import WGS84_A_M, WGS84_E2
+
+    rows = frame._rows
+    return (*frame._origin, *rows[0], *rows[1], *rows[2], WGS84_A_M, WGS84_E2, FT_TO_M,
+            SLUG_FT3_TO_KG_M3)  # fmt: skip
 
 
 def _clip(x: float, low: float) -> float:
