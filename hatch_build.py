@@ -27,6 +27,7 @@ from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 EXTENSIONS = {
     "harness.control._energy_step": "harness/control/_energy_step.c",
     "harness.world._state_read": "harness/world/_state_read.c",
+    "harness.pilots._autopilot_step": "harness/pilots/_autopilot_step.c",
 }
 COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
 

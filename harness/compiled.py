@@ -23,6 +23,7 @@ PURE_PYTHON_ENV = "HARNESS_PURE_PYTHON"
 EXTENSIONS = {
     "harness.control._energy_step": "control/_energy_step.c",
     "harness.world._state_read": "world/_state_read.c",
+    "harness.pilots._autopilot_step": "pilots/_autopilot_step.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -8,8 +8,10 @@ Speed: airspeed reference → throttle (PI around the trimmed throttle).
 """
 
 import math
+from array import array
 from dataclasses import dataclass, field
 
+from harness.compiled import extension
 from harness.control.measure import plain_rates
 from harness.geometry import wrap_2pi, wrap_pi
 from harness.pilots.events import PilotTargets
@@ -19,6 +21,7 @@ from harness.world.aircraft import ControlCommand, TrimResult
 from harness.world.state import AircraftState
 
 _CLIMBING_MPS = 0.1  # [m/s] a start climbs or descends at least this fast
+AUTOPILOT_STEP = "harness.pilots._autopilot_step"  # the compiled law (harness.compiled)
 
 
 @dataclass(frozen=True)
@@ -147,6 +150,54 @@ class Autopilot:
         self._last_t: float | None = None
         self._external_heading = False
         self._external_altitude = False
+        # The compiled law, where its extension is built (update_reference's arithmetic).
+        module = extension(AUTOPILOT_STEP)
+        self._law = module.law if module is not None else None
+        self._law_params = array("d")
+        if module is not None:
+            values = self._law_values()
+            if set(values) != set(module.PARAM_NAMES):
+                raise RuntimeError("the compiled autopilot law's parameters differ")
+            self._law_params.extend(values[n] for n in module.PARAM_NAMES)
+        self._integrals = array("d", [0.0] * 5)  # heading, bank, altitude, pitch, speed
+
+    def _law_values(self) -> dict[str, float]:
+        """The compiled law's parameters (its ``PARAM_NAMES``), as the Python law has them."""
+        g = self.gains
+        return {
+            "G_MPS2": G_MPS2,
+            "QBAR_TRIM": self._qbar_trim,
+            "TRIM_THROTTLE": self.trim.throttle_norm,
+            "HEADING_RATE_GAIN": g.heading_rate_gain_ps,
+            "HEADING_INTEGRAL": g.heading_integral_ps2,
+            "BANK_MAX": g.bank_max_rad,
+            "BANK_GAIN": g.bank_gain_per_rad,
+            "ROLL_RATE_GAIN": g.roll_rate_gain_per_radps,
+            "BANK_INTEGRAL": g.bank_integral_per_rad_s,
+            "SIDESLIP_GAIN": g.sideslip_gain_per_rad,
+            "YAW_RATE_GAIN": g.yaw_rate_gain_per_radps,
+            "ALTITUDE_GAIN": g.altitude_gain_ps,
+            "ALTITUDE_INTEGRAL": g.altitude_integral_ps2,
+            "GAMMA_MAX": g.gamma_max_rad,
+            "PITCH_GAIN": g.pitch_gain_per_rad,
+            "PITCH_RATE_GAIN": g.pitch_rate_gain_per_radps,
+            "PITCH_INTEGRAL": g.pitch_integral_per_rad_s,
+            "SPEED_GAIN": g.speed_gain_per_mps,
+            "SPEED_INTEGRAL": g.speed_integral_per_m,
+            "LIMIT_HEADING": self._i_heading.limit,
+            "LIMIT_BANK": self._i_bank.limit,
+            "LIMIT_ALT": self._i_alt.limit,
+            "LIMIT_PITCH": self._i_pitch.limit,
+            "LIMIT_SPEED": self._i_speed.limit,
+        }
+
+    def integrals(self) -> tuple[float, float, float, float, float]:
+        """The heading, bank, altitude, pitch and speed integrators' values now."""
+        if self._law is not None:
+            h, b, a, p, s = self._integrals
+            return h, b, a, p, s
+        i = (self._i_heading, self._i_bank, self._i_alt, self._i_pitch, self._i_speed)
+        return i[0].value, i[1].value, i[2].value, i[3].value, i[4].value
 
     def _heading_accel(self, s: AircraftState) -> float:
         """Heading acceleration available from the reference roll rate [rad/s²]."""
@@ -208,12 +259,10 @@ class Autopilot:
         )
 
     # -- loop -------------------------------------------------------------------------------
-    def update(self, s: AircraftState) -> ControlCommand:
-        """Advance the references to the state's time and compute the controls."""
+    def _advance(self, s: AircraftState) -> float:
+        """Advance the references to the state's time; returns the time step [s]."""
         dt = 0.0 if self._last_t is None else s.t_s - self._last_t
         self._last_t = s.t_s
-        g = self.gains
-        v = 1.0 if s.airspeed_mps < 1.0 else s.airspeed_mps  # max(V, 1)
         if dt > 0.0:
             if not self._external_heading:
                 self.heading.accel_max = self._heading_accel(s)
@@ -221,6 +270,49 @@ class Autopilot:
             if not self._external_altitude:
                 self.altitude.advance(dt)
             self.airspeed.advance(dt)
+        return dt
+
+    def update(self, s: AircraftState) -> ControlCommand:
+        """Advance the references to the state's time and compute the controls (the
+        compiled law where it is built: :meth:`update_reference`'s arithmetic)."""
+        law = self._law
+        if law is None:
+            return self.update_reference(s)
+        dt = self._advance(s)
+        p, q, r = plain_rates(s.rates_radps)
+        h, a, v = self.heading, self.altitude, self.airspeed
+        aileron, elevator, rudder, throttle = law(
+            self._law_params,
+            self._integrals,
+            h.value,
+            h.rate,
+            a.value,
+            a.rate,
+            v.value,
+            s.heading_rad,
+            s.roll_rad,
+            s.pitch_rad,
+            p,
+            q,
+            r,
+            s.beta_rad,
+            s.alt_msl_m,
+            s.vertical_speed_mps,
+            s.airspeed_mps,
+            dt,
+        )
+        return ControlCommand(
+            aileron_norm=aileron,
+            elevator_norm=elevator,
+            rudder_norm=rudder,
+            throttle_norm=throttle,
+        )
+
+    def update_reference(self, s: AircraftState) -> ControlCommand:
+        """:meth:`update` in Python, the reference the compiled law is held to."""
+        dt = self._advance(s)
+        g = self.gains
+        v = 1.0 if s.airspeed_mps < 1.0 else s.airspeed_mps  # max(V, 1)
         qbar = 0.5 * v * v
         qbar_scale = self._qbar_trim / (qbar if qbar > 1.0 else 1.0)
 
