@@ -28,6 +28,7 @@ EXTENSIONS = {
     "harness.control._energy_step": "harness/control/_energy_step.c",
     "harness.world._state_read": "harness/world/_state_read.c",
     "harness.pilots._autopilot_step": "harness/pilots/_autopilot_step.c",
+    "harness.metrics._control_stats": "harness/metrics/_control_stats.c",
 }
 COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
 

@@ -24,6 +24,7 @@ EXTENSIONS = {
     "harness.control._energy_step": "control/_energy_step.c",
     "harness.world._state_read": "world/_state_read.c",
     "harness.pilots._autopilot_step": "pilots/_autopilot_step.c",
+    "harness.metrics._control_stats": "metrics/_control_stats.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -7,16 +7,19 @@ collects the result (:func:`control_summaries`) and ``expect.control`` bounds it
 """
 
 import math
+from array import array
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, fields
 from typing import Any, Protocol, runtime_checkable
 
+from harness.compiled import extension
 from harness.geometry import wrap_pi
 from harness.metrics.check import Check
 from harness.scenario.control_expect import ControlExpect
 from harness.values import fast_init
 
 _DEG = 180.0 / math.pi
+CONTROL_STATS = "harness.metrics._control_stats"  # the compiled tick (harness.compiled)
 
 
 @dataclass(frozen=True)
@@ -222,9 +225,29 @@ class ControlMonitor:
         self._s = {k: _Stat() for k in self._NAMES}
         self._n = 0
         self._saturated = 0
+        # The compiled tick (control_sample and update in one call), where it is built: its
+        # ticks, saturated ticks and per-statistic n, min, max, max |x|, Σx² (_Stat's).
+        module = extension(CONTROL_STATS)
+        if module is not None and tuple(module.STAT_NAMES) != self._NAMES:
+            raise RuntimeError("the compiled control statistics' names differ")
+        self.compiled_tick = module.tick if module is not None else None
+        self.flat = array("d", [0.0, 0.0, *(0.0, math.inf, -math.inf, 0.0, 0.0) * 15])
+
+    def _stats(self) -> tuple[dict[str, _Stat], int, int]:
+        """The statistics, the ticks and the saturated ticks, from whichever path added them
+        (the compiled tick's array or :meth:`update`'s)."""
+        flat = self.flat
+        if flat[0] == 0.0:
+            return self._s, self._n, self._saturated
+        stats = {}
+        for k, name in enumerate(self._NAMES):
+            st = stats[name] = _Stat()
+            n, st.lo, st.hi, st.amax, st.sq = flat[2 + 5 * k : 7 + 5 * k]
+            st.n = int(n)
+        return stats, int(flat[0]), int(flat[1])
 
     def update(self, x: ControlSample) -> None:
-        """Add one control tick."""
+        """Add one control tick (the reference of the compiled tick: ``compiled_tick``)."""
         s = self._s
         self._n += 1
         if x.saturated:
@@ -248,12 +271,12 @@ class ControlMonitor:
 
     def summary(self) -> ControlSummary:
         """The statistics so far."""
-        s = self._s
+        s, n, saturated = self._stats()
         return ControlSummary(
             aircraft=self.aircraft,
             model=self.model,
             control_hz=float(self.control_hz),
-            samples=self._n,
+            samples=n,
             elevator_min_deg=s["elevator"].low(),
             elevator_max_deg=s["elevator"].high(),
             throttle_min_deg=s["throttle"].low(),
@@ -262,7 +285,7 @@ class ControlMonitor:
             throttle_max_norm=s["throttle_norm"].high(),
             aileron_max_deg=s["aileron"].abs_max,
             rudder_max_deg=s["rudder"].abs_max,
-            saturated_fraction=float(self._saturated / self._n) if self._n else math.nan,
+            saturated_fraction=float(saturated / n) if n else math.nan,
             pitch_min_deg=s["pitch"].low(),
             pitch_max_deg=s["pitch"].high(),
             pitch_rate_max_dps=s["pitch_rate"].abs_max,

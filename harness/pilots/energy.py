@@ -30,9 +30,9 @@ from harness.pilots.energy_reference import (
     trim_point,
 )
 from harness.pilots.energy_report import (
-    control_sample,
     guided_targets,
     logged_reference,
+    record_tick,
     schedule_targets,
 )
 from harness.pilots.events import PilotEvent, PilotTargets
@@ -348,7 +348,8 @@ class EnergyPilot:
         heading_target = (
             ref.heading_rad if self.guidance is not None else self.flight.heading.target
         )
-        sample = control_sample(
+        roll_rate = record_tick(
+            self.monitor,
             s,
             ref,
             out,
@@ -358,12 +359,8 @@ class EnergyPilot:
             self.model,
         )
         self._roll_margin.update(
-            s.t_s,
-            sample.roll_rate_radps - ref.roll_rate_radps,
-            ref.roll_rate_radps,
-            self._period_s,
+            s.t_s, roll_rate - ref.roll_rate_radps, ref.roll_rate_radps, self._period_s
         )
-        self.monitor.update(sample)
 
     def perceive(self, own: AircraftState, perception: object) -> None:
         """The energy pilot flies its schedules; it does not use the sensing station's view."""

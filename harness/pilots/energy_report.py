@@ -8,7 +8,7 @@ from harness.control.controller import ControlOutput
 from harness.control.measure import plain_rates
 from harness.control.model import AircraftModel
 from harness.geometry import wrap_2pi, wrap_pi
-from harness.metrics.control import ControlSample
+from harness.metrics.control import _DEG, ControlMonitor, ControlSample
 from harness.pilots.events import PilotTargets
 from harness.smooth import FlightReference, FlightSample
 from harness.world.state import AircraftState
@@ -55,6 +55,58 @@ def control_sample(
         throttle_norm=model.throttle_to_norm(d.throttle),
         saturated=d != out.surfaces,
     )
+
+
+def record_tick(
+    monitor: ControlMonitor,
+    s: AircraftState,
+    ref: FlightSample,
+    out: ControlOutput,
+    heading_target_rad: float,
+    heading_last_start_s: float,
+    throttle_is_angle: bool,
+    model: AircraftModel,
+) -> float:
+    """Add one control tick to ``monitor`` (:func:`control_sample`, then
+    :meth:`ControlMonitor.update`, in one compiled call where it is built); returns the
+    tick's true roll rate φ̇ [rad/s]."""
+    tick = monitor.compiled_tick
+    if tick is None:
+        sample = control_sample(
+            s, ref, out, heading_target_rad, heading_last_start_s, throttle_is_angle, model
+        )
+        monitor.update(sample)
+        return sample.roll_rate_radps
+    p, q, r = plain_rates(s.rates_radps)
+    d, u = out.demand, out.surfaces
+    roll_rate: float = tick(
+        monitor.flat,
+        p,
+        q,
+        r,
+        s.roll_rad,
+        s.pitch_rad,
+        s.heading_rad,
+        s.airspeed_mps,
+        s.alt_msl_m,
+        s.t_s,
+        out.pitch.pitch_rad,
+        ref.roll_rad,
+        ref.heading_rad,
+        ref.altitude_m,
+        heading_target_rad,
+        heading_last_start_s,
+        SETTLED_RAD,
+        d.elevator_rad,
+        d.aileron_rad,
+        d.rudder_rad,
+        d.throttle,
+        1.0 if d != u else 0.0,
+        1.0 if throttle_is_angle else 0.0,
+        model.throttle_to_norm(d.throttle),
+        _DEG,
+    )
+    return roll_rate
 
 
 def guided_targets(ref: FlightSample) -> PilotTargets:
