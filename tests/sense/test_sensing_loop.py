@@ -46,13 +46,14 @@ expect:
 # about 5 000 a second, until SIGTERM, on which it prints how many it sent and exits 0.
 ATTACKER = """
 import signal, socket, sys, time
-port = int(sys.argv[1]); blob = sys.stdin.buffer.read(); items = []; i = 0
+port = int(sys.argv[1]); blob = open(sys.argv[2], "rb").read(); items = []; i = 0
 while i < len(blob):
     n = int.from_bytes(blob[i:i + 2], "big"); items.append(blob[i + 2:i + 2 + n]); i += 2 + n
 s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); sent = 0
 def done(*_):
     print(sent, flush=True); sys.exit(0)
 signal.signal(signal.SIGTERM, done)
+sys.stdin.readline()  # the go
 while True:
     for d in items:
         s.sendto(d, ("127.0.0.1", port)); sent += 1
@@ -187,14 +188,26 @@ def test_hostile_datagrams_are_counted_and_valid_reports_all_arrive(tmp_path: Pa
     clean = run_scenario(load_scenario_text(t), t, tmp_path / "clean.mcap")
     rng = np.random.default_rng(1)
     batches = [d for _ in range(500) for d in _hostile_batch(rng)]
+    blob = tmp_path / "hostile.bin"
+    blob.write_bytes(b"".join(len(d).to_bytes(2, "big") + d for d in batches))
     attacker = subprocess.Popen(
-        [sys.executable, "-c", ATTACKER, str(port)], stdin=subprocess.PIPE, stdout=subprocess.PIPE
+        [sys.executable, "-c", ATTACKER, str(port), str(blob)],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
     )
     assert attacker.stdin is not None and attacker.stdout is not None
-    attacker.stdin.write(b"".join(len(d).to_bytes(2, "big") + d for d in batches))
-    attacker.stdin.close()
+    stdin = attacker.stdin
+
+    def go(_t_s: float) -> None:
+        # The attack starts a simulated second in, once the intruder's track holds several
+        # genuine fixes (a spoofed fix that came first would be the one its later reports are
+        # held to: the receiver keeps an address's first track).
+        if not stdin.closed:
+            stdin.write(b"go\n")
+            stdin.close()
+
     try:
-        fuzzed = run_scenario(load_scenario_text(t), t, tmp_path / "fuzzed.mcap")
+        fuzzed = run_scenario(load_scenario_text(t), t, tmp_path / "fuzzed.mcap", progress=go)
     finally:
         attacker.terminate()  # SIGTERM: the attacker prints how many datagrams it sent
         reply = attacker.stdout.read()
@@ -227,6 +240,7 @@ s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); sent = 0
 def done(*_):
     print(sent, flush=True); sys.exit(0)
 signal.signal(signal.SIGTERM, done)
+sys.stdin.readline()  # the go
 while True:
     for d in junk:
         try:
