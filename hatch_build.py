@@ -1,12 +1,12 @@
 """Build hook: compiles the harness's C extensions (the per-tick steps) beside their sources.
 
-Each extension is one C file inside the package, built in place with the interpreter's own
-compiler settings (setuptools' ``build_ext``), so an editable install imports it from the
-checkout and a wheel carries it. The file's SHA-256 is compiled in
-(``HARNESS_SOURCE_SHA256``): at import the harness compares it with the source beside it and
-flies the Python reference when they differ (a source edited since the build) or when no
-extension was built (no C compiler on the machine) — ``harness.compiled`` says which. A source
-that does not compile fails the install.
+Each extension is one C file inside the package, built with the interpreter's own compiler
+settings (setuptools' ``build_ext``): an editable install puts it beside its source (by a
+rename, so a running process keeps the file it loaded), a wheel carries it. The file's
+SHA-256 is compiled in (``HARNESS_SOURCE_SHA256``): at import the harness compares it with
+the source beside it and flies the Python reference when they differ (a source edited since
+the build) or when no extension was built (no C compiler on the machine) —
+``harness.compiled`` says which. A source that does not compile fails the install.
 
 Floating point is compiled as Python computes it: IEEE double, no fused multiply-add, no
 fast-math, the same libm calls, so a compiled step gives the reference's bits.
@@ -14,6 +14,7 @@ fast-math, the same libm calls, so a compiled step gives the reference's bits.
 
 import hashlib
 import os
+import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -38,8 +39,9 @@ def source_sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def build_extensions(root: Path) -> list[Path]:
-    """Compile every extension in place under ``root``; returns the built files.
+def build_extensions(root: Path, out: Path) -> dict[str, Path]:
+    """Compile every extension into ``out``; returns each built file by its path inside the
+    package (``harness/control/_energy_step.cpython-311-x86_64-linux-gnu.so``, ...).
 
     Raises
     ------
@@ -64,18 +66,28 @@ def build_extensions(root: Path) -> list[Path]:
         with tempfile.TemporaryDirectory() as tmp:
             dist = Distribution({"name": "harness-extensions", "ext_modules": modules})
             cmd = build_ext(dist)
-            cmd.inplace = True
             cmd.build_temp = tmp
+            cmd.build_lib = str(out)
             cmd.ensure_finalized()
             cmd.run()
-            return [root / cmd.get_ext_filename(m.name) for m in modules]
+            names = [cmd.get_ext_filename(m.name) for m in modules]
+            return {name: out / name for name in names}
     finally:
         os.chdir(here)
 
 
+def install_in_place(root: Path, built: dict[str, Path]) -> None:
+    """Move each built file beside its source by a rename: a process that has the old file
+    loaded keeps it (a copy over it would change the code under its feet)."""
+    for rel, path in built.items():
+        target = root / rel
+        staged = target.with_name(target.name + ".new")
+        shutil.copyfile(path, staged)
+        os.replace(staged, target)
+
+
 def has_compiler() -> bool:
     """Whether the interpreter's C compiler (sysconfig's ``CC``) is on this machine."""
-    import shutil
     import sysconfig
 
     cc = (sysconfig.get_config_var("CC") or "cc").split()
@@ -88,15 +100,26 @@ class ExtensionsHook(BuildHookInterface):  # type: ignore[misc]
     PLUGIN_NAME = "custom"
 
     def initialize(self, version: str, build_data: dict[str, Any]) -> None:
-        """Build in place; a wheel with compiled code is tagged for this interpreter. With no
-        C compiler the build goes on without them (the harness flies its Python reference);
-        a source that does not compile fails the build."""
+        """Build the extensions: an editable install puts them beside their sources, a wheel
+        carries them (tagged for this interpreter). With no C compiler the build goes on
+        without them (the harness flies its Python reference); a source that does not
+        compile fails the build."""
         if not has_compiler():
             print("harness: no C compiler: the Python steps run", file=sys.stderr)
             return
-        built = build_extensions(Path(self.root))
+        root = Path(self.root)
+        self._out = Path(tempfile.mkdtemp(prefix="harness-ext-"))
+        built = build_extensions(root, self._out)
+        if version == "editable":
+            install_in_place(root, built)
+            return
         build_data["pure_python"] = False
         build_data["infer_tag"] = True
-        for path in built:
-            rel = path.relative_to(self.root).as_posix()
+        for rel, path in built.items():
             build_data["force_include"][str(path)] = rel
+
+    def finalize(self, version: str, build_data: dict[str, Any], artifact_path: str) -> None:
+        """Remove the build's scratch folder."""
+        out = getattr(self, "_out", None)
+        if out is not None:
+            shutil.rmtree(out, ignore_errors=True)

@@ -35,6 +35,15 @@ def _rows(data: dict[str, Any]) -> list[BenchRow]:
     return first + [r for r in rows if r.key not in _FIRST]
 
 
+def _compiled(m: dict[str, Any]) -> str:
+    """Which compiled per-tick steps the table was measured with (``harness.compiled``)."""
+    steps = m.get("compiled_steps")
+    if steps is None:
+        return ""
+    built = sum(1 for v in steps.values() if v == "compiled")
+    return f", {built} of {len(steps)} compiled per-tick steps built"
+
+
 def speed_table(data: dict[str, Any]) -> str:
     """The markdown block (markers included) for a ``harness bench --json`` output."""
     m = data["machine"]
@@ -42,7 +51,7 @@ def speed_table(data: dict[str, Any]) -> str:
     lines = [
         BEGIN,
         f"Measured {m['date_utc']} UTC on {m['cpus']} cores (load average {load}), Python "
-        f"{m['python']}, JSBSim {m['jsbsim']}:",
+        f"{m['python']}, JSBSim {m['jsbsim']}{_compiled(m)}:",
         "",
         "| target | aim | baseline | measured | measured / aim | |",
         "|---|---:|---:|---:|---:|---|",

@@ -46,6 +46,7 @@ from harness.bench.loop import (
     startup,
 )
 from harness.catalog import find_scenario
+from harness.compiled import statuses
 from harness.scenario import load_scenario
 
 CH4_SCENARIO = "thesis/ch4_s1"
@@ -360,6 +361,7 @@ def machine() -> dict[str, Any]:
         "python": platform.python_version(),
         "jsbsim": jsbsim.__version__,
         "harness": harness.__version__,
+        "compiled_steps": statuses(),
     }
 
 
