@@ -90,6 +90,13 @@ def bench_targets(
     for cells in table_rows(rows):
         table.add_row(*cells)
     console.print(table)
+    steps = m["compiled_steps"]
+    console.print(
+        "compiled per-tick steps: "
+        + ", ".join(
+            f"{name.rsplit('.', 1)[-1].lstrip('_')} {state}" for name, state in steps.items()
+        )
+    )
     console.print(
         "baseline: the figures recorded before the speed work (not measured now). "
         f"BlueSky's all-pairs detection at N = {CPA_N}: {BLUESKY_PYTHON_MS:g} ms (Python), "

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import harness.compiled as compiled
 from harness.bench.table import BenchRow, table_rows
 from harness.plan.mdp.problems import FIRST_REPLAN_3D
 
@@ -54,6 +55,8 @@ def test_bench_json_has_every_target_with_its_ratio_and_verdict(
     assert proc.returncode == 0, proc.stderr
     report = json.loads(proc.stdout)
     assert report["machine"]["cpus"] >= 1 and len(report["machine"]["load_average_1_5_15"]) == 3
+    # Which compiled per-tick steps the figures were measured with.
+    assert report["machine"]["compiled_steps"] == compiled.statuses()
     rows = {r["key"]: r for r in report["rows"]}
     assert set(rows) == EXPECTED_KEYS
     for row in rows.values():
