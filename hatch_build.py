@@ -30,6 +30,7 @@ EXTENSIONS = {
     "harness.world._state_read": "harness/world/_state_read.c",
     "harness.pilots._autopilot_step": "harness/pilots/_autopilot_step.c",
     "harness.metrics._control_stats": "harness/metrics/_control_stats.c",
+    "harness.smooth._reference_step": "harness/smooth/_reference_step.c",
 }
 COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
 

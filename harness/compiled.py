@@ -25,6 +25,7 @@ EXTENSIONS = {
     "harness.world._state_read": "world/_state_read.c",
     "harness.pilots._autopilot_step": "pilots/_autopilot_step.c",
     "harness.metrics._control_stats": "metrics/_control_stats.c",
+    "harness.smooth._reference_step": "smooth/_reference_step.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

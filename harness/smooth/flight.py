@@ -7,7 +7,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from harness.smooth.basis import Array
-from harness.smooth.reference import ScalarReference
+from harness.smooth.reference import COMPILED, ScalarReference
 from harness.units import G_MPS2
 from harness.values import fast_init
 
@@ -111,11 +111,38 @@ class FlightReference:
     g_mps2: float = G_MPS2
 
     def at(self, t_s: float) -> FlightSample:
-        """The reference at one time [s]."""
-        pitch = self.pitch.at(t_s) if self.pitch is not None else None
-        altitude = self.altitude.at(t_s) if self.altitude is not None else None
+        """The reference at one time [s] (compiled where it is built: :meth:`at_reference`'s
+        arithmetic)."""
+        if COMPILED is None:
+            return self.at_reference(t_s)
+        p, a = self.pitch, self.altitude
+        return FlightSample(
+            *COMPILED.flight_at(
+                t_s,
+                self.g_mps2,
+                self.airspeed.flat,
+                self.airspeed.initial,
+                self.heading.flat,
+                self.heading.initial,
+                p.flat if p is not None else None,
+                p.initial if p is not None else 0.0,
+                a.flat if a is not None else None,
+                a.initial if a is not None else 0.0,
+            )
+        )
+
+    def at_reference(self, t_s: float) -> FlightSample:
+        """:meth:`at` in Python: each reference's :meth:`ScalarReference.at_reference`, then
+        :func:`flight_sample`."""
+        pitch = self.pitch.at_reference(t_s) if self.pitch is not None else None
+        altitude = self.altitude.at_reference(t_s) if self.altitude is not None else None
         return flight_sample(
-            t_s, self.airspeed.at(t_s), self.heading.at(t_s), pitch, altitude, self.g_mps2
+            t_s,
+            self.airspeed.at_reference(t_s),
+            self.heading.at_reference(t_s),
+            pitch,
+            altitude,
+            self.g_mps2,
         )
 
     def trajectory(

@@ -1,5 +1,6 @@
 """Time-parameterised references: sums of critically damped components, evaluable at any t."""
 
+from array import array
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
@@ -7,7 +8,12 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike
 
+from harness.compiled import extension
 from harness.smooth.basis import Array, Component, Shape
+
+REFERENCE_STEP = "harness.smooth._reference_step"
+# The compiled evaluation at one time (harness.compiled), or None: the Python below.
+COMPILED = extension(REFERENCE_STEP)
 
 
 @dataclass(frozen=True)
@@ -59,8 +65,29 @@ class ScalarReference:
             total += c.derivatives(t)
         return ReferenceSample(t, total[0], total[1], total[2], total[3])
 
+    @cached_property
+    def flat(self) -> array:
+        """The components for the compiled evaluation: shape (0 a step, 1 a slope change),
+        t₀ [s], size and ω_n [rad/s] of each, in order (built once per reference)."""
+        return array(
+            "d",
+            [
+                x
+                for c in self.components
+                for x in (0.0 if c.shape is Shape.STEP else 1.0, c.t0_s, c.size, c.omega_rps)
+            ],
+        )
+
     def at(self, t_s: float) -> tuple[float, float, float, float]:
-        """Value, rate, acceleration and jerk at one time [unit, unit/s, unit/s², unit/s³]."""
+        """Value, rate, acceleration and jerk at one time [unit, unit/s, unit/s², unit/s³]
+        (compiled where it is built: :meth:`at_reference`'s arithmetic)."""
+        if COMPILED is None:
+            return self.at_reference(t_s)
+        out: tuple[float, float, float, float] = COMPILED.scalar_at(self.flat, self.initial, t_s)
+        return out
+
+    def at_reference(self, t_s: float) -> tuple[float, float, float, float]:
+        """:meth:`at` in Python: each started component's :meth:`Component.at`, summed."""
         v, r, a, j = self.initial, 0.0, 0.0, 0.0
         for c in self.components:
             if t_s <= c.t0_s:

@@ -1,0 +1,216 @@
+/*
+ * The smoothed references at one time, compiled: harness.smooth.reference.ScalarReference.at
+ * (its components' Component.at summed in order) and harness.smooth.flight.FlightReference.at
+ * (flight_sample from the flat outputs), operation for operation (held to them bit for bit by
+ * tests/smooth/test_reference_step.py).
+ *
+ * A reference is passed as its initial value and an array('d') of its components, four
+ * doubles each: shape (0 a step, 1 a slope change), t0 [s], size, omega_n [rad/s].
+ *   scalar_at(components, initial, t) -> (value, rate, accel, jerk)
+ *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
+ *             altitude0) -> the 17 fields of FlightSample, in its order (pitch or altitude
+ *             None: NaN in the sample)
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+
+#ifndef HARNESS_SOURCE_SHA256
+#define HARNESS_SOURCE_SHA256 ""
+#endif
+
+enum { OK = 0, ERR_ZERO_DIVISION, ERR_RANGE };
+
+static inline double py_div(int *err, double a, double b) {
+    if (b == 0.0) {
+        if (!*err) *err = ERR_ZERO_DIVISION;
+        return NAN;
+    }
+    return a / b;
+}
+
+/* CPython's float_pow for w ** 3 (w > 0 here: the components' natural frequencies) */
+static inline double cube(int *err, double w) {
+    if (isnan(w) || !isfinite(w) || w == 0.0) return pow(w, 3.0);
+    double x = w < 0.0 ? -w : w;
+    if (x == 1.0) return w < 0.0 ? -1.0 : 1.0;
+    double r = pow(x, 3.0);
+    if (isinf(r) && !*err) *err = ERR_RANGE;
+    return w < 0.0 ? -r : r;
+}
+
+/* math.exp: OverflowError on an infinite result from a finite argument */
+static inline double m_exp(int *err, double x) {
+    double r = exp(x);
+    if (isinf(r) && isfinite(x) && !*err) *err = ERR_RANGE;
+    return r;
+}
+
+/* ScalarReference.at over n components c[4 n] */
+static void scalar_at(int *err, const double *c, Py_ssize_t n, double initial, double t,
+                      double out[4]) {
+    double v = initial, r = 0.0, a = 0.0, j = 0.0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        const double *comp = c + 4 * k;
+        double shape = comp[0], t0 = comp[1], size = comp[2], w = comp[3];
+        if (t <= t0) break;
+        /* Component.at */
+        double dv, dr, da, dj;
+        double tau = t - t0;
+        if (tau <= 0.0) {
+            dv = dr = da = dj = 0.0;
+        } else {
+            double e = m_exp(err, -w * tau);
+            double wt = w * tau;
+            double kk = size;
+            if (shape == 0.0) {
+                dv = kk * (1.0 - (1.0 + wt) * e);
+                dr = kk * w * w * tau * e;
+                da = kk * w * w * (1.0 - wt) * e;
+                dj = kk * cube(err, w) * (wt - 2.0) * e;
+            } else {
+                dv = kk * (tau - py_div(err, 2.0, w) + (tau + py_div(err, 2.0, w)) * e);
+                dr = kk * (1.0 - (1.0 + wt) * e);
+                da = kk * w * w * tau * e;
+                dj = kk * w * w * (1.0 - wt) * e;
+            }
+        }
+        v += dv;
+        r += dr;
+        a += da;
+        j += dj;
+    }
+    out[0] = v;
+    out[1] = r;
+    out[2] = a;
+    out[3] = j;
+}
+
+/* the components' array of a reference (NULL view for None) */
+static int components(PyObject *obj, Py_buffer *view, const double **c, Py_ssize_t *n) {
+    if (PyObject_GetBuffer(obj, view, PyBUF_FORMAT) < 0) return -1;
+    if (view->format == NULL || strcmp(view->format, "d")
+        || view->len % (4 * (Py_ssize_t)sizeof(double))) {
+        PyBuffer_Release(view);
+        PyErr_SetString(PyExc_ValueError, "components: expected an array('d') of 4 per component");
+        return -1;
+    }
+    *c = view->buf;
+    *n = view->len / (4 * (Py_ssize_t)sizeof(double));
+    return 0;
+}
+
+static int as_double(PyObject *x, double *out) {
+    *out = PyFloat_CheckExact(x) ? PyFloat_AS_DOUBLE(x) : PyFloat_AsDouble(x);
+    return (*out == -1.0 && PyErr_Occurred()) ? -1 : 0;
+}
+
+static PyObject *raise(int err) {
+    if (err == ERR_ZERO_DIVISION)
+        PyErr_SetString(PyExc_ZeroDivisionError, "float division by zero");
+    else
+        PyErr_SetString(PyExc_OverflowError, "math range error");
+    return NULL;
+}
+
+static PyObject *py_scalar_at(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "scalar_at(components, initial, t)");
+        return NULL;
+    }
+    double initial, t, out[4];
+    if (as_double(args[1], &initial) < 0 || as_double(args[2], &t) < 0) return NULL;
+    Py_buffer view;
+    const double *c;
+    Py_ssize_t n;
+    if (components(args[0], &view, &c, &n) < 0) return NULL;
+    int err = OK;
+    scalar_at(&err, c, n, initial, t, out);
+    PyBuffer_Release(&view);
+    if (err) return raise(err);
+    return Py_BuildValue("(dddd)", out[0], out[1], out[2], out[3]);
+}
+
+/* flight_sample */
+static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 10) {
+        PyErr_SetString(PyExc_TypeError, "flight_at(t, g, airspeed, airspeed0, heading, "
+                                         "heading0, pitch, pitch0, altitude, altitude0)");
+        return NULL;
+    }
+    double t, g;
+    if (as_double(args[0], &t) < 0 || as_double(args[1], &g) < 0) return NULL;
+    double refs[4][4];
+    int present[4];
+    int err = OK;
+    for (int k = 0; k < 4; k++) {
+        PyObject *comps = args[2 + 2 * k];
+        present[k] = comps != Py_None;
+        if (!present[k]) continue;
+        double initial;
+        if (as_double(args[3 + 2 * k], &initial) < 0) return NULL;
+        Py_buffer view;
+        const double *c;
+        Py_ssize_t n;
+        if (components(comps, &view, &c, &n) < 0) return NULL;
+        scalar_at(&err, c, n, initial, t, refs[k]);
+        PyBuffer_Release(&view);
+    }
+    if (!present[0] || !present[1]) {
+        PyErr_SetString(PyExc_TypeError, "flight_at(): airspeed and heading are required");
+        return NULL;
+    }
+    double v = refs[0][0], vd = refs[0][1], vdd = refs[0][2];
+    double psi = refs[1][0], psi_d = refs[1][1], psi_dd = refs[1][2], psi_ddd = refs[1][3];
+    double u = py_div(&err, v * psi_d, g);
+    double u_d = py_div(&err, vd * psi_d + v * psi_dd, g);
+    double u_dd = py_div(&err, vdd * psi_d + 2.0 * vd * psi_dd + v * psi_ddd, g);
+    double k = 1.0 + u * u;
+    double roll = atan(u), roll_d = py_div(&err, u_d, k);
+    double roll_dd = py_div(&err, u_dd, k) - py_div(&err, 2.0 * u * u_d * u_d, k * k);
+    double th = NAN, th_d = NAN, th_dd = NAN;
+    if (present[2]) {
+        th = refs[2][0];
+        th_d = refs[2][1];
+        th_dd = refs[2][2];
+    }
+    double h = NAN, h_d = NAN, gam = NAN, gam_d = NAN, gam_dd = NAN;
+    if (present[3]) {
+        h = refs[3][0];
+        h_d = refs[3][1];
+        double h_dd = refs[3][2], h_ddd = refs[3][3];
+        double q = py_div(&err, h_d, v);
+        double m = q < 0.999 ? q : 0.999;
+        double s = m > -0.999 ? m : -0.999;
+        gam = asin(s);
+        double vc = v * cos(gam);
+        gam_d = py_div(&err, h_dd - vd * s, vc);
+        gam_dd = py_div(&err, h_ddd + v * gam_d * gam_d * s - vdd * s - 2.0 * vd * gam_d * cos(gam),
+                        vc);
+    }
+    if (err) return raise(err);
+    return Py_BuildValue("(ddddddddddddddddd)", t, psi, psi_d, psi_dd, roll, roll_d, roll_dd, th,
+                         th_d, th_dd, h, h_d, gam, gam_d, gam_dd, v, vd);
+}
+
+static PyMethodDef methods[] = {
+    {"scalar_at", (PyCFunction)(void (*)(void))py_scalar_at, METH_FASTCALL,
+     "scalar_at(components, initial, t) -> (value, rate, accel, jerk)."},
+    {"flight_at", (PyCFunction)(void (*)(void))py_flight_at, METH_FASTCALL,
+     "flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude, "
+     "altitude0) -> FlightSample's fields."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_reference_step",
+                                    "The smoothed references at one time, compiled.", -1,
+                                    methods};
+
+PyMODINIT_FUNC PyInit__reference_step(void) {
+    PyObject *m = PyModule_Create(&module);
+    if (m == NULL) return NULL;
+    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

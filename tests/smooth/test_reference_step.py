@@ -1,0 +1,67 @@
+"""The compiled reference evaluation gives the Python reference's bits.
+
+``harness/smooth/_reference_step.c`` evaluates :meth:`ScalarReference.at` (the started
+components' :meth:`Component.at`, summed in order) and :meth:`FlightReference.at`
+(:func:`flight_sample`). Random references — steps and slope changes of every size and
+settling time, with and without pitch or altitude schedules, evaluated before, during and
+long after their components — must give the same bits either way.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import harness.compiled as compiled
+from harness.smooth.basis import Component, Shape
+from harness.smooth.flight import FlightReference, FlightSample
+from harness.smooth.reference import REFERENCE_STEP, ScalarReference
+
+_STATUS = compiled.statuses()[REFERENCE_STEP]
+pytestmark = pytest.mark.skipif(
+    not _STATUS.startswith(("compiled", "stale")), reason=f"the compiled step is {_STATUS}"
+)
+
+
+def _reference(rng: np.random.Generator, initial: float, scale: float) -> ScalarReference:
+    t0s = np.sort(rng.uniform(0.0, 400.0, int(rng.integers(0, 7))))
+    comps = tuple(
+        Component(
+            Shape.STEP if rng.random() < 0.6 else Shape.SLOPE,
+            float(t0),
+            float(rng.normal(0.0, scale)),
+            float(rng.uniform(0.5, 120.0)),
+        )
+        for t0 in t0s
+    )
+    return ScalarReference(initial, comps, "x")
+
+
+def _hex(values: object) -> list[str]:
+    return [float(x).hex() for x in values]  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_compiled_evaluation_gives_the_reference_bits(seed: int) -> None:
+    assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        flight = FlightReference(
+            airspeed=_reference(rng, 150.0, 5.0),
+            heading=_reference(rng, float(rng.uniform(0, 6.3)), 0.8),
+            pitch=_reference(rng, 0.05, 0.05) if rng.random() < 0.3 else None,
+            altitude=_reference(rng, 3000.0, 200.0) if rng.random() < 0.6 else None,
+        )
+        for t in [0.0, *rng.uniform(0.0, 900.0, 60).tolist()]:
+            for ref in (flight.airspeed, flight.heading, flight.pitch, flight.altitude):
+                if ref is not None:
+                    assert _hex(ref.at(t)) == _hex(ref.at_reference(t))
+            got, want = flight.at(t), flight.at_reference(t)
+            assert isinstance(got, FlightSample)
+            assert _hex(vars(got).values()) == _hex(vars(want).values()), t
+
+
+def test_no_component_started_gives_the_initial_value() -> None:
+    ref = ScalarReference(3000.0, (Component(Shape.STEP, 10.0, 100.0, 30.0),), "altitude_m")
+    assert ref.at(5.0) == ref.at_reference(5.0) == (3000.0, 0.0, 0.0, 0.0)
+    assert math.isclose(ref.at(500.0)[0], 3100.0)
