@@ -14,7 +14,8 @@
  *   params  array('d') of PARAM_NAMES: the model's constants, the gains, the limits, the trim;
  *   state   array('d') of STATE_NAMES: the integrals, filters, observers and the last
  *           surfaces, updated in place;
- *   inputs  the floats of INPUT_NAMES: the measurement, the reference sample and the tick;
+ *   inputs  the floats of INPUT_NAMES: the measurement (its Euler rates computed here, as
+ *           Measurement.__post_init__ computes them), the reference sample and the tick;
  * and returns the 11 floats of OUTPUT_NAMES (the clipped surfaces, the demand, the pitch
  * reference). The *_NAMES tuples are exported so that the Python side packs by name.
  */
@@ -52,7 +53,7 @@
 
 #define INPUTS(X)                                                                          \
     X(M_AIRSPEED) X(M_ALPHA) X(M_BETA) X(M_ROLL) X(M_PITCH) X(M_HEADING) X(M_P) X(M_Q)     \
-    X(M_R) X(M_ROLL_RATE) X(M_PITCH_RATE) X(M_HEADING_RATE) X(M_ALTITUDE) X(M_CLIMB_RATE)  \
+    X(M_R) X(M_ALTITUDE) X(M_CLIMB_RATE)                                                   \
     X(M_DENSITY) X(M_GUST_AIRSPEED) X(M_GUST_ALPHA) X(M_AIR_MOVING) X(M_STEADY_UP)         \
     X(R_PITCH) X(R_PITCH_RATE) X(R_PITCH_ACCEL) X(R_GAMMA) X(R_GAMMA_RATE)                 \
     X(R_GAMMA_ACCEL) X(R_ROLL) X(R_ROLL_RATE) X(R_ROLL_ACCEL) X(R_HEADING)                 \
@@ -86,6 +87,7 @@ typedef struct {
     double *s;       /* state */
     const double *in;
     int err;
+    double roll_rate, pitch_rate, heading_rate; /* the Euler rates of the measurement */
 } Tick;
 
 /* max(a, b) and min(a, b): a unless b compares greater (smaller). */
@@ -338,7 +340,7 @@ static Lateral lateral_law(Tick *t, double pitch_accel_ref, const LateralTerms *
                            double d_r) {
     Lateral out;
     double phi = IN(M_ROLL), theta = IN(M_PITCH);
-    double phi_d = IN(M_ROLL_RATE), theta_d = IN(M_PITCH_RATE), psi_d = IN(M_HEADING_RATE);
+    double phi_d = t->roll_rate, theta_d = t->pitch_rate, psi_d = t->heading_rate;
     double p = IN(M_P), q = IN(M_Q), r = IN(M_R);
     double e_roll = phi - IN(R_ROLL);
     double e_heading = wrap_pi(IN(M_HEADING) - IN(R_HEADING));
@@ -381,7 +383,7 @@ static double loops_throttle(Tick *t, const Condition *c, const PitchRef *pitch,
     int air_moving = IN(M_AIR_MOVING) != 0.0;
     double dt = IN(DT);
     double e_v = IN(M_AIRSPEED) - IN(M_GUST_AIRSPEED) - IN(R_AIRSPEED);
-    double pitch_rate = IN(M_PITCH_RATE);
+    double pitch_rate = t->pitch_rate;
     Condition steady = *c;
     if (air_moving) {
         steady.airspeed = IN(M_AIRSPEED) - IN(M_GUST_AIRSPEED);
@@ -462,7 +464,7 @@ static double protect(Tick *t, const PitchRef *pitch, double e, double c, double
 static double loops_elevator(Tick *t, const PitchRef *pitch, int has_altitude, double throttle,
                              double yaw_accel, const PitchTerms *terms) {
     double dt = IN(DT);
-    double roll_rate = IN(M_ROLL_RATE), pitch_rate = IN(M_PITCH_RATE);
+    double roll_rate = t->roll_rate, pitch_rate = t->pitch_rate;
     double p = IN(M_P), q = IN(M_Q), r = IN(M_R);
     double kd = P(PITCH_KD), zeta = P(PITCH_ZETA);
     double e = IN(M_PITCH) - pitch->pitch, e_rate = pitch_rate - pitch->rate;
@@ -518,8 +520,20 @@ static inline double clip(double x, double lo, double hi) {
     return x < hi ? x : hi;
 }
 
+/* Measurement.__post_init__: the Euler rates from the body rates */
+static void euler_rates(Tick *t) {
+    double p = IN(M_P), q = IN(M_Q), r = IN(M_R);
+    double sp = M_SIN(t, IN(M_ROLL)), cp = M_COS(t, IN(M_ROLL));
+    double ct = py_max(M_COS(t, IN(M_PITCH)), 1e-3);
+    double tt = M_TAN(t, IN(M_PITCH));
+    t->roll_rate = p + (q * sp + r * cp) * tt;
+    t->pitch_rate = q * cp - r * sp;
+    t->heading_rate = py_div(t, q * sp + r * cp, ct);
+}
+
 /* EnergyController.update */
 static void update(Tick *t, double *out) {
+    euler_rates(t);
     Condition c = {IN(M_AIRSPEED), IN(M_ALPHA), IN(M_BETA), IN(M_P),
                    IN(M_Q),        IN(M_R),     IN(M_DENSITY)};
     double dt = IN(DT);
@@ -587,7 +601,7 @@ static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         PyBuffer_Release(&params);
         return NULL;
     }
-    Tick t = {(const double *)params.buf, (double *)state.buf, in, OK};
+    Tick t = {(const double *)params.buf, (double *)state.buf, in, OK, 0.0, 0.0, 0.0};
     double out[N_OUTPUTS];
     update(&t, out);
     PyBuffer_Release(&params);

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 
 from harness.control.disturbance import AccelerationObserver
-from harness.control.energy_step import compiled_energy_step
+from harness.control.energy_step import MeasuredValues, compiled_energy_step
 from harness.control.gains import EnergyGains
 from harness.control.lateral import lateral_law
 from harness.control.longitudinal import (
@@ -180,6 +180,23 @@ class EnergyController:
             self.last = surfaces
             return ControlOutput(surfaces, demand, pitch)
         return self.update_reference(m, ref, dt_s)
+
+    def update_values(
+        self, values: MeasuredValues, ref: FlightSample, dt_s: float
+    ) -> ControlOutput:
+        """:meth:`update` from a measurement's values, on the compiled tick only (no
+        :class:`Measurement` built: ``ControllerSensors.measure_values``).
+
+        Raises
+        ------
+        RuntimeError
+            There is no compiled tick (``compiled`` is None): use :meth:`update`.
+        """
+        if self.compiled is None:
+            raise RuntimeError("update_values needs the compiled tick; use update()")
+        surfaces, demand, pitch = self.compiled.update_values(values, ref, dt_s)
+        self.last = surfaces
+        return ControlOutput(surfaces, demand, pitch)
 
     def update_reference(self, m: Measurement, ref: FlightSample, dt_s: float) -> ControlOutput:
         """:meth:`update` in Python, the reference the compiled tick is held to."""

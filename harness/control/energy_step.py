@@ -26,6 +26,28 @@ from harness.world.limits import AircraftLimits
 
 EXTENSION = "harness.control._energy_step"
 
+MeasuredValues = tuple[
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+    float,
+]
+"""A measurement's values in the step's order: airspeed [m/s], α, β, φ, θ, ψ [rad], p, q, r
+[rad/s], altitude [m], climb rate [m/s], density [kg/m³], the gusts' airspeed [m/s] and α
+[rad], whether the air moves (1.0 or 0.0), the steady air's vertical velocity [m/s]."""
+
 
 def _params(
     model: AircraftModel,
@@ -139,29 +161,22 @@ class CompiledEnergyStep:
     ) -> tuple[Surfaces, Surfaces, PitchReference]:
         """One control tick: the clipped surfaces, the demand and the pitch reference."""
         p, q, r = m.body_rates()
-        roll_rate, pitch_rate, heading_rate = m.euler_rates()
+        values = (
+            m.airspeed_mps, m.alpha_rad, m.beta_rad, m.roll_rad, m.pitch_rad, m.heading_rad,
+            p, q, r, m.altitude_m, m.climb_rate_mps, m.density_kgm3, m.gust_airspeed_mps,
+            m.gust_alpha_rad, 1.0 if m.air_moving else 0.0, m.steady_up_mps,
+        )  # fmt: skip
+        return self.update_values(values, ref, dt_s)
+
+    def update_values(
+        self, values: MeasuredValues, ref: FlightSample, dt_s: float
+    ) -> tuple[Surfaces, Surfaces, PitchReference]:
+        """:meth:`update` from the measurement's values (``ControllerSensors.measure_values``:
+        no :class:`Measurement` built; its Euler rates are computed in the step)."""
         out = self._step(
             self._params,
             self.state,
-            m.airspeed_mps,
-            m.alpha_rad,
-            m.beta_rad,
-            m.roll_rad,
-            m.pitch_rad,
-            m.heading_rad,
-            p,
-            q,
-            r,
-            roll_rate,
-            pitch_rate,
-            heading_rate,
-            m.altitude_m,
-            m.climb_rate_mps,
-            m.density_kgm3,
-            m.gust_airspeed_mps,
-            m.gust_alpha_rad,
-            1.0 if m.air_moving else 0.0,
-            m.steady_up_mps,
+            *values,
             ref.pitch_rad,
             ref.pitch_rate_radps,
             ref.pitch_accel_radps2,

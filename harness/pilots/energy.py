@@ -314,8 +314,12 @@ class EnergyPilot:
             self._sample = ref = self._guided(own, self.path_guidance)
         else:
             self._sample = ref = self.flight.at(own.t_s)
-        measured = self._sensors.measure(own, self._period_s)
-        out = self.controller.update(measured, ref, self._period_s)
+        if self.controller.compiled is not None:  # no Measurement built: its values
+            values = self._sensors.measure_values(own, self._period_s)
+            out = self.controller.update_values(values, ref, self._period_s)
+        else:
+            out = self.controller.update(self._sensors.measure(own, self._period_s), ref,
+                                         self._period_s)  # fmt: skip
         self._output = out
         self._command = self.controller.command(out.surfaces)
         self._record(own, ref, out)

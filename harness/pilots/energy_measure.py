@@ -5,8 +5,9 @@ optional low-pass on the air data, and the gusts' part of the air data
 
 import numpy as np
 
+from harness.control.energy_step import MeasuredValues
 from harness.control.gust import GustEstimator
-from harness.control.measure import Measurement
+from harness.control.measure import Measurement, plain_rates
 from harness.control.model import air_density_kgm3
 from harness.scenario.energy import NoiseSpec
 from harness.world.state import AircraftState
@@ -33,6 +34,29 @@ class ControllerSensors:
 
     def measure(self, s: AircraftState, dt_s: float) -> Measurement:
         """What the controller sees of ``s`` this control tick (``dt_s`` [s] since the last)."""
+        (airspeed, alpha, beta, roll, pitch, heading, _p, _q, _r, altitude, climb, density,
+         gust_airspeed, gust_alpha, moving, steady_up) = self.measure_values(s, dt_s)  # fmt: skip
+        return Measurement(
+            t_s=s.t_s,
+            airspeed_mps=airspeed,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            roll_rad=roll,
+            pitch_rad=pitch,
+            heading_rad=heading,
+            rates_radps=s.rates_radps,
+            altitude_m=altitude,
+            climb_rate_mps=climb,
+            density_kgm3=density,
+            gust_airspeed_mps=gust_airspeed,
+            gust_alpha_rad=gust_alpha,
+            air_moving=moving != 0.0,
+            steady_up_mps=steady_up,
+        )
+
+    def measure_values(self, s: AircraftState, dt_s: float) -> MeasuredValues:
+        """:meth:`measure`'s values in the compiled step's order (``MeasuredValues``), without
+        the :class:`Measurement` (one draw of the noise and one gust update, as it)."""
         n = self.noise
         gust = self._gusts.update(
             s.vel_enu_mps, s.wind_enu_mps, (s.roll_rad, s.pitch_rad, s.heading_rad), dt_s
@@ -59,20 +83,9 @@ class ControllerSensors:
                 pitch + ang * draw[3],
                 heading + ang * draw[4],
             )
-        return Measurement(
-            t_s=s.t_s,
-            airspeed_mps=airspeed,
-            alpha_rad=alpha,
-            beta_rad=beta,
-            roll_rad=roll,
-            pitch_rad=pitch,
-            heading_rad=heading,
-            rates_radps=s.rates_radps,
-            altitude_m=s.alt_msl_m,
-            climb_rate_mps=climb,
-            density_kgm3=air_density_kgm3(s),
-            gust_airspeed_mps=gust.airspeed_mps,
-            gust_alpha_rad=gust.alpha_rad,
-            air_moving=gust.moving,
-            steady_up_mps=gust.steady_up_mps,
-        )
+        p, q, r = plain_rates(s.rates_radps)
+        return (
+            airspeed, alpha, beta, roll, pitch, heading, p, q, r, s.alt_msl_m, climb,
+            air_density_kgm3(s), gust.airspeed_mps, gust.alpha_rad,
+            1.0 if gust.moving else 0.0, gust.steady_up_mps,
+        )  # fmt: skip

@@ -204,3 +204,46 @@ def test_a_logged_run_is_byte_identical_compiled_or_not(tmp_path: Path) -> None:
         assert done.returncode == 0, done.stderr
         logs[mode] = out.read_bytes()
     assert logs["compiled"] == logs["reference"]
+
+
+@needs_extension
+def test_the_measured_values_fly_as_the_measurement_does() -> None:
+    """The energy pilot hands the compiled tick the measurement's values (no Measurement
+    built): with the same noise draws, the same values and the same commands' bits."""
+    from harness.pilots.energy_measure import ControllerSensors
+    from harness.scenario.energy import NoiseSpec
+    from harness.world.aircraft import Controls
+    from harness.world.state import AircraftState
+
+    noise = NoiseSpec(enabled=True, filter_tau_s=0.5)
+    built = ControllerSensors(noise, np.random.default_rng(3), 10.0)
+    values_only = ControllerSensors(noise, np.random.default_rng(3), 10.0)
+    fast_a, _ = _controllers(EnergyGains())
+    fast_b, _ = _controllers(EnergyGains())
+    rng = np.random.default_rng(4)
+    for k in range(300):
+        m0, ref = _tick(rng, k, "altitude")
+        s = AircraftState(
+            t_s=m0.t_s,
+            pos_enu_m=np.zeros(3),
+            vel_enu_mps=np.array((rng.uniform(-5, 5), 150.0, m0.climb_rate_mps)),
+            lat_deg=45.0,
+            lon_deg=-73.0,
+            alt_msl_m=m0.altitude_m,
+            roll_rad=m0.roll_rad,
+            pitch_rad=m0.pitch_rad,
+            heading_rad=m0.heading_rad,
+            rates_radps=np.array(m0.body_rates()),
+            airspeed_mps=m0.airspeed_mps,
+            alpha_rad=m0.alpha_rad,
+            beta_rad=m0.beta_rad,
+            controls=Controls(0.0, 0.0, 0.0, (0.5,)),
+            climb_mps=m0.climb_rate_mps,
+            density_kgm3=m0.density_kgm3,
+            wind_enu_mps=np.array((rng.uniform(-8, 8), rng.uniform(-8, 8), 0.0)),
+        )
+        m = built.measure(s, 1 / 60)
+        values = values_only.measure_values(s, 1 / 60)
+        a = fast_a.update(m, ref, 1 / 60)
+        b = fast_b.update_values(values, ref, 1 / 60)
+        assert _bits(a) == _bits(b), f"tick {k}"
