@@ -2,11 +2,12 @@
 
 Each extension is one C file inside the package, built with the interpreter's own compiler
 settings (setuptools' ``build_ext``): an editable install puts it beside its source (by a
-rename, so a running process keeps the file it loaded), a wheel carries it. The file's
-SHA-256 is compiled in (``HARNESS_SOURCE_SHA256``): at import the harness compares it with
-the source beside it and flies the Python reference when they differ (a source edited since
-the build) or when no extension was built (no C compiler on the machine) —
-``harness.compiled`` says which. A source that does not compile fails the install.
+rename, so a running process keeps the file it loaded), a wheel carries it. The SHA-256 of the
+shared header (``harness/_compiled.h``) and the file is compiled in (``HARNESS_SOURCE_SHA256``):
+at import the harness compares it with the sources beside it and flies the Python reference
+when they differ (a source edited since the build) or when no extension was built (no C
+compiler on the machine) — ``harness.compiled`` says which. A source that does not compile
+fails the install.
 
 Floating point is compiled as Python computes it: IEEE double, no fused multiply-add, no
 fast-math, the same libm calls, so a compiled step gives the reference's bits.
@@ -22,22 +23,23 @@ from typing import Any
 
 from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 
-# Extension module name → its C source, relative to the project root.
-# Extension module name → its C source, relative to the project root (harness.compiled
-# lists the same, relative to the package).
-EXTENSIONS = {
-    "harness.control._energy_step": "harness/control/_energy_step.c",
-    "harness.world._state_read": "harness/world/_state_read.c",
-    "harness.pilots._autopilot_step": "harness/pilots/_autopilot_step.c",
-    "harness.metrics._control_stats": "harness/metrics/_control_stats.c",
-    "harness.smooth._reference_step": "harness/smooth/_reference_step.c",
-}
 COMPILE_ARGS = ["-O2", "-std=c11", "-ffp-contract=off", "-fno-fast-math"]
+HEADER = "harness/_compiled.h"  # what every extension includes
 
 
-def source_sha256(path: Path) -> str:
-    """The SHA-256 of a C source, as compiled into its extension."""
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+def source_sha256(header: Path, source: Path) -> str:
+    """The SHA-256 compiled into an extension: of the shared header and its C source (the
+    same as ``harness.compiled`` computes at import)."""
+    return hashlib.sha256(header.read_bytes() + source.read_bytes()).hexdigest()
+
+
+def extensions(root: Path) -> dict[str, str]:
+    """Every extension of the package: module name → its C source relative to ``root`` (each
+    ``harness/**/_*.c``; ``harness.compiled.EXTENSIONS`` lists the same, a test holds it)."""
+    return {
+        ".".join(p.relative_to(root).with_suffix("").parts): p.relative_to(root).as_posix()
+        for p in sorted((root / "harness").rglob("_*.c"))
+    }
 
 
 def build_extensions(root: Path, out: Path) -> dict[str, Path]:
@@ -57,9 +59,11 @@ def build_extensions(root: Path, out: Path) -> dict[str, Path]:
             name,
             [source],
             extra_compile_args=COMPILE_ARGS,
-            define_macros=[("HARNESS_SOURCE_SHA256", f'"{source_sha256(root / source)}"')],
+            define_macros=[
+                ("HARNESS_SOURCE_SHA256", f'"{source_sha256(root / HEADER, root / source)}"')
+            ],
         )
-        for name, source in EXTENSIONS.items()
+        for name, source in extensions(root).items()
     ]
     here = Path.cwd()
     os.chdir(root)

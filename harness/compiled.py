@@ -2,11 +2,11 @@
 
 Each step has its Python reference beside it (the code that documents the equations) and a C
 extension built at install (``hatch_build.py``) that computes the same bits faster; a test
-holds the two together. An extension is used only when it was built from the source beside
-it: the SHA-256 compiled into it must match its ``.c`` file's, so a source edited since the
-build (an editable install not yet rebuilt: ``scripts/setup``) falls back to the reference
-with a warning rather than flying stale code. ``HARNESS_PURE_PYTHON=1`` in the environment
-turns every extension off (the reference everywhere).
+holds the two together. An extension is used only when it was built from the sources beside
+it: the SHA-256 compiled into it must match that of the shared ``_compiled.h`` and its ``.c``
+file, so a source edited since the build (an editable install not yet rebuilt:
+``scripts/setup``) falls back to the reference with a warning rather than flying stale code.
+``HARNESS_PURE_PYTHON=1`` in the environment turns every extension off (the reference everywhere).
 """
 
 import hashlib
@@ -29,6 +29,13 @@ EXTENSIONS = {
 }
 
 _PACKAGE = Path(__file__).resolve().parent
+HEADER = _PACKAGE / "_compiled.h"  # shared by every extension, hashed with each source
+
+
+def _sha256(source: Path) -> str:
+    """What hatch_build.py compiles into an extension: the SHA-256 of the shared header and
+    its source."""
+    return hashlib.sha256(HEADER.read_bytes() + source.read_bytes()).hexdigest()
 
 
 def _status(name: str) -> tuple[ModuleType | None, str]:
@@ -40,7 +47,7 @@ def _status(name: str) -> tuple[ModuleType | None, str]:
         return None, "not built (no C compiler at install?): the Python reference runs"
     source = _PACKAGE / EXTENSIONS[name]
     built = getattr(module, "SOURCE_SHA256", "")
-    if not source.is_file() or hashlib.sha256(source.read_bytes()).hexdigest() != built:
+    if not (source.is_file() and HEADER.is_file()) or _sha256(source) != built:
         return None, f"stale (built from another {source.name}: run scripts/setup)"
     return module, "compiled"
 

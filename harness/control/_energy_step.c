@@ -19,13 +19,7 @@
  * and returns the 11 floats of OUTPUT_NAMES (the clipped surfaces, the demand, the pitch
  * reference). The *_NAMES tuples are exported so that the Python side packs by name.
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-
-#ifndef HARNESS_SOURCE_SHA256
-#define HARNESS_SOURCE_SHA256 ""
-#endif
+#include "../_compiled.h"
 
 /* ---- names (the order is the arrays' layout) ---------------------------------------- */
 
@@ -90,10 +84,6 @@ typedef struct {
     double roll_rate, pitch_rate, heading_rate; /* the Euler rates of the measurement */
 } Tick;
 
-/* max(a, b) and min(a, b): a unless b compares greater (smaller). */
-static inline double py_max(double a, double b) { return (b > a) ? b : a; }
-static inline double py_min(double a, double b) { return (b < a) ? b : a; }
-
 /* a / b, ZeroDivisionError on b == 0. */
 static inline double py_div(Tick *t, double a, double b) {
     if (b == 0.0) {
@@ -101,17 +91,6 @@ static inline double py_div(Tick *t, double a, double b) {
         return NAN;
     }
     return a / b;
-}
-
-/* CPython's float_rem (x % y, the sign of y). */
-static inline double py_mod(double vx, double wx) {
-    double mod = fmod(vx, wx);
-    if (mod) {
-        if ((wx < 0) != (mod < 0)) mod += wx;
-    } else {
-        mod = copysign(0.0, wx);
-    }
-    return mod;
 }
 
 /* CPython's float_pow for an integral exponent n (2 or 3 here): pow(|x|, n), negated for an
@@ -327,9 +306,6 @@ static PitchRef pitch_reference(Tick *t, const Condition *c) {
     out.accel = gamma_accel;
     return out;
 }
-
-/* harness.geometry.wrap_pi */
-static inline double wrap_pi(double x) { return py_mod(x + M_PI, 2.0 * M_PI) - M_PI; }
 
 typedef struct {
     double aileron, rudder, roll_accel, yaw_accel;
@@ -570,19 +546,6 @@ static void update(Tick *t, double *out) {
 
 /* ---- the module ----------------------------------------------------------------------- */
 
-static int get_doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable,
-                       const char *what) {
-    if (PyObject_GetBuffer(obj, view, PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    if (view->itemsize != sizeof(double) || view->format == NULL || strcmp(view->format, "d")
-        || view->len != n * (Py_ssize_t)sizeof(double)) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd doubles", what, n);
-        PyBuffer_Release(view);
-        return -1;
-    }
-    return 0;
-}
-
 static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     if (nargs != 2 + N_INPUTS) {
         PyErr_Format(PyExc_TypeError, "step() takes %d arguments (%zd given)", 2 + N_INPUTS,
@@ -590,14 +553,10 @@ static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         return NULL;
     }
     double in[N_INPUTS];
-    for (int i = 0; i < N_INPUTS; i++) {
-        PyObject *x = args[2 + i];
-        in[i] = PyFloat_CheckExact(x) ? PyFloat_AS_DOUBLE(x) : PyFloat_AsDouble(x);
-        if (in[i] == -1.0 && PyErr_Occurred()) return NULL;
-    }
+    if (arg_doubles(args + 2, N_INPUTS, in) < 0) return NULL;
     Py_buffer params, state;
-    if (get_doubles(args[0], &params, N_PARAMS, 0, "params") < 0) return NULL;
-    if (get_doubles(args[1], &state, N_STATE, 1, "state") < 0) {
+    if (double_buffer(args[0], &params, N_PARAMS, 0, "params") < 0) return NULL;
+    if (double_buffer(args[1], &state, N_STATE, 1, "state") < 0) {
         PyBuffer_Release(&params);
         return NULL;
     }
@@ -630,20 +589,6 @@ static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     return result;
 }
 
-static PyObject *names(const char **list, int n) {
-    PyObject *t = PyTuple_New(n);
-    if (t == NULL) return NULL;
-    for (int i = 0; i < n; i++) {
-        PyObject *s = PyUnicode_FromString(list[i]);
-        if (s == NULL) {
-            Py_DECREF(t);
-            return NULL;
-        }
-        PyTuple_SET_ITEM(t, i, s);
-    }
-    return t;
-}
-
 static PyMethodDef methods[] = {
     {"step", (PyCFunction)(void (*)(void))step, METH_FASTCALL,
      "step(params, state, *inputs) -> outputs: one control tick of the energy controller."},
@@ -656,11 +601,10 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_energy_step",
 PyMODINIT_FUNC PyInit__energy_step(void) {
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0
-        || PyModule_AddObject(m, "PARAM_NAMES", names(param_names, N_PARAMS)) < 0
-        || PyModule_AddObject(m, "STATE_NAMES", names(state_names, N_STATE)) < 0
-        || PyModule_AddObject(m, "INPUT_NAMES", names(input_names, N_INPUTS)) < 0
-        || PyModule_AddObject(m, "OUTPUT_NAMES", names(output_names, N_OUTPUTS)) < 0) {
+    const char *keys[] = {"PARAM_NAMES", "STATE_NAMES", "INPUT_NAMES", "OUTPUT_NAMES"};
+    PyObject *values[] = {name_tuple(param_names, N_PARAMS), name_tuple(state_names, N_STATE),
+                          name_tuple(input_names, N_INPUTS), name_tuple(output_names, N_OUTPUTS)};
+    if (add_constants(m, 4, keys, values) < 0) {
         Py_DECREF(m);
         return NULL;
     }

@@ -8,13 +8,7 @@
  * ControlMonitor._NAMES its count, minimum, maximum, largest |x| and sum of squares (NaN
  * samples skipped, as _Stat.add does). The inputs are INPUT_NAMES.
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-
-#ifndef HARNESS_SOURCE_SHA256
-#define HARNESS_SOURCE_SHA256 ""
-#endif
+#include "../_compiled.h"
 
 #define INPUTS(X)                                                                          \
     X(P) X(Q) X(R) X(ROLL) X(PITCH) X(HEADING) X(AIRSPEED) X(ALTITUDE) X(T)                \
@@ -39,18 +33,6 @@ enum { INPUTS(ENUM_I) N_INPUTS };
 #define NAME(n) #n,
 static const char *input_names[] = {INPUTS(NAME)};
 
-/* CPython's float_rem (x % y) and harness.geometry.wrap_pi */
-static double py_mod(double vx, double wx) {
-    double mod = fmod(vx, wx);
-    if (mod) {
-        if ((wx < 0) != (mod < 0)) mod += wx;
-    } else {
-        mod = copysign(0.0, wx);
-    }
-    return mod;
-}
-static inline double wrap_pi(double x) { return py_mod(x + M_PI, 2.0 * M_PI) - M_PI; }
-
 /* _Stat.add */
 static inline void add(double *stats, int k, double x) {
     if (x != x) return;
@@ -70,19 +52,9 @@ static PyObject *tick(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         return NULL;
     }
     double in[N_INPUTS];
-    for (int k = 0; k < N_INPUTS; k++) {
-        PyObject *x = args[1 + k];
-        in[k] = PyFloat_CheckExact(x) ? PyFloat_AS_DOUBLE(x) : PyFloat_AsDouble(x);
-        if (in[k] == -1.0 && PyErr_Occurred()) return NULL;
-    }
+    if (arg_doubles(args + 1, N_INPUTS, in) < 0) return NULL;
     Py_buffer view;
-    if (PyObject_GetBuffer(args[0], &view, PyBUF_FORMAT | PyBUF_WRITABLE) < 0) return NULL;
-    if (view.format == NULL || strcmp(view.format, "d")
-        || view.len != N_DOUBLES * (Py_ssize_t)sizeof(double)) {
-        PyBuffer_Release(&view);
-        PyErr_Format(PyExc_ValueError, "tick(): stats: expected %d doubles", N_DOUBLES);
-        return NULL;
-    }
+    if (double_buffer(args[0], &view, N_DOUBLES, 1, "stats") < 0) return NULL;
     double *st = view.buf;
     const double deg = in[IN_DEG];
 
@@ -128,20 +100,6 @@ static PyObject *tick(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     return PyFloat_FromDouble(roll_rate);
 }
 
-static PyObject *names(const char **list, int n) {
-    PyObject *t = PyTuple_New(n);
-    if (t == NULL) return NULL;
-    for (int k = 0; k < n; k++) {
-        PyObject *s = PyUnicode_FromString(list[k]);
-        if (s == NULL) {
-            Py_DECREF(t);
-            return NULL;
-        }
-        PyTuple_SET_ITEM(t, k, s);
-    }
-    return t;
-}
-
 static PyMethodDef methods[] = {
     {"tick", (PyCFunction)(void (*)(void))tick, METH_FASTCALL,
      "tick(stats, *inputs) -> roll rate: one control tick of the statistics."},
@@ -154,9 +112,9 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_control_stats",
 PyMODINIT_FUNC PyInit__control_stats(void) {
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0
-        || PyModule_AddObject(m, "STAT_NAMES", names(stat_names, N_STATS)) < 0
-        || PyModule_AddObject(m, "INPUT_NAMES", names(input_names, N_INPUTS)) < 0) {
+    const char *keys[] = {"STAT_NAMES", "INPUT_NAMES"};
+    PyObject *values[] = {name_tuple(stat_names, N_STATS), name_tuple(input_names, N_INPUTS)};
+    if (add_constants(m, 2, keys, values) < 0) {
         Py_DECREF(m);
         return NULL;
     }

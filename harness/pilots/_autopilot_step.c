@@ -9,13 +9,7 @@
  * integrators (heading, bank, altitude, pitch, speed), updated in place; the inputs are
  * INPUT_NAMES (the references now, the state, the tick).
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-
-#ifndef HARNESS_SOURCE_SHA256
-#define HARNESS_SOURCE_SHA256 ""
-#endif
+#include "../_compiled.h"
 
 #define PARAMS(X)                                                                          \
     X(G_MPS2) X(QBAR_TRIM) X(TRIM_THROTTLE) X(HEADING_RATE_GAIN) X(HEADING_INTEGRAL)       \
@@ -45,18 +39,6 @@ static inline double clip(double x, double limit) {
     return x > -limit ? x : -limit;
 }
 
-/* CPython's float_rem (x % y) and harness.geometry.wrap_pi */
-static double py_mod(double vx, double wx) {
-    double mod = fmod(vx, wx);
-    if (mod) {
-        if ((wx < 0) != (mod < 0)) mod += wx;
-    } else {
-        mod = copysign(0.0, wx);
-    }
-    return mod;
-}
-static inline double wrap_pi(double x) { return py_mod(x + M_PI, 2.0 * M_PI) - M_PI; }
-
 static int domain_error;
 static inline double checked(double x, double r) {
     if (isnan(r) && !isnan(x)) domain_error = 1;
@@ -69,18 +51,6 @@ static inline double add(double *integrals, int k, double limit, double x) {
     return integrals[k];
 }
 
-static int doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable, const char *what) {
-    if (PyObject_GetBuffer(obj, view, PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    if (view->format == NULL || strcmp(view->format, "d")
-        || view->len != n * (Py_ssize_t)sizeof(double)) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd doubles", what, n);
-        PyBuffer_Release(view);
-        return -1;
-    }
-    return 0;
-}
-
 static PyObject *law(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     if (nargs != 2 + N_INPUTS) {
         PyErr_Format(PyExc_TypeError, "law() takes %d arguments (%zd given)", 2 + N_INPUTS,
@@ -88,14 +58,10 @@ static PyObject *law(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         return NULL;
     }
     double in[N_INPUTS];
-    for (int k = 0; k < N_INPUTS; k++) {
-        PyObject *x = args[2 + k];
-        in[k] = PyFloat_CheckExact(x) ? PyFloat_AS_DOUBLE(x) : PyFloat_AsDouble(x);
-        if (in[k] == -1.0 && PyErr_Occurred()) return NULL;
-    }
+    if (arg_doubles(args + 2, N_INPUTS, in) < 0) return NULL;
     Py_buffer pv, iv;
-    if (doubles(args[0], &pv, N_PARAMS, 0, "params") < 0) return NULL;
-    if (doubles(args[1], &iv, N_INTEGRALS, 1, "integrals") < 0) {
+    if (double_buffer(args[0], &pv, N_PARAMS, 0, "params") < 0) return NULL;
+    if (double_buffer(args[1], &iv, N_INTEGRALS, 1, "integrals") < 0) {
         PyBuffer_Release(&pv);
         return NULL;
     }
@@ -153,20 +119,6 @@ static PyObject *law(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     return Py_BuildValue("(dddd)", aileron, elevator, rudder, throttle);
 }
 
-static PyObject *names(const char **list, int n) {
-    PyObject *t = PyTuple_New(n);
-    if (t == NULL) return NULL;
-    for (int k = 0; k < n; k++) {
-        PyObject *s = PyUnicode_FromString(list[k]);
-        if (s == NULL) {
-            Py_DECREF(t);
-            return NULL;
-        }
-        PyTuple_SET_ITEM(t, k, s);
-    }
-    return t;
-}
-
 static PyMethodDef methods[] = {
     {"law", (PyCFunction)(void (*)(void))law, METH_FASTCALL,
      "law(params, integrals, *inputs) -> (aileron, elevator, rudder, throttle)."},
@@ -178,10 +130,10 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_autopilot_step",
 PyMODINIT_FUNC PyInit__autopilot_step(void) {
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0
-        || PyModule_AddObject(m, "PARAM_NAMES", names(param_names, N_PARAMS)) < 0
-        || PyModule_AddObject(m, "INPUT_NAMES", names(input_names, N_INPUTS)) < 0
-        || PyModule_AddObject(m, "INTEGRAL_NAMES", names(integral_names, N_INTEGRALS)) < 0) {
+    const char *keys[] = {"PARAM_NAMES", "INPUT_NAMES", "INTEGRAL_NAMES"};
+    PyObject *values[] = {name_tuple(param_names, N_PARAMS), name_tuple(input_names, N_INPUTS),
+                          name_tuple(integral_names, N_INTEGRALS)};
+    if (add_constants(m, 3, keys, values) < 0) {
         Py_DECREF(m);
         return NULL;
     }

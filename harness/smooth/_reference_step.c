@@ -11,13 +11,7 @@
  *             altitude0) -> the 17 fields of FlightSample, in its order (pitch or altitude
  *             None: NaN in the sample)
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-
-#ifndef HARNESS_SOURCE_SHA256
-#define HARNESS_SOURCE_SHA256 ""
-#endif
+#include "../_compiled.h"
 
 enum { OK = 0, ERR_ZERO_DIVISION, ERR_RANGE };
 
@@ -88,21 +82,15 @@ static void scalar_at(int *err, const double *c, Py_ssize_t n, double initial, d
 
 /* the components' array of a reference (NULL view for None) */
 static int components(PyObject *obj, Py_buffer *view, const double **c, Py_ssize_t *n) {
-    if (PyObject_GetBuffer(obj, view, PyBUF_FORMAT) < 0) return -1;
-    if (view->format == NULL || strcmp(view->format, "d")
-        || view->len % (4 * (Py_ssize_t)sizeof(double))) {
+    if (double_buffer(obj, view, -1, 0, "components") < 0) return -1;
+    if (view->len % (4 * (Py_ssize_t)sizeof(double))) {
         PyBuffer_Release(view);
-        PyErr_SetString(PyExc_ValueError, "components: expected an array('d') of 4 per component");
+        PyErr_SetString(PyExc_ValueError, "components: expected 4 doubles per component");
         return -1;
     }
     *c = view->buf;
     *n = view->len / (4 * (Py_ssize_t)sizeof(double));
     return 0;
-}
-
-static int as_double(PyObject *x, double *out) {
-    *out = PyFloat_CheckExact(x) ? PyFloat_AS_DOUBLE(x) : PyFloat_AsDouble(x);
-    return (*out == -1.0 && PyErr_Occurred()) ? -1 : 0;
 }
 
 static PyObject *raise(int err) {
@@ -119,7 +107,7 @@ static PyObject *py_scalar_at(PyObject *self, PyObject *const *args, Py_ssize_t 
         return NULL;
     }
     double initial, t, out[4];
-    if (as_double(args[1], &initial) < 0 || as_double(args[2], &t) < 0) return NULL;
+    if (arg_double(args[1], &initial) < 0 || arg_double(args[2], &t) < 0) return NULL;
     Py_buffer view;
     const double *c;
     Py_ssize_t n;
@@ -139,7 +127,7 @@ static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t 
         return NULL;
     }
     double t, g;
-    if (as_double(args[0], &t) < 0 || as_double(args[1], &g) < 0) return NULL;
+    if (arg_double(args[0], &t) < 0 || arg_double(args[1], &g) < 0) return NULL;
     double refs[4][4];
     int present[4];
     int err = OK;
@@ -148,7 +136,7 @@ static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t 
         present[k] = comps != Py_None;
         if (!present[k]) continue;
         double initial;
-        if (as_double(args[3 + 2 * k], &initial) < 0) return NULL;
+        if (arg_double(args[3 + 2 * k], &initial) < 0) return NULL;
         Py_buffer view;
         const double *c;
         Py_ssize_t n;
@@ -208,7 +196,7 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_reference_step",
 PyMODINIT_FUNC PyInit__reference_step(void) {
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0) {
+    if (add_constants(m, 0, NULL, NULL) < 0) {
         Py_DECREF(m);
         return NULL;
     }

@@ -11,13 +11,7 @@
  * FRAME_NAMES: the frame's ECEF origin, its rotation's rows, WGS-84's a and e², and the
  * feet-to-metres and slug/ft³-to-kg/m³ factors.
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-
-#ifndef HARNESS_SOURCE_SHA256
-#define HARNESS_SOURCE_SHA256 ""
-#endif
+#include "../_compiled.h"
 
 enum {
     F_OX, F_OY, F_OZ, F_A, F_B, F_C, F_D, F_E, F_F, F_G, F_H, F_I, F_WGS84_A, F_WGS84_E2,
@@ -27,17 +21,6 @@ static const char *frame_names[] = {
     "OX", "OY", "OZ", "A", "B", "C", "D", "E", "F", "G", "H", "I", "WGS84_A", "WGS84_E2",
     "FT_TO_M", "SLUG_FT3_TO_KG_M3"};
 #define N_PROPS 24
-
-/* CPython's float_rem (x % y). */
-static double py_mod(double vx, double wx) {
-    double mod = fmod(vx, wx);
-    if (mod) {
-        if ((wx < 0) != (mod < 0)) mod += wx;
-    } else {
-        mod = copysign(0.0, wx);
-    }
-    return mod;
-}
 
 /* math.sin/cos/sqrt: ValueError where a non-NaN argument gives NaN. */
 static int domain_error = 0;
@@ -69,13 +52,7 @@ static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t na
         return NULL;
     }
     Py_buffer view;
-    if (PyObject_GetBuffer(args[2], &view, PyBUF_FORMAT) < 0) return NULL;
-    if (view.format == NULL || strcmp(view.format, "d")
-        || view.len != N_FRAME * (Py_ssize_t)sizeof(double)) {
-        PyBuffer_Release(&view);
-        PyErr_Format(PyExc_ValueError, "read(): frame: expected %d doubles", N_FRAME);
-        return NULL;
-    }
+    if (double_buffer(args[2], &view, N_FRAME, 0, "frame") < 0) return NULL;
     double fr[N_FRAME];
     memcpy(fr, view.buf, sizeof fr);
     PyBuffer_Release(&view);
@@ -154,20 +131,6 @@ static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t na
                          rho * fr[F_SLUG_FT3_TO_KG_M3], -vd * ft, pos, vel, wind, throttles);
 }
 
-static PyObject *names(void) {
-    PyObject *t = PyTuple_New(N_FRAME);
-    if (t == NULL) return NULL;
-    for (int k = 0; k < N_FRAME; k++) {
-        PyObject *s = PyUnicode_FromString(frame_names[k]);
-        if (s == NULL) {
-            Py_DECREF(t);
-            return NULL;
-        }
-        PyTuple_SET_ITEM(t, k, s);
-    }
-    return t;
-}
-
 static PyMethodDef methods[] = {
     {"read", (PyCFunction)(void (*)(void))state_read, METH_FASTCALL,
      "read(getters, throttle_getters, frame) -> the state's values (see the module)."},
@@ -179,9 +142,10 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_state_read",
 PyMODINIT_FUNC PyInit__state_read(void) {
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    if (PyModule_AddStringConstant(m, "SOURCE_SHA256", HARNESS_SOURCE_SHA256) < 0
-        || PyModule_AddIntConstant(m, "N_PROPS", N_PROPS) < 0
-        || PyModule_AddObject(m, "FRAME_NAMES", names()) < 0) {
+    const char *keys[] = {"FRAME_NAMES"};
+    PyObject *values[] = {name_tuple(frame_names, N_FRAME)};
+    if (add_constants(m, 1, keys, values) < 0
+        || PyModule_AddIntConstant(m, "N_PROPS", N_PROPS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

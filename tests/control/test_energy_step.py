@@ -247,3 +247,16 @@ def test_the_measured_values_fly_as_the_measurement_does() -> None:
         a = fast_a.update(m, ref, 1 / 60)
         b = fast_b.update_values(values, ref, 1 / 60)
         assert _bits(a) == _bits(b), f"tick {k}"
+
+
+def test_the_package_lists_every_extension_the_build_compiles() -> None:
+    """``harness.compiled.EXTENSIONS`` (what the harness loads and reports) names exactly the
+    package's ``_*.c`` sources, which ``hatch_build.py`` compiles."""
+    sources = sorted((ROOT / "harness").rglob("_*.c"))
+    expected = {
+        ".".join(p.relative_to(ROOT).with_suffix("").parts): p.relative_to(
+            ROOT / "harness"
+        ).as_posix()
+        for p in sources
+    }
+    assert expected == compiled.EXTENSIONS
