@@ -7,6 +7,11 @@ module installs, through the interpreter's own ``_signal`` (no ``enum``, no ``si
 wrapper to import first), handlers that end the process with one line and the shell's code
 (130, 143, 129); :func:`harness.cli.main` then installs its own. Only the console command
 imports it: a program importing :mod:`harness` keeps its own handlers.
+
+The command also turns off pydantic's plugin discovery (``PYDANTIC_DISABLE_PLUGINS``, unless
+the environment sets it): the scenario models would otherwise scan every installed package's
+entry points at the first model built, about 20 ms of each command's start. A program that
+imports :mod:`harness` keeps its plugins.
 """
 
 import _signal
@@ -26,6 +31,8 @@ def _stop(signum: int, frame: object) -> None:
 
 for _signum in _LINES:
     _signal.signal(_signum, _stop)
+
+os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
 
 
 def main() -> int:

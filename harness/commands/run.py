@@ -209,14 +209,14 @@ def _start_live(endpoint: str | None, name: str, console: Console, made: list[Pa
 
 
 def _run_with_progress(scenario, text, log_path, console, stop, realtime=None, live=None):  # type: ignore[no-untyped-def]
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
     from harness.run.pacing import wall_clock_pacer
     from harness.run.runner import run_scenario
 
     pace = wall_clock_pacer(realtime) if realtime is not None else None
     if not console.is_terminal:
         return run_scenario(scenario, text, log_path, stop=stop, pace=pace, live=live)
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn  # a bar to draw
+
     with Progress(
         TextColumn(f"[bold]{scenario.name}"),
         BarColumn(),

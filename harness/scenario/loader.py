@@ -1,7 +1,6 @@
 """Load scenario YAML into a validated :class:`Scenario`, with ``FILE:LINE:COL`` errors."""
 
 import contextlib
-import io
 import os
 import stat
 from collections.abc import Sequence
@@ -9,15 +8,13 @@ from pathlib import Path
 from typing import Any, TypeVar, get_args
 
 from pydantic import BaseModel, ValidationError
-from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
-from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
 from harness.errors import HarnessError, ScenarioError
 from harness.scenario.model import Scenario
 from harness.scenario.planners import section_model
 from harness.scenario.rules import FieldError
-from harness.scenario.yaml_limits import MAX_FILE_BYTES, check_limits
+from harness.scenario.yaml_limits import MAX_FILE_BYTES, load_checked
 
 MAX_ERROR_LINES = 10  # the first errors, then a count: 20 000 unknown keys stay readable
 _UNION_TAGS = frozenset({"enu", "geodetic", "autopilot", "sense_and_avoid", "energy"})
@@ -188,18 +185,7 @@ def _override(data: CommentedMap, item: str, filename: str) -> None:
 
 
 def _parse_yaml(text: str, filename: str) -> Any:
-    check_limits(text, filename)
-    yaml = YAML(typ="rt")
-    yaml.allow_duplicate_keys = False
-    try:
-        return yaml.load(io.StringIO(text))
-    except MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f"{mark.line + 1}:{mark.column + 1}" if mark is not None else "1:1"
-        problem = exc.problem or exc.context or "malformed YAML"
-        raise ScenarioError(f"{filename}:{where}: invalid YAML: {problem}") from None
-    except YAMLError as exc:
-        raise ScenarioError(f"{filename}:1:1: invalid YAML: {exc}") from None
+    return load_checked(text, filename)
 
 
 def _plain(node: Any) -> Any:

@@ -5,12 +5,16 @@ copying it, so nine anchors of nine aliases each (the "billion laughs") are a fe
 that expand to a billion scalars once the document is turned into plain data; and a deep
 nesting of ``[`` overflows the recursive composer. The parser itself is an iterative state
 machine, so walking its events is linear in the text and bounded in memory: this module walks
-them once, measuring the nesting depth and the size every anchor would expand to, and refuses
-a document past the limits with a located one-line error before it is composed.
+them as the composer takes them (one pass builds the document and measures it), counting the
+nesting depth and the size every anchor would expand to, and refuses a document past the
+limits with a located one-line error at the event that crosses them.
 """
 
+import contextlib
 import io
+from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 from ruamel.yaml import YAML
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
@@ -22,6 +26,7 @@ from ruamel.yaml.events import (
     SequenceEndEvent,
     SequenceStartEvent,
 )
+from ruamel.yaml.parser import RoundTripParser
 from ruamel.yaml.reader import ReaderError
 
 from harness.errors import ScenarioError
@@ -39,8 +44,77 @@ class _Open:
     nodes: int = 1
 
 
-def check_limits(text: str, filename: str) -> None:
-    """Refuse YAML nested deeper than :data:`MAX_DEPTH` or expanding past :data:`MAX_NODES`.
+class _Limits:
+    """The running measure of an event stream: nesting depth and expanded node count."""
+
+    def __init__(self, filename: str) -> None:
+        self.filename = filename
+        self.sizes: dict[str, int] = {}  # anchor -> expanded node count
+        self.stack: list[_Open] = []
+        self.total = 0
+
+    def feed(self, event: Any) -> None:
+        """Account for one parser event; raise :class:`ScenarioError` past a limit."""
+        if not isinstance(event, NodeEvent | MappingEndEvent | SequenceEndEvent):
+            return
+        stack = self.stack
+        if isinstance(event, MappingStartEvent | SequenceStartEvent):
+            if len(stack) >= MAX_DEPTH:
+                raise ScenarioError(
+                    f"{self._where(event)}: nested deeper than {MAX_DEPTH} levels, expected a"
+                    " scenario (mappings and lists a few levels deep)"
+                )
+            stack.append(_Open(event.anchor))
+            return
+        if isinstance(event, MappingEndEvent | SequenceEndEvent):
+            done = stack.pop()
+            if done.anchor is not None:
+                self.sizes[done.anchor] = done.nodes
+            size = done.nodes
+        elif isinstance(event, AliasEvent):
+            if any(o.anchor == event.anchor for o in stack):
+                raise ScenarioError(
+                    f"{self._where(event)}: the alias *{event.anchor} refers to a node that"
+                    " contains it, expected an alias to a finished node"
+                )
+            size = self.sizes.get(str(event.anchor), 1)
+        else:  # a scalar
+            size = 1
+            if event.anchor is not None:
+                self.sizes[event.anchor] = 1
+        if stack:
+            stack[-1].nodes += size
+        else:
+            self.total += size
+        if self.total + sum(o.nodes for o in stack) > MAX_NODES:
+            raise ScenarioError(
+                f"{self._where(event)}: expands to more than {MAX_NODES} values through its"
+                " aliases (&anchor/*alias), expected a scenario of at most that many"
+            )
+
+    def _where(self, event: Any) -> str:
+        mark = event.start_mark
+        return f"{self.filename}:{mark.line + 1}:{mark.column + 1}"
+
+
+class _CheckedParser(RoundTripParser):
+    """ruamel's round-trip parser measuring each event as the composer takes it, so that one
+    pass both checks the limits and builds the document: every event goes through
+    ``get_event`` once, in order, and a limit is refused at the event that crosses it, before
+    the composer goes deeper or anything is constructed."""
+
+    limits: _Limits
+
+    def get_event(self) -> Any:
+        event = super().get_event()
+        self.limits.feed(event)
+        return event
+
+
+def load_checked(text: str, filename: str) -> Any:
+    """Parse and compose a YAML document in one pass, refusing it past :data:`MAX_DEPTH`
+    levels of nesting or :data:`MAX_NODES` values once its aliases are expanded (ruamel's
+    round-trip containers; duplicate keys refused).
 
     Parameters
     ----------
@@ -52,50 +126,23 @@ def check_limits(text: str, filename: str) -> None:
     Raises
     ------
     ScenarioError
-        ``FILE:LINE:COL: ...`` at the node where a limit is crossed, or at a YAML syntax error.
+        ``FILE:LINE:COL: ...`` at the node where a limit is crossed, or ``FILE:LINE:COL:
+        invalid YAML: ...`` at any other fault of the document (a syntax error, a duplicate
+        key, a character YAML does not allow).
     """
-    sizes: dict[str, int] = {}  # anchor -> expanded node count
-    stack: list[_Open] = []
-    total = 0
+    yaml = YAML(typ="rt")
+    yaml.allow_duplicate_keys = False
+    yaml.Parser = _CheckedParser
+    yaml.parser.limits = _Limits(filename)  # the parser this YAML object loads with
+    with yaml_errors(text, filename):
+        return yaml.load(io.StringIO(text))
+
+
+@contextlib.contextmanager
+def yaml_errors(text: str, filename: str) -> Iterator[None]:
+    """ruamel's reader and parser faults as one-line located :class:`ScenarioError`."""
     try:
-        for event in YAML(typ="rt").parse(io.StringIO(text)):
-            if not isinstance(event, NodeEvent | MappingEndEvent | SequenceEndEvent):
-                continue
-            mark = event.start_mark
-            where = f"{filename}:{mark.line + 1}:{mark.column + 1}"
-            if isinstance(event, MappingStartEvent | SequenceStartEvent):
-                if len(stack) >= MAX_DEPTH:
-                    raise ScenarioError(
-                        f"{where}: nested deeper than {MAX_DEPTH} levels, expected a scenario"
-                        " (mappings and lists a few levels deep)"
-                    )
-                stack.append(_Open(event.anchor))
-                continue
-            if isinstance(event, MappingEndEvent | SequenceEndEvent):
-                done = stack.pop()
-                if done.anchor is not None:
-                    sizes[done.anchor] = done.nodes
-                size = done.nodes
-            elif isinstance(event, AliasEvent):
-                if any(o.anchor == event.anchor for o in stack):
-                    raise ScenarioError(
-                        f"{where}: the alias *{event.anchor} refers to a node that contains it,"
-                        " expected an alias to a finished node"
-                    )
-                size = sizes.get(str(event.anchor), 1)
-            else:  # a scalar
-                size = 1
-                if event.anchor is not None:
-                    sizes[event.anchor] = 1
-            if stack:
-                stack[-1].nodes += size
-            else:
-                total += size
-            if total + sum(o.nodes for o in stack) > MAX_NODES:
-                raise ScenarioError(
-                    f"{where}: expands to more than {MAX_NODES} values through its aliases"
-                    " (&anchor/*alias), expected a scenario of at most that many"
-                )
+        yield
     except ReaderError as exc:
         line = text.count("\n", 0, exc.position) + 1
         column = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1

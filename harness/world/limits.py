@@ -6,6 +6,7 @@ Stock JSBSim models have no such file and get generic defaults, marked by ``gene
 and a ``source`` that says so.
 """
 
+import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -233,5 +234,13 @@ def load_limits(model_name: str) -> AircraftLimits:
     location = resolve_model(model_name)
     path = location.aircraft_dir / model_name / LIMITS_FILE
     if location.project and path.is_file():
-        return read_limits_file(path, model_name)
+        stat = path.stat()
+        return _read_limits_cached(path, model_name, stat.st_mtime_ns, stat.st_size)
     return generic_limits(model_name)
+
+
+@functools.lru_cache(maxsize=64)
+def _read_limits_cached(path: Path, model_name: str, mtime_ns: int, size: int) -> AircraftLimits:
+    """:func:`read_limits_file` once per file version (a run's pilots each load their model's
+    limits; the result is frozen). An edited file (its time or size) is read again."""
+    return read_limits_file(path, model_name)
