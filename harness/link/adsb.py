@@ -35,12 +35,14 @@ units; ``harness.link.receiver.LinkReceiver`` is the hostile-input-safe path fro
 import enum
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.geometry import wrap_2pi
 from harness.link.frames import GeodeticToEnu
+from harness.link.packing import pack_fields
 from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M
 from harness.world.state import AircraftState
 
@@ -206,8 +208,8 @@ def _round_clip(x: float, lo: int, hi: int) -> int:
 class AdsbEncoder:
     """Packs ``ADSB_VEHICLE`` datagrams as one MAVLink 2 sender (system, component).
 
-    Packing goes through a pymavlink ``MAVLink`` object with no file; the sequence number
-    advances by one per datagram, so the bytes are deterministic.
+    The sender is a pymavlink ``MAVLink`` object with no file; the sequence number advances
+    by one per datagram, so the bytes are deterministic.
 
     Parameters
     ----------
@@ -236,6 +238,12 @@ class AdsbEncoder:
         -------
         pymavlink.dialects.v20.common.MAVLink_adsb_vehicle_message
         """
+        return mavlink.MAVLink_adsb_vehicle_message(**self.fields(state, identity, tslc_s))
+
+    def fields(
+        self, state: AircraftState, identity: AdsbIdentity, tslc_s: float = 0.0
+    ) -> dict[str, Any]:
+        """The ``ADSB_VEHICLE`` fields of :meth:`message`, by name."""
         ve, vn, vu = (float(v) for v in state.vel_enu_mps)
         flags = int(FULL_FLAGS)
         if identity.callsign:
@@ -244,33 +252,27 @@ class AdsbEncoder:
             flags |= _SQUAWK
         course = wrap_2pi(math.atan2(ve, vn))
         heading_cdeg = round(math.degrees(course) * CDEG_PER_DEG) % 36000
-        return mavlink.MAVLink_adsb_vehicle_message(
-            ICAO_address=identity.icao,
-            lat=_round_clip(state.lat_deg * DEGE7_PER_DEG, -900_000_000, 900_000_000),
-            lon=_round_clip(state.lon_deg * DEGE7_PER_DEG, -1_800_000_000, 1_800_000_000),
-            altitude_type=mavlink.ADSB_ALTITUDE_TYPE_GEOMETRIC,
-            altitude=_round_clip(state.alt_msl_m * MM_PER_M, _INT32_MIN, _INT32_MAX),
-            heading=heading_cdeg,
-            hor_velocity=_round_clip(math.hypot(ve, vn) * CM_PER_M, 0, _UINT16_MAX),
-            ver_velocity=_round_clip(vu * CM_PER_M, _INT16_MIN, _INT16_MAX),
-            callsign=identity.callsign.upper().encode("ascii"),
-            emitter_type=int(identity.emitter_type),
-            tslc=_round_clip(tslc_s, 0, _UINT8_MAX),
-            flags=flags,
-            squawk=identity.squawk if identity.squawk is not None else 0,
-        )
+        return {
+            "ICAO_address": identity.icao,
+            "lat": _round_clip(state.lat_deg * DEGE7_PER_DEG, -900_000_000, 900_000_000),
+            "lon": _round_clip(state.lon_deg * DEGE7_PER_DEG, -1_800_000_000, 1_800_000_000),
+            "altitude_type": mavlink.ADSB_ALTITUDE_TYPE_GEOMETRIC,
+            "altitude": _round_clip(state.alt_msl_m * MM_PER_M, _INT32_MIN, _INT32_MAX),
+            "heading": heading_cdeg,
+            "hor_velocity": _round_clip(math.hypot(ve, vn) * CM_PER_M, 0, _UINT16_MAX),
+            "ver_velocity": _round_clip(vu * CM_PER_M, _INT16_MIN, _INT16_MAX),
+            "callsign": identity.callsign.upper().encode("ascii"),
+            "emitter_type": int(identity.emitter_type),
+            "tslc": _round_clip(tslc_s, 0, _UINT8_MAX),
+            "flags": flags,
+            "squawk": identity.squawk if identity.squawk is not None else 0,
+        }
 
     def encode(self, state: AircraftState, identity: AdsbIdentity, tslc_s: float = 0.0) -> bytes:
-        """Pack one ``ADSB_VEHICLE`` datagram (MAVLink 2 bytes); see ``message``."""
-        msg = self.message(state, identity, tslc_s)
-        return pack(self._mav, msg)
-
-
-def pack(mav: mavlink.MAVLink, msg: mavlink.MAVLink_message) -> bytes:
-    """Pack a message with a sender's ids and sequence number, then advance the sequence."""
-    data = bytes(msg.pack(mav))
-    mav.seq = (mav.seq + 1) % 256
-    return data
+        """Pack one ``ADSB_VEHICLE`` datagram (MAVLink 2 bytes); see :meth:`message` (the same
+        bytes, packed from the fields: :func:`harness.link.packing.pack_fields`)."""
+        fields = self.fields(state, identity, tslc_s)
+        return pack_fields(self._mav, mavlink.MAVLink_adsb_vehicle_message, **fields)
 
 
 def decode_adsb(

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 
 from pymavlink.dialects.v20 import common as mavlink
 
-from harness.link.adsb import pack
+from harness.link.packing import pack
 
 __all__ = [
     "STREAMS",

@@ -26,7 +26,8 @@ from typing import Protocol
 from pymavlink.dialects.v20 import common as mavlink
 
 from harness.geometry import wrap_2pi, wrap_pi
-from harness.link.adsb import AdsbReport, pack
+from harness.link.adsb import AdsbReport
+from harness.link.packing import pack_fields
 from harness.units import CDEG_PER_DEG, CM_PER_M, DEGE7_PER_DEG, MM_PER_M, MS_PER_S
 from harness.world.state import AircraftState
 
@@ -105,7 +106,9 @@ class OwnshipEncoder:
         Its custom mode uses ArduPlane's numbers, the ones ground stations name for a fixed
         wing: AUTO (10) on the plan, AVOID_ADSB (14) while the station reports a threat.
         """
-        msg = mavlink.MAVLink_heartbeat_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_heartbeat_message,
             type=mavlink.MAV_TYPE_FIXED_WING,
             autopilot=mavlink.MAV_AUTOPILOT_GENERIC,
             base_mode=mavlink.MAV_MODE_FLAG_SAFETY_ARMED
@@ -115,12 +118,13 @@ class OwnshipEncoder:
             system_status=mavlink.MAV_STATE_ACTIVE,
             mavlink_version=3,
         )
-        return pack(self._mav, msg)
 
     def global_position_int(self, state: AircraftState) -> bytes:
         """GLOBAL_POSITION_INT of a state (degE7, mm, NED cm/s, cdeg)."""
         v = state.vel_enu_mps
-        msg = mavlink.MAVLink_global_position_int_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_global_position_int_message,
             time_boot_ms=_boot_ms(state.t_s),
             lat=round(state.lat_deg * DEGE7_PER_DEG),
             lon=round(state.lon_deg * DEGE7_PER_DEG),
@@ -131,12 +135,13 @@ class OwnshipEncoder:
             vz=round(-state.vertical_speed_mps * CM_PER_M),
             hdg=round(math.degrees(wrap_2pi(state.heading_rad)) * CDEG_PER_DEG) % 36000,
         )
-        return pack(self._mav, msg)
 
     def attitude(self, state: AircraftState) -> bytes:
         """ATTITUDE of a state (rad, rad/s; yaw in [−π, π))."""
         p, q, r = (float(x) for x in state.rates_radps)
-        msg = mavlink.MAVLink_attitude_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_attitude_message,
             time_boot_ms=_boot_ms(state.t_s),
             roll=state.roll_rad,
             pitch=state.pitch_rad,
@@ -145,7 +150,6 @@ class OwnshipEncoder:
             pitchspeed=q,
             yawspeed=r,
         )
-        return pack(self._mav, msg)
 
     @property
     def mav(self) -> mavlink.MAVLink:
@@ -154,7 +158,9 @@ class OwnshipEncoder:
 
     def collision_cleared(self, icao: int) -> bytes:
         """COLLISION saying a threat is over: threat level NONE, action NONE."""
-        msg = mavlink.MAVLink_collision_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_collision_message,
             src=mavlink.MAV_COLLISION_SRC_ADSB,
             id=icao,
             action=int(CollisionAction.NONE),
@@ -163,7 +169,6 @@ class OwnshipEncoder:
             altitude_minimum_delta=0.0,
             horizontal_minimum_delta=0.0,
         )
-        return pack(self._mav, msg)
 
     def adsb_vehicle(self, report: AdsbReport) -> bytes:
         """ADSB_VEHICLE forwarding a received report to the ground station, as an autopilot
@@ -174,7 +179,9 @@ class OwnshipEncoder:
             return int(min(max(round(x * scale), lo), hi)) if math.isfinite(x) else 0
 
         course = report.course_rad
-        msg = mavlink.MAVLink_adsb_vehicle_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_adsb_vehicle_message,
             ICAO_address=report.icao,
             lat=whole(report.lat_deg, DEGE7_PER_DEG, -900_000_000, 900_000_000),
             lon=whole(report.lon_deg, DEGE7_PER_DEG, -1_800_000_000, 1_800_000_000),
@@ -189,13 +196,14 @@ class OwnshipEncoder:
             flags=int(report.flags),
             squawk=report.squawk if report.squawk is not None else 0,
         )
-        return pack(self._mav, msg)
 
     def collision(
         self, conflict: CollisionReport, action: CollisionAction = CollisionAction.REPORT
     ) -> bytes:
         """COLLISION for one conflict (src ADSB, id = ICAO)."""
-        msg = mavlink.MAVLink_collision_message(
+        return pack_fields(
+            self._mav,
+            mavlink.MAVLink_collision_message,
             src=mavlink.MAV_COLLISION_SRC_ADSB,
             id=conflict.icao,
             action=int(action),
@@ -204,4 +212,3 @@ class OwnshipEncoder:
             altitude_minimum_delta=conflict.vertical_miss_m,
             horizontal_minimum_delta=conflict.horizontal_miss_m,
         )
-        return pack(self._mav, msg)

@@ -6,8 +6,9 @@ import struct
 import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
-from harness.link.adsb import AdsbEncoder, AdsbFlags, AdsbIdentity, pack
+from harness.link.adsb import AdsbEncoder, AdsbFlags, AdsbIdentity
 from harness.link.ownship import OwnshipEncoder
+from harness.link.packing import pack
 from harness.link.receiver import LinkReceiver, ReceiverConfig, RejectReason
 from harness.world.frames import EnuFrame
 from harness.world.state import kinematic_state
