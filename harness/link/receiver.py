@@ -1,7 +1,9 @@
 """The ADS-B link receiver: raw datagrams in, valid ``AdsbReport``s out, rejects counted.
 
 Every datagram is parsed on its own (a fresh pymavlink parser with ``robust_parsing=True``),
-so a truncated or corrupt datagram can never swallow the bytes of the next one. Nothing a
+so a truncated or corrupt datagram can never swallow the bytes of the next one; a datagram
+that is exactly one valid, unsigned MAVLink 2 frame (every genuine report) is decoded by
+pymavlink's ``decode`` alone, which is all the parser would do with it. Nothing a
 sender puts on the wire can make ``LinkReceiver.receive`` raise.
 
 How pymavlink reports trouble with ``robust_parsing``: bytes before a start marker come back
@@ -56,6 +58,8 @@ from harness.link.frames import GeodeticToEnu
 _COORDS, _ALTITUDE = int(AdsbFlags.VALID_COORDS), int(AdsbFlags.VALID_ALTITUDE)
 _HEADING = int(AdsbFlags.VALID_HEADING)
 _START_MARKERS = (0xFD, 0xFE)  # MAVLink 2 and MAVLink 1
+_V2_MARKER = 0xFD
+_V2_FRAME_MIN = 12  # [B] a MAVLink 2 frame's header and checksum around its payload
 GCS_SYSTEM_ID = 255  # the system id ground stations use by convention
 
 
@@ -182,6 +186,7 @@ class LinkReceiver:
         self._counts: Counter[str] = Counter()
         self._last: dict[int, _LastFix] = {}
         self._from_gcs: list[mavlink.MAVLink_message] = []
+        self._decoder = mavlink.MAVLink(None)  # decodes single frames (_one_frame); no state
 
     @property
     def counts(self) -> RejectCounts:
@@ -229,6 +234,9 @@ class LinkReceiver:
         if not data or (self.config.start_marker_first and data[0] not in _START_MARKERS):
             self._reject(RejectReason.GARBAGE)
             return []
+        one = self._one_frame(data)
+        if one is not None:
+            return [one]
         mav = mavlink.MAVLink(None)
         mav.robust_parsing = True
         out: list[mavlink.MAVLink_message] = []
@@ -253,6 +261,31 @@ class LinkReceiver:
         if mav.buf_len() > 0:
             self._reject(RejectReason.TRUNCATED)
         return out
+
+    def _one_frame(self, data: bytes) -> mavlink.MAVLink_message | None:
+        """The message of a datagram that is exactly one valid, unsigned MAVLink 2 frame of a
+        known message, else None (and the datagram goes through the parser).
+
+        For such a datagram the parser's only work is its ``decode`` of the whole datagram:
+        the same message, decoded here without the parser's buffering; anything else (a bad
+        checksum, an unknown id, a second frame, a short or long datagram, a signature)
+        returns None before or after ``decode`` and is parsed and counted as always.
+        """
+        if (
+            len(data) < _V2_FRAME_MIN
+            or data[0] != _V2_MARKER
+            or data[2] != 0  # incompat flags: none (unsigned)
+            or len(data) != data[1] + _V2_FRAME_MIN
+            or self.config.max_packets_per_datagram < 1
+        ):
+            return None
+        try:
+            msg = self._decoder.decode(bytearray(data))
+        except Exception:  # the parser meets the same fault and counts it
+            return None
+        if isinstance(msg, mavlink.MAVLink_bad_data | mavlink.MAVLink_unknown):
+            return None
+        return msg
 
     def take_ground_station(self) -> list[mavlink.MAVLink_message]:
         """The ground-station messages parsed since the last call (for answering)."""
