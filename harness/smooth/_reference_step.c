@@ -7,6 +7,9 @@
  * A reference is passed as its initial value and an array('d') of its components, four
  * doubles each: shape (0 a step, 1 a slope change), t0 [s], size, omega_n [rad/s].
  *   scalar_at(components, initial, t) -> (value, rate, accel, jerk)
+ *   scalar_eval(components, initial, times, out) -> None: ScalarReference.eval_reference at
+ *             N times (a buffer of N doubles), written into out (4 N doubles: value, rate,
+ *             accel and jerk rows), numpy's element-wise operations in numpy's order
  *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
  *             altitude0) -> the 17 fields of FlightSample, in its order (pitch or altitude
  *             None: NaN in the sample)
@@ -80,6 +83,55 @@ static void scalar_at(int *err, const double *c, Py_ssize_t n, double initial, d
     out[3] = j;
 }
 
+/* np.maximum(x, 0.0): x when x >= 0 or x is NaN, else 0 (numpy's order of the test) */
+static inline double np_max0(double x) { return (x >= 0.0 || isnan(x)) ? x : 0.0; }
+
+/* ScalarReference.eval_reference over n components c[4 n] at times t[m]: out[4 m], rows of
+ * m (value, rate, accel, jerk); Component.derivatives' array operations element by element */
+static void scalar_eval(int *err, const double *c, Py_ssize_t n, double initial,
+                        const double *t, Py_ssize_t m, double *out) {
+    double *o0 = out, *o1 = out + m, *o2 = out + 2 * m, *o3 = out + 3 * m;
+    for (Py_ssize_t i = 0; i < m; i++) {
+        o0[i] = initial;
+        o1[i] = o2[i] = o3[i] = 0.0;
+    }
+    for (Py_ssize_t k = 0; k < n; k++) {
+        const double *comp = c + 4 * k;
+        double t0 = comp[1], size = comp[2], w = comp[3];
+        int step = comp[0] == 0.0;
+        double neg_w = -w, ww = w * w;
+        double w3 = step ? cube(err, w) : 0.0;
+        double c2 = step ? 0.0 : py_div(err, 2.0, w);
+        for (Py_ssize_t i = 0; i < m; i++) {
+            double ti = t[i];
+            double tau = np_max0(ti - t0);
+            double e = exp(neg_w * tau);
+            double wt = w * tau;
+            double d0, d1, d2, d3;
+            if (step) {
+                d0 = 1.0 - (1.0 + wt) * e;
+                d1 = ww * tau * e;
+                d2 = ww * (1.0 - wt) * e;
+                d3 = w3 * (wt - 2.0) * e;
+            } else {
+                d0 = (tau - c2) + (tau + c2) * e;
+                d1 = 1.0 - (1.0 + wt) * e;
+                d2 = ww * tau * e;
+                d3 = ww * (1.0 - wt) * e;
+            }
+            d0 *= size;
+            d1 *= size;
+            d2 *= size;
+            d3 *= size;
+            if (ti < t0) d0 = d1 = d2 = d3 = 0.0;
+            o0[i] = o0[i] + d0;
+            o1[i] = o1[i] + d1;
+            o2[i] = o2[i] + d2;
+            o3[i] = o3[i] + d3;
+        }
+    }
+}
+
 /* the components' array of a reference (NULL view for None) */
 static int components(PyObject *obj, Py_buffer *view, const double **c, Py_ssize_t *n) {
     if (double_buffer(obj, view, -1, 0, "components") < 0) return -1;
@@ -117,6 +169,36 @@ static PyObject *py_scalar_at(PyObject *self, PyObject *const *args, Py_ssize_t 
     PyBuffer_Release(&view);
     if (err) return raise(err);
     return Py_BuildValue("(dddd)", out[0], out[1], out[2], out[3]);
+}
+
+static PyObject *py_scalar_eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 4) {
+        PyErr_SetString(PyExc_TypeError, "scalar_eval(components, initial, times, out)");
+        return NULL;
+    }
+    double initial;
+    if (arg_double(args[1], &initial) < 0) return NULL;
+    Py_buffer view, times, out;
+    const double *c;
+    Py_ssize_t n;
+    if (components(args[0], &view, &c, &n) < 0) return NULL;
+    if (double_buffer(args[2], &times, -1, 0, "times") < 0) {
+        PyBuffer_Release(&view);
+        return NULL;
+    }
+    Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
+    if (double_buffer(args[3], &out, 4 * m, 1, "out") < 0) {
+        PyBuffer_Release(&times);
+        PyBuffer_Release(&view);
+        return NULL;
+    }
+    int err = OK;
+    scalar_eval(&err, c, n, initial, times.buf, m, out.buf);
+    PyBuffer_Release(&out);
+    PyBuffer_Release(&times);
+    PyBuffer_Release(&view);
+    if (err) return raise(err);
+    Py_RETURN_NONE;
 }
 
 /* flight_sample */
@@ -184,13 +266,15 @@ static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t 
 static PyMethodDef methods[] = {
     {"scalar_at", (PyCFunction)(void (*)(void))py_scalar_at, METH_FASTCALL,
      "scalar_at(components, initial, t) -> (value, rate, accel, jerk)."},
+    {"scalar_eval", (PyCFunction)(void (*)(void))py_scalar_eval, METH_FASTCALL,
+     "scalar_eval(components, initial, times, out) -> None: the reference at the times."},
     {"flight_at", (PyCFunction)(void (*)(void))py_flight_at, METH_FASTCALL,
      "flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude, "
      "altitude0) -> FlightSample's fields."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_reference_step",
-                                    "The smoothed references at one time, compiled.", -1,
+                                    "The smoothed references, compiled.", -1,
                                     methods};
 
 PyMODINIT_FUNC PyInit__reference_step(void) {

@@ -57,7 +57,18 @@ class ScalarReference:
     name: str = ""
 
     def eval(self, t_s: ArrayLike) -> ReferenceSample:
-        """The reference at times ``t_s`` [s] (scalar or shape (N,))."""
+        """The reference at times ``t_s`` [s] (scalar or shape (N,)) (compiled where it is
+        built: :meth:`eval_reference`'s arithmetic, element by element)."""
+        t = np.atleast_1d(np.asarray(t_s, dtype=float))
+        if COMPILED is None or t.ndim != 1:
+            return self.eval_reference(t)
+        t = np.ascontiguousarray(t)
+        total = np.empty((4, t.size))
+        COMPILED.scalar_eval(self.flat, self.initial, t, total)
+        return ReferenceSample(t, total[0], total[1], total[2], total[3])
+
+    def eval_reference(self, t_s: ArrayLike) -> ReferenceSample:
+        """:meth:`eval` in numpy: each component's :meth:`Component.derivatives`, summed."""
         t = np.atleast_1d(np.asarray(t_s, dtype=float))
         total = np.zeros((4, t.size))
         total[0] = self.initial

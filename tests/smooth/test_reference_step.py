@@ -65,3 +65,26 @@ def test_no_component_started_gives_the_initial_value() -> None:
     ref = ScalarReference(3000.0, (Component(Shape.STEP, 10.0, 100.0, 30.0),), "altitude_m")
     assert ref.at(5.0) == ref.at_reference(5.0) == (3000.0, 0.0, 0.0, 0.0)
     assert math.isclose(ref.at(500.0)[0], 3100.0)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_compiled_array_evaluation_gives_the_numpy_bits(seed: int) -> None:
+    """ScalarReference.eval (compiled) against eval_reference (numpy) over time grids
+    before, across and long after the components, with the grid's own edge cases."""
+    assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    rng = np.random.default_rng(100 + seed)
+    for _ in range(60):
+        ref = _reference(rng, float(rng.normal(0.0, 100.0)), float(rng.choice([0.01, 1.0, 500.0])))
+        start = float(rng.uniform(-50.0, 500.0))
+        grids = [
+            start + np.arange(0.0, float(rng.uniform(0.0, 900.0)), float(rng.uniform(0.01, 2.0))),
+            np.array([c.t0_s for c in ref.components] + [math.nan, -1e300, 1e300]),
+            rng.uniform(-100.0, 2000.0, 37)[::3],  # not contiguous
+            np.array([]),
+        ]
+        for t in grids:
+            got, want = ref.eval(t), ref.eval_reference(t)
+            for name in ("t_s", "value", "rate", "accel", "jerk"):
+                assert _hex(getattr(got, name)) == _hex(getattr(want, name)), name
+    scalar = ScalarReference(1.0, (Component(Shape.STEP, 2.0, 3.0, 4.0),), "x")
+    assert _hex(scalar.eval(5.0).value) == _hex(scalar.eval_reference(5.0).value)
