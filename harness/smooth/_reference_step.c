@@ -10,6 +10,8 @@
  *   scalar_eval(components, initial, times, out) -> None: ScalarReference.eval_reference at
  *             N times (a buffer of N doubles), written into out (4 N doubles: value, rate,
  *             accel and jerk rows), numpy's element-wise operations in numpy's order
+ *             (its exp the C library's, as numpy's float64 exp is except where numpy
+ *             dispatches its own AVX-512 one: the bit test checks which first)
  *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
  *             altitude0) -> the 17 fields of FlightSample, in its order (pitch or altitude
  *             None: NaN in the sample)

@@ -67,11 +67,24 @@ def test_no_component_started_gives_the_initial_value() -> None:
     assert math.isclose(ref.at(500.0)[0], 3100.0)
 
 
+def _numpy_exp_is_libm() -> bool:
+    """numpy's float64 exp gives the C library's bits (it does unless numpy dispatches its
+    own AVX-512 exp), on a probe of a million arguments over the references' range."""
+    x = np.random.default_rng(0).uniform(-60.0, 0.0, 1_000_000)
+    return bool(np.array_equal(np.exp(x), np.array([math.exp(v) for v in x.tolist()])))
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_the_compiled_array_evaluation_gives_the_numpy_bits(seed: int) -> None:
-    """ScalarReference.eval (compiled) against eval_reference (numpy) over time grids
-    before, across and long after the components, with the grid's own edge cases."""
+    """ScalarReference.eval (compiled, the C library's exp) against eval_reference (numpy)
+    over time grids before, across and long after the components, with the grid's own edge
+    cases: the same bits wherever numpy's exp is the C library's."""
     assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    if not _numpy_exp_is_libm():
+        pytest.fail(
+            "numpy's exp differs from the C library's here: the compiled evaluation "
+            "cannot give numpy's bits; set HARNESS_PURE_PYTHON=1 for byte-identical logs"
+        )
     rng = np.random.default_rng(100 + seed)
     for _ in range(60):
         ref = _reference(rng, float(rng.normal(0.0, 100.0)), float(rng.choice([0.01, 1.0, 500.0])))
