@@ -126,7 +126,7 @@ def load_model_text(
     ScenarioError
         With one line per problem, each ``FILE:LINE:COL: field.path: message``.
     """
-    data = _parse_yaml(text, filename)
+    data = load_checked(text, filename)
     if not isinstance(data, CommentedMap):
         raise ScenarioError(f"{filename}:1:1: expected a mapping of {what} fields at the top")
     for item in overrides:
@@ -146,7 +146,7 @@ def locate(text: str, filename: str, loc: tuple[int | str, ...]) -> str:
     """``FILE:LINE:COL`` of the deepest node of ``loc`` in a scenario's text (for errors found
     after validation, such as an initial condition that cannot be trimmed)."""
     try:
-        root = _parse_yaml(text, filename)
+        root = load_checked(text, filename)
     except ScenarioError:
         return f"{filename}:1:1"
     line, col = _position(root, loc) if isinstance(root, CommentedMap) else (0, 0)
@@ -158,7 +158,7 @@ def _override(data: CommentedMap, item: str, filename: str) -> None:
     path, sep, raw = item.partition("=")
     if not sep or not path:
         raise ScenarioError(f"--set {item!r}: expected dotted.path=value")
-    value = _parse_yaml(raw, f"--set {path}") if raw.strip() else None
+    value = load_checked(raw, f"--set {path}") if raw.strip() else None
     keys = path.split(".")
     node: Any = data
     for depth, key in enumerate(keys):
@@ -182,10 +182,6 @@ def _override(data: CommentedMap, item: str, filename: str) -> None:
                 node = node[key]
         else:
             raise ScenarioError(f"{filename}: --set {path}: {where} is not a mapping or list")
-
-
-def _parse_yaml(text: str, filename: str) -> Any:
-    return load_checked(text, filename)
 
 
 def _plain(node: Any) -> Any:

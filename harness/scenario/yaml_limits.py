@@ -10,9 +10,7 @@ nesting depth and the size every anchor would expand to, and refuses a document 
 limits with a located one-line error at the event that crosses them.
 """
 
-import contextlib
 import io
-from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -134,15 +132,8 @@ def load_checked(text: str, filename: str) -> Any:
     yaml.allow_duplicate_keys = False
     yaml.Parser = _CheckedParser
     yaml.parser.limits = _Limits(filename)  # the parser this YAML object loads with
-    with yaml_errors(text, filename):
-        return yaml.load(io.StringIO(text))
-
-
-@contextlib.contextmanager
-def yaml_errors(text: str, filename: str) -> Iterator[None]:
-    """ruamel's reader and parser faults as one-line located :class:`ScenarioError`."""
     try:
-        yield
+        return yaml.load(io.StringIO(text))
     except ReaderError as exc:
         line = text.count("\n", 0, exc.position) + 1
         column = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
