@@ -12,9 +12,17 @@ The command also turns off pydantic's plugin discovery (``PYDANTIC_DISABLE_PLUGI
 the environment sets it): the scenario models would otherwise scan every installed package's
 entry points at the first model built, about 20 ms of each command's start. A program that
 imports :mod:`harness` keeps its plugins.
+
+And it pauses the garbage collector while the command loads: start-up builds some sixty
+thousand long-lived objects (modules, classes, pydantic's validators) and almost no garbage
+(under two thousand unreachable objects), and the collector would traverse the growing heap
+again and again, about 6 % of ``harness run``'s start. :func:`resume_collection` (called by
+:mod:`harness.cli` once a command has loaded; ``harness run`` once its scenario has) freezes
+what start-up built, so later collections leave it alone, and turns collection back on.
 """
 
 import _signal
+import gc
 import os
 
 _LINES = {
@@ -33,6 +41,20 @@ for _signum in _LINES:
     _signal.signal(_signum, _stop)
 
 os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+
+_paused = gc.isenabled()
+gc.disable()
+
+
+def resume_collection() -> None:
+    """End the start-up's pause of the garbage collector: what exists now moves to the
+    permanent generation (``gc.freeze``) and collection resumes. Once; nothing when the
+    collector was off before the pause."""
+    global _paused
+    if _paused:
+        _paused = False
+        gc.freeze()
+        gc.enable()
 
 
 def main() -> int:

@@ -88,6 +88,19 @@ def _early_signals(restore: bool) -> Iterator[None]:
                 signal.signal(s, handler)
 
 
+# Commands that end the start-up's pause of the garbage collector themselves, once loaded.
+_RESUME_THEMSELVES = frozenset({"run"})
+
+
+def start_up_done() -> None:
+    """The command has loaded: resume the garbage collector that the console command paused
+    while it did (:func:`harness._start.resume_collection`); nothing when another program
+    calls :func:`main`."""
+    start = sys.modules.get("harness._start")
+    if start is not None:
+        start.resume_collection()
+
+
 def _command(name: str) -> Callable[[Any, Any], int]:
     module, _, function = _COMMANDS[name].partition(":")
     return getattr(importlib.import_module(module), function)
@@ -119,7 +132,10 @@ def _main(argv: Sequence[str] | None) -> int:
     args = build_parser().parse_args(argv)
     console = _console()
     try:
-        return _command(args.command)(args, console)
+        command = _command(args.command)
+        if args.command not in _RESUME_THEMSELVES:
+            start_up_done()
+        return command(args, console)
     except HarnessError as exc:
         print(f"harness: {exc}" if "\n" not in str(exc) else str(exc), file=sys.stderr)
         return EXIT_USAGE

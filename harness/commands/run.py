@@ -81,6 +81,7 @@ def _remove_empty(folders: list[Path]) -> None:
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
     from harness.catalog import find_scenario
+    from harness.cli import start_up_done
     from harness.metrics.expect import check_expectations
     from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
@@ -108,6 +109,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     log_path = None if args.no_log else _log_path(args.out, scenario.name, args.force)
     made = _check_writable(log_path) if log_path is not None else []
     live = _start_live(args.live, scenario.name, console, made)
+    start_up_done()  # loaded: the garbage collector resumes (harness._start)
     with stop_on_signals() as stop:
         try:
             result = _run_with_progress(
