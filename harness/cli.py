@@ -27,6 +27,8 @@ from contextlib import contextmanager
 from types import FrameType
 from typing import Any
 
+from harness.start_up import start_up_done
+
 EXIT_USAGE, EXIT_BROKEN_PIPE = 2, 128 + 13  # 141: the shell's code for SIGPIPE
 _STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
@@ -90,15 +92,6 @@ def _early_signals(restore: bool) -> Iterator[None]:
 
 # Commands that end the start-up's pause of the garbage collector themselves, once loaded.
 _RESUME_THEMSELVES = frozenset({"run"})
-
-
-def start_up_done() -> None:
-    """The command has loaded: resume the garbage collector that the console command paused
-    while it did (:func:`harness._start.resume_collection`); nothing when another program
-    calls :func:`main`."""
-    start = sys.modules.get("harness._start")
-    if start is not None:
-        start.resume_collection()
 
 
 def _command(name: str) -> Callable[[Any, Any], int]:

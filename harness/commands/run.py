@@ -81,7 +81,6 @@ def _remove_empty(folders: list[Path]) -> None:
 def cmd_run(args: argparse.Namespace, console: Console) -> int:
     """``harness run``."""
     from harness.catalog import find_scenario
-    from harness.cli import start_up_done
     from harness.metrics.expect import check_expectations
     from harness.metrics.summary import StopReason
     from harness.run.report import checks_table, print_summary
@@ -89,6 +88,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> int:
     from harness.scenario import load_scenario
     from harness.scenario.loader import locate, read_scenario_text
     from harness.scenario.model import without_avoidance
+    from harness.start_up import start_up_done
 
     args.scenario = find_scenario(args.scenario)
     scenario = load_scenario(args.scenario, args.overrides)
