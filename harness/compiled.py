@@ -26,6 +26,7 @@ EXTENSIONS = {
     "harness.pilots._autopilot_step": "pilots/_autopilot_step.c",
     "harness.metrics._control_stats": "metrics/_control_stats.c",
     "harness.smooth._reference_step": "smooth/_reference_step.c",
+    "harness.metrics._separation_step": "metrics/_separation_step.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -8,14 +8,22 @@ too (exact for straight flight, and within centimetres for turns sampled at 30 H
 """
 
 import math
+from array import array
 from dataclasses import dataclass
+from types import ModuleType
 
 import numpy as np
 
-from harness.geometry import tau_from_products_one_s, time_of_closest_approach_s
-from harness.metrics.wellclear import loss_of_well_clear
+from harness.compiled import extension
+from harness.geometry import (
+    REL_SPEED_EPS_M2PS2,
+    tau_from_products_one_s,
+    time_of_closest_approach_s,
+)
+from harness.metrics.wellclear import DMOD_M, H_M, HMD_M, TAU_MOD_S, loss_of_well_clear
 from harness.world.state import AircraftState
 
+SEPARATION_STEP = "harness.metrics._separation_step"  # the compiled sample (harness.compiled)
 NMAC_HORIZONTAL_M = 152.4  # [m] 500 ft
 NMAC_VERTICAL_M = 30.48  # [m] 100 ft
 # The small-UAS well clear (Weinert, Campbell, Vela, Schuldt & Kurucar 2018, "Well-clear
@@ -218,8 +226,10 @@ class ReferencePairTracker:
 
 
 class _PairTracker:
-    """One pair's minima in plain floats (the per-tick path; same arithmetic as
-    :class:`ReferencePairTracker` without numpy temporaries)."""
+    """One pair's minima in plain floats (same arithmetic as :class:`ReferencePairTracker`
+    without numpy temporaries; its distances are square roots of sums of squares, as the
+    compiled step's, where the reference uses ``hypot``): the reference of
+    :class:`_CompiledPairTracker`, and the per-tick path where that is not built."""
 
     def __init__(
         self, a: str, b: str, loss_threshold_m: float, nmac: NmacVolume = MANNED_NMAC
@@ -257,8 +267,11 @@ class _PairTracker:
         # Every point of the step is within |dr|/2 of an end: a lower bound of the distance
         # on it (see ReferencePairTracker.update).
         half = 0.5 * math.sqrt(dx * dx + dy * dy + dw * dw)
-        near3 = min(math.hypot(x0, y0, w0), math.hypot(x1, y1, w1)) - half
-        nearh = min(math.hypot(x0, y0), math.hypot(x1, y1)) - half
+        near3 = (
+            min(math.sqrt(x0 * x0 + y0 * y0 + w0 * w0), math.sqrt(x1 * x1 + y1 * y1 + w1 * w1))
+            - half
+        )
+        nearh = min(math.sqrt(x0 * x0 + y0 * y0), math.sqrt(x1 * x1 + y1 * y1)) - half
         if near3 <= max(self.d3[0], self.loss_threshold_m):
             s3 = _clip01(_tau3(x0, y0, w0, dx, dy, dw))
             ex, ey, ew = x0 + s3 * dx, y0 + s3 * dy, w0 + s3 * dw
@@ -306,13 +319,91 @@ class _PairTracker:
             if self.t_lowc is None:
                 self.t_lowc = t1
             self.time_lowc_s += dt
-        if abs(dz1) < SMALL_UAS_VERTICAL_M and math.hypot(x1, y1) < SMALL_UAS_HORIZONTAL_M:
+        horizontal = math.sqrt(x1 * x1 + y1 * y1)
+        if abs(dz1) < SMALL_UAS_VERTICAL_M and horizontal < SMALL_UAS_HORIZONTAL_M:
             if self.t_lowc_suas is None:
                 self.t_lowc_suas = t1
             self.time_lowc_suas_s += dt
 
     def summary(self) -> PairSummary:
         return _summary(self)
+
+
+class _CompiledPairTracker:
+    """:class:`_PairTracker` in one compiled call per sample (``harness.metrics
+    ._separation_step``), its state in a flat array of doubles (``FLAT_NAMES``; a NaN time
+    is None); held to it bit for bit by tests/metrics/test_separation_step.py."""
+
+    def __init__(
+        self,
+        a: str,
+        b: str,
+        loss_threshold_m: float,
+        nmac: NmacVolume,
+        module: ModuleType,
+    ) -> None:
+        self.a, self.b = a, b
+        self.loss_threshold_m = loss_threshold_m
+        start = {
+            "H_M": math.inf,
+            "V_M": math.inf,
+            "D3_M": math.inf,
+            "T_NMAC": math.nan,
+            "T_LOWC": math.nan,
+            "T_LOWC_SUAS": math.nan,
+            "LOSS_THRESHOLD": loss_threshold_m,
+            "NMAC_H": nmac.horizontal_m,
+            "NMAC_V": nmac.vertical_m,
+            "SUAS_H": SMALL_UAS_HORIZONTAL_M,
+            "SUAS_V": SMALL_UAS_VERTICAL_M,
+            "DMOD": DMOD_M,
+            "HMD": HMD_M,
+            "WC_H": H_M,
+            "TAU_MOD": TAU_MOD_S,
+            "REL_SPEED_EPS": REL_SPEED_EPS_M2PS2,
+        }
+        self._index = {name: k for k, name in enumerate(module.FLAT_NAMES)}
+        if not set(start) <= set(self._index):
+            raise RuntimeError("the compiled separation step's layout differs")
+        self.flat = array("d", [start.get(name, 0.0) for name in module.FLAT_NAMES])
+        self._tick = module.tick
+
+    def update(self, sa: AircraftState, sb: AircraftState) -> None:
+        self._tick(self.flat, sa, sb)
+
+    def summary(self) -> PairSummary:
+        f, i = self.flat, self._index
+
+        def time(name: str) -> float | None:
+            t = f[i[name]]
+            return None if math.isnan(t) else t
+
+        def point(name: str) -> tuple[float, float, float]:
+            k = i[name]
+            return (f[k], f[k + 1], f[k + 2])
+
+        return PairSummary(
+            a=self.a,
+            b=self.b,
+            min_horizontal_m=f[i["H_M"]],
+            t_min_horizontal_s=f[i["H_T"]],
+            min_vertical_m=f[i["V_M"]],
+            t_min_vertical_s=f[i["V_T"]],
+            min_3d_m=f[i["D3_M"]],
+            t_min_3d_s=f[i["D3_T"]],
+            cpa_a_enu_m=point("CPA_A_E"),
+            cpa_b_enu_m=point("CPA_B_E"),
+            nmac=time("T_NMAC") is not None,
+            t_nmac_s=time("T_NMAC"),
+            loss_threshold_m=self.loss_threshold_m,
+            time_lost_s=f[i["TIME_LOST"]],
+            lowc=time("T_LOWC") is not None,
+            t_lowc_s=time("T_LOWC"),
+            time_lowc_s=f[i["TIME_LOWC"]],
+            lowc_small_uas=time("T_LOWC_SUAS") is not None,
+            t_lowc_small_uas_s=time("T_LOWC_SUAS"),
+            time_lowc_small_uas_s=f[i["TIME_LOWC_SUAS"]],
+        )
 
 
 def _tau3(x: float, y: float, z: float, vx: float, vy: float, vz: float) -> float:
@@ -421,7 +512,13 @@ class SeparationMonitor:
         else:
             pairs = [(a, b) for k, a in enumerate(ids) for b in ids[k + 1 :]]
         self.nmac = nmac
-        self._pairs = [_PairTracker(a, b, loss_threshold_m, nmac) for a, b in pairs]
+        module = extension(SEPARATION_STEP)
+        self._pairs: list[_PairTracker | _CompiledPairTracker] = [
+            _PairTracker(a, b, loss_threshold_m, nmac)
+            if module is None
+            else _CompiledPairTracker(a, b, loss_threshold_m, nmac, module)
+            for a, b in pairs
+        ]
 
     def update(self, states: dict[str, AircraftState]) -> None:
         """Add one sample of every aircraft's state."""
