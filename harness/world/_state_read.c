@@ -10,6 +10,14 @@
  * 3-tuples in the scenario's ENU frame, throttles a tuple. ``frame`` is an array('d') of
  * FRAME_NAMES: the frame's ECEF origin, its rotation's rows, WGS-84's a and e², and the
  * feet-to-metres and slug/ft³-to-kg/m³ factors.
+ *
+ * state(getters, throttle_getters, frame, layout) reads the same and returns the
+ * AircraftState itself, as harness.world.aircraft.Aircraft.state builds it from read()'s
+ * values: ``layout`` is (the AircraftState class, the Controls class, the member descriptors
+ * of STATE_FIELDS and of CONTROLS_FIELDS in those orders, a float64 array of shape (3,)
+ * whose copies become the state's vectors). The instance is made as the frozen dataclass's
+ * own __init__ makes it (its slots set through their descriptors; neither class has a
+ * __post_init__), with no Python frame in between.
  */
 #include "../_compiled.h"
 
@@ -42,31 +50,43 @@ static int call_doubles(PyObject *getters, double *out, Py_ssize_t n) {
 
 static PyObject *triple(double a, double b, double c) { return Py_BuildValue("(ddd)", a, b, c); }
 
-static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 3 || !PyList_CheckExact(args[0]) || !PyList_CheckExact(args[1])) {
+/* What one read gives: the floats in read()'s order, then pos, vel and wind. */
+enum {
+    V_T, V_LAT, V_LON, V_ALT, V_PHI, V_THETA, V_HEADING, V_P, V_Q, V_R, V_VT, V_ALPHA,
+    V_BETA, V_AIL, V_ELEV, V_RUD, V_RHO, V_CLIMB, N_VALUES
+};
+
+typedef struct {
+    double v[N_VALUES];
+    double vec[3][3]; /* pos, vel, wind (ENU) */
+    PyObject *throttles; /* a new tuple */
+} Reading;
+
+static int compute(PyObject *const *args, Py_ssize_t nargs, Reading *out) {
+    if (nargs < 3 || !PyList_CheckExact(args[0]) || !PyList_CheckExact(args[1])) {
         PyErr_SetString(PyExc_TypeError, "read(getters: list, throttle_getters: list, frame)");
-        return NULL;
+        return -1;
     }
     if (PyList_GET_SIZE(args[0]) != N_PROPS) {
         PyErr_Format(PyExc_ValueError, "read(): expected %d getters", N_PROPS);
-        return NULL;
+        return -1;
     }
     Py_buffer view;
-    if (double_buffer(args[2], &view, N_FRAME, 0, "frame") < 0) return NULL;
+    if (double_buffer(args[2], &view, N_FRAME, 0, "frame") < 0) return -1;
     double fr[N_FRAME];
     memcpy(fr, view.buf, sizeof fr);
     PyBuffer_Release(&view);
 
     double v[N_PROPS];
-    if (call_doubles(args[0], v, N_PROPS) < 0) return NULL;
+    if (call_doubles(args[0], v, N_PROPS) < 0) return -1;
     Py_ssize_t n_thr = PyList_GET_SIZE(args[1]);
     PyObject *throttles = PyTuple_New(n_thr);
-    if (throttles == NULL) return NULL;
+    if (throttles == NULL) return -1;
     for (Py_ssize_t i = 0; i < n_thr; i++) {
         PyObject *x = PyObject_CallNoArgs(PyList_GET_ITEM(args[1], i));
         if (x == NULL) {
             Py_DECREF(throttles);
-            return NULL;
+            return -1;
         }
         PyTuple_SET_ITEM(throttles, i, x);
     }
@@ -89,12 +109,12 @@ static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t na
     if (domain_error) {
         Py_DECREF(throttles);
         PyErr_SetString(PyExc_ValueError, "math domain error");
-        return NULL;
+        return -1;
     }
     if (root == 0.0) {
         Py_DECREF(throttles);
         PyErr_SetString(PyExc_ZeroDivisionError, "float division by zero");
-        return NULL;
+        return -1;
     }
     double n = fr[F_WGS84_A] / root;
     double dx = (n + alt) * clat * clon - fr[F_OX];
@@ -102,49 +122,175 @@ static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t na
     double dz = (n * (1.0 - fr[F_WGS84_E2]) + alt) * slat - fr[F_OZ];
     const double a = fr[F_A], b = fr[F_B], c = fr[F_C], d = fr[F_D], e = fr[F_E], f = fr[F_F];
     const double g = fr[F_G], h = fr[F_H], i = fr[F_I];
-    double out[3][3];
-    out[0][0] = a * dx + b * dy + c * dz;
-    out[0][1] = d * dx + e * dy + f * dz;
-    out[0][2] = g * dx + h * dy + i * dz;
+    double out_enu[3][3];
+    out_enu[0][0] = a * dx + b * dy + c * dz;
+    out_enu[0][1] = d * dx + e * dy + f * dz;
+    out_enu[0][2] = g * dx + h * dy + i * dz;
     for (int k = 0; k < 2; k++) {
         double we_ = vecs[k][0], wn_ = vecs[k][1], wu = vecs[k][2];
         double tt = clat * wu - slat * wn_;
         double ex = clon * tt - slon * we_, ey = slon * tt + clon * we_, ez = slat * wu + clat * wn_;
-        out[k + 1][0] = a * ex + b * ey + c * ez;
-        out[k + 1][1] = d * ex + e * ey + f * ez;
-        out[k + 1][2] = g * ex + h * ey + i * ez;
+        out_enu[k + 1][0] = a * ex + b * ey + c * ez;
+        out_enu[k + 1][1] = d * ex + e * ey + f * ez;
+        out_enu[k + 1][2] = g * ex + h * ey + i * ez;
     }
-    PyObject *pos = triple(out[0][0], out[0][1], out[0][2]);
-    PyObject *vel = triple(out[1][0], out[1][1], out[1][2]);
-    PyObject *wind = triple(out[2][0], out[2][1], out[2][2]);
+    /* wrap_2pi(psi) = psi % (2π) */
+    double heading = py_mod(psi, 2.0 * M_PI);
+    const double values[N_VALUES] = {t, lat_deg, lon_deg, alt, phi, theta, heading, p, q, r,
+                                     vt * ft, alpha, beta, ail, elev, rud,
+                                     rho * fr[F_SLUG_FT3_TO_KG_M3], -vd * ft};
+    memcpy(out->v, values, sizeof values);
+    memcpy(out->vec, out_enu, sizeof out->vec);
+    out->throttles = throttles;
+    return 0;
+}
+
+static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "read(getters: list, throttle_getters: list, frame)");
+        return NULL;
+    }
+    Reading g;
+    if (compute(args, nargs, &g) < 0) return NULL;
+    PyObject *pos = triple(g.vec[0][0], g.vec[0][1], g.vec[0][2]);
+    PyObject *vel = triple(g.vec[1][0], g.vec[1][1], g.vec[1][2]);
+    PyObject *wind = triple(g.vec[2][0], g.vec[2][1], g.vec[2][2]);
     if (pos == NULL || vel == NULL || wind == NULL) {
         Py_XDECREF(pos);
         Py_XDECREF(vel);
         Py_XDECREF(wind);
-        Py_DECREF(throttles);
+        Py_DECREF(g.throttles);
         return NULL;
     }
-    /* wrap_2pi(psi) = psi % (2π) */
-    double heading = py_mod(psi, 2.0 * M_PI);
-    return Py_BuildValue("(dddddddddddddddddd" "NNNN)", t, lat_deg, lon_deg, alt, phi, theta,
-                         heading, p, q, r, vt * ft, alpha, beta, ail, elev, rud,
-                         rho * fr[F_SLUG_FT3_TO_KG_M3], -vd * ft, pos, vel, wind, throttles);
+    const double *x = g.v;
+    return Py_BuildValue("(dddddddddddddddddd" "NNNN)", x[V_T], x[V_LAT], x[V_LON], x[V_ALT],
+                         x[V_PHI], x[V_THETA], x[V_HEADING], x[V_P], x[V_Q], x[V_R], x[V_VT],
+                         x[V_ALPHA], x[V_BETA], x[V_AIL], x[V_ELEV], x[V_RUD], x[V_RHO],
+                         x[V_CLIMB], pos, vel, wind, g.throttles);
+}
+
+/* Aircraft.state's AircraftState, made as its frozen dataclass __init__ makes it. */
+#define STATE_FIELDS(X)                                                                    \
+    X(t_s) X(pos_enu_m) X(vel_enu_mps) X(lat_deg) X(lon_deg) X(alt_msl_m) X(roll_rad)      \
+    X(pitch_rad) X(heading_rad) X(rates_radps) X(airspeed_mps) X(alpha_rad) X(beta_rad)    \
+    X(controls) X(climb_mps) X(density_kgm3) X(wind_enu_mps)
+#define CONTROLS_FIELDS(X) X(aileron_rad) X(elevator_rad) X(rudder_rad) X(throttle_norm)
+#define ENUM_SF(n) SF_##n,
+#define ENUM_CF(n) CF_##n,
+enum { STATE_FIELDS(ENUM_SF) N_STATE_FIELDS };
+enum { CONTROLS_FIELDS(ENUM_CF) N_CONTROLS_FIELDS };
+#define NAME(n) #n,
+static const char *state_field_names[] = {STATE_FIELDS(NAME)};
+static const char *controls_field_names[] = {CONTROLS_FIELDS(NAME)};
+
+static PyObject *s_copy; /* "copy", interned */
+
+/* A new instance of ``cls`` (object.__new__) with each descriptor's slot set to the value
+   (the reference to each value is stolen, also on failure). */
+static PyObject *instance(PyObject *cls, PyObject *descrs, PyObject **values, int n) {
+    PyObject *obj = NULL;
+    if (!PyType_Check(cls) || !PyTuple_Check(descrs) || PyTuple_GET_SIZE(descrs) != n) {
+        PyErr_SetString(PyExc_TypeError, "state(): layout: a class and its field descriptors");
+        goto done;
+    }
+    PyTypeObject *type = (PyTypeObject *)cls;
+    obj = type->tp_alloc(type, 0);
+    if (obj == NULL) goto done;
+    for (int k = 0; k < n; k++) {
+        PyObject *d = PyTuple_GET_ITEM(descrs, k);
+        descrsetfunc set = Py_TYPE(d)->tp_descr_set;
+        if (values[k] == NULL || set == NULL || set(d, obj, values[k]) < 0) {
+            if (!PyErr_Occurred())
+                PyErr_SetString(PyExc_TypeError, "state(): a field descriptor cannot set");
+            Py_CLEAR(obj);
+            goto done;
+        }
+    }
+done:
+    for (int k = 0; k < n; k++) Py_XDECREF(values[k]);
+    return obj;
+}
+
+/* A copy of the template array holding the three doubles. */
+static PyObject *vector(PyObject *template, const double *xyz) {
+    PyObject *a = PyObject_CallMethodNoArgs(template, s_copy);
+    if (a == NULL) return NULL;
+    Py_buffer view;
+    if (PyObject_GetBuffer(a, &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {
+        Py_DECREF(a);
+        return NULL;
+    }
+    int ok = view.len == 3 * (Py_ssize_t)sizeof(double) && view.format != NULL
+             && strcmp(view.format, "d") == 0;
+    if (ok) memcpy(view.buf, xyz, 3 * sizeof(double));
+    PyBuffer_Release(&view);
+    if (!ok) {
+        Py_DECREF(a);
+        PyErr_SetString(PyExc_ValueError, "state(): layout: the template is not 3 float64s");
+        return NULL;
+    }
+    return a;
+}
+
+static PyObject *state_make(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 4 || !PyTuple_Check(args[3]) || PyTuple_GET_SIZE(args[3]) != 5) {
+        PyErr_SetString(PyExc_TypeError, "state(getters, throttle_getters, frame, layout)");
+        return NULL;
+    }
+    PyObject *layout = args[3];
+    PyObject *template = PyTuple_GET_ITEM(layout, 4);
+    Reading g;
+    if (compute(args, 3, &g) < 0) return NULL;
+    const double *x = g.v;
+    PyObject *cv[N_CONTROLS_FIELDS] = {PyFloat_FromDouble(x[V_AIL]),
+                                       PyFloat_FromDouble(x[V_ELEV]),
+                                       PyFloat_FromDouble(x[V_RUD]), g.throttles};
+    PyObject *controls = instance(PyTuple_GET_ITEM(layout, 1), PyTuple_GET_ITEM(layout, 3), cv,
+                                  N_CONTROLS_FIELDS);
+    const double rates[3] = {x[V_P], x[V_Q], x[V_R]};
+    PyObject *sv[N_STATE_FIELDS] = {
+        [SF_t_s] = PyFloat_FromDouble(x[V_T]),
+        [SF_pos_enu_m] = vector(template, g.vec[0]),
+        [SF_vel_enu_mps] = vector(template, g.vec[1]),
+        [SF_lat_deg] = PyFloat_FromDouble(x[V_LAT]),
+        [SF_lon_deg] = PyFloat_FromDouble(x[V_LON]),
+        [SF_alt_msl_m] = PyFloat_FromDouble(x[V_ALT]),
+        [SF_roll_rad] = PyFloat_FromDouble(x[V_PHI]),
+        [SF_pitch_rad] = PyFloat_FromDouble(x[V_THETA]),
+        [SF_heading_rad] = PyFloat_FromDouble(x[V_HEADING]),
+        [SF_rates_radps] = vector(template, rates),
+        [SF_airspeed_mps] = PyFloat_FromDouble(x[V_VT]),
+        [SF_alpha_rad] = PyFloat_FromDouble(x[V_ALPHA]),
+        [SF_beta_rad] = PyFloat_FromDouble(x[V_BETA]),
+        [SF_controls] = controls,
+        [SF_climb_mps] = PyFloat_FromDouble(x[V_CLIMB]),
+        [SF_density_kgm3] = PyFloat_FromDouble(x[V_RHO]),
+        [SF_wind_enu_mps] = vector(template, g.vec[2]),
+    };
+    return instance(PyTuple_GET_ITEM(layout, 0), PyTuple_GET_ITEM(layout, 2), sv,
+                    N_STATE_FIELDS);
 }
 
 static PyMethodDef methods[] = {
     {"read", (PyCFunction)(void (*)(void))state_read, METH_FASTCALL,
      "read(getters, throttle_getters, frame) -> the state's values (see the module)."},
+    {"state", (PyCFunction)(void (*)(void))state_make, METH_FASTCALL,
+     "state(getters, throttle_getters, frame, layout) -> the AircraftState (see the module)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_state_read",
                                     "The per-tick state read, compiled.", -1, methods};
 
 PyMODINIT_FUNC PyInit__state_read(void) {
+    s_copy = PyUnicode_InternFromString("copy");
+    if (s_copy == NULL) return NULL;
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
-    const char *keys[] = {"FRAME_NAMES"};
-    PyObject *values[] = {name_tuple(frame_names, N_FRAME)};
-    if (add_constants(m, 1, keys, values) < 0
+    const char *keys[] = {"FRAME_NAMES", "STATE_FIELDS", "CONTROLS_FIELDS"};
+    PyObject *values[] = {name_tuple(frame_names, N_FRAME),
+                          name_tuple(state_field_names, N_STATE_FIELDS),
+                          name_tuple(controls_field_names, N_CONTROLS_FIELDS)};
+    if (add_constants(m, 3, keys, values) < 0
         || PyModule_AddIntConstant(m, "N_PROPS", N_PROPS) < 0) {
         Py_DECREF(m);
         return NULL;

@@ -6,7 +6,8 @@ every property is read and converted here, once.
 
 import math
 from array import array
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from types import ModuleType
 
 import jsbsim
 import numpy as np
@@ -186,7 +187,8 @@ class Aircraft:
         self._throttle_getters = [n.get_double_value for n in self._throttle_nodes]
         # The compiled state read, where its extension is built (the reference otherwise).
         compiled = extension(STATE_READ)
-        self._read = compiled.read if compiled is not None else None
+        self._read = compiled.state if compiled is not None else None
+        self._layout = state_layout(compiled) if compiled is not None else ()
         self._frame_values = array("d", state_read_frame(frame))
         self._cmd_nodes = [
             _node(manager, p)
@@ -254,33 +256,15 @@ class Aircraft:
 
     def state(self) -> AircraftState:
         """The aircraft's true state now, SI units, scenario ENU frame (the compiled read of
-        :meth:`state_reference`'s arithmetic where it is built)."""
+        :meth:`state_reference`'s arithmetic where it is built, which makes the
+        :class:`AircraftState` itself)."""
         read = self._read
         if read is None:
             return self.state_reference()
-        (t, lat, lon, alt, phi, theta, heading, p, q, r, vt, alpha, beta, ail, elev, rud, rho,
-         climb, pos, vel, wind, throttles) = read(
-            self._getters, self._throttle_getters, self._frame_values
-        )  # fmt: skip
-        return AircraftState(
-            t_s=t,
-            pos_enu_m=np.array(pos),
-            vel_enu_mps=np.array(vel),
-            lat_deg=lat,
-            lon_deg=lon,
-            alt_msl_m=alt,
-            roll_rad=phi,
-            pitch_rad=theta,
-            heading_rad=heading,
-            rates_radps=np.array((p, q, r)),
-            airspeed_mps=vt,
-            alpha_rad=alpha,
-            beta_rad=beta,
-            controls=Controls(ail, elev, rud, throttles),
-            climb_mps=climb,
-            density_kgm3=rho,
-            wind_enu_mps=np.array(wind),
+        state: AircraftState = read(
+            self._getters, self._throttle_getters, self._frame_values, self._layout
         )
+        return state
 
     def state_reference(self) -> AircraftState:
         """:meth:`state` in Python: the property reads, the units and the frame
@@ -371,6 +355,30 @@ def state_read_frame(frame: EnuFrame) -> tuple[float, ...]:
     rows = frame._rows
     return (*frame._origin, *rows[0], *rows[1], *rows[2], WGS84_A_M, WGS84_E2, FT_TO_M,
             SLUG_FT3_TO_KG_M3)  # fmt: skip
+
+
+def state_layout(module: ModuleType) -> tuple[object, ...]:
+    """What the compiled read needs to make an :class:`AircraftState` itself (its
+    ``state()``'s ``layout``): the two classes, their fields' slot descriptors in the
+    extension's order, and the array whose copies hold the vectors.
+
+    Raises
+    ------
+    RuntimeError
+        The extension's field lists are not the classes' fields, or a class does more at
+        construction than set its fields (a ``__post_init__``, a ``__new__``).
+    """
+    layout = []
+    for cls, names in ((AircraftState, module.STATE_FIELDS), (Controls, module.CONTROLS_FIELDS)):
+        if (
+            tuple(names) != tuple(f.name for f in fields(cls))
+            or "__slots__" not in cls.__dict__
+            or hasattr(cls, "__post_init__")
+            or cls.__new__ is not object.__new__
+        ):
+            raise RuntimeError(f"the compiled state read cannot make a {cls.__name__}")
+        layout.append(tuple(cls.__dict__[n] for n in names))
+    return (AircraftState, Controls, *layout, np.zeros(3))
 
 
 def _clip(x: float, low: float) -> float:

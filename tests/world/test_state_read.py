@@ -74,3 +74,31 @@ def test_the_read_s_constants_are_in_the_extension_s_order() -> None:
     frame = state_read_frame(world.frame)
     assert len(frame) == len(module.FRAME_NAMES) == 16
     assert frame[:3] == world.frame._origin
+
+
+def test_the_compiled_state_is_the_dataclass_the_reference_builds() -> None:
+    """The state the extension makes itself behaves as the one ``AircraftState(...)`` makes:
+    frozen, its vectors float64 arrays of their own (writable, contiguous, not views), its
+    controls a Controls, equal field for field, the same repr, and it pickles."""
+    import copy
+    import dataclasses
+    import pickle
+
+    world = World(load_scenario(SCENARIOS / "encounters" / "head_on.yaml"))
+    world.step()
+    for a in world.aircraft.values():
+        fast, ref = a.state(), a.state_reference()
+        assert type(fast) is AircraftState and type(fast.controls) is type(ref.controls)
+        assert repr(fast) == repr(ref)
+        assert fast.controls == ref.controls
+        for name in ("pos_enu_m", "vel_enu_mps", "rates_radps", "wind_enu_mps"):
+            v, w = getattr(fast, name), getattr(ref, name)
+            assert v.flags["OWNDATA"] and v.flags["WRITEABLE"] and v.flags["C_CONTIGUOUS"]
+            assert v.dtype == w.dtype and v.shape == w.shape and v.base is None
+        others = [getattr(fast, n) for n in ("pos_enu_m", "vel_enu_mps", "rates_radps")]
+        assert len({id(v) for v in others}) == 3  # three arrays, none shared
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            fast.t_s = 0.0  # type: ignore[misc]
+        back = pickle.loads(pickle.dumps(fast))
+        assert _bits(back) == _bits(fast) == _bits(copy.deepcopy(fast))
+        assert _bits(dataclasses.replace(fast, t_s=1.0)) == _bits(dataclasses.replace(ref, t_s=1.0))
