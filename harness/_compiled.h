@@ -91,4 +91,46 @@ static inline int add_constants(PyObject *m, int n, const char *const *keys, PyO
     return failed ? -1 : 0;
 }
 
+/* A new instance of the frozen dataclass ``cls``, made as harness.values.fast_init's
+   __init__ makes it: each field in order, through its slot's descriptor (``fields`` holds
+   the descriptors) or into a new __dict__ (``fields`` holds the names), nothing else (the
+   classes harness.values.compiled_layout accepts). Steals the references to the n values,
+   also on failure (a NULL value: the error already set). */
+static inline PyObject *new_instance(PyObject *cls, PyObject *fields, PyObject **values,
+                                     Py_ssize_t n) {
+    PyObject *obj = NULL, *dict = NULL;
+    if (!PyType_Check(cls) || !PyTuple_Check(fields) || PyTuple_GET_SIZE(fields) != n) {
+        PyErr_SetString(PyExc_TypeError, "new_instance(): a class and its n fields");
+        goto done;
+    }
+    for (Py_ssize_t k = 0; k < n; k++)
+        if (values[k] == NULL) goto done;
+    PyTypeObject *type = (PyTypeObject *)cls;
+    obj = type->tp_alloc(type, 0);
+    if (obj == NULL) goto done;
+    int by_name = n > 0 && PyUnicode_Check(PyTuple_GET_ITEM(fields, 0));
+    if (by_name && (dict = PyDict_New()) == NULL) goto fail;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        PyObject *f = PyTuple_GET_ITEM(fields, k);
+        if (by_name) {
+            if (PyDict_SetItem(dict, f, values[k]) < 0) goto fail;
+        } else {
+            descrsetfunc set = Py_TYPE(f)->tp_descr_set;
+            if (set == NULL) {
+                PyErr_SetString(PyExc_TypeError, "new_instance(): a field cannot be set");
+                goto fail;
+            }
+            if (set(f, obj, values[k]) < 0) goto fail;
+        }
+    }
+    if (by_name && PyObject_GenericSetDict(obj, dict, NULL) < 0) goto fail;
+    goto done;
+fail:
+    Py_CLEAR(obj);
+done:
+    Py_XDECREF(dict);
+    for (Py_ssize_t k = 0; k < n; k++) Py_XDECREF(values[k]);
+    return obj;
+}
+
 #endif

@@ -10,6 +10,9 @@ that stores into the instance's ``__dict__`` (or, with ``slots=True``, through e
 descriptor), with the same signature, defaults and ``__post_init__`` call. The generated
 ``__init__`` stays on the class as ``__dataclass_init__``, the reference the tests hold the
 fast one to.
+
+:func:`compiled_layout` gives a compiled step what it needs to make such an instance itself,
+as the fast ``__init__`` does (``new_instance`` in ``harness/_compiled.h``).
 """
 
 import dataclasses
@@ -85,3 +88,31 @@ def fast_init(cls: type[T]) -> type[T]:
     target.__dataclass_init__ = target.__init__
     target.__init__ = init
     return cls
+
+
+def compiled_layout(cls: type, names: tuple[str, ...]) -> tuple[type, tuple[Any, ...]]:
+    """(``cls``, its fields' slot descriptors or, without slots, their names) for a compiled
+    step that makes instances of the frozen dataclass ``cls`` with its fields in the order
+    ``names`` (``new_instance`` in ``harness/_compiled.h``).
+
+    Raises
+    ------
+    RuntimeError
+        ``names`` are not the class's fields in order, or the class does more at
+        construction than store its fields (not a frozen dataclass, a ``__post_init__``, a
+        ``__new__`` of its own, a field not in ``__init__``).
+    """
+    params = getattr(cls, "__dataclass_params__", None)
+    fields = dataclasses.fields(cls) if params is not None else ()
+    if (
+        params is None
+        or not params.frozen
+        or tuple(names) != tuple(f.name for f in fields)
+        or not all(f.init for f in fields)
+        or hasattr(cls, "__post_init__")
+        or cls.__new__ is not object.__new__
+    ):
+        raise RuntimeError(f"a compiled step cannot make a {cls.__qualname__}")
+    if "__slots__" in cls.__dict__:
+        return cls, tuple(cls.__dict__[n] for n in names)
+    return cls, tuple(names)

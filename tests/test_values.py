@@ -104,3 +104,40 @@ def test_defaults_and_factories_are_kept() -> None:
     assert (v.a, v.b, v.c, v.d) == (1.0, 2.0, [], 4.0)
     assert V(1.0).c is not V(1.0).c
     assert V(1.0, 3.0, [1]) == V(a=1.0, b=3.0, c=[1])
+
+
+def test_a_compiled_step_is_refused_a_class_it_would_make_wrongly() -> None:
+    """compiled_layout refuses what a compiled step cannot make as the class's own __init__
+    does (fields out of order, a __post_init__, a class that is not a frozen dataclass), and
+    gives slot descriptors for slots and names for a __dict__."""
+    from dataclasses import dataclass
+
+    from harness.values import compiled_layout
+
+    @dataclass(frozen=True, slots=True)
+    class Slotted:
+        a: float
+        b: float
+
+    @dataclass(frozen=True)
+    class Plain:
+        a: float
+        b: float
+
+    @dataclass(frozen=True)
+    class Checked:
+        a: float
+
+        def __post_init__(self) -> None:
+            pass
+
+    @dataclass
+    class Mutable:
+        a: float
+
+    assert compiled_layout(Plain, ("a", "b")) == (Plain, ("a", "b"))
+    cls, fields = compiled_layout(Slotted, ("a", "b"))
+    assert cls is Slotted and fields == (Slotted.__dict__["a"], Slotted.__dict__["b"])
+    for bad, names in ((Plain, ("b", "a")), (Checked, ("a",)), (Mutable, ("a",)), (int, ())):
+        with pytest.raises(RuntimeError, match="cannot make"):
+            compiled_layout(bad, names)

@@ -17,7 +17,9 @@
  *   inputs  the floats of INPUT_NAMES: the measurement (its Euler rates computed here, as
  *           Measurement.__post_init__ computes them), the reference sample and the tick;
  * and returns the 11 floats of OUTPUT_NAMES (the clipped surfaces, the demand, the pitch
- * reference). The *_NAMES tuples are exported so that the Python side packs by name.
+ * reference). The *_NAMES tuples are exported so that the Python side packs by name. With
+ * one more argument, the harness.values.compiled_layout of ControlOutput, Surfaces and
+ * PitchReference, it returns the ControlOutput itself, made as the dataclasses make it.
  */
 #include "../_compiled.h"
 
@@ -546,10 +548,48 @@ static void update(Tick *t, double *out) {
 
 /* ---- the module ----------------------------------------------------------------------- */
 
+/* (cls, fields) of a harness.values.compiled_layout */
+static int layout_of(PyObject *layouts, Py_ssize_t k, PyObject **cls, PyObject **fields) {
+    PyObject *l = PyTuple_GET_ITEM(layouts, k);
+    if (!PyTuple_Check(l) || PyTuple_GET_SIZE(l) != 2) {
+        PyErr_SetString(PyExc_TypeError, "step(): layout: (class, fields) for each output");
+        return -1;
+    }
+    *cls = PyTuple_GET_ITEM(l, 0);
+    *fields = PyTuple_GET_ITEM(l, 1);
+    return 0;
+}
+
+/* The ControlOutput of the outputs: ControlOutput(Surfaces(clipped), Surfaces(demand),
+   PitchReference(...)), each made as its dataclass's __init__ makes it. */
+static PyObject *control_output(PyObject *layouts, const double *out) {
+    PyObject *oc, *of, *sc, *sf, *pc, *pf;
+    if (layout_of(layouts, 0, &oc, &of) < 0 || layout_of(layouts, 1, &sc, &sf) < 0
+        || layout_of(layouts, 2, &pc, &pf) < 0)
+        return NULL;
+    PyObject *parts[3];
+    for (int k = 0; k < 2; k++) {
+        PyObject *v[4];
+        for (int i = 0; i < 4; i++) v[i] = PyFloat_FromDouble(out[4 * k + i]);
+        parts[k] = new_instance(sc, sf, v, 4);
+    }
+    PyObject *v[3] = {PyFloat_FromDouble(out[O_PITCH_REF]),
+                      PyFloat_FromDouble(out[O_PITCH_REF_RATE]),
+                      PyFloat_FromDouble(out[O_PITCH_REF_ACCEL])};
+    parts[2] = new_instance(pc, pf, v, 3);
+    return new_instance(oc, of, parts, 3);
+}
+
 static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 2 + N_INPUTS) {
-        PyErr_Format(PyExc_TypeError, "step() takes %d arguments (%zd given)", 2 + N_INPUTS,
-                     nargs);
+    if (nargs != 2 + N_INPUTS && nargs != 3 + N_INPUTS) {
+        PyErr_Format(PyExc_TypeError, "step() takes %d or %d arguments (%zd given)",
+                     2 + N_INPUTS, 3 + N_INPUTS, nargs);
+        return NULL;
+    }
+    PyObject *layouts = nargs == 3 + N_INPUTS ? args[2 + N_INPUTS] : NULL;
+    if (layouts != NULL && (!PyTuple_Check(layouts) || PyTuple_GET_SIZE(layouts) != 3)) {
+        PyErr_SetString(PyExc_TypeError, "step(): layout: ControlOutput's, Surfaces', "
+                                         "PitchReference's");
         return NULL;
     }
     double in[N_INPUTS];
@@ -576,6 +616,7 @@ static PyObject *step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         PyErr_SetString(PyExc_OverflowError, "math range error");
         return NULL;
     }
+    if (layouts != NULL) return control_output(layouts, out);
     PyObject *result = PyTuple_New(N_OUTPUTS);
     if (result == NULL) return NULL;
     for (int i = 0; i < N_OUTPUTS; i++) {

@@ -7,7 +7,7 @@ then every command clipped to the aircraft's limits.
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from harness.control.disturbance import AccelerationObserver
 from harness.control.energy_step import MeasuredValues, compiled_energy_step
@@ -22,7 +22,7 @@ from harness.control.measure import Measurement
 from harness.control.model import AircraftModel, Surfaces
 from harness.smooth.flight import FlightSample
 from harness.units import G_MPS2
-from harness.values import fast_init
+from harness.values import compiled_layout, fast_init
 from harness.world.aircraft import ControlCommand
 from harness.world.limits import AircraftLimits
 
@@ -78,6 +78,14 @@ class ControlOutput:
     surfaces: Surfaces
     demand: Surfaces
     pitch: PitchReference
+
+
+def _layout(cls: type) -> tuple[type, tuple[object, ...]]:
+    return compiled_layout(cls, tuple(f.name for f in fields(cls)))
+
+
+# What the compiled tick needs to make its ControlOutput itself (harness.values).
+_OUTPUT_LAYOUT = (_layout(ControlOutput), _layout(Surfaces), _layout(PitchReference))
 
 
 class EnergyController:
@@ -194,9 +202,9 @@ class EnergyController:
         """
         if self.compiled is None:
             raise RuntimeError("update_values needs the compiled tick; use update()")
-        surfaces, demand, pitch = self.compiled.update_values(values, ref, dt_s)
-        self.last = surfaces
-        return ControlOutput(surfaces, demand, pitch)
+        out = self.compiled.output_values(values, ref, dt_s, _OUTPUT_LAYOUT)
+        self.last = out.surfaces
+        return out
 
     def update_reference(self, m: Measurement, ref: FlightSample, dt_s: float) -> ControlOutput:
         """:meth:`update` in Python, the reference the compiled tick is held to."""

@@ -9,6 +9,7 @@ reference; ``tests/control/test_energy_step.py`` holds the two together bit for 
 """
 
 from array import array
+from typing import Any
 
 from harness.compiled import extension
 from harness.control import rcam
@@ -173,11 +174,24 @@ class CompiledEnergyStep:
     ) -> tuple[Surfaces, Surfaces, PitchReference]:
         """:meth:`update` from the measurement's values (``ControllerSensors.measure_values``:
         no :class:`Measurement` built; its Euler rates are computed in the step)."""
-        out = self._step(
+        out = self._step(self._params, self.state, *values, *_reference_values(ref), dt_s)
+        return (
+            Surfaces(out[0], out[1], out[2], out[3]),
+            Surfaces(out[4], out[5], out[6], out[7]),
+            PitchReference(out[8], out[9], out[10]),
+        )
+
+    def output_values(
+        self, values: MeasuredValues, ref: FlightSample, dt_s: float, layout: tuple[object, ...]
+    ) -> Any:
+        """:meth:`update_values`, the step making the controller's ``ControlOutput`` itself
+        (``layout``: the :func:`~harness.values.compiled_layout` of ``ControlOutput``,
+        ``Surfaces`` and ``PitchReference``)."""
+        return self._step(
             self._params,
             self.state,
             *values,
-            ref.pitch_rad,
+            ref.pitch_rad,  # the reference's values inline (_reference_values): once a tick
             ref.pitch_rate_radps,
             ref.pitch_accel_radps2,
             ref.gamma_rad,
@@ -194,12 +208,30 @@ class CompiledEnergyStep:
             ref.altitude_m,
             ref.altitude_rate_mps,
             dt_s,
+            layout,
         )
-        return (
-            Surfaces(out[0], out[1], out[2], out[3]),
-            Surfaces(out[4], out[5], out[6], out[7]),
-            PitchReference(out[8], out[9], out[10]),
-        )
+
+
+def _reference_values(ref: FlightSample) -> tuple[float, ...]:
+    """The reference sample's inputs of the step, in its order."""
+    return (
+        ref.pitch_rad,
+        ref.pitch_rate_radps,
+        ref.pitch_accel_radps2,
+        ref.gamma_rad,
+        ref.gamma_rate_radps,
+        ref.gamma_accel_radps2,
+        ref.roll_rad,
+        ref.roll_rate_radps,
+        ref.roll_accel_radps2,
+        ref.heading_rad,
+        ref.heading_rate_radps,
+        ref.heading_accel_radps2,
+        ref.airspeed_mps,
+        ref.airspeed_rate_mps2,
+        ref.altitude_m,
+        ref.altitude_rate_mps,
+    )
 
 
 def compiled_energy_step(

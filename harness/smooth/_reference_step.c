@@ -13,8 +13,9 @@
  *             (its exp the C library's, as numpy's float64 exp is except where numpy
  *             dispatches its own AVX-512 one: the bit test checks which first)
  *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
- *             altitude0) -> the 17 fields of FlightSample, in its order (pitch or altitude
- *             None: NaN in the sample)
+ *             altitude0[, layout]) -> the 17 fields of FlightSample, in its order (pitch or
+ *             altitude None: NaN in the sample); with ``layout`` (harness.values
+ *             .compiled_layout of FlightSample) the FlightSample itself
  */
 #include "../_compiled.h"
 
@@ -205,9 +206,10 @@ static PyObject *py_scalar_eval(PyObject *self, PyObject *const *args, Py_ssize_
 
 /* flight_sample */
 static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 10) {
+    if (nargs != 10 && nargs != 11) {
         PyErr_SetString(PyExc_TypeError, "flight_at(t, g, airspeed, airspeed0, heading, "
-                                         "heading0, pitch, pitch0, altitude, altitude0)");
+                                         "heading0, pitch, pitch0, altitude, altitude0"
+                                         "[, layout])");
         return NULL;
     }
     double t, g;
@@ -261,6 +263,18 @@ static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t 
                         vc);
     }
     if (err) return raise(err);
+    if (nargs == 11) { /* the FlightSample itself: layout = (FlightSample, its fields) */
+        PyObject *layout = args[10];
+        if (!PyTuple_Check(layout) || PyTuple_GET_SIZE(layout) != 2) {
+            PyErr_SetString(PyExc_TypeError, "flight_at(): layout: (class, fields)");
+            return NULL;
+        }
+        const double x[17] = {t, psi, psi_d, psi_dd, roll, roll_d, roll_dd, th, th_d, th_dd,
+                              h, h_d, gam, gam_d, gam_dd, v, vd};
+        PyObject *values[17];
+        for (int k = 0; k < 17; k++) values[k] = PyFloat_FromDouble(x[k]);
+        return new_instance(PyTuple_GET_ITEM(layout, 0), PyTuple_GET_ITEM(layout, 1), values, 17);
+    }
     return Py_BuildValue("(ddddddddddddddddd)", t, psi, psi_d, psi_dd, roll, roll_d, roll_dd, th,
                          th_d, th_dd, h, h_d, gam, gam_d, gam_dd, v, vd);
 }
@@ -272,7 +286,7 @@ static PyMethodDef methods[] = {
      "scalar_eval(components, initial, times, out) -> None: the reference at the times."},
     {"flight_at", (PyCFunction)(void (*)(void))py_flight_at, METH_FASTCALL,
      "flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude, "
-     "altitude0) -> FlightSample's fields."},
+     "altitude0[, layout]) -> FlightSample's fields, or with layout the FlightSample."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_reference_step",

@@ -1,7 +1,7 @@
 """A whole flight's reference: heading, coordinated roll, pitch or altitude, airspeed, position."""
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike
 from harness.smooth.basis import Array
 from harness.smooth.reference import COMPILED, ScalarReference
 from harness.units import G_MPS2
-from harness.values import fast_init
+from harness.values import compiled_layout, fast_init
 
 
 @fast_init
@@ -52,6 +52,10 @@ class FlightSample:
     gamma_accel_radps2: float
     airspeed_mps: float
     airspeed_rate_mps2: float
+
+
+# What the compiled flight_at needs to make a FlightSample itself (its fields in its order).
+_SAMPLE_LAYOUT = compiled_layout(FlightSample, tuple(f.name for f in fields(FlightSample)))
 
 
 @dataclass(frozen=True)
@@ -116,20 +120,20 @@ class FlightReference:
         if COMPILED is None:
             return self.at_reference(t_s)
         p, a = self.pitch, self.altitude
-        return FlightSample(
-            *COMPILED.flight_at(
-                t_s,
-                self.g_mps2,
-                self.airspeed.flat,
-                self.airspeed.initial,
-                self.heading.flat,
-                self.heading.initial,
-                p.flat if p is not None else None,
-                p.initial if p is not None else 0.0,
-                a.flat if a is not None else None,
-                a.initial if a is not None else 0.0,
-            )
+        sample: FlightSample = COMPILED.flight_at(
+            t_s,
+            self.g_mps2,
+            self.airspeed.flat,
+            self.airspeed.initial,
+            self.heading.flat,
+            self.heading.initial,
+            p.flat if p is not None else None,
+            p.initial if p is not None else 0.0,
+            a.flat if a is not None else None,
+            a.initial if a is not None else 0.0,
+            _SAMPLE_LAYOUT,
         )
+        return sample
 
     def at_reference(self, t_s: float) -> FlightSample:
         """:meth:`at` in Python: each reference's :meth:`ScalarReference.at_reference`, then

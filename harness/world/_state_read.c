@@ -185,32 +185,6 @@ static const char *controls_field_names[] = {CONTROLS_FIELDS(NAME)};
 
 static PyObject *s_copy; /* "copy", interned */
 
-/* A new instance of ``cls`` (object.__new__) with each descriptor's slot set to the value
-   (the reference to each value is stolen, also on failure). */
-static PyObject *instance(PyObject *cls, PyObject *descrs, PyObject **values, int n) {
-    PyObject *obj = NULL;
-    if (!PyType_Check(cls) || !PyTuple_Check(descrs) || PyTuple_GET_SIZE(descrs) != n) {
-        PyErr_SetString(PyExc_TypeError, "state(): layout: a class and its field descriptors");
-        goto done;
-    }
-    PyTypeObject *type = (PyTypeObject *)cls;
-    obj = type->tp_alloc(type, 0);
-    if (obj == NULL) goto done;
-    for (int k = 0; k < n; k++) {
-        PyObject *d = PyTuple_GET_ITEM(descrs, k);
-        descrsetfunc set = Py_TYPE(d)->tp_descr_set;
-        if (values[k] == NULL || set == NULL || set(d, obj, values[k]) < 0) {
-            if (!PyErr_Occurred())
-                PyErr_SetString(PyExc_TypeError, "state(): a field descriptor cannot set");
-            Py_CLEAR(obj);
-            goto done;
-        }
-    }
-done:
-    for (int k = 0; k < n; k++) Py_XDECREF(values[k]);
-    return obj;
-}
-
 /* A copy of the template array holding the three doubles. */
 static PyObject *vector(PyObject *template, const double *xyz) {
     PyObject *a = PyObject_CallMethodNoArgs(template, s_copy);
@@ -245,8 +219,8 @@ static PyObject *state_make(PyObject *self, PyObject *const *args, Py_ssize_t na
     PyObject *cv[N_CONTROLS_FIELDS] = {PyFloat_FromDouble(x[V_AIL]),
                                        PyFloat_FromDouble(x[V_ELEV]),
                                        PyFloat_FromDouble(x[V_RUD]), g.throttles};
-    PyObject *controls = instance(PyTuple_GET_ITEM(layout, 1), PyTuple_GET_ITEM(layout, 3), cv,
-                                  N_CONTROLS_FIELDS);
+    PyObject *controls = new_instance(PyTuple_GET_ITEM(layout, 1), PyTuple_GET_ITEM(layout, 3),
+                                      cv, N_CONTROLS_FIELDS);
     const double rates[3] = {x[V_P], x[V_Q], x[V_R]};
     PyObject *sv[N_STATE_FIELDS] = {
         [SF_t_s] = PyFloat_FromDouble(x[V_T]),
@@ -267,8 +241,8 @@ static PyObject *state_make(PyObject *self, PyObject *const *args, Py_ssize_t na
         [SF_density_kgm3] = PyFloat_FromDouble(x[V_RHO]),
         [SF_wind_enu_mps] = vector(template, g.vec[2]),
     };
-    return instance(PyTuple_GET_ITEM(layout, 0), PyTuple_GET_ITEM(layout, 2), sv,
-                    N_STATE_FIELDS);
+    return new_instance(PyTuple_GET_ITEM(layout, 0), PyTuple_GET_ITEM(layout, 2), sv,
+                        N_STATE_FIELDS);
 }
 
 static PyMethodDef methods[] = {

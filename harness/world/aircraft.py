@@ -6,7 +6,7 @@ every property is read and converted here, once.
 
 import math
 from array import array
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from types import ModuleType
 
 import jsbsim
@@ -16,7 +16,7 @@ from harness.compiled import extension
 from harness.errors import ModelError, TrimError
 from harness.geometry import wrap_2pi
 from harness.units import FT_TO_M, IN_TO_M, M_TO_FT, MPS_TO_KT, SLUG_FT3_TO_KG_M3
-from harness.values import fast_init
+from harness.values import compiled_layout, fast_init
 from harness.world.frames import EnuFrame
 from harness.world.models import ModelLocation, new_fdm, quiet_native_output
 from harness.world.state import AircraftState, Controls
@@ -360,25 +360,17 @@ def state_read_frame(frame: EnuFrame) -> tuple[float, ...]:
 def state_layout(module: ModuleType) -> tuple[object, ...]:
     """What the compiled read needs to make an :class:`AircraftState` itself (its
     ``state()``'s ``layout``): the two classes, their fields' slot descriptors in the
-    extension's order, and the array whose copies hold the vectors.
+    extension's order (:func:`~harness.values.compiled_layout`), and the array whose copies
+    hold the vectors.
 
     Raises
     ------
     RuntimeError
-        The extension's field lists are not the classes' fields, or a class does more at
-        construction than set its fields (a ``__post_init__``, a ``__new__``).
+        The extension's field lists are not the classes' fields.
     """
-    layout = []
-    for cls, names in ((AircraftState, module.STATE_FIELDS), (Controls, module.CONTROLS_FIELDS)):
-        if (
-            tuple(names) != tuple(f.name for f in fields(cls))
-            or "__slots__" not in cls.__dict__
-            or hasattr(cls, "__post_init__")
-            or cls.__new__ is not object.__new__
-        ):
-            raise RuntimeError(f"the compiled state read cannot make a {cls.__name__}")
-        layout.append(tuple(cls.__dict__[n] for n in names))
-    return (AircraftState, Controls, *layout, np.zeros(3))
+    state_cls, state_fields = compiled_layout(AircraftState, module.STATE_FIELDS)
+    controls_cls, controls_fields = compiled_layout(Controls, module.CONTROLS_FIELDS)
+    return (state_cls, controls_cls, state_fields, controls_fields, np.zeros(3))
 
 
 def _clip(x: float, low: float) -> float:

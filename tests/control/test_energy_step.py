@@ -247,6 +247,9 @@ def test_the_measured_values_fly_as_the_measurement_does() -> None:
         a = fast_a.update(m, ref, 1 / 60)
         b = fast_b.update_values(values, ref, 1 / 60)
         assert _bits(a) == _bits(b), f"tick {k}"
+        # The step made b's ControlOutput itself: the same dataclasses, the same repr.
+        assert type(b) is ControlOutput and type(b.surfaces) is type(b.demand) is Surfaces
+        assert type(b.pitch) is type(a.pitch) and repr(b) == repr(a)
 
 
 def test_the_package_lists_every_extension_the_build_compiles() -> None:

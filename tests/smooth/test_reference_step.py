@@ -61,6 +61,27 @@ def test_the_compiled_evaluation_gives_the_reference_bits(seed: int) -> None:
             assert _hex(vars(got).values()) == _hex(vars(want).values()), t
 
 
+def test_the_compiled_sample_is_the_dataclass_the_reference_builds() -> None:
+    """The FlightSample the extension makes itself is the one ``FlightSample(...)`` makes:
+    frozen and hashable, the same repr and fields (in order), and it pickles (its NaN
+    fields make no two samples equal, as for the reference's)."""
+    import dataclasses
+    import pickle
+
+    flight = FlightReference(
+        airspeed=ScalarReference(150.0, (Component(Shape.STEP, 1.0, 5.0, 20.0),), "v"),
+        heading=ScalarReference(1.0, (Component(Shape.STEP, 2.0, 0.5, 30.0),), "psi"),
+        altitude=ScalarReference(3000.0, (), "h"),
+    )
+    got, want = flight.at(10.0), flight.at_reference(10.0)
+    assert type(got) is FlightSample and repr(got) == repr(want)
+    assert isinstance(hash(got), int)
+    assert list(vars(got)) == [f.name for f in dataclasses.fields(FlightSample)]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        got.t_s = 0.0  # type: ignore[misc]
+    assert repr(pickle.loads(pickle.dumps(got))) == repr(want)
+
+
 def test_no_component_started_gives_the_initial_value() -> None:
     ref = ScalarReference(3000.0, (Component(Shape.STEP, 10.0, 100.0, 30.0),), "altitude_m")
     assert ref.at(5.0) == ref.at_reference(5.0) == (3000.0, 0.0, 0.0, 0.0)
