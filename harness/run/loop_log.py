@@ -12,7 +12,7 @@ import harness
 from harness.metrics.landing import LandingRecord
 from harness.metrics.summary import RunSummary
 from harness.pilots.base import Pilot, PlanRecordingPilot
-from harness.pilots.events import EventKind
+from harness.pilots.events import EventKind, PilotTargets
 from harness.record import channels as ch
 from harness.scenario.model import Scenario
 from harness.sense.loop import SensingLoop
@@ -49,8 +49,10 @@ def start_log(
     )
 
 
-def log_targets(pilot: Pilot) -> dict[str, float | bool]:
-    t = pilot.targets()
+def log_targets(pilot: Pilot, held: PilotTargets | None = None) -> dict[str, float | bool]:
+    """The pilot's targets as the log's ``pilot`` field: ``held`` (its targets of this
+    step's tick) or, None, what it says now."""
+    t = held if held is not None else pilot.targets()
     return {
         "heading_target_rad": t.heading_target_rad,
         "heading_ref_rad": t.heading_ref_rad,

@@ -35,6 +35,7 @@ from harness.metrics.summary import RunSummary, StopReason
 from harness.metrics.timed_tracking import timed_tracking_summaries
 from harness.metrics.tracking import TrackingMonitor
 from harness.pilots.base import Pilot, PlanRecordingPilot, TruthFedPilot
+from harness.pilots.events import PilotTargets
 from harness.pilots.registry import build_pilot
 from harness.pilots.sense_avoid import SenseAvoidPilot
 from harness.randomness import RandomStreams
@@ -254,6 +255,8 @@ def _fly(
     states: dict[str, AircraftState] = world.states()
     n_events = 0
     events = _EventBus(pilots)
+    held: dict[str, PilotTargets] = {}  # each pilot's targets at its last tick (step held_k)
+    held_k = -1
     # Decided once: a protocol isinstance check is too slow for every pilot tick.
     truth_fed = {aid: p for aid, p in pilots.items() if isinstance(p, TruthFedPilot)}
     near_ground = list(world.aircraft.values())
@@ -326,12 +329,17 @@ def _fly(
                     for aid, pilot in pilots.items():
                         commands[aid] = cmd = pilot.update(states[aid])
                         world.aircraft[aid].command(cmd)
-                        tracking[aid].update(states[aid], pilot.targets())
-                    events.broadcast()
+                        held[aid] = targets = pilot.targets()
+                        tracking[aid].update(states[aid], targets)
+                    held_k = k
+                    if events.broadcast():
+                        held_k = -1  # an event observed may have moved a pilot's targets
             if log is not None and (log_tick or last):
                 t = states[ids[0]].t_s
                 for aid in ids:
-                    log.aircraft(aid, states[aid], commands.get(aid), log_targets(pilots[aid]))
+                    # The targets of this step's pilot tick, unless an event came after it.
+                    logged = log_targets(pilots[aid], held.get(aid) if held_k == k else None)
+                    log.aircraft(aid, states[aid], commands.get(aid), logged)
                     reference = pilots[aid].reference()
                     if reference is not None:
                         log.json(ch.reference_topic(aid), t, {"t_s": t, **reference})
@@ -404,7 +412,8 @@ class _EventBus:
         self._pilots = pilots
         self._seen = {aid: 0 for aid in pilots}
 
-    def broadcast(self) -> None:
+    def broadcast(self) -> bool:
+        """Deliver the events reported since the last call; True if there were any."""
         fresh = []
         for aid, pilot in self._pilots.items():
             n = len(pilot.events)
@@ -414,3 +423,4 @@ class _EventBus:
         if fresh:
             for pilot in self._pilots.values():
                 pilot.observe(fresh)
+        return bool(fresh)
