@@ -187,29 +187,7 @@ class CompiledEnergyStep:
         """:meth:`update_values`, the step making the controller's ``ControlOutput`` itself
         (``layout``: the :func:`~harness.values.compiled_layout` of ``ControlOutput``,
         ``Surfaces`` and ``PitchReference``)."""
-        return self._step(
-            self._params,
-            self.state,
-            *values,
-            ref.pitch_rad,  # the reference's values inline (_reference_values): once a tick
-            ref.pitch_rate_radps,
-            ref.pitch_accel_radps2,
-            ref.gamma_rad,
-            ref.gamma_rate_radps,
-            ref.gamma_accel_radps2,
-            ref.roll_rad,
-            ref.roll_rate_radps,
-            ref.roll_accel_radps2,
-            ref.heading_rad,
-            ref.heading_rate_radps,
-            ref.heading_accel_radps2,
-            ref.airspeed_mps,
-            ref.airspeed_rate_mps2,
-            ref.altitude_m,
-            ref.altitude_rate_mps,
-            dt_s,
-            layout,
-        )
+        return self._step(self._params, self.state, *values, *_reference_values(ref), dt_s, layout)
 
 
 def _reference_values(ref: FlightSample) -> tuple[float, ...]:
