@@ -3,21 +3,17 @@
  * property reads and unit conversions and harness.world.frames.EnuFrame.position_and_vectors,
  * operation for operation (held to them bit for bit by tests/world/test_state_read.py).
  *
- * read(getters, throttle_getters, frame) calls each JSBSim property node's bound
+ * state(getters, throttle_getters, frame, layout) calls each JSBSim property node's bound
  * get_double_value in the order of aircraft._STATE_PROPS, converts as the Python does, and
- * returns (t, lat, lon, alt, roll, pitch, heading, p, q, r, airspeed, alpha, beta, aileron,
- * elevator, rudder, density, climb, pos, vel, wind, throttles): pos, vel and wind as
- * 3-tuples in the scenario's ENU frame, throttles a tuple. ``frame`` is an array('d') of
- * FRAME_NAMES: the frame's ECEF origin, its rotation's rows, WGS-84's a and e², and the
- * feet-to-metres and slug/ft³-to-kg/m³ factors.
- *
- * state(getters, throttle_getters, frame, layout) reads the same and returns the
- * AircraftState itself, as harness.world.aircraft.Aircraft.state builds it from read()'s
- * values: ``layout`` is (the AircraftState class, the Controls class, the member descriptors
- * of STATE_FIELDS and of CONTROLS_FIELDS in those orders, a float64 array of shape (3,)
- * whose copies become the state's vectors). The instance is made as the frozen dataclass's
- * own __init__ makes it (its slots set through their descriptors; neither class has a
- * __post_init__), with no Python frame in between.
+ * returns the AircraftState itself, as Aircraft.state_reference builds it: positions,
+ * velocities and wind in the scenario's ENU frame, the heading wrapped to [0, 2π).
+ * ``frame`` is an array('d') of FRAME_NAMES: the frame's ECEF origin, its rotation's rows,
+ * WGS-84's a and e², and the feet-to-metres and slug/ft³-to-kg/m³ factors. ``layout`` is
+ * (the AircraftState class, the Controls class, the member descriptors of STATE_FIELDS and
+ * of CONTROLS_FIELDS in those orders, a float64 array of shape (3,) whose copies become the
+ * state's vectors). The instance is made as the frozen dataclass's own __init__ makes it
+ * (its slots set through their descriptors; neither class has a __post_init__), with no
+ * Python frame in between.
  */
 #include "../_compiled.h"
 
@@ -48,9 +44,8 @@ static int call_doubles(PyObject *getters, double *out, Py_ssize_t n) {
     return 0;
 }
 
-static PyObject *triple(double a, double b, double c) { return Py_BuildValue("(ddd)", a, b, c); }
 
-/* What one read gives: the floats in read()'s order, then pos, vel and wind. */
+/* What one read gives: the floats, then pos, vel and wind. */
 enum {
     V_T, V_LAT, V_LON, V_ALT, V_PHI, V_THETA, V_HEADING, V_P, V_Q, V_R, V_VT, V_ALPHA,
     V_BETA, V_AIL, V_ELEV, V_RUD, V_RHO, V_CLIMB, N_VALUES
@@ -64,11 +59,11 @@ typedef struct {
 
 static int compute(PyObject *const *args, Py_ssize_t nargs, Reading *out) {
     if (nargs < 3 || !PyList_CheckExact(args[0]) || !PyList_CheckExact(args[1])) {
-        PyErr_SetString(PyExc_TypeError, "read(getters: list, throttle_getters: list, frame)");
+        PyErr_SetString(PyExc_TypeError, "state(getters: list, throttle_getters: list, frame, layout)");
         return -1;
     }
     if (PyList_GET_SIZE(args[0]) != N_PROPS) {
-        PyErr_Format(PyExc_ValueError, "read(): expected %d getters", N_PROPS);
+        PyErr_Format(PyExc_ValueError, "state(): expected %d getters", N_PROPS);
         return -1;
     }
     Py_buffer view;
@@ -143,30 +138,6 @@ static int compute(PyObject *const *args, Py_ssize_t nargs, Reading *out) {
     memcpy(out->vec, out_enu, sizeof out->vec);
     out->throttles = throttles;
     return 0;
-}
-
-static PyObject *state_read(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 3) {
-        PyErr_SetString(PyExc_TypeError, "read(getters: list, throttle_getters: list, frame)");
-        return NULL;
-    }
-    Reading g;
-    if (compute(args, nargs, &g) < 0) return NULL;
-    PyObject *pos = triple(g.vec[0][0], g.vec[0][1], g.vec[0][2]);
-    PyObject *vel = triple(g.vec[1][0], g.vec[1][1], g.vec[1][2]);
-    PyObject *wind = triple(g.vec[2][0], g.vec[2][1], g.vec[2][2]);
-    if (pos == NULL || vel == NULL || wind == NULL) {
-        Py_XDECREF(pos);
-        Py_XDECREF(vel);
-        Py_XDECREF(wind);
-        Py_DECREF(g.throttles);
-        return NULL;
-    }
-    const double *x = g.v;
-    return Py_BuildValue("(dddddddddddddddddd" "NNNN)", x[V_T], x[V_LAT], x[V_LON], x[V_ALT],
-                         x[V_PHI], x[V_THETA], x[V_HEADING], x[V_P], x[V_Q], x[V_R], x[V_VT],
-                         x[V_ALPHA], x[V_BETA], x[V_AIL], x[V_ELEV], x[V_RUD], x[V_RHO],
-                         x[V_CLIMB], pos, vel, wind, g.throttles);
 }
 
 /* Aircraft.state's AircraftState, made as its frozen dataclass __init__ makes it. */
@@ -246,8 +217,6 @@ static PyObject *state_make(PyObject *self, PyObject *const *args, Py_ssize_t na
 }
 
 static PyMethodDef methods[] = {
-    {"read", (PyCFunction)(void (*)(void))state_read, METH_FASTCALL,
-     "read(getters, throttle_getters, frame) -> the state's values (see the module)."},
     {"state", (PyCFunction)(void (*)(void))state_make, METH_FASTCALL,
      "state(getters, throttle_getters, frame, layout) -> the AircraftState (see the module)."},
     {NULL, NULL, 0, NULL}};
