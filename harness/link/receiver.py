@@ -197,6 +197,12 @@ class LinkReceiver:
         """One running total by :class:`RejectCounts` field name (0 if none yet)."""
         return self._counts[name]
 
+    @property
+    def total(self) -> int:
+        """The sum of every running total: the totals only grow, so it changes exactly when
+        one of them does (a cheap test before a :attr:`counts` snapshot)."""
+        return sum(self._counts.values())
+
     def count_flood(self, n: int = 1) -> None:
         """Count datagrams read off the socket and dropped unparsed as FLOOD."""
         self._counts[RejectReason.FLOOD.value] += n

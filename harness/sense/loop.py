@@ -155,7 +155,7 @@ class SensingLoop:
     ownship: str
     gcs: tuple[str, int] | None
     d_safe_m: float
-    _last_counts: dict[str, int] = field(default_factory=dict)
+    _last_total: int = -1
     _foreign_logged: dict[int, int] = field(default_factory=dict)  # second -> datagrams
     _feed_address: tuple[str, int] = field(init=False, default=("", 0))
 
@@ -273,11 +273,13 @@ class SensingLoop:
         tracks, detections = tick_messages(tick)
         log.json(TRACKS_TOPIC, tick.t_s, tracks)
         log.json(DETECTIONS_TOPIC, tick.t_s, detections)
-        counts = self.station.counts.as_dict()
-        if counts != self._last_counts:
-            # Cumulative receiver outcomes, whenever they change (a reject shows at once).
+        total = self.station.counts_total
+        if total != self._last_total:
+            # Cumulative receiver outcomes, whenever they change (a reject shows at once);
+            # a total that moved is a count that moved, and none moves back.
+            self._last_total = total
+            counts = self.station.counts.as_dict()
             log.json(STATS_TOPIC, tick.t_s, {"t_s": tick.t_s, "counts": counts})
-            self._last_counts = counts
 
     def close(self) -> None:
         """Close both sockets."""

@@ -197,6 +197,12 @@ class SenseStation:
         merged["spoofed"] += foreign("accepted")
         return RejectCounts(**merged)
 
+    @property
+    def counts_total(self) -> int:
+        """The sum of both receivers' running totals: it changes exactly when :attr:`counts`
+        does (every total only grows)."""
+        return self._receiver.total + self._foreign.total
+
     def collect(self, t_s: float, feed: tuple[str, int]) -> list[Received]:
         """Read what is waiting now (before the feed sends, so a flood that filled the
         socket's buffer cannot make the kernel drop the feed's datagrams)."""

@@ -12,6 +12,11 @@
  *             accel and jerk rows), numpy's element-wise operations in numpy's order
  *             (its exp the C library's, as numpy's float64 exp is except where numpy
  *             dispatches its own AVX-512 one: the bit test checks which first)
+ *   heading_max_ratio(components, initial, times, airspeed, g, rate_bound, roll_rate_max)
+ *             -> float(np.max(HeadingLimits.ratios(ScalarReference.eval(times)))): the
+ *             evaluation above, then the limits' element-wise arithmetic in numpy's order
+ *             (rate_bound inf: no rate term; roll_rate_max None: no roll-rate term), NaN
+ *             propagated as np.maximum and np.max propagate it
  *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
  *             altitude0[, layout]) -> the 17 fields of FlightSample, in its order (pitch or
  *             altitude None: NaN in the sample); with ``layout`` (harness.values
@@ -279,11 +284,82 @@ static PyObject *py_flight_at(PyObject *self, PyObject *const *args, Py_ssize_t 
                          th_d, th_dd, h, h_d, gam, gam_d, gam_dd, v, vd);
 }
 
+/* np.maximum's (and np.max's) float rule: NaN in either gives NaN */
+static inline double np_maximum(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
+
+/* the reference's four rows at m times into a new buffer (NULL with an exception set) */
+static double *evaluated(const double *c, Py_ssize_t n, double initial, const double *t,
+                         Py_ssize_t m) {
+    double *buf = PyMem_Malloc((size_t)(4 * (m > 0 ? m : 1)) * sizeof(double));
+    if (buf == NULL) {
+        PyErr_NoMemory();
+        return NULL;
+    }
+    int err = OK;
+    scalar_eval(&err, c, n, initial, t, m, buf);
+    if (err) {
+        PyMem_Free(buf);
+        raise(err);
+        return NULL;
+    }
+    return buf;
+}
+
+static PyObject *py_heading_max_ratio(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError, "heading_max_ratio(components, initial, times, "
+                                         "airspeed, g, rate_bound, roll_rate_max)");
+        return NULL;
+    }
+    double initial, v, g, rate_bound, roll_max = 0.0;
+    int has_roll = args[6] != Py_None;
+    if (arg_double(args[1], &initial) < 0 || arg_double(args[3], &v) < 0 ||
+        arg_double(args[4], &g) < 0 || arg_double(args[5], &rate_bound) < 0 ||
+        (has_roll && arg_double(args[6], &roll_max) < 0))
+        return NULL;
+    Py_buffer view, times;
+    const double *c;
+    Py_ssize_t n;
+    if (components(args[0], &view, &c, &n) < 0) return NULL;
+    if (double_buffer(args[2], &times, -1, 0, "times") < 0) {
+        PyBuffer_Release(&view);
+        return NULL;
+    }
+    Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
+    double *buf = m > 0 ? evaluated(c, n, initial, times.buf, m) : NULL;
+    PyBuffer_Release(&times);
+    PyBuffer_Release(&view);
+    if (m == 0) {
+        PyErr_SetString(PyExc_ValueError,
+                        "zero-size array to reduction operation maximum which has no identity");
+        return NULL;
+    }
+    if (buf == NULL) return NULL;
+    const double *rate = buf + m, *accel = buf + 2 * m;
+    int rate_on = isfinite(rate_bound);
+    double vg = v * g, gg = g * g, worst = 0.0;
+    for (Py_ssize_t i = 0; i < m; i++) {
+        double r = 0.0;
+        if (rate_on) r = np_maximum(r, fabs(rate[i]) / rate_bound);
+        if (has_roll) {
+            double vr = v * rate[i];
+            double roll_rate = vg * accel[i] / (gg + vr * vr); /* eq. (76), corrected */
+            r = np_maximum(r, fabs(roll_rate) / roll_max);
+        }
+        worst = i == 0 ? r : np_maximum(worst, r);
+    }
+    PyMem_Free(buf);
+    return PyFloat_FromDouble(worst);
+}
+
 static PyMethodDef methods[] = {
     {"scalar_at", (PyCFunction)(void (*)(void))py_scalar_at, METH_FASTCALL,
      "scalar_at(components, initial, t) -> (value, rate, accel, jerk)."},
     {"scalar_eval", (PyCFunction)(void (*)(void))py_scalar_eval, METH_FASTCALL,
      "scalar_eval(components, initial, times, out) -> None: the reference at the times."},
+    {"heading_max_ratio", (PyCFunction)(void (*)(void))py_heading_max_ratio, METH_FASTCALL,
+     "heading_max_ratio(components, initial, times, airspeed, g, rate_bound, roll_rate_max) "
+     "-> the largest use of a heading reference's limits at the times."},
     {"flight_at", (PyCFunction)(void (*)(void))py_flight_at, METH_FASTCALL,
      "flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude, "
      "altitude0[, layout]) -> FlightSample's fields, or with layout the FlightSample."},

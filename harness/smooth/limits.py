@@ -33,7 +33,7 @@ from harness.smooth.basis import (
     slope_settling_for_accel,
     step_settling_for_rate,
 )
-from harness.smooth.reference import ReferenceSample, ScalarReference
+from harness.smooth.reference import COMPILED, ReferenceSample, ScalarReference
 from harness.units import G_MPS2
 
 _TOLERANCE = 1e-3  # relative margin kept below every limit, covers the grid's resolution
@@ -186,6 +186,20 @@ class HeadingLimits:
             roll_rate = v * g * s.accel / (g * g + (v * s.rate) ** 2)  # eq. (76), corrected
             out = np.maximum(out, np.abs(roll_rate) / self.roll_rate_max_rps)
         return out
+
+    def max_ratio(self, ref: ScalarReference, t_s: Array) -> float:
+        """The largest :meth:`ratios` of ``ref`` at the times ``t_s`` [s], shape (N,), N ≥ 1
+        (compiled where it is built: the evaluation and the ratios in one pass, with no
+        arrays in between; ``float(np.max(self.ratios(ref.eval(t_s))))`` otherwise, the
+        reference ``tests/smooth/test_reference_step.py`` holds it to bit for bit)."""
+        t = np.ascontiguousarray(t_s, dtype=float)
+        if COMPILED is None or t.ndim != 1:
+            return float(np.max(self.ratios(ref.eval(t))))
+        worst: float = COMPILED.heading_max_ratio(
+            ref.flat, ref.initial, t, self.airspeed_mps, self.g_mps2, self.rate_bound(),
+            self.roll_rate_max_rps,
+        )  # fmt: skip
+        return worst
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ def superpose(
     new: list[Component],
     ratios: Callable[[ReferenceSample], Array],
     t_s: float,
+    worst: Callable[[ScalarReference, Array], float] | None = None,
 ) -> ScalarReference:
     """``base`` plus the ``new`` components, their (common) settling time stretched until the
     sum keeps its limits from ``t_s`` on (use ≤ 1 − 10⁻³ of each).
@@ -34,7 +35,8 @@ def superpose(
     step superposed on a turn under way needs k ≈ 350); past k = 399 the last candidate is
     returned as it is. Each candidate is checked on a grid fine where the new components act
     (1/50 of their settling time, at most 20 000 samples) and 0.1 s apart for the second
-    after."""
+    after. ``worst``, when given, is the largest of ``ratios`` of a reference at a grid's
+    times in one call (:meth:`HeadingLimits.max_ratio`, compiled)."""
     if not new:
         return base
 
@@ -51,7 +53,8 @@ def superpose(
         t = np.concatenate(
             [np.arange(t_s, settled, fine), np.arange(max(t_s, settled), settled + 1.0, 0.1)]
         )
-        return float(np.max(ratios(ref.eval(t)))) <= 1.0 - 1e-3
+        use = worst(ref, t) if worst is not None else float(np.max(ratios(ref.eval(t))))
+        return use <= 1.0 - 1e-3
 
     first = candidate(0)
     if keeps(first):

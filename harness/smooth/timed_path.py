@@ -151,4 +151,5 @@ def _with_step(
     """``ref`` plus a smoothed course step of ``change_rad`` starting at ``t_s``, its
     settling time stretched until the sum keeps the limits."""
     ts = max(limits.step_settling(change_rad), 1e-3)
-    return superpose(ref, [Component(Shape.STEP, t_s, change_rad, ts)], limits.ratios, t_s)
+    step = Component(Shape.STEP, t_s, change_rad, ts)
+    return superpose(ref, [step], limits.ratios, t_s, limits.max_ratio)

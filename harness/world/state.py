@@ -1,6 +1,7 @@
 """Typed snapshots of an aircraft's state and control positions, SI units, ENU frame."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from operator import attrgetter
 from typing import Any, Protocol
 
 import numpy as np
@@ -92,6 +93,11 @@ class AircraftState:
     density_kgm3: float | None = None
     wind_enu_mps: np.ndarray | None = None
 
+    def with_wind(self, wind_enu_mps: np.ndarray | None) -> "AircraftState":
+        """This state with another air-mass velocity: ``dataclasses.replace(self,
+        wind_enu_mps=...)`` at half its cost (a sense-and-avoid tick's wind estimate)."""
+        return AircraftState(*_ALL_BUT_WIND(self), wind_enu_mps)  # type: ignore[call-arg]
+
     @property
     def vertical_speed_mps(self) -> float:
         """Rate of climb along the local vertical [m/s] (the ENU up velocity if unknown)."""
@@ -116,6 +122,11 @@ class AircraftState:
     def course_rad(self) -> float:
         """Course over ground, clockwise from north, in [0, 2π) [rad]."""
         return wrap_2pi(float(np.arctan2(self.vel_enu_mps[0], self.vel_enu_mps[1])))
+
+
+_STATE_FIELDS = tuple(f.name for f in fields(AircraftState))
+assert _STATE_FIELDS[-1] == "wind_enu_mps"  # with_wind passes the others in order
+_ALL_BUT_WIND = attrgetter(*_STATE_FIELDS[:-1])
 
 
 def kinematic_state(

@@ -15,6 +15,7 @@ import pytest
 import harness.compiled as compiled
 from harness.smooth.basis import Component, Shape
 from harness.smooth.flight import FlightReference, FlightSample
+from harness.smooth.limits import HeadingLimits
 from harness.smooth.reference import REFERENCE_STEP, ScalarReference
 
 _STATUS = compiled.statuses()[REFERENCE_STEP]
@@ -122,3 +123,51 @@ def test_the_compiled_array_evaluation_gives_the_numpy_bits(seed: int) -> None:
                 assert _hex(getattr(got, name)) == _hex(getattr(want, name)), name
     scalar = ScalarReference(1.0, (Component(Shape.STEP, 2.0, 3.0, 4.0),), "x")
     assert _hex(scalar.eval(5.0).value) == _hex(scalar.eval_reference(5.0).value)
+
+
+def _limits(rng: np.random.Generator) -> HeadingLimits:
+    return HeadingLimits(
+        airspeed_mps=float(rng.uniform(20.0, 250.0)),
+        heading_rate_max_rps=float(rng.uniform(0.01, 0.2)) if rng.random() < 0.7 else None,
+        roll_max_rad=float(rng.uniform(0.2, 0.6)) if rng.random() < 0.5 else None,
+        roll_rate_max_rps=float(rng.uniform(0.02, 0.3)) if rng.random() < 0.8 else None,
+    )
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_compiled_worst_use_of_the_limits_is_numpys(seed: int) -> None:
+    """HeadingLimits.max_ratio (compiled: the evaluation and the ratios in one pass) against
+    ``float(np.max(limits.ratios(ref.eval(t))))``: the same bits, over random references,
+    limits with and without each bound, and grids with NaN in them."""
+    assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    if not _numpy_exp_is_libm():
+        pytest.fail("numpy's exp differs from the C library's here (see above)")
+    rng = np.random.default_rng(200 + seed)
+    for _ in range(80):
+        ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
+        limits = _limits(rng)
+        start = float(rng.uniform(-20.0, 400.0))
+        grids = [
+            start + np.arange(0.0, float(rng.uniform(0.1, 600.0)), float(rng.uniform(0.01, 1.0))),
+            np.array([start]),
+            np.array([start, math.nan, start + 1.0]),
+        ]
+        for t in grids:
+            want = float(np.max(limits.ratios(ref.eval_reference(t))))
+            assert limits.max_ratio(ref, t).hex() == want.hex()
+    with pytest.raises(ValueError, match="zero-size"):
+        _limits(rng).max_ratio(ref, np.array([]))
+
+
+def test_superposing_with_the_compiled_worst_use_gives_the_same_reference() -> None:
+    """A step superposed on a turn under way, with the compiled worst use and without it:
+    the same stretched components (the search takes the same steps)."""
+    from harness.smooth.superpose import superpose
+
+    limits = HeadingLimits(150.0, math.radians(2.0), math.radians(25.0), math.radians(3.0))
+    base = ScalarReference(1.0, (Component(Shape.STEP, 0.0, 0.9, 40.0),), "heading_rad")
+    for t_s, change in ((5.0, -1.2), (20.0, 0.3), (60.0, 1e-3), (0.001, 2.5)):
+        step = [Component(Shape.STEP, t_s, change, max(limits.step_settling(change), 1e-3))]
+        got = superpose(base, step, limits.ratios, t_s, limits.max_ratio)
+        want = superpose(base, step, limits.ratios, t_s)
+        assert got == want

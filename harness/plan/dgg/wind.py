@@ -8,7 +8,7 @@ a degree for the rest of the manoeuvre.
 """
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -52,7 +52,7 @@ class WindEstimator:
             self._wind = self._wind + dt / (self.wind_tau_s + dt) * (wind - self._wind)
             self._vel = self._vel + dt / (self.course_tau_s + dt) * (vel - self._vel)
         self._t_s = own.t_s
-        return replace(own, wind_enu_mps=self._wind.copy())
+        return own.with_wind(self._wind.copy())
 
     @property
     def course_rad(self) -> float:
