@@ -27,6 +27,7 @@ EXTENSIONS = {
     "harness.metrics._control_stats": "metrics/_control_stats.c",
     "harness.smooth._reference_step": "smooth/_reference_step.c",
     "harness.metrics._separation_step": "metrics/_separation_step.c",
+    "harness.record._log_encode": "record/_log_encode.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -6,7 +6,6 @@ with the final name is always a complete, readable MCAP.
 
 import contextlib
 import json
-import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
@@ -19,6 +18,12 @@ from mcap.writer import CompressionType
 
 from harness.errors import LogError
 from harness.record import channels as ch
+from harness.record.foxglove_encode import (
+    frame_transforms,
+    location_fix,
+    log_time_ns,
+    timestamp,
+)
 from harness.record.live import LiveServer, LiveTee
 from harness.record.mcap_fast import FastWriter
 from harness.world.aircraft import ControlCommand
@@ -161,7 +166,7 @@ class LogWriter:
         self._channels[topic] = self._w.register_channel(topic, encoding, schema_id)
 
     def _add(self, topic: str, t_s: float, data: bytes) -> None:
-        self._add_at(self._channels[topic], ch.LOG_EPOCH_NS + round(t_s * 1e9), data)
+        self._add_at(self._channels[topic], log_time_ns(t_s), data)
 
     def _add_at(self, cid: int, t_ns: int, data: bytes) -> None:
         if self.failed is not None:
@@ -195,7 +200,7 @@ class LogWriter:
     ) -> None:
         """Log one aircraft's state, controls (with its pilot's targets) and location fix."""
         state_id, controls_id, location_id = self._aircraft_channels[aircraft_id]
-        t_ns = ch.LOG_EPOCH_NS + round(s.t_s * 1e9)
+        t_ns = log_time_ns(s.t_s)
         self._add_at(state_id, t_ns, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
@@ -213,34 +218,12 @@ class LogWriter:
         if pilot is not None:
             controls["pilot"] = pilot
         self._add_at(controls_id, t_ns, _json_bytes(controls))
-        stamp = _timestamp(s.t_s)
-        fix = fm.LocationFix(
-            timestamp=stamp,
-            frame_id=aircraft_id,
-            latitude=s.lat_deg,
-            longitude=s.lon_deg,
-            altitude=s.alt_msl_m,
-        )
-        self._add_at(location_id, t_ns, fix.encode())
+        self._add_at(location_id, t_ns, location_fix(t_ns, aircraft_id, s))
 
     def transforms(self, t_s: float, states: dict[str, AircraftState]) -> None:
         """Log ENU → aircraft frame transforms (aircraft frames are x forward, y left, z up)."""
-        stamp = _timestamp(t_s)
-        tfs = []
-        for aid, s in states.items():
-            q = _enu_flu_quaternion(s.heading_rad, s.pitch_rad, s.roll_rad)
-            tfs.append(
-                fm.FrameTransform(
-                    timestamp=stamp,
-                    parent_frame_id=ch.ENU_FRAME_ID,
-                    child_frame_id=aid,
-                    translation=fm.Vector3(
-                        x=float(s.pos_enu_m[0]), y=float(s.pos_enu_m[1]), z=float(s.pos_enu_m[2])
-                    ),
-                    rotation=fm.Quaternion(x=q[0], y=q[1], z=q[2], w=q[3]),
-                )
-            )
-        self._add(ch.TF_TOPIC, t_s, fm.FrameTransforms(transforms=tfs).encode())
+        t_ns = log_time_ns(t_s)
+        self._add_at(self._channels[ch.TF_TOPIC], t_ns, frame_transforms(t_ns, states))
 
     def scene(self, t_s: float, aircraft_ids: list[str], safety_radius_m: float) -> None:
         """Log, once, a Foxglove scene that follows the aircraft frames: an arrow along each
@@ -333,25 +316,4 @@ _PALETTE = (
 
 
 def _timestamp(t_s: float) -> fm.Timestamp:
-    t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
-    return fm.Timestamp(sec=t_ns // 1_000_000_000, nsec=t_ns % 1_000_000_000)
-
-
-def _enu_flu_quaternion(heading_rad: float, pitch_rad: float, roll_rad: float) -> tuple[float, ...]:
-    """Quaternion (x, y, z, w) rotating ENU into the body frame x forward, y left, z up.
-
-    Intrinsic z-y-x rotation by yaw = π/2 − ψ (counter-clockwise from east), −θ (about the
-    left axis, nose up is negative) and φ (about the forward axis).
-    """
-    cy, sy = (
-        math.cos(0.5 * (math.pi / 2.0 - heading_rad)),
-        math.sin(0.5 * (math.pi / 2.0 - heading_rad)),
-    )
-    cp, sp = math.cos(-0.5 * pitch_rad), math.sin(-0.5 * pitch_rad)
-    cr, sr = math.cos(0.5 * roll_rad), math.sin(0.5 * roll_rad)
-    return (
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-        cr * cp * cy + sr * sp * sy,
-    )
+    return timestamp(log_time_ns(t_s))
