@@ -112,7 +112,8 @@ class LogWriter:
         except OSError as exc:
             raise LogError(f"cannot write the log {path}: {exc.strerror or exc}") from None
         # Chunks of 256 kiB, not the default 1 MiB: a run killed outright (SIGKILL) loses
-        # at most the chunk being filled, a few simulated seconds (harness.replay.salvage).
+        # at most the chunk being filled and the one being compressed, a few simulated
+        # seconds (harness.replay.salvage).
         mcap = FastWriter(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         self._w: FastWriter | LiveTee = mcap if live is None else live.tee(mcap)
         self._w.start(profile="", library=library)

@@ -24,6 +24,9 @@ def _write(cls: type[Writer], seed: int, chunk_size: int) -> bytes:
         data = rng.bytes(int(rng.integers(0, 700)))
         cid = channels[int(rng.integers(0, 4))]
         w.add_message(cid, log_time=t_ns, data=data, publish_time=t_ns + 5, sequence=n)
+        if n in (1000, 2000):  # written between chunks: the one being compressed goes first
+            w.add_metadata(f"m{n}", {"n": str(n)})
+            w.add_attachment(t_ns, t_ns, f"a{n}", "text/plain", rng.bytes(100))
     w.finish()
     return out.getvalue()
 
@@ -39,4 +42,23 @@ def test_the_file_is_the_stock_writers_byte_for_byte() -> None:
 def test_the_lean_path_is_the_one_taken() -> None:
     """mcap's private state is where the writer expects it (else it falls back silently)."""
     w = FastWriter(io.BytesIO())
-    assert w._fast
+    assert w._fast and w._background
+
+
+def test_a_chunk_is_compressed_while_the_next_fills() -> None:
+    """A full chunk is handed to the worker thread and written only when the next one
+    closes (or at finish): the file holds no chunk until then, and every one after."""
+    out = io.BytesIO()
+    w = FastWriter(out, chunk_size=1024, compression=CompressionType.ZSTD)
+    w.start(profile="", library="test")
+    cid = w.register_channel("/t", "json", w.register_schema("s", "jsonschema", b"{}"))
+    header = out.tell()
+    for n in range(12):  # 100-byte messages: a chunk closes every ~9
+        w.add_message(cid, log_time=n, data=bytes(100), publish_time=n, sequence=n)
+    assert w._pending is not None and out.tell() == header  # compressing, not yet written
+    for n in range(12, 24):
+        w.add_message(cid, log_time=n, data=bytes(100), publish_time=n, sequence=n)
+    assert out.tell() > header  # the first chunk is in the file now
+    w.finish()
+    assert w._pending is None and w._pool is None
+    assert len(list(make_reader(io.BytesIO(out.getvalue())).iter_messages())) == 24
