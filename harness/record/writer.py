@@ -190,7 +190,9 @@ class LogWriter:
 
     def json(self, topic: str, t_s: float, obj: dict[str, Any]) -> None:
         """Log a JSON message on a registered topic at simulation time ``t_s`` [s]."""
-        self._add(topic, t_s, _json_bytes(obj))
+        # _add(topic, t_s, _json_bytes(obj)), two calls fewer: thousands of these a run.
+        t_ns = ch.LOG_EPOCH_NS + round(t_s * 1e9)
+        self._add_at(self._channels[topic], t_ns, orjson.dumps(obj, option=_JSON_OPTIONS))
 
     def aircraft(
         self,
@@ -201,7 +203,7 @@ class LogWriter:
     ) -> None:
         """Log one aircraft's state, controls (with its pilot's targets) and location fix."""
         state_id, controls_id, location_id = self._aircraft_channels[aircraft_id]
-        t_ns = log_time_ns(s.t_s)
+        t_ns = ch.LOG_EPOCH_NS + round(s.t_s * 1e9)  # log_time_ns, inline
         self._add_at(state_id, t_ns, _json_bytes(state_message(s)))
         c = s.controls
         controls: dict[str, Any] = {
