@@ -24,7 +24,7 @@ from harness.errors import HarnessError
 from harness.metrics.separation import SMALL_UAS_HORIZONTAL_M as SUAS_M
 from harness.metrics.wellclear import DMOD_M
 
-NMAC_M = 152.4  # [m] 500 ft, the NMAC horizontal radius (harness.metrics.separation)
+NMAC_M = 152.4  # [m] 500 ft, the NMAC horizontal radius (harness.metrics.pair_summary)
 COST_NOTE = (
     "Mean / largest per run, over the runs flown to their end without error (not those that "
     "departed controlled flight or hit the ground), from the original track "

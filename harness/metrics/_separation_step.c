@@ -1,5 +1,5 @@
 /*
- * One sample of one pair's separation minima, compiled: harness.metrics.separation
+ * One sample of one pair's separation minima, compiled: harness.metrics.pair_tracker
  * ._PairTracker.update (with _tau3, tau_from_products_one_s, _fraction_within_xyz and
  * harness.metrics.wellclear.loss_of_well_clear), operation for operation (held to it bit
  * for bit by tests/metrics/test_separation_step.py).

@@ -20,7 +20,7 @@ and ``s_z`` the vertical relative position:
   TCOA to 0, which leaves the altitude test alone);
 - loss of well clear: both at once.
 
-NMAC (500 ft horizontal and 100 ft vertical at once) is in :mod:`harness.metrics.separation`.
+NMAC (500 ft horizontal and 100 ft vertical at once) is in :mod:`harness.metrics.pair_summary`.
 """
 
 from dataclasses import dataclass

@@ -72,7 +72,7 @@ def test_the_float_pair_tracker_matches_the_numpy_reference() -> None:
     positions, NMAC, loss and well-clear figures, to 1e-9 relative."""
     from dataclasses import asdict
 
-    from harness.metrics.separation import ReferencePairTracker, _PairTracker
+    from harness.metrics.pair_tracker import ReferencePairTracker, _PairTracker
 
     rng = np.random.default_rng(11)
     lost = 0

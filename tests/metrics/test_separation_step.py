@@ -1,6 +1,6 @@
 """The compiled separation sample gives the float pair tracker's bits.
 
-``harness/metrics/_separation_step.c`` is :meth:`harness.metrics.separation._PairTracker
+``harness/metrics/_separation_step.c`` is :meth:`harness.metrics.pair_tracker._PairTracker
 .update` in one call. Both trackers take the same samples — curved, noisy encounters through
 the loss threshold, NMAC, DO-365 and small-UAS well clear, level and crossing vertically,
 co-moving pairs, repeated times, coincident aircraft — and must give the same summary, bit
@@ -17,14 +17,9 @@ import numpy as np
 import pytest
 
 import harness.compiled as compiled
-from harness.metrics.separation import (
-    MANNED_NMAC,
-    SEPARATION_STEP,
-    NmacVolume,
-    SeparationMonitor,
-    _CompiledPairTracker,
-    _PairTracker,
-)
+from harness.metrics.pair_summary import MANNED_NMAC, NmacVolume
+from harness.metrics.pair_tracker import SEPARATION_STEP, _CompiledPairTracker, _PairTracker
+from harness.metrics.separation import SeparationMonitor
 from harness.world.state import kinematic_state
 
 _STATUS = compiled.statuses()[SEPARATION_STEP]
