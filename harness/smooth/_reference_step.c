@@ -153,6 +153,17 @@ static int components(PyObject *obj, Py_buffer *view, const double **c, Py_ssize
     return 0;
 }
 
+/* a reference's components and a buffer of times (both views released on failure) */
+static int components_and_times(PyObject *comps, PyObject *times_obj, Py_buffer *view,
+                                const double **c, Py_ssize_t *n, Py_buffer *times) {
+    if (components(comps, view, c, n) < 0) return -1;
+    if (double_buffer(times_obj, times, -1, 0, "times") < 0) {
+        PyBuffer_Release(view);
+        return -1;
+    }
+    return 0;
+}
+
 static PyObject *raise(int err) {
     if (err == ERR_ZERO_DIVISION)
         PyErr_SetString(PyExc_ZeroDivisionError, "float division by zero");
@@ -189,11 +200,7 @@ static PyObject *py_scalar_eval(PyObject *self, PyObject *const *args, Py_ssize_
     Py_buffer view, times, out;
     const double *c;
     Py_ssize_t n;
-    if (components(args[0], &view, &c, &n) < 0) return NULL;
-    if (double_buffer(args[2], &times, -1, 0, "times") < 0) {
-        PyBuffer_Release(&view);
-        return NULL;
-    }
+    if (components_and_times(args[0], args[2], &view, &c, &n, &times) < 0) return NULL;
     Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
     if (double_buffer(args[3], &out, 4 * m, 1, "out") < 0) {
         PyBuffer_Release(&times);
@@ -320,11 +327,7 @@ static PyObject *py_heading_max_ratio(PyObject *self, PyObject *const *args, Py_
     Py_buffer view, times;
     const double *c;
     Py_ssize_t n;
-    if (components(args[0], &view, &c, &n) < 0) return NULL;
-    if (double_buffer(args[2], &times, -1, 0, "times") < 0) {
-        PyBuffer_Release(&view);
-        return NULL;
-    }
+    if (components_and_times(args[0], args[2], &view, &c, &n, &times) < 0) return NULL;
     Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
     double *buf = m > 0 ? evaluated(c, n, initial, times.buf, m) : NULL;
     PyBuffer_Release(&times);
