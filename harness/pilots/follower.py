@@ -330,17 +330,19 @@ class PlanFollower:
 
         In a banked turn the velocity leaves the nose by the angle of attack tilted with the
         bank: with body velocity V(cos α, 0, sin α) rolled by φ, its sideways part is
-        −V sin α sin φ, so the course is ψ* − α sin φ, with φ = atan(V ψ̇*/g) (eq. 75). The
-        RCAM flies at α ≈ −5° at 150 m/s (its zero-lift angle is −11.5°): its course leads
-        the heading into a 15° banked turn by about 1.4°.
+        −V sin α sin φ, so the course is ψ* − α sin φ, with φ = atan(V ψ̇*/g) (eq. 75), and
+        sin φ = x / √(1 + x²) for x = tan φ = V ψ̇*/g (no arctangent and sine to evaluate:
+        a planner asks thousands of samples of it every sense-and-avoid tick). The RCAM flies
+        at α ≈ −5° at 150 m/s (its zero-lift angle is −11.5°): its course leads the heading
+        into a 15° banked turn by about 1.4°.
         """
         ref = self._with_step(own, change_rad, rate_radps)
         v, alpha = max(own.airspeed_mps, 1.0), own.alpha_rad
 
         def course(t: np.ndarray) -> np.ndarray:
             s = ref.eval(t)
-            bank = np.arctan(v * s.rate / G_MPS2)
-            out: np.ndarray = s.value - alpha * np.sin(bank)
+            tan_bank = v * s.rate / G_MPS2
+            out: np.ndarray = s.value - alpha * (tan_bank / np.sqrt(1.0 + tan_bank * tan_bank))
             return out
 
         return course

@@ -119,7 +119,7 @@ def turn_drift_m(
     step = 0.25
     t = own.t_s + np.arange(0.0, 600.0, step)
     heading = course(t)
-    v_air, w = air_speed_h_mps(own), own.wind_mps
-    right = np.array([math.cos(psi_i_rad), -math.sin(psi_i_rad)])
-    vel = np.stack([v_air * np.sin(heading) + w[0], v_air * np.cos(heading) + w[1]], axis=1)
-    return float(np.sum(-((vel - vel[-1]) @ right) * step))
+    # (v − v_end)·r with v = V(sin h, cos h) + w and r = (cos ψ_i, −sin ψ_i): the wind
+    # cancels, and V(sin h cos ψ_i − cos h sin ψ_i) = V sin(h − ψ_i), one sine a sample.
+    across = air_speed_h_mps(own) * np.sin(heading - psi_i_rad)
+    return float(np.sum(-(across - across[-1]) * step))
