@@ -378,7 +378,7 @@ class PlanFollower:
         base = truncated(self.heading, own.t_s)
         ts = max(limits.step_settling(change_rad), 1e-3)
         step = Component(Shape.STEP, own.t_s, change_rad, ts)
-        return superpose(base, [step], limits.ratios, own.t_s)
+        return superpose(base, [step], limits.ratios, own.t_s, limits.max_ratio)
 
     def _with_profile(
         self, own: AircraftState, knots: tuple[tuple[float, float], ...]
