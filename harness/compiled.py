@@ -28,6 +28,7 @@ EXTENSIONS = {
     "harness.smooth._reference_step": "smooth/_reference_step.c",
     "harness.metrics._separation_step": "metrics/_separation_step.c",
     "harness.record._log_encode": "record/_log_encode.c",
+    "harness.record._mcap_chunk": "record/_mcap_chunk.c",
 }
 
 _PACKAGE = Path(__file__).resolve().parent

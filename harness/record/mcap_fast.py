@@ -14,6 +14,14 @@ next chunk is full, or before anything else is written to the file (metadata, an
 attachment, the summary at ``finish``), exactly as the stock writer writes them then, so
 the file's bytes do not change; a write that fails (a full disk) raises from that later call.
 
+Where it is built, the open chunk's message records accumulate in compiled code
+(``harness/record/_mcap_chunk.c``): each message a record packed and its index entry kept
+there, without the interpreter; what accumulated moves into mcap's chunk builder and
+statistics (:meth:`FastWriter._sync`) before anything else reads or writes them — a channel or
+schema registered, the chunk closed — as if each message had been added through the Python
+path, which stays beside it (``HARNESS_PURE_PYTHON=1``, or a value the compiled code does not
+take).
+
 All of this relies on the writer's private state (mcap 1.x); when that is not there it uses
 the stock methods unchanged. ``tests/record/test_mcap_fast.py`` checks that a file written
 through it is byte-for-byte the stock writer's.
@@ -29,6 +37,10 @@ from mcap.data_stream import RecordBuilder
 from mcap.opcode import Opcode
 from mcap.records import Chunk, ChunkIndex, MessageIndex
 from mcap.writer import CompressionType, IndexType, Writer
+
+from harness.compiled import extension
+
+MCAP_CHUNK = "harness.record._mcap_chunk"
 
 # Opcode, record length, then the MESSAGE fields: channel id, sequence, log and publish time.
 _MESSAGE_HEADER = struct.Struct("<BQHIQQ")
@@ -107,6 +119,11 @@ class FastWriter(Writer):
         self._pending: tuple[Future[tuple[str, bytes, int]], int, int, int, dict[int, Any]] | None
         self._pending = None
         self._in_order = False  # finish(): the last chunk is written at once
+        # The open chunk's messages in compiled code, when it is built and this writer
+        # closes its chunks itself (only then does every path out of the chunk sync first).
+        compiled = extension(MCAP_CHUNK) if self._background else None
+        self._acc: Any = compiled.Accumulator() if compiled is not None else None
+        self._rebase()
 
     def add_message(
         self,
@@ -117,6 +134,27 @@ class FastWriter(Writer):
         sequence: int = 0,
     ) -> None:
         """Add a message to the open chunk; see ``mcap.writer.Writer.add_message``."""
+        acc = self._acc
+        if acc is not None:
+            full = acc.add(channel_id, log_time, data, publish_time, sequence)
+            if full is not None:
+                if full:
+                    self._Writer__finalize_chunk()
+                return
+            # One it does not take (a field out of range, data not bytes): the Python path,
+            # after the messages before it; the accumulator then starts past its record.
+            self._sync()
+            try:
+                self._add(channel_id, log_time, data, publish_time, sequence)
+            finally:
+                self._rebase()
+            return
+        self._add(channel_id, log_time, data, publish_time, sequence)
+
+    def _add(
+        self, channel_id: int, log_time: int, data: bytes, publish_time: int, sequence: int
+    ) -> None:
+        """:meth:`add_message` in Python: the record packed into the open chunk."""
         if not self._fast:
             super().add_message(channel_id, log_time, data, publish_time, sequence)
             return
@@ -160,6 +198,7 @@ class FastWriter(Writer):
         if not self._background:
             Writer._Writer__finalize_chunk(self)  # type: ignore[attr-defined]
             return
+        self._sync()
         self._write_pending()
         chunk, stats = self._chunk, self._stats
         assert chunk is not None and stats is not None
@@ -171,6 +210,7 @@ class FastWriter(Writer):
         indices = dict(chunk.message_indices)
         start, end = chunk.message_start_time, chunk.message_end_time
         chunk.reset()
+        self._rebase()
         if self._pool is None:
             self._pool = ThreadPoolExecutor(1, thread_name_prefix="mcap-chunk")
         compression, crcs = self._compression, self._crcs
@@ -179,6 +219,65 @@ class FastWriter(Writer):
         self._pending = (future, len(data), start, end, indices)
         if self._in_order:
             self._write_pending()
+
+    def _rebase(self) -> None:
+        """Tell the accumulator where the open chunk stands (its bytes so far)."""
+        if self._acc is not None:
+            assert self._chunk is not None and isinstance(self._chunk_size, int)
+            self._acc.rebase(self._chunk.record_writer.count, self._chunk_size)
+
+    def _sync(self) -> None:
+        """Move the accumulated messages into mcap's chunk builder and statistics, as
+        :meth:`add_message`'s Python path would have put them there one by one."""
+        acc = self._acc
+        if acc is None or acc.count == 0:
+            return
+        chunk, stats = self._chunk, self._stats
+        assert chunk is not None and stats is not None
+        records, n, start, end, indexes, counts = acc.take()
+        chunk.record_writer._buffer.write(records)
+        if chunk.num_messages == 0 or start < chunk.message_start_time:
+            chunk.message_start_time = start
+        if end > chunk.message_end_time:
+            chunk.message_end_time = end
+        chunk.num_messages += n
+        for cid, entries in indexes:
+            index = chunk.message_indices.get(cid)
+            if index is None:
+                index = chunk.message_indices[cid] = _MessageIndex(channel_id=cid, records=[])
+            index.records.extend(entries)
+        if stats.message_count == 0 or start < stats.message_start_time:
+            stats.message_start_time = start
+        if end > stats.message_end_time:
+            stats.message_end_time = end
+        per_channel = stats.channel_message_counts
+        for cid, c in counts:
+            per_channel[cid] += c
+        stats.message_count += n
+        self._rebase()
+
+    def register_schema(self, name: str, encoding: str, data: bytes) -> int:
+        """``Writer.register_schema``, after the accumulated messages (its record goes into
+        the open chunk after them)."""
+        self._sync()
+        sid: int = super().register_schema(name, encoding, data)
+        self._rebase()
+        return sid
+
+    def register_channel(
+        self,
+        topic: str,
+        message_encoding: str,
+        schema_id: int,
+        metadata: dict[str, str] | None = None,
+    ) -> int:
+        """``Writer.register_channel``, after the accumulated messages."""
+        self._sync()
+        cid: int = super().register_channel(
+            topic, message_encoding, schema_id, {} if metadata is None else metadata
+        )
+        self._rebase()
+        return cid
 
     def _write_pending(self) -> None:
         """Write the compressed chunk's records, as the stock ``__finalize_chunk`` writes
