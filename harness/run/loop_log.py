@@ -68,6 +68,8 @@ def log_targets(pilot: Pilot, held: PilotTargets | None = None) -> dict[str, flo
 
 def log_events(log: "LogWriter", pilots: dict[str, Pilot], already: int) -> int:
     """Log pilot events not yet logged; returns the new count."""
+    if sum(len(p.events) for p in pilots.values()) == already:
+        return already  # nothing new (every log tick asks): no sort of them all
     events = sorted(
         (e for p in pilots.values() for e in p.events), key=lambda e: (e.t_s, e.aircraft)
     )
