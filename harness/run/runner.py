@@ -264,8 +264,17 @@ def _fly(
     k = 0
     # What the ownship is doing about its threats, for the ground station (its pilot says).
     own_action = getattr(pilots[sensing.ownship], "collision_action", None) if sensing else None
+    # The loop visits only the steps at which something happens: a tick (pilot, log, sense),
+    # the progress report, the last step; between two, the world flies on its own
+    # (World.step_many). With runways every step is visited: a touchdown is judged the step
+    # it happens. A stop asked for (a signal) is seen at the next step visited.
+    periods = [pilot_every, log_every]
+    if sensing is not None:
+        periods.append(sense_every)
+    if progress is not None:
+        periods.append(progress_every)
     try:
-        for k in range(n_steps + 1):
+        while True:
             pilot_tick = k % pilot_every == 0
             log_tick = k % log_every == 0
             sense_tick = sensing is not None and k % sense_every == 0
@@ -351,7 +360,13 @@ def _fly(
                 progress(k * clock.dt_s)
             if pace is not None and log_tick:
                 pace(k * clock.dt_s)
-            world.step()
+            if touchdown is not None:
+                world.step()
+                k += 1
+            else:
+                after = min(n_steps, *((k // p + 1) * p for p in periods))
+                world.step_many(after - k)
+                k = after
     except KeyboardInterrupt as exc:
         reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
     except GeneratorExit:  # Flight.ticks() closed before the end: finish the log all the same

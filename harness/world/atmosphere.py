@@ -106,17 +106,24 @@ class Weather:
         if not self.varying:
             return
         for aid, a in self.aircraft.items():
-            fdm = a.fdm
-            if self.spec.wind is not None and self.spec.wind.profile:
-                w = wind_ned_mps(self.spec.wind, float(fdm["position/h-sl-ft"]) * FT_TO_M)
-                fdm["atmosphere/wind-north-fps"] = w[0] * M_TO_FT
-                fdm["atmosphere/wind-east-fps"] = w[1] * M_TO_FT
-                fdm["atmosphere/wind-down-fps"] = w[2] * M_TO_FT
-            if self.spec.gusts:
-                g = self._gusts(aid, a)
-                fdm["atmosphere/gust-north-fps"] = g[0] * M_TO_FT
-                fdm["atmosphere/gust-east-fps"] = g[1] * M_TO_FT
-                fdm["atmosphere/gust-down-fps"] = g[2] * M_TO_FT
+            self.step_aircraft(aid, a)
+
+    def step_aircraft(self, aid: str, a: Aircraft) -> None:
+        """:meth:`step` for one aircraft: each aircraft's air depends on it alone (its
+        altitude, its time and the airspeed it met each gust at)."""
+        if not self.varying:
+            return
+        fdm = a.fdm
+        if self.spec.wind is not None and self.spec.wind.profile:
+            w = wind_ned_mps(self.spec.wind, float(fdm["position/h-sl-ft"]) * FT_TO_M)
+            fdm["atmosphere/wind-north-fps"] = w[0] * M_TO_FT
+            fdm["atmosphere/wind-east-fps"] = w[1] * M_TO_FT
+            fdm["atmosphere/wind-down-fps"] = w[2] * M_TO_FT
+        if self.spec.gusts:
+            g = self._gusts(aid, a)
+            fdm["atmosphere/gust-north-fps"] = g[0] * M_TO_FT
+            fdm["atmosphere/gust-east-fps"] = g[1] * M_TO_FT
+            fdm["atmosphere/gust-down-fps"] = g[2] * M_TO_FT
 
     def _gusts(self, aid: str, a: Aircraft) -> np.ndarray:
         """The sum of the gusts at an aircraft now [m/s], NED, shape (3,)."""

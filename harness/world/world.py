@@ -97,6 +97,30 @@ class World:
         for a in self.aircraft.values():
             a.fdm.run()
 
+    def step_many(self, n: int) -> None:
+        """Advance every aircraft by ``n`` FDM steps: the same as ``n`` calls of
+        :meth:`step`, each aircraft's steps one after another.
+
+        Between two ticks of the loop nothing reads or sets an aircraft, and each flies in
+        its own air (:meth:`Weather.step_aircraft`), so the order of the aircraft's steps
+        changes nothing they compute; flown one aircraft at a time, its flight model's data
+        stays in the processor's caches from one step to the next instead of being evicted
+        by the others'.
+        """
+        if n == 1:
+            self.step()
+            return
+        weather = self.weather if self.weather is not None and self.weather.varying else None
+        for aid, a in self.aircraft.items():
+            run = a.fdm.run
+            if weather is None:
+                for _ in range(n):
+                    run()
+            else:
+                for _ in range(n):
+                    weather.step_aircraft(aid, a)
+                    run()
+
     def states(self) -> dict[str, AircraftState]:
         """The true state of every aircraft now, by id."""
         return {i: a.state() for i, a in self.aircraft.items()}
