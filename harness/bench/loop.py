@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
 
-from harness.run.runner import run_scenario
+from harness.run.runner import Flight, run_scenario
 from harness.scenario.model import Scenario
 from harness.world.aircraft import _STATE_PROPS, ControlCommand
 from harness.world.models import new_fdm, resolve_model
@@ -225,6 +225,43 @@ def harness_loop(scenario: Scenario, text: str, with_log: bool) -> LoopTiming:
     return LoopTiming(
         max(total - setup, 1e-9), scenario.duration_s, n_steps * len(scenario.aircraft)
     )
+
+
+def fdm_in_loop(scenario: Scenario, text: str) -> LoopTiming:
+    """JSBSim's own steps timed inside the harness's loop (with its log): the wall time of
+    the world's steps alone (``World.step`` and ``World.step_many``), summed over a whole run.
+
+    Set beside :func:`bare_run_only`'s per aircraft-step, it shows what the loop's own work
+    costs the flight models: the Python between two of their steps displaces their data from
+    the processor's caches, and their steps take longer than the same steps run back to back.
+    """
+    with tempfile.TemporaryDirectory() as tmp:
+        flight = Flight(scenario, text, Path(tmp) / "fdm.mcap")
+        world = flight.world
+        step, step_many = world.step, world.step_many
+        spent = 0.0
+
+        def timed_step() -> None:
+            nonlocal spent
+            t0 = time.perf_counter()
+            step()
+            spent += time.perf_counter() - t0
+
+        def timed_step_many(n: int) -> None:
+            nonlocal spent
+            t0 = time.perf_counter()
+            step_many(n)
+            spent += time.perf_counter() - t0
+
+        world.step, world.step_many = timed_step, timed_step_many  # type: ignore[method-assign]
+        ticks = flight.ticks()
+        try:
+            while True:
+                next(ticks)
+        except StopIteration:
+            pass
+    n_steps = round(scenario.duration_s * scenario.rates.fdm_hz)
+    return LoopTiming(max(spent, 1e-9), scenario.duration_s, n_steps * len(scenario.aircraft))
 
 
 def _wall_s(fn: Callable[[], object]) -> float:

@@ -41,6 +41,7 @@ from harness.bench.loop import (
     LoopTiming,
     bare_run_only,
     bare_stepping,
+    fdm_in_loop,
     harness_loop,
     process_wall_s,
     startup,
@@ -142,6 +143,8 @@ def _loop_rows(
         ]  # fmt: skip
     progress(f"{label}: FGFDMExec.run() alone")
     run_only = _best(lambda: bare_run_only(scenario))
+    progress(f"{label}: JSBSim's steps inside the loop")
+    in_loop = _best(lambda: fdm_in_loop(scenario, text))
     target, baseline = (4.0, "21–27×") if with_rtf else (1.5, "3.5–4.6×")
     floor_target, floor_baseline = (3.0, "12×") if with_rtf else (1.5, "")
     rows += [
@@ -156,6 +159,11 @@ def _loop_rows(
                  bare.us_per_aircraft_step),
         BenchRow(f"{tag}_ratio", f"{label} harness with log / bare", "x bare",
                  logged.wall_s / bare.wall_s, target, False, baseline if shipped else ""),
+        BenchRow(f"{tag}_fdm_in_loop_us", f"{label} JSBSim's steps inside the loop, per "
+                 "aircraft-step", "µs", in_loop.us_per_aircraft_step),
+        BenchRow(f"{tag}_fdm_in_loop_vs_alone", f"{label} JSBSim's steps inside the loop / "
+                 "FGFDMExec.run() alone", "x bare",
+                 in_loop.us_per_aircraft_step / run_only.us_per_aircraft_step),
     ]  # fmt: skip
     return rows
 
