@@ -360,13 +360,13 @@ def _fly(
                 progress(k * clock.dt_s)
             if pace is not None and log_tick:
                 pace(k * clock.dt_s)
-            if touchdown is not None:
-                world.step()
-                k += 1
-            else:
-                after = min(n_steps, *((k // p + 1) * p for p in periods))
-                world.step_many(after - k)
-                k = after
+            after = (
+                k + 1
+                if touchdown is not None
+                else min(n_steps, *((k // p + 1) * p for p in periods))
+            )
+            world.step_many(after - k)
+            k = after
     except KeyboardInterrupt as exc:
         reason, detail, error = StopReason.INTERRUPTED, "interrupted by the user", exc
     except GeneratorExit:  # Flight.ticks() closed before the end: finish the log all the same
