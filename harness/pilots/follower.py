@@ -21,7 +21,7 @@ and rate however far the previous one had got.
 """
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -51,7 +51,7 @@ from harness.plan.base import (
 )
 from harness.smooth.basis import Component, Shape
 from harness.smooth.path import TURN_DT_S, bearing_rad, corner_lead_m, smoothed_path_m
-from harness.smooth.reference import ScalarReference
+from harness.smooth.reference import COMPILED, ScalarReference
 from harness.smooth.superpose import profile_components, superpose, truncated
 from harness.units import G_MPS2
 from harness.world.frames import EnuFrame
@@ -64,6 +64,51 @@ class PlanError(HarnessError, RuntimeError):
 
 
 _bearing = bearing_rad
+
+
+@dataclass(frozen=True)
+class PredictedCourse:
+    """The course over ground [rad] of a heading reference flown at an airspeed and angle of
+    attack (:meth:`PlanFollower.predict_course`): ψ* − α x / √(1 + x²), x = V ψ̇*/g.
+
+    Attributes
+    ----------
+    heading : ScalarReference
+        The heading reference the pilot would fly [rad].
+    airspeed_mps : float
+        V [m/s] (at least 1).
+    alpha_rad : float
+        Angle of attack α [rad].
+    """
+
+    heading: ScalarReference
+    airspeed_mps: float
+    alpha_rad: float
+
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        """The course [rad] at times ``t`` [s], shape (N,)."""
+        s = self.heading.eval(t)
+        x = self.airspeed_mps * s.rate / G_MPS2
+        out: np.ndarray = s.value - self.alpha_rad * (x / np.sqrt(1.0 + x * x))
+        return out
+
+    def turn_drift_m(
+        self, t_s: float, horizon_s: float, step_s: float, speed_h_mps: float, psi_i_rad: float
+    ) -> float:
+        """:func:`harness.plan.dgg.track.turn_drift_m` of this course from ``t_s`` [s]: the
+        distance the turn covers towards the track ψ_i from its right [m] at the horizontal
+        airspeed ``speed_h_mps`` [m/s], sampled every ``step_s`` [s] for ``horizon_s`` [s]
+        (compiled where it is built: the course and the sum in one pass, numpy's operations
+        in numpy's order; :func:`~harness.plan.dgg.track.turn_drift_reference_m` otherwise)."""
+        if COMPILED is None:
+            from harness.plan.dgg.track import turn_drift_reference_m
+
+            return turn_drift_reference_m(t_s, speed_h_mps, psi_i_rad, self, horizon_s, step_s)
+        drift: float = COMPILED.course_drift(
+            self.heading.flat, self.heading.initial, t_s, math.ceil(horizon_s / step_s),
+            step_s, self.airspeed_mps, self.alpha_rad, G_MPS2, speed_h_mps, psi_i_rad,
+        )  # fmt: skip
+        return drift
 
 
 class PlanFollower:
@@ -337,15 +382,7 @@ class PlanFollower:
         into a 15° banked turn by about 1.4°.
         """
         ref = self._with_step(own, change_rad, rate_radps)
-        v, alpha = max(own.airspeed_mps, 1.0), own.alpha_rad
-
-        def course(t: np.ndarray) -> np.ndarray:
-            s = ref.eval(t)
-            tan_bank = v * s.rate / G_MPS2
-            out: np.ndarray = s.value - alpha * (tan_bank / np.sqrt(1.0 + tan_bank * tan_bank))
-            return out
-
-        return course
+        return PredictedCourse(ref, max(own.airspeed_mps, 1.0), own.alpha_rad)
 
     # -- references -----------------------------------------------------------------------
     def _limits_now(self) -> AircraftLimits:
@@ -378,7 +415,7 @@ class PlanFollower:
         base = truncated(self.heading, own.t_s)
         ts = max(limits.step_settling(change_rad), 1e-3)
         step = Component(Shape.STEP, own.t_s, change_rad, ts)
-        return superpose(base, [step], limits.ratios, own.t_s, limits.max_ratio)
+        return superpose(base, [step], limits.ratios, own.t_s, limits.keeps)
 
     def _with_profile(
         self, own: AircraftState, knots: tuple[tuple[float, float], ...]

@@ -17,6 +17,16 @@
  *             evaluation above, then the limits' element-wise arithmetic in numpy's order
  *             (rate_bound inf: no rate term; roll_rate_max None: no roll-rate term), NaN
  *             propagated as np.maximum and np.max propagate it
+ *   heading_keeps(components, initial, times, airspeed, g, rate_bound, roll_rate_max, use)
+ *             -> heading_max_ratio(...) <= use, the samples taken in order and the first
+ *             one over ``use`` (or NaN) ending the pass: a stretch tried by the superposition
+ *             is refused at the first sample that breaks a limit, without the rest
+ *   course_drift(components, initial, t0, n, step, airspeed, alpha, g, speed_h, psi_i)
+ *             -> harness.plan.dgg.track.turn_drift_m of the follower's predicted course
+ *             (harness.pilots.follower.PredictedCourse): at t0 + i step (i < n) the course
+ *             value - alpha * (x / sqrt(1 + x x)), x = airspeed rate / g, then
+ *             float(np.sum(-(across - across[-1]) * step)) of across = speed_h
+ *             sin(course - psi_i), the sum in numpy's pairwise order
  *   flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude,
  *             altitude0[, layout]) -> the 17 fields of FlightSample, in its order (pitch or
  *             altitude None: NaN in the sample); with ``layout`` (harness.values
@@ -355,6 +365,198 @@ static PyObject *py_heading_max_ratio(PyObject *self, PyObject *const *args, Py_
     return PyFloat_FromDouble(worst);
 }
 
+/* The errors scalar_eval raises for n components (a step's w ** 3 overflowing, a slope
+ * change's 2 / w dividing by zero), found before any sample is evaluated */
+static int component_errors(const double *c, Py_ssize_t n) {
+    int err = OK;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        const double *comp = c + 4 * k;
+        if (comp[0] == 0.0)
+            (void)cube(&err, comp[3]);
+        else
+            (void)py_div(&err, 2.0, comp[3]);
+    }
+    return err;
+}
+
+/* scalar_eval's rate and acceleration rows at one time (its operations, its order) */
+static inline void rate_accel_at(const double *c, Py_ssize_t n, double ti, double *rate,
+                                 double *accel) {
+    double r = 0.0, a = 0.0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        const double *comp = c + 4 * k;
+        double t0 = comp[1], size = comp[2], w = comp[3];
+        double tau = np_max0(ti - t0);
+        double e = exp(-w * tau);
+        double wt = w * tau, ww = w * w;
+        double d1, d2;
+        if (comp[0] == 0.0) {
+            d1 = ww * tau * e;
+            d2 = ww * (1.0 - wt) * e;
+        } else {
+            d1 = 1.0 - (1.0 + wt) * e;
+            d2 = ww * tau * e;
+        }
+        d1 *= size;
+        d2 *= size;
+        if (ti < t0) d1 = d2 = 0.0;
+        r = r + d1;
+        a = a + d2;
+    }
+    *rate = r;
+    *accel = a;
+}
+
+/* scalar_eval's value and rate rows at one time (c2[k]: 2 / w of a slope change) */
+static inline void value_rate_at(const double *c, const double *c2, Py_ssize_t n,
+                                 double initial, double ti, double *value, double *rate) {
+    double v = initial, r = 0.0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        const double *comp = c + 4 * k;
+        double t0 = comp[1], size = comp[2], w = comp[3];
+        double tau = np_max0(ti - t0);
+        double e = exp(-w * tau);
+        double wt = w * tau;
+        double d0, d1;
+        if (comp[0] == 0.0) {
+            d0 = 1.0 - (1.0 + wt) * e;
+            d1 = w * w * tau * e;
+        } else {
+            d0 = (tau - c2[k]) + (tau + c2[k]) * e;
+            d1 = 1.0 - (1.0 + wt) * e;
+        }
+        d0 *= size;
+        d1 *= size;
+        if (ti < t0) d0 = d1 = 0.0;
+        v = v + d0;
+        r = r + d1;
+    }
+    *value = v;
+    *rate = r;
+}
+
+static PyObject *py_heading_keeps(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 8) {
+        PyErr_SetString(PyExc_TypeError, "heading_keeps(components, initial, times, airspeed, "
+                                         "g, rate_bound, roll_rate_max, use)");
+        return NULL;
+    }
+    double initial, v, g, rate_bound, roll_max = 0.0, use;
+    int has_roll = args[6] != Py_None;
+    if (arg_double(args[1], &initial) < 0 || arg_double(args[3], &v) < 0 ||
+        arg_double(args[4], &g) < 0 || arg_double(args[5], &rate_bound) < 0 ||
+        (has_roll && arg_double(args[6], &roll_max) < 0) || arg_double(args[7], &use) < 0)
+        return NULL;
+    Py_buffer view, times;
+    const double *c;
+    Py_ssize_t n;
+    if (components_and_times(args[0], args[2], &view, &c, &n, &times) < 0) return NULL;
+    Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
+    if (m == 0) {
+        PyBuffer_Release(&times);
+        PyBuffer_Release(&view);
+        PyErr_SetString(PyExc_ValueError,
+                        "zero-size array to reduction operation maximum which has no identity");
+        return NULL;
+    }
+    int err = component_errors(c, n);
+    int keeps = 1;
+    if (!err) {
+        const double *t = times.buf;
+        int rate_on = isfinite(rate_bound);
+        double vg = v * g, gg = g * g;
+        for (Py_ssize_t i = 0; i < m && keeps; i++) {
+            double rate, accel, r = 0.0;
+            rate_accel_at(c, n, t[i], &rate, &accel);
+            if (rate_on) r = np_maximum(r, fabs(rate) / rate_bound);
+            if (has_roll) {
+                double vr = v * rate;
+                double roll_rate = vg * accel / (gg + vr * vr); /* eq. (76), corrected */
+                r = np_maximum(r, fabs(roll_rate) / roll_max);
+            }
+            keeps = r <= use; /* NaN: not kept, as np.max's NaN compares */
+        }
+    }
+    PyBuffer_Release(&times);
+    PyBuffer_Release(&view);
+    if (err) return raise(err);
+    return PyBool_FromLong(keeps);
+}
+
+/* numpy's pairwise summation of n contiguous doubles (its loops_utils.h.src, blocks of 128
+ * unrolled by 8), as np.sum adds a float64 array: 0.0 + the pairwise sum */
+static double pairwise_sum(const double *a, Py_ssize_t n) {
+    if (n < 8) {
+        double res = 0.0;
+        for (Py_ssize_t i = 0; i < n; i++) res += a[i];
+        return res;
+    }
+    if (n <= 128) {
+        double r[8];
+        for (int j = 0; j < 8; j++) r[j] = a[j];
+        Py_ssize_t i;
+        for (i = 8; i < n - (n % 8); i += 8)
+            for (int j = 0; j < 8; j++) r[j] += a[i + j];
+        double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+        for (; i < n; i++) res += a[i];
+        return res;
+    }
+    Py_ssize_t n2 = n / 2;
+    n2 -= n2 % 8;
+    return pairwise_sum(a, n2) + pairwise_sum(a + n2, n - n2);
+}
+
+static PyObject *py_course_drift(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 10) {
+        PyErr_SetString(PyExc_TypeError, "course_drift(components, initial, t0, n, step, "
+                                         "airspeed, alpha, g, speed_h, psi_i)");
+        return NULL;
+    }
+    double initial, t0, step, v, alpha, g, speed_h, psi_i;
+    if (arg_double(args[1], &initial) < 0 || arg_double(args[2], &t0) < 0) return NULL;
+    Py_ssize_t m = PyLong_AsSsize_t(args[3]);
+    if (m == -1 && PyErr_Occurred()) return NULL;
+    if (arg_double(args[4], &step) < 0 || arg_double(args[5], &v) < 0 ||
+        arg_double(args[6], &alpha) < 0 || arg_double(args[7], &g) < 0 ||
+        arg_double(args[8], &speed_h) < 0 || arg_double(args[9], &psi_i) < 0)
+        return NULL;
+    if (m < 1) {
+        PyErr_SetString(PyExc_ValueError, "course_drift: expected at least one sample");
+        return NULL;
+    }
+    Py_buffer view;
+    const double *c;
+    Py_ssize_t n;
+    if (components(args[0], &view, &c, &n) < 0) return NULL;
+    double *buf = PyMem_Malloc((size_t)(m + (n > 0 ? n : 1)) * sizeof(double));
+    if (buf == NULL) {
+        PyBuffer_Release(&view);
+        return PyErr_NoMemory();
+    }
+    double *across = buf, *c2 = buf + m;
+    int err = component_errors(c, n);
+    for (Py_ssize_t k = 0; k < n && !err; k++)
+        c2[k] = c[4 * k] == 0.0 ? 0.0 : py_div(&err, 2.0, c[4 * k + 3]);
+    double drift = 0.0;
+    if (!err) {
+        for (Py_ssize_t i = 0; i < m; i++) {
+            double value, rate;
+            /* np.arange(0.0, horizon, step): i * step; then t0 + that */
+            value_rate_at(c, c2, n, initial, t0 + (double)i * step, &value, &rate);
+            double x = v * rate / g;
+            double course = value - alpha * (x / sqrt(1.0 + x * x));
+            across[i] = speed_h * sin(course - psi_i);
+        }
+        double last = across[m - 1];
+        for (Py_ssize_t i = 0; i < m; i++) across[i] = -(across[i] - last) * step;
+        drift = 0.0 + pairwise_sum(across, m);
+    }
+    PyMem_Free(buf);
+    PyBuffer_Release(&view);
+    if (err) return raise(err);
+    return PyFloat_FromDouble(drift);
+}
+
 static PyMethodDef methods[] = {
     {"scalar_at", (PyCFunction)(void (*)(void))py_scalar_at, METH_FASTCALL,
      "scalar_at(components, initial, t) -> (value, rate, accel, jerk)."},
@@ -363,6 +565,12 @@ static PyMethodDef methods[] = {
     {"heading_max_ratio", (PyCFunction)(void (*)(void))py_heading_max_ratio, METH_FASTCALL,
      "heading_max_ratio(components, initial, times, airspeed, g, rate_bound, roll_rate_max) "
      "-> the largest use of a heading reference's limits at the times."},
+    {"heading_keeps", (PyCFunction)(void (*)(void))py_heading_keeps, METH_FASTCALL,
+     "heading_keeps(components, initial, times, airspeed, g, rate_bound, roll_rate_max, use) "
+     "-> whether a heading reference uses at most ``use`` of its limits at every time."},
+    {"course_drift", (PyCFunction)(void (*)(void))py_course_drift, METH_FASTCALL,
+     "course_drift(components, initial, t0, n, step, airspeed, alpha, g, speed_h, psi_i) "
+     "-> the cross-track drift of a predicted turn [m]."},
     {"flight_at", (PyCFunction)(void (*)(void))py_flight_at, METH_FASTCALL,
      "flight_at(t, g, airspeed, airspeed0, heading, heading0, pitch, pitch0, altitude, "
      "altitude0[, layout]) -> FlightSample's fields, or with layout the FlightSample."},

@@ -201,6 +201,20 @@ class HeadingLimits:
         )  # fmt: skip
         return worst
 
+    def keeps(self, ref: ScalarReference, t_s: Array, use: float) -> bool:
+        """Whether ``ref`` uses at most ``use`` of its limits at every time ``t_s`` [s], shape
+        (N,), N ≥ 1 (a NaN use: no): ``max_ratio(ref, t_s) <= use``, compiled where it is
+        built with the samples taken in order and the first one over ``use`` ending the
+        pass (a stretch that breaks a limit is refused without evaluating the rest)."""
+        t = np.ascontiguousarray(t_s, dtype=float)
+        if COMPILED is None or t.ndim != 1:
+            return self.max_ratio(ref, t) <= use
+        kept: bool = COMPILED.heading_keeps(
+            ref.flat, ref.initial, t, self.airspeed_mps, self.g_mps2, self.rate_bound(),
+            self.roll_rate_max_rps, use,
+        )  # fmt: skip
+        return kept
+
 
 @dataclass(frozen=True)
 class PitchLimits:

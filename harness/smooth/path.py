@@ -60,7 +60,7 @@ def turn_track_m(
         [Component(Shape.STEP, 0.0, change_rad, ts)],
         limits.ratios,
         0.0,
-        limits.max_ratio,
+        limits.keeps,
     )
     psi = ref.eval(np.arange(0.0, ref.end_s + TURN_DT_S, TURN_DT_S)).value
     step = speed_mps * TURN_DT_S * np.column_stack([np.sin(psi), np.cos(psi)])

@@ -12,6 +12,7 @@ from harness.smooth.schedule import piecewise_linear
 _STRETCH = 1.02  # settling-time growth per try while a superposed reference breaks a limit
 _TRIES = 400
 _MAX_SAMPLES = 20_000  # a candidate's check grid, at most (hours-long stretches included)
+_USE = 1.0 - 1e-3  # the most of each limit a superposed reference may use
 
 
 def truncated(ref: ScalarReference, t_s: float) -> ScalarReference:
@@ -25,7 +26,7 @@ def superpose(
     new: list[Component],
     ratios: Callable[[ReferenceSample], Array],
     t_s: float,
-    worst: Callable[[ScalarReference, Array], float] | None = None,
+    within: Callable[[ScalarReference, Array, float], bool] | None = None,
 ) -> ScalarReference:
     """``base`` plus the ``new`` components, their (common) settling time stretched until the
     sum keeps its limits from ``t_s`` on (use ≤ 1 − 10⁻³ of each).
@@ -35,8 +36,9 @@ def superpose(
     step superposed on a turn under way needs k ≈ 350); past k = 399 the last candidate is
     returned as it is. Each candidate is checked on a grid fine where the new components act
     (1/50 of their settling time, at most 20 000 samples) and 0.1 s apart for the second
-    after. ``worst``, when given, is the largest of ``ratios`` of a reference at a grid's
-    times in one call (:meth:`HeadingLimits.max_ratio`, compiled)."""
+    after. ``within``, when given, says in one call whether a reference's ``ratios`` at a
+    grid's times are all at most a use (:meth:`HeadingLimits.keeps`, compiled: it stops at
+    the first sample over it)."""
     if not new:
         return base
 
@@ -53,8 +55,9 @@ def superpose(
         t = np.concatenate(
             [np.arange(t_s, settled, fine), np.arange(max(t_s, settled), settled + 1.0, 0.1)]
         )
-        use = worst(ref, t) if worst is not None else float(np.max(ratios(ref.eval(t))))
-        return use <= 1.0 - 1e-3
+        if within is not None:
+            return within(ref, t, _USE)
+        return float(np.max(ratios(ref.eval(t)))) <= _USE
 
     first = candidate(0)
     if keeps(first):

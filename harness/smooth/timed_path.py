@@ -152,4 +152,4 @@ def _with_step(
     settling time stretched until the sum keeps the limits."""
     ts = max(limits.step_settling(change_rad), 1e-3)
     step = Component(Shape.STEP, t_s, change_rad, ts)
-    return superpose(ref, [step], limits.ratios, t_s, limits.max_ratio)
+    return superpose(ref, [step], limits.ratios, t_s, limits.keeps)

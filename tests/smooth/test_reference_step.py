@@ -159,8 +159,64 @@ def test_the_compiled_worst_use_of_the_limits_is_numpys(seed: int) -> None:
         _limits(rng).max_ratio(ref, np.array([]))
 
 
-def test_superposing_with_the_compiled_worst_use_gives_the_same_reference() -> None:
-    """A step superposed on a turn under way, with the compiled worst use and without it:
+def test_the_compiled_keep_check_answers_as_the_worst_use_does() -> None:
+    """HeadingLimits.keeps (compiled: samples in order, stopping at the first over the use)
+    against ``max_ratio(ref, t) <= use`` over random references and limits, uses on either
+    side of the worst and at it exactly, grids with NaN in them; an empty grid refused."""
+    assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    rng = np.random.default_rng(300)
+    answers = set()
+    for _ in range(150):
+        ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
+        limits = _limits(rng)
+        start = float(rng.uniform(-20.0, 400.0))
+        grids = [
+            start + np.arange(0.0, float(rng.uniform(0.1, 600.0)), float(rng.uniform(0.01, 1.0))),
+            np.array([start, math.nan, start + 1.0]),
+        ]
+        for t in grids:
+            worst = limits.max_ratio(ref, t)
+            for use in (0.999, worst, math.nextafter(worst, 0.0), 0.5 * worst, 2.0 * worst):
+                got = limits.keeps(ref, t, use)
+                assert got is (worst <= use)
+                answers.add(got)
+    assert answers == {True, False}
+    with pytest.raises(ValueError, match="zero-size"):
+        _limits(rng).keeps(ref, np.array([]), 0.999)
+
+
+def _numpy_sin_is_libm() -> bool:
+    """numpy's float64 sine gives the C library's bits (probe over the courses' range)."""
+    x = np.random.default_rng(1).uniform(-8.0, 8.0, 1_000_000)
+    return bool(np.array_equal(np.sin(x), np.array([math.sin(v) for v in x.tolist()])))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_compiled_turn_drift_gives_numpys_bits(seed: int) -> None:
+    """PredictedCourse.turn_drift_m (compiled: the course and numpy's pairwise sum in one
+    pass) against turn_drift_reference_m (numpy) over random references, airspeeds, angles
+    of attack, horizons and steps (sums of 1 to 4 000 samples): the same bits."""
+    from harness.pilots.follower import PredictedCourse
+    from harness.plan.dgg.track import turn_drift_reference_m
+
+    assert not _STATUS.startswith("stale"), f"the compiled step is {_STATUS}"
+    if not (_numpy_exp_is_libm() and _numpy_sin_is_libm()):
+        pytest.fail("numpy's exp or sine differs from the C library's here")
+    rng = np.random.default_rng(400 + seed)
+    for _ in range(60):
+        ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
+        course = PredictedCourse(ref, float(rng.uniform(1.0, 250.0)), float(rng.uniform(-0.2, 0.3)))
+        step = float(rng.choice([0.25, 0.1, 1.0, 0.37]))
+        horizon = float(rng.choice([600.0, step, 7.0 * step, 129.0 * step, 3.3, 1000.0]))
+        t_s = float(rng.uniform(-30.0, 500.0))
+        speed, psi_i = float(rng.uniform(0.0, 260.0)), float(rng.uniform(-4.0, 4.0))
+        got = course.turn_drift_m(t_s, horizon, step, speed, psi_i)
+        want = turn_drift_reference_m(t_s, speed, psi_i, course, horizon, step)
+        assert got.hex() == want.hex()
+
+
+def test_superposing_with_the_compiled_keep_check_gives_the_same_reference() -> None:
+    """A step superposed on a turn under way, with the compiled keep check and without it:
     the same stretched components (the search takes the same steps)."""
     from harness.smooth.superpose import superpose
 
@@ -168,6 +224,6 @@ def test_superposing_with_the_compiled_worst_use_gives_the_same_reference() -> N
     base = ScalarReference(1.0, (Component(Shape.STEP, 0.0, 0.9, 40.0),), "heading_rad")
     for t_s, change in ((5.0, -1.2), (20.0, 0.3), (60.0, 1e-3), (0.001, 2.5)):
         step = [Component(Shape.STEP, t_s, change, max(limits.step_settling(change), 1e-3))]
-        got = superpose(base, step, limits.ratios, t_s, limits.max_ratio)
+        got = superpose(base, step, limits.ratios, t_s, limits.keeps)
         want = superpose(base, step, limits.ratios, t_s)
         assert got == want

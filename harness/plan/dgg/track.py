@@ -115,11 +115,34 @@ def turn_drift_m(
     the wind adds its own drift across the track. Only the turn's own drift counts: relative
     to the velocity it ends on (along the track in calm air or a steady wind), so a wind
     estimate off by a little does not add its error times the whole 600 s horizon.
+    A course with a ``turn_drift_m(t_s, horizon_s, step_s, speed_h_mps, psi_i_rad)`` method
+    (the follower's :class:`~harness.pilots.follower.PredictedCourse`) computes the sum
+    itself; any other course goes through :func:`turn_drift_reference_m`.
     """
-    step = 0.25
-    t = own.t_s + np.arange(0.0, 600.0, step)
+    step, horizon = 0.25, 600.0
+    drift = getattr(course, "turn_drift_m", None)
+    if callable(drift):  # the same sum in one compiled pass (PredictedCourse)
+        drifted: float = drift(own.t_s, horizon, step, air_speed_h_mps(own), psi_i_rad)
+        return drifted
+    return turn_drift_reference_m(own.t_s, air_speed_h_mps(own), psi_i_rad, course, horizon, step)
+
+
+def turn_drift_reference_m(
+    t_s: float,
+    speed_h_mps: float,
+    psi_i_rad: float,
+    course: Callable[[np.ndarray], np.ndarray],
+    horizon_s: float = 600.0,
+    step_s: float = 0.25,
+) -> float:
+    """:func:`turn_drift_m` in numpy: ``course`` sampled every ``step_s`` [s] for
+    ``horizon_s`` [s] from ``t_s`` [s], at the horizontal airspeed ``speed_h_mps`` [m/s]
+    (the reference a course's compiled ``turn_drift_m`` is held to, bit for bit, by
+    ``tests/smooth/test_reference_step.py``)."""
+    step = step_s
+    t = t_s + np.arange(0.0, horizon_s, step)
     heading = course(t)
     # (v − v_end)·r with v = V(sin h, cos h) + w and r = (cos ψ_i, −sin ψ_i): the wind
     # cancels, and V(sin h cos ψ_i − cos h sin ψ_i) = V sin(h − ψ_i), one sine a sample.
-    across = air_speed_h_mps(own) * np.sin(heading - psi_i_rad)
+    across = speed_h_mps * np.sin(heading - psi_i_rad)
     return float(np.sum(-(across - across[-1]) * step))
