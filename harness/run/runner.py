@@ -291,12 +291,12 @@ def _fly(
                 states = world.states()
             # A state that has diverged (or left the sky) is never sensed: the pilot tick of
             # this step or the next ends the run, and a planner fed a state of 10¹⁹ m/s fails.
-            if (
-                sensing is not None
-                and sense_tick
-                and not last
-                and check_flight(world, states) is None
-            ):
+            # The check is made once a step: its sense and pilot ticks see the same states and
+            # the same ground (nothing flies between them).
+            ended, checked = None, False
+            if sensing is not None and sense_tick and not last:
+                ended, checked = check_flight(world, states), True
+            if sensing is not None and sense_tick and not last and ended is None:
                 action = own_action() if own_action is not None else CollisionAction.REPORT
                 sent, station_tick = sensing.tick(states[ids[0]].t_s, states, action)
                 if log is not None:
@@ -310,7 +310,10 @@ def _fly(
             if pilot_tick or last:
                 if touchdown is not None:
                     near_ground = [a for a in world.aircraft.values() if a.height_agl_m() < watch_m]
-                ended = None if touched else check_flight(world, states)
+                if touched:
+                    ended = None
+                elif not checked:
+                    ended = check_flight(world, states)
                 # A diverged state is no aircraft's: it ends the run, and no metric sees it.
                 if ended is None or ended[0] != StopReason.DIVERGED:
                     separation.update(states)

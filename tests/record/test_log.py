@@ -205,7 +205,19 @@ def test_crash_inside_the_loop_is_recorded(short_head_on, tmp_path: Path) -> Non
     assert "sensor exploded" in log.summary.stop_detail
 
 
-def test_flying_into_the_ground_stops_the_run_with_the_reason(tmp_path: Path) -> None:
+_SENSED_INTRUDER = """\
+  - id: other
+    role: intruder
+    model: c172p
+    initial: {position: {enu_m: [3000, 3000, 600]}, heading_deg: 180, airspeed_mps: 55}
+link: {}
+"""
+
+
+@pytest.mark.parametrize("sensed", [False, True], ids=["alone", "with the link"])
+def test_flying_into_the_ground_stops_the_run_with_the_reason(tmp_path: Path, sensed: bool) -> None:
+    """Ground contact ends the run; with the sensing link on, the contact is found at a
+    sense tick's step (both ticks run at 10 Hz multiples) and no sense tick runs on it."""
     text = """\
 schema_version: 1
 name: cfit
@@ -218,13 +230,18 @@ aircraft:
     initial: {position: {enu_m: [0, 0, 150]}, heading_deg: 0, airspeed_mps: 55}
     pilot:
       commands: [{at_s: 1, altitude_m: -200, climb_rate_mps: 5}]
-"""
+""" + (_SENSED_INTRUDER if sensed else "")
     result = run(text, tmp_path / "cfit.mcap")
     log = read_log(result.log_path)
     assert log.summary is not None
     assert log.summary.stop_reason is StopReason.GROUND_CONTACT
     assert 20.0 < log.summary.t_end_s < 60.0
     assert "c172" in log.summary.stop_detail
+    if sensed:
+        sensed_t = [m["t_s"] for m in log.topics["/sa/detections"]]
+        tenths = log.summary.t_end_s * 10.0
+        assert abs(tenths - round(tenths)) < 1e-6  # a sense tick's step
+        assert 0.0 < log.summary.t_end_s - max(sensed_t) < 0.1 + 1e-9
 
 
 def test_the_foxglove_layout_names_only_topics_the_log_has(head_on_flight, tmp_path: Path) -> None:
