@@ -322,43 +322,70 @@ static double *evaluated(const double *c, Py_ssize_t n, double initial, const do
     return buf;
 }
 
+/* A heading reference's limit check: its arguments (components, initial, times, airspeed, g,
+ * rate_bound, roll_rate_max), the buffers held until heading_release */
+typedef struct {
+    double initial, v, g, rate_bound, roll_max;
+    int has_roll, rate_on;
+    const double *c, *t;
+    Py_ssize_t n, m;
+    Py_buffer view, times;
+} HeadingCheck;
+
+static int heading_parse(PyObject *const *args, HeadingCheck *h) {
+    h->roll_max = 0.0;
+    h->has_roll = args[6] != Py_None;
+    if (arg_double(args[1], &h->initial) < 0 || arg_double(args[3], &h->v) < 0 ||
+        arg_double(args[4], &h->g) < 0 || arg_double(args[5], &h->rate_bound) < 0 ||
+        (h->has_roll && arg_double(args[6], &h->roll_max) < 0))
+        return -1;
+    if (components_and_times(args[0], args[2], &h->view, &h->c, &h->n, &h->times) < 0) return -1;
+    h->t = h->times.buf;
+    h->m = h->times.len / (Py_ssize_t)sizeof(double);
+    h->rate_on = isfinite(h->rate_bound);
+    return 0;
+}
+
+static void heading_release(HeadingCheck *h) {
+    PyBuffer_Release(&h->times);
+    PyBuffer_Release(&h->view);
+}
+
+/* HeadingLimits.ratios at one sample: np.maximum of the rate's and the roll rate's use */
+static inline double heading_ratio(const HeadingCheck *h, double rate, double accel) {
+    double r = 0.0;
+    if (h->rate_on) r = np_maximum(r, fabs(rate) / h->rate_bound);
+    if (h->has_roll) {
+        double vr = h->v * rate;
+        double roll_rate = h->v * h->g * accel / (h->g * h->g + vr * vr); /* eq. (76), corrected */
+        r = np_maximum(r, fabs(roll_rate) / h->roll_max);
+    }
+    return r;
+}
+
+static PyObject *empty_grid(void) {
+    PyErr_SetString(PyExc_ValueError,
+                    "zero-size array to reduction operation maximum which has no identity");
+    return NULL;
+}
+
 static PyObject *py_heading_max_ratio(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     if (nargs != 7) {
         PyErr_SetString(PyExc_TypeError, "heading_max_ratio(components, initial, times, "
                                          "airspeed, g, rate_bound, roll_rate_max)");
         return NULL;
     }
-    double initial, v, g, rate_bound, roll_max = 0.0;
-    int has_roll = args[6] != Py_None;
-    if (arg_double(args[1], &initial) < 0 || arg_double(args[3], &v) < 0 ||
-        arg_double(args[4], &g) < 0 || arg_double(args[5], &rate_bound) < 0 ||
-        (has_roll && arg_double(args[6], &roll_max) < 0))
-        return NULL;
-    Py_buffer view, times;
-    const double *c;
-    Py_ssize_t n;
-    if (components_and_times(args[0], args[2], &view, &c, &n, &times) < 0) return NULL;
-    Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
-    double *buf = m > 0 ? evaluated(c, n, initial, times.buf, m) : NULL;
-    PyBuffer_Release(&times);
-    PyBuffer_Release(&view);
-    if (m == 0) {
-        PyErr_SetString(PyExc_ValueError,
-                        "zero-size array to reduction operation maximum which has no identity");
-        return NULL;
-    }
+    HeadingCheck h;
+    if (heading_parse(args, &h) < 0) return NULL;
+    Py_ssize_t m = h.m;
+    double *buf = m > 0 ? evaluated(h.c, h.n, h.initial, h.t, m) : NULL;
+    heading_release(&h);
+    if (m == 0) return empty_grid();
     if (buf == NULL) return NULL;
     const double *rate = buf + m, *accel = buf + 2 * m;
-    int rate_on = isfinite(rate_bound);
-    double vg = v * g, gg = g * g, worst = 0.0;
+    double worst = 0.0;
     for (Py_ssize_t i = 0; i < m; i++) {
-        double r = 0.0;
-        if (rate_on) r = np_maximum(r, fabs(rate[i]) / rate_bound);
-        if (has_roll) {
-            double vr = v * rate[i];
-            double roll_rate = vg * accel[i] / (gg + vr * vr); /* eq. (76), corrected */
-            r = np_maximum(r, fabs(roll_rate) / roll_max);
-        }
+        double r = heading_ratio(&h, rate[i], accel[i]);
         worst = i == 0 ? r : np_maximum(worst, r);
     }
     PyMem_Free(buf);
@@ -441,44 +468,22 @@ static PyObject *py_heading_keeps(PyObject *self, PyObject *const *args, Py_ssiz
                                          "g, rate_bound, roll_rate_max, use)");
         return NULL;
     }
-    double initial, v, g, rate_bound, roll_max = 0.0, use;
-    int has_roll = args[6] != Py_None;
-    if (arg_double(args[1], &initial) < 0 || arg_double(args[3], &v) < 0 ||
-        arg_double(args[4], &g) < 0 || arg_double(args[5], &rate_bound) < 0 ||
-        (has_roll && arg_double(args[6], &roll_max) < 0) || arg_double(args[7], &use) < 0)
-        return NULL;
-    Py_buffer view, times;
-    const double *c;
-    Py_ssize_t n;
-    if (components_and_times(args[0], args[2], &view, &c, &n, &times) < 0) return NULL;
-    Py_ssize_t m = times.len / (Py_ssize_t)sizeof(double);
-    if (m == 0) {
-        PyBuffer_Release(&times);
-        PyBuffer_Release(&view);
-        PyErr_SetString(PyExc_ValueError,
-                        "zero-size array to reduction operation maximum which has no identity");
-        return NULL;
+    double use;
+    if (arg_double(args[7], &use) < 0) return NULL;
+    HeadingCheck h;
+    if (heading_parse(args, &h) < 0) return NULL;
+    if (h.m == 0) {
+        heading_release(&h);
+        return empty_grid();
     }
-    int err = component_errors(c, n);
+    int err = component_errors(h.c, h.n);
     int keeps = 1;
-    if (!err) {
-        const double *t = times.buf;
-        int rate_on = isfinite(rate_bound);
-        double vg = v * g, gg = g * g;
-        for (Py_ssize_t i = 0; i < m && keeps; i++) {
-            double rate, accel, r = 0.0;
-            rate_accel_at(c, n, t[i], &rate, &accel);
-            if (rate_on) r = np_maximum(r, fabs(rate) / rate_bound);
-            if (has_roll) {
-                double vr = v * rate;
-                double roll_rate = vg * accel / (gg + vr * vr); /* eq. (76), corrected */
-                r = np_maximum(r, fabs(roll_rate) / roll_max);
-            }
-            keeps = r <= use; /* NaN: not kept, as np.max's NaN compares */
-        }
+    for (Py_ssize_t i = 0; i < h.m && keeps && !err; i++) {
+        double rate, accel;
+        rate_accel_at(h.c, h.n, h.t[i], &rate, &accel);
+        keeps = heading_ratio(&h, rate, accel) <= use; /* NaN: not kept, as np.max's NaN */
     }
-    PyBuffer_Release(&times);
-    PyBuffer_Release(&view);
+    heading_release(&h);
     if (err) return raise(err);
     return PyBool_FromLong(keeps);
 }

@@ -134,6 +134,22 @@ def _limits(rng: np.random.Generator) -> HeadingLimits:
     )
 
 
+def _heading_case(
+    rng: np.random.Generator,
+) -> tuple[ScalarReference, HeadingLimits, list[np.ndarray]]:
+    """A random heading reference, its limits, and time grids to check it on: one across
+    and after its components, one sample, and one with NaN in it."""
+    ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
+    limits = _limits(rng)
+    start = float(rng.uniform(-20.0, 400.0))
+    grids = [
+        start + np.arange(0.0, float(rng.uniform(0.1, 600.0)), float(rng.uniform(0.01, 1.0))),
+        np.array([start]),
+        np.array([start, math.nan, start + 1.0]),
+    ]
+    return ref, limits, grids
+
+
 @pytest.mark.parametrize("seed", range(3))
 def test_the_compiled_worst_use_of_the_limits_is_numpys(seed: int) -> None:
     """HeadingLimits.max_ratio (compiled: the evaluation and the ratios in one pass) against
@@ -144,14 +160,7 @@ def test_the_compiled_worst_use_of_the_limits_is_numpys(seed: int) -> None:
         pytest.fail("numpy's exp differs from the C library's here (see above)")
     rng = np.random.default_rng(200 + seed)
     for _ in range(80):
-        ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
-        limits = _limits(rng)
-        start = float(rng.uniform(-20.0, 400.0))
-        grids = [
-            start + np.arange(0.0, float(rng.uniform(0.1, 600.0)), float(rng.uniform(0.01, 1.0))),
-            np.array([start]),
-            np.array([start, math.nan, start + 1.0]),
-        ]
+        ref, limits, grids = _heading_case(rng)
         for t in grids:
             want = float(np.max(limits.ratios(ref.eval_reference(t))))
             assert limits.max_ratio(ref, t).hex() == want.hex()
@@ -167,13 +176,7 @@ def test_the_compiled_keep_check_answers_as_the_worst_use_does() -> None:
     rng = np.random.default_rng(300)
     answers = set()
     for _ in range(150):
-        ref = _reference(rng, float(rng.uniform(0.0, 6.3)), float(rng.choice([0.05, 0.8, 3.0])))
-        limits = _limits(rng)
-        start = float(rng.uniform(-20.0, 400.0))
-        grids = [
-            start + np.arange(0.0, float(rng.uniform(0.1, 600.0)), float(rng.uniform(0.01, 1.0))),
-            np.array([start, math.nan, start + 1.0]),
-        ]
+        ref, limits, grids = _heading_case(rng)
         for t in grids:
             worst = limits.max_ratio(ref, t)
             for use in (0.999, worst, math.nextafter(worst, 0.0), 0.5 * worst, 2.0 * worst):
