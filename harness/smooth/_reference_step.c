@@ -20,7 +20,9 @@
  *   heading_keeps(components, initial, times, airspeed, g, rate_bound, roll_rate_max, use)
  *             -> heading_max_ratio(...) <= use, the samples taken in order and the first
  *             one over ``use`` (or NaN) ending the pass: a stretch tried by the superposition
- *             is refused at the first sample that breaks a limit, without the rest
+ *             is refused at the first sample that breaks a limit, without the rest; and one
+ *             kept to a time past which every component's rate and acceleration only fall,
+ *             with a bound on them within half the use, is kept without the rest
  *   course_drift(components, initial, t0, n, step, airspeed, alpha, g, speed_h, psi_i)
  *             -> harness.plan.dgg.track.turn_drift_m of the follower's predicted course
  *             (harness.pilots.follower.PredictedCourse): at t0 + i step (i < n) the course
@@ -462,6 +464,35 @@ static inline void value_rate_at(const double *c, const double *c2, Py_ssize_t n
     *rate = r;
 }
 
+/* Whether every time after ti keeps the limits with a use of at most ``use``, proved without
+ * evaluating them: every component a step started at least 2.5 / w before ti, past the peaks
+ * of its rate and acceleration, whose magnitudes only fall from there (|Δ| w² τ e^{-wτ} for
+ * wτ > 1, |Δ| w² (wτ - 1) e^{-wτ} for wτ > 2), so that their sums at ti, R and A, bound
+ * |rate| and |accel| at every later time, and the roll rate V g accel / (g² + (V rate)²) is at
+ * most |V| A / g. The bound must be within half the use: the other half is room for the
+ * rounding of the samples it stands for (a few units in their last place). */
+static int tail_keeps(const HeadingCheck *h, double ti, double use) {
+    if (!(h->g > 0.0) || (h->rate_on && !(h->rate_bound > 0.0)) ||
+        (h->has_roll && !(h->roll_max > 0.0)))
+        return 0;
+    double rate = 0.0, accel = 0.0;
+    for (Py_ssize_t k = 0; k < h->n; k++) {
+        const double *comp = h->c + 4 * k;
+        double tau = ti - comp[1], w = comp[3];
+        if (comp[0] != 0.0 || !(w * tau >= 2.5)) return 0; /* a slope change's rate stays */
+        double a = fabs(comp[2]) * w * w * exp(-w * tau);
+        rate += a * tau;
+        accel += a * (w * tau - 1.0);
+    }
+    double bound = 0.0;
+    if (h->rate_on) bound = rate / h->rate_bound;
+    if (h->has_roll) {
+        double roll = fabs(h->v) * accel / h->g / h->roll_max;
+        if (!(roll <= bound)) bound = roll;
+    }
+    return bound <= 0.5 * use;
+}
+
 static PyObject *py_heading_keeps(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     if (nargs != 8) {
         PyErr_SetString(PyExc_TypeError, "heading_keeps(components, initial, times, airspeed, "
@@ -476,12 +507,21 @@ static PyObject *py_heading_keeps(PyObject *self, PyObject *const *args, Py_ssiz
         heading_release(&h);
         return empty_grid();
     }
+    /* from `ordered` on the times are finite and never go back: past a sample whose tail
+     * bound holds, the rest need no evaluation */
+    const double *t = h.t;
+    Py_ssize_t ordered = h.m;
+    while (ordered > 0 && isfinite(t[ordered - 1]) && (ordered == h.m || t[ordered - 1] <= t[ordered]))
+        ordered--;
     int err = component_errors(h.c, h.n);
     int keeps = 1;
     for (Py_ssize_t i = 0; i < h.m && keeps && !err; i++) {
         double rate, accel;
-        rate_accel_at(h.c, h.n, h.t[i], &rate, &accel);
+        rate_accel_at(h.c, h.n, t[i], &rate, &accel);
         keeps = heading_ratio(&h, rate, accel) <= use; /* NaN: not kept, as np.max's NaN */
+        if (keeps && ((i + 1) & 31) == 0 && i + 1 >= ordered && i + 1 < h.m &&
+            t[i + 1] >= t[i] && tail_keeps(&h, t[i], use))
+            break;
     }
     heading_release(&h);
     if (err) return raise(err);

@@ -205,7 +205,10 @@ class HeadingLimits:
         """Whether ``ref`` uses at most ``use`` of its limits at every time ``t_s`` [s], shape
         (N,), N ≥ 1 (a NaN use: no): ``max_ratio(ref, t_s) <= use``, compiled where it is
         built with the samples taken in order and the first one over ``use`` ending the
-        pass (a stretch that breaks a limit is refused without evaluating the rest)."""
+        pass (a stretch that breaks a limit is refused without evaluating the rest); past a
+        sample at which every component is a step beyond the peaks of its rate and
+        acceleration (ω τ ≥ 2.5), the sums of their magnitudes there bound every later
+        sample, and a bound within half of ``use`` ends the pass kept (times in order)."""
         t = np.ascontiguousarray(t_s, dtype=float)
         if COMPILED is None or t.ndim != 1:
             return self.max_ratio(ref, t) <= use

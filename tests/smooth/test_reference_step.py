@@ -188,6 +188,26 @@ def test_the_compiled_keep_check_answers_as_the_worst_use_does() -> None:
         _limits(rng).keeps(ref, np.array([]), 0.999)
 
 
+def test_the_keep_check_looks_past_a_cancellation_of_two_turns() -> None:
+    """Two turns the opposite way round whose rates cancel at the grid's start: the sum's
+    rate then grows as the quicker one settles, so no tail bound may end the check there
+    (the bound adds the components' magnitudes; a bound on the sum would pass it), and the
+    check answers as the worst use does on either side of it."""
+    quick, slow = Component(Shape.STEP, 0.0, 1.0, 10.0), Component(Shape.STEP, 0.0, -0.12, 20.0)
+    ref = ScalarReference(0.0, (quick, slow), "heading_rad")
+    lo, hi = 9.0, 15.0  # past both rates' peaks (ω τ ≥ 2.5), the rates cancelling between
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ref.eval(np.array([mid])).rate[0] > 0.0 else (lo, mid)
+    t = lo + np.arange(0.0, 30.0, 1e-4)
+    limits = HeadingLimits(150.0, math.radians(2.0), None, None)
+    ratios = limits.ratios(ref.eval_reference(t))
+    assert ratios[:32].max() < 0.01 * ratios.max()  # a cancellation, then a growing rate
+    worst = float(ratios.max())
+    for use in (0.5 * worst, math.nextafter(worst, 0.0), worst):
+        assert limits.keeps(ref, t, use) is (worst <= use)
+
+
 def _numpy_sin_is_libm() -> bool:
     """numpy's float64 sine gives the C library's bits (probe over the courses' range)."""
     x = np.random.default_rng(1).uniform(-8.0, 8.0, 1_000_000)
