@@ -33,6 +33,7 @@ drops stale tracks and returns every track predicted to ``t_s`` (sorted by ICAO)
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
+from typing import Generic, Protocol, TypeVar
 
 import numpy as np
 
@@ -144,7 +145,59 @@ class _Filter:
         self.n_updates = 1
 
 
-class ReferenceTracker:
+class _LiveFilter(Protocol):
+    """What the track table asks of a track's filter state."""
+
+    last_update_s: float
+
+
+FilterT = TypeVar("FilterT", bound=_LiveFilter)
+
+
+class _TrackTable(Generic[FilterT]):
+    """What both trackers keep: their tuning, one filter state per ICAO address, and the
+    count of reports older than their track; and what they do alike with them."""
+
+    def __init__(self, config: TrackerConfig | None = None) -> None:
+        self.config = config if config is not None else TrackerConfig()
+        self._filters: dict[int, FilterT] = {}
+        self.n_ignored_old = 0  # reports older than their track, skipped
+
+    def __len__(self) -> int:
+        return len(self._filters)
+
+    @property
+    def icaos(self) -> list[int]:
+        """ICAO addresses with a live track, sorted."""
+        return sorted(self._filters)
+
+    def update(self, reports: Iterable[AdsbReport]) -> None:
+        """Fold reports into their tracks in time order (new ICAOs start tracks)."""
+        raise NotImplementedError
+
+    def tracks_at(self, t_s: float) -> list[Track]:
+        """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
+        raise NotImplementedError
+
+    def prune(self, t_s: float) -> list[int]:
+        """Drop tracks with no report for more than ``stale_after_s``; return their ICAOs."""
+        stale = [
+            icao
+            for icao, f in self._filters.items()
+            if t_s - f.last_update_s > self.config.stale_after_s
+        ]
+        for icao in stale:
+            del self._filters[icao]
+        return sorted(stale)
+
+    def step(self, t_s: float, reports: Iterable[AdsbReport]) -> list[Track]:
+        """Update with this tick's reports, drop stale tracks, return tracks at ``t_s``."""
+        self.update(reports)
+        self.prune(t_s)
+        return self.tracks_at(t_s)
+
+
+class ReferenceTracker(_TrackTable[_Filter]):
     """The constant-velocity Kalman filter written with 6 × 6 numpy matrices: the plain
     reference :class:`Tracker` is tested against (tests/tracks/test_tracker.py).
 
@@ -155,20 +208,10 @@ class ReferenceTracker:
     """
 
     def __init__(self, config: TrackerConfig | None = None) -> None:
-        self.config = config if config is not None else TrackerConfig()
+        super().__init__(config)
         c = self.config
         self._r_diag = np.array([c.pos_sigma_m**2] * 3 + [c.vel_sigma_mps**2] * 3)
         self._r_full = np.diag(self._r_diag)
-        self._filters: dict[int, _Filter] = {}
-        self.n_ignored_old = 0  # reports older than their track, skipped
-
-    def __len__(self) -> int:
-        return len(self._filters)
-
-    @property
-    def icaos(self) -> list[int]:
-        """ICAO addresses with a live track, sorted."""
-        return sorted(self._filters)
 
     def _predict(self, f: _Filter, t_s: float) -> tuple[np.ndarray, np.ndarray]:
         dt = t_s - f.t_s
@@ -225,17 +268,6 @@ class ReferenceTracker:
             report.icao, report.callsign, report.t_s, x, np.diag(var)
         )
 
-    def prune(self, t_s: float) -> list[int]:
-        """Drop tracks with no report for more than ``stale_after_s``; return their ICAOs."""
-        stale = [
-            icao
-            for icao, f in self._filters.items()
-            if t_s - f.last_update_s > self.config.stale_after_s
-        ]
-        for icao in stale:
-            del self._filters[icao]
-        return sorted(stale)
-
     def tracks_at(self, t_s: float) -> list[Track]:
         """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
         out = []
@@ -256,14 +288,8 @@ class ReferenceTracker:
             )
         return out
 
-    def step(self, t_s: float, reports: Iterable[AdsbReport]) -> list[Track]:
-        """Update with this tick's reports, drop stale tracks, return tracks at ``t_s``."""
-        self.update(reports)
-        self.prune(t_s)
-        return self.tracks_at(t_s)
 
-
-class Tracker(ReferenceTracker):
+class Tracker(_TrackTable[AxisFilter]):
     """Keeps one constant-velocity Kalman track per ICAO address.
 
     The filter of :class:`ReferenceTracker`, run axis by axis in plain floats (the
@@ -280,8 +306,6 @@ class Tracker(ReferenceTracker):
         c = self.config
         self._psd = (c.accel_psd_h_m2ps3, c.accel_psd_h_m2ps3, c.accel_psd_v_m2ps3)
         self._r_p, self._r_v = c.pos_sigma_m**2, c.vel_sigma_mps**2
-        self._axis_filters: dict[int, AxisFilter] = {}
-        self._filters = self._axis_filters  # type: ignore[assignment]  # prune, len, icaos
 
     def update(self, reports: Iterable[AdsbReport]) -> None:
         """Fold reports into their tracks in time order (new ICAOs start tracks)."""
@@ -290,7 +314,7 @@ class Tracker(ReferenceTracker):
             seen = [math.isfinite(v) for v in z]
             if not any(seen):
                 continue
-            f = self._axis_filters.get(report.icao)
+            f = self._filters.get(report.icao)
             if f is None:
                 self._start_axes(report, z, seen)
                 continue
@@ -320,15 +344,13 @@ class Tracker(ReferenceTracker):
         var_p = [self._r_p if seen[k] else c.init_pos_sigma_m**2 for k in range(3)]
         var_v = [self._r_v if seen[k + 3] else c.init_vel_sigma_mps**2 for k in range(3)]
         blocks = [(var_p[k], 0.0, var_v[k]) for k in range(3)]
-        self._axis_filters[report.icao] = AxisFilter(
-            report.icao, report.callsign, report.t_s, x, blocks
-        )
+        self._filters[report.icao] = AxisFilter(report.icao, report.callsign, report.t_s, x, blocks)
 
     def tracks_at(self, t_s: float) -> list[Track]:
         """Every track extrapolated (state and covariance) to ``t_s``, sorted by ICAO."""
         out = []
-        for icao in sorted(self._axis_filters):
-            f = self._axis_filters[icao]
+        for icao in sorted(self._filters):
+            f = self._filters[icao]
             x, blocks = predict_axes(f, t_s, self._psd)
             (a0, b0, c0), (a1, b1, c1), (a2, b2, c2) = blocks
             cov = np.zeros((6, 6))
