@@ -293,10 +293,9 @@ def _fly(
             # this step or the next ends the run, and a planner fed a state of 10¹⁹ m/s fails.
             # The check is made once a step: its sense and pilot ticks see the same states and
             # the same ground (nothing flies between them).
-            ended, checked = None, False
-            if sensing is not None and sense_tick and not last:
-                ended, checked = check_flight(world, states), True
-            if sensing is not None and sense_tick and not last and ended is None:
+            sensed = sensing is not None and sense_tick and not last
+            ended = check_flight(world, states) if sensed else None
+            if sensing is not None and sensed and ended is None:
                 action = own_action() if own_action is not None else CollisionAction.REPORT
                 sent, station_tick = sensing.tick(states[ids[0]].t_s, states, action)
                 if log is not None:
@@ -312,7 +311,7 @@ def _fly(
                     near_ground = [a for a in world.aircraft.values() if a.height_agl_m() < watch_m]
                 if touched:
                     ended = None
-                elif not checked:
+                elif not sensed:
                     ended = check_flight(world, states)
                 # A diverged state is no aircraft's: it ends the run, and no metric sees it.
                 if ended is None or ended[0] != StopReason.DIVERGED:
